@@ -45,11 +45,20 @@ struct RenderArgs {
   std::string depth_out;
   std::string repeat = "1";
   std::string cull = "auto";
+  // Raster-only controls of what the library offers (RasterOptions).
+  std::string depth_in, color_in;
+  std::string depth_test = "less";
+  std::string band_height = "0";
+  std::string shadow_resolution = "2048";
+  std::string shadow_bias = "1.5";
+  std::string crease_angle = "5";
   bool progress = false, quiet = false, json = false, srgb = false;
   // Which options were given (for "applies only to ..." warnings).
   CLI::Option *o_scene_file = nullptr, *o_scene = nullptr, *o_width = nullptr, *o_height = nullptr,
               *o_visibility = nullptr, *o_shading = nullptr, *o_projection = nullptr, *o_max_depth = nullptr,
-              *o_samples = nullptr, *o_cull = nullptr, *o_shadows = nullptr;
+              *o_samples = nullptr, *o_cull = nullptr, *o_shadows = nullptr, *o_depth_in = nullptr,
+              *o_color_in = nullptr, *o_depth_test = nullptr, *o_band_height = nullptr,
+              *o_shadow_resolution = nullptr, *o_shadow_bias = nullptr, *o_crease_angle = nullptr;
 };
 
 enum class Method { Raster, Raytrace, Radiosity, Wireframe };
@@ -68,6 +77,20 @@ struct RenderSettings {
   int threads = 0;
   int repeat = 1;
   bool want_depth = false;
+  DepthTest depth_test = DepthTest::Less;
+  int band_height = 0;
+  int shadow_resolution = 2048;
+  double shadow_bias = 1.5;
+  double crease_angle_deg = 5;
+};
+
+// An earlier result to draw into (--depth-in / --color-in), read before anything is rendered.
+struct RenderInputs {
+  std::vector<float> depth;
+  int depth_width = 0, depth_height = 0;
+  bool has_depth = false;
+  Image color;
+  bool has_color = false;
 };
 
 // What a renderer hands back to the command.
@@ -89,6 +112,13 @@ int whole_number(const std::string& text, const char* what, int lo, int hi) {
     fail(std::string(what) + ": '" + text + "' is not a whole number from " + std::to_string(lo) + " to " +
          std::to_string(hi));
   return static_cast<int>(*v);
+}
+
+double real_number(const std::string& text, const char* what, double lo, double hi) {
+  const std::optional<double> v = parse_double(text);
+  if (!v || !(*v >= lo && *v <= hi))
+    fail(std::string(what) + ": '" + text + "' is not a number from " + format_number(lo) + " to " + format_number(hi));
+  return *v;
 }
 
 std::string one_of(const std::string& text, const char* what, std::initializer_list<const char*> choices) {
@@ -127,6 +157,14 @@ RenderSettings check_settings(const RenderArgs& a) {
     fail("--depth-out: '" + a.depth_out + "' must be a .pfm file (depths are floating point)");
   s.want_depth = !a.depth_out.empty();
   if (s.want_depth && s.method == Method::Wireframe) fail("--depth-out: a wireframe has no depths (use --method raster or raytrace)");
+  s.depth_test = parse_depth_test(a.depth_test, "--depth-test");
+  s.band_height = whole_number(a.band_height, "--band-height", 0, Image::kMaxSide);
+  s.shadow_resolution = whole_number(a.shadow_resolution, "--shadow-resolution", 16, 16384);
+  s.shadow_bias = real_number(a.shadow_bias, "--shadow-bias", 0, 1000);
+  s.crease_angle_deg = real_number(a.crease_angle, "--crease-angle", 0, 180);
+  if (!a.depth_in.empty() && image_format_for(a.depth_in) != ImageFormat::Pfm)
+    fail("--depth-in: '" + a.depth_in + "' must be a .pfm file (as --depth-out writes it)");
+  if (!a.color_in.empty()) image_format_for(a.color_in);
   return s;
 }
 
@@ -138,6 +176,15 @@ void warn_unused(Io& io, const RenderArgs& a, const RenderSettings& s) {
   if (s.method != Method::Raster) {
     warn(a.o_visibility, "--visibility", "--method raster");
     warn(a.o_shading, "--shading", "--method raster");
+    warn(a.o_depth_in, "--depth-in", "--method raster");
+    warn(a.o_color_in, "--color-in", "--method raster");
+    warn(a.o_depth_test, "--depth-test", "--method raster");
+    warn(a.o_band_height, "--band-height", "--method raster");
+    warn(a.o_shadow_resolution, "--shadow-resolution", "--method raster");
+    warn(a.o_shadow_bias, "--shadow-bias", "--method raster");
+    warn(a.o_crease_angle, "--crease-angle", "--method raster");
+  } else if (s.shading != ShadingMode::Hybrid) {
+    warn(a.o_crease_angle, "--crease-angle", "--shading hybrid");
   }
   if (s.method != Method::Raster && s.method != Method::Raytrace) warn(a.o_cull, "--cull", "--method raster and raytrace");
   if (s.method != Method::Raytrace) {
@@ -158,6 +205,38 @@ SceneLoad load(const RenderArgs& a) {
   return load_scene(a.scene_file);
 }
 
+// --depth-in and --color-in (raster only).  Without --width/--height the image takes their size;
+// with them, the sizes must agree.
+RenderInputs read_inputs(const RenderArgs& a, const RenderSettings& s, Scene& scene) {
+  RenderInputs in;
+  if (s.method != Method::Raster) return in;
+  const bool sized = a.o_width->count() > 0 || a.o_height->count() > 0;
+  auto adopt = [&](const char* option, const std::string& file, int w, int h) {
+    if (!sized) {
+      scene.image.width = w;
+      scene.image.height = h;
+    } else if (w != scene.image.width || h != scene.image.height) {
+      fail(std::string(option) + ": '" + file + "' is " + std::to_string(w) + "x" + std::to_string(h) +
+           " but the image is " + std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height));
+    }
+  };
+  if (!a.depth_in.empty()) {
+    in.depth = read_pfm_gray(a.depth_in, in.depth_width, in.depth_height);
+    in.has_depth = true;
+    adopt("--depth-in", a.depth_in, in.depth_width, in.depth_height);
+  }
+  if (!a.color_in.empty()) {
+    in.color = read_image(a.color_in);
+    in.has_color = true;
+    if (in.has_depth && (in.color.width() != in.depth_width || in.color.height() != in.depth_height))
+      fail("--color-in: '" + a.color_in + "' is " + std::to_string(in.color.width()) + "x" +
+           std::to_string(in.color.height()) + " but --depth-in '" + a.depth_in + "' is " +
+           std::to_string(in.depth_width) + "x" + std::to_string(in.depth_height));
+    adopt("--color-in", a.color_in, in.color.width(), in.color.height());
+  }
+  return in;
+}
+
 // Times `repeat` calls of render_once (the median is taken later).
 template <typename F>
 std::vector<double> timed_repeats(int repeat, F&& render_once) {
@@ -170,7 +249,8 @@ std::vector<double> timed_repeats(int repeat, F&& render_once) {
   return ms;
 }
 
-Rendered render_raster_method(const Scene& scene, const RenderSettings& s, ProgressBar& progress) {
+Rendered render_raster_method(const Scene& scene, const RenderSettings& s, const RenderInputs& in,
+                              ProgressBar& progress) {
   if (s.visibility != "zbuffer")
     fail("--visibility " + s.visibility + ": not available yet (available: zbuffer)");
   RasterOptions ro;
@@ -179,6 +259,13 @@ Rendered render_raster_method(const Scene& scene, const RenderSettings& s, Progr
   ro.threads = s.threads;
   ro.shadows = s.shadows;
   ro.keep_depth = s.want_depth;
+  ro.depth_test = s.depth_test;
+  ro.band_height = s.band_height;
+  ro.shadow_resolution = s.shadow_resolution;
+  ro.shadow_bias = s.shadow_bias;
+  ro.hybrid_crease_deg = s.crease_angle_deg;
+  if (in.has_depth) ro.depth_in = &in.depth;
+  if (in.has_color) ro.color_in = &in.color;
   Rendered out;
   const Clock::time_point t0 = Clock::now();
   RasterRenderer renderer(scene, ro);
@@ -247,9 +334,9 @@ std::size_t progress_units(const Scene& scene, const RenderSettings& s) {
              : frames;
 }
 
-Rendered render_scene(const Scene& scene, const RenderSettings& s, ProgressBar& progress) {
+Rendered render_scene(const Scene& scene, const RenderSettings& s, const RenderInputs& in, ProgressBar& progress) {
   switch (s.method) {
-    case Method::Raster: return render_raster_method(scene, s, progress);
+    case Method::Raster: return render_raster_method(scene, s, in, progress);
     case Method::Raytrace: return render_raytrace_method(scene, s, progress);
     case Method::Wireframe: return render_wireframe_method(scene, s, progress);
     case Method::Radiosity:
@@ -274,12 +361,13 @@ void run_render(Io& io, const RenderArgs& a) {
   Scene& scene = loaded.scene;
   if (a.o_width->count() > 0) scene.image.width = whole_number(a.width, "--width", 1, Image::kMaxSide);
   if (a.o_height->count() > 0) scene.image.height = whole_number(a.height, "--height", 1, Image::kMaxSide);
+  const RenderInputs inputs = read_inputs(a, s, scene);
 
   const bool terminal = &io.err == &std::cerr && isatty(STDERR_FILENO) == 1;
   ProgressBar progress(io.err, progress_units(scene, s),
                        a.quiet ? ProgressBar::Mode::Never : a.progress ? ProgressBar::Mode::Always : ProgressBar::Mode::Auto,
                        terminal);
-  Rendered r = render_scene(scene, s, progress);
+  Rendered r = render_scene(scene, s, inputs, progress);
   progress.finish();
   const double render_ms = median(r.render_ms);
 
@@ -339,6 +427,23 @@ Action register_render(CLI::App& app) {
   sub->add_flag("--quiet", a->quiet, "Never show a progress bar");
   sub->add_option("--repeat", a->repeat, "Render N times after preparing the scene; time_ms.render is the median [1]");
   a->o_cull = sub->add_option("--cull", a->cull, "Back-face culling: auto (closed objects), on or off [auto]");
+  a->o_depth_in = sub->add_option("--depth-in", a->depth_in,
+                                  "raster: draw into the view depths of an earlier --depth-out (.pfm); the image "
+                                  "takes its size");
+  a->o_color_in = sub->add_option("--color-in", a->color_in,
+                                  "raster: draw into this image instead of the background (with --depth-in: the "
+                                  "image that depth belongs to)");
+  a->o_depth_test = sub->add_option("--depth-test", a->depth_test,
+                                    "raster: less, lequal, greater, gequal, equal, notequal, always or never [less]");
+  a->o_band_height = sub->add_option("--band-height", a->band_height,
+                                     "raster: render in horizontal bands of N rows (less memory), 0 = whole image [0]");
+  a->o_shadow_resolution = sub->add_option("--shadow-resolution", a->shadow_resolution,
+                                           "raster: texels per side of each shadow map (16 to 16384) [2048]");
+  a->o_shadow_bias = sub->add_option("--shadow-bias", a->shadow_bias,
+                                     "raster: shadow-map bias against acne, in texels [1.5]");
+  a->o_crease_angle = sub->add_option("--crease-angle", a->crease_angle,
+                                      "raster, --shading hybrid: degrees between vertex and face normals above "
+                                      "which a triangle gets Phong [5]");
   sub->add_flag("--srgb", a->srgb, "Encode 8-bit outputs with the sRGB curve (default: linear, as OpenGL stores)");
   add_json_flag(*sub, a->json);
   sub->footer(

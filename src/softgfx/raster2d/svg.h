@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -47,8 +48,16 @@ struct SvgStyle {
   double fill_opacity = 1, stroke_opacity = 1, opacity = 1;
 };
 
+// A circle or ellipse element's geometry in user units (besides its path of four cubic arcs).
+struct SvgEllipse {
+  double cx = 0, cy = 0, rx = 0, ry = 0;
+};
+
 struct SvgItem {
   Path2 path;      // user units
+  // Set for circle and ellipse elements: where the CTM puts them on the pixel lattice unrotated,
+  // with integer centre and radii, they are drawn by the midpoint algorithms (svg_render.cpp).
+  std::optional<SvgEllipse> ellipse;
   Mat3 ctm = Mat3::identity();
   SvgStyle style;
   bool fillable = true;  // false for <line>, which has no interior

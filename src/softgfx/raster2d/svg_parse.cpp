@@ -592,6 +592,7 @@ void Parser::shape(const pugi::xml_node& n, const std::string& name, const Frame
     if (rx < 0 || ry < 0) error(line, name + ": negative radius");
     count_commands(5, line);
     if (rx > 0 && ry > 0) {
+      item.ellipse = SvgEllipse{cx, cy, rx, ry};
       // Four quarter arcs as cubics with the arm length κ = 4(√2 − 1)/3 of the radius.
       constexpr double k = 0.5522847498307936;
       p.move_to({cx + rx, cy});

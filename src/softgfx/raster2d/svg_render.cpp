@@ -8,7 +8,9 @@
 #include <cmath>
 #include <string>
 
+#include <softgfx/raster2d/circles.h>
 #include <softgfx/raster2d/clip_line.h>
+#include <softgfx/raster2d/ellipses.h>
 #include <softgfx/raster2d/lines.h>
 #include <softgfx/util/error.h>
 
@@ -39,6 +41,29 @@ Rgba8 blend(Rgba8 dst, Rgba8 src, double a) {
                static_cast<std::uint8_t>(std::clamp(std::lround(oa * 255), 0L, 255L)));
 }
 
+// A circle/ellipse element on the lattice: centre (x, y) and semi-axes a (along x), b (along y).
+struct LatticeEllipse {
+  Pixel c;
+  int a = 0, b = 0;
+};
+
+// The lattice ellipse of an element under `m`, when m neither rotates nor skews it and puts its
+// centre and radii on whole lattice units (within rounding); else nullopt (the path is drawn).
+// The bounds are the midpoint routines' (ellipse semi-axes ≤ 32767, circle radius ≤ 10^6).
+std::optional<LatticeEllipse> on_lattice(const SvgEllipse& e, const Mat3& m) {
+  if (m.m[0][1] != 0 || m.m[1][0] != 0) return std::nullopt;
+  auto whole = [](double v, double bound) -> std::optional<int> {
+    const double r = std::round(v);
+    if (!(std::fabs(v - r) <= 1e-7 * std::max(1.0, std::fabs(v))) || std::fabs(r) > bound) return std::nullopt;
+    return static_cast<int>(r);
+  };
+  const auto x = whole(m.m[0][0] * e.cx + m.m[0][2], 1e6), y = whole(m.m[1][1] * e.cy + m.m[1][2], 1e6);
+  const auto a = whole(std::fabs(m.m[0][0]) * e.rx, 1e6), b = whole(std::fabs(m.m[1][1]) * e.ry, 1e6);
+  if (!x || !y || !a || !b || *a < 1 || *b < 1) return std::nullopt;
+  if (*a != *b && (*a > 32767 || *b > 32767)) return std::nullopt;
+  return LatticeEllipse{{*x, *y}, *a, *b};
+}
+
 class Renderer {
  public:
   Renderer(Canvas& c, const SvgRenderOptions& o, const SvgLimits& l) : canvas_(c), opt_(o), limits_(l) {}
@@ -47,9 +72,11 @@ class Renderer {
     const Mat3 m = to_lattice * it.ctm;
     if (!finite(m)) return;
     const SvgStyle& st = it.style;
+    const std::optional<LatticeEllipse> lattice = it.ellipse ? on_lattice(*it.ellipse, m) : std::nullopt;
     if (it.fillable && !st.fill.none) {
       const double a = alpha8(st.fill.color) / 255.0 * st.fill_opacity * st.opacity;
-      if (a > 0) fill(it.path.transformed(m), st.fill.color, a, st.fill_rule);
+      if (lattice && a >= 1) midpoint(*lattice, opaque(st.fill.color), true);
+      else if (a > 0) fill(it.path.transformed(m), st.fill.color, a, st.fill_rule);
     }
     if (!st.stroke.none && st.stroke_style.width > 0) {
       const double a = alpha8(st.stroke.color) / 255.0 * st.stroke_opacity * st.opacity;
@@ -57,12 +84,30 @@ class Renderer {
       const Mat3 d = user_to_device * it.ctm;
       const double det = std::fabs(d.m[0][0] * d.m[1][1] - d.m[0][1] * d.m[1][0]);
       // 1-pixel (or thinner) strokes are Bresenham lines; wider ones are filled outlines.
-      if (st.stroke_style.width * std::sqrt(det) <= 1 + 1e-9) thin_stroke(it.path.transformed(m), st, a);
-      else wide_stroke(it.path, m, st, a);
+      if (st.stroke_style.width * std::sqrt(det) <= 1 + 1e-9) {
+        if (lattice && a >= 1) midpoint(*lattice, opaque(st.stroke.color), false);
+        else thin_stroke(it.path.transformed(m), st, a);
+      } else {
+        wide_stroke(it.path, m, st, a);
+      }
     }
   }
 
  private:
+  static Rgba8 opaque(Rgba8 c) { return rgba8(red8(c), green8(c), blue8(c)); }
+
+  // The midpoint circle (a = b) or ellipse: its outline, or its disc as spans between the
+  // outline's outermost pixels.  Rows run downward here, which the 4-way symmetry makes moot.
+  void midpoint(const LatticeEllipse& e, Rgba8 color, bool filled) {
+    if (e.a == e.b) {
+      if (filled) fill_midpoint_circle(canvas_, e.c, e.a, color);
+      else draw_midpoint_circle(canvas_, e.c, e.a, color);
+    } else {
+      if (filled) fill_midpoint_ellipse(canvas_, e.c, e.a, e.b, color);
+      else draw_midpoint_ellipse(canvas_, e.c, e.a, e.b, color);
+    }
+  }
+
   void count_points(std::size_t n) {
     points_ += n;
     if (points_ > limits_.max_points)

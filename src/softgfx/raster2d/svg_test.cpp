@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <softgfx/raster2d/circles.h>
+#include <softgfx/raster2d/ellipses.h>
 #include <softgfx/raster2d/lines.h>
 #include <softgfx/raster2d/svg_color.h>
 #include <softgfx/util/error.h>
@@ -100,6 +102,59 @@ TEST(Svg, CircleMatchesTheDisk) {
         EXPECT_EQ(p.at(i, j), kWhite8) << "pixel " << i << "," << j;
       }
     }
+}
+
+// The pixel set of a canvas routine, drawn alone on a w × h canvas (its rows are the lattice's).
+template <typename Draw>
+std::set<std::pair<int, int>> canvas_cells(int w, int h, Draw draw) {
+  Canvas c(w, h, kWhite8);
+  draw(c);
+  std::set<std::pair<int, int>> s;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (c.at(x, y) == kRed) s.insert({x, y});
+  return s;
+}
+
+TEST(Svg, LatticeCirclesAndEllipsesAreTheMidpointAlgorithms) {
+  // Centre (20.5, 15.5) in user units is lattice point (20, 15): pixel centres sit at half units.
+  // The 4- and 8-way symmetric pixel sets do not care that the lattice's rows run downward.
+  Picture p = render(R"svg(<svg width="40" height="32"><circle cx="20.5" cy="15.5" r="9" fill="none" stroke="red"/></svg>)svg");
+  EXPECT_EQ(p.cells(kRed), canvas_cells(40, 32, [](Canvas& c) { draw_midpoint_circle(c, {20, 15}, 9, kRed); }));
+  p = render(R"svg(<svg width="40" height="32"><circle cx="20.5" cy="15.5" r="9" fill="red"/></svg>)svg");
+  EXPECT_EQ(p.cells(kRed), canvas_cells(40, 32, [](Canvas& c) { fill_midpoint_circle(c, {20, 15}, 9, kRed); }));
+  // An ellipse, and one placed by a transform (translate + uniform scale keep it on the lattice);
+  // partly outside the canvas the routines clip exactly.
+  p = render(R"svg(<svg width="40" height="32"><ellipse cx="20.5" cy="15.5" rx="13" ry="6" fill="none" stroke="red"/></svg>)svg");
+  EXPECT_EQ(p.cells(kRed), canvas_cells(40, 32, [](Canvas& c) { draw_midpoint_ellipse(c, {20, 15}, 13, 6, kRed); }));
+  p = render(R"svg(<svg width="40" height="32"><g transform="translate(0.5,0.5) scale(2)"><ellipse cx="17" cy="7" rx="6" ry="4" fill="red"/></g></svg>)svg");
+  EXPECT_EQ(p.cells(kRed), canvas_cells(40, 32, [](Canvas& c) { fill_midpoint_ellipse(c, {34, 14}, 12, 8, kRed); }));
+}
+
+TEST(Svg, RotatedOrTranslucentCirclesArePaths) {
+  // A rotated circle is the same circle, but the matrix rotates: it is filled as a flattened
+  // path, so no pixel centre beyond the radius is painted (the midpoint disc reaches ~½ px out).
+  auto check_disk = [](const Picture& p, double cx, double cy, double r) {
+    int outside = 0, inside = 0;
+    for (int j = 0; j < p.c.height(); ++j)
+      for (int i = 0; i < p.c.width(); ++i) {
+        const double d = std::hypot(i + 0.5 - cx, j + 0.5 - cy);
+        if (d > r && p.at(i, j) != kWhite8) ++outside;
+        if (d < r - 0.3 && p.at(i, j) == kWhite8) ++inside;
+      }
+    EXPECT_EQ(outside, 0);
+    EXPECT_EQ(inside, 0);
+  };
+  check_disk(render(R"svg(<svg width="40" height="40"><circle cx="20.5" cy="20.5" r="12" fill="red" transform="rotate(30 20.5 20.5)"/></svg>)svg"),
+             20.5, 20.5, 12);
+  check_disk(render(R"svg(<svg width="40" height="40"><circle cx="20.5" cy="20.5" r="12" fill="red" fill-opacity="0.5"/></svg>)svg"),
+             20.5, 20.5, 12);
+  // The lattice circle's disc is the midpoint disc, which does reach past the radius.
+  const Picture m = render(R"svg(<svg width="40" height="40"><circle cx="20.5" cy="20.5" r="12" fill="red"/></svg>)svg");
+  // Octant point (5, 11) of r = 12: F(5, 10.5) = 25 + 110.25 − 144 < 0 keeps y = 11, yet
+  // |(5, 11)| = 12.08 > 12.
+  EXPECT_EQ(m.at(20 + 5, 20 + 11), kRed);
+  EXPECT_EQ(m.at(20 + 11, 20 + 5), kRed);
 }
 
 TEST(Svg, ViewBoxAndPreserveAspectRatio) {
