@@ -217,6 +217,185 @@ TEST_F(RenderCli, ProgressBarOnlyWhenAsked) {
   EXPECT_NE(run_cli(forced).err.find("100%"), std::string::npos);
 }
 
+// Emissive quads give exact colours: with no lights and no ambient light I = emission.
+std::string emissive_quads(double z_red, double z_green) {
+  return R"({"camera": {"eye": [0,0,3], "target": [0,0,0], "near": 0.5, "far": 10},
+      "image": {"width": 16, "height": 8, "background": [0,0,1]},
+      "materials": {"red": {"color": 0, "emission": [1,0,0]}, "green": {"color": 0, "emission": [0,1,0]}},
+      "objects": [
+        {"type": "quad", "corner": [-10,-10,)" + std::to_string(z_red) + R"(], "edge1": [10,0,0], "edge2": [0,20,0], "material": "red"},
+        {"type": "quad", "corner": [-10,0,)" + std::to_string(z_green) + R"(], "edge1": [20,0,0], "edge2": [0,10,0], "material": "green"}]})";
+}
+
+TEST_F(RenderCli, DepthInAndColorInDrawIntoAnEarlierResult) {
+  // First pass: a red quad over the left half at z = 0 (z_v = 3), on a blue background.
+  const std::string first = write("first.json", R"({"camera": {"eye": [0,0,3], "target": [0,0,0], "near": 0.5, "far": 10},
+      "image": {"width": 16, "height": 8, "background": [0,0,1]},
+      "materials": {"red": {"color": 0, "emission": [1,0,0]}},
+      "objects": [{"type": "quad", "corner": [-10,-10,0], "edge1": [10,0,0], "edge2": [0,20,0], "material": "red"}]})");
+  ASSERT_EQ(run_cli({"render", first, "-o", path("a.pfm"), "--depth-out", path("a_depth.pfm")}).status, 0);
+  // Second pass, default size 640x480 in its scene but taking the 16x8 of the inputs: a green
+  // quad over the top half, behind the red one (z = −1, z_v = 4) and on a black background.
+  const std::string second = write("second.json", R"({"camera": {"eye": [0,0,3], "target": [0,0,0], "near": 0.5, "far": 10},
+      "materials": {"green": {"color": 0, "emission": [0,1,0]}},
+      "objects": [{"type": "quad", "corner": [-10,0,-1], "edge1": [20,0,0], "edge2": [0,10,0], "material": "green"}]})");
+  const CliResult r = run_cli({"render", second, "--depth-in", path("a_depth.pfm"), "--color-in", path("a.pfm"), "-o",
+                               path("b.pfm"), "--depth-out", path("b_depth.pfm"), "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.json()["width"], 16);
+  EXPECT_EQ(r.json()["height"], 8);
+  const Image img = read_image(path("b.pfm"));
+  int w = 0, h = 0;
+  const std::vector<float> z = read_pfm_gray(path("b_depth.pfm"), w, h);
+  ASSERT_EQ(img.width(), 16);
+  ASSERT_EQ(w, 16);
+  for (int j = 0; j < 8; ++j)
+    for (int i = 0; i < 16; ++i) {
+      const bool left = i < 8, top = j < 4;
+      const Rgba c = img.at(i, j);
+      const float d = z[static_cast<std::size_t>(j * 16 + i)];
+      SCOPED_TRACE("pixel " + std::to_string(i) + "," + std::to_string(j));
+      if (left) {  // the nearer red of the first pass hides the green
+        EXPECT_EQ(c.r, 1.0f);
+        EXPECT_EQ(c.g, 0.0f);
+        EXPECT_NEAR(d, 3, 1e-5);
+      } else if (top) {  // green, drawn where the first pass had nothing
+        EXPECT_EQ(c.g, 1.0f);
+        EXPECT_EQ(c.b, 0.0f);
+        EXPECT_NEAR(d, 4, 1e-5);
+      } else {  // the first pass's blue background, not this scene's black
+        EXPECT_EQ(c.b, 1.0f);
+        EXPECT_TRUE(std::isinf(d));
+      }
+    }
+  // Without --color-in the background is this scene's and the saved depths still hide: a matte.
+  ASSERT_EQ(run_cli({"render", second, "--depth-in", path("a_depth.pfm"), "-o", path("c.pfm")}).status, 0);
+  const Image matte = read_image(path("c.pfm"));
+  EXPECT_EQ(matte.at(2, 1).g, 0.0f) << "hidden behind the saved red";
+  EXPECT_EQ(matte.at(12, 1).g, 1.0f);
+  // Sizes must agree; a depth file must be a PFM; a missing one is exit 1.
+  EXPECT_TRUE(is_contract_error(run_cli({"render", second, "--depth-in", path("a_depth.pfm"), "--width", "10", "-o", path("x.png")})));
+  write_pfm_gray(std::vector<float>(4, 1.0f), 2, 2, path("small.pfm"));
+  EXPECT_TRUE(is_contract_error(run_cli({"render", second, "--depth-in", path("a_depth.pfm"), "--color-in", path("small.pfm"),
+                                         "-o", path("x.png")})));
+  EXPECT_TRUE(is_contract_error(run_cli({"render", second, "--depth-in", path("a.png"), "-o", path("x.png")})));
+  EXPECT_TRUE(is_contract_error(run_cli({"render", second, "--depth-in", path("missing.pfm"), "-o", path("x.png")}), 1));
+  EXPECT_FALSE(std::filesystem::exists(path("x.png")));
+}
+
+TEST_F(RenderCli, DepthTestPicksWhichFragmentWins) {
+  // Two quads: red at z = 0 drawn first, green over the top half at z = −1 (farther) drawn second.
+  const std::string scene = write("q.json", emissive_quads(0, -1));
+  auto top_left = [&](const char* test) {
+    const CliResult r = run_cli({"render", scene, "-o", path("t.pfm"), "--depth-test", test});
+    EXPECT_EQ(r.status, 0) << r.err;
+    return read_image(path("t.pfm")).at(2, 1);
+  };
+  EXPECT_EQ(top_left("less").r, 1.0f);    // the nearer red stays
+  EXPECT_EQ(top_left("always").g, 1.0f);  // the later green overwrites
+  EXPECT_EQ(top_left("never").b, 1.0f);   // nothing passes: the background
+  EXPECT_EQ(top_left("greater").b, 1.0f); // nothing is farther than the cleared far plane
+  // Coplanar quads (both at z = 0): less keeps the first, lequal lets the second replace it.
+  const std::string coplanar = write("c.json", emissive_quads(0, 0));
+  const CliResult less = run_cli({"render", coplanar, "-o", path("l.pfm"), "--depth-test", "less"});
+  const CliResult lequal = run_cli({"render", coplanar, "-o", path("e.pfm"), "--depth-test", "lequal"});
+  ASSERT_EQ(less.status, 0);
+  ASSERT_EQ(lequal.status, 0);
+  EXPECT_EQ(read_image(path("l.pfm")).at(6, 1).r, 1.0f);
+  EXPECT_EQ(read_image(path("e.pfm")).at(6, 1).g, 1.0f);
+  EXPECT_TRUE(is_contract_error(run_cli({"render", scene, "-o", path("x.png"), "--depth-test", "nearer"})));
+}
+
+TEST_F(RenderCli, BandsShadowMapsAndCreaseAngleReachTheRenderer) {
+  const std::vector<std::string> base = {"render", "--scene", "cornell", "--width", "64", "--height", "64"};
+  auto render = [&](std::vector<std::string> extra, const std::string& out) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), {"-o", path(out)});
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliResult r = run_cli(args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return read_image(path(out));
+  };
+  auto same = [](const Image& a, const Image& b) {
+    if (a.width() != b.width() || a.height() != b.height()) return false;
+    for (int j = 0; j < a.height(); ++j)
+      for (int i = 0; i < a.width(); ++i)
+        if (!(a.at(i, j) == b.at(i, j))) return false;
+    return true;
+  };
+  const Image whole = render({}, "whole.pfm");
+  // Bands of 5 rows (rounded up to whole tiles) give the identical image.
+  EXPECT_TRUE(same(render({"--band-height", "5"}, "bands.pfm"), whole));
+  // A 16-texel shadow map blurs the blocks' shadows differently from the default 2048.
+  EXPECT_FALSE(same(render({"--shadow-resolution", "16"}, "coarse.pfm"), whole));
+  // A huge bias lifts every shadow off the floor (peter-panning): other pixels than the default.
+  EXPECT_FALSE(same(render({"--shadow-bias", "500"}, "bias.pfm"), whole));
+  // Hybrid shading with a crease angle of 180° treats every triangle as flat: Gouraud exactly;
+  // with 0° every triangle of a sphere (whose vertex normals all differ from the face normals)
+  // is curved: Phong exactly.
+  const std::string sphere = write("s.json", R"({"camera": {"eye": [0,0,4], "target": [0,0,0]},
+      "image": {"width": 48, "height": 48}, "ambient": 0.1,
+      "lights": [{"type": "point", "position": [2,3,4]}],
+      "materials": {"shiny": {"color": [0.8,0.3,0.2], "ks": 0.6, "shininess": 40}},
+      "objects": [{"type": "sphere", "center": [0,0,0], "radius": 1, "material": "shiny", "tessellation": 12}]})");
+  auto sphere_render = [&](std::vector<std::string> extra, const std::string& out) {
+    std::vector<std::string> args = {"render", sphere, "-o", path(out)};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliResult r = run_cli(args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return read_image(path(out));
+  };
+  const Image gouraud = sphere_render({"--shading", "gouraud"}, "g.pfm");
+  const Image phong = sphere_render({"--shading", "phong"}, "p.pfm");
+  EXPECT_FALSE(same(gouraud, phong));
+  EXPECT_TRUE(same(sphere_render({"--shading", "hybrid", "--crease-angle", "180"}, "h180.pfm"), gouraud));
+  EXPECT_TRUE(same(sphere_render({"--shading", "hybrid", "--crease-angle", "0"}, "h0.pfm"), phong));
+  // Out-of-range values are the contract's error.
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--band-height", "-1"}, {"--shadow-resolution", "8"}, {"--shadow-bias", "x"},
+        {"--crease-angle", "181"}}) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), {"-o", path("bad.png")});
+    args.insert(args.end(), bad.begin(), bad.end());
+    EXPECT_TRUE(is_contract_error(run_cli(args))) << bad[0];
+  }
+  // A crease angle without hybrid shading is accepted with a warning.
+  std::vector<std::string> args = base;
+  args.insert(args.end(), {"-o", path("w.png"), "--crease-angle", "10"});
+  EXPECT_EQ(run_cli(args).err, "softgfx: warning: --crease-angle applies to --shading hybrid only; ignored\n");
+}
+
+TEST_F(RenderCli, ObjMapKdTexturesTheMesh) {
+  // A 4 × 4 texture of four 2 × 2 blocks (red, green / blue, white from the top) on an OBJ square
+  // seen face-on through an orthographic window that it fills; with ambient 1, ka = 1 and no
+  // lights, I = ambient · Kd · texel = the texel.  Pixels 1, 2 (and 5, 6) of 8 per side sample a
+  // block's interior, where bilinear filtering mixes only texels of that block.
+  Image tex(4, 4, Rgba{0, 0, 0, 1});
+  const Rgba blocks[2][2] = {{{1, 0, 0, 1}, {0, 1, 0, 1}}, {{0, 0, 1, 1}, {1, 1, 1, 1}}};
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) tex.at(i, j) = blocks[j / 2][i / 2];
+  write_image(tex, path("blocks.png"));
+  write("sq.mtl", "newmtl blocks\nKd 1 1 1\nmap_Kd blocks.png\n");
+  write("sq.obj", "mtllib sq.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                  "usemtl blocks\nf 1/1 2/2 3/3 4/4\n");
+  const std::string scene = write("sq.json", R"({"camera": {"eye": [0,0,5], "target": [0,0,0], "projection": "orthographic", "height": 2},
+      "image": {"width": 8, "height": 8}, "ambient": 1,
+      "objects": [{"type": "mesh", "file": "sq.obj"}]})");
+  for (const char* method : {"raster", "raytrace"}) {
+    const std::string out = path(std::string(method) + ".pfm");
+    const CliResult r = run_cli({"render", scene, "-o", out, "--method", method});
+    ASSERT_EQ(r.status, 0) << method << ": " << r.err;
+    const Image img = read_image(out);
+    for (int j : {1, 2, 5, 6})
+      for (int i : {1, 2, 5, 6}) {
+        const Rgba want = blocks[j / 4][i / 4], got = img.at(i, j);
+        EXPECT_NEAR(got.r, want.r, 1e-5) << method << " pixel " << i << "," << j;
+        EXPECT_NEAR(got.g, want.g, 1e-5) << method << " pixel " << i << "," << j;
+        EXPECT_NEAR(got.b, want.b, 1e-5) << method << " pixel " << i << "," << j;
+      }
+  }
+}
+
 TEST_F(RenderCli, OptionsTheMethodDoesNotUseAreWarnings) {
   const CliResult r = run_cli({"render", "-o", path("x.png"), "--width", "8", "--height", "8", "--samples", "2",
                                "--projection", "top"});

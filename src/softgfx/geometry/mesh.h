@@ -32,7 +32,9 @@ struct MeshMaterial {
   Vec3 ks{0.0, 0.0, 0.0};  // specular reflectance
   double ns = 0.0;         // specular exponent (shininess)
   double d = 1.0;          // opacity
-  std::string map_kd;      // diffuse texture path as written in the MTL file (empty: none)
+  // Diffuse texture path (empty: none): as the MTL file writes it, prefixed by the library's
+  // folder when read through an OBJ's mtllib, so that it is relative to the OBJ file.
+  std::string map_kd;
 };
 
 // A named run of faces (an OBJ `o` object or `g` group): faces [first_face, next run's first_face).

@@ -230,7 +230,13 @@ class ObjParser {
           warnings_->push_back(s_.name() + ":" + std::to_string(s_.line()) + ": cannot read material library " + path);
         continue;
       }
-      for (MeshMaterial& mat : parse_mtl(text, path)) add_material(std::move(mat));
+      // map_Kd is relative to the library; keep it relative to the OBJ file instead.
+      const fs::path library_dir = fs::path(n).parent_path();
+      for (MeshMaterial& mat : parse_mtl(text, path)) {
+        if (!mat.map_kd.empty() && !library_dir.empty() && fs::path(mat.map_kd).is_relative())
+          mat.map_kd = (library_dir / mat.map_kd).string();
+        add_material(std::move(mat));
+      }
     }
   }
 

@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <softgfx/geometry/teapot.h>
+#include <softgfx/image/image_io.h>
 #include <softgfx/math/angle.h>
 #include <softgfx/math/transform3d.h>
 #include <softgfx/util/error.h>
@@ -55,6 +57,60 @@ std::uint32_t Scene::add_material(Material m) {
   }
   materials.push_back(std::move(m));
   return static_cast<std::uint32_t>(materials.size() - 1);
+}
+
+std::vector<SceneObject> split_by_mesh_materials(Scene& scene, const SceneObject& object, const std::string& texture_dir) {
+  const MeshShape* shape = std::get_if<MeshShape>(&object.shape);
+  if (!shape || !shape->mesh || shape->face_material) return {object};
+  const Mesh& mesh = *shape->mesh;
+  // The materials the faces use, in index order, and whether some face has none.
+  std::vector<bool> used(mesh.materials.size(), false);
+  bool unassigned = mesh.face_materials.size() < mesh.face_count();
+  for (std::uint32_t m : mesh.face_materials) {
+    if (m < used.size()) used[m] = true;
+    else unassigned = true;
+  }
+  if (std::find(used.begin(), used.end(), true) == used.end()) return {object};
+
+  std::vector<SceneObject> parts;
+  auto part = [&](std::uint32_t face_material, std::uint32_t material, const std::string& label) {
+    SceneObject p = object;
+    std::get<MeshShape>(p.shape).face_material = face_material;
+    p.material = material;
+    p.name = object.name + " (" + label + ")";
+    parts.push_back(std::move(p));
+  };
+  if (unassigned) part(kNoIndex, object.material, "faces without usemtl");
+  for (std::uint32_t i = 0; i < used.size(); ++i) {
+    if (!used[i]) continue;
+    const MeshMaterial& mm = mesh.materials[i];
+    const std::string name = shape->file + ":" + mm.name;
+    std::optional<std::uint32_t> index = scene.find_material(name);
+    if (!index) {
+      Material m;
+      m.name = name;
+      m.color = {mm.kd.x, mm.kd.y, mm.kd.z};
+      m.ks = std::max({mm.ks.x, mm.ks.y, mm.ks.z});
+      if (mm.ns > 0) m.shininess = mm.ns;
+      m.transmit = std::clamp(1 - mm.d, 0.0, 1.0);
+      if (!mm.map_kd.empty()) {
+        const std::filesystem::path file = std::filesystem::path(mm.map_kd).is_absolute()
+                                               ? std::filesystem::path(mm.map_kd)
+                                               : std::filesystem::path(texture_dir) / mm.map_kd;
+        const std::string path = file.string();
+        auto known = std::find_if(scene.textures.begin(), scene.textures.end(),
+                                  [&](const Texture& t) { return t.path == path; });
+        if (known == scene.textures.end()) {
+          scene.textures.push_back({path, read_image(path)});
+          known = scene.textures.end() - 1;
+        }
+        m.texture = static_cast<int>(known - scene.textures.begin());
+      }
+      index = scene.add_material(std::move(m));
+    }
+    part(i, *index, "usemtl " + mm.name);
+  }
+  return parts;
 }
 
 MeshBounds world_bounds(const SceneObject& object) {

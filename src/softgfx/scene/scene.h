@@ -126,6 +126,10 @@ struct MeshShape {
   std::string file;
   std::shared_ptr<const Mesh> mesh;
   double crease_angle_deg = 180;
+  // Only the mesh's faces of this MTL material (an index into mesh->materials; kNoIndex: the faces
+  // without one); nullopt: every face.  Vertex normals and closedness are still those of the whole
+  // mesh, so the parts of a split mesh (split_by_mesh_materials) join without seams.
+  std::optional<std::uint32_t> face_material = std::nullopt;
 };
 struct SphereShape {
   Vec3 center{0, 0, 0};
@@ -180,6 +184,15 @@ struct Scene {
   // Adds (or replaces) a material by name and returns its index.
   std::uint32_t add_material(Material m);
 };
+
+// A mesh object whose faces carry MTL materials (usemtl), as one object per material used: each
+// part a MeshShape with face_material set, its scene material made from the MTL entry and added
+// to `scene` once per mesh file (named "FILE:NAME"; Kd → color, Ks → ks (its largest component),
+// Ns → shininess (32 when 0), 1 − d → transmit, ka = kd = 1, map_Kd → a texture read from
+// `texture_dir`/map_Kd unless absolute); faces without a material keep `object.material`.  An
+// object that is no mesh, or whose mesh has no face materials, is returned as it is.  Errors: a
+// texture that cannot be read (ErrorKind::Io) or decoded.
+std::vector<SceneObject> split_by_mesh_materials(Scene& scene, const SceneObject& object, const std::string& texture_dir);
 
 // World-space bounds of one object (conservative for spheres under a transform: the transformed
 // box around the sphere) and of the whole scene.

@@ -533,6 +533,20 @@ void read_objects(Reader& r, const json& root, Scene& scene) {
         }
       }
       obj.material = *default_material;
+      // A mesh without a scene material takes the materials of its MTL library (usemtl), map_Kd
+      // textures included: one object per material, the faces without one keeping the default.
+      if (kind == Kind::Mesh) {
+        const std::string file = r.resolve(std::get<MeshShape>(obj.shape).file);
+        std::vector<SceneObject> parts;
+        try {
+          parts = split_by_mesh_materials(scene, obj, std::filesystem::path(file).parent_path().string());
+        } catch (const Error& e) {
+          if (e.kind() == ErrorKind::Io) r.error_io(join(path, "file"), e.what());
+          r.error(join(path, "file"), e.what());
+        }
+        for (SceneObject& p : parts) scene.objects.push_back(std::move(p));
+        continue;
+      }
     }
     scene.objects.push_back(std::move(obj));
   }

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <softgfx/image/image_io.h>
+#include <softgfx/scene/tessellate.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -373,6 +374,67 @@ TEST_F(SceneFiles, MeshFileLoadsOnceAndRelativeToTheScene) {
   EXPECT_EQ(a.mesh->positions.size(), 4u);
   EXPECT_EQ(a.mesh->face_count(), 4u);
   EXPECT_EQ(a.file, "models/tet.obj");
+}
+
+TEST_F(SceneFiles, MeshWithoutAMaterialTakesItsMtlMaterialsAndTextures) {
+  // A tetrahedron: one face without usemtl, two red, one textured; the library sits in a
+  // subfolder and names its texture relative to itself.
+  std::filesystem::create_directories(dir_ / "models" / "mats");
+  write("models/mats/t.mtl",
+        "newmtl red\nKd 1 0 0\nKs 0.5 0.2 0.1\nNs 10\nd 0.25\n"
+        "newmtl tex\nKd 1 1 1\nmap_Kd tex.ppm\n");
+  write_image(Image(2, 2, Rgba{0.2f, 0.4f, 0.6f, 1}), (dir_ / "models" / "mats" / "tex.ppm").string());
+  write("models/tet.obj",
+        "mtllib mats/t.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\n"
+        "usemtl red\nf 1 2 4\nf 1 4 3\nusemtl tex\nf 2 3 4\n");
+  const SceneLoad l = load_scene(write("m.json", R"j({"objects": [{"type": "mesh", "file": "models/tet.obj"}]})j"));
+  const Scene& s = l.scene;
+  ASSERT_EQ(s.objects.size(), 3u);
+  const std::uint32_t expect_parts[] = {kNoIndex, 0, 1};  // the faces without one, red, tex
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& shape = std::get<MeshShape>(s.objects[i].shape);
+    ASSERT_TRUE(shape.face_material.has_value());
+    EXPECT_EQ(*shape.face_material, expect_parts[i]);
+  }
+  EXPECT_EQ(s.materials[s.objects[0].material].name, "default");
+  const Material& red = s.materials[s.objects[1].material];
+  EXPECT_EQ(red.name, "models/tet.obj:red");
+  EXPECT_EQ(red.color, (Color{1, 0, 0}));
+  EXPECT_DOUBLE_EQ(red.ks, 0.5);
+  EXPECT_DOUBLE_EQ(red.shininess, 10);
+  EXPECT_DOUBLE_EQ(red.transmit, 0.75);
+  EXPECT_EQ(red.texture, -1);
+  const Material& tex = s.materials[s.objects[2].material];
+  ASSERT_EQ(tex.texture, 0);
+  ASSERT_EQ(s.textures.size(), 1u);
+  EXPECT_EQ(std::filesystem::path(s.textures[0].path), dir_ / "models" / "mats" / "tex.ppm");
+  EXPECT_NEAR(s.textures[0].image.at(1, 1).b, 0.6, 1e-3);
+  // Each part draws its own faces; vertex normals and closedness are the whole mesh's.
+  const std::size_t expect_triangles[] = {1, 2, 1};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const TriangleMesh t = tessellate(s.objects[i]);
+    EXPECT_EQ(t.triangles.size(), expect_triangles[i]) << i;
+    EXPECT_TRUE(t.closed) << i;
+  }
+  EXPECT_EQ(tessellate(s.objects[0]).normals.front(), tessellate(s.objects[1]).normals.front());
+
+  // A scene material overrides the MTL ones: one object.
+  const SceneLoad one = load_scene(write("one.json", R"j({"materials": {"w": {}},
+      "objects": [{"type": "mesh", "file": "models/tet.obj", "material": "w"}]})j"));
+  ASSERT_EQ(one.scene.objects.size(), 1u);
+  EXPECT_FALSE(std::get<MeshShape>(one.scene.objects[0].shape).face_material.has_value());
+  EXPECT_EQ(tessellate(one.scene.objects[0]).triangles.size(), 4u);
+
+  // A texture that cannot be read is an I/O error naming the mesh object.
+  std::filesystem::remove(dir_ / "models" / "mats" / "tex.ppm");
+  const std::string scene = write("gone.json", R"j({"objects": [{"type": "mesh", "file": "models/tet.obj"}]})j");
+  try {
+    load_scene(scene);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Io);
+    EXPECT_EQ(std::string(e.what()).rfind(scene + ": objects[0].file: ", 0), 0u) << e.what();
+  }
 }
 
 // ---- Fuzzing ----------------------------------------------------------------------------------

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <unordered_map>
 
 #include <softgfx/geometry/bezier_surface.h>
@@ -104,7 +105,18 @@ Mesh quad_mesh(const QuadShape& q) {
 }
 
 // An indexed mesh: corners with the same (position, normal, texcoord) share an output vertex.
-void tessellate_mesh(const Mesh& source, double crease_angle_deg, Builder& b, TriangleMesh& out) {
+// The faces drawn: all, or those of one MTL material (MeshShape::face_material).
+struct FaceFilter {
+  std::optional<std::uint32_t> material;
+  bool keeps(const Mesh& m, std::uint32_t face) const {
+    if (!material) return true;
+    const std::uint32_t f = face < m.face_materials.size() ? m.face_materials[face] : kNoIndex;
+    return f == *material || (*material == kNoIndex && f >= m.materials.size());
+  }
+};
+
+void tessellate_mesh(const Mesh& source, double crease_angle_deg, const FaceFilter& filter, Builder& b,
+                     TriangleMesh& out) {
   bool file_normals = source.has_normals();
   if (file_normals)
     for (std::uint32_t i : source.normal_indices) file_normals = file_normals && i != kNoIndex;
@@ -139,7 +151,9 @@ void tessellate_mesh(const Mesh& source, double crease_angle_deg, Builder& b, Tr
                        : b.vertex(m.positions[k.p], m.normals[k.n]);
     return it->second;
   };
-  for (const auto& t : tri.corners) {
+  for (std::size_t i = 0; i < tri.corners.size(); ++i) {
+    if (!filter.keeps(m, tri.faces[i])) continue;
+    const auto& t = tri.corners[i];
     const std::uint32_t a = corner_vertex(t[0]), bb = corner_vertex(t[1]), c = corner_vertex(t[2]);
     b.triangle(a, bb, c);
   }
@@ -151,6 +165,7 @@ struct ObjectPolygons {
   const Mesh* mesh = nullptr;
   double crease_angle_deg = 180;  // for meshes without normals
   enum Closed { Open, Solid, FromTopology } closed = Open;
+  FaceFilter faces{};             // of `mesh`, the ones that belong to the object
 };
 
 ObjectPolygons object_polygons(const SceneObject& object, const TessellationLevels& levels, Mesh& storage) {
@@ -164,7 +179,8 @@ ObjectPolygons object_polygons(const SceneObject& object, const TessellationLeve
   return std::visit(
       Overloaded{
           [&](const MeshShape& s) {
-            return ObjectPolygons{s.mesh ? s.mesh.get() : &kEmpty, s.crease_angle_deg, ObjectPolygons::FromTopology};
+            return ObjectPolygons{s.mesh ? s.mesh.get() : &kEmpty, s.crease_angle_deg, ObjectPolygons::FromTopology,
+                                  {s.face_material}};
           },
           [&](const SphereShape& s) { return generated(sphere_mesh(s, segments), ObjectPolygons::Solid); },
           [&](const QuadShape& s) { return generated(quad_mesh(s), ObjectPolygons::Open); },
@@ -241,7 +257,7 @@ TriangleMesh tessellate(const SceneObject& object, const TessellationLevels& lev
   TriangleMesh out;
   out.material = object.material;
   Builder b(out, object.transform);
-  tessellate_mesh(*p.mesh, p.crease_angle_deg, b, out);
+  tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, b, out);
   out.closed = p.closed == ObjectPolygons::Solid || (p.closed == ObjectPolygons::FromTopology && is_closed_surface(*p.mesh));
   return out;
 }
@@ -249,7 +265,13 @@ TriangleMesh tessellate(const SceneObject& object, const TessellationLevels& lev
 Mesh object_mesh(const SceneObject& object, const TessellationLevels& levels) {
   Mesh storage;
   const ObjectPolygons p = object_polygons(object, levels, storage);
-  return p.mesh == &storage ? std::move(storage) : *p.mesh;
+  if (!p.faces.material) return p.mesh == &storage ? std::move(storage) : *p.mesh;
+  // One material's faces: positions kept whole (indices stay valid), other attributes dropped.
+  Mesh part;
+  part.positions = p.mesh->positions;
+  for (std::uint32_t f = 0; f < p.mesh->face_count(); ++f)
+    if (p.faces.keeps(*p.mesh, f)) part.add_face(p.mesh->face(f));
+  return part;
 }
 
 Mesh world_mesh(const Scene& scene, const TessellationLevels& levels) {
