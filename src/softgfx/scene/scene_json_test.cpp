@@ -311,38 +311,35 @@ class SceneFiles : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
-TEST_F(SceneFiles, MissingSceneFileIsAnIoError) {
+// The message of the I/O error (exit status 1) that loading `path` raises ("" and a failure when
+// it loads or fails otherwise).
+std::string io_error_of(const std::string& path) {
   try {
-    load_scene((dir_ / "nope.json").string());
-    FAIL() << "no error";
+    load_scene(path);
   } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::Io);
-    EXPECT_NE(std::string(e.what()).find("nope.json"), std::string::npos) << e.what();
+    EXPECT_EQ(e.kind(), ErrorKind::Io) << e.what();
+    return e.what();
   }
+  ADD_FAILURE() << path << " loaded without an error";
+  return "";
+}
+
+TEST_F(SceneFiles, MissingSceneFileIsAnIoError) {
+  const std::string msg = io_error_of((dir_ / "nope.json").string());
+  EXPECT_NE(msg.find("nope.json"), std::string::npos) << msg;
 }
 
 TEST_F(SceneFiles, MissingMeshIsAnIoErrorResolvedAgainstTheSceneDirectory) {
   const std::string scene = write("s.json", R"j({"objects": [{"type": "mesh", "file": "models/gone.obj"}]})j");
-  try {
-    load_scene(scene);
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::Io);
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind(scene + ": objects[0].file: ", 0), 0u) << msg;
-    EXPECT_NE(msg.find((dir_ / "models" / "gone.obj").string()), std::string::npos) << msg;
-  }
+  const std::string msg = io_error_of(scene);
+  EXPECT_EQ(msg.rfind(scene + ": objects[0].file: ", 0), 0u) << msg;
+  EXPECT_NE(msg.find((dir_ / "models" / "gone.obj").string()), std::string::npos) << msg;
 }
 
 TEST_F(SceneFiles, MissingTextureIsAnIoError) {
   const std::string scene = write("t.json", R"j({"materials": {"wood": {"texture": "wood.png"}}})j");
-  try {
-    load_scene(scene);
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::Io);
-    EXPECT_EQ(std::string(e.what()).rfind(scene + ": materials.wood.texture: ", 0), 0u) << e.what();
-  }
+  const std::string msg = io_error_of(scene);
+  EXPECT_EQ(msg.rfind(scene + ": materials.wood.texture: ", 0), 0u) << msg;
 }
 
 TEST_F(SceneFiles, TexturesLoadOncePerFile) {
@@ -428,13 +425,8 @@ TEST_F(SceneFiles, MeshWithoutAMaterialTakesItsMtlMaterialsAndTextures) {
   // A texture that cannot be read is an I/O error naming the mesh object.
   std::filesystem::remove(dir_ / "models" / "mats" / "tex.ppm");
   const std::string scene = write("gone.json", R"j({"objects": [{"type": "mesh", "file": "models/tet.obj"}]})j");
-  try {
-    load_scene(scene);
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::Io);
-    EXPECT_EQ(std::string(e.what()).rfind(scene + ": objects[0].file: ", 0), 0u) << e.what();
-  }
+  const std::string msg = io_error_of(scene);
+  EXPECT_EQ(msg.rfind(scene + ": objects[0].file: ", 0), 0u) << msg;
 }
 
 // ---- Fuzzing ----------------------------------------------------------------------------------
