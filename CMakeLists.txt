@@ -52,28 +52,34 @@ target_link_libraries(softgfx PRIVATE $<BUILD_INTERFACE:softgfx_options> PNG::PN
                       $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                       PUBLIC Threads::Threads)
 
-# The command-line tool: a thin layer over the library, one file per subcommand.
+# The command-line tool: a thin layer over the library, one file per subcommand.  The subcommands
+# form a static library shared by the tool and the tests (which run them in process), so they are
+# compiled once.
 file(GLOB SOFTGFX_CMD_SOURCES CONFIGURE_DEPENDS src/cmd/*.cpp)
 list(FILTER SOFTGFX_CMD_SOURCES EXCLUDE REGEX "_test\\.cpp$")
-add_executable(softgfx_cli ${SOFTGFX_CMD_SOURCES})
+list(FILTER SOFTGFX_CMD_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(softgfx_cmd STATIC ${SOFTGFX_CMD_SOURCES})
+target_include_directories(softgfx_cmd PUBLIC src)
+target_link_libraries(softgfx_cmd PUBLIC softgfx CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE softgfx_options)
+add_executable(softgfx_cli src/cmd/main.cpp)
 set_target_properties(softgfx_cli PROPERTIES OUTPUT_NAME softgfx RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(softgfx_cli PRIVATE softgfx softgfx_options CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(softgfx_cli PRIVATE softgfx_cmd softgfx_options)
 
 if(SOFTGFX_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE SOFTGFX_TEST_SOURCES CONFIGURE_DEPENDS src/*_test.cpp)
-  # The CLI's logic (minus main) is linked into the tests so subcommands are tested in-process.
-  set(SOFTGFX_CMD_LIB_SOURCES ${SOFTGFX_CMD_SOURCES})
-  list(FILTER SOFTGFX_CMD_LIB_SOURCES EXCLUDE REGEX "/main\\.cpp$")
-  add_executable(softgfx_tests ${SOFTGFX_TEST_SOURCES} ${SOFTGFX_CMD_LIB_SOURCES})
+  add_executable(softgfx_tests ${SOFTGFX_TEST_SOURCES})
   target_include_directories(softgfx_tests PRIVATE src)
   target_compile_definitions(softgfx_tests PRIVATE
     SOFTGFX_TEST_BINARY="$<TARGET_FILE:softgfx_cli>"
     SOFTGFX_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(softgfx_tests PRIVATE softgfx softgfx_options CLI11::CLI11
-                        nlohmann_json::nlohmann_json GTest::gtest_main)
+  # The subcommands are linked in so that they are tested in process.
+  target_link_libraries(softgfx_tests PRIVATE softgfx_cmd softgfx_options GTest::gtest_main)
+  # The test code itself gains nothing from -O3 (the library it calls is optimised as configured)
+  # and compiles a third faster at -O1; -O1 comes after the configuration's flags, so it wins.
+  target_compile_options(softgfx_tests PRIVATE $<$<CONFIG:Release>:-O1>)
   add_dependencies(softgfx_tests softgfx_cli)
   gtest_discover_tests(softgfx_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endif()
