@@ -251,9 +251,8 @@ std::vector<double> timed_repeats(int repeat, F&& render_once) {
 
 Rendered render_raster_method(const Scene& scene, const RenderSettings& s, const RenderInputs& in,
                               ProgressBar& progress) {
-  if (s.visibility != "zbuffer")
-    fail("--visibility " + s.visibility + ": not available yet (available: zbuffer)");
   RasterOptions ro;
+  ro.visibility = parse_visibility(s.visibility);
   ro.shading = s.shading;
   ro.cull = s.cull;
   ro.threads = s.threads;
@@ -278,6 +277,32 @@ Rendered render_raster_method(const Scene& scene, const RenderSettings& s, const
   });
   out.color = std::move(frame.color);
   out.depth = std::move(frame.depth);
+  // The visibility method's own figures (visibility.h), only those it fills.
+  const VisibilityStats& v = renderer.stats().visibility;
+  nlohmann::json vj = {{"method", s.visibility}};
+  switch (ro.visibility) {
+    case Visibility::ZBuffer: break;
+    case Visibility::ABuffer:
+      vj.update({{"polygons", v.polygons}, {"fragments", v.fragments}, {"max_fragments_per_pixel", v.max_fragments},
+                 {"dropped", v.dropped}, {"translucent_pixels", v.translucent}});
+      break;
+    case Visibility::Painter:
+      vj.update({{"polygons", v.polygons}, {"painted", v.pieces}, {"splits", v.splits}, {"reorders", v.reorders},
+                 {"unresolved", v.unresolved}});
+      break;
+    case Visibility::Bsp:
+      vj.update({{"polygons", v.polygons}, {"fragments", v.pieces}, {"splits", v.splits}, {"nodes", v.nodes}, {"depth", v.depth}});
+      break;
+    case Visibility::ScanLine:
+      vj.update({{"polygons", v.polygons}, {"spans", v.spans}, {"depth_spans", v.depth_spans}});
+      break;
+    case Visibility::Warnock:
+      vj.update({{"polygons", v.polygons}, {"windows", v.windows}, {"empty", v.empty}, {"surrounded", v.surrounded},
+                 {"single", v.single}, {"pixels", v.pixels}});
+      break;
+  }
+  if (ro.visibility != Visibility::ZBuffer && ro.visibility != Visibility::ABuffer) vj["time_ms"] = renderer.stats().visibility_ms;
+  out.extra["visibility"] = vj;
   return out;
 }
 

@@ -8,12 +8,17 @@
 
 #include <softgfx/math/angle.h>
 #include <softgfx/math/camera.h>
+#include <softgfx/render/abuffer.h>
+#include <softgfx/render/bsp_tree.h>
 #include <softgfx/render/geometry_stage.h>
+#include <softgfx/render/painters.h>
 #include <softgfx/render/rasterizer.h>
+#include <softgfx/render/scanline_visibility.h>
 #include <softgfx/render/shading.h>
 #include <softgfx/render/shadow_map.h>
 #include <softgfx/render/texture.h>
 #include <softgfx/render/tile_binner.h>
+#include <softgfx/render/warnock.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/scene/tessellate.h>
 #include <softgfx/util/error.h>
@@ -117,20 +122,83 @@ struct TileTarget {
   float* g() { return rgb.data() + kPlane; }
   float* b() { return rgb.data() + 2 * kPlane; }
   std::size_t fragments = 0;
+  ABufferTile abuffer;     // DrawMode::Layers
+  VisibilityStats visibility;
+};
+
+// How a tile decides which fragments it shades: by the depth test (the z-buffer, with the fast
+// `less` path), by the id buffer an id-buffer method wrote (Ids), or by the A-buffer's resolved
+// layers, adding each visible fragment's colour with its compositing weight (Layers).
+enum class DrawMode { Less, Test, Ids, Layers };
+
+// What the Ids and Layers modes read.
+struct VisibleSurfaces {
+  const std::uint32_t* ids = nullptr;  // the image's id buffer, row-major
+  int width = 0;
+  const ABufferTile* layers = nullptr;
 };
 
 // The lanes of `mask` that pass the depth test (0: none); their keys are then written, and
 // `lanes` is the pass mask expanded for the colour writes.  The buffers are tile-local.
-template <bool kLess>
+template <DrawMode M>
 inline unsigned depth_test(ZBuffer& zb, int x, int y, unsigned mask, simd::F8 z, DepthTest test, simd::LaneMask& lanes) {
   float* p = zb.at(x, y);
   const simd::F8 stored = simd::load(p);
-  const unsigned pass = mask & (kLess ? simd::gt_mask(z, stored) : depth_pass_mask(test, z, stored));
+  const unsigned pass = mask & (M == DrawMode::Less ? simd::gt_mask(z, stored) : depth_pass_mask(test, z, stored));
   if (pass) {
     lanes = simd::lane_mask(pass);
     simd::blend_store(p, z, lanes);
   }
   return pass;
+}
+
+// The lanes where polygon `id` is the visible surface (Ids), or one of the visible layers (Layers:
+// `weight` receives each lane's compositing weight).  The depth key of the nearest surface is
+// written for --depth-out.
+template <DrawMode M>
+inline unsigned visible_lanes(ZBuffer& zb, const VisibleSurfaces& vs, std::uint32_t id, int x, int y, unsigned mask,
+                              simd::F8 z, float* weight, simd::LaneMask& lanes) {
+  unsigned pass = 0, nearest = 0;
+  if constexpr (M == DrawMode::Ids) {
+    const std::uint32_t* row = vs.ids + static_cast<std::size_t>(y) * static_cast<std::size_t>(vs.width) + static_cast<std::size_t>(x);
+    for (unsigned m = mask; m; m &= m - 1) {
+      const int lane = std::countr_zero(m);
+      if (row[lane] == id) pass |= 1u << lane;
+    }
+    nearest = pass;
+  } else {
+    for (unsigned m = mask; m; m &= m - 1) {
+      const int lane = std::countr_zero(m);
+      int count = 0;
+      const ABufferTile::Layer* l = vs.layers->layers(x + lane, y, count);
+      for (int i = 0; i < count; ++i)
+        if (l[i].id == id) {
+          pass |= 1u << lane;
+          weight[lane] = l[i].weight;
+          if (l[i].nearest) nearest |= 1u << lane;
+          break;
+        }
+    }
+  }
+  if (nearest) simd::blend_store(zb.at(x, y), z, simd::lane_mask(nearest));
+  if (pass) lanes = simd::lane_mask(pass);
+  return pass;
+}
+
+// Colour writes: replace (every mode but Layers) or add weight · colour (Layers).
+template <DrawMode M>
+inline void put(float* p, simd::F8 v, simd::LaneMask lanes, const float* weight) {
+  if constexpr (M == DrawMode::Layers)
+    simd::blend_store(p, simd::load(p) + v * simd::load(weight), lanes);
+  else
+    simd::blend_store(p, v, lanes);
+}
+template <DrawMode M>
+inline void put(float& p, float v, float weight) {
+  if constexpr (M == DrawMode::Layers)
+    p += weight * v;
+  else
+    p = v;
 }
 
 }  // namespace
@@ -158,14 +226,30 @@ struct RasterRenderer::Impl {
   std::vector<TileTarget> targets;
   RasterStats stats;
 
+  // Visibility methods other than the z-buffer.
+  std::vector<float> opacity;                  // per material: 1 − transmit (A-buffer)
+  TileBins<std::uint32_t> id_bins;             // beside record_bins: each record's polygon id
+  std::vector<std::uint32_t> poly_base;        // per part: the id of its first polygon
+  std::vector<std::uint32_t> ids;              // the id buffer (painter's, BSP, scan-line, Warnock)
+  VisibilityInput vis_input;
+  // BSP: the tree of the world-space triangles (built once) and the map from a source triangle
+  // to its polygon in this frame's list.
+  BspTree bsp;
+  std::vector<std::uint32_t> source_base;      // per mesh: its first triangle's source index
+  std::vector<std::uint32_t> source_polygon;   // per source triangle: its polygon id this frame
+  std::vector<std::uint32_t> bsp_order;
+
   Impl(const Scene& scene, const RasterOptions& opt);
   void prepare_meshes(const Scene& scene);
   void vertex_attributes(std::size_t mesh, std::size_t first, std::size_t count, float* out) const;
   bool plain(std::uint32_t material) const { return samplers[material].empty() && shading->groups() == 1; }
   void setup_part(std::size_t part, const PixelRect& band, bool count);
   void draw_tile(int tile, int worker, RasterFrame& frame);
-  template <bool kLess>
-  void draw_triangles(const PixelRect& rect, int tile, TileTarget& tt);
+  template <DrawMode D>
+  void draw_triangles(const PixelRect& rect, int tile, TileTarget& tt, const VisibleSurfaces& vs);
+  void collect_fragments(const PixelRect& rect, int tile, TileTarget& tt);
+  void prepare_bsp();
+  void run_visibility();
   void render(RasterFrame& frame);
 };
 
@@ -245,6 +329,39 @@ RasterRenderer::Impl::Impl(const Scene& scene_in, const RasterOptions& opt) : op
 
   targets.resize(static_cast<std::size_t>(pool.size()));
   for (TileTarget& t : targets) t.rgb.assign(3 * TileTarget::kPlane, 0.0f);
+
+  if (opt.visibility != Visibility::ZBuffer) {
+    const std::string method = std::string("--visibility ") + to_string(opt.visibility);
+    if (opt.depth_in || opt.color_in) fail(method + ": --depth-in and --color-in need the z-buffer");
+    if (opt.depth_test != DepthTest::Less) fail(method + ": --depth-test needs the z-buffer");
+  }
+  if (opt.abuffer_max_fragments < 1 || opt.abuffer_max_fragments > 65535)
+    fail("A-buffer fragments per pixel must lie in 1..65535");
+  opacity.resize(scene->materials.size());
+  for (std::size_t m = 0; m < scene->materials.size(); ++m)
+    opacity[m] = static_cast<float>(std::clamp(1.0 - scene->materials[m].transmit, 0.0, 1.0));
+  if (opt.visibility == Visibility::Bsp) prepare_bsp();
+}
+
+// The BSP tree is built once, from the world-space triangles (before any view transform).
+void RasterRenderer::Impl::prepare_bsp() {
+  source_base.assign(meshes.size() + 1, 0);
+  std::size_t sources = 0;
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    source_base[m] = static_cast<std::uint32_t>(sources);
+    sources += meshes[m].triangles.size();
+  }
+  source_base[meshes.size()] = static_cast<std::uint32_t>(sources);
+  if (sources >= 0xffffffffu) fail("bsp: too many triangles");
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> at(sources);  // source → (mesh, triangle)
+  for (std::size_t m = 0; m < meshes.size(); ++m)
+    for (std::size_t t = 0; t < meshes[m].triangles.size(); ++t)
+      at[source_base[m] + t] = {static_cast<std::uint32_t>(m), static_cast<std::uint32_t>(t)};
+  bsp.build(sources, [&](std::size_t i) {
+    const MeshData& md = meshes[at[i].first];
+    const auto& tri = md.triangles[at[i].second];
+    return std::array<Vec3, 3>{to_double(md.positions[tri[0]]), to_double(md.positions[tri[1]]), to_double(md.positions[tri[2]])};
+  });
 }
 
 void RasterRenderer::Impl::prepare_meshes(const Scene& scene) {
@@ -353,7 +470,9 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const PixelRect& band, bool
     for (int c = 0; c < 3; ++c) phong_index[side][phong_count++] = layout.position + c;
   }
 
+  const bool with_ids = options.visibility != Visibility::ZBuffer;
   for (const ScreenPolygon& poly : part.polygons) {
+    const std::uint32_t id = with_ids ? poly_base[p] + static_cast<std::uint32_t>(&poly - part.polygons.data()) : 0;
     const MeshData& md = meshes[poly.mesh];
     const std::uint32_t material = md.material;
     const bool back = poly.flags & ScreenPolygon::kBackFacing;
@@ -430,6 +549,7 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const PixelRect& band, bool
       rec.plane_count = static_cast<std::uint8_t>(n);
       record_bins.add(p, tri.bounds, rec);
       plane_bins.add(p, tri.bounds, pl, static_cast<std::size_t>(n));
+      if (with_ids) id_bins.add(p, tri.bounds, id);
     });
   }
   if (count) part_rasterized[p] = rasterized;
@@ -450,8 +570,8 @@ inline void eval_planes(const RasterEdges& t, const ScreenPlane* pl, int n, int 
 
 }  // namespace
 
-template <bool kLess>
-void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileTarget& tt) {
+template <DrawMode D>
+void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileTarget& tt, const VisibleSurfaces& vs) {
   using namespace simd;
   const int stride = rect.width();
   float* R = tt.r();
@@ -462,10 +582,25 @@ void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileT
   std::size_t fragments = 0;
   auto offset = [&](int x, int y) { return static_cast<std::size_t>(y - rect.y0) * static_cast<std::size_t>(stride) + static_cast<std::size_t>(x - rect.x0); };
 
+  constexpr bool kById = D == DrawMode::Ids || D == DrawMode::Layers;
+  // Which fragments a record shades: the depth test, or the visibility method's decision.
+  std::uint32_t id = 0;
+  float weight[8] = {1, 1, 1, 1, 1, 1, 1, 1};
+  auto test_lanes = [&](int x, int y, unsigned mask, F8 z, LaneMask& lanes) {
+    if constexpr (kById)
+      return visible_lanes<D>(tt.depth, vs, id, x, y, mask, z, weight, lanes);
+    else
+      return depth_test<D>(tt.depth, x, y, mask, z, test, lanes);
+  };
   for (std::size_t p = 0; p < record_bins.parts(); ++p) {
     const std::span<const ScreenPlane> part_planes = plane_bins.get(p, tile);
+    std::span<const std::uint32_t> part_ids;
+    if constexpr (kById) part_ids = id_bins.get(p, tile);
     std::size_t next_plane = 0;
+    std::size_t next_record = 0;
     for (const TileRecord& rec : record_bins.get(p, tile)) {
+      if constexpr (kById) id = part_ids[next_record];
+      ++next_record;
       const RasterEdges& t = rec.edges;
       const ScreenPlane* pl = part_planes.data() + next_plane;
       next_plane += rec.plane_count;
@@ -474,12 +609,12 @@ void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileT
           const F8 cr = splat(pl[0].c), cg = splat(pl[0].dx), cb = splat(pl[0].dy);
           rasterize(t, rect, [&](int x, int y, unsigned mask, F8 z) {
             LaneMask lanes;
-            const unsigned pass = depth_test<kLess>(tt.depth, x, y, mask, z, test, lanes);
+            const unsigned pass = test_lanes(x, y, mask, z, lanes);
             if (!pass) return;
             const std::size_t o = offset(x, y);
-            blend_store(R + o, cr, lanes);
-            blend_store(G + o, cg, lanes);
-            blend_store(B + o, cb, lanes);
+            put<D>(R + o, cr, lanes, weight);
+            put<D>(G + o, cg, lanes, weight);
+            put<D>(B + o, cb, lanes, weight);
             fragments += static_cast<std::size_t>(std::popcount(pass));
           });
           break;
@@ -489,15 +624,15 @@ void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileT
           const ScreenPlane pr = pl[0], pg = pl[1], pb = pl[2];
           rasterize(t, rect, [&](int x, int y, unsigned mask, F8 z) {
             LaneMask lanes;
-            const unsigned pass = depth_test<kLess>(tt.depth, x, y, mask, z, test, lanes);
+            const unsigned pass = test_lanes(x, y, mask, z, lanes);
             if (!pass) return;
             const F8 u = splat(static_cast<float>(x - t.bounds.x0)) + lane_index();
             const float v = static_cast<float>(y - t.bounds.y0);
             const F8 inv = persp ? rcp(z) : splat(1.0f);
             const std::size_t o = offset(x, y);
-            blend_store(R + o, fma(splat(pr.dx), u, splat(pr.c + pr.dy * v)) * inv, lanes);
-            blend_store(G + o, fma(splat(pg.dx), u, splat(pg.c + pg.dy * v)) * inv, lanes);
-            blend_store(B + o, fma(splat(pb.dx), u, splat(pb.c + pb.dy * v)) * inv, lanes);
+            put<D>(R + o, fma(splat(pr.dx), u, splat(pr.c + pr.dy * v)) * inv, lanes, weight);
+            put<D>(G + o, fma(splat(pg.dx), u, splat(pg.c + pg.dy * v)) * inv, lanes, weight);
+            put<D>(B + o, fma(splat(pb.dx), u, splat(pb.c + pb.dy * v)) * inv, lanes, weight);
             fragments += static_cast<std::size_t>(std::popcount(pass));
           });
           break;
@@ -511,7 +646,7 @@ void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileT
           const Vec3f face_normal{pl[n_planes].c, pl[n_planes].dx, pl[n_planes].dy};
           rasterize(t, rect, [&](int x, int y, unsigned mask, F8 z) {
             LaneMask lanes;
-            const unsigned pass = depth_test<kLess>(tt.depth, x, y, mask, z, test, lanes);
+            const unsigned pass = test_lanes(x, y, mask, z, lanes);
             if (!pass) return;
             float a[kMaxClipStride][8];
             eval_planes(t, pl, n_planes, x, y, z, persp, a);
@@ -530,9 +665,9 @@ void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileT
               }
               const Vec3f texel = tex.empty() ? Vec3f{1, 1, 1} : tex.sample(a[next][lane], a[next + 1][lane]);
               const Vec3f c = shading->combine(terms, texel, vis);
-              R[o + static_cast<std::size_t>(lane)] = c.x;
-              G[o + static_cast<std::size_t>(lane)] = c.y;
-              B[o + static_cast<std::size_t>(lane)] = c.z;
+              put<D>(R[o + static_cast<std::size_t>(lane)], c.x, weight[lane]);
+              put<D>(G[o + static_cast<std::size_t>(lane)], c.y, weight[lane]);
+              put<D>(B[o + static_cast<std::size_t>(lane)], c.z, weight[lane]);
             }
             fragments += static_cast<std::size_t>(std::popcount(pass));
           });
@@ -547,7 +682,7 @@ void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileT
             constexpr ReflectionModel M = decltype(model)::value;
             rasterize(t, rect, [&](int x, int y, unsigned mask, F8 z) {
               LaneMask lanes;
-              const unsigned pass = depth_test<kLess>(tt.depth, x, y, mask, z, test, lanes);
+              const unsigned pass = test_lanes(x, y, mask, z, lanes);
               if (!pass) return;
               float a[8][8];
               eval_planes(t, pl, n_planes, x, y, z, persp, a);
@@ -564,9 +699,9 @@ void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileT
                   vis[g - 1] = shadow_maps[static_cast<std::size_t>(shading->group_shadow_map(g))].visibility(pos, face_normal);
                 const Vec3f texel = tex.empty() ? Vec3f{1, 1, 1} : tex.sample(a[6][lane], a[7][lane]);
                 const Vec3f c = shading->pixel<M>(rec.material, pos, n, texel, vis);
-                R[o + static_cast<std::size_t>(lane)] = c.x;
-                G[o + static_cast<std::size_t>(lane)] = c.y;
-                B[o + static_cast<std::size_t>(lane)] = c.z;
+                put<D>(R[o + static_cast<std::size_t>(lane)], c.x, weight[lane]);
+                put<D>(G[o + static_cast<std::size_t>(lane)], c.y, weight[lane]);
+                put<D>(B[o + static_cast<std::size_t>(lane)], c.z, weight[lane]);
               }
               fragments += static_cast<std::size_t>(std::popcount(pass));
             });
@@ -577,6 +712,112 @@ void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileT
     }
   }
   tt.fragments += fragments;
+}
+
+// The A-buffer's first pass over a tile: every covered pixel centre of every triangle binned to
+// the tile becomes a fragment of its pixel's list (the rasterizer's own depth key, the
+// material's opacity), then the lists are sorted and the compositing weights computed.
+void RasterRenderer::Impl::collect_fragments(const PixelRect& rect, int tile, TileTarget& tt) {
+  ABufferTile& ab = tt.abuffer;
+  ab.reset(rect, options.abuffer_max_fragments);
+  for (std::size_t p = 0; p < record_bins.parts(); ++p) {
+    const std::span<const TileRecord> records = record_bins.get(p, tile);
+    const std::span<const std::uint32_t> part_ids = id_bins.get(p, tile);
+    for (std::size_t i = 0; i < records.size(); ++i) {
+      const std::uint32_t id = part_ids[i];
+      const float alpha = opacity[records[i].material];
+      rasterize(records[i].edges, rect, [&](int x, int y, unsigned mask, simd::F8 z) {
+        float key[8];
+        simd::store(key, z);
+        for (unsigned m = mask; m; m &= m - 1) {
+          const int lane = std::countr_zero(m);
+          ab.add(x + lane, y, key[lane], id, alpha);
+        }
+      });
+    }
+  }
+  ab.resolve();
+  VisibilityStats& v = tt.visibility;
+  v.fragments += ab.fragments();
+  v.max_fragments = std::max(v.max_fragments, ab.max_fragments());
+  v.dropped += ab.dropped();
+  v.translucent += ab.translucent();
+}
+
+// The id-buffer methods: the visible polygon of every pixel, before the tiles shade them.
+void RasterRenderer::Impl::run_visibility() {
+  VisibilityStats& v = stats.visibility;
+  switch (options.visibility) {
+    case Visibility::Painter:
+      gather_visibility_input(list, width, height, vis_input);
+      painters_visibility(vis_input, ids, v);
+      break;
+    case Visibility::ScanLine:
+      gather_visibility_input(list, width, height, vis_input);
+      scanline_visibility(vis_input, ids, v);
+      break;
+    case Visibility::Warnock:
+      gather_visibility_input(list, width, height, vis_input);
+      warnock_visibility(vis_input, ids, v);
+      break;
+    case Visibility::Bsp: {
+      // The polygon of each source triangle this frame (none where culled or outside the view).
+      source_polygon.assign(source_base.back(), kNoPolygon);
+      for (std::size_t p = 0; p < list.parts.size(); ++p)
+        for (std::size_t i = 0; i < list.parts[p].polygons.size(); ++i) {
+          const ScreenPolygon& poly = list.parts[p].polygons[i];
+          source_polygon[source_base[poly.mesh] + poly.triangle] = poly_base[p] + static_cast<std::uint32_t>(i);
+        }
+      // The polygons' fan triangles, so that a fragment covers exactly the pixels its polygon
+      // covers under the z-buffer (its own rounded outline would not).
+      gather_visibility_input(list, width, height, vis_input);
+      std::vector<std::uint32_t> first_triangle(vis_input.polygon_count() + 1, 0);
+      for (std::uint32_t o : vis_input.owner) ++first_triangle[o + 1];
+      for (std::size_t i = 0; i + 1 < first_triangle.size(); ++i) first_triangle[i + 1] += first_triangle[i];
+      // Pixel centre → world-space ray (through the near and far planes), to tell which fragment
+      // of a split polygon a pixel belongs to.
+      const Mat4 clip_to_world = inverse(view.view_to_clip * view.world_to_view);
+      const PixelRect viewport{0, 0, width, height};
+      const std::size_t stride = static_cast<std::size_t>(width);
+      // Back to front for this eye: each fragment painted under its polygon's id.
+      bsp.back_to_front(view.eye, view.perspective, view.direction, bsp_order);
+      ids.assign(stride * static_cast<std::size_t>(height), kNoPolygon);
+      for (std::uint32_t f : bsp_order) {
+        const std::uint32_t id = source_polygon[bsp.fragments()[f].source];
+        if (id == kNoPolygon) continue;
+        const std::span<const BspTree::Cut> cuts = bsp.cuts(f);
+        const Vec4 pl = bsp.plane(f);
+        auto inside = [&](int x, int y) {
+          if (cuts.empty()) return true;
+          const double nx = 2.0 * (x + 0.5) / width - 1, ny = 1 - 2.0 * (y + 0.5) / height;
+          const Vec3 a = apply_point(clip_to_world, Vec3{nx, ny, 0}), b = apply_point(clip_to_world, Vec3{nx, ny, 1});
+          const Vec3 d = b - a;
+          const double den = pl.x * d.x + pl.y * d.y + pl.z * d.z;
+          if (den == 0) return true;
+          const double t = -(pl.x * a.x + pl.y * a.y + pl.z * a.z + pl.w) / den;
+          const Vec3 p = a + d * t;  // where the pixel's ray meets the polygon's plane
+          for (const BspTree::Cut& c : cuts)
+            if (!c.contains(p)) return false;
+          return true;
+        };
+        for (std::uint32_t k = first_triangle[id]; k < first_triangle[id + 1]; ++k)
+          rasterize(vis_input.triangles[k], viewport, [&](int x, int y, unsigned mask, simd::F8) {
+            std::uint32_t* row = ids.data() + static_cast<std::size_t>(y) * stride;
+            for (unsigned m = mask; m; m &= m - 1) {
+              const int px = x + std::countr_zero(m);
+              if (inside(px, y)) row[px] = id;
+            }
+          });
+      }
+      v.polygons = source_base.back();
+      v.pieces = bsp.drawn_fragments().size();
+      v.splits = bsp.splits();
+      v.nodes = bsp.nodes().size();
+      v.depth = bsp.depth();
+      break;
+    }
+    default: break;
+  }
 }
 
 void RasterRenderer::Impl::draw_tile(int tile, int worker, RasterFrame& frame) {
@@ -599,10 +840,28 @@ void RasterRenderer::Impl::draw_tile(int tile, int worker, RasterFrame& frame) {
     std::fill_n(tt.g(), count, static_cast<float>(background.g));
     std::fill_n(tt.b(), count, static_cast<float>(background.b));
   }
-  if (options.depth_test == DepthTest::Less)
-    draw_triangles<true>(rect, tile, tt);
-  else
-    draw_triangles<false>(rect, tile, tt);
+  VisibleSurfaces vs{ids.data(), width, &tt.abuffer};
+  switch (options.visibility) {
+    case Visibility::ZBuffer:
+      if (options.depth_test == DepthTest::Less)
+        draw_triangles<DrawMode::Less>(rect, tile, tt, vs);
+      else
+        draw_triangles<DrawMode::Test>(rect, tile, tt, vs);
+      break;
+    case Visibility::ABuffer: {
+      collect_fragments(rect, tile, tt);
+      // The background shows through what the layers leave: T · background.
+      for (int y = rect.y0; y < rect.y1; ++y)
+        for (int x = rect.x0; x < rect.x1; ++x) {
+          const std::size_t o = static_cast<std::size_t>(y - rect.y0) * stride + static_cast<std::size_t>(x - rect.x0);
+          const float T = tt.abuffer.transmittance(x, y);
+          tt.r()[o] *= T, tt.g()[o] *= T, tt.b()[o] *= T;
+        }
+      draw_triangles<DrawMode::Layers>(rect, tile, tt, vs);
+      break;
+    }
+    default: draw_triangles<DrawMode::Ids>(rect, tile, tt, vs); break;
+  }
   // Resolve the tile into the image (and the view depths): planar → RGBA rows.  The image is
   // written once per frame and not read back, so the stores bypass the caches.
   for (int y = rect.y0; y < rect.y1; ++y) {
@@ -665,7 +924,17 @@ void RasterRenderer::Impl::render(RasterFrame& frame) {
 
   const std::size_t parts = list.parts.size();
   part_rasterized.assign(parts, 0);
-  for (TileTarget& t : targets) t.fragments = 0;
+  for (TileTarget& t : targets) t.fragments = 0, t.visibility = {};
+
+  // Polygon ids (parts in order) and, for the id-buffer methods, the visibility pass.
+  poly_base.assign(parts + 1, 0);
+  for (std::size_t p = 0; p < parts; ++p)
+    poly_base[p + 1] = poly_base[p] + static_cast<std::uint32_t>(list.parts[p].polygons.size());
+  if (options.visibility != Visibility::ZBuffer && options.visibility != Visibility::ABuffer) {
+    const Clock::time_point tv = Clock::now();
+    run_visibility();
+    stats.visibility_ms = ms(tv, Clock::now());
+  }
 
   // Bands of whole tile rows (the whole image when band_height is 0).
   const int band = options.band_height > 0 ? ((options.band_height + kTileSize - 1) / kTileSize) * kTileSize : height;
@@ -674,6 +943,7 @@ void RasterRenderer::Impl::render(RasterFrame& frame) {
     const PixelRect band_rect{0, y0, width, std::min(height, y0 + band)};
     record_bins.reset(TileGrid(band_rect), parts);
     plane_bins.reset(TileGrid(band_rect), parts);
+    if (options.visibility != Visibility::ZBuffer) id_bins.reset(TileGrid(band_rect), parts);
     const bool first = y0 == 0;
     const Clock::time_point t1 = Clock::now();
     pool.parallel_for(parts, [&](std::size_t p, int) { setup_part(p, band_rect, first); });
@@ -693,6 +963,16 @@ void RasterRenderer::Impl::render(RasterFrame& frame) {
   stats.polygons = g.polygons;
   for (std::size_t r : part_rasterized) stats.rasterized += r;
   for (const TileTarget& t : targets) stats.fragments += t.fragments;
+  if (options.visibility == Visibility::ABuffer) {
+    VisibilityStats& v = stats.visibility;
+    v.polygons = g.polygons;
+    for (const TileTarget& t : targets) {
+      v.fragments += t.visibility.fragments;
+      v.max_fragments = std::max(v.max_fragments, t.visibility.max_fragments);
+      v.dropped += t.visibility.dropped;
+      v.translucent += t.visibility.translucent;
+    }
+  }
   stats.bands = bands;
   stats.threads = pool.size();
 }

@@ -7,9 +7,14 @@
 //           tile-local z-buffer and colour buffer, shading flat / Gouraud / Phong / hybrid
 //           (shading.h), textures (texture.h), shadow maps (shadow_map.h)
 //         → the image and, on request, the view depths.
+// The visibility method is a choice (RasterOptions::visibility, visibility.h): the z-buffer
+// decides while drawing; the A-buffer keeps per-pixel fragment lists per tile; painter's, BSP,
+// scan-line and Warnock first write an id buffer of visible polygons, which the tiles then shade
+// with the z-buffer's own programs ("visibility separate from shading").
 // Invariants: the image and depths are identical for any thread count and any band height
 // (tiles are independent and each draws its triangles in scene order); every pixel whose centre a
-// visible triangle covers is written once per frame.
+// visible triangle covers is written once per frame; every method shades a visible polygon with
+// the same code, so opaque scenes render the same under all six.
 #pragma once
 
 #include <cstddef>
@@ -19,6 +24,7 @@
 
 #include <softgfx/image/image.h>
 #include <softgfx/render/cull.h>
+#include <softgfx/render/visibility.h>
 #include <softgfx/render/zbuffer.h>
 
 namespace softgfx {
@@ -45,6 +51,11 @@ struct RasterOptions {
   CullMode cull = CullMode::Auto;
   DepthTest depth_test = DepthTest::Less;
   int threads = 0;  // 0 = all hardware threads
+  // The visible-surface method (visibility.h).  Methods other than the z-buffer accept neither
+  // depth_in / color_in nor a depth test other than Less (those are z-buffer features).
+  Visibility visibility = Visibility::ZBuffer;
+  // A-buffer: fragments kept per pixel (1 … 65535); beyond it the farthest are dropped.
+  int abuffer_max_fragments = 64;
   // Render the image in horizontal bands of this many rows (rounded up to whole tiles), each band
   // binning only the polygons that reach it: bounds the binning memory for huge scenes, as the
   // notes' z-buffer in strips.  0 = the whole image at once.  Same image either way.
@@ -89,8 +100,10 @@ struct RasterStats {
   int tiles = 0;
   int bands = 0;
   int threads = 0;
-  // Wall-clock milliseconds of the frame's phases: the geometry stage, setup and binning, the tiles.
-  double geometry_ms = 0, binning_ms = 0, tiles_ms = 0;
+  // Wall-clock milliseconds of the frame's phases: the geometry stage, setup and binning, the tiles,
+  // and an id-buffer method's visibility pass (before the tiles).
+  double geometry_ms = 0, binning_ms = 0, tiles_ms = 0, visibility_ms = 0;
+  VisibilityStats visibility;  // the method's own figures
 };
 
 struct RasterFrame {

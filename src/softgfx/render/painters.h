@@ -1,0 +1,36 @@
+// The painter's algorithm with the tests of Newell, Newell & Sancha (1972) ("algoritmul picturii"
+// in the notes): polygons sorted by their farthest point, the tests 2.1–2.5 (extents in x and y,
+// the two plane-side tests, overlap of the projections) against every polygon whose depth extent
+// overlaps, the reversed tests 2.3'/2.4', moving a polygon to the far end of the list and marking
+// it, and splitting a polygon by another's plane on a cycle or an interpenetration.  Polygons are
+// then painted far to near into an id buffer.
+// Works in screen space (x, y, ζ): after the perspective division the projection is parallel to
+// the depth axis and planes stay planes, which is the setting of the notes' tests.
+// Invariants: every polygon painted is a convex piece of one input polygon and carries its id; a
+// piece is painted as its input polygon's own pixels (the rasterizer's coverage) that lie in the
+// half-spaces of the planes that cut it, so the pieces partition exactly the pixels the polygon
+// covers; the work is bounded (see PainterLimits), so the method always terminates; the result
+// depends only on the input order, not on threads.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <softgfx/render/visibility.h>
+
+namespace softgfx {
+
+struct PainterLimits {
+  // Moves plus splits allowed per input polygon (plus a constant): beyond that the remaining
+  // list is painted in its current order and VisibilityStats::unresolved counts the cases left.
+  std::size_t work_per_polygon = 16;
+  std::size_t work_base = 4096;
+};
+
+// Paints the polygons of `in` far to near into `ids` (in.width × in.height, row-major, starting
+// as kNoPolygon) and fills the painter's fields of `stats`.
+void painters_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& ids, VisibilityStats& stats,
+                         const PainterLimits& limits = {});
+
+}  // namespace softgfx
