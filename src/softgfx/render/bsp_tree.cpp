@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include <softgfx/geometry/normals.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -11,20 +12,8 @@ namespace {
 
 // The plane of a polygon by Newell's method (unit normal; zero for a degenerate polygon).
 Vec4 plane_of(std::span<const Vec3> v) {
-  Vec3 n{0, 0, 0}, c{0, 0, 0};
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const Vec3& a = v[i];
-    const Vec3& b = v[(i + 1) % v.size()];
-    n.x += (a.y - b.y) * (a.z + b.z);
-    n.y += (a.z - b.z) * (a.x + b.x);
-    n.z += (a.x - b.x) * (a.y + b.y);
-    c = c + a;
-  }
-  const double len = std::sqrt(dot(n, n));
-  if (!(len > 0)) return {0, 0, 0, 0};
-  n = n * (1.0 / len);
-  c = c * (1.0 / static_cast<double>(v.size()));
-  return {n.x, n.y, n.z, -dot(n, c)};
+  const PlaneEquation pl = plane_equation(v);
+  return {pl.normal.x, pl.normal.y, pl.normal.z, pl.d};
 }
 
 double side(const Vec4& p, const Vec3& v) { return p.x * v.x + p.y * v.y + p.z * v.z + p.w; }

@@ -4,6 +4,8 @@
 #include <bit>
 #include <cmath>
 
+#include <softgfx/geometry/normals.h>
+
 namespace softgfx {
 namespace {
 
@@ -28,22 +30,11 @@ struct Poly {
 };
 
 void finish(Poly& p) {
-  // Newell's normal: robust for any planar polygon.
-  Vec3 n{0, 0, 0}, c{0, 0, 0};
-  const std::size_t k = p.v.size();
-  for (std::size_t i = 0; i < k; ++i) {
-    const Vec3& a = p.v[i];
-    const Vec3& b = p.v[(i + 1) % k];
-    n.x += (a.y - b.y) * (a.z + b.z);
-    n.y += (a.z - b.z) * (a.x + b.x);
-    n.z += (a.x - b.x) * (a.y + b.y);
-    c = c + a;
-  }
-  c = c * (1.0 / static_cast<double>(k));
-  const double len = std::sqrt(dot(n, n));
-  p.n = len > 0 ? n * (1.0 / len) : Vec3{0, 0, 0};
-  if (p.n.z < 0) p.n = -p.n;
-  p.d = -dot(p.n, c);
+  // Newell's plane: robust for any planar polygon.
+  const PlaneEquation pl = plane_equation(p.v);
+  p.n = pl.normal;
+  p.d = pl.d;
+  if (p.n.z < 0) p.n = -p.n, p.d = -p.d;
   p.x0 = p.y0 = p.z0 = INFINITY;
   p.x1 = p.y1 = p.z1 = -INFINITY;
   for (const Vec3& q : p.v) {

@@ -678,7 +678,10 @@ void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileT
           const TextureSampler& tex = samplers[rec.material];
           const int n_planes = rec.plane_count - 1;
           const Vec3f face_normal{pl[n_planes].c, pl[n_planes].dx, pl[n_planes].dy};
-          with_reflection_model(rec.model, [&](auto model) {
+          // (Kept out of line so that the per-pixel model is inlined into it.  Without it GCC merges
+          // this into each of the four draw modes and calls the model out of line: measured with
+          // callgrind, 4% more instructions per Phong frame of the bunny.)
+          with_reflection_model(rec.model, [&](auto model) __attribute__((noinline)) {
             constexpr ReflectionModel M = decltype(model)::value;
             rasterize(t, rect, [&](int x, int y, unsigned mask, F8 z) {
               LaneMask lanes;
