@@ -195,7 +195,7 @@ void painters_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& 
   std::stable_sort(list.begin(), list.end(), farther);
 
   const std::size_t budget = limits.work_base + limits.work_per_polygon * n;
-  std::size_t work = 0;
+  std::size_t work = 0, tests = 0;
   std::size_t pos = 0;
   // list[sorted_from ..] stays sorted by z0; before it lie the polygons moved to the far end (the
   // sort is only the search order: the tests decide, so every unsorted entry is tested).
@@ -212,7 +212,7 @@ void painters_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& 
     sorted_from = std::max(sorted_from, pos + 1);
     bool restart = false;
     // ② P against every Q whose depth extent overlaps P's (Q's farthest point nearer than P's nearest).
-    for (std::size_t j = pos + 1; j < list.size() && work < budget; ++j) {
+    for (std::size_t j = pos + 1; j < list.size() && work < budget && tests < limits.max_tests; ++j, ++tests) {
       const std::uint32_t pi = list[pos], qi = list[j];
       const Poly& P = polys[pi];
       const Poly& Q = polys[qi];
@@ -261,9 +261,15 @@ void painters_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& 
     }
     if (restart) continue;
     const Poly& P = polys[list[pos]];
+    if (tests >= limits.max_tests) {
+      // Out of time: the rest in list order (sorted by depth, moved polygons first).
+      ++stats.unresolved;
+      for (; pos < list.size(); ++pos, ++stats.pieces) paint(polys[list[pos]]);
+      break;
+    }
     if (work >= budget) {
       // Out of work: the overlaps left are counted and the list painted in its order.
-      for (std::size_t j = pos + 1; j < list.size(); ++j)
+      for (std::size_t j = pos + 1; j < list.size() && tests < limits.max_tests; ++j, ++tests)
         if (polys[list[j]].z0 < P.z1 && overlapping(P, polys[list[j]])) {
           ++stats.unresolved;
           break;

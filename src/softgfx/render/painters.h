@@ -26,6 +26,10 @@ struct PainterLimits {
   // list is painted in its current order and VisibilityStats::unresolved counts the cases left.
   std::size_t work_per_polygon = 16;
   std::size_t work_base = 4096;
+  // Pair tests (P against a Q whose depth extent overlaps) allowed in all: the scan is O(n·k) for
+  // k polygons overlapping in depth, which a huge scene at one depth makes O(n²).  Beyond it the
+  // rest of the list is painted in its current order (counted in `unresolved` as one).
+  std::size_t max_tests = std::size_t{1} << 28;
 };
 
 // Paints the polygons of `in` far to near into `ids` (in.width × in.height, row-major, starting

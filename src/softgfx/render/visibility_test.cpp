@@ -492,6 +492,16 @@ TEST(IdBufferMethods, PainterTerminatesWithinItsWorkLimit) {
   EXPECT_LE(s.splits + s.reorders, 3u);
   EXPECT_GE(s.pieces, 30u);
   EXPECT_GT(s.unresolved, 0u);
+  // And with a limit on the pair tests: everything is still painted.
+  s = {};
+  PainterLimits few_tests;
+  few_tests.max_tests = 10;
+  painters_visibility(in, ids, s, few_tests);
+  EXPECT_EQ(s.unresolved, 1u);
+  EXPECT_GE(s.pieces, 30u);
+  std::size_t painted = 0;
+  for (std::uint32_t id : ids) painted += id != kNoPolygon ? 1 : 0;
+  EXPECT_GT(painted, 40u * 30u) << "the strips cover most of the image";
 }
 
 // ---- The BSP tree ------------------------------------------------------------------------------
