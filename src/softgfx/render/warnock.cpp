@@ -92,6 +92,20 @@ void warnock_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& i
         });
       continue;
     }
+    // Case 4: a single pixel (which several polygons reach): the nearest at its centre.  (Tested
+    // before case 3, which at one pixel would always apply.)
+    if (w.width() == 1 && w.height() == 1) {
+      ++stats.pixels;
+      float best = -std::numeric_limits<float>::infinity();
+      std::uint32_t id = kNoPolygon;
+      for (std::uint32_t t : win.tris) {
+        if (!covers(in.triangles[t], w.x0, w.y0)) continue;
+        const float z = depth_at(in.triangles[t], w.x0, w.y0);
+        if (z > best || (z == best && in.owner[t] < id)) best = z, id = in.owner[t];
+      }
+      ids[static_cast<std::size_t>(w.y0) * stride + static_cast<std::size_t>(w.x0)] = id;
+      continue;
+    }
     // Case 3: a surrounding polygon nearer than all others everywhere in the window.
     std::uint32_t front = kNoPolygon;
     float front_lo = -std::numeric_limits<float>::infinity();
@@ -119,19 +133,6 @@ void warnock_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& i
           std::fill_n(ids.data() + static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(w.x0), w.width(), owner);
         continue;
       }
-    }
-    // Case 4: a single pixel: the nearest polygon at its centre.
-    if (w.width() == 1 && w.height() == 1) {
-      ++stats.pixels;
-      float best = -std::numeric_limits<float>::infinity();
-      std::uint32_t id = kNoPolygon;
-      for (std::uint32_t t : win.tris) {
-        if (!covers(in.triangles[t], w.x0, w.y0)) continue;
-        const float z = depth_at(in.triangles[t], w.x0, w.y0);
-        if (z > best || (z == best && in.owner[t] < id)) best = z, id = in.owner[t];
-      }
-      ids[static_cast<std::size_t>(w.y0) * stride + static_cast<std::size_t>(w.x0)] = id;
-      continue;
     }
     // Otherwise: subdivide into quarters (halves where the window is one pixel thin), pushed so
     // that they are examined top-left first.

@@ -7,7 +7,8 @@
 //      covers, the background elsewhere;
 //   3. a surrounding polygon is in front of every other polygon over the whole window: it fills
 //      the window;
-//   4. the window is one pixel: the nearest polygon at the pixel centre wins.
+//   4. the window is one pixel: the nearest polygon at the pixel centre wins (tested before 3,
+//      which at one pixel would always apply).
 // Polygons enter as the rasterizer's fan triangles and "covers" means the rasterizer's edge-
 // function test at pixel centres, so decided windows agree with it exactly.
 // Invariants: every pixel is decided by exactly one window; the depth comparison of case 3 is
