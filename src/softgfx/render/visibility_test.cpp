@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <softgfx/geometry/mesh.h>
 #include <softgfx/render/abuffer.h>
 #include <softgfx/render/bsp_tree.h>
 #include <softgfx/render/painters.h>
@@ -182,6 +183,25 @@ TEST(Visibility, AllMethodsResolveCyclicOverlap) {
       if (c.b > 2 * c.r && c.b > 1.5f * c.g) ++seen[2];
     }
   for (int k = 0; k < 3; ++k) EXPECT_GT(seen[k], 100) << "quad " << k;
+}
+
+TEST(Visibility, AllMethodsAgreeOnRandomTriangleSoups) {
+  // Seeded soups of large random triangles through one another (an open mesh: seen from both
+  // sides), the hardest case for painter's and BSP (many splits).
+  std::mt19937 rng(7031);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  for (int round = 0; round < 3; ++round) {
+    Scene s = base_scene(96, 72, {0.2, 0.4, 4}, {0, 0, 0});
+    auto mesh = std::make_shared<Mesh>();
+    for (int k = 0; k < 12 + 8 * round; ++k) {
+      const Vec3 c{u(rng), u(rng), u(rng) * 0.8};
+      std::uint32_t v[3];
+      for (std::uint32_t& i : v) i = mesh->add_vertex(c + Vec3{u(rng), u(rng), u(rng)} * 0.6);
+      mesh->add_face({v[0], v[1], v[2]});
+    }
+    add(s, MeshShape{"", mesh, 0.0}, material(s, {0.8, 0.6, 0.3}));
+    expect_same_as_zbuffer(s, "soup " + std::to_string(round), ShadingMode::Flat, 60);
+  }
 }
 
 TEST(Visibility, PainterSplitsOnCyclesAndBspSplitsCrossingPlanes) {
