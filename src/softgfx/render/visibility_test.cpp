@@ -169,6 +169,14 @@ TEST(Visibility, AllMethodsAgreeOnInterpenetratingSurfaces) {
     expect_same_as_zbuffer(interpenetrating(), "interpenetrating", mode, 60);
 }
 
+TEST(Visibility, AllMethodsAgreeUnderAParallelProjection) {
+  // The depth key is then affine in z_v and the BSP's eye lies at infinity.
+  Scene s = interpenetrating();
+  s.camera.projection = SceneProjection::Orthographic;
+  s.camera.height = 3;
+  expect_same_as_zbuffer(s, "orthographic", ShadingMode::Phong, 60);
+}
+
 TEST(Visibility, AllMethodsResolveCyclicOverlap) {
   const Scene s = cyclic();
   expect_same_as_zbuffer(s, "cyclic", ShadingMode::Phong, 20);
