@@ -242,6 +242,23 @@ TEST(Visibility, SameImageForAnyThreadCount) {
   }
 }
 
+TEST(Visibility, NothingInViewIsTheBackground) {
+  Scene s = base_scene(40, 30, {0, 0, 4}, {0, 0, 0});
+  add(s, QuadShape{{-1, -1, 10}, {2, 0, 0}, {0, 2, 0}}, material(s, {1, 1, 1}));  // behind the eye
+  Scene none = base_scene(40, 30, {0, 0, 4}, {0, 0, 0});
+  for (const Scene* scene : {&s, &none})
+    for (Visibility v : kOthers) {
+      const RasterFrame f = render(*scene, v);
+      for (int y = 0; y < 30; ++y)
+        for (int x = 0; x < 40; ++x) {
+          const Rgba c = f.color.at(x, y);
+          EXPECT_EQ(c.r, 0.1f) << to_string(v) << " pixel " << x << "," << y;
+          EXPECT_EQ(c.b, 0.3f) << to_string(v) << " pixel " << x << "," << y;
+          EXPECT_TRUE(std::isinf(f.depth[static_cast<std::size_t>(y * 40 + x)])) << to_string(v);
+        }
+    }
+}
+
 TEST(Visibility, ZBufferOnlyOptionsAreRefused) {
   const Scene s = cyclic();
   RasterOptions o;
