@@ -779,7 +779,11 @@ void RasterRenderer::Impl::run_visibility() {
       for (std::size_t i = 0; i + 1 < first_triangle.size(); ++i) first_triangle[i + 1] += first_triangle[i];
       // Pixel centre → world-space ray (through the near and far planes), to tell which fragment
       // of a split polygon a pixel belongs to.
+      // M·(x_ndc, y_ndc, z_ndc, 1) = x_ndc·M₀ + y_ndc·M₁ + z_ndc·M₂ + M₃, the columns of M.
       const Mat4 clip_to_world = inverse(view.view_to_clip * view.world_to_view);
+      Vec4 column[4];
+      for (std::size_t c = 0; c < 4; ++c)
+        column[c] = {clip_to_world.m[0][c], clip_to_world.m[1][c], clip_to_world.m[2][c], clip_to_world.m[3][c]};
       const PixelRect viewport{0, 0, width, height};
       const std::size_t stride = static_cast<std::size_t>(width);
       // Back to front for this eye: each fragment painted under its polygon's id.
@@ -793,7 +797,8 @@ void RasterRenderer::Impl::run_visibility() {
         auto inside = [&](int x, int y) {
           if (cuts.empty()) return true;
           const double nx = 2.0 * (x + 0.5) / width - 1, ny = 1 - 2.0 * (y + 0.5) / height;
-          const Vec3 a = apply_point(clip_to_world, Vec3{nx, ny, 0}), b = apply_point(clip_to_world, Vec3{nx, ny, 1});
+          const Vec4 ha = column[0] * nx + column[1] * ny + column[3], hb = ha + column[2];
+          const Vec3 a = Vec3{ha.x, ha.y, ha.z} * (1 / ha.w), b = Vec3{hb.x, hb.y, hb.z} * (1 / hb.w);
           const Vec3 d = b - a;
           const double den = pl.x * d.x + pl.y * d.y + pl.z * d.z;
           if (den == 0) return true;
