@@ -77,9 +77,9 @@ if(SOFTGFX_BUILD_TESTS)
     SOFTGFX_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   # The subcommands are linked in so that they are tested in process.
   target_link_libraries(softgfx_tests PRIVATE softgfx_cmd softgfx_options GTest::gtest_main)
-  # The test code itself gains nothing from -O3 (the library it calls is optimised as configured)
-  # and compiles a third faster at -O1; -O1 comes after the configuration's flags, so it wins.
-  target_compile_options(softgfx_tests PRIVATE $<$<CONFIG:Release>:-O1>)
+  # (The tests are compiled with the library's flags: an inline function of a header compiled at
+  # two optimisation levels may round differently, FMAs contracted or not, and the linker keeps
+  # one copy for both, so images that must be bit-identical would not be.)
   add_dependencies(softgfx_tests softgfx_cli)
   gtest_discover_tests(softgfx_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endif()

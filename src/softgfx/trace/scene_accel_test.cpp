@@ -112,10 +112,8 @@ TEST(SceneAccel, NearestHitEqualsBruteForceOnTheTeapot) {
     Hit h;
     const bool hit = accel.intersect(r, h);
     ASSERT_EQ(hit, expected != kInfinity) << "ray " << k;
-    // The same watertight test gives the same t; within 4 ulps because this file may be compiled
-    // at another optimisation level than the library, which changes where FMAs are contracted.
     if (hit) {
-      ASSERT_FLOAT_EQ(h.t, expected) << "ray " << k;
+      ASSERT_EQ(h.t, expected) << "ray " << k;
     }
     ASSERT_EQ(accel.occluded({org, target - org}), hit) << "ray " << k;
     hits += hit;
