@@ -49,6 +49,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   add(register_fill);
   add(register_clip);
   add(register_render2d);
+  add(register_formfactor);
 
   auto is_command = [&](const std::string& name) {
     for (auto& [sub, action] : actions)

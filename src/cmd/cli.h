@@ -45,5 +45,6 @@ Action register_draw(CLI::App& app);
 Action register_fill(CLI::App& app);
 Action register_clip(CLI::App& app);
 Action register_render2d(CLI::App& app);
+Action register_formfactor(CLI::App& app);
 
 }  // namespace softgfx::cli

@@ -1,0 +1,108 @@
+// softgfx formfactor --from QUAD --to QUAD [--method analytic|hemicube|raycast] [--point]
+// [--resolution N] [--samples S]: the form factor from one quad patch to another (radiosity/).
+#include "cmd/cli.h"
+
+#include <ostream>
+
+#include "cmd/points_arg.h"
+
+#include <softgfx/radiosity/form_factor.h>
+#include <softgfx/radiosity/hemicube.h>
+#include <softgfx/radiosity/ray_form_factor.h>
+#include <softgfx/util/error.h>
+#include <softgfx/util/format.h>
+#include <softgfx/util/parse.h>
+
+namespace softgfx::cli {
+namespace {
+
+struct FormFactorOptions {
+  std::string from, to;
+  std::string method = "analytic";
+  std::string resolution, samples = "16";
+  bool point = false;
+  bool json = false;
+  CLI::Option *o_resolution = nullptr, *o_samples = nullptr;
+};
+
+inline constexpr int kDefaultHemicubeResolution = 256;
+inline constexpr int kDefaultRayResolution = 64;
+
+radiosity::Quad parse_quad(const std::string& text, const char* what) {
+  const std::vector<Vec3> pts = parse_points_arg(text, 3, what);
+  if (pts.size() != 4)
+    fail(std::string(what) + ": a quad is four points \"x,y,z x,y,z x,y,z x,y,z\", got " + std::to_string(pts.size()));
+  const radiosity::Quad q{pts[0], pts[1], pts[2], pts[3]};
+  radiosity::check_quad(q, what);
+  return q;
+}
+
+int whole_in(const std::string& text, const char* what, int lo, int hi) {
+  const long long v = parse_integer_or_fail(text, what);
+  if (v < lo || v > hi)
+    fail(std::string(what) + ": " + std::to_string(v) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
+  return static_cast<int>(v);
+}
+
+void run_formfactor(Io& io, const FormFactorOptions& o) {
+  if (o.method != "analytic" && o.method != "hemicube" && o.method != "raycast")
+    fail("--method: '" + o.method + "' is not one of analytic, hemicube, raycast");
+  const radiosity::Quad from = parse_quad(o.from, "--from");
+  const radiosity::Quad to = parse_quad(o.to, "--to");
+  const bool given_resolution = o.o_resolution->count() > 0;
+  const bool given_samples = o.o_samples->count() > 0;
+  if (o.method == "analytic" && (given_resolution || given_samples))
+    io.err << "softgfx: warning: --resolution and --samples apply to --method hemicube and raycast only; ignored\n";
+  if (o.point && given_samples) io.err << "softgfx: warning: --samples does not apply with --point; ignored\n";
+  int resolution = 0, samples = 0;
+  double f = 0;
+  if (o.method == "analytic") {
+    f = o.point ? radiosity::point_form_factor(from, to) : radiosity::analytic_form_factor(from, to);
+  } else if (o.method == "hemicube") {
+    resolution = given_resolution ? whole_in(o.resolution, "--resolution", 2, 2048) : kDefaultHemicubeResolution;
+    samples = whole_in(o.samples, "--samples", 1, 64);
+    f = radiosity::hemicube_form_factor(from, to, resolution, samples, o.point);
+  } else {
+    resolution = given_resolution ? whole_in(o.resolution, "--resolution", 1, 1024) : kDefaultRayResolution;
+    samples = whole_in(o.samples, "--samples", 1, 64);
+    f = radiosity::ray_form_factor(from, to, resolution, samples, o.point);
+  }
+  const double area_from = radiosity::polygon_area(from), area_to = radiosity::polygon_area(to);
+  if (o.json) {
+    nlohmann::json j{{"F", f}, {"method", o.method}, {"point", o.point}, {"area_from", area_from}, {"area_to", area_to}};
+    if (o.method != "analytic") {
+      j["resolution"] = resolution;
+      if (!o.point) j["samples"] = samples;
+    }
+    print_json(io, j);
+    return;
+  }
+  io.out << "F = " << format_number(f) << "  (" << o.method << ", "
+         << (o.point ? "from the differential area at the centre of --from" : "area to area");
+  if (o.method == "hemicube") io.out << ", " << resolution << "x" << resolution << " cells";
+  if (o.method == "raycast") io.out << ", " << resolution << "x" << resolution << " rays";
+  if (o.method != "analytic" && !o.point) io.out << " at " << samples << "x" << samples << " points";
+  io.out << ")\n";
+}
+
+}  // namespace
+
+Action register_formfactor(CLI::App& app) {
+  auto o = std::make_shared<FormFactorOptions>();
+  CLI::App* sub = app.add_subcommand("formfactor", "Form factor from one quad patch to another (radiosity)");
+  sub->add_option("--from", o->from, "Source quad \"x,y,z x,y,z x,y,z x,y,z\", counterclockwise seen from its front")
+      ->required();
+  sub->add_option("--to", o->to, "Receiving quad, same form")->required();
+  sub->add_option("--method", o->method, "analytic, hemicube or raycast [analytic]");
+  sub->add_flag("--point", o->point, "From the differential area at the centre of --from instead of area to area");
+  o->o_resolution = sub->add_option("--resolution", o->resolution,
+                                    "hemicube: N x N cells on the top face [256]; raycast: N x N rays per point [64]");
+  o->o_samples = sub->add_option("--samples", o->samples, "hemicube, raycast: S x S points spread over --from [16]");
+  add_json_flag(*sub, o->json);
+  sub->footer(
+      "Output: F = the fraction of the energy leaving --from that reaches the front of --to\n"
+      "(--json: {\"F\": .., \"method\": .., \"point\": .., \"area_from\": .., \"area_to\": ..}).");
+  return [o](Io& io) { run_formfactor(io, *o); };
+}
+
+}  // namespace softgfx::cli
