@@ -101,6 +101,7 @@ struct TileRecord {
 struct MeshData {
   std::vector<Vec3f> positions, normals;
   std::vector<Vec2f> uvs;
+  std::vector<Vec3f> colors;  // baked radiance (MeshShape::baked_radiance): Gouraud draws it unshaded
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<Vec3f> face_normals;  // unit outward (zero for degenerate triangles)
   std::vector<std::uint8_t> curved; // hybrid: Phong for this triangle
@@ -261,10 +262,12 @@ void RasterRenderer::Impl::prepare_meshes(const Scene& scene) {
     md.positions = std::move(tess[i].positions);
     md.normals = std::move(tess[i].normals);
     md.uvs = std::move(tess[i].uvs);
+    md.colors = std::move(tess[i].colors);
     md.triangles = std::move(tess[i].triangles);
     const std::size_t nv = md.positions.size();
     md.normals.resize(nv);  // (the tessellation gives one per position; be safe)
     if (!md.uvs.empty()) md.uvs.resize(nv);
+    if (!md.colors.empty()) md.colors.resize(nv);
     md.face_normals.reserve(md.triangles.size());
     md.curved.reserve(md.triangles.size());
     for (const auto& tri : md.triangles) {
@@ -305,7 +308,9 @@ void RasterRenderer::Impl::vertex_attributes(std::size_t mesh, std::size_t first
     const int shift = side == 0 ? 0 : layout.back;
     with_reflection_model(shading->model(md.material), [&](auto model) {
       constexpr ReflectionModel M = decltype(model)::value;
-      if (layout.color >= 0)
+      if (layout.color >= 0 && !md.colors.empty())
+        put3(layout.color + shift, [&](std::size_t i) { return md.colors[first + i]; });
+      else if (layout.color >= 0)
         put3(layout.color + shift, [&](std::size_t i) { return shading->color<M>(md.material, pos[i], nrm[i] * sign); });
       if (layout.terms >= 0)
         for (std::size_t i = 0; i < count; ++i)

@@ -130,6 +130,9 @@ struct MeshShape {
   // without one); nullopt: every face.  Vertex normals and closedness are still those of the whole
   // mesh, so the parts of a split mesh (split_by_mesh_materials) join without seams.
   std::optional<std::uint32_t> face_material = std::nullopt;
+  // The mesh's vertex colours (Mesh::colors) are light already computed (a radiosity solution):
+  // the rasterizer's Gouraud shading draws them as they are, interpolated, instead of shading.
+  bool baked_radiance = false;
 };
 struct SphereShape {
   Vec3 center{0, 0, 0};

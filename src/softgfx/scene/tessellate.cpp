@@ -115,7 +115,7 @@ struct FaceFilter {
   }
 };
 
-void tessellate_mesh(const Mesh& source, double crease_angle_deg, const FaceFilter& filter, Builder& b,
+void tessellate_mesh(const Mesh& source, double crease_angle_deg, const FaceFilter& filter, bool baked, Builder& b,
                      TriangleMesh& out) {
   bool file_normals = source.has_normals();
   if (file_normals)
@@ -146,9 +146,11 @@ void tessellate_mesh(const Mesh& source, double crease_angle_deg, const FaceFilt
   auto corner_vertex = [&](std::uint32_t c) {
     const Key k{m.position_indices[c], m.normal_indices[c], uvs ? m.texcoord_indices[c] : kNoIndex};
     auto [it, inserted] = vertex_of.try_emplace(k, 0);
-    if (inserted)
+    if (inserted) {
       it->second = uvs ? b.vertex(m.positions[k.p], m.normals[k.n], m.texcoords[k.t])
                        : b.vertex(m.positions[k.p], m.normals[k.n]);
+      if (baked) out.colors.push_back(to_float(m.colors[k.p]));
+    }
     return it->second;
   };
   for (std::size_t i = 0; i < tri.corners.size(); ++i) {
@@ -257,7 +259,9 @@ TriangleMesh tessellate(const SceneObject& object, const TessellationLevels& lev
   TriangleMesh out;
   out.material = object.material;
   Builder b(out, object.transform);
-  tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, b, out);
+  const auto* shape = std::get_if<MeshShape>(&object.shape);
+  const bool baked = shape && shape->baked_radiance && p.mesh->colors.size() == p.mesh->positions.size();
+  tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, baked, b, out);
   out.closed = p.closed == ObjectPolygons::Solid || (p.closed == ObjectPolygons::FromTopology && is_closed_surface(*p.mesh));
   return out;
 }

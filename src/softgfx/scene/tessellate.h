@@ -24,6 +24,7 @@ struct TriangleMesh {
   std::vector<Vec3f> positions;  // world space
   std::vector<Vec3f> normals;    // world space, unit, one per position
   std::vector<Vec2f> uvs;        // one per position, or empty (no texture coordinates)
+  std::vector<Vec3f> colors;     // baked radiance per position (MeshShape::baked_radiance), or empty
   std::vector<std::array<std::uint32_t, 3>> triangles;  // indices into positions
   std::uint32_t material = 0;   // index into Scene::materials
   std::uint32_t object = 0;     // index into Scene::objects
