@@ -14,6 +14,8 @@
 #include <unistd.h>
 
 #include <softgfx/image/image_io.h>
+#include <softgfx/radiosity/display.h>
+#include <softgfx/radiosity/solver.h>
 #include <softgfx/render/raster_renderer.h>
 #include <softgfx/render/wireframe.h>
 #include <softgfx/scene/builtin_scenes.h>
@@ -52,13 +54,22 @@ struct RenderArgs {
   std::string shadow_resolution = "2048";
   std::string shadow_bias = "1.5";
   std::string crease_angle = "5";
+  // Radiosity-only controls (radiosity::RadiosityOptions).
+  std::string patch_size = "auto";
+  std::string solver = "full";
+  std::string iterations = "0";
+  std::string hemicube_resolution = "128";
+  std::string exposure = "auto";
+  bool ambient = false;
   bool progress = false, quiet = false, json = false, srgb = false;
   // Which options were given (for "applies only to ..." warnings).
   CLI::Option *o_scene_file = nullptr, *o_scene = nullptr, *o_width = nullptr, *o_height = nullptr,
               *o_visibility = nullptr, *o_shading = nullptr, *o_projection = nullptr, *o_max_depth = nullptr,
               *o_samples = nullptr, *o_cull = nullptr, *o_shadows = nullptr, *o_depth_in = nullptr,
               *o_color_in = nullptr, *o_depth_test = nullptr, *o_band_height = nullptr,
-              *o_shadow_resolution = nullptr, *o_shadow_bias = nullptr, *o_crease_angle = nullptr;
+              *o_shadow_resolution = nullptr, *o_shadow_bias = nullptr, *o_crease_angle = nullptr,
+              *o_patch_size = nullptr, *o_solver = nullptr, *o_iterations = nullptr, *o_hemicube_resolution = nullptr,
+              *o_exposure = nullptr, *o_ambient = nullptr;
 };
 
 enum class Method { Raster, Raytrace, Radiosity, Wireframe };
@@ -82,6 +93,12 @@ struct RenderSettings {
   int shadow_resolution = 2048;
   double shadow_bias = 1.5;
   double crease_angle_deg = 5;
+  double patch_size = 0;  // 0 = automatic
+  radiosity::Solver solver = radiosity::Solver::Full;
+  int iterations = 0;
+  int hemicube_resolution = 128;
+  double exposure = 0;  // 0 = automatic
+  bool ambient = false;
 };
 
 // An earlier result to draw into (--depth-in / --color-in), read before anything is rendered.
@@ -165,6 +182,15 @@ RenderSettings check_settings(const RenderArgs& a) {
   if (!a.depth_in.empty() && image_format_for(a.depth_in) != ImageFormat::Pfm)
     fail("--depth-in: '" + a.depth_in + "' must be a .pfm file (as --depth-out writes it)");
   if (!a.color_in.empty()) image_format_for(a.color_in);
+  s.patch_size = a.patch_size == "auto" ? 0.0 : real_number(a.patch_size, "--patch-size", 1e-6, 1e6);
+  if (a.patch_size != "auto" && !(s.patch_size > 0)) fail("--patch-size: '" + a.patch_size + "' must be positive");
+  s.solver = radiosity::parse_solver(a.solver, "--solver");
+  s.iterations = whole_number(a.iterations, "--iterations", 0, 1000000);
+  s.hemicube_resolution = whole_number(a.hemicube_resolution, "--hemicube-resolution", 2, 1024);
+  s.exposure = a.exposure == "auto" ? 0.0 : real_number(a.exposure, "--exposure", 1e-300, 1e300);
+  s.ambient = a.ambient;
+  if (s.ambient && s.solver != radiosity::Solver::Progressive) fail("--ambient: the ambient term belongs to --solver progressive");
+  if (s.want_depth && s.method == Method::Radiosity) fail("--depth-out: not available with --method radiosity");
   return s;
 }
 
@@ -193,6 +219,14 @@ void warn_unused(Io& io, const RenderArgs& a, const RenderSettings& s) {
   }
   if (s.method == Method::Wireframe || s.method == Method::Radiosity) warn(a.o_shadows, "--shadows", "--method raster and raytrace");
   if (s.method != Method::Wireframe) warn(a.o_projection, "--projection", "--method wireframe");
+  if (s.method != Method::Radiosity) {
+    warn(a.o_patch_size, "--patch-size", "--method radiosity");
+    warn(a.o_solver, "--solver", "--method radiosity");
+    warn(a.o_iterations, "--iterations", "--method radiosity");
+    warn(a.o_hemicube_resolution, "--hemicube-resolution", "--method radiosity");
+    warn(a.o_exposure, "--exposure", "--method radiosity");
+    warn(a.o_ambient, "--ambient", "--method radiosity");
+  }
 }
 
 // SCENE (a file, or else a built-in name), --scene NAME, or the default built-in scene.
@@ -326,6 +360,46 @@ Rendered render_wireframe_method(const Scene& scene, const RenderSettings& s, Pr
   return out;
 }
 
+// Radiosity: patches, hemicube form factors and the solution (time_ms.build), then the patches with
+// their vertex radiosities drawn by the raster pipeline with Gouraud interpolation (time_ms.render).
+Rendered render_radiosity_method(const Scene& scene, const RenderSettings& s, ProgressBar& progress) {
+  radiosity::RadiosityOptions opt;
+  opt.patches.patch_size = s.patch_size;
+  opt.solver = s.solver;
+  opt.iterations = s.iterations;
+  opt.hemicube_resolution = s.hemicube_resolution;
+  opt.ambient = s.ambient;
+  opt.threads = s.threads;
+  Rendered out;
+  const Clock::time_point t0 = Clock::now();
+  const radiosity::RadiosityResult result = radiosity::solve_radiosity(scene, opt);
+  const double exposure = s.exposure > 0 ? s.exposure : radiosity::automatic_exposure(result, scene.objects.size());
+  const Scene display = radiosity::display_scene(scene, result, exposure);
+  RasterOptions ro;
+  ro.shading = ShadingMode::Gouraud;
+  ro.shadows = false;
+  ro.threads = s.threads;
+  RasterRenderer renderer(display, ro);
+  out.build_ms = ms_since(t0);
+  out.triangles = renderer.triangle_count();
+  RasterFrame frame;
+  out.render_ms = timed_repeats(s.repeat, [&] {
+    renderer.render(frame);
+    progress.add();
+  });
+  out.color = std::move(frame.color);
+  out.extra["radiosity"] = {{"patches", result.patches.patches.size()},
+                            {"patch_size", result.patches.patch_size},
+                            {"solver", radiosity::to_string(result.solver)},
+                            {"iterations", result.iterations},
+                            {"converged", result.converged},
+                            {"hemicube_resolution", s.hemicube_resolution},
+                            {"exposure", exposure},
+                            {"form_factor_ms", result.form_factor_ms},
+                            {"solve_ms", result.solve_ms}};
+  return out;
+}
+
 // The units the progress bar counts for a method: renders, or pixels for the ray tracer.
 std::size_t progress_units(const Scene& scene, const RenderSettings& s) {
   const std::size_t frames = static_cast<std::size_t>(s.repeat);
@@ -340,7 +414,7 @@ Rendered render_scene(const Scene& scene, const RenderSettings& s, const RenderI
     case Method::Raytrace: return render_raytrace_method(scene, s, progress);
     case Method::Wireframe: return render_wireframe_method(scene, s, progress);
     case Method::Radiosity:
-    default: fail("--method " + s.method_name + ": not available yet (available: raster, raytrace, wireframe)");
+    default: return render_radiosity_method(scene, s, progress);
   }
 }
 
@@ -444,6 +518,16 @@ Action register_render(CLI::App& app) {
   a->o_crease_angle = sub->add_option("--crease-angle", a->crease_angle,
                                       "raster, --shading hybrid: degrees between vertex and face normals above "
                                       "which a triangle gets Phong [5]");
+  a->o_patch_size = sub->add_option("--patch-size", a->patch_size,
+                                    "radiosity: longest patch edge in scene units [auto: the scene's longest side / 24]");
+  a->o_solver = sub->add_option("--solver", a->solver, "radiosity: full (Gauss-Seidel) or progressive (shooting) [full]");
+  a->o_iterations = sub->add_option("--iterations", a->iterations,
+                                    "radiosity: most Gauss-Seidel sweeps or shooting steps, 0 = until converged [0]");
+  a->o_hemicube_resolution = sub->add_option("--hemicube-resolution", a->hemicube_resolution,
+                                             "radiosity: cells per side of the hemicube's top face [128]");
+  a->o_exposure = sub->add_option("--exposure", a->exposure,
+                                  "radiosity: displayed colour = exposure x B [auto: the brightest lit surface at 1]");
+  a->o_ambient = sub->add_flag("--ambient", a->ambient, "radiosity, progressive: add the ambient term of the unshot light");
   sub->add_flag("--srgb", a->srgb, "Encode 8-bit outputs with the sRGB curve (default: linear, as OpenGL stores)");
   add_json_flag(*sub, a->json);
   sub->footer(

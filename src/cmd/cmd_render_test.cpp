@@ -66,7 +66,7 @@ TEST_F(RenderCli, BadOptionsAreExitTwoAndWriteNothing) {
       {{"--scene", "nope"}, "softgfx: error: unknown scene 'nope' (built-in scenes: cornell, teapot, glass)\n"},
       {{"--progress", "--quiet"}, "softgfx: error: --progress and --quiet exclude each other\n"},
       {{"cornell", "--scene", "teapot"}, "softgfx: error: give the scene either as SCENE or with --scene, not both\n"},
-      {{"--method", "radiosity"}, "softgfx: error: --method radiosity: not available yet (available: raster, raytrace, wireframe)\n"},
+      {{"--method", "radiosity", "--solver", "jacobi"}, "softgfx: error: --solver: 'jacobi' is not one of full, progressive\n"},
   };
   for (const auto& [args, message] : cases) {
     std::vector<std::string> argv = {"render", "-o", out};
