@@ -2,15 +2,29 @@
 
 #include <algorithm>
 #include <memory>
+#include <utility>
+#include <vector>
 
 namespace softgfx::radiosity {
 
 double automatic_exposure(const RadiosityResult& result, std::size_t object_count) {
-  double brightest = 0;
-  for (std::size_t v = 0; v < result.vertex_radiosity.size(); ++v)
-    if (result.patches.vertex_object[v] < object_count)
-      brightest = std::max(brightest, result.vertex_radiosity[v].max_component());
-  return brightest > 0 ? 1 / brightest : 1.0;
+  // The 95th percentile by area of the reflecting patches' brightest channel shows at 1: a small
+  // hot spot (a block's top under the light) may clip, the large surfaces keep their gradients.
+  std::vector<std::pair<double, double>> value_area;
+  double total = 0;
+  for (std::size_t i = 0; i < result.patches.patches.size(); ++i) {
+    const Patch& p = result.patches.patches[i];
+    if (p.object >= object_count) continue;
+    value_area.emplace_back(result.radiosity[i].max_component(), p.area);
+    total += p.area;
+  }
+  std::sort(value_area.begin(), value_area.end());
+  double covered = 0;
+  for (const auto& [value, area] : value_area) {
+    covered += area;
+    if (covered >= kExposurePercentile * total) return value > 0 ? 1 / value : 1.0;
+  }
+  return 1.0;
 }
 
 Scene display_scene(const Scene& scene, const RadiosityResult& result, double exposure) {

@@ -12,8 +12,9 @@
 
 namespace softgfx::radiosity {
 
-// The exposure that shows the brightest reflecting (non-emitting) vertex at 1 in its largest
-// channel (1 where nothing is lit).
+// The exposure that shows the 95th percentile (by area) of the reflecting patches' largest
+// channel at 1 (1 where nothing is lit).
+inline constexpr double kExposurePercentile = 0.95;
 double automatic_exposure(const RadiosityResult& result, std::size_t object_count);
 
 // The scene the rasterizer draws: `scene`'s camera and image, no lights, one unlit material and

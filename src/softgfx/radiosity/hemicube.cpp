@@ -29,6 +29,27 @@ Vec3 to_face(int face, Vec3 p) {
   }
 }
 
+// A polygon of at most 16 corners on the stack: a quad clipped by the hemisphere and the five
+// planes of a face's frustum has at most ten.
+struct SmallPolygon {
+  static constexpr std::size_t kCapacity = 16;
+  std::array<Vec3, kCapacity> v;
+  int n = 0;
+};
+
+// Sutherland–Hodgman against the half-space normal·p ≥ offset; new corners computed from the
+// inside end of each crossing edge.
+void clip_polygon(const SmallPolygon& in, Vec3 normal, double offset, SmallPolygon& out) {
+  out.n = 0;
+  for (int i = 0; i < in.n; ++i) {
+    const Vec3 a = in.v[static_cast<std::size_t>(i)], b = in.v[static_cast<std::size_t>((i + 1) % in.n)];
+    const double da = dot(a, normal) - offset, db = dot(b, normal) - offset;
+    if (da >= 0 && out.n < static_cast<int>(SmallPolygon::kCapacity)) out.v[static_cast<std::size_t>(out.n++)] = a;
+    if ((da >= 0) != (db >= 0) && out.n < static_cast<int>(SmallPolygon::kCapacity))
+      out.v[static_cast<std::size_t>(out.n++)] = da >= 0 ? a + (b - a) * (da / (da - db)) : b + (a - b) * (db / (db - da));
+  }
+}
+
 }  // namespace
 
 Hemicube::Hemicube(int resolution) : n_(resolution), m_((resolution + 1) / 2) {
@@ -65,27 +86,43 @@ Hemicube::Hemicube(int resolution) : n_(resolution), m_((resolution + 1) / 2) {
 void Hemicube::draw(Face& face, bool top, std::span<const Vec3> poly, std::int32_t id) {
   // Clip to the face's frustum with a guard band of 2 (|sx|, |sy| ≤ 2f, so the raster coordinates
   // stay small; the viewport scissors the rest) and to a near plane just in front of the eye.
+  // Planes as (normal, offset): n·p ≥ offset inside.
   double extent = 0;
   for (const Vec3& p : poly) extent = std::max({extent, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
-  clipped_.assign(poly.begin(), poly.end());
-  clipped_ = clip_to_half_space(clipped_, {0, 0, 1e-9 * extent}, {0, 0, 1});
-  static constexpr Vec3 kSides[4] = {{-1, 0, 2}, {1, 0, 2}, {0, -1, 2}, {0, 1, 2}};
-  for (const Vec3& s : kSides) {
-    if (clipped_.size() < 3) return;
-    clipped_ = clip_to_half_space(clipped_, {0, 0, 0}, s);
+  const std::array<std::pair<Vec3, double>, 5> planes{{{{0, 0, 1}, 1e-9 * extent},
+                                                      {{1, 0, 2}, 0},
+                                                      {{-1, 0, 2}, 0},
+                                                      {{0, 1, 2}, 0},
+                                                      {{0, -1, 2}, 0}}};
+  // Trivial reject (all corners outside one plane) and trivial accept, as Cohen–Sutherland's outcodes.
+  unsigned all_out = 0x1f, any_out = 0;
+  for (const Vec3& p : poly) {
+    unsigned code = 0;
+    for (std::size_t k = 0; k < planes.size(); ++k)
+      if (dot(planes[k].first, p) < planes[k].second) code |= 1u << k;
+    all_out &= code;
+    any_out |= code;
   }
-  if (clipped_.size() < 3) return;
+  if (all_out) return;
+  SmallPolygon a, scratch;
+  a.n = 0;
+  for (const Vec3& p : poly) a.v[static_cast<std::size_t>(a.n++)] = p;
+  for (std::size_t k = 0; k < planes.size(); ++k) {
+    if (!(any_out & (1u << k))) continue;
+    clip_polygon(a, planes[k].first, planes[k].second, scratch);
+    std::swap(a, scratch);
+    if (a.n < 3) return;
+  }
+  const SmallPolygon& clipped = a;
 
   // Face coordinates → cell coordinates (continuous; cell (i, j) has its centre at (i + ½, j + ½)).
   const float half_n = 0.5f * static_cast<float>(n_);
   const float rows = static_cast<float>(m_);
-  // (A quad clipped by six planes has at most ten corners.)
-  constexpr std::size_t kMaxVertices = 16;
-  std::array<Vec2f, kMaxVertices> screen;
-  std::array<float, kMaxVertices> key;
-  const std::size_t count = std::min<std::size_t>(clipped_.size(), kMaxVertices);
+  std::array<Vec2f, SmallPolygon::kCapacity> screen;
+  std::array<float, SmallPolygon::kCapacity> key;
+  const auto count = static_cast<std::size_t>(clipped.n);
   for (std::size_t k = 0; k < count; ++k) {
-    const Vec3 p = clipped_[k];
+    const Vec3 p = clipped.v[k];
     const double inv = 1.0 / p.z;
     screen[k] = {static_cast<float>(p.x * inv + 1) * half_n,
                  top ? static_cast<float>(p.y * inv + 1) * half_n : static_cast<float>(p.y * inv) * rows};
@@ -133,21 +170,30 @@ void Hemicube::gather(Vec3 x, Vec3 n, Vec3 tangent, std::span<const PatchPolygon
     if (poly.size() < 3) continue;
     // Back faces see nothing of x; so do polygons wholly behind x's tangent plane.
     if (!(dot(x - poly[0], polygon_normal(poly)) > 0)) continue;
-    scratch_.clear();
-    bool any_above = false;
+    // The polygon in the hemicube's frame (a, b, c) = (tangent, bitangent, normal), clipped to the
+    // hemisphere c ≥ 0.
+    SmallPolygon local, above;
+    local.n = 0;
+    bool any_above = false, any_below = false;
     for (const Vec3& p : poly) {
       const Vec3 d = p - x;
-      const Vec3 local{dot(d, tangent), dot(d, bitangent), dot(d, n)};
-      any_above |= local.z > 0;
-      scratch_.push_back(local);
+      const Vec3 l{dot(d, tangent), dot(d, bitangent), dot(d, n)};
+      any_above |= l.z > 0;
+      any_below |= l.z < 0;
+      local.v[static_cast<std::size_t>(local.n++)] = l;
     }
     if (!any_above) continue;
-    std::vector<Vec3> above = clip_to_half_space(scratch_, {0, 0, 0}, {0, 0, 1});
-    if (above.size() < 3) continue;
-    std::vector<Vec3> on_face(above.size());
+    if (any_below) {
+      clip_polygon(local, {0, 0, 1}, 0, above);
+      if (above.n < 3) continue;
+    } else {
+      above = local;
+    }
+    std::array<Vec3, SmallPolygon::kCapacity> on_face;
+    const auto m = static_cast<std::size_t>(above.n);
     for (int f = 0; f < 5; ++f) {
-      for (std::size_t i = 0; i < above.size(); ++i) on_face[i] = to_face(f, above[i]);
-      draw(faces_[static_cast<std::size_t>(f)], f == 0, on_face, static_cast<std::int32_t>(k));
+      for (std::size_t i = 0; i < m; ++i) on_face[i] = to_face(f, above.v[i]);
+      draw(faces_[static_cast<std::size_t>(f)], f == 0, {on_face.data(), m}, static_cast<std::int32_t>(k));
     }
   }
   // Sum the delta form factors of the cells each polygon won, and clear what was written.

@@ -58,7 +58,6 @@ class Hemicube {
   int n_ = 0, m_ = 0;
   std::vector<double> top_delta_, side_delta_;
   std::array<Face, 5> faces_;
-  std::vector<Vec3> scratch_, clipped_;
 };
 
 // F from quad `from` to quad `to` by hemicubes of resolution N at samples × samples points spread
