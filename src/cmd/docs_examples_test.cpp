@@ -1,4 +1,4 @@
-// The console examples of docs/curves.md and docs/projections.md, run in-process: the
+// The console examples of docs/curves.md, docs/projections.md and docs/radiosity.md, run in-process: the
 // documentation shows exactly what the commands print.
 #include <filesystem>
 #include <fstream>
@@ -93,6 +93,7 @@ void run_examples(const std::string& doc) {
 
 TEST(DocsExamples, Curves) { run_examples("curves.md"); }
 TEST(DocsExamples, Projections) { run_examples("projections.md"); }
+TEST(DocsExamples, Radiosity) { run_examples("radiosity.md"); }
 
 }  // namespace
 }  // namespace softgfx::cli

@@ -57,7 +57,8 @@ void check_quad(const Quad& q, std::string_view what) {
     }
   const Vec3 n = polygon_normal(q);
   const double area = polygon_area(q);
-  if (!(area > 1e-12 * size * size) || length(n) == 0) fail(w + ": the quad has no area (its points are collinear)");
+  if (!(area > 1e-12 * size * size) || length(n) == 0)
+    fail(w + ": the quad has no area (its points are collinear, or listed in a crossing order)");
   // Planarity: the distance of each vertex from the plane through the centroid with Newell's normal.
   const Vec3 c = polygon_centroid(q);
   for (std::size_t k = 0; k < 4; ++k) {
