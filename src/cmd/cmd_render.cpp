@@ -370,24 +370,19 @@ Rendered render_radiosity_method(const Scene& scene, const RenderSettings& s, Pr
   opt.hemicube_resolution = s.hemicube_resolution;
   opt.ambient = s.ambient;
   opt.threads = s.threads;
-  Rendered out;
   const Clock::time_point t0 = Clock::now();
   const radiosity::RadiosityResult result = radiosity::solve_radiosity(scene, opt);
   const double exposure = s.exposure > 0 ? s.exposure : radiosity::automatic_exposure(result, scene.objects.size());
   const Scene display = radiosity::display_scene(scene, result, exposure);
-  RasterOptions ro;
-  ro.shading = ShadingMode::Gouraud;
-  ro.shadows = false;
-  ro.threads = s.threads;
-  RasterRenderer renderer(display, ro);
-  out.build_ms = ms_since(t0);
-  out.triangles = renderer.triangle_count();
-  RasterFrame frame;
-  out.render_ms = timed_repeats(s.repeat, [&] {
-    renderer.render(frame);
-    progress.add();
-  });
-  out.color = std::move(frame.color);
+  const double solve_ms = ms_since(t0);
+  // The display is the raster method's z-buffer with Gouraud shading of the baked vertex radiance.
+  RenderSettings raster = s;
+  raster.method = Method::Raster;
+  raster.visibility = "zbuffer";
+  raster.shading = ShadingMode::Gouraud;
+  raster.shadows = false;
+  Rendered out = render_raster_method(display, raster, RenderInputs{}, progress);
+  out.build_ms += solve_ms;
   out.extra["radiosity"] = {{"patches", result.patches.patches.size()},
                             {"patch_size", result.patches.patch_size},
                             {"solver", radiosity::to_string(result.solver)},

@@ -169,7 +169,8 @@ void Hemicube::gather(Vec3 x, Vec3 n, Vec3 tangent, std::span<const PatchPolygon
     const std::span<const Vec3> poly = polygons[k].vertices();
     if (poly.size() < 3) continue;
     // Back faces see nothing of x; so do polygons wholly behind x's tangent plane.
-    if (!(dot(x - poly[0], polygon_normal(poly)) > 0)) continue;
+    const Vec3 nk = length_squared(polygons[k].normal) > 0 ? polygons[k].normal : polygon_normal(poly);
+    if (!(dot(x - poly[0], nk) > 0)) continue;
     // The polygon in the hemicube's frame (a, b, c) = (tangent, bitangent, normal), clipped to the
     // hemisphere c ≥ 0.
     SmallPolygon local, above;

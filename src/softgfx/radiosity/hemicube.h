@@ -25,6 +25,7 @@ namespace softgfx::radiosity {
 struct PatchPolygon {
   std::array<Vec3, 4> v{};
   int count = 0;
+  Vec3 normal{};  // unit front normal; zero: computed from the vertices when needed
   std::span<const Vec3> vertices() const { return {v.data(), static_cast<std::size_t>(count)}; }
 };
 

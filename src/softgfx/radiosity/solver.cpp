@@ -29,7 +29,10 @@ const char* to_string(Solver s) { return s == Solver::Full ? "full" : "progressi
 std::vector<PatchPolygon> patch_polygons(const PatchSet& set) {
   std::vector<PatchPolygon> polys;
   polys.reserve(set.patches.size());
-  for (const Patch& p : set.patches) polys.push_back(p.polygon);
+  for (const Patch& p : set.patches) {
+    polys.push_back(p.polygon);
+    polys.back().normal = p.normal;
+  }
   return polys;
 }
 
