@@ -219,14 +219,12 @@ void warn_unused(Io& io, const RenderArgs& a, const RenderSettings& s) {
   }
   if (s.method == Method::Wireframe || s.method == Method::Radiosity) warn(a.o_shadows, "--shadows", "--method raster and raytrace");
   if (s.method != Method::Wireframe) warn(a.o_projection, "--projection", "--method wireframe");
-  if (s.method != Method::Radiosity) {
-    warn(a.o_patch_size, "--patch-size", "--method radiosity");
-    warn(a.o_solver, "--solver", "--method radiosity");
-    warn(a.o_iterations, "--iterations", "--method radiosity");
-    warn(a.o_hemicube_resolution, "--hemicube-resolution", "--method radiosity");
-    warn(a.o_exposure, "--exposure", "--method radiosity");
-    warn(a.o_ambient, "--ambient", "--method radiosity");
-  }
+  using Named = std::pair<const CLI::Option*, const char*>;
+  if (s.method != Method::Radiosity)
+    for (const Named& o : {Named{a.o_patch_size, "--patch-size"}, Named{a.o_solver, "--solver"},
+                           Named{a.o_iterations, "--iterations"}, Named{a.o_hemicube_resolution, "--hemicube-resolution"},
+                           Named{a.o_exposure, "--exposure"}, Named{a.o_ambient, "--ambient"}})
+      warn(o.first, o.second, "--method radiosity");
 }
 
 // SCENE (a file, or else a built-in name), --scene NAME, or the default built-in scene.
@@ -521,7 +519,8 @@ Action register_render(CLI::App& app) {
   a->o_hemicube_resolution = sub->add_option("--hemicube-resolution", a->hemicube_resolution,
                                              "radiosity: cells per side of the hemicube's top face [128]");
   a->o_exposure = sub->add_option("--exposure", a->exposure,
-                                  "radiosity: displayed colour = exposure x B [auto: the brightest lit surface at 1]");
+                                  "radiosity: displayed colour = exposure x B [auto: the 95th percentile of the lit "
+                                  "surfaces at 1]");
   a->o_ambient = sub->add_flag("--ambient", a->ambient, "radiosity, progressive: add the ambient term of the unshot light");
   sub->add_flag("--srgb", a->srgb, "Encode 8-bit outputs with the sRGB curve (default: linear, as OpenGL stores)");
   add_json_flag(*sub, a->json);
