@@ -1,3 +1,4 @@
+// Radiosity display through the raster pipeline (see display.h).
 #include <softgfx/radiosity/display.h>
 
 #include <algorithm>

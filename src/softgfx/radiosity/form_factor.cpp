@@ -1,3 +1,5 @@
+// Form factors between convex polygons (see form_factor.h): Lambert's contour formula after
+// clipping to the tangent half-space, tanh-sinh quadrature over the source for area to area.
 #include <softgfx/radiosity/form_factor.h>
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// The hemicube (see hemicube.h): exact delta form factors per cell, patches clipped to each face's
+// frustum and drawn into an item buffer by the raster service.
 #include <softgfx/radiosity/hemicube.h>
 
 #include <algorithm>

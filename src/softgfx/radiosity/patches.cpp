@@ -1,3 +1,5 @@
+// Scene → radiosity patches (see patches.h): grids on quads, subdivided triangles elsewhere,
+// area lights as emitting grids of the same power, corners welded per surface.
 #include <softgfx/radiosity/patches.h>
 
 #include <algorithm>

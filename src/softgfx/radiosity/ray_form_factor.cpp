@@ -1,3 +1,4 @@
+// Ray-cast form factors by Malley's method (see ray_form_factor.h).
 #include <softgfx/radiosity/ray_form_factor.h>
 
 #include <cmath>

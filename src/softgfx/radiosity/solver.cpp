@@ -1,3 +1,5 @@
+// The radiosity solutions (see solver.h): the hemicube matrix with Gauss–Seidel, and progressive
+// refinement by shooting.
 #include <softgfx/radiosity/solver.h>
 
 #include <algorithm>
