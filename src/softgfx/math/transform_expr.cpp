@@ -141,7 +141,11 @@ class Parser {
       fail_at(col(), std::string("expected a term name, found '") + t_[i_] + "'");
     if (std::isdigit(static_cast<unsigned char>(term.name[0])))
       fail_at(term.column, "expected a term name, found the number '" + term.name + "'");
+    // Blanks may stand between a name and its '(' ("rotate (30)"); when no '(' follows, they
+    // separate this argument-less term from the next one ("reflect_x rotate(30)").
+    const std::size_t name_end = i_;
     skip_spaces();
+    if (at_end() || t_[i_] != '(') i_ = name_end;
     if (!at_end() && t_[i_] == '(') {
       ++i_;
       skip_spaces();

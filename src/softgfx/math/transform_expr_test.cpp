@@ -120,6 +120,54 @@ TEST(TransformExpr, ErrorsNameTheColumnAndTheFault) {
   EXPECT_NE(error_of("look_at(0,0,0,0,5,0)").find("parallel to the up vector"), std::string::npos);
 }
 
+// Every term the table accepts without arguments, found by asking the parser (so a term added
+// later is covered too), in first, middle and last position, bare and with "()".
+TEST(TransformExpr, ArgumentlessTermsCombineInAnyPosition) {
+  std::vector<std::string> bare;
+  for (const std::string& name : transform_term_names())
+    if (error_of(name).empty()) bare.push_back(name);
+  EXPECT_EQ(bare, (std::vector<std::string>{"isometric", "orthographic_front", "orthographic_side",
+                                            "orthographic_top", "reflect_origin", "reflect_x", "reflect_xy",
+                                            "reflect_xz", "reflect_y", "reflect_yz", "rh_to_lh"}));
+  for (const std::string& name : bare) {
+    const TransformExpr alone = parse_transform(name);
+    // A neighbour of the same dimension that does not commute with the term.
+    const std::string other = alone.dim == 2 ? "rotate(30)" : "translate(1,2,3)";
+    const TransformExpr o = parse_transform(other);
+    for (const std::string& t : {name, name + "()", name + " ( )"}) {
+      const std::string first = t + " " + other, middle = other + " " + t + " " + other, last = other + " " + t;
+      const TransformExpr e1 = parse_transform(first), e2 = parse_transform(middle), e3 = parse_transform(last);
+      ASSERT_EQ(e1.terms.size(), 2u) << first;
+      ASSERT_EQ(e2.terms.size(), 3u) << middle;
+      ASSERT_EQ(e3.terms.size(), 2u) << last;
+      EXPECT_EQ(e1.terms[0].name, name);
+      EXPECT_EQ(e1.terms[1].column, static_cast<int>(t.size()) + 2) << first;
+      EXPECT_EQ(e2.terms[2].column, static_cast<int>(other.size() + t.size()) + 3) << middle;
+      if (alone.dim == 2) {
+        EXPECT_EQ(max_abs_diff(e1.m3, alone.m3 * o.m3), 0.0) << first;
+        EXPECT_EQ(max_abs_diff(e2.m3, o.m3 * alone.m3 * o.m3), 0.0) << middle;
+        EXPECT_EQ(max_abs_diff(e3.m3, o.m3 * alone.m3), 0.0) << last;
+      } else {
+        EXPECT_EQ(max_abs_diff(e1.m4, alone.m4 * o.m4), 0.0) << first;
+        EXPECT_EQ(max_abs_diff(e2.m4, o.m4 * alone.m4 * o.m4), 0.0) << middle;
+        EXPECT_EQ(max_abs_diff(e3.m4, o.m4 * alone.m4), 0.0) << last;
+      }
+    }
+    // Two argument-less terms in a row, and other separators.
+    EXPECT_EQ(parse_transform(name + " " + name).terms.size(), 2u) << name;
+    EXPECT_EQ(parse_transform(name + "\t*" + other).terms.size(), 2u) << name;
+    EXPECT_EQ(parse_transform(name + "*" + other).terms.size(), 2u) << name;
+  }
+  // The examples, with their matrices.
+  EXPECT_EQ(max_abs_diff(parse_transform("reflect_x rotate(30)").m3, reflect_x() * rotate2d(30)), 0.0);
+  EXPECT_EQ(max_abs_diff(parse_transform("isometric translate(1,2,3)").m4, isometric() * translate3d(1, 2, 3)), 0.0);
+  EXPECT_EQ(max_abs_diff(parse_transform("reflect_yz shear_xy(1,2)").m4, reflect_yz() * shear_xy(1, 2)), 0.0);
+  // Still an error: text glued to a bare name, and a bare name's column in messages.
+  EXPECT_EQ(error_of("reflect_x+rotate(30)"), "transform: column 10: unexpected '+' after reflect_x");
+  EXPECT_EQ(error_of("reflect_x rotate_x(30)"),
+            "transform: column 11: mixing 2D and 3D terms: rotate_x is 3D but the term at column 1 is 2D");
+}
+
 TEST(TransformExpr, Parse3dRequiresThreeDimensions) {
   EXPECT_EQ(parse_transform_3d(""), Mat4::identity());
   EXPECT_LT(max_abs_diff(parse_transform_3d("translate(1,2,3)"), translate3d(1, 2, 3)), 0.0 + 1e-300);
