@@ -1,6 +1,6 @@
 // Line-by-line scanning of text file formats (OBJ, MTL, ASCII PLY) without copying: a cursor
 // over the current line, strict number scanning with std::from_chars (no NaN/inf, no trailing
-// garbage), and errors that name "file:line".
+// garbage), and errors that name "file:line" (and the column) but never quote the text.
 // Invariant: begin_ ≤ p ≤ eol ≤ end_; `eol` excludes the line's '\n' and a '\r' before it.
 #pragma once
 
@@ -79,7 +79,7 @@ class LineScanner {
   bool next_line() {
     if (next_ >= end_) return false;
     ++line_;
-    p = next_;
+    p = line_start_ = next_;
     const void* nl = std::memchr(next_, '\n', static_cast<std::size_t>(end_ - next_));
     eol = nl ? static_cast<const char*>(nl) : end_;
     next_ = nl ? eol + 1 : end_;
@@ -133,15 +133,12 @@ class LineScanner {
   [[noreturn]] void error(const std::string& message) const {
     fail(name_ + ":" + std::to_string(line_) + ": " + message);
   }
-  // The message followed by the offending token, shown safely (printable ASCII, cut short).
+  // The message and where on the line the offending token starts.  The token itself is not
+  // shown: a path that names some other file must not have that file's text echoed.
   [[noreturn]] void error_at_token(const std::string& message) {
     skip_blanks();
-    const char* s = p;
-    const char* e = s;
-    while (e < eol && !is_blank(*e) && e - s < 40) ++e;
-    std::string shown;
-    for (const char* c = s; c < e; ++c) shown += (*c >= 32 && *c < 127) ? *c : '?';
-    error(message + (s == eol ? std::string(", found the end of the line") : ", found '" + shown + "'"));
+    error(message + (p == eol ? std::string(", found the end of the line")
+                              : " (column " + std::to_string(p - line_start_ + 1) + ")"));
   }
 
   long line() const { return line_; }
@@ -154,6 +151,7 @@ class LineScanner {
 
  private:
   std::string name_;
+  const char* line_start_ = nullptr;
   const char* next_;
   const char* end_;
   long line_ = 0;

@@ -9,6 +9,7 @@
 
 #include <softgfx/geometry/obj_io.h>
 #include <softgfx/util/error.h>
+#include <softgfx/util/input_file.h>
 
 namespace softgfx {
 
@@ -28,21 +29,8 @@ std::string lower_extension(const std::string& path) {
 
 }  // namespace
 
-std::string read_file_bytes(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) fail_io("cannot read " + path + ": it is a directory");
-  File f(std::fopen(path.c_str(), "rb"));
-  if (!f) fail_io("cannot read " + path + ": " + std::strerror(errno));
-  std::string data;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec) data.resize(static_cast<std::size_t>(size));
-  std::size_t got = data.empty() ? 0 : std::fread(data.data(), 1, data.size(), f.get());
-  data.resize(got);
-  // The file may be longer than reported (a pipe, a growing file): read on to the end.
-  char buf[1 << 16];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f.get())) > 0;) data.append(buf, n);
-  if (std::ferror(f.get())) fail_io("cannot read " + path + ": read error");
-  return data;
+std::string read_file_bytes(const std::string& path, std::uint64_t max_bytes, std::string_view what) {
+  return read_input_file(path, max_bytes, what);
 }
 
 void write_file_atomically(const std::string& path, std::string_view data) {

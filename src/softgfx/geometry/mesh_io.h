@@ -2,6 +2,7 @@
 // and the whole-file reads and atomic writes the format parsers share.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,8 +12,16 @@
 
 namespace softgfx {
 
-// The whole file as bytes.  A file that cannot be opened or read is fail_io (exit status 1).
-std::string read_file_bytes(const std::string& path);
+// Size caps of the files the mesh readers load whole (a larger file is exit status 2): a mesh
+// file 1 GiB (some 35 million OBJ vertices; the parsed mesh takes several times the text), an
+// MTL material library 64 MiB.
+inline constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t{1} << 30;
+inline constexpr std::uint64_t kMaxMaterialFileBytes = std::uint64_t{64} << 20;
+
+// The whole file as bytes (read_input_file: regular files only, at most `max_bytes`).  A file
+// that cannot be opened or read, or is no regular file, is fail_io (exit status 1).
+std::string read_file_bytes(const std::string& path, std::uint64_t max_bytes = kMaxMeshFileBytes,
+                            std::string_view what = "a mesh file");
 // Writes `data` to a temporary file beside `path` and renames it into place, so a failure never
 // leaves a partial file.  fail_io when the directory is not writable.
 void write_file_atomically(const std::string& path, std::string_view data);

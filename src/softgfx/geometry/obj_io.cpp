@@ -179,9 +179,8 @@ class ObjParser {
     } else if (skipped_statement(kw)) {
       s_.p = s_.eol;
     } else {
-      std::string shown;
-      for (char c : kw.substr(0, 40)) shown += (c >= 32 && c < 127) ? c : '?';
-      s_.error("unknown statement '" + shown + "'");
+      // Not quoted: a path that names some other file must not have its text echoed.
+      s_.error("unknown statement (not an OBJ keyword)");
     }
   }
 
@@ -223,11 +222,13 @@ class ObjParser {
       const std::string path = (fs::path(options_.base_dir) / n).string();
       std::string text;
       try {
-        text = read_file_bytes(path);
+        text = read_file_bytes(path, kMaxMaterialFileBytes, "a material library");
       } catch (const Error& e) {
+        // A missing (or unreadable, or non-regular) library leaves the faces their default
+        // material, as other OBJ readers do; a library over the size cap is an error.
         if (e.kind() != ErrorKind::Io) throw;
         if (warnings_)
-          warnings_->push_back(s_.name() + ":" + std::to_string(s_.line()) + ": cannot read material library " + path);
+          warnings_->push_back(s_.name() + ":" + std::to_string(s_.line()) + ": material library skipped: " + e.what());
         continue;
       }
       // map_Kd is relative to the library; keep it relative to the OBJ file instead.

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <random>
 
+#include <sys/stat.h>
+
 #include <softgfx/geometry/mesh_io.h>
 #include <softgfx/geometry/mesh_primitives.h>
 #include <softgfx/geometry/mtl_io.h>
@@ -222,6 +224,47 @@ TEST(Obj, MalformedLinesNameFileAndLine) {
     ASSERT_FALSE(err.empty()) << "accepted: " << c.text;
     EXPECT_EQ(err.rfind("t.obj:" + std::to_string(c.line) + ": ", 0), 0u) << c.text << " -> " << err;
     EXPECT_EQ(err.find('\n'), std::string::npos) << err;
+  }
+}
+
+// Messages say where, never what: a mesh path naming some other file (here a password file's
+// first line) must not have that file's text echoed.
+TEST(Obj, ErrorsDoNotQuoteTheFile) {
+  EXPECT_EQ(obj_error("root:x:0:0:root:/root:/bin/bash\n"), "t.obj:1: unknown statement (not an OBJ keyword)");
+  EXPECT_EQ(obj_error("v 1 2 secret\n"), "t.obj:1: expected a finite number for z (column 7)");
+  EXPECT_EQ(obj_error("v 0 0 0\nf 1 secret\n"), "t.obj:2: expected a vertex index (column 5)");
+  EXPECT_EQ(obj_error("vn 1 2 3 secret\n"), "t.obj:1: unexpected text after vn x y z (column 10)");
+  EXPECT_EQ(obj_error("v 1 2\n"), "t.obj:1: expected a finite number for z, found the end of the line");
+}
+
+// An mtllib naming a device, a FIFO or a directory is skipped with a warning saying why, like a
+// missing one: never read without end (/dev/zero) or waited on (a FIFO without a writer).
+TEST(Obj, MaterialLibraryThatIsNoRegularFileIsSkipped) {
+  TempDir dir("mtlspecial");
+  ASSERT_EQ(::mkfifo(dir.file("fifo.mtl").c_str(), 0600), 0);
+  fs::create_symlink("/dev/zero", dir.file("zero.mtl"));
+  fs::create_directory(dir.file("dir.mtl"));
+  for (const char* lib : {"fifo.mtl", "zero.mtl", "dir.mtl"}) {
+    write_file_atomically(dir.file("a.obj"), "mtllib " + std::string(lib) + "\n" + kQuadSquare + "usemtl m\nf 1 2 3\n");
+    std::vector<std::string> warnings;
+    const Mesh m = load_mesh(dir.file("a.obj"), &warnings);
+    EXPECT_EQ(m.face_count(), 1u);
+    ASSERT_EQ(warnings.size(), 2u) << lib;  // the library, then the undefined material
+    EXPECT_EQ(warnings[0].rfind(dir.file("a.obj") + ":1: material library skipped: cannot read '" + dir.file(lib) + "': ", 0), 0u)
+        << warnings[0];
+  }
+  // A library over the size cap is an error (the size is known before a byte is read: sparse).
+  write_file_atomically(dir.file("big.mtl"), "");
+  fs::resize_file(dir.file("big.mtl"), kMaxMaterialFileBytes + 1);
+  write_file_atomically(dir.file("a.obj"), std::string("mtllib big.mtl\n") + kQuadSquare + "f 1 2 3\n");
+  try {
+    load_mesh(dir.file("a.obj"));
+    FAIL() << "accepted a material library over the cap";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exit_status(), 2);
+    EXPECT_EQ(std::string(e.what()), dir.file("big.mtl") + ": the file has " + std::to_string(kMaxMaterialFileBytes + 1) +
+                                         " bytes, more than the " + std::to_string(kMaxMaterialFileBytes) +
+                                         " allowed for a material library");
   }
 }
 

@@ -5,29 +5,13 @@
 #include <cstring>
 #include <utility>
 
-#include <sys/stat.h>
-
 #include <softgfx/util/error.h>
 
 namespace softgfx::detail {
 
-FileReader::FileReader(std::string path) : path_(std::move(path)) {
-  file_ = std::fopen(path_.c_str(), "rb");
-  if (!file_) fail_io("cannot open '" + path_ + "': " + std::strerror(errno));
-  struct stat st {};
-  if (::fstat(::fileno(file_), &st) == 0) {
-    if (S_ISDIR(st.st_mode)) {
-      std::fclose(file_);
-      file_ = nullptr;
-      fail_io("cannot read '" + path_ + "': it is a directory");
-    }
-    if (S_ISREG(st.st_mode)) size_ = static_cast<long long>(st.st_size);
-  }
-}
-
-FileReader::~FileReader() {
-  if (file_) std::fclose(file_);
-}
+// InputFile refuses directories, FIFOs and devices (an Io Error naming the path) before reading.
+FileReader::FileReader(std::string path)
+    : path_(std::move(path)), in_(path_), file_(in_.file()), size_(static_cast<long long>(in_.size())) {}
 
 bool FileReader::fill() {
   if (buf_.empty()) buf_.resize(1 << 16);

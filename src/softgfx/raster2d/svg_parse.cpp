@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -16,6 +15,7 @@
 #include <softgfx/math/transform2d.h>
 #include <softgfx/raster2d/svg_color.h>
 #include <softgfx/util/error.h>
+#include <softgfx/util/input_file.h>
 
 namespace softgfx {
 namespace {
@@ -741,16 +741,8 @@ SvgDocument parse_svg(std::string_view text, const std::string& name, const SvgL
 }
 
 SvgDocument load_svg(const std::string& path, const SvgLimits& limits) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail_io(path + ": cannot open the file");
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) fail_io(path + ": cannot read the file");
-  if (static_cast<std::size_t>(size) > limits.max_bytes)
-    fail(path + ": the file has " + std::to_string(size) + " bytes (at most " + std::to_string(limits.max_bytes) + ")");
-  in.seekg(0);
-  std::string text(static_cast<std::size_t>(size), '\0');
-  if (!in.read(text.data(), size)) fail_io(path + ": cannot read the file");
+  // Regular files only (a directory, FIFO or device is an Io Error naming the path and why).
+  const std::string text = read_input_file(path, limits.max_bytes, "an SVG file");
   return parse_svg(text, path, limits);
 }
 

@@ -6,10 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +17,7 @@
 #include <softgfx/math/transform_expr.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
+#include <softgfx/util/input_file.h>
 
 namespace softgfx {
 namespace {
@@ -396,10 +395,6 @@ class MeshCache {
   std::shared_ptr<const Mesh> load(Reader& r, const std::string& file, const std::string& path) {
     const std::string resolved = r.resolve(file);
     if (auto it = meshes_.find(resolved); it != meshes_.end()) return it->second;
-    {
-      std::ifstream probe(resolved, std::ios::binary);
-      if (!probe) r.error_io(path, "cannot read mesh file '" + resolved + "'");
-    }
     std::vector<std::string> notes;
     std::shared_ptr<const Mesh> mesh;
     try {
@@ -570,11 +565,17 @@ std::string line_column(std::string_view text, std::size_t byte) {
   return std::to_string(line) + ":" + std::to_string(col);
 }
 
-// nlohmann's message without its "[json.exception...] parse error at line L, column C: " prefix.
+// nlohmann's message without its "[json.exception...] parse error at line L, column C: " prefix,
+// and without the "; last read: '...'" that quotes the text: a scene path naming some other file
+// must not have that file's text echoed (the line and column say where).
 std::string json_message(const std::string& what) {
   std::string s = what;
   if (auto p = s.find("] "); p != std::string::npos && s.rfind("[json.exception", 0) == 0) s = s.substr(p + 2);
   if (auto p = s.find(": "); p != std::string::npos && s.rfind("parse error", 0) == 0) s = s.substr(p + 2);
+  if (auto p = s.find("; last read: '"); p != std::string::npos) {
+    const auto expected = s.find("'; expected ", p);
+    s.erase(p, expected == std::string::npos ? std::string::npos : expected + 1 - p);
+  }
   return s;
 }
 
@@ -612,13 +613,11 @@ SceneLoad parse_scene(std::string_view text, const std::string& name, const std:
 }
 
 SceneLoad load_scene(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail_io("cannot read scene file '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) fail_io("cannot read scene file '" + path + "'");
+  // Regular files only (a directory, FIFO or device is an Io Error naming the path), at most
+  // kMaxSceneFileBytes.
+  const std::string text = read_input_file(path, kMaxSceneFileBytes, "a scene file");
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scene(text.str(), path, dir);
+  return parse_scene(text, path, dir);
 }
 
 }  // namespace softgfx

@@ -6,6 +6,7 @@
 // pass silently, but an extended file still renders).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,8 +20,14 @@ struct SceneLoad {
   std::vector<std::string> warnings;  // one line each, "scene.json: objects[0].colour: unknown key ..."
 };
 
+// A scene file is read whole: at most 64 MiB (exit status 2 beyond; the parsed JSON takes about
+// ten times the text).
+inline constexpr std::uint64_t kMaxSceneFileBytes = std::uint64_t{64} << 20;
+
 // Reads `path` and everything it references; relative paths inside are relative to the scene
-// file's directory.  Messages name the file as `path` is written.
+// file's directory.  Messages name the file as `path` is written.  Only regular files are read
+// (util/input_file.h): a directory, FIFO or device as the scene, a mesh, an MTL library or a
+// texture is an Io Error (exit 1) naming the path and why.
 SceneLoad load_scene(const std::string& path);
 
 // Parses scene text.  `name` is used in messages; relative file references resolve against
