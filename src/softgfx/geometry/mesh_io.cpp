@@ -58,7 +58,7 @@ std::string parent_directory(const std::string& path) { return std::filesystem::
 Mesh load_mesh(const std::string& path, std::vector<std::string>* warnings) {
   const std::string ext = lower_extension(path);
   if (ext == ".obj") return read_obj(path, warnings);
-  if (ext == ".ply") return read_ply(path);
+  if (ext == ".ply") return read_ply(path, warnings);
   fail(path + ": unknown mesh format '" + ext + "' (expected .obj or .ply)");
 }
 

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <type_traits>
 
 #include <softgfx/geometry/line_scanner.h>
@@ -51,6 +52,7 @@ enum class Target : std::uint8_t { None, X, Y, Z, NX, NY, NZ, U, V, R, G, B, Ver
 
 struct Property {
   std::string name;
+  long line = 0;  // of its header line
   bool list = false;
   PlyType type = PlyType::Float32;        // scalar type, or list item type
   PlyType count_type = PlyType::UInt8;    // list count type
@@ -61,6 +63,7 @@ struct Element {
   std::string name;
   std::uint64_t count = 0;
   std::vector<Property> props;
+  long line = 0;  // of its header line
 };
 
 Target vertex_target(std::string_view n) {
@@ -213,10 +216,12 @@ struct Header {
   PlyFormat format = PlyFormat::Ascii;
   std::vector<Element> elements;
   std::size_t body_offset = 0;
+  std::optional<std::uint64_t> vertex_count;  // of the one element 'vertex', if any
 };
 
-Header parse_header(std::string_view bytes, const std::string& name, LineScanner& s) {
+Header parse_header(std::string_view bytes, const std::string& name, LineScanner& s, std::vector<std::string>* warnings) {
   Header h;
+  long unknown_lines = 0, first_unknown = 0;
   if (!s.next_line() || s.rest() != "ply") fail(name + ": not a PLY file (the first line must be 'ply')");
   bool have_format = false;
   for (;;) {
@@ -227,7 +232,7 @@ Header parse_header(std::string_view bytes, const std::string& name, LineScanner
       if (f == "ascii") h.format = PlyFormat::Ascii;
       else if (f == "binary_little_endian") h.format = PlyFormat::BinaryLittleEndian;
       else if (f == "binary_big_endian") h.format = PlyFormat::BinaryBigEndian;
-      else s.error("unknown PLY format '" + std::string(f.substr(0, 40)) + "'");
+      else s.error("unknown PLY format (expected ascii, binary_little_endian or binary_big_endian)");
       if (s.token() != "1.0") s.error("unsupported PLY version (expected 1.0)");
       s.expect_eol("format");
       have_format = true;
@@ -236,7 +241,13 @@ Header parse_header(std::string_view bytes, const std::string& name, LineScanner
     } else if (kw == "element") {
       Element e;
       e.name = std::string(s.token());
+      e.line = s.line();
       if (e.name.empty()) s.error("element needs a name");
+      // A second element of a name would make its entries ambiguous (which 'vertex' do the
+      // faces index?): refused, whatever the name.
+      for (const Element& other : h.elements)
+        if (other.name == e.name)
+          s.error("the element of this name is declared a second time (first at line " + std::to_string(other.line) + ")");
       s.skip_blanks();
       long long count;
       if (!scan_integer(s.p, s.eol, count) || count < 0) s.error_at_token("expected a non-negative element count");
@@ -253,9 +264,15 @@ Header parse_header(std::string_view bytes, const std::string& name, LineScanner
         if (!parse_type(s.token(), p.count_type) || !is_integer(p.count_type)) s.error("list count type must be an integer type");
         t = s.token();
       }
-      if (!parse_type(t, p.type)) s.error("unknown property type '" + std::string(t.substr(0, 40)) + "'");
+      if (!parse_type(t, p.type))
+        s.error("unknown property type (expected char, uchar, short, ushort, int, uint, float, double or int8 ... float64)");
       p.name = std::string(s.token());
+      p.line = s.line();
       if (p.name.empty()) s.error("property needs a name");
+      for (const Property& other : e.props)
+        if (other.name == p.name)
+          s.error("the property of this name is declared a second time in its element (first at line " +
+                  std::to_string(other.line) + ")");
       s.expect_eol("property");
       if (e.name == "vertex" && !p.list) p.target = vertex_target(p.name);
       if (e.name == "face" && p.list && (p.name == "vertex_indices" || p.name == "vertex_index")) {
@@ -268,10 +285,20 @@ Header parse_header(std::string_view bytes, const std::string& name, LineScanner
       s.expect_eol("end_header");
       break;
     } else {
-      s.error("unknown header line '" + std::string(kw.substr(0, 40)) + "'");
+      // Lines other writers add (Blender 2.4x: "Created by Blender3D 247 - www.blender.org, ...")
+      // carry nothing a reader needs; skipped, with one warning for them all.
+      if (unknown_lines++ == 0) first_unknown = s.line();
+      s.p = s.eol;
     }
   }
   if (!have_format) fail(name + ": the PLY header has no format line");
+  if (unknown_lines > 0 && warnings)
+    warnings->push_back(name + ":" + std::to_string(first_unknown) + ": skipped " +
+                        (unknown_lines == 1 ? std::string("an unknown PLY header line")
+                                            : std::to_string(unknown_lines) + " unknown PLY header lines, the first") +
+                        " (not comment, obj_info, element, property or end_header)");
+  for (const Element& e : h.elements)
+    if (e.name == "vertex") h.vertex_count = e.count;
   h.body_offset = static_cast<std::size_t>(s.next_line_start() - bytes.data());
 
   // Bound every count by the bytes that follow, before anything is allocated: a binary
@@ -295,9 +322,10 @@ Header parse_header(std::string_view bytes, const std::string& name, LineScanner
 
 template <typename Reader>
 void read_body(Reader& r, const Header& h, Mesh& m, const std::string& name) {
-  bool have_vertices = false, have_normals = false, have_uv = false, have_colors = false, face_uv = false;
-  std::size_t vertex_count = 0;
-  bool deferred_check = false;  // faces read before the vertex element: check indices at the end
+  bool have_normals = false, have_uv = false, have_colors = false, face_uv = false;
+  // Face indices name entries of the one 'vertex' element, whose count the header gives even when
+  // the faces come first: every index is checked where it is read.
+  const std::uint64_t vertex_count = h.vertex_count.value_or(0);
   std::vector<double> uv;
   for (const Element& e : h.elements) {
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
@@ -312,8 +340,6 @@ void read_body(Reader& r, const Header& h, Mesh& m, const std::string& name) {
         have_colors |= p.target == Target::R || p.target == Target::G || p.target == Target::B;
       }
       if (!(hx && hy && hz)) fail(name + ": element 'vertex' needs properties x, y and z");
-      have_vertices = true;
-      vertex_count = e.count;
       m.positions.resize(e.count);
       if (have_normals) m.normals.resize(e.count);
       if (have_uv) m.texcoords.resize(e.count);
@@ -340,13 +366,13 @@ void read_body(Reader& r, const Header& h, Mesh& m, const std::string& name) {
           if (p.target == Target::VertexIndices) {
             for (std::uint64_t k = 0; k < n; ++k) {
               const double v = r.value(p.type);
-              if (v < 0 || v >= static_cast<double>(kNoIndex) || (have_vertices && v >= static_cast<double>(vertex_count)))
+              if (v < 0 || v >= static_cast<double>(vertex_count) || v >= static_cast<double>(kNoIndex))
                 r.error("vertex index " + std::to_string(static_cast<long long>(v)) + " out of range (" +
-                        std::to_string(vertex_count) + " vertices)");
+                        (h.vertex_count ? std::to_string(vertex_count) + " vertices" : std::string("the file has no element 'vertex'")) +
+                        ")");
               m.position_indices.push_back(static_cast<std::uint32_t>(v));
             }
             corners += n;
-            deferred_check |= !have_vertices;
           } else if (p.target == Target::Texcoords) {
             for (std::uint64_t k = 0; k < n; ++k) uv.push_back(r.finite_value(p.type));
             uv_values += n;
@@ -380,11 +406,6 @@ void read_body(Reader& r, const Header& h, Mesh& m, const std::string& name) {
       r.end_element();
     }
   }
-  if (deferred_check)
-    for (std::size_t c = 0; c < m.position_indices.size(); ++c)
-      if (m.position_indices[c] >= m.positions.size())
-        fail(name + ": face vertex index " + std::to_string(m.position_indices[c]) + " out of range (" +
-             std::to_string(m.positions.size()) + " vertices)");
   // PLY attributes are per vertex: every corner uses its vertex's.  A per-corner texcoord list
   // takes precedence over per-vertex u, v.
   if (have_normals) m.normal_indices = m.position_indices;
@@ -455,9 +476,9 @@ class Writer {
 
 }  // namespace
 
-Mesh parse_ply(std::string_view bytes, const std::string& name) {
+Mesh parse_ply(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings) {
   LineScanner s(bytes, name);
-  const Header h = parse_header(bytes, name, s);
+  const Header h = parse_header(bytes, name, s, warnings);
   Mesh m;
   if (h.format == PlyFormat::Ascii) {
     AsciiReader r(s);
@@ -466,10 +487,19 @@ Mesh parse_ply(std::string_view bytes, const std::string& name) {
     BinaryReader r(bytes, h.body_offset, h.format == PlyFormat::BinaryBigEndian, name);
     read_body(r, h, m, name);
   }
+  // The checks above are meant to leave nothing for this to find; it stays as the guarantee that
+  // no command ever gets a mesh with an index out of range.
+  try {
+    m.validate();
+  } catch (const Error& e) {
+    fail(name + ": " + e.what());
+  }
   return m;
 }
 
-Mesh read_ply(const std::string& path) { return parse_ply(read_file_bytes(path), path); }
+Mesh read_ply(const std::string& path, std::vector<std::string>* warnings) {
+  return parse_ply(read_file_bytes(path), path, warnings);
+}
 
 std::string format_ply(const Mesh& mesh, PlyFormat format) {
   mesh.validate();

@@ -9,6 +9,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <softgfx/geometry/mesh.h>
 
@@ -16,8 +17,11 @@ namespace softgfx {
 
 enum class PlyFormat { Ascii, BinaryLittleEndian, BinaryBigEndian };
 
-Mesh parse_ply(std::string_view bytes, const std::string& name);
-Mesh read_ply(const std::string& path);
+// Header lines of no PLY keyword (Blender 2.4x writes "Created by Blender3D ...") are skipped
+// with one warning appended to `warnings`; malformed known lines, an element or a property
+// declared twice, and face indices outside the 'vertex' element are errors naming file:line.
+Mesh parse_ply(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings = nullptr);
+Mesh read_ply(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 // PLY bytes for a mesh: vertex x y z as double, and nx ny nz / u v / red green blue (uchar)
 // when the mesh has one normal / texture coordinate per vertex (PLY has no per-corner indices;

@@ -166,7 +166,6 @@ TEST(Ply, MalformedHeadersAndBodies) {
       {"ply\nformat ascii 1.0\nproperty float x\nend_header\n", "t.ply:3: "},
       {"ply\nformat ascii 1.0\nelement vertex 1\nproperty list float int v\nend_header\n", "t.ply:4: "},
       {"ply\nformat ascii 1.0\nelement face 1\nproperty list uchar float vertex_indices\nend_header\n", "t.ply:4: "},
-      {"ply\nformat ascii 1.0\nbogus\nend_header\n", "t.ply:3: "},
       {"ply\nelement vertex 0\nend_header\n", "t.ply: the PLY header has no format"},
       {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n", "t.ply: element 'vertex' needs"},
       {"ply\nformat ascii 1.0\nelement face 1\nproperty int n\nend_header\n1\n", "t.ply: element 'face' has no vertex_indices"},
@@ -194,6 +193,98 @@ TEST(Ply, MalformedHeadersAndBodies) {
     EXPECT_EQ(err.rfind(c.starts, 0), 0u) << err << "\nfor: " << c.bytes;
     EXPECT_EQ(err.find('\n'), std::string::npos) << err;
   }
+}
+
+// The file: a second 'vertex' element after the faces.  The faces were checked against
+// the first (4 vertices) and the positions resized to the second (1), so a renderer indexed past
+// the positions; now any element or property declared twice is refused at its line.
+TEST(Ply, ElementOrPropertyDeclaredTwiceIsAnError) {
+  const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+  const std::string faces = "element face 2\nproperty list uchar int vertex_indices\n";
+  const std::string two_vertex = "ply\nformat ascii 1.0\nelement vertex 4\n" + xyz + faces + "element vertex 1\n" + xyz +
+                                 "end_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n5 5 5\n";
+  EXPECT_EQ(ply_error(two_vertex),
+            "t.ply:9: the element of this name is declared a second time (first at line 3)");
+  const std::string two_face = "ply\nformat ascii 1.0\nelement vertex 3\n" + xyz + faces + "element face 1\n"
+                               "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
+                               "3 0 1 2\n3 0 1 2\n3 0 1 2\n";
+  EXPECT_EQ(ply_error(two_face), "t.ply:9: the element of this name is declared a second time (first at line 7)");
+  // Any name, also one softgfx does not read.
+  const std::string two_other = "ply\nformat ascii 1.0\nelement edge 0\nproperty int a\nelement edge 0\n"
+                                "property int a\nend_header\n";
+  EXPECT_EQ(ply_error(two_other), "t.ply:5: the element of this name is declared a second time (first at line 3)");
+  const std::string two_x = "ply\nformat ascii 1.0\nelement vertex 1\n" + xyz + "property float x\nend_header\n0 0 0 0\n";
+  EXPECT_EQ(ply_error(two_x),
+            "t.ply:7: the property of this name is declared a second time in its element (first at line 4)");
+  // In a binary file the same.
+  std::string bin = two_vertex;
+  bin.replace(bin.find("ascii"), 5, "binary_little_endian");
+  EXPECT_EQ(ply_error(bin).rfind("t.ply:9: the element of this name", 0), 0u) << ply_error(bin);
+}
+
+// Face indices name entries of the one 'vertex' element, whose count the header gives, so they
+// are checked where they are read (file:line, or element and byte offset) even when the faces
+// come first, and a file without vertices has no valid index at all.
+TEST(Ply, FaceIndicesOutsideTheVertexElementNameTheirLine) {
+  const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+  const std::string face_first = "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                 "element vertex 3\n" + xyz + "end_header\n3 0 1 3\n0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_EQ(ply_error(face_first), "t.ply:10: vertex index 3 out of range (3 vertices)");
+  std::string ok = face_first;
+  ok.replace(ok.find("3 0 1 3"), 7, "3 0 1 2");
+  const Mesh m = parse_ply(ok, "t.ply");
+  EXPECT_EQ(m.positions.size(), 3u);
+  EXPECT_EQ(m.position_indices, (std::vector<std::uint32_t>{0, 1, 2}));
+  const std::string no_vertex = "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                "end_header\n3 0 1 2\n";
+  EXPECT_EQ(ply_error(no_vertex), "t.ply:6: vertex index 0 out of range (the file has no element 'vertex')");
+  // An empty face list is fine without vertices.
+  EXPECT_EQ(parse_ply("ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0\n",
+                      "t.ply").face_count(), 1u);
+}
+
+// Blender 2.4x writes "Created by Blender3D 247 - www.blender.org, source file: ..." after the
+// format line; other readers skip such lines, and so does softgfx, with one warning for all.
+TEST(Ply, UnknownHeaderLinesAreSkippedWithOneWarning) {
+  std::string blender = kAsciiCube;
+  blender.insert(blender.find("comment"), "Created by Blender3D 247 - www.blender.org, source file: 'cube.blend'\n");
+  std::vector<std::string> warnings;
+  const Mesh m = parse_ply(blender, "t.ply", &warnings);
+  EXPECT_EQ(m.positions.size(), 8u);
+  EXPECT_EQ(m.face_count(), 6u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], "t.ply:3: skipped an unknown PLY header line (not comment, obj_info, element, property or "
+                         "end_header)");
+  // Several: still one warning, counting them, naming the first.
+  std::string more = blender;
+  more.insert(more.find("end_header"), "bogus 1 2\nanother\n");
+  warnings.clear();
+  EXPECT_EQ(parse_ply(more, "t.ply", &warnings).face_count(), 6u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].rfind("t.ply:3: skipped 3 unknown PLY header lines, the first", 0), 0u) << warnings[0];
+  // Without a warnings list the file loads all the same.
+  EXPECT_EQ(parse_ply(blender, "t.ply").positions.size(), 8u);
+  // Malformed known lines are still refused.
+  std::string bad = blender;
+  bad.replace(bad.find("element face 6"), 14, "element face six");
+  EXPECT_EQ(ply_error(bad).rfind("t.ply:9: expected a non-negative element count", 0), 0u) << ply_error(bad);
+}
+
+// Messages say where, never what: a path naming some other file must not have its text echoed.
+TEST(Ply, ErrorsDoNotQuoteTheFile) {
+  for (const std::string& bytes :
+       {std::string("ply\nformat secret-format 1.0\nend_header\n"),
+        std::string("ply\nformat ascii 1.0\nelement vertex 1\nproperty secret-type x\nend_header\n"),
+        std::string("ply\nformat ascii 1.0\nelement vertex secret-count\nend_header\n"),
+        std::string("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                    "end_header\n0 secret-number 0\n")}) {
+    const std::string err = ply_error(bytes);
+    ASSERT_FALSE(err.empty()) << bytes;
+    EXPECT_EQ(err.find("secret"), std::string::npos) << err;
+  }
+  EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                      "end_header\n0 secret-number 0\n"),
+            "t.ply:8: expected a finite number for a property (column 3)");
 }
 
 TEST(Ply, TruncatedBinaryNamesElementAndOffset) {
