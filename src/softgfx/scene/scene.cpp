@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <unordered_map>
 
 #include <softgfx/geometry/teapot.h>
 #include <softgfx/image/image_io.h>
 #include <softgfx/math/angle.h>
 #include <softgfx/math/transform3d.h>
+#include <softgfx/scene/tessellate.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -72,10 +74,17 @@ std::vector<SceneObject> split_by_mesh_materials(Scene& scene, const SceneObject
   }
   if (std::find(used.begin(), used.end(), true) == used.end()) return {object};
 
+  // Prepared once for all parts (see MeshParts), and names looked up in hash maps: with one
+  // material per face, linear searches per part made the split quadratic.
+  const std::shared_ptr<const MeshParts> prepared = make_mesh_parts(shape->mesh, shape->crease_angle_deg);
+  std::unordered_map<std::string, std::uint32_t> material_of, texture_of;
+  for (std::uint32_t i = 0; i < scene.materials.size(); ++i) material_of.try_emplace(scene.materials[i].name, i);
+  for (std::uint32_t i = 0; i < scene.textures.size(); ++i) texture_of.try_emplace(scene.textures[i].path, i);
   std::vector<SceneObject> parts;
   auto part = [&](std::uint32_t face_material, std::uint32_t material, const std::string& label) {
     SceneObject p = object;
     std::get<MeshShape>(p.shape).face_material = face_material;
+    std::get<MeshShape>(p.shape).parts = prepared;
     p.material = material;
     p.name = object.name + " (" + label + ")";
     parts.push_back(std::move(p));
@@ -85,7 +94,8 @@ std::vector<SceneObject> split_by_mesh_materials(Scene& scene, const SceneObject
     if (!used[i]) continue;
     const MeshMaterial& mm = mesh.materials[i];
     const std::string name = shape->file + ":" + mm.name;
-    std::optional<std::uint32_t> index = scene.find_material(name);
+    std::optional<std::uint32_t> index;
+    if (auto it = material_of.find(name); it != material_of.end()) index = it->second;
     if (!index) {
       Material m;
       m.name = name;
@@ -98,15 +108,16 @@ std::vector<SceneObject> split_by_mesh_materials(Scene& scene, const SceneObject
                                                ? std::filesystem::path(mm.map_kd)
                                                : std::filesystem::path(texture_dir) / mm.map_kd;
         const std::string path = file.string();
-        auto known = std::find_if(scene.textures.begin(), scene.textures.end(),
-                                  [&](const Texture& t) { return t.path == path; });
-        if (known == scene.textures.end()) {
+        auto known = texture_of.find(path);
+        if (known == texture_of.end()) {
           scene.textures.push_back({path, read_image(path)});
-          known = scene.textures.end() - 1;
+          known = texture_of.emplace(path, static_cast<std::uint32_t>(scene.textures.size() - 1)).first;
         }
-        m.texture = static_cast<int>(known - scene.textures.begin());
+        m.texture = static_cast<int>(known->second);
       }
-      index = scene.add_material(std::move(m));
+      index = static_cast<std::uint32_t>(scene.materials.size());
+      material_of.emplace(name, *index);
+      scene.materials.push_back(std::move(m));  // a new name: what add_material does, without its search
     }
     part(i, *index, "usemtl " + mm.name);
   }
@@ -145,7 +156,17 @@ MeshBounds world_bounds(const SceneObject& object) {
 
 MeshBounds world_bounds(const Scene& scene) {
   MeshBounds b;
+  // The parts of a split mesh (one object per MTL material) have the same mesh and transform,
+  // hence the same bounds: each mesh counts once, not once per material (M times its positions).
+  const Mesh* last_mesh = nullptr;
+  const Mat4* last_transform = nullptr;
   for (const SceneObject& o : scene.objects) {
+    const auto* shape = std::get_if<MeshShape>(&o.shape);
+    if (shape && shape->mesh) {
+      if (shape->mesh.get() == last_mesh && o.transform == *last_transform) continue;
+      last_mesh = shape->mesh.get();
+      last_transform = &o.transform;
+    }
     const MeshBounds ob = world_bounds(o);
     if (!ob.empty()) {
       b.add(ob.lo);

@@ -122,6 +122,8 @@ struct Texture {
 // An indexed mesh: loaded from `file` (OBJ/PLY), or built in memory (`file` empty).  Where the
 // mesh has no normals of its own, vertex normals are the area-weighted mean of the faces around a
 // vertex that lie within `crease_angle_deg` of each other (180 = smooth everywhere).
+struct MeshParts;  // tessellate.h
+
 struct MeshShape {
   std::string file;
   std::shared_ptr<const Mesh> mesh;
@@ -130,6 +132,9 @@ struct MeshShape {
   // without one); nullopt: every face.  Vertex normals and closedness are still those of the whole
   // mesh, so the parts of a split mesh (split_by_mesh_materials) join without seams.
   std::optional<std::uint32_t> face_material = std::nullopt;
+  // Set by split_by_mesh_materials: the whole mesh prepared once for all of its parts (normals,
+  // triangles grouped by material, closedness), so that each part costs only its own faces.
+  std::shared_ptr<const MeshParts> parts = nullptr;
   // The mesh's vertex colours (Mesh::colors) are light already computed (a radiosity solution):
   // the rasterizer's Gouraud shading draws them as they are, interpolated, instead of shading.
   bool baked_radiance = false;

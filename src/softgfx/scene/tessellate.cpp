@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <unordered_map>
 
 #include <softgfx/geometry/bezier_surface.h>
@@ -115,21 +116,24 @@ struct FaceFilter {
   }
 };
 
-void tessellate_mesh(const Mesh& source, double crease_angle_deg, const FaceFilter& filter, bool baked, Builder& b,
-                     TriangleMesh& out) {
-  bool file_normals = source.has_normals();
-  if (file_normals)
-    for (std::uint32_t i : source.normal_indices) file_normals = file_normals && i != kNoIndex;
-  Mesh with_normals;
-  if (!file_normals) {
-    with_normals = source;
-    compute_vertex_normals(with_normals, {NormalWeighting::Area, crease_angle_deg});
-  }
-  const Mesh& m = file_normals ? source : with_normals;
-  bool uvs = m.has_texcoords();
-  if (uvs)
-    for (std::uint32_t i : m.texcoord_indices) uvs = uvs && i != kNoIndex;
+// Every corner has an index (and the array is not empty).
+bool every_corner(const std::vector<std::uint32_t>& idx) {
+  return !idx.empty() && std::find(idx.begin(), idx.end(), kNoIndex) == idx.end();
+}
 
+// The mesh with vertex normals at every corner: its own, or area-weighted ones within the crease
+// angle.  `storage` keeps a computed copy.
+const Mesh& with_normals(const Mesh& source, double crease_angle_deg, Mesh& storage) {
+  if (source.has_normals() && every_corner(source.normal_indices)) return source;
+  storage = source;
+  compute_vertex_normals(storage, {NormalWeighting::Area, crease_angle_deg});
+  return storage;
+}
+
+// Triangles [begin, end) of `tri` (a triangulation of m, which has a normal at every corner) that
+// the filter keeps.
+void emit_triangles(const Mesh& m, const Triangulation& tri, std::size_t begin, std::size_t end, bool uvs,
+                    const FaceFilter& filter, bool baked, Builder& b, TriangleMesh& out) {
   struct Key {
     std::uint32_t p, n, t;
     bool operator==(const Key&) const = default;
@@ -140,9 +144,9 @@ void tessellate_mesh(const Mesh& source, double crease_angle_deg, const FaceFilt
     }
   };
   std::unordered_map<Key, std::uint32_t, KeyHash> vertex_of;
-  vertex_of.reserve(m.positions.size() * 2);
-  const Triangulation tri = triangulate(m);
-  out.triangles.reserve(tri.corners.size());
+  // Sized by the triangles drawn, not the mesh: a part of a split mesh may be a single face.
+  vertex_of.reserve(std::min(m.positions.size() * 2, 3 * (end - begin)));
+  out.triangles.reserve(end - begin);
   auto corner_vertex = [&](std::uint32_t c) {
     const Key k{m.position_indices[c], m.normal_indices[c], uvs ? m.texcoord_indices[c] : kNoIndex};
     auto [it, inserted] = vertex_of.try_emplace(k, 0);
@@ -153,12 +157,29 @@ void tessellate_mesh(const Mesh& source, double crease_angle_deg, const FaceFilt
     }
     return it->second;
   };
-  for (std::size_t i = 0; i < tri.corners.size(); ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     if (!filter.keeps(m, tri.faces[i])) continue;
     const auto& t = tri.corners[i];
     const std::uint32_t a = corner_vertex(t[0]), bb = corner_vertex(t[1]), c = corner_vertex(t[2]);
     b.triangle(a, bb, c);
   }
+}
+
+void tessellate_mesh(const Mesh& source, double crease_angle_deg, const FaceFilter& filter, bool baked, Builder& b,
+                     TriangleMesh& out) {
+  Mesh storage;
+  const Mesh& m = with_normals(source, crease_angle_deg, storage);
+  const Triangulation tri = triangulate(m);
+  emit_triangles(m, tri, 0, tri.corners.size(), m.has_texcoords() && every_corner(m.texcoord_indices), filter, baked,
+                 b, out);
+}
+
+// The prepared parts of a split mesh, when `object` is one of them.
+const MeshParts* parts_of(const SceneObject& object, std::uint32_t& part) {
+  const auto* shape = std::get_if<MeshShape>(&object.shape);
+  if (!shape || !shape->parts || !shape->face_material) return nullptr;
+  part = shape->parts->part(*shape->face_material);
+  return shape->parts.get();
 }
 
 // The object's polygons in object space: the MeshShape's own mesh, or a generated one kept in
@@ -212,6 +233,46 @@ struct PositionHash {
 
 }  // namespace
 
+std::uint32_t MeshParts::part(std::uint32_t m) const {
+  const auto n = static_cast<std::uint32_t>(mesh->materials.size());
+  return m < n ? m : n;
+}
+
+std::shared_ptr<const MeshParts> make_mesh_parts(std::shared_ptr<const Mesh> mesh, double crease_angle_deg) {
+  auto p = std::make_shared<MeshParts>();
+  Mesh storage;
+  const Mesh& src = with_normals(*mesh, crease_angle_deg, storage);
+  p->mesh = &src == mesh.get() ? std::move(mesh) : std::make_shared<const Mesh>(std::move(storage));
+  const Mesh& m = *p->mesh;
+  p->uvs = m.has_texcoords() && every_corner(m.texcoord_indices);
+  p->closed = is_closed_surface(m);
+  const std::uint32_t parts = p->part(kNoIndex) + 1;
+  auto part_of_face = [&](std::uint32_t f) {
+    return p->part(f < m.face_materials.size() ? m.face_materials[f] : kNoIndex);
+  };
+  // Counting sorts by part (stable: each part keeps the order in which the faces come).
+  auto group = [&](std::size_t n, auto face_of, std::vector<std::uint32_t>& start, auto place) {
+    start.assign(parts + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) ++start[part_of_face(face_of(i)) + 1];
+    for (std::uint32_t k = 0; k < parts; ++k) start[k + 1] += start[k];
+    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) place(i, next[part_of_face(face_of(i))]++);
+  };
+  const auto nf = static_cast<std::uint32_t>(m.face_count());
+  p->faces.resize(nf);
+  group(nf, [](std::size_t f) { return static_cast<std::uint32_t>(f); }, p->face_start,
+        [&](std::size_t f, std::uint32_t at) { p->faces[at] = static_cast<std::uint32_t>(f); });
+  const Triangulation tri = triangulate(m);
+  p->triangles.corners.resize(tri.corners.size());
+  p->triangles.faces.resize(tri.faces.size());
+  group(tri.corners.size(), [&](std::size_t i) { return tri.faces[i]; }, p->triangle_start,
+        [&](std::size_t i, std::uint32_t at) {
+          p->triangles.corners[at] = tri.corners[i];
+          p->triangles.faces[at] = tri.faces[i];
+        });
+  return p;
+}
+
 bool is_closed_surface(const Mesh& mesh) {
   // Weld equal positions (files often split vertices along texture seams).
   std::unordered_map<Vec3, std::uint32_t, PositionHash> index_of;
@@ -261,6 +322,14 @@ TriangleMesh tessellate(const SceneObject& object, const TessellationLevels& lev
   Builder b(out, object.transform);
   const auto* shape = std::get_if<MeshShape>(&object.shape);
   const bool baked = shape && shape->baked_radiance && p.mesh->colors.size() == p.mesh->positions.size();
+  std::uint32_t k = 0;
+  if (const MeshParts* parts = parts_of(object, k)) {
+    // One part of a split mesh: only its own triangles, from the work done once for the mesh.
+    emit_triangles(*parts->mesh, parts->triangles, parts->triangle_start[k], parts->triangle_start[k + 1], parts->uvs,
+                   {}, baked, b, out);
+    out.closed = parts->closed;
+    return out;
+  }
   tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, baked, b, out);
   out.closed = p.closed == ObjectPolygons::Solid || (p.closed == ObjectPolygons::FromTopology && is_closed_surface(*p.mesh));
   return out;
@@ -270,6 +339,30 @@ Mesh object_mesh(const SceneObject& object, const TessellationLevels& levels) {
   Mesh storage;
   const ObjectPolygons p = object_polygons(object, levels, storage);
   if (!p.faces.material) return p.mesh == &storage ? std::move(storage) : *p.mesh;
+  std::uint32_t k = 0;
+  if (const MeshParts* parts = parts_of(object, k)) {
+    // One part of a split mesh: its faces over the positions they use (in their order in the
+    // file), so that the parts of a mesh with many materials do not each copy all positions.
+    const Mesh& m = *p.mesh;
+    const std::span<const std::uint32_t> faces(parts->faces.data() + parts->face_start[k],
+                                               parts->face_start[k + 1] - parts->face_start[k]);
+    std::vector<std::uint32_t> used;
+    for (std::uint32_t f : faces)
+      for (std::uint32_t v : m.face(f)) used.push_back(v);
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+    Mesh part;
+    part.positions.reserve(used.size());
+    for (std::uint32_t v : used) part.positions.push_back(m.positions[v]);
+    std::vector<std::uint32_t> face;
+    for (std::uint32_t f : faces) {
+      face.clear();
+      for (std::uint32_t v : m.face(f))
+        face.push_back(static_cast<std::uint32_t>(std::lower_bound(used.begin(), used.end(), v) - used.begin()));
+      part.add_face(face);
+    }
+    return part;
+  }
   // One material's faces: positions kept whole (indices stay valid), other attributes dropped.
   Mesh part;
   part.positions = p.mesh->positions;

@@ -52,4 +52,24 @@ Mesh world_mesh(const Scene& scene, const TessellationLevels& levels = {});
 // consistently oriented manifold, and enclosing a positive volume (fronts facing out).
 bool is_closed_surface(const Mesh& mesh);
 
+// A mesh whose faces are split by MTL material into one object each (split_by_mesh_materials),
+// prepared once for all of them.  Part k holds the faces of material k, and part
+// mesh.materials.size() the faces without one.  Every part of a mesh with M materials and F faces
+// would otherwise redo the whole mesh's normals, triangulation and closedness test: O(M·F) work,
+// hours for 100 000 usemtl materials.  Built in O(F log F); a part then costs O(its faces).
+struct MeshParts {
+  std::shared_ptr<const Mesh> mesh;    // the mesh, with vertex normals computed if it had none
+  Triangulation triangles;             // of `mesh`, grouped by part, each part's in face order
+  std::vector<std::uint32_t> triangle_start;  // part k: triangles [triangle_start[k], triangle_start[k+1])
+  std::vector<std::uint32_t> faces;           // face indices grouped by part, in order
+  std::vector<std::uint32_t> face_start;      // part k: faces [face_start[k], face_start[k+1])
+  bool uvs = false;     // every corner has a texture coordinate
+  bool closed = false;  // is_closed_surface of the whole mesh
+
+  // The part of MeshShape::face_material `m` (kNoIndex or out of range: the faces without one).
+  std::uint32_t part(std::uint32_t m) const;
+};
+// `crease_angle_deg` as MeshShape's, for the normals of a mesh that has none.
+std::shared_ptr<const MeshParts> make_mesh_parts(std::shared_ptr<const Mesh> mesh, double crease_angle_deg);
+
 }  // namespace softgfx

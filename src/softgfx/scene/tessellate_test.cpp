@@ -217,3 +217,68 @@ TEST(Tessellate, SceneTessellationKeepsObjectOrderAndMaterials) {
 
 }  // namespace
 }  // namespace softgfx
+
+namespace softgfx {
+namespace {
+
+// A mesh split by material (one part per usemtl) draws each part from MeshParts, prepared once
+// for the whole mesh: the triangles, normals, texture coordinates and closed flag must be exactly
+// those of filtering the whole mesh per part (the former way, kept for parts without it), and
+// the prepared data must be shared by every part and hold each face once.
+TEST(Tessellate, SplitMeshPartsMatchFilteringTheWholeMesh) {
+  // A closed cube of quads, no normals in the file (so they are computed), one material per face
+  // except face 4, which has none, and face 5 which shares material 0.
+  Mesh cube = make_box({0, 0, 0}, {1, 2, 3});
+  cube.normals.clear();
+  cube.normal_indices.clear();
+  for (const char* n : {"a", "b", "c", "d"}) {
+    MeshMaterial m;
+    m.name = n;
+    cube.materials.push_back(m);
+  }
+  cube.face_materials = {1, 3, 2, kNoIndex, 0, 0};
+  auto mesh = std::make_shared<const Mesh>(cube);
+  Scene scene;
+  scene.materials.push_back(Material{});
+  SceneObject whole = object_of(MeshShape{"cube.obj", mesh, 30.0}, translate3d(1, 2, 3));
+  const std::vector<SceneObject> parts = split_by_mesh_materials(scene, whole, "");
+  ASSERT_EQ(parts.size(), 5u);  // no material, a, b, c, d
+  const auto& first = std::get<MeshShape>(parts[0].shape);
+  ASSERT_TRUE(first.parts);
+  EXPECT_EQ(first.parts->faces.size(), 6u);
+  EXPECT_EQ(first.parts->face_start, (std::vector<std::uint32_t>{0, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(first.parts->faces, (std::vector<std::uint32_t>{4, 5, 0, 2, 1, 3}));
+  EXPECT_TRUE(first.parts->closed);
+  std::size_t triangles = 0;
+  for (const SceneObject& p : parts) {
+    const auto& shape = std::get<MeshShape>(p.shape);
+    EXPECT_EQ(shape.parts, first.parts) << p.name;
+    SceneObject filtered = p;
+    std::get<MeshShape>(filtered.shape).parts = nullptr;
+    const TriangleMesh fast = tessellate(p), slow = tessellate(filtered);
+    EXPECT_EQ(fast.positions, slow.positions) << p.name;
+    EXPECT_EQ(fast.normals, slow.normals) << p.name;
+    EXPECT_EQ(fast.uvs, slow.uvs) << p.name;
+    EXPECT_EQ(fast.triangles, slow.triangles) << p.name;
+    EXPECT_EQ(fast.closed, slow.closed) << p.name;
+    EXPECT_TRUE(fast.closed);
+    triangles += fast.triangles.size();
+    // The polygons: only the part's faces, over only the positions they use.
+    const Mesh polys = object_mesh(p);
+    const Mesh polys_slow = object_mesh(filtered);
+    EXPECT_EQ(polys.face_count(), polys_slow.face_count()) << p.name;
+    EXPECT_EQ(polys.positions.size(), 4 * polys.face_count()) << p.name;
+    for (std::size_t f = 0; f < polys.face_count(); ++f)
+      for (std::size_t k = 0; k < 4; ++k)
+        EXPECT_EQ(polys.positions[polys.face(f)[k]], polys_slow.positions[polys_slow.face(f)[k]]) << p.name;
+  }
+  EXPECT_EQ(triangles, 12u);
+  // The scene materials were added once each, named FILE:NAME, found again by name.
+  EXPECT_EQ(scene.materials.size(), 5u);
+  EXPECT_EQ(scene.materials[parts[1].material].name, "cube.obj:a");
+  EXPECT_EQ(split_by_mesh_materials(scene, whole, "").size(), 5u);
+  EXPECT_EQ(scene.materials.size(), 5u);
+}
+
+}  // namespace
+}  // namespace softgfx
