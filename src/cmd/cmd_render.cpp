@@ -335,6 +335,9 @@ Rendered render_raster_method(const Scene& scene, const RenderSettings& s, const
   }
   if (ro.visibility != Visibility::ZBuffer && ro.visibility != Visibility::ABuffer) vj["time_ms"] = renderer.stats().visibility_ms;
   out.extra["visibility"] = vj;
+  // The shadow maps as the budget sized them (shadow_map.h): cube faces count six per light.
+  out.extra["shadow_maps"] = {{"faces", renderer.stats().shadow_maps},
+                              {"resolution", renderer.stats().shadow_resolution}};
   return out;
 }
 

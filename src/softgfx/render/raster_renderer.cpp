@@ -125,6 +125,9 @@ struct TileTarget {
   std::size_t fragments = 0;
   ABufferTile abuffer;     // DrawMode::Layers
   VisibilityStats visibility;
+  // One pixel's shadow-map visibilities, one per shadowed light: sized from the scene (Phong
+  // carries no per-light attributes, so every light may cast a shadow), never a fixed array.
+  std::vector<float> light_visibility;
 };
 
 // How a tile decides which fragments it shades: by the depth test (the z-buffer, with the fast
@@ -214,6 +217,7 @@ struct RasterRenderer::Impl {
   std::vector<GeometryMesh> geometry;
   std::vector<TextureSampler> samplers;  // per material (empty: untextured)
   std::vector<ShadowMap> shadow_maps;
+  int shadow_resolution = 0;  // texels per side of every map, after the budget (0: no maps)
   std::vector<int> light_shadow_map;     // per light
   std::unique_ptr<ShadingContext> shading;
   Layout layout;
@@ -319,9 +323,16 @@ RasterRenderer::Impl::Impl(const Scene& scene_in, const RasterOptions& opt) : op
   light_shadow_map.assign(scene->lights.size(), -1);
   if (shadowed > 0) {
     const MeshBounds bounds = world_bounds(*scene);
+    // One resolution for every map, within the image's needs and the shadow-map budget
+    // (shadow_map.h): a thousand lights do not get a thousand 2048² cubes.
+    std::size_t faces = 0;
+    for (std::size_t l = 0; l < static_cast<std::size_t>(shadowed); ++l)
+      faces += static_cast<std::size_t>(shadow_face_count(scene->lights[l]));
+    shadow_resolution = budget_shadow_resolution(opt.shadow_resolution, width, height, faces);
+    shadow_maps.reserve(static_cast<std::size_t>(shadowed));
     for (std::size_t l = 0; l < static_cast<std::size_t>(shadowed); ++l) {
       light_shadow_map[l] = static_cast<int>(shadow_maps.size());
-      shadow_maps.emplace_back(scene->lights[l], bounds, opt.shadow_resolution, opt.shadow_bias);
+      shadow_maps.emplace_back(scene->lights[l], bounds, shadow_resolution, opt.shadow_bias);
     }
   }
   shading = std::make_unique<ShadingContext>(*scene, view, light_shadow_map);
@@ -329,7 +340,10 @@ RasterRenderer::Impl::Impl(const Scene& scene_in, const RasterOptions& opt) : op
   for (ShadowMap& sm : shadow_maps) sm.render(geometry, pool);
 
   targets.resize(static_cast<std::size_t>(pool.size()));
-  for (TileTarget& t : targets) t.rgb.assign(3 * TileTarget::kPlane, 0.0f);
+  for (TileTarget& t : targets) {
+    t.rgb.assign(3 * TileTarget::kPlane, 0.0f);
+    t.light_visibility.assign(static_cast<std::size_t>(std::max(shading->groups() - 1, 1)), 0.0f);
+  }
 
   if (opt.visibility != Visibility::ZBuffer) {
     const std::string method = std::string("--visibility ") + to_string(opt.visibility);
@@ -661,7 +675,7 @@ void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileT
               float terms[kMaxClipStride];
               for (int j = 0; j < nterms; ++j) terms[j] = a[j][lane];
               int next = nterms;
-              float vis[kMaxClipStride] = {};
+              float* vis = tt.light_visibility.data();
               if (shadowed) {
                 const Vec3f pos{a[next][lane], a[next + 1][lane], a[next + 2][lane]};
                 next += 3;
@@ -702,7 +716,7 @@ void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileT
                 const float len2 = dot(n, n);
                 n = len2 > 1e-20f ? n * (1.0f / std::sqrt(len2)) : face_normal;
                 const Vec3f pos{a[3][lane], a[4][lane], a[5][lane]};
-                float vis[kMaxClipStride] = {};
+                float* vis = tt.light_visibility.data();
                 for (int g = 1; g < groups; ++g)
                   vis[g - 1] = shadow_maps[static_cast<std::size_t>(shading->group_shadow_map(g))].visibility(pos, face_normal);
                 const Vec3f texel = tex.empty() ? Vec3f{1, 1, 1} : tex.sample(a[6][lane], a[7][lane]);
@@ -920,6 +934,7 @@ void RasterRenderer::Impl::render(RasterFrame& frame) {
 
   stats = {};
   for (const ShadowMap& sm : shadow_maps) stats.shadow_maps += sm.faces().size();
+  stats.shadow_resolution = shadow_resolution;
 
   // Geometry stage: the screen-space polygon list.
   GeometryOptions gopt;

@@ -66,7 +66,9 @@ struct RasterOptions {
   // and for spots wider than 60°).  They depend on the scene only, so they are rendered once, when
   // the renderer prepares the scene.
   bool shadows = true;
-  int shadow_resolution = 2048;  // texels per side of each map (of each cube face)
+  // Texels per side of each map (of each cube face), at most: lowered to 4 × the image's longer
+  // side (not below 256) and so that all maps together fit kShadowTexelBudget (shadow_map.h).
+  int shadow_resolution = 2048;
   // Against shadow acne: the lookup point is moved along the surface normal by shadow_bias
   // texels of the map (normal offset) and compared with a tolerance of shadow_bias texels.
   double shadow_bias = 1.5;
@@ -97,6 +99,7 @@ struct RasterStats {
   std::size_t rasterized = 0;  // triangles that reached the rasterizer (after fan triangulation)
   std::size_t fragments = 0;   // pixels that passed the depth test (overdraw included)
   std::size_t shadow_maps = 0; // shadow-map faces rendered
+  int shadow_resolution = 0;   // texels per side of each face after the budget (shadow_map.h)
   int tiles = 0;
   int bands = 0;
   int threads = 0;

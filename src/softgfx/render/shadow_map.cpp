@@ -6,6 +6,7 @@
 #include <softgfx/math/angle.h>
 #include <softgfx/math/camera.h>
 #include <softgfx/render/tile_binner.h>
+#include <softgfx/util/error.h>
 #include <softgfx/util/parallel.h>
 
 namespace softgfx {
@@ -41,7 +42,33 @@ Vec4f apply(const float (&m)[4][4], Vec3f p) {
           m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z + m[2][3], m[3][0] * p.x + m[3][1] * p.y + m[3][2] * p.z + m[3][3]};
 }
 
+bool is_cube(const Light& light) {
+  if (light.type == LightType::Directional) return false;
+  return !(light.type == LightType::Spot && light.cutoff_deg <= kMaxSpotCutoffDeg);
+}
+
 }  // namespace
+
+int shadow_face_count(const Light& light) { return is_cube(light) ? 6 : 1; }
+
+int budget_shadow_resolution(int requested, int image_width, int image_height, std::size_t faces) {
+  if (requested < 1) fail("shadow resolution must be positive");
+  if (faces == 0) return requested;
+  const long long side = std::max({image_width, image_height, 1});
+  const long long image_cap = std::max<long long>(kMinImageShadowResolution, kShadowTexelsPerPixel * side);
+  long long r = std::min<long long>(requested, image_cap);
+  // The largest r with faces · r² ≤ budget (isqrt by floating point, then corrected).
+  const double per_face = static_cast<double>(kShadowTexelBudget) / static_cast<double>(faces);
+  long long fit = static_cast<long long>(std::sqrt(per_face));
+  while (fit > 0 && static_cast<double>(fit) * static_cast<double>(fit) > per_face) --fit;
+  while (static_cast<double>(fit + 1) * static_cast<double>(fit + 1) <= per_face) ++fit;
+  r = std::min(r, fit);
+  if (r < std::min(requested, kMinShadowResolution))
+    fail("shadow maps: " + std::to_string(faces) + " map faces of at least " + std::to_string(kMinShadowResolution) +
+         "x" + std::to_string(kMinShadowResolution) + " texels exceed the shadow-map budget of " +
+         std::to_string(kShadowTexelBudget) + " texels (use fewer shadow-casting lights or --shadows off)");
+  return static_cast<int>(r);
+}
 
 ShadowMap::ShadowMap(const Light& light, const MeshBounds& bounds_in, int resolution, double bias_texels)
     : resolution_(resolution), bias_(static_cast<float>(bias_texels)) {
@@ -62,7 +89,7 @@ ShadowMap::ShadowMap(const Light& light, const MeshBounds& bounds_in, int resolu
   light_position_ = to_float(pos);
   const double far = std::max(max_distance(bounds, pos) * 1.01, 1e-3);
   const double near = far * 1e-3;
-  if (light.type == LightType::Spot && light.cutoff_deg <= kMaxSpotCutoffDeg) {
+  if (!is_cube(light)) {
     const Vec3 axis = normalize(light.direction);
     const double fov = 2 * light.cutoff_deg + 2;
     const CameraPose pose{pos, pos + axis, up_for(axis), 0};

@@ -13,6 +13,7 @@
 // Reeves et al. 1987), so it lies in [0, 1].
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -24,6 +25,26 @@
 namespace softgfx {
 
 class ThreadPool;
+
+// The shadow-map budget: all the maps of one renderer together hold at most this many texels
+// (one float depth key each: 256 MiB), whatever the light count and --shadow-resolution ask for.
+inline constexpr std::size_t kShadowTexelBudget = std::size_t{1} << 26;
+// A map is never finer than this many texels per image pixel along the image's longer side: a
+// 90° cube face at that density resolves a shadow edge to a pixel even where the light is a few
+// times nearer the surface than the eye, and finer maps only cost memory and time (a 16 × 12
+// image does not need 2048² texels per face).
+inline constexpr int kShadowTexelsPerPixel = 4;
+inline constexpr int kMinImageShadowResolution = 64;  // the image's cap never goes below this
+inline constexpr int kMinShadowResolution = 16;
+
+// The faces a light's map has: 1 (directional, spot up to 60°) or 6 (a cube).
+int shadow_face_count(const Light& light);
+
+// The texels per side every map gets: `requested`, lowered to kShadowTexelsPerPixel × the
+// image's longer side (but not below 64) and then to the largest r with
+// faces · r² ≤ kShadowTexelBudget.  An Error naming the budget when even kMinShadowResolution
+// does not fit (more than 262 144 faces: about 43 690 point lights).
+int budget_shadow_resolution(int requested, int image_width, int image_height, std::size_t faces);
 
 struct ShadowFace {
   ViewTransform view;  // from the light, resolution × resolution
