@@ -2,6 +2,7 @@
 // Cyrus–Beck) or a polygon (Sutherland–Hodgman, Weiler–Atherton), with the decision traces of
 // the line clippers and an optional picture of the result.
 #include "cmd/cli.h"
+#include "cmd/output_files.h"
 
 #include <algorithm>
 #include <cmath>
@@ -95,6 +96,7 @@ const Rgba8 kRegion = rgba8(40, 90, 200), kSubject = rgba8(150, 150, 150), kResu
 // ---- clip line ---------------------------------------------------------------------------
 
 void run_clip_line(Io& io, const ClipOptions& o) {
+  check_output_files({{"--png", o.png}});
   if (o.coords.size() != 4) fail("clip line: expected 4 coordinates X0 Y0 X1 Y1, got " + std::to_string(o.coords.size()));
   const Segment2 s{{coordinate(o.coords[0], "X0"), coordinate(o.coords[1], "Y0")},
                    {coordinate(o.coords[2], "X1"), coordinate(o.coords[3], "Y1")}};
@@ -214,6 +216,7 @@ void run_clip_line(Io& io, const ClipOptions& o) {
 // ---- clip polygon ------------------------------------------------------------------------
 
 void run_clip_polygon(Io& io, const ClipOptions& o) {
+  check_output_files({{"--png", o.png}});
   if (o.coords.size() != 1) fail("clip polygon: expected one POINTS argument \"x,y x,y ...\", got " + std::to_string(o.coords.size()));
   if (o.trace) fail("--trace is available for clip line");
   if (!o.polygon.empty()) fail("clip polygon: --polygon is for clip line; use --clip POINTS");

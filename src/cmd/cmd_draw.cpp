@@ -2,6 +2,7 @@
 // (y up), printing the chosen pixels, optionally the per-step decision table (--trace) and a
 // picture (--png, plain or the --zoom teaching view).
 #include "cmd/cli.h"
+#include "cmd/output_files.h"
 #include "cmd/image_files.h"
 
 #include <cmath>
@@ -176,6 +177,7 @@ void print_text(Io& io, const Drawn& d) {
 }
 
 void run_draw(Io& io, Shape shape, const DrawOptions& o) {
+  check_output_files({{"--png", o.png}});
   if (o.png.empty() && (!o.size.empty() || !o.zoom.empty()))
     fail(std::string(!o.size.empty() ? "--size" : "--zoom") + " needs --png FILE");
   Drawn d = shape == Shape::Line ? draw_line_cmd(o) : shape == Shape::Circle ? draw_circle_cmd(o) : draw_ellipse_cmd(o);

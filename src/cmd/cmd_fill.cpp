@@ -1,6 +1,7 @@
 // softgfx fill polygon|flood: the scan-line polygon fill with the contract's pixel rule, and the
 // seed / boundary fill of an image region (4- or 8-connected, optionally with a pattern tile).
 #include "cmd/cli.h"
+#include "cmd/output_files.h"
 
 #include <cmath>
 #include <optional>
@@ -34,6 +35,7 @@ FillRule rule_of(const std::string& r) {
 }
 
 void run_fill_polygon(Io& io, const FillOptions& o) {
+  check_output_files({{"--png", o.png}});
   const FillRule rule = rule_of(o.rule);
   std::vector<Vec2> pts;
   for (const auto& p : parse_point_list(o.points, 2, "POINTS")) {
@@ -97,6 +99,7 @@ void run_fill_flood(Io& io, const FillOptions& o) {
   const Rgba8 boundary = boundary_mode ? color_arg(o.boundary, "--boundary") : kBlack8;
   if (boundary_mode && !has_color) fail("--boundary: the boundary fill takes --color, not --pattern");
   if (o.output.empty()) fail("fill flood: -o OUT.png is required");
+  check_output_files({{"-o", o.output}});
 
   const Image in = load_image_file(o.input);
   if (x < 0 || y < 0 || x >= in.width() || y >= in.height())

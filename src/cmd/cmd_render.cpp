@@ -4,6 +4,7 @@
 // is loaded (time_ms.load), prepared (time_ms.build) and rendered --repeat times (time_ms.render,
 // the median), and the output is written only after a successful render.
 #include "cmd/cli.h"
+#include "cmd/output_files.h"
 
 #include <algorithm>
 #include <chrono>
@@ -447,6 +448,8 @@ double median(std::vector<double> v) {
 
 void run_render(Io& io, const RenderArgs& a) {
   const RenderSettings s = check_settings(a);
+  // Every output is known writable (and distinct) before anything is loaded or rendered.
+  check_output_files({{"-o", a.output}, {"--depth-out", a.depth_out}});
   warn_unused(io, a, s);
 
   const Clock::time_point t_load = Clock::now();
@@ -466,11 +469,14 @@ void run_render(Io& io, const RenderArgs& a) {
   progress.finish();
   const double render_ms = median(r.render_ms);
 
-  // Only now, with the image in memory, are the files written (each all-or-nothing).
+  // Only now, with the image in memory, are the files written (each all-or-nothing, and the
+  // image removed again if the depths then fail).
   WriteOptions wo;
   wo.srgb = a.srgb;
-  write_image(r.color, a.output, wo);
-  if (s.want_depth) write_pfm_gray(r.depth, r.color.width(), r.color.height(), a.depth_out);
+  std::vector<OutputWriter> writers = {{a.output, [&] { write_image(r.color, a.output, wo); }}};
+  if (s.want_depth)
+    writers.push_back({a.depth_out, [&] { write_pfm_gray(r.depth, r.color.width(), r.color.height(), a.depth_out); }});
+  write_output_files(writers);
 
   if (a.json) {
     nlohmann::json j = {{"output", a.output},

@@ -1,6 +1,7 @@
 // softgfx render2d FILE.svg -o OUT.png [--width W --height H]: draws an SVG drawing with the 2D
 // raster algorithms (aliased), as the library's render_svg does.
 #include "cmd/cli.h"
+#include "cmd/output_files.h"
 
 #include <chrono>
 #include <ostream>
@@ -28,6 +29,7 @@ int size_arg(const std::string& text, const char* what) {
 }
 
 void run_render2d(Io& io, const Render2dOptions& o) {
+  check_output_files({{"-o", o.output}});
   using clock = std::chrono::steady_clock;
   SvgRenderOptions ro;
   ro.width = size_arg(o.width, "--width");

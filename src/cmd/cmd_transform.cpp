@@ -2,6 +2,7 @@
 // optionally applies it to points (with the homogeneous division).
 #include "cmd/cli.h"
 
+#include <cmath>
 #include <ostream>
 
 #include <softgfx/math/transform_expr.h>
@@ -41,6 +42,10 @@ std::vector<std::vector<double>> apply_all(const Mat<N>& m, const std::vector<st
       fail("--apply: point " + std::to_string(out.size() + 1) + " maps to a point at infinity (w = 0)");
     std::vector<double> q;
     for (std::size_t i = 0; i + 1 < N; ++i) q.push_back(r[i] / r[N - 1]);
+    // A product or quotient beyond the doubles (1e200 · 1e200) is an overflow, not a point.
+    for (double v : q)
+      if (!std::isfinite(v))
+        fail("--apply: point " + std::to_string(out.size() + 1) + " overflows: its image is beyond the range of numbers");
     out.push_back(q);
   }
   return out;
@@ -48,6 +53,16 @@ std::vector<std::vector<double>> apply_all(const Mat<N>& m, const std::vector<st
 
 void run_transform(Io& io, const TransformOptions& o) {
   const TransformExpr e = parse_transform(o.expr);
+  // The composed matrix itself may overflow (scale(1e200) scale(1e200)); JSON has no infinity.
+  auto check_finite = [](const auto& m) {
+    for (const auto& row : m.m)
+      for (double v : row)
+        if (!std::isfinite(v)) fail("EXPR: the transform overflows: its matrix has an entry beyond the range of numbers");
+  };
+  if (e.dim == 2)
+    check_finite(e.m3);
+  else
+    check_finite(e.m4);
   std::vector<std::vector<double>> points;
   if (o.apply_given) {
     const auto pts = parse_point_list(o.apply, e.dim, "--apply");

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cmd/cli.h"
+#include "cmd/output_files.h"
 #include "cmd/points_arg.h"
 
 #include <softgfx/geometry/mesh_io.h>
@@ -52,6 +53,7 @@ nlohmann::json vanishing_json(const PrincipalVanishingPoints& vp) {
 void run_wireframe(Io& io, const WireframeCliOptions& o) {
   using clock = std::chrono::steady_clock;
   const auto t_start = clock::now();
+  check_output_files({{"-o", o.output}});
   const ProjectionKind kind = parse_projection_kind(o.projection);
   const long long w = parse_integer_or_fail(o.width, "--width"), h = parse_integer_or_fail(o.height, "--height");
   if (w < 1 || h < 1 || w > Image::kMaxSide || h > Image::kMaxSide)
