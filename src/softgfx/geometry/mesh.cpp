@@ -118,41 +118,97 @@ namespace {
 // Ear clipping of one simple polygon given in 2D, counterclockwise (Meisters' two-ears theorem:
 // a simple polygon with n > 3 vertices has an ear, a convex corner whose triangle holds no
 // other vertex; cutting it leaves a simple polygon).  Emits local corner indices.
-void ear_clip(std::vector<Vec2>& pts, std::vector<std::uint32_t>& ring,
-              std::vector<std::array<std::uint32_t, 3>>& out) {
+// Near-linear for the polygons of real files rather than O(n²) per pass: the ring is a linked
+// list (cutting an ear is O(1)), and only the corners that are reflex are tested against a
+// candidate ear, looked up in a uniform grid of about one cell per reflex corner over the
+// polygon's bounds.  That suffices: a triangle abc of a simple polygon that holds any other vertex
+// holds a reflex one, and cutting ears only shrinks the interior angles of the remaining corners,
+// so no corner turns reflex later (and one that turns convex leaves the test).  Once none is left
+// the rest is convex and every corner an ear.  (Thin ears spanning many cells can still cost more
+// than their share; the polygons of real files are far from that.)
+void ear_clip(const std::vector<Vec2>& pts, std::vector<std::array<std::uint32_t, 3>>& out) {
+  const auto n = static_cast<std::uint32_t>(pts.size());
   auto cross3 = [](Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); };
   auto inside = [&](Vec2 p, Vec2 a, Vec2 b, Vec2 c) {
     // Closed triangle test: a vertex on the ear's boundary also blocks it.
     return cross3(a, b, p) >= 0 && cross3(b, c, p) >= 0 && cross3(c, a, p) >= 0;
   };
-  std::size_t guard = 0;  // a full pass without an ear: not simple; fall back to a fan
-  std::size_t i = 0;
-  while (ring.size() > 3) {
-    const std::size_t n = ring.size();
-    const std::uint32_t ia = ring[(i + n - 1) % n], ib = ring[i % n], ic = ring[(i + 1) % n];
+  std::vector<std::uint32_t> prev(n), next(n);
+  for (std::uint32_t k = 0; k < n; ++k) prev[k] = (k + n - 1) % n, next[k] = (k + 1) % n;
+  // The corners that can block an ear: reflex ones that are still on the ring (a reflex corner
+  // turns convex as ears are cut beside it, and then blocks nothing any more).
+  std::vector<char> blocks(n, 0);
+  std::size_t live = 0;
+
+  // The grid of the reflex corners (cells in compressed rows: cell_start, members).
+  std::vector<std::uint32_t> blockers;
+  Vec2 lo = pts[0], hi = pts[0];
+  for (std::uint32_t k = 0; k < n; ++k) {
+    lo = {std::min(lo.x, pts[k].x), std::min(lo.y, pts[k].y)};
+    hi = {std::max(hi.x, pts[k].x), std::max(hi.y, pts[k].y)};
+    if (cross3(pts[prev[k]], pts[k], pts[next[k]]) < 0) blockers.push_back(k), blocks[k] = 1, ++live;
+  }
+  const int side = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(blockers.size())))));
+  const double sx = hi.x > lo.x ? side / (hi.x - lo.x) : 0.0, sy = hi.y > lo.y ? side / (hi.y - lo.y) : 0.0;
+  auto cell_x = [&](double x) { return std::clamp(static_cast<int>((x - lo.x) * sx), 0, side - 1); };
+  auto cell_y = [&](double y) { return std::clamp(static_cast<int>((y - lo.y) * sy), 0, side - 1); };
+  const std::size_t cells = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
+  std::vector<std::uint32_t> cell_start(cells + 1, 0), members(blockers.size());
+  auto cell_of = [&](std::uint32_t k) {
+    return static_cast<std::size_t>(cell_y(pts[k].y)) * static_cast<std::size_t>(side) + static_cast<std::size_t>(cell_x(pts[k].x));
+  };
+  for (std::uint32_t k : blockers) ++cell_start[cell_of(k) + 1];
+  for (std::size_t c = 0; c < cells; ++c) cell_start[c + 1] += cell_start[c];
+  {
+    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (std::uint32_t k : blockers) members[fill[cell_of(k)]++] = k;
+  }
+
+  auto is_ear = [&](std::uint32_t ia, std::uint32_t ib, std::uint32_t ic) {
     const Vec2 a = pts[ia], b = pts[ib], c = pts[ic];
     // A straight corner (cross = 0) is clipped too: its triangle has no area and removing it
     // leaves the polygon's region unchanged.
-    bool ear = cross3(a, b, c) >= 0;
-    if (ear)
-      for (std::size_t k = 0; k < n && ear; ++k) {
-        const std::uint32_t j = ring[k];
-        if (j == ia || j == ib || j == ic) continue;
-        const Vec2 p = pts[j];
-        if (p == a || p == b || p == c) continue;  // a repeated point does not block
-        if (inside(p, a, b, c)) ear = false;
+    if (cross3(a, b, c) < 0) return false;
+    if (live == 0) return true;  // a ring without reflex corners is convex: every corner is an ear
+    const int x0 = cell_x(std::min({a.x, b.x, c.x})), x1 = cell_x(std::max({a.x, b.x, c.x}));
+    const int y0 = cell_y(std::min({a.y, b.y, c.y})), y1 = cell_y(std::max({a.y, b.y, c.y}));
+    for (int cy = y0; cy <= y1; ++cy)
+      for (int cx = x0; cx <= x1; ++cx) {
+        const std::size_t cell = static_cast<std::size_t>(cy) * static_cast<std::size_t>(side) + static_cast<std::size_t>(cx);
+        for (std::uint32_t m = cell_start[cell]; m < cell_start[cell + 1]; ++m) {
+          const std::uint32_t j = members[m];
+          if (!blocks[j] || j == ia || j == ib || j == ic) continue;
+          const Vec2 p = pts[j];
+          if (p == a || p == b || p == c) continue;  // a repeated point does not block
+          if (inside(p, a, b, c)) return false;
+        }
       }
-    if (ear || guard >= n) {
-      out.push_back({ia, ib, ic});
-      ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i % n));
+    return true;
+  };
+
+  std::uint32_t remaining = n, cur = 0;
+  std::uint32_t guard = 0;  // a full pass without an ear: not simple; fall back to a fan
+  while (remaining > 3) {
+    const std::uint32_t ia = prev[cur], ic = next[cur];
+    if (guard >= remaining || is_ear(ia, cur, ic)) {
+      out.push_back({ia, cur, ic});
+      if (blocks[cur]) blocks[cur] = 0, --live;
+      next[ia] = ic;
+      prev[ic] = ia;
+      for (const std::uint32_t v : {ia, ic})
+        if (blocks[v] && cross3(pts[prev[v]], pts[v], pts[next[v]]) >= 0) blocks[v] = 0, --live;
+      --remaining;
       guard = 0;
-      if (i >= ring.size()) i = 0;
+      cur = ic;
     } else {
       ++guard;
-      i = (i + 1) % n;
+      cur = ic;
     }
   }
-  out.push_back({ring[0], ring[1], ring[2]});
+  // The last three in their original order, from the lowest index (as the ring keeps them).
+  std::uint32_t first = cur;
+  for (std::uint32_t k = 0, v = cur; k < 3; ++k, v = next[v]) first = std::min(first, v);
+  out.push_back({first, next[first], next[next[first]]});
 }
 
 }  // namespace
@@ -164,7 +220,6 @@ Triangulation triangulate(const Mesh& mesh) {
   t.faces.reserve(nt);
   std::vector<Vec3> poly;
   std::vector<Vec2> pts;
-  std::vector<std::uint32_t> ring;
   std::vector<std::array<std::uint32_t, 3>> local;
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
     const std::uint32_t b = mesh.face_begin(f), n = mesh.face_size(f);
@@ -201,10 +256,8 @@ Triangulation triangulate(const Mesh& mesh) {
     pts.resize(n);
     for (std::uint32_t k = 0; k < n; ++k)
       pts[k] = sign >= 0 ? Vec2{poly[k][u], poly[k][v]} : Vec2{poly[k][v], poly[k][u]};
-    ring.resize(n);
-    for (std::uint32_t k = 0; k < n; ++k) ring[k] = k;
     local.clear();
-    ear_clip(pts, ring, local);
+    ear_clip(pts, local);
     for (const auto& tri : local) {
       t.corners.push_back({b + tri[0], b + tri[1], b + tri[2]});
       t.faces.push_back(fid);
