@@ -27,6 +27,20 @@ struct FormFactorOptions {
 
 inline constexpr int kDefaultHemicubeResolution = 256;
 inline constexpr int kDefaultRayResolution = 64;
+// Work budgets (docs/radiosity.md): the options multiply, so each alone in range can still ask for
+// hours (--method raycast --resolution 1024 --samples 64 is 4.3·10⁹ rays).  Beyond them the
+// command refuses, naming the budget, instead of running for minutes.
+inline constexpr double kRayBudget = 67108864.0;           // 2^26 rays: resolution² · samples²
+inline constexpr double kHemicubeCellBudget = 536870912.0; // 2^29 top-face cells: resolution² · samples²
+
+void check_budget(const char* method, int resolution, int samples, bool point, double budget, const char* unit) {
+  const double points = point ? 1.0 : static_cast<double>(samples) * samples;
+  const double work = static_cast<double>(resolution) * resolution * points;
+  if (work > budget)
+    fail("--method " + std::string(method) + ": --resolution " + std::to_string(resolution) +
+         (point ? std::string() : " at --samples " + std::to_string(samples)) + " is " + format_number(work) + " " +
+         unit + ", over the budget of " + format_number(budget) + " (lower --resolution or --samples)");
+}
 
 radiosity::Quad parse_quad(const std::string& text, const char* what) {
   const std::vector<Vec3> pts = parse_points_arg(text, 3, what);
@@ -61,10 +75,12 @@ void run_formfactor(Io& io, const FormFactorOptions& o) {
   } else if (o.method == "hemicube") {
     resolution = given_resolution ? whole_in(o.resolution, "--resolution", 2, 2048) : kDefaultHemicubeResolution;
     samples = whole_in(o.samples, "--samples", 1, 64);
+    check_budget("hemicube", resolution, samples, o.point, kHemicubeCellBudget, "hemicube cells");
     f = radiosity::hemicube_form_factor(from, to, resolution, samples, o.point);
   } else {
     resolution = given_resolution ? whole_in(o.resolution, "--resolution", 1, 1024) : kDefaultRayResolution;
     samples = whole_in(o.samples, "--samples", 1, 64);
+    check_budget("raycast", resolution, samples, o.point, kRayBudget, "rays");
     f = radiosity::ray_form_factor(from, to, resolution, samples, o.point);
   }
   const double area_from = radiosity::polygon_area(from), area_to = radiosity::polygon_area(to);

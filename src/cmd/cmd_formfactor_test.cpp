@@ -123,6 +123,21 @@ TEST(CmdFormFactor, BadInputIsAOneLineErrorWithStatus2) {
   EXPECT_NE(r.err.find("--from"), std::string::npos) << r.err;
 }
 
+TEST(CmdFormFactor, WorkBeyondTheBudgetIsRefused) {
+  // 1024² rays at 64² points would be 4.3·10⁹ rays (minutes): over the 2^26-ray budget.
+  const auto r = run_cli({"formfactor", "--from", kFloor, "--to", kCeiling, "--method", "raycast", "--resolution", "1024",
+                          "--samples", "64"});
+  EXPECT_TRUE(is_contract_error(r)) << r.status << " " << r.err;
+  EXPECT_NE(r.err.find("--resolution 1024 at --samples 64 is 4294967296 rays, over the budget of 67108864"),
+            std::string::npos)
+      << r.err;
+  // 2048² top-face cells at 64² points: 1.7·10¹⁰, over the 2^29-cell budget.
+  const auto h = run_cli({"formfactor", "--from", kFloor, "--to", kCeiling, "--method", "hemicube", "--resolution",
+                          "2048", "--samples", "64"});
+  EXPECT_TRUE(is_contract_error(h)) << h.status << " " << h.err;
+  EXPECT_NE(h.err.find("over the budget of 536870912"), std::string::npos) << h.err;
+}
+
 TEST(CmdFormFactor, GarbageQuadsNeverCrash) {
   std::mt19937 rng(2024);
   const std::string alphabet = "0123456789,. -e+naif";
