@@ -148,21 +148,32 @@ void ear_clip(const std::vector<Vec2>& pts, std::vector<std::array<std::uint32_t
     hi = {std::max(hi.x, pts[k].x), std::max(hi.y, pts[k].y)};
     if (cross3(pts[prev[k]], pts[k], pts[next[k]]) < 0) blockers.push_back(k), blocks[k] = 1, ++live;
   }
-  const int side = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(blockers.size())))));
-  const double sx = hi.x > lo.x ? side / (hi.x - lo.x) : 0.0, sy = hi.y > lo.y ? side / (hi.y - lo.y) : 0.0;
+  // (Rebuilt from the live reflex corners whenever half of them have turned convex, so that a
+  // query never wades through dead members: O(n) in all, since each rebuild halves the count.)
+  int side = 1;
+  double sx = 0, sy = 0;
+  std::vector<std::uint32_t> cell_start, members;
+  std::size_t built = 0;
   auto cell_x = [&](double x) { return std::clamp(static_cast<int>((x - lo.x) * sx), 0, side - 1); };
   auto cell_y = [&](double y) { return std::clamp(static_cast<int>((y - lo.y) * sy), 0, side - 1); };
-  const std::size_t cells = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
-  std::vector<std::uint32_t> cell_start(cells + 1, 0), members(blockers.size());
   auto cell_of = [&](std::uint32_t k) {
     return static_cast<std::size_t>(cell_y(pts[k].y)) * static_cast<std::size_t>(side) + static_cast<std::size_t>(cell_x(pts[k].x));
   };
-  for (std::uint32_t k : blockers) ++cell_start[cell_of(k) + 1];
-  for (std::size_t c = 0; c < cells; ++c) cell_start[c + 1] += cell_start[c];
-  {
+  auto build_grid = [&] {
+    std::erase_if(blockers, [&](std::uint32_t k) { return !blocks[k]; });
+    built = blockers.size();
+    side = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(built)))));
+    sx = hi.x > lo.x ? side / (hi.x - lo.x) : 0.0;
+    sy = hi.y > lo.y ? side / (hi.y - lo.y) : 0.0;
+    const std::size_t cells = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
+    cell_start.assign(cells + 1, 0);
+    members.resize(built);
+    for (std::uint32_t k : blockers) ++cell_start[cell_of(k) + 1];
+    for (std::size_t c = 0; c < cells; ++c) cell_start[c + 1] += cell_start[c];
     std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
     for (std::uint32_t k : blockers) members[fill[cell_of(k)]++] = k;
-  }
+  };
+  build_grid();
 
   auto is_ear = [&](std::uint32_t ia, std::uint32_t ib, std::uint32_t ic) {
     const Vec2 a = pts[ia], b = pts[ib], c = pts[ic];
@@ -170,6 +181,7 @@ void ear_clip(const std::vector<Vec2>& pts, std::vector<std::array<std::uint32_t
     // leaves the polygon's region unchanged.
     if (cross3(a, b, c) < 0) return false;
     if (live == 0) return true;  // a ring without reflex corners is convex: every corner is an ear
+    if (2 * live < built) build_grid();
     const int x0 = cell_x(std::min({a.x, b.x, c.x})), x1 = cell_x(std::max({a.x, b.x, c.x}));
     const int y0 = cell_y(std::min({a.y, b.y, c.y})), y1 = cell_y(std::max({a.y, b.y, c.y}));
     for (int cy = y0; cy <= y1; ++cy)
