@@ -111,7 +111,7 @@ inline const char* const kKindName[kKinds] = {"lines", "polygons", "circle outli
 // Lattice pixels of each kind as softgfx draws them (the nominal work for Mpixel/s).
 inline std::size_t count_pixels(Kind k, const Prims2d& p) {
   std::size_t n = 0;
-  const PixelRect all{0, 0, p.width - 1, p.height - 1};
+  const LatticeRect all{0, 0, p.width - 1, p.height - 1};
   switch (k) {
     case kLines:
       for (const LinePrim& l : p.lines) {

@@ -185,7 +185,7 @@ void run_draw(Io& io, Shape shape, const DrawOptions& o) {
   if (!o.png.empty()) {
     std::optional<LatticeSize> size;
     if (!o.size.empty()) size = parse_lattice_size(o.size, "--size");
-    const PixelRect region = image_region(d.pixels, size);
+    const LatticeRect region = image_region(d.pixels, size);
     if (!o.zoom.empty()) {
       const long long k = parse_integer_or_fail(o.zoom, "--zoom");
       if (k < 1 || k > kMaxZoom) fail("--zoom: " + std::to_string(k) + " is out of range (1..1024)");

@@ -55,7 +55,7 @@ void run_fill_polygon(Io& io, const FillOptions& o) {
       for (int x = s.x_first; x <= s.x_last; ++x) pixels.push_back({x, s.y});
     std::optional<LatticeSize> size;
     if (!o.size.empty()) size = parse_lattice_size(o.size, "--size");
-    const PixelRect region = image_region(pixels, size);
+    const LatticeRect region = image_region(pixels, size);
     Image picture;
     if (!o.zoom.empty()) {
       const long long k = parse_integer_or_fail(o.zoom, "--zoom");

@@ -130,14 +130,14 @@ void Hemicube::draw(Face& face, bool top, std::span<const Vec3> poly, std::int32
                  top ? static_cast<float>(p.y * inv + 1) * half_n : static_cast<float>(p.y * inv) * rows};
     key[k] = static_cast<float>(inv);  // 1/f is linear in screen space: the depth key
   }
-  const PixelRect viewport{0, 0, face.width, face.height};
+  const ScreenRect viewport{0, 0, face.width, face.height};
   const int w = face.width;
   for (std::size_t k = 1; k + 1 < count; ++k) {
     const Vec2f p[3] = {screen[0], screen[k], screen[k + 1]};
     const float z[3] = {key[0], key[k], key[k + 1]};
     RasterTriangle tri;
     if (!setup_triangle(p, z, viewport, tri)) continue;
-    const PixelRect b = tri.bounds.intersect(viewport);
+    const ScreenRect b = tri.bounds.intersect(viewport);
     if (b.empty()) continue;
     if (face.x1 <= face.x0) {
       face.x0 = b.x0, face.y0 = b.y0, face.x1 = b.x1, face.y1 = b.y1;

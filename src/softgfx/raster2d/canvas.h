@@ -45,11 +45,11 @@ class Canvas {
 
   int width() const { return w_; }
   int height() const { return h_; }
-  PixelRect bounds() const { return {0, 0, w_ - 1, h_ - 1}; }
+  LatticeRect bounds() const { return {0, 0, w_ - 1, h_ - 1}; }
 
   // Per-pixel clipping rectangle; set_scissor intersects with bounds() (it may become empty).
-  const PixelRect& scissor() const { return scissor_; }
-  void set_scissor(const PixelRect& r) { scissor_ = r.intersect(bounds()); }
+  const LatticeRect& scissor() const { return scissor_; }
+  void set_scissor(const LatticeRect& r) { scissor_ = r.intersect(bounds()); }
   void reset_scissor() { scissor_ = bounds(); }
   bool in_scissor(int x, int y) const { return scissor_.contains(x, y); }
 
@@ -94,7 +94,7 @@ class Canvas {
 
  private:
   int w_, h_;
-  PixelRect scissor_;
+  LatticeRect scissor_;
   std::vector<Rgba8> px_;
 };
 

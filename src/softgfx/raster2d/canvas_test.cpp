@@ -55,7 +55,7 @@ TEST(Canvas, ScissorClipsPlotsAndSpans) {
 TEST(Canvas, ScissorIsIntersectedWithBounds) {
   Canvas c(8, 6);
   c.set_scissor({-5, -5, 100, 2});
-  EXPECT_EQ(c.scissor(), (PixelRect{0, 0, 7, 2}));
+  EXPECT_EQ(c.scissor(), (LatticeRect{0, 0, 7, 2}));
   c.set_scissor({10, 10, 20, 20});
   EXPECT_TRUE(c.scissor().empty());
   c.fill_span(12, 10, 20, kWhite8);
@@ -74,7 +74,7 @@ TEST(Canvas, SizeLimitsAreErrors) {
 
 TEST(PixelList, BoundingBoxSetAndUniqueInOrder) {
   const PixelList l{{3, -1}, {0, 2}, {3, -1}, {-4, 0}, {0, 2}};
-  EXPECT_EQ(bounding_box(l), (PixelRect{-4, -1, 3, 2}));
+  EXPECT_EQ(bounding_box(l), (LatticeRect{-4, -1, 3, 2}));
   EXPECT_TRUE(bounding_box({}).empty());
   EXPECT_EQ(as_set(l), (PixelList{{-4, 0}, {0, 2}, {3, -1}}));
   EXPECT_EQ(unique_in_order(l), (PixelList{{3, -1}, {0, 2}, {-4, 0}}));

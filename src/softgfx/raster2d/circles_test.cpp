@@ -177,7 +177,7 @@ TEST(MidpointCircle, CanvasOutlineAndFillMatchTheList) {
     const Pixel centre{c(rng), c(rng)};
     const int r = rr(rng);
     Canvas outline(64, 60), disc(64, 60);
-    PixelRect rect = k % 3 == 0 ? outline.bounds() : PixelRect{s(rng), s(rng), s(rng), s(rng)};
+    LatticeRect rect = k % 3 == 0 ? outline.bounds() : LatticeRect{s(rng), s(rng), s(rng), s(rng)};
     if (rect.xmin > rect.xmax) std::swap(rect.xmin, rect.xmax);
     if (rect.ymin > rect.ymax) std::swap(rect.ymin, rect.ymax);
     outline.set_scissor(rect);
@@ -220,7 +220,7 @@ TEST(Circles, CanvasPathsOfTheOtherMethodsMatchTheLists) {
   for (int k = 0; k < 300; ++k) {
     const Pixel centre{c(rng), c(rng)};
     const int r = rr(rng), segments = n(rng);
-    PixelRect rect{s(rng), s(rng), s(rng), s(rng)};
+    LatticeRect rect{s(rng), s(rng), s(rng), s(rng)};
     if (rect.xmin > rect.xmax) std::swap(rect.xmin, rect.xmax);
     if (rect.ymin > rect.ymax) std::swap(rect.ymin, rect.ymax);
     Canvas e(52, 50), p(52, 50);

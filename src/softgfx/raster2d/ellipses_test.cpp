@@ -168,7 +168,7 @@ TEST(MidpointEllipse, CanvasOutlineAndFillMatchTheList) {
     const Pixel centre{c(rng), c(rng)};
     const int a = ax(rng), b = ax(rng);
     Canvas outline(64, 60), disc(64, 60);
-    PixelRect rect = k % 3 == 0 ? outline.bounds() : PixelRect{s(rng), s(rng), s(rng), s(rng)};
+    LatticeRect rect = k % 3 == 0 ? outline.bounds() : LatticeRect{s(rng), s(rng), s(rng), s(rng)};
     if (rect.xmin > rect.xmax) std::swap(rect.xmin, rect.xmax);
     if (rect.ymin > rect.ymax) std::swap(rect.ymin, rect.ymax);
     outline.set_scissor(rect);

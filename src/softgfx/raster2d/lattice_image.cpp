@@ -18,14 +18,14 @@ void check_image_size(long long w, long long h, const char* what) {
          " pixels (at most 16384x16384)");
 }
 
-long long region_width(const PixelRect& r) { return static_cast<long long>(r.xmax) - r.xmin + 1; }
-long long region_height(const PixelRect& r) { return static_cast<long long>(r.ymax) - r.ymin + 1; }
+long long region_width(const LatticeRect& r) { return static_cast<long long>(r.xmax) - r.xmin + 1; }
+long long region_height(const LatticeRect& r) { return static_cast<long long>(r.ymax) - r.ymin + 1; }
 
 // The teaching view's drawing surface: canvas pixel (i, j), y up like the lattice, and the map
 // from lattice coordinates (u, v) to continuous canvas coordinates ((u − xmin + ½)K, (v − ymin + ½)K)
 // (a lattice point sits at the centre of its K×K cell).
 struct ZoomFrame {
-  PixelRect region;
+  LatticeRect region;
   double k;
   Vec2 to_canvas(Vec2 lattice) const {
     return {(lattice.x - region.xmin + 0.5) * k, (lattice.y - region.ymin + 0.5) * k};
@@ -98,7 +98,7 @@ void draw_ideal(Canvas& cv, const ZoomFrame& z, const IdealShape& s, double radi
 
 }  // namespace
 
-PixelRect image_region(const PixelList& pixels, std::optional<LatticeSize> size) {
+LatticeRect image_region(const PixelList& pixels, std::optional<LatticeSize> size) {
   if (size) return {0, 0, size->width - 1, size->height - 1};
   if (pixels.empty()) return {0, 0, 0, 0};
   return bounding_box(pixels);
@@ -113,7 +113,7 @@ LatticeSize parse_lattice_size(const std::string& text, const std::string& what)
   return {static_cast<int>(w), static_cast<int>(h)};
 }
 
-Image lattice_image(const PixelList& pixels, const PixelRect& region, Rgba8 on, Rgba8 off) {
+Image lattice_image(const PixelList& pixels, const LatticeRect& region, Rgba8 on, Rgba8 off) {
   const long long w = region_width(region), h = region_height(region);
   check_image_size(w, h, "--png");
   Canvas cv(static_cast<int>(w), static_cast<int>(h), off);
@@ -122,7 +122,7 @@ Image lattice_image(const PixelList& pixels, const PixelRect& region, Rgba8 on, 
   return cv.to_image();
 }
 
-Image teaching_view(const PixelList& pixels, const PixelRect& region, int zoom,
+Image teaching_view(const PixelList& pixels, const LatticeRect& region, int zoom,
                     const std::vector<IdealShape>& ideal) {
   if (zoom < 1 || zoom > kMaxZoom)
     fail("--zoom: " + std::to_string(zoom) + " is out of range (1..1024)");

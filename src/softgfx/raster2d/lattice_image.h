@@ -20,14 +20,14 @@ namespace softgfx {
 struct LatticeSize {
   int width = 0, height = 0;
 };
-PixelRect image_region(const PixelList& pixels, std::optional<LatticeSize> size = std::nullopt);
+LatticeRect image_region(const PixelList& pixels, std::optional<LatticeSize> size = std::nullopt);
 
 // "WxH" (1..16384 each) for --size; `what` names the option in errors.
 LatticeSize parse_lattice_size(const std::string& text, const std::string& what);
 
 // One image pixel per lattice point of `region`: `on` where a pixel of the list lies, `off`
 // elsewhere (pixels outside the region are left out).  Errors for regions beyond 16384².
-Image lattice_image(const PixelList& pixels, const PixelRect& region, Rgba8 on = kWhite8, Rgba8 off = kBlack8);
+Image lattice_image(const PixelList& pixels, const LatticeRect& region, Rgba8 on = kWhite8, Rgba8 off = kBlack8);
 
 // The ideal (continuous) primitives a teaching view overlays, in lattice coordinates.
 struct IdealShape {
@@ -49,7 +49,7 @@ inline constexpr int kMaxZoom = 1024;
 // must stay within 16384² or it is an Error): white background, chosen pixels as blue cells, a
 // grey grid on the cell borders (K ≥ 4), the lattice points as dots (K ≥ 8), the axes x = 0 and
 // y = 0 where visible, and the ideal primitives in red on top.
-Image teaching_view(const PixelList& pixels, const PixelRect& region, int zoom,
+Image teaching_view(const PixelList& pixels, const LatticeRect& region, int zoom,
                     const std::vector<IdealShape>& ideal);
 
 }  // namespace softgfx

@@ -12,8 +12,8 @@ bool is(const Rgba& px, Rgba8 c) { return to_rgba8(px) == c; }
 TEST(LatticeImage, OnePixelPerLatticePointYUp) {
   // Bounding box x −2..1, y 3..5: 4×3 image; lattice (x, y) → column x + 2, row 5 − y.
   const PixelList l{{-2, 3}, {1, 5}, {0, 4}};
-  const PixelRect region = image_region(l);
-  EXPECT_EQ(region, (PixelRect{-2, 3, 1, 5}));
+  const LatticeRect region = image_region(l);
+  EXPECT_EQ(region, (LatticeRect{-2, 3, 1, 5}));
   const Image img = lattice_image(l, region);
   ASSERT_EQ(img.width(), 4);
   ASSERT_EQ(img.height(), 3);
@@ -26,8 +26,8 @@ TEST(LatticeImage, OnePixelPerLatticePointYUp) {
 
 TEST(LatticeImage, SizeIsOriginBasedAndClips) {
   const PixelList l{{0, 0}, {2, 1}, {5, 5}, {-1, 0}};
-  const PixelRect region = image_region(l, LatticeSize{3, 2});
-  EXPECT_EQ(region, (PixelRect{0, 0, 2, 1}));
+  const LatticeRect region = image_region(l, LatticeSize{3, 2});
+  EXPECT_EQ(region, (LatticeRect{0, 0, 2, 1}));
   const Image img = lattice_image(l, region);
   EXPECT_TRUE(is(img.at(0, 1), kWhite8));  // (0,0): bottom-left
   EXPECT_TRUE(is(img.at(2, 0), kWhite8));  // (2,1): top-right

@@ -151,7 +151,7 @@ Pixel bresenham_pixel_at(Pixel p0, Pixel p1, long long step) {
   return w.pixel(step, minor_offset(w, step));
 }
 
-std::optional<StepRange> clip_bresenham_steps(Pixel p0, Pixel p1, const PixelRect& rect) {
+std::optional<StepRange> clip_bresenham_steps(Pixel p0, Pixel p1, const LatticeRect& rect) {
   check_endpoints(p0, p1);
   if (rect.empty()) return std::nullopt;
   const Walk w(p0, p1);
@@ -185,7 +185,7 @@ std::optional<StepRange> clip_bresenham_steps(Pixel p0, Pixel p1, const PixelRec
 
 void draw_bresenham_line(Canvas& canvas, Pixel p0, Pixel p1, Rgba8 color, ClipMode mode) {
   check_endpoints(p0, p1);
-  const PixelRect& clip = canvas.scissor();
+  const LatticeRect& clip = canvas.scissor();
   if (clip.empty()) return;
   const Walk w(p0, p1);
   const long long inc_e = 2 * w.minor;

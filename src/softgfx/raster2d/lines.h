@@ -45,7 +45,7 @@ void draw_dda_line(Canvas& canvas, Pixel p0, Pixel p1, Rgba8 color);
 struct StepRange {
   long long first = 0, last = -1;
 };
-std::optional<StepRange> clip_bresenham_steps(Pixel p0, Pixel p1, const PixelRect& rect);
+std::optional<StepRange> clip_bresenham_steps(Pixel p0, Pixel p1, const LatticeRect& rect);
 
 // The pixel Bresenham's line from p0 to p1 reaches after `step` steps (closed form of the walk:
 // minor offset v = ceil((2·minor·step − major) / (2·major)), i.e. the nearest lattice value with

@@ -205,7 +205,7 @@ TEST(Bresenham, AnalyticClippingGivesTheScissoredPixels) {
   for (int k = 0; k < 4000; ++k) {
     Canvas a(41, 37), s(41, 37);
     const int x0 = r(rng), y0 = r(rng);
-    const PixelRect rect{x0, y0, x0 + r(rng) / 2, y0 + r(rng) / 2};
+    const LatticeRect rect{x0, y0, x0 + r(rng) / 2, y0 + r(rng) / 2};
     a.set_scissor(rect);
     s.set_scissor(rect);
     const Pixel p0{c(rng), c(rng)}, p1{c(rng), c(rng)};

@@ -47,8 +47,8 @@ void pattern_span(Canvas& canvas, const Pattern& p, int y, int x0, int x1) {
   }
 }
 
-void fill_rect_pattern(Canvas& canvas, const PixelRect& r, const Pattern& pattern) {
-  const PixelRect c = r.intersect(canvas.scissor());
+void fill_rect_pattern(Canvas& canvas, const LatticeRect& r, const Pattern& pattern) {
+  const LatticeRect c = r.intersect(canvas.scissor());
   for (int y = c.ymin; y <= c.ymax; ++y) pattern_span(canvas, pattern, y, c.xmin, c.xmax);
 }
 

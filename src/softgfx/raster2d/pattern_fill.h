@@ -35,6 +35,6 @@ struct Pattern {
 void pattern_span(Canvas& canvas, const Pattern& pattern, int y, int x0, int x1);
 
 // Paints a closed lattice rectangle (cut to the canvas' scissor rectangle) with the pattern.
-void fill_rect_pattern(Canvas& canvas, const PixelRect& r, const Pattern& pattern);
+void fill_rect_pattern(Canvas& canvas, const LatticeRect& r, const Pattern& pattern);
 
 }  // namespace softgfx

@@ -1,6 +1,6 @@
 // Lattice pixels for the 2D raster algorithms (the contract's 2D convention): a pixel is named by
 // its integer centre (x, y) in mathematical orientation, x to the right and y UP.  PixelList is
-// an algorithm's result in drawing order (the teaching output); PixelRect a closed rectangle of
+// an algorithm's result in drawing order (the teaching output); LatticeRect a closed rectangle of
 // lattice points (scissor boxes, bounding boxes).
 #pragma once
 
@@ -20,22 +20,24 @@ struct Pixel {
 // algorithm itself plots a point twice, e.g. the 8 symmetric images on the diagonal).
 using PixelList = std::vector<Pixel>;
 
-// Closed lattice rectangle [xmin, xmax] × [ymin, ymax]; empty when xmin > xmax or ymin > ymax.
-struct PixelRect {
+// Closed lattice rectangle [xmin, xmax] × [ymin, ymax], y up; empty when xmin > xmax or
+// ymin > ymax.  (Not to be confused with render/'s half-open, y-down ScreenRect: two types of one
+// name would share their inline members' symbols, which the linker merges.)
+struct LatticeRect {
   int xmin = 0, ymin = 0, xmax = -1, ymax = -1;
   constexpr bool empty() const { return xmin > xmax || ymin > ymax; }
   constexpr bool contains(int x, int y) const { return x >= xmin && x <= xmax && y >= ymin && y <= ymax; }
   constexpr bool contains(Pixel p) const { return contains(p.x, p.y); }
-  constexpr PixelRect intersect(const PixelRect& o) const {
+  constexpr LatticeRect intersect(const LatticeRect& o) const {
     return {std::max(xmin, o.xmin), std::max(ymin, o.ymin), std::min(xmax, o.xmax), std::min(ymax, o.ymax)};
   }
-  constexpr bool operator==(const PixelRect&) const = default;
+  constexpr bool operator==(const LatticeRect&) const = default;
 };
 
 // Smallest rectangle holding every pixel of `pixels` (empty rectangle for an empty list).
-inline PixelRect bounding_box(const PixelList& pixels) {
+inline LatticeRect bounding_box(const PixelList& pixels) {
   if (pixels.empty()) return {};
-  PixelRect r{pixels[0].x, pixels[0].y, pixels[0].x, pixels[0].y};
+  LatticeRect r{pixels[0].x, pixels[0].y, pixels[0].x, pixels[0].y};
   for (const Pixel& p : pixels) {
     r.xmin = std::min(r.xmin, p.x);
     r.xmax = std::max(r.xmax, p.x);

@@ -54,7 +54,7 @@ void PolygonFiller::add_contour(std::span<const Vec2> vertices) {
 
 // Builds the edge table: every non-horizontal edge that covers at least one scan line of the
 // clip, its x at its first scan line, sorted by that line.
-void PolygonFiller::prepare(const PixelRect& clip) {
+void PolygonFiller::prepare(const LatticeRect& clip) {
   edges_.clear();
   if (clip.empty()) return;
   std::size_t begin = 0;
@@ -100,7 +100,7 @@ void PolygonFiller::prepare(const PixelRect& clip) {
 }
 
 template <class Sink>
-void PolygonFiller::scan(FillRule rule, const PixelRect& clip, Sink&& sink) {
+void PolygonFiller::scan(FillRule rule, const LatticeRect& clip, Sink&& sink) {
   prepare(clip);
   if (edges_.empty()) return;
   // The active list lives in a buffer that only grows (no allocation per polygon); it is
@@ -186,7 +186,7 @@ void PolygonFiller::scan(FillRule rule, const PixelRect& clip, Sink&& sink) {
   }
 }
 
-const std::vector<Span>& PolygonFiller::spans(FillRule rule, const PixelRect& clip, std::size_t max_pixels) {
+const std::vector<Span>& PolygonFiller::spans(FillRule rule, const LatticeRect& clip, std::size_t max_pixels) {
   spans_.clear();
   std::size_t count = 0;
   scan(rule, clip, [&](int y, int a, int b) {
@@ -230,7 +230,7 @@ std::vector<Span> fill_polygon_spans(std::span<const Vec2> vertices, FillRule ru
   const double lim = static_cast<double>(kMaxCoordinate);
   if (xmin < -lim || xmax > lim || ymin < -lim || ymax > lim)
     fail("fill polygon: coordinates must be at most 1e6 in magnitude");
-  const PixelRect box{static_cast<int>(std::floor(xmin)) - 1, static_cast<int>(std::floor(ymin)) - 1,
+  const LatticeRect box{static_cast<int>(std::floor(xmin)) - 1, static_cast<int>(std::floor(ymin)) - 1,
                       static_cast<int>(std::ceil(xmax)) + 1, static_cast<int>(std::ceil(ymax)) + 1};
   f.add_contour(vertices);
   return f.spans(rule, box, max_pixels);

@@ -46,7 +46,7 @@ class PolygonFiller {
   // The spans of the polygon inside `clip` (lattice rectangle), sorted by y then x, each one
   // maximal.  The reference stays valid until the next call on this object.  More than
   // `max_pixels` pixels is an Error (the result is then not built).
-  const std::vector<Span>& spans(FillRule rule, const PixelRect& clip,
+  const std::vector<Span>& spans(FillRule rule, const LatticeRect& clip,
                                  std::size_t max_pixels = static_cast<std::size_t>(-1));
 
   // Paints the polygon onto the canvas within its scissor rectangle (the clipping is analytic:
@@ -82,8 +82,8 @@ class PolygonFiller {
     int edge;      // index into the edge table
   };
   template <class Sink>
-  void scan(FillRule rule, const PixelRect& clip, Sink&& sink);
-  void prepare(const PixelRect& clip);
+  void scan(FillRule rule, const LatticeRect& clip, Sink&& sink);
+  void prepare(const LatticeRect& clip);
 
   std::vector<Vec2> points_;
   std::vector<std::size_t> contour_ends_;

@@ -237,7 +237,7 @@ TEST(PolygonFill, ClippingEqualsCutSpans) {
   for (int it = 0; it < 200; ++it) {
     Pts p;
     for (int i = 0; i < 3 + it % 6; ++i) p.push_back({c(rng), c(rng)});
-    const PixelRect clip{-10 + it % 7, -12, 15, 9 + it % 5};
+    const LatticeRect clip{-10 + it % 7, -12, 15, 9 + it % 5};
     std::set<std::pair<int, int>> expected;
     for (const auto& px : pixel_set(fill_polygon_spans(p, FillRule::EvenOdd)))
       if (clip.contains(px.first, px.second)) expected.insert(px);

@@ -4,7 +4,7 @@
 
 namespace softgfx {
 
-void ABufferTile::reset(const PixelRect& rect, int max_per_pixel) {
+void ABufferTile::reset(const ScreenRect& rect, int max_per_pixel) {
   rect_ = rect;
   max_per_pixel_ = std::clamp(max_per_pixel, 1, 65535);
   const std::size_t n = static_cast<std::size_t>(rect.width()) * static_cast<std::size_t>(rect.height());

@@ -28,7 +28,7 @@ class ABufferTile {
   };
 
   // Empties the lists for the pixels of `rect`.
-  void reset(const PixelRect& rect, int max_per_pixel);
+  void reset(const ScreenRect& rect, int max_per_pixel);
   // Adds the fragment of polygon `id` at pixel (x, y) of the tile.
   void add(int x, int y, float key, std::uint32_t id, float opacity);
   // Sorts each list front to back and computes the compositing weights.
@@ -58,7 +58,7 @@ class ABufferTile {
   std::size_t index(int x, int y) const {
     return static_cast<std::size_t>(y - rect_.y0) * static_cast<std::size_t>(rect_.width()) + static_cast<std::size_t>(x - rect_.x0);
   }
-  PixelRect rect_;
+  ScreenRect rect_;
   int max_per_pixel_ = 64;
   std::vector<std::int32_t> head_;        // per pixel: its list (−1: empty)
   std::vector<std::uint16_t> count_;      // per pixel: fragments in its list

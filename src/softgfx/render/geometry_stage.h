@@ -133,7 +133,7 @@ void run_geometry_stage(std::span<const GeometryMesh> meshes, const ViewTransfor
 // (corners: the three corner indices, for list.vertex() and list.attributes_of()).
 template <typename Fn>
 void for_each_fan_triangle(const ScreenPolygonList& list, const ScreenPolygonList::Part& part, const ScreenPolygon& poly,
-                           const PixelRect& viewport, Fn&& fn) {
+                           const ScreenRect& viewport, Fn&& fn) {
   const std::uint32_t* c = part.corners.data() + poly.first;
   const ScreenVertex& v0 = list.vertex(part, c[0]);
   for (int k = 1; k + 1 < poly.count; ++k) {

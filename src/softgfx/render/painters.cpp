@@ -162,7 +162,7 @@ void painters_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& 
   std::vector<std::uint32_t> first_triangle(n + 1, 0);
   for (std::uint32_t o : in.owner) ++first_triangle[o + 1];
   for (std::size_t i = 0; i < n; ++i) first_triangle[i + 1] += first_triangle[i];
-  const PixelRect viewport{0, 0, in.width, in.height};
+  const ScreenRect viewport{0, 0, in.width, in.height};
   const std::size_t stride = static_cast<std::size_t>(in.width);
   auto paint = [&](const Poly& P) {
     for (std::uint32_t k = first_triangle[P.id]; k < first_triangle[P.id + 1]; ++k)

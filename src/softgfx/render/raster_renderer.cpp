@@ -244,11 +244,11 @@ struct RasterRenderer::Impl {
   void prepare_meshes(const Scene& scene);
   void vertex_attributes(std::size_t mesh, std::size_t first, std::size_t count, float* out) const;
   bool plain(std::uint32_t material) const { return samplers[material].empty() && shading->groups() == 1; }
-  void setup_part(std::size_t part, const PixelRect& band, bool count);
+  void setup_part(std::size_t part, const ScreenRect& band, bool count);
   void draw_tile(int tile, int worker, RasterFrame& frame);
   template <DrawMode D>
-  void draw_triangles(const PixelRect& rect, int tile, TileTarget& tt, const VisibleSurfaces& vs);
-  void collect_fragments(const PixelRect& rect, int tile, TileTarget& tt);
+  void draw_triangles(const ScreenRect& rect, int tile, TileTarget& tt, const VisibleSurfaces& vs);
+  void collect_fragments(const ScreenRect& rect, int tile, TileTarget& tt);
   void prepare_bsp();
   void run_visibility();
   void render(RasterFrame& frame);
@@ -445,10 +445,10 @@ void RasterRenderer::Impl::vertex_attributes(std::size_t mesh, std::size_t first
 }
 
 // Fan-triangulates, sets up and bins the polygons of one part for the current band.
-void RasterRenderer::Impl::setup_part(std::size_t p, const PixelRect& band, bool count) {
+void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band, bool count) {
   const ScreenPolygonList::Part& part = list.parts[p];
   std::size_t rasterized = 0;
-  const PixelRect viewport{0, 0, width, height};
+  const ScreenRect viewport{0, 0, width, height};
   const bool persp = view.perspective;
   const int groups = shading->groups();
   float face_terms[kMaxClipStride];
@@ -576,7 +576,7 @@ inline void eval_planes(const RasterEdges& t, const ScreenPlane* pl, int n, int 
 }  // namespace
 
 template <DrawMode D>
-void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileTarget& tt, const VisibleSurfaces& vs) {
+void RasterRenderer::Impl::draw_triangles(const ScreenRect& rect, int tile, TileTarget& tt, const VisibleSurfaces& vs) {
   using namespace simd;
   const int stride = rect.width();
   float* R = tt.r();
@@ -725,7 +725,7 @@ void RasterRenderer::Impl::draw_triangles(const PixelRect& rect, int tile, TileT
 // The A-buffer's first pass over a tile: every covered pixel centre of every triangle binned to
 // the tile becomes a fragment of its pixel's list (the rasterizer's own depth key, the
 // material's opacity), then the lists are sorted and the compositing weights computed.
-void RasterRenderer::Impl::collect_fragments(const PixelRect& rect, int tile, TileTarget& tt) {
+void RasterRenderer::Impl::collect_fragments(const ScreenRect& rect, int tile, TileTarget& tt) {
   ABufferTile& ab = tt.abuffer;
   ab.reset(rect, options.abuffer_max_fragments);
   for (std::size_t p = 0; p < record_bins.parts(); ++p) {
@@ -789,7 +789,7 @@ void RasterRenderer::Impl::run_visibility() {
       Vec4 column[4];
       for (std::size_t c = 0; c < 4; ++c)
         column[c] = {clip_to_world.m[0][c], clip_to_world.m[1][c], clip_to_world.m[2][c], clip_to_world.m[3][c]};
-      const PixelRect viewport{0, 0, width, height};
+      const ScreenRect viewport{0, 0, width, height};
       const std::size_t stride = static_cast<std::size_t>(width);
       // Back to front for this eye: each fragment painted under its polygon's id.
       bsp.back_to_front(view.eye, view.perspective, view.direction, bsp_order);
@@ -835,7 +835,7 @@ void RasterRenderer::Impl::run_visibility() {
 
 void RasterRenderer::Impl::draw_tile(int tile, int worker, RasterFrame& frame) {
   TileTarget& tt = targets[static_cast<std::size_t>(worker)];
-  const PixelRect rect = record_bins.grid().tile(tile);
+  const ScreenRect rect = record_bins.grid().tile(tile);
   const std::size_t stride = static_cast<std::size_t>(rect.width());
   const std::size_t count = stride * static_cast<std::size_t>(rect.height());
   tt.depth.reset(rect);
@@ -953,7 +953,7 @@ void RasterRenderer::Impl::render(RasterFrame& frame) {
   const int band = options.band_height > 0 ? ((options.band_height + kTileSize - 1) / kTileSize) * kTileSize : height;
   int bands = 0;
   for (int y0 = 0; y0 < height; y0 += band, ++bands) {
-    const PixelRect band_rect{0, y0, width, std::min(height, y0 + band)};
+    const ScreenRect band_rect{0, y0, width, std::min(height, y0 + band)};
     record_bins.reset(TileGrid(band_rect), parts);
     plane_bins.reset(TileGrid(band_rect), parts);
     if (options.visibility != Visibility::ZBuffer) id_bins.reset(TileGrid(band_rect), parts);

@@ -119,7 +119,7 @@ TEST(RasterRenderer, ClosedSphereCoversItsSilhouetteExactlyOnce) {
   run_geometry_stage({&gm, 1}, view, {}, {}, pool, list);
   // Every front triangle drawn without a depth test, counting the writes per pixel.
   std::vector<int> counts(W * H, 0);
-  const PixelRect viewport{0, 0, W, H};
+  const ScreenRect viewport{0, 0, W, H};
   for (const auto& part : list.parts)
     for (const auto& poly : part.polygons) {
       ASSERT_EQ(poly.count, 3);

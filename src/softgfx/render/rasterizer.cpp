@@ -38,7 +38,7 @@ void RasterTriangle::planes(const float* a, const float* b, const float* c, int 
   }
 }
 
-bool setup_triangle(const Vec2f p[3], const float depth[3], const PixelRect& viewport, RasterTriangle& tri) {
+bool setup_triangle(const Vec2f p[3], const float depth[3], const ScreenRect& viewport, RasterTriangle& tri) {
   std::int64_t X[3], Y[3];
   for (int k = 0; k < 3; ++k)
     if (!snap(p[k].x, X[k]) || !snap(p[k].y, Y[k])) return false;
@@ -55,7 +55,7 @@ bool setup_triangle(const Vec2f p[3], const float depth[3], const PixelRect& vie
   const std::int64_t half = kSubpixels / 2;
   const std::int64_t min_x = std::min({X[0], X[1], X[2]}), max_x = std::max({X[0], X[1], X[2]});
   const std::int64_t min_y = std::min({Y[0], Y[1], Y[2]}), max_y = std::max({Y[0], Y[1], Y[2]});
-  const PixelRect box{static_cast<int>(ceil_div(min_x - half, kSubpixels)),
+  const ScreenRect box{static_cast<int>(ceil_div(min_x - half, kSubpixels)),
                       static_cast<int>(ceil_div(min_y - half, kSubpixels)),
                       static_cast<int>(floor_div(max_x - half, kSubpixels)) + 1,
                       static_cast<int>(floor_div(max_y - half, kSubpixels)) + 1};

@@ -29,13 +29,13 @@ inline constexpr int kSubpixels = 1 << kSubpixelBits;
 // stage's guard band guarantees it) so that every edge value stays an exact double.
 inline constexpr double kMaxRasterCoordinate = 65536.0;
 
-// The pixels [x0, x1) × [y0, y1).
-struct PixelRect {
+// The pixels [x0, x1) × [y0, y1) of an image (rows top down; raster2d's LatticeRect is closed, y up).
+struct ScreenRect {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   constexpr bool empty() const { return x0 >= x1 || y0 >= y1; }
   constexpr int width() const { return x1 - x0; }
   constexpr int height() const { return y1 - y0; }
-  constexpr PixelRect intersect(const PixelRect& o) const {
+  constexpr ScreenRect intersect(const ScreenRect& o) const {
     return {std::max(x0, o.x0), std::max(y0, o.y0), std::min(x1, o.x1), std::min(y1, o.y1)};
   }
 };
@@ -52,7 +52,7 @@ struct ScreenPlane {
 // touches).  Edge k runs between the vertices other than k; E_k at the centre of pixel
 // (bounds.x0 + u, bounds.y0 + v) is e0[k] − dy[k]·256·u + dx[k]·256·v (exact integers).
 struct RasterEdges {
-  PixelRect bounds;       // pixels whose centres may be covered, clipped to the viewport
+  ScreenRect bounds;       // pixels whose centres may be covered, clipped to the viewport
   std::int64_t e0[3]{};   // E_k at the centre of pixel (bounds.x0, bounds.y0), top-left bias included
   std::int32_t dx[3]{};   // X_b − X_a of edge k (sub-pixel units)
   std::int32_t dy[3]{};   // Y_b − Y_a
@@ -86,7 +86,7 @@ struct RasterTriangle : RasterEdges {
 // `viewport`) and depth plane through depth[0..2].  Returns false when it covers no pixel centre
 // of the viewport for certain (zero snapped area, or bounds outside); a true result may still
 // cover none.  Either winding is accepted: facing is decided before, by the culling stage.
-bool setup_triangle(const Vec2f p[3], const float depth[3], const PixelRect& viewport, RasterTriangle& tri);
+bool setup_triangle(const Vec2f p[3], const float depth[3], const ScreenRect& viewport, RasterTriangle& tri);
 
 // Is the edge a → b a top or a left edge?  For the orientation setup_triangle produces (E_2(v_2) > 0
 // with y down, clockwise on screen) a top edge runs exactly horizontally to the right (dy = 0,
@@ -101,7 +101,7 @@ namespace detail {
 // The row-by-row walk shared by both precisions: Edges holds the three edge values of eight
 // lanes and knows how to step them and to tell which lanes are inside.
 template <typename Edges, typename Fn>
-inline void walk(Edges e, const RasterEdges& t, const PixelRect& r, Fn& fn) {
+inline void walk(Edges e, const RasterEdges& t, const ScreenRect& r, Fn& fn) {
   using namespace simd;
   // The depth key, incrementally as the notes do it: z(x + Δx) = z(x) − (A/C)·Δx along a row,
   // z(y + Δy) = z(y) − (B/C)·Δy from row to row (here dx = −A/C, dy = −B/C of the plane).
@@ -151,8 +151,8 @@ struct Edges64 {
 // and the triangle's bounds that has at least one covered pixel centre.  Rows go top to bottom,
 // segments left to right, so a client sees the pixels in a fixed order.
 template <typename Fn>
-void rasterize(const RasterEdges& t, const PixelRect& clip, Fn&& fn) {
-  const PixelRect r = t.bounds.intersect(clip);
+void rasterize(const RasterEdges& t, const ScreenRect& clip, Fn&& fn) {
+  const ScreenRect r = t.bounds.intersect(clip);
   if (r.empty()) return;
   using namespace simd;
   const std::int64_t du = r.x0 - t.bounds.x0, dv = r.y0 - t.bounds.y0;

@@ -9,10 +9,10 @@
 namespace softgfx {
 namespace {
 
-constexpr PixelRect kView{0, 0, 48, 40};
+constexpr ScreenRect kView{0, 0, 48, 40};
 
 // Pixels written by rasterize() for one triangle, counted per pixel.
-void draw_counts(const Vec2f p[3], std::vector<int>& counts, const PixelRect& view = kView, const PixelRect* clip = nullptr) {
+void draw_counts(const Vec2f p[3], std::vector<int>& counts, const ScreenRect& view = kView, const ScreenRect* clip = nullptr) {
   const float z[3] = {0, 0, 0};
   RasterTriangle t;
   if (!setup_triangle(p, z, view, t)) return;
@@ -166,7 +166,7 @@ TEST(Rasterizer, SharedEdgesLeaveNoCracksAndNoOverlaps) {
     // Draw through 16 × 16 clip rectangles, as tiles do.
     for (int ty = 0; ty < kView.y1; ty += 16)
       for (int tx = 0; tx < kView.x1; tx += 16) {
-        const PixelRect clip{tx, ty, std::min(tx + 16, kView.x1), std::min(ty + 16, kView.y1)};
+        const ScreenRect clip{tx, ty, std::min(tx + 16, kView.x1), std::min(ty + 16, kView.y1)};
         for (int j = 0; j < n; ++j)
           for (int i = 0; i < n; ++i) {
             const Vec2f a = pts[static_cast<std::size_t>(j * (n + 1) + i)], b = pts[static_cast<std::size_t>(j * (n + 1) + i + 1)];

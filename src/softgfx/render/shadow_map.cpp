@@ -141,7 +141,7 @@ float ShadowMap::visibility(Vec3f p, Vec3f n) const {
 void render_depth(std::span<const GeometryMesh> meshes, const ViewTransform& view, ThreadPool& pool, ZBuffer& depth) {
   ScreenPolygonList list;
   run_geometry_stage(meshes, view, GeometryOptions{}, {}, pool, list);
-  const PixelRect viewport{0, 0, view.width, view.height};
+  const ScreenRect viewport{0, 0, view.width, view.height};
   const TileGrid grid(viewport);
   TileBins<RasterEdges> bins;
   bins.reset(grid, list.parts.size());
@@ -153,7 +153,7 @@ void render_depth(std::span<const GeometryMesh> meshes, const ViewTransform& vie
       });
   });
   pool.parallel_for(static_cast<std::size_t>(grid.count()), [&](std::size_t tile, int) {
-    const PixelRect rect = grid.tile(static_cast<int>(tile));
+    const ScreenRect rect = grid.tile(static_cast<int>(tile));
     for (std::size_t p = 0; p < bins.parts(); ++p)
       for (const RasterEdges& e : bins.get(p, static_cast<int>(tile)))
         rasterize(e, rect, [&](int x, int y, unsigned mask, simd::F8 z) {

@@ -20,16 +20,16 @@ inline constexpr int kTileSize = 64;
 
 // The tiles of a pixel area, row by row.
 struct TileGrid {
-  PixelRect area;
+  ScreenRect area;
   int cols = 0, rows = 0;
 
   TileGrid() = default;
-  explicit TileGrid(const PixelRect& a)
+  explicit TileGrid(const ScreenRect& a)
       : area(a), cols((a.width() + kTileSize - 1) / kTileSize), rows((a.height() + kTileSize - 1) / kTileSize) {}
   int count() const { return cols * rows; }
-  PixelRect tile(int t) const {
+  ScreenRect tile(int t) const {
     const int x0 = area.x0 + (t % cols) * kTileSize, y0 = area.y0 + (t / cols) * kTileSize;
-    return PixelRect{x0, y0, std::min(x0 + kTileSize, area.x1), std::min(y0 + kTileSize, area.y1)};
+    return ScreenRect{x0, y0, std::min(x0 + kTileSize, area.x1), std::min(y0 + kTileSize, area.y1)};
   }
 };
 
@@ -51,8 +51,8 @@ class TileBins {
 
   // Appends items[0 .. n) to every tile that `bounds` (pixels) overlaps; only part `part`'s writer
   // may call it.
-  void add(std::size_t part, const PixelRect& bounds, const T* items, std::size_t n) {
-    const PixelRect r = bounds.intersect(grid_.area);
+  void add(std::size_t part, const ScreenRect& bounds, const T* items, std::size_t n) {
+    const ScreenRect r = bounds.intersect(grid_.area);
     if (r.empty()) return;
     const int c0 = (r.x0 - grid_.area.x0) / kTileSize, c1 = (r.x1 - 1 - grid_.area.x0) / kTileSize;
     const int r0 = (r.y0 - grid_.area.y0) / kTileSize, r1 = (r.y1 - 1 - grid_.area.y0) / kTileSize;
@@ -63,7 +63,7 @@ class TileBins {
         for (std::size_t i = 0; i < n; ++i) bin.push_back(items[i]);  // (insert() would call memmove)
       }
   }
-  void add(std::size_t part, const PixelRect& bounds, const T& item) { add(part, bounds, &item, 1); }
+  void add(std::size_t part, const ScreenRect& bounds, const T& item) { add(part, bounds, &item, 1); }
 
   std::span<const T> get(std::size_t part, int tile) const {
     return bins_[part * static_cast<std::size_t>(grid_.count()) + static_cast<std::size_t>(tile)];

@@ -34,7 +34,7 @@ void gather_visibility_input(const ScreenPolygonList& list, int width, int heigh
   in.first.assign(1, 0);
   in.triangles.clear();
   in.owner.clear();
-  const PixelRect viewport{0, 0, width, height};
+  const ScreenRect viewport{0, 0, width, height};
   std::uint32_t id = 0;
   for (const ScreenPolygonList::Part& part : list.parts)
     for (const ScreenPolygon& poly : part.polygons) {

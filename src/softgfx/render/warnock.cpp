@@ -17,7 +17,7 @@ std::int64_t edge_at(const RasterEdges& t, int k, int x, int y) {
 // The triangle against the pixel centres of window w.  E_k is affine, so its extremes over the
 // window are at the corner centres: negative at all four → the window is outside edge k
 // (disjoint); non-negative at all four for every edge → surrounding (a triangle is convex).
-Relation relate(const RasterEdges& t, const PixelRect& w) {
+Relation relate(const RasterEdges& t, const ScreenRect& w) {
   if (t.bounds.intersect(w).empty()) return Relation::Disjoint;
   const int xs[2] = {w.x0, w.x1 - 1}, ys[2] = {w.y0, w.y1 - 1};
   bool all_inside = true;
@@ -32,7 +32,7 @@ Relation relate(const RasterEdges& t, const PixelRect& w) {
 }
 
 // The smallest and largest depth key of the triangle's plane over the window's corner centres.
-void depth_range(const RasterEdges& t, const PixelRect& w, float& lo, float& hi) {
+void depth_range(const RasterEdges& t, const ScreenRect& w, float& lo, float& hi) {
   const int xs[2] = {w.x0, w.x1 - 1}, ys[2] = {w.y0, w.y1 - 1};
   lo = std::numeric_limits<float>::infinity();
   hi = -lo;
@@ -50,7 +50,7 @@ void warnock_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& i
   ids.assign(stride * static_cast<std::size_t>(in.height), kNoPolygon);
   stats.polygons = in.polygon_count();
   struct Window {
-    PixelRect rect;
+    ScreenRect rect;
     std::vector<std::uint32_t> tris;  // the triangles not disjoint from the parent window
   };
   std::vector<Window> stack;
@@ -64,7 +64,7 @@ void warnock_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& i
   while (!stack.empty()) {
     Window win = std::move(stack.back());
     stack.pop_back();
-    const PixelRect& w = win.rect;
+    const ScreenRect& w = win.rect;
     ++stats.windows;
     // Classify: keep the polygons that reach the window.
     surrounding.clear();
@@ -138,7 +138,7 @@ void warnock_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& i
     // that they are examined top-left first.
     const int xm = w.width() > 1 ? w.x0 + w.width() / 2 : w.x1;
     const int ym = w.height() > 1 ? w.y0 + w.height() / 2 : w.y1;
-    const PixelRect quarters[4] = {{w.x0, w.y0, xm, ym}, {xm, w.y0, w.x1, ym}, {w.x0, ym, xm, w.y1}, {xm, ym, w.x1, w.y1}};
+    const ScreenRect quarters[4] = {{w.x0, w.y0, xm, ym}, {xm, w.y0, w.x1, ym}, {w.x0, ym, xm, w.y1}, {xm, ym, w.x1, w.y1}};
     for (int q = 3; q >= 0; --q)
       if (!quarters[q].empty()) stack.push_back({quarters[q], q == 0 ? std::move(win.tris) : win.tris});
   }

@@ -48,7 +48,7 @@ const char* to_string(DepthTest t) {
   return "less";
 }
 
-void ZBuffer::reset(const PixelRect& rect) {
+void ZBuffer::reset(const ScreenRect& rect) {
   rect_ = rect;
   const std::size_t n = rect.empty() ? 0 : static_cast<std::size_t>(rect.width()) * static_cast<std::size_t>(rect.height());
   keys_.resize(n + 8);
@@ -58,7 +58,7 @@ void ZBuffer::reset(const PixelRect& rect) {
 void ZBuffer::clear(float key) { std::fill(keys_.begin(), keys_.end(), key); }
 
 void load_view_depths(ZBuffer& buffer, const std::vector<float>& view_z, int image_width, const DepthKey& key) {
-  const PixelRect& r = buffer.rect();
+  const ScreenRect& r = buffer.rect();
   for (int y = r.y0; y < r.y1; ++y) {
     const float* src = view_z.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(image_width);
     float* dst = buffer.at(r.x0, y);
@@ -67,7 +67,7 @@ void load_view_depths(ZBuffer& buffer, const std::vector<float>& view_z, int ima
 }
 
 void store_view_depths(const ZBuffer& buffer, std::vector<float>& view_z, int image_width, const DepthKey& key) {
-  const PixelRect& r = buffer.rect();
+  const ScreenRect& r = buffer.rect();
   for (int y = r.y0; y < r.y1; ++y) {
     float* dst = view_z.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(image_width);
     const float* src = buffer.at(r.x0, y);

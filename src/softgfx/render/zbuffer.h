@@ -68,13 +68,13 @@ inline unsigned depth_pass_mask(DepthTest test, simd::F8 fragment, simd::F8 stor
 class ZBuffer {
  public:
   ZBuffer() = default;
-  explicit ZBuffer(const PixelRect& rect) { reset(rect); }
+  explicit ZBuffer(const ScreenRect& rect) { reset(rect); }
 
   // Covers `rect` and clears it to kEmptyDepth (the storage is reused when it is large enough).
-  void reset(const PixelRect& rect);
+  void reset(const ScreenRect& rect);
   void clear(float key = kEmptyDepth);
 
-  const PixelRect& rect() const { return rect_; }
+  const ScreenRect& rect() const { return rect_; }
   int stride() const { return rect_.width(); }
   // Keys of image row y starting at image column x (both inside rect()).
   float* at(int x, int y) { return keys_.data() + index(x, y); }
@@ -95,7 +95,7 @@ class ZBuffer {
     return static_cast<std::size_t>(y - rect_.y0) * static_cast<std::size_t>(rect_.width()) +
            static_cast<std::size_t>(x - rect_.x0);
   }
-  PixelRect rect_;
+  ScreenRect rect_;
   std::vector<float> keys_;
 };
 

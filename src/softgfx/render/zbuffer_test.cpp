@@ -59,7 +59,7 @@ TEST(ZBuffer, ParseDepthTest) {
 }
 
 TEST(ZBuffer, TestAndWriteKeepsTheNearest) {
-  ZBuffer zb(PixelRect{10, 20, 30, 24});
+  ZBuffer zb(ScreenRect{10, 20, 30, 24});
   EXPECT_EQ(zb.key(10, 20), kEmptyDepth);
   float near[8] = {0.9f, 0.9f, 0.9f, 0.9f, 0.9f, 0.9f, 0.9f, 0.9f}, far[8] = {0.1f, 0.1f, 0.1f, 0.1f, 0.1f, 0.1f, 0.1f, 0.1f};
   EXPECT_EQ(zb.test_and_write(12, 21, 0x0fu, simd::load(far), DepthTest::Less), 0x0fu);
@@ -78,7 +78,7 @@ TEST(ZBuffer, ViewDepthsLoadAndStore) {
   std::vector<float> z(static_cast<std::size_t>(w * h), std::numeric_limits<float>::infinity());
   z[2 * w + 3] = 2.5f;
   const DepthKey key{true, 0.1, 10};
-  ZBuffer zb(PixelRect{2, 1, 5, 4});
+  ZBuffer zb(ScreenRect{2, 1, 5, 4});
   load_view_depths(zb, z, w, key);
   EXPECT_FLOAT_EQ(zb.key(3, 2), 0.4f);
   EXPECT_EQ(zb.key(2, 1), kEmptyDepth);
