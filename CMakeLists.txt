@@ -82,6 +82,28 @@ if(SOFTGFX_BUILD_TESTS)
   # one copy for both, so images that must be bit-identical would not be.)
   add_dependencies(softgfx_tests softgfx_cli)
   gtest_discover_tests(softgfx_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+  # One-definition-rule probe: two classes of one name in one namespace (two PixelRects once,
+  # closed in raster2d, half-open in render) make their inline members one symbol, and at -O0,
+  # where they are not inlined, the linker keeps whichever object comes first.  This links the
+  # render object before the raster2d one at -O0 and checks a raster2d result that depends on
+  # the rectangle's empty().
+  add_executable(softgfx_odr_probe cmake/odr_probe.cpp src/softgfx/render/zbuffer.cpp
+                 src/softgfx/raster2d/lines.cpp)
+  target_compile_options(softgfx_odr_probe PRIVATE -O0)
+  target_link_libraries(softgfx_odr_probe PRIVATE softgfx softgfx_options)
+  add_test(NAME odr_probe COMMAND softgfx_odr_probe)
+  # The general form of that check for types defined in headers: one translation unit that
+  # includes every header of the library, where two definitions of one name are a compile error
+  # ("redefinition of 'struct softgfx::X'") instead of a silent link-time choice.
+  set(all_headers_source "")
+  foreach(header IN LISTS SOFTGFX_HEADERS)
+    file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR}/src ${header})
+    string(APPEND all_headers_source "#include <${rel}>\n")
+  endforeach()
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp CONTENT "${all_headers_source}")
+  add_library(softgfx_all_headers OBJECT ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp)
+  target_link_libraries(softgfx_all_headers PRIVATE softgfx softgfx_options GTest::gtest)
 endif()
 
 if(SOFTGFX_BUILD_BENCH)
