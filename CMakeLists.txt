@@ -11,6 +11,7 @@ option(SOFTGFX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SOFTGFX_BUILD_BENCH "Build the Google Benchmark programs" OFF)
 option(SOFTGFX_WERROR "Treat warnings as errors" OFF)
 option(SOFTGFX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SOFTGFX_FUZZ "Build the libFuzzer targets of fuzz/ (clang; see docs/fuzzing.md)" OFF)
 set(SOFTGFX_ARCH "x86-64-v3" CACHE STRING
     "Value for -march (x86-64-v3 = AVX2/FMA, Haswell and later; 'native' or 'x86-64' also work)")
 
@@ -36,6 +37,13 @@ if(SOFTGFX_SANITIZE)
   target_compile_options(softgfx_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)
   target_link_options(softgfx_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(SOFTGFX_FUZZ)
+  # Coverage instrumentation for libFuzzer everywhere; the fuzzer's own main is linked into the
+  # targets only (fuzz/CMakeLists.txt), so the library and the tool still link normally.
+  target_compile_options(softgfx_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(softgfx_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
 endif()
 
 # The library: every stage of the pipeline, one folder each (see README "Architecture").
@@ -104,6 +112,10 @@ if(SOFTGFX_BUILD_TESTS)
   file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp CONTENT "${all_headers_source}")
   add_library(softgfx_all_headers OBJECT ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp)
   target_link_libraries(softgfx_all_headers PRIVATE softgfx softgfx_options GTest::gtest)
+endif()
+
+if(SOFTGFX_BUILD_TESTS OR SOFTGFX_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(SOFTGFX_BUILD_BENCH)
