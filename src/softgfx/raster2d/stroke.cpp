@@ -29,9 +29,11 @@ void circle_polygon(Vec2 c, double r, double tol, std::vector<Vec2>& out) {
   out.clear();
   if (!(r > 0)) return;
   // A chord of angle 2π/n deviates r·(1 − cos(π/n)) from the circle.
-  int n = 8;
-  if (tol < r) n = static_cast<int>(std::ceil(std::numbers::pi / std::acos(1 - tol / r)));
-  n = std::clamp(n, 8, 1024);
+  // Counted in floating point and clamped before the conversion: a tolerance far below the
+  // radius makes acos(1 − tol/r) zero and the quotient infinite.
+  double count = 8;
+  if (tol < r) count = tol > 0 ? std::ceil(std::numbers::pi / std::acos(1 - tol / r)) : 1024;
+  const int n = count >= 8 ? static_cast<int>(std::min(count, 1024.0)) : 8;
   for (int k = 0; k < n; ++k) {
     const double t = 2 * std::numbers::pi * k / n;
     out.push_back({c.x + r * std::cos(t), c.y + r * std::sin(t)});

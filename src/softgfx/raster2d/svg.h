@@ -26,6 +26,16 @@
 
 namespace softgfx {
 
+// Numbers in an SVG file (coordinates, lengths, radii, stroke widths, viewBox, transform
+// arguments) are at most this in magnitude, else an Error naming the element and attribute:
+// products and sums of a few such numbers stay finite, so nothing downstream overflows.
+inline constexpr double kMaxSvgNumber = 1e15;
+// Where the transforms put geometry on the canvas lattice: at most this far from the origin (in
+// pixels), else an Error naming the element.  Within it every difference of two points is a
+// finite double, and the line walk and scan-line fill clip to the canvas before converting to
+// integers.
+inline constexpr double kMaxSvgLattice = 1e18;
+
 // Bounds that keep any input finite in time and memory (an Error beyond them).
 struct SvgLimits {
   std::size_t max_bytes = 64u << 20;          // size of the file
@@ -62,6 +72,7 @@ struct SvgItem {
   SvgStyle style;
   bool fillable = true;  // false for <line>, which has no interior
   int line = 0;          // source line, for messages
+  std::string element;   // the element's name ("path", "rect", ...), for messages
 };
 
 struct SvgDocument {

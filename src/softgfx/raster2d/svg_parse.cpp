@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -90,11 +91,30 @@ class Scanner {
     }
     std::string_view num = t_.substr(start, j - start);
     if (!num.empty() && num.front() == '+') num.remove_prefix(1);
-    auto [end, ec] = std::from_chars(num.data(), num.data() + num.size(), v);
-    if (ec != std::errc{} || end != num.data() + num.size() || !std::isfinite(v)) return false;
+    double r = 0;
+    auto [end, ec] = std::from_chars(num.data(), num.data() + num.size(), r);
+    if (end != num.data() + num.size()) return false;
+    if (ec == std::errc::result_out_of_range) {
+      // Overflow or underflow: strtod tells them apart (±HUGE_VAL or a value below 1); an
+      // underflow is the nearest double, zero.
+      const double s = std::strtod(std::string(num).c_str(), nullptr);
+      if (std::fabs(s) < 1) r = 0 * s;
+      else r = s;
+    } else if (ec != std::errc{}) {
+      return false;
+    }
+    // Huge values are refused here, before any arithmetic: every product of geometry and
+    // transforms then stays finite (see kMaxSvgNumber).
+    if (!(std::fabs(r) <= kMaxSvgNumber)) {
+      out_of_range_ = std::string(t_.substr(start, j - start));
+      return false;
+    }
+    v = r;
     i_ = j;
     return true;
   }
+  // After number() failed: the number it refused for its magnitude, else empty.
+  const std::string& out_of_range() const { return out_of_range_; }
 
   // An arc flag: a single '0' or '1' (they may be written without separators: "a1 1 0 00 10 10").
   bool flag(bool& f) {
@@ -110,6 +130,7 @@ class Scanner {
  private:
   std::string_view t_;
   std::size_t i_ = 0;
+  std::string out_of_range_;
 };
 
 struct Frame {
@@ -143,6 +164,15 @@ class Parser {
   [[noreturn]] void error(int line, const std::string& msg) const {
     fail(doc_.name + ":" + std::to_string(line) + ": " + msg);
   }
+  // The error for a number the scanner refused: out of range (naming the element, as the number
+  // may come from anywhere in it), else `msg` after `what`.
+  [[noreturn]] void bad_number(int line, const Scanner& s, const std::string& what, const std::string& msg) const {
+    if (!s.out_of_range().empty()) out_of_range(line, what, s.out_of_range());
+    error(line, what + ": " + msg);
+  }
+  [[noreturn]] void out_of_range(int line, const std::string& what, const std::string& text) const {
+    error(line, "<" + element_ + "> " + what + ": '" + text + "' is out of range (at most 1e15 in magnitude)");
+  }
   void warn(int line, const std::string& msg) {
     ++warning_count_;
     if (doc_.warnings.size() < kMaxWarnings) doc_.warnings.push_back(doc_.name + ":" + std::to_string(line) + ": " + msg);
@@ -161,7 +191,8 @@ class Parser {
   double number_attr(const std::string& text, const std::string& what, int line) {
     Scanner s(text);
     double v = 0;
-    if (!s.number(v) || !s.done()) error(line, what + ": '" + text + "' is not a number");
+    if (!s.number(v)) bad_number(line, s, what, "'" + text + "' is not a number");
+    if (!s.done()) error(line, what + ": '" + text + "' is not a number");
     return v;
   }
   // A length in user units: a number with an optional unit (px, pt, pc, mm, cm, in, em, ex) or a
@@ -191,6 +222,7 @@ class Parser {
   SvgDocument doc_;
   std::vector<std::size_t> newlines_;
   std::size_t commands_ = 0, warning_count_ = 0;
+  std::string element_ = "svg";  // the element being read, for messages
 };
 
 Parser::Props Parser::props_of(const pugi::xml_node& n, int line) {
@@ -217,7 +249,7 @@ Parser::Props Parser::props_of(const pugi::xml_node& n, int line) {
 double Parser::length(const std::string& text, const std::string& what, int line, double ref) {
   Scanner s(text);
   double v = 0;
-  if (!s.number(v)) error(line, what + ": '" + text + "' is not a length");
+  if (!s.number(v)) bad_number(line, s, what, "'" + text + "' is not a length");
   std::string unit = lower(trim(std::string_view(text).substr(s.pos())));
   double k = 1;
   if (unit.empty() || unit == "px") k = 1;
@@ -231,7 +263,7 @@ double Parser::length(const std::string& text, const std::string& what, int line
   else if (unit == "%") k = ref / 100;
   else error(line, what + ": unknown unit in '" + text + "'");
   const double r = v * k;
-  if (!std::isfinite(r)) error(line, what + ": '" + text + "' is out of range");
+  if (!(std::fabs(r) <= kMaxSvgNumber)) out_of_range(line, what, text);
   return r;
 }
 
@@ -240,7 +272,8 @@ std::vector<double> Parser::number_list(std::string_view text, const std::string
   std::vector<double> out;
   while (!s.done()) {
     double v = 0;
-    if (!s.number(v)) error(line, what + ": unexpected '" + std::string(1, s.peek()) + "' at character " + std::to_string(s.pos() + 1));
+    if (!s.number(v))
+      bad_number(line, s, what, "unexpected '" + std::string(1, s.peek()) + "' at character " + std::to_string(s.pos() + 1));
     out.push_back(v);
     s.skip_sep();
   }
@@ -264,7 +297,7 @@ Mat3 Parser::transform_attr(std::string_view text, int line) {
     s.skip_ws();
     while (s.peek() != ')') {
       double v = 0;
-      if (!s.number(v)) error(line, "transform: " + name + ": malformed arguments");
+      if (!s.number(v)) bad_number(line, s, "transform", name + ": malformed arguments");
       a.push_back(v);
       s.skip_sep();
     }
@@ -421,7 +454,12 @@ void Parser::path_data(std::string_view d, Path2& path, int line) {
   auto num = [&]() {
     double v = 0;
     s.skip_sep();
-    if (!s.number(v)) bad(std::string("expected a number for '") + cmd + "'");
+    if (!s.number(v)) {
+      if (!s.out_of_range().empty())
+        error(line, "<" + element_ + "> attribute d: '" + s.out_of_range() + "' at character " +
+                        std::to_string(s.pos() + 1) + " is out of range (at most 1e15 in magnitude)");
+      bad(std::string("expected a number for '") + cmd + "'");
+    }
     return v;
   };
   auto pt = [&](bool rel) {
@@ -527,6 +565,7 @@ void Parser::shape(const pugi::xml_node& n, const std::string& name, const Frame
   item.ctm = f.ctm;
   item.style = f.style;
   item.line = line;
+  item.element = name;
   Path2& p = item.path;
   const double vw = f.viewport.x, vh = f.viewport.y, diag = std::hypot(vw, vh) / std::numbers::sqrt2;
   if (name == "line") {
@@ -679,6 +718,7 @@ SvgDocument Parser::run() {
     std::string name = n.name();
     if (name.rfind("svg:", 0) == 0) name = name.substr(4);
     if (name.find(':') != std::string::npos) continue;  // another namespace (editor metadata)
+    element_ = name;
     const bool is_root = first;
     first = false;
 

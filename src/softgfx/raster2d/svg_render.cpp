@@ -28,6 +28,9 @@ bool finite(const Mat3& m) {
   return true;
 }
 
+// Whether a lattice point is within kMaxSvgLattice of the origin (false for NaN and infinity).
+bool in_lattice_range(Vec2 p) { return std::fabs(p.x) <= kMaxSvgLattice && std::fabs(p.y) <= kMaxSvgLattice; }
+
 // Source-over of a straight-alpha colour with coverage `a` onto a canvas pixel.
 Rgba8 blend(Rgba8 dst, Rgba8 src, double a) {
   const double da = alpha8(dst) / 255.0;
@@ -66,17 +69,24 @@ std::optional<LatticeEllipse> on_lattice(const SvgEllipse& e, const Mat3& m) {
 
 class Renderer {
  public:
-  Renderer(Canvas& c, const SvgRenderOptions& o, const SvgLimits& l) : canvas_(c), opt_(o), limits_(l) {}
+  Renderer(Canvas& c, const SvgRenderOptions& o, const SvgLimits& l, const std::string& name)
+      : canvas_(c), opt_(o), limits_(l), name_(name) {}
 
   void item(const SvgItem& it, const Mat3& to_lattice, const Mat3& user_to_device) {
     const Mat3 m = to_lattice * it.ctm;
-    if (!finite(m)) return;
+    // Every value is finite and bounded when the geometry reaches the raster code, which clips
+    // it to the canvas in floating point before any conversion to integers.
+    if (!finite(m)) out_of_range(it);
+    const Path2 lattice_path = it.path.transformed(m);
+    for (const PathCommand& c : lattice_path.commands())
+      for (const Vec2& q : c.p)
+        if (!in_lattice_range(q)) out_of_range(it);
     const SvgStyle& st = it.style;
     const std::optional<LatticeEllipse> lattice = it.ellipse ? on_lattice(*it.ellipse, m) : std::nullopt;
     if (it.fillable && !st.fill.none) {
       const double a = alpha8(st.fill.color) / 255.0 * st.fill_opacity * st.opacity;
       if (lattice && a >= 1) midpoint(*lattice, opaque(st.fill.color), true);
-      else if (a > 0) fill(it.path.transformed(m), st.fill.color, a, st.fill_rule);
+      else if (a > 0) fill(lattice_path, st.fill.color, a, st.fill_rule);
     }
     if (!st.stroke.none && st.stroke_style.width > 0) {
       const double a = alpha8(st.stroke.color) / 255.0 * st.stroke_opacity * st.opacity;
@@ -86,14 +96,20 @@ class Renderer {
       // 1-pixel (or thinner) strokes are Bresenham lines; wider ones are filled outlines.
       if (st.stroke_style.width * std::sqrt(det) <= 1 + 1e-9) {
         if (lattice && a >= 1) midpoint(*lattice, opaque(st.stroke.color), false);
-        else thin_stroke(it.path.transformed(m), st, a);
+        else thin_stroke(lattice_path, st, a);
       } else {
-        wide_stroke(it.path, m, st, a);
+        wide_stroke(it, m, a);
       }
     }
   }
 
  private:
+  [[noreturn]] void out_of_range(const SvgItem& it) const {
+    fail(name_ + ":" + std::to_string(it.line) + ": <" + it.element +
+         ">: the geometry lies beyond 1e18 pixels after the transforms (a coordinate, length or transform is too "
+         "large)");
+  }
+
   static Rgba8 opaque(Rgba8 c) { return rgba8(red8(c), green8(c), blue8(c)); }
 
   // The midpoint circle (a = b) or ellipse: its outline, or its disc as spans between the
@@ -147,7 +163,9 @@ class Renderer {
     paint_spans(color, a, rule);
   }
 
-  void wide_stroke(const Path2& user_path, const Mat3& m, const SvgStyle& st, double a) {
+  void wide_stroke(const SvgItem& it, const Mat3& m, double a) {
+    const Path2& user_path = it.path;
+    const SvgStyle& st = it.style;
     // The outline is built in user units (so non-uniform scaling and skews shape the stroke as
     // SVG requires), then mapped to the canvas; tolerances are divided by the largest stretch.
     const double stretch = std::max(max_stretch(m), 1e-300);
@@ -164,7 +182,10 @@ class Renderer {
       if (contours_.points.size() > limits_.max_points) count_points(contours_.points.size());  // fails
     }
     count_points(contours_.points.size());
-    for (Vec2& p : contours_.points) p = apply(m, p);
+    for (Vec2& p : contours_.points) {
+      p = apply(m, p);
+      if (!in_lattice_range(p)) out_of_range(it);  // the outline reaches farther than the path
+    }
     // Every piece has the same orientation (all counterclockwise in user units, all flipped
     // together by a reflecting matrix), so non-zero filling paints their union once.
     filler_.clear();
@@ -222,6 +243,7 @@ class Renderer {
   Canvas& canvas_;
   const SvgRenderOptions& opt_;
   const SvgLimits& limits_;
+  const std::string& name_;
   PolygonFiller filler_;
   ContourSet contours_;
   std::vector<Polyline> lines_;
@@ -284,7 +306,7 @@ Canvas render_svg(const SvgDocument& doc, const SvgRenderOptions& opt, const Svg
   const Mat3 to_pixels = translate2d(-0.5, -0.5);
   const Mat3 vp = svg_viewport_matrix(doc, w, h);
   const Mat3 to_lattice = to_pixels * vp;
-  Renderer r(canvas, opt, limits);
+  Renderer r(canvas, opt, limits, doc.name);
   for (const SvgItem& it : doc.items) r.item(it, to_lattice, vp);
   for (int y = 0; y < h / 2; ++y) std::swap_ranges(canvas.row(y), canvas.row(y) + w, canvas.row(h - 1 - y));
   return canvas;

@@ -351,10 +351,10 @@ TEST(Svg, LimitsBoundDepthAndSize) {
   small = {};
   small.max_bytes = 10;
   EXPECT_THROW(parse_svg("<svg></svg>    ", "b.svg", small), Error);
-  // Curves far off the canvas become chords (no subdivision of 1e300-sized curves), and the point
+  // Curves far off the canvas become chords (no subdivision of 1e15-sized curves), and the point
   // budget bounds what flattening may produce.
   std::string far = "<svg width='10' height='10'><path fill='red' d='M 0,0";
-  for (int i = 0; i < 2000; ++i) far += " C -1e300,1e300 -2e300,-1e300 -1e300,0";
+  for (int i = 0; i < 2000; ++i) far += " C -1e15,1e15 -1e15,-1e15 -5e14,0";
   far += " L 10,10 Z'/></svg>";
   SvgRenderOptions ro;
   EXPECT_NO_THROW(render_svg(parse_svg(far), ro));
@@ -365,9 +365,9 @@ TEST(Svg, LimitsBoundDepthAndSize) {
   curvy += "'/></svg>";
   EXPECT_THROW(render_svg(parse_svg(curvy), ro, small), Error);
   EXPECT_NO_THROW(render_svg(parse_svg(curvy), ro));
-  // Huge coordinates are clipped, not overflowed.
+  // Huge coordinates are clipped, not overflowed (beyond 1e15 they are refused: svg_range_test).
   const Picture p = render(R"svg(<svg width="10" height="10"><path d="M -1e15,-1e15 L 1e15,-1e15 L 0,1e15 Z" fill="red"/>
-    <line x1="-1e300" y1="5" x2="1e300" y2="5" stroke="red"/></svg>)svg");
+    <line x1="-1e15" y1="5" x2="1e15" y2="5" stroke="red"/></svg>)svg");
   EXPECT_EQ(p.cells(kRed).size(), 100u);
 }
 
