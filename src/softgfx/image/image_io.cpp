@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include <softgfx/image/file_reader.h>
+#include <softgfx/image/image_rows.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -22,7 +23,7 @@ ImageFormat image_format_for(const std::string& path) {
   fail("'" + path + "': unknown image format (the file name must end in .png, .ppm or .pfm)");
 }
 
-Image read_image(const std::string& path) {
+void read_image_rows(const std::string& path, const ImageRowSink& sink) {
   unsigned char magic[8] = {};
   std::size_t n = 0;
   {
@@ -30,11 +31,26 @@ Image read_image(const std::string& path) {
     n = f.read(magic, sizeof magic);
   }
   static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (n == 8 && std::memcmp(magic, kPng, 8) == 0) return read_png(path);
+  if (n == 8 && std::memcmp(magic, kPng, 8) == 0) return detail::read_png_rows(path, sink);
   if (n >= 2 && magic[0] == 'P' && (magic[1] == '6' || magic[1] == '3' || magic[1] == '5' || magic[1] == '2'))
-    return read_ppm(path);
-  if (n >= 2 && magic[0] == 'P' && (magic[1] == 'F' || magic[1] == 'f')) return read_pfm(path);
+    return detail::read_ppm_rows(path, sink);
+  if (n >= 2 && magic[0] == 'P' && (magic[1] == 'F' || magic[1] == 'f')) return detail::read_pfm_rows(path, sink);
   fail(path + ": not a PNG, PPM or PFM image (unrecognised magic number)");
+}
+
+Image read_image(const std::string& path) {
+  Image img;
+  read_image_rows(path, detail::image_sink(img));
+  return img;
+}
+
+void write_image_rgba8(int width, int height, const Rgba8RowSource& rgba, const std::string& path,
+                       const WriteOptions& opt) {
+  switch (image_format_for(path)) {
+    case ImageFormat::Png: return detail::write_png_rgba8(width, height, rgba, path, opt);
+    case ImageFormat::Ppm: return detail::write_ppm_rgba8(width, height, rgba, path);
+    case ImageFormat::Pfm: return detail::write_pfm_rgba8(width, height, rgba, path);
+  }
 }
 
 void write_image(const Image& img, const std::string& path, const WriteOptions& opt) {

@@ -9,6 +9,7 @@
 // 8-bit values are read as code / (2^depth − 1) with no gamma curve.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,23 @@ ImageFormat image_format_for(const std::string& path);
 
 Image read_image(const std::string& path);
 void write_image(const Image& img, const std::string& path, const WriteOptions& opt = {});
+
+// Streaming access for pictures too large to copy (a 16384² float image is 4 GiB):
+//   reading calls start(width, height) once the header is checked, then row(j, pixels) once
+//   for every image row j (0 = top; a PFM delivers its rows bottom first), holding one row of
+//   the file at a time (an interlaced PNG: the whole decoded file, 4 or 8 bytes per pixel);
+//   writing asks rgba(j, out) for each row in the file's order (PFM: bottom first), encoding
+//   each before asking for the next.  The rows are 8-bit R, G, B, A codes (4·width bytes): PNG
+//   and PPM store the codes (opt.srgb only adds the PNG's sRGB tag, opt.alpha the alpha
+//   channel), PFM stores code/255.
+struct ImageRowSink {
+  std::function<void(int width, int height)> start;
+  std::function<void(int j, const Rgba* pixels)> row;
+};
+void read_image_rows(const std::string& path, const ImageRowSink& sink);
+using Rgba8RowSource = std::function<void(int j, unsigned char* rgba)>;
+void write_image_rgba8(int width, int height, const Rgba8RowSource& rgba, const std::string& path,
+                       const WriteOptions& opt = {});
 
 Image read_png(const std::string& path);
 void write_png(const Image& img, const std::string& path, const WriteOptions& opt = {});

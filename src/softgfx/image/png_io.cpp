@@ -15,6 +15,7 @@
 #include <png.h>
 
 #include <softgfx/image/file_reader.h>
+#include <softgfx/image/image_rows.h>
 #include <softgfx/util/atomic_file.h>
 #include <softgfx/util/error.h>
 
@@ -100,18 +101,24 @@ bool read_first_row(PngReader& r, png_bytep row) {
 }
 
 // `rows` holds one row buffer (non-interlaced, row 0 already decoded into it) or every row
-// (interlaced: the passes fill the whole image before it can be converted).
-bool read_pixels(PngReader& r, Image* img, png_bytep* rows) {
+// (interlaced: the passes fill the whole image before it can be converted); each row goes
+// through `line` to the sink.  (An exception from the sink unwinds normally: setjmp only marks
+// where libpng's own errors return to.)
+bool read_pixels(PngReader& r, png_bytep* rows, Rgba* line, const ImageRowSink& sink) {
   if (setjmp(png_jmpbuf(r.png))) return false;
   const int w = static_cast<int>(r.width), h = static_cast<int>(r.height);
   if (r.passes == 1) {
     for (int y = 0; y < h; ++y) {
       if (y > 0) png_read_row(r.png, rows[0], nullptr);
-      convert_row(rows[0], w, r.bit_depth, img->row(y));
+      convert_row(rows[0], w, r.bit_depth, line);
+      sink.row(y, line);
     }
   } else {
     png_read_image(r.png, rows);
-    for (int y = 0; y < h; ++y) convert_row(rows[y], w, r.bit_depth, img->row(y));
+    for (int y = 0; y < h; ++y) {
+      convert_row(rows[y], w, r.bit_depth, line);
+      sink.row(y, line);
+    }
   }
   png_read_end(r.png, nullptr);  // a file cut before IEND is malformed too
   return true;
@@ -129,35 +136,42 @@ struct PngWriter : PngState {
   ~PngWriter() { png_destroy_write_struct(&png, &info); }
 };
 
-bool write_all(PngWriter& wr, std::FILE* file, const Image& img, const WriteOptions& opt, unsigned char* row) {
+// The rows come from `fill(y, row)`, which writes one row in the file's layout (RGB or RGBA).
+// It may throw; the exception unwinds through here normally.
+bool write_all(PngWriter& wr, std::FILE* file, int width, int height, const WriteOptions& opt,
+               const std::function<void(int, unsigned char*)>& fill, unsigned char* row) {
   if (setjmp(png_jmpbuf(wr.png))) return false;
   png_init_io(wr.png, file);
-  png_set_IHDR(wr.png, wr.info, static_cast<png_uint_32>(img.width()), static_cast<png_uint_32>(img.height()), 8,
+  png_set_IHDR(wr.png, wr.info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
                opt.alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   // Linear values carry no colour chunk (a viewer shows the codes as they are, like OpenGL's
   // fixed-function output); sRGB-encoded ones say so.
   if (opt.srgb) png_set_sRGB_gAMA_and_cHRM(wr.png, wr.info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_write_info(wr.png, wr.info);
-  const int channels = opt.alpha ? 4 : 3;
-  for (int y = 0; y < img.height(); ++y) {
-    const Rgba* p = img.row(y);
-    unsigned char* o = row;
-    for (int x = 0; x < img.width(); ++x, o += channels) {
-      o[0] = encode_8bit(p[x].r, opt.srgb);
-      o[1] = encode_8bit(p[x].g, opt.srgb);
-      o[2] = encode_8bit(p[x].b, opt.srgb);
-      if (opt.alpha) o[3] = to_8bit(p[x].a);  // alpha is coverage, never gamma-encoded
-    }
+  for (int y = 0; y < height; ++y) {
+    fill(y, row);
     png_write_row(wr.png, row);
   }
   png_write_end(wr.png, nullptr);
   return true;
 }
 
+void write_png_with(int width, int height, const std::string& path, const WriteOptions& opt,
+                    const std::function<void(int, unsigned char*)>& fill) {
+  AtomicFile f(path);
+  PngWriter wr;
+  wr.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, static_cast<PngState*>(&wr), on_error, on_warning);
+  if (!wr.png || !(wr.info = png_create_info_struct(wr.png))) throw std::bad_alloc();
+  std::vector<unsigned char> row(static_cast<std::size_t>(width) * 4);
+  if (!write_all(wr, f.file(), width, height, opt, fill, row.data()))
+    fail_io("cannot write '" + path + "': " + wr.message);
+  f.commit();
+}
+
 }  // namespace
 
-Image read_png(const std::string& path) {
+void detail::read_png_rows(const std::string& path, const ImageRowSink& sink) {
   detail::FileReader f(path);
   unsigned char sig[8] = {};
   // With nothing buffered yet, read() goes straight to the FILE*, which libpng then continues.
@@ -190,23 +204,47 @@ Image read_png(const std::string& path) {
 
   std::vector<unsigned char> buffer(r.row_bytes);
   if (r.passes == 1 && !read_first_row(r, buffer.data())) fail_png_read(f, r);
-  Image img(w, h);
+  sink.start(w, h);
   if (r.passes != 1) buffer.resize(r.row_bytes * static_cast<std::size_t>(h));
   std::vector<png_bytep> rows(r.passes == 1 ? 1 : static_cast<std::size_t>(h));
   for (std::size_t k = 0; k < rows.size(); ++k) rows[k] = buffer.data() + k * r.row_bytes;
-  if (!read_pixels(r, &img, rows.data())) fail_png_read(f, r);
+  std::vector<Rgba> line(static_cast<std::size_t>(w));
+  if (!read_pixels(r, rows.data(), line.data(), sink)) fail_png_read(f, r);
+}
+
+Image read_png(const std::string& path) {
+  Image img;
+  detail::read_png_rows(path, detail::image_sink(img));
   return img;
 }
 
 void write_png(const Image& img, const std::string& path, const WriteOptions& opt) {
   if (img.empty()) fail("cannot write '" + path + "': the image is empty");
-  AtomicFile f(path);
-  PngWriter wr;
-  wr.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, static_cast<PngState*>(&wr), on_error, on_warning);
-  if (!wr.png || !(wr.info = png_create_info_struct(wr.png))) throw std::bad_alloc();
-  std::vector<unsigned char> row(static_cast<std::size_t>(img.width()) * 4);
-  if (!write_all(wr, f.file(), img, opt, row.data())) fail_io("cannot write '" + path + "': " + wr.message);
-  f.commit();
+  const int channels = opt.alpha ? 4 : 3;
+  write_png_with(img.width(), img.height(), path, opt, [&](int y, unsigned char* row) {
+    const Rgba* p = img.row(y);
+    unsigned char* o = row;
+    for (int x = 0; x < img.width(); ++x, o += channels) {
+      o[0] = encode_8bit(p[x].r, opt.srgb);
+      o[1] = encode_8bit(p[x].g, opt.srgb);
+      o[2] = encode_8bit(p[x].b, opt.srgb);
+      if (opt.alpha) o[3] = to_8bit(p[x].a);  // alpha is coverage, never gamma-encoded
+    }
+  });
+}
+
+void detail::write_png_rgba8(int width, int height, const Rgba8RowSource& rgba, const std::string& path,
+                             const WriteOptions& opt) {
+  Image::check_size(width, height);
+  std::vector<unsigned char> line(opt.alpha ? 0 : static_cast<std::size_t>(width) * 4);
+  write_png_with(width, height, path, opt, [&](int y, unsigned char* row) {
+    if (opt.alpha) {
+      rgba(y, row);
+      return;
+    }
+    rgba(y, line.data());
+    for (int x = 0; x < width; ++x) std::memcpy(row + 3 * x, line.data() + 4 * x, 3);
+  });
 }
 
 }  // namespace softgfx

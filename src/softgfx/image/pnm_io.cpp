@@ -10,6 +10,7 @@
 #include <string>
 
 #include <softgfx/image/file_reader.h>
+#include <softgfx/image/image_rows.h>
 #include <softgfx/util/atomic_file.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/parse.h>
@@ -88,7 +89,7 @@ void check_available(FileReader& r, long long needed, const std::string& what) {
 
 // ---- PPM / PGM -------------------------------------------------------------------------------
 
-Image read_netpbm(FileReader& r) {
+void read_netpbm(FileReader& r, const ImageRowSink& sink) {
   const int c0 = r.get(), c1 = r.get();
   if (c0 != 'P' || (c1 != '6' && c1 != '3' && c1 != '5' && c1 != '2'))
     bad(r, "not a PPM file (expected the magic number P6 or P3)");
@@ -109,7 +110,8 @@ Image read_netpbm(FileReader& r) {
   // ASCII samples take at least one digit and one separator each.
   check_available(r, binary ? samples * bytes_per_sample : 2 * samples - 1, "the pixel data");
 
-  Image img(w, h);
+  sink.start(w, h);
+  std::vector<Rgba> line(static_cast<std::size_t>(w));
   // code / maxval as one correctly rounded division (51/255 is exactly the float 0.2f).
   const float max = static_cast<float>(maxval);
   std::vector<unsigned char> bytes(binary ? samples_per_row * bytes_per_sample : 0);
@@ -130,7 +132,7 @@ Image read_netpbm(FileReader& r) {
         row[k] = decimal_field(r, data_part, "sample");
       }
     }
-    Rgba* out = img.row(y);
+    Rgba* out = line.data();
     for (int x = 0; x < w; ++x) {
       const int* s = row.data() + static_cast<std::size_t>(x) * channels;
       for (int k = 0; k < channels; ++k)
@@ -141,8 +143,8 @@ Image read_netpbm(FileReader& r) {
       out[x] = channels == 3 ? Rgba{v0, static_cast<float>(s[1]) / max, static_cast<float>(s[2]) / max, 1}
                              : Rgba{v0, v0, v0, 1};
     }
+    sink.row(y, out);
   }
-  return img;
 }
 
 // ---- PFM -------------------------------------------------------------------------------------
@@ -188,7 +190,7 @@ void store_float_le(unsigned char* p, float v) {
 
 // Calls row_fn(j, values) for each image row j (0 = top); the file stores the bottom row first.
 template <typename RowFn>
-void read_pfm_rows(FileReader& r, const PfmHeader& hd, RowFn row_fn) {
+void decode_pfm_rows(FileReader& r, const PfmHeader& hd, RowFn row_fn) {
   const std::size_t n = static_cast<std::size_t>(hd.width) * hd.channels;
   std::vector<unsigned char> bytes(4 * n);
   std::vector<float> values(n);
@@ -219,9 +221,28 @@ void write_pfm_rows(const std::string& path, int w, int h, int channels, RowFn r
 
 }  // namespace
 
-Image read_ppm(const std::string& path) {
+void detail::read_ppm_rows(const std::string& path, const ImageRowSink& sink) {
   FileReader r(path);
-  return read_netpbm(r);
+  read_netpbm(r, sink);
+}
+
+Image read_ppm(const std::string& path) {
+  Image img;
+  detail::read_ppm_rows(path, detail::image_sink(img));
+  return img;
+}
+
+void detail::write_ppm_rgba8(int width, int height, const Rgba8RowSource& rgba, const std::string& path) {
+  Image::check_size(width, height);
+  AtomicFile f(path);
+  f.write("P6\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n");
+  std::vector<unsigned char> line(static_cast<std::size_t>(width) * 4), row(static_cast<std::size_t>(width) * 3);
+  for (int y = 0; y < height; ++y) {
+    rgba(y, line.data());
+    for (int x = 0; x < width; ++x) std::memcpy(row.data() + 3 * x, line.data() + 4 * x, 3);
+    f.write(row.data(), row.size());
+  }
+  f.commit();
 }
 
 void write_ppm(const Image& img, const std::string& path, const WriteOptions& opt) {
@@ -241,15 +262,21 @@ void write_ppm(const Image& img, const std::string& path, const WriteOptions& op
   f.commit();
 }
 
-Image read_pfm(const std::string& path) {
+void detail::read_pfm_rows(const std::string& path, const ImageRowSink& sink) {
   FileReader r(path);
   const PfmHeader hd = read_pfm_header(r);
-  Image img(hd.width, hd.height);
-  read_pfm_rows(r, hd, [&](int j, const float* v) {
-    Rgba* out = img.row(j);
+  sink.start(hd.width, hd.height);
+  std::vector<Rgba> line(static_cast<std::size_t>(hd.width));
+  decode_pfm_rows(r, hd, [&](int j, const float* v) {
     for (int x = 0; x < hd.width; ++x)
-      out[x] = hd.channels == 3 ? Rgba{v[3 * x], v[3 * x + 1], v[3 * x + 2], 1} : Rgba{v[x], v[x], v[x], 1};
+      line[x] = hd.channels == 3 ? Rgba{v[3 * x], v[3 * x + 1], v[3 * x + 2], 1} : Rgba{v[x], v[x], v[x], 1};
+    sink.row(j, line.data());
   });
+}
+
+Image read_pfm(const std::string& path) {
+  Image img;
+  detail::read_pfm_rows(path, detail::image_sink(img));
   return img;
 }
 
@@ -262,6 +289,15 @@ void write_pfm(const Image& img, const std::string& path) {
       out[3 * x + 1] = p[x].g;
       out[3 * x + 2] = p[x].b;
     }
+  });
+}
+
+void detail::write_pfm_rgba8(int width, int height, const Rgba8RowSource& rgba, const std::string& path) {
+  std::vector<unsigned char> line(static_cast<std::size_t>(width) * 4);
+  write_pfm_rows(path, width, height, 3, [&](int j, float* out) {
+    rgba(j, line.data());
+    for (int x = 0; x < width; ++x)
+      for (int k = 0; k < 3; ++k) out[3 * x + k] = static_cast<float>(line[4 * x + k]) / 255.0f;
   });
 }
 
@@ -280,7 +316,7 @@ std::vector<float> read_pfm_gray(const std::string& path, int& width, int& heigh
   const PfmHeader hd = read_pfm_header(r);
   if (hd.channels != 1) bad(r, "a three-channel PFM (PF) where a one-channel one (Pf) is expected");
   std::vector<float> values(static_cast<std::size_t>(hd.width) * hd.height);
-  read_pfm_rows(r, hd, [&](int j, const float* v) {
+  decode_pfm_rows(r, hd, [&](int j, const float* v) {
     std::memcpy(values.data() + static_cast<std::size_t>(j) * hd.width, v, sizeof(float) * hd.width);
   });
   width = hd.width;

@@ -1,0 +1,99 @@
+// The row-streaming reader and the 8-bit row writer: every row is asked for once, in the
+// file's order, and read back once (so neither side needs the whole picture in memory), and
+// the codes round trip exactly through PNG (RGB and RGBA), PPM and PFM; the whole-image
+// readers are the same decoders behind a sink.
+#include <softgfx/image/image_io.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <softgfx/util/error.h>
+
+namespace softgfx {
+namespace {
+
+std::string scratch(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("softgfx_rows_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+// A 5×3 pattern of codes: channel k of pixel (x, j) is (40·x + 70·j + 13·k) mod 256; alpha
+// varies only when `alpha`.
+unsigned char code(int x, int j, int k, bool alpha) {
+  if (k == 3 && !alpha) return 255;
+  return static_cast<unsigned char>((40 * x + 70 * j + 13 * k) % 256);
+}
+
+TEST(ImageRows, WriterAsksEachRowOnceInOrderAndCodesRoundTrip) {
+  for (const char* ext : {"png", "ppm", "pfm"})
+    for (bool alpha : {false, true}) {
+      if (alpha && std::string(ext) != "png") continue;
+      const std::string path = scratch(std::string("rows_") + (alpha ? "a." : "o.") + ext);
+      std::vector<int> asked;
+      WriteOptions opt;
+      opt.alpha = alpha;
+      write_image_rgba8(
+          5, 3,
+          [&](int j, unsigned char* out) {
+            asked.push_back(j);
+            for (int x = 0; x < 5; ++x)
+              for (int k = 0; k < 4; ++k) out[4 * x + k] = code(x, j, k, alpha);
+          },
+          path, opt);
+      // PNG and PPM store the top row first, PFM the bottom row first.
+      const bool bottom_first = std::string(ext) == "pfm";
+      EXPECT_EQ(asked, bottom_first ? (std::vector<int>{2, 1, 0}) : (std::vector<int>{0, 1, 2})) << path;
+
+      std::vector<int> got;
+      int w = 0, h = 0;
+      read_image_rows(path, {[&](int ww, int hh) {
+                               w = ww;
+                               h = hh;
+                             },
+                             [&](int j, const Rgba* px) {
+                               got.push_back(j);
+                               for (int x = 0; x < 5; ++x) {
+                                 EXPECT_EQ(to_8bit(px[x].r), code(x, j, 0, alpha)) << path << " " << x << "," << j;
+                                 EXPECT_EQ(to_8bit(px[x].g), code(x, j, 1, alpha)) << path;
+                                 EXPECT_EQ(to_8bit(px[x].b), code(x, j, 2, alpha)) << path;
+                                 EXPECT_EQ(to_8bit(px[x].a), code(x, j, 3, alpha)) << path;
+                               }
+                             }});
+      EXPECT_EQ(w, 5);
+      EXPECT_EQ(h, 3);
+      std::sort(got.begin(), got.end());  // a PFM stores its rows bottom first
+      EXPECT_EQ(got, (std::vector<int>{0, 1, 2})) << path;
+      // The whole-image reader agrees.
+      const Image img = read_image(path);
+      EXPECT_EQ(to_8bit(img.at(4, 2).r), code(4, 2, 0, alpha)) << path;
+    }
+}
+
+TEST(ImageRows, ErrorsAsForWholeImages) {
+  auto none = [](int, unsigned char*) {};
+  EXPECT_THROW(write_image_rgba8(0, 3, none, scratch("zero.png")), Error);
+  EXPECT_THROW(write_image_rgba8(16385, 1, none, scratch("wide.png")), Error);
+  try {
+    write_image_rgba8(2, 2, none, "/nonexistent/dir/x.png");
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exit_status(), 1);
+  }
+  // A failing row source leaves no file behind.
+  const std::string path = scratch("thrown.png");
+  EXPECT_THROW(write_image_rgba8(
+                   2, 2, [](int j, unsigned char*) { if (j == 1) fail("no row 1"); }, path),
+               Error);
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+}  // namespace
+}  // namespace softgfx
