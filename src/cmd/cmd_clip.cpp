@@ -181,7 +181,7 @@ void run_clip_line(Io& io, const ClipOptions& o) {
       d.mark(r.segment.p0, kEnter);
       d.mark(r.segment.p1, kLeave);
     }
-    save_image_file(d.image(), o.png);
+    save_canvas_file(d.canvas(), o.png);
   }
 
   if (o.json) {
@@ -240,7 +240,7 @@ void run_clip_polygon(Io& io, const ClipOptions& o) {
     d.outline(region, kRegion, 2);
     d.outline(subject, kSubject, 1);
     for (const auto& p : result) d.outline(p, kResult, 3);
-    save_image_file(d.image(), o.png);
+    save_canvas_file(d.canvas(), o.png);
   }
 
   auto poly_json = [](const Polygon2& p) {

@@ -130,8 +130,11 @@ Drawn draw_ellipse_cmd(const DrawOptions& o) {
   return d;
 }
 
-nlohmann::json trace_json(const Drawn& d) {
-  nlohmann::json rows = nlohmann::json::array();
+// The trace array, written row by row: up to 2·10^6 steps (a line across the coordinate range),
+// which as one json value would take a map of small strings per step (over 1 GB).
+void write_trace_json(std::ostream& out, const Drawn& d) {
+  out << "[";
+  bool first = true;
   for (const DecisionStep& s : d.trace) {
     nlohmann::json r;
     r["x"] = s.x;
@@ -143,9 +146,10 @@ nlohmann::json trace_json(const Drawn& d) {
     r["step"] = std::string(s.step);
     if (!s.move.empty()) r["move"] = std::string(s.move);
     if (d.has_region) r["region"] = s.region;
-    rows.push_back(std::move(r));
+    out << (first ? "" : ",") << r.dump();
+    first = false;
   }
-  return rows;
+  out << "]";
 }
 
 void print_text(Io& io, const Drawn& d) {
@@ -181,7 +185,7 @@ void run_draw(Io& io, Shape shape, const DrawOptions& o) {
   Drawn d = shape == Shape::Line ? draw_line_cmd(o) : shape == Shape::Circle ? draw_circle_cmd(o) : draw_ellipse_cmd(o);
   check_result_size(d.pixels.size(), "draw");
 
-  std::optional<Image> picture;
+  std::optional<Canvas> picture;
   if (!o.png.empty()) {
     std::optional<LatticeSize> size;
     if (!o.size.empty()) size = parse_lattice_size(o.size, "--size");
@@ -193,24 +197,30 @@ void run_draw(Io& io, Shape shape, const DrawOptions& o) {
     } else {
       picture = lattice_image(d.pixels, region);
     }
-    save_image_file(*picture, o.png);
+    save_canvas_file(*picture, o.png);
   }
 
   if (o.json) {
-    nlohmann::json j;
-    j["count"] = d.pixels.size();
-    if (o.trace) j["trace"] = trace_json(d);
+    // The keys in nlohmann's (sorted) order: pixels first, then count, height, png, trace,
+    // width.  The pixel list (up to 10^7 pairs) and the trace are written directly; a json value
+    // per pixel would cost two allocations each.
+    nlohmann::json head;
+    head["count"] = d.pixels.size();
     if (picture) {
-      j["png"] = o.png;
-      j["width"] = picture->width();
-      j["height"] = picture->height();
+      head["png"] = o.png;
+      head["height"] = picture->height();
     }
-    // The pixel list (up to 10^7 pairs) is written directly; a json value per pixel would cost
-    // two allocations each.
     io.out << "{\"pixels\":[";
     for (std::size_t i = 0; i < d.pixels.size(); ++i)
       io.out << (i ? ",[" : "[") << d.pixels[i].x << "," << d.pixels[i].y << "]";
-    io.out << "]," << j.dump().substr(1) << "\n";
+    const std::string h = head.dump();
+    io.out << "]," << h.substr(1, h.size() - 2);
+    if (o.trace) {
+      io.out << ",\"trace\":";
+      write_trace_json(io.out, d);
+    }
+    if (picture) io.out << ",\"width\":" << picture->width();
+    io.out << "}\n";
     return;
   }
   print_text(io, d);

@@ -56,7 +56,7 @@ void run_fill_polygon(Io& io, const FillOptions& o) {
     std::optional<LatticeSize> size;
     if (!o.size.empty()) size = parse_lattice_size(o.size, "--size");
     const PixelRect region = image_region(pixels, size);
-    Image picture;
+    std::optional<Canvas> picture;
     if (!o.zoom.empty()) {
       const long long k = parse_integer_or_fail(o.zoom, "--zoom");
       if (k < 1 || k > kMaxZoom) fail("--zoom: " + std::to_string(k) + " is out of range (1..1024)");
@@ -64,7 +64,7 @@ void run_fill_polygon(Io& io, const FillOptions& o) {
     } else {
       picture = lattice_image(pixels, region);
     }
-    save_image_file(picture, o.png);
+    save_canvas_file(*picture, o.png);
   }
 
   if (o.json) {
@@ -85,6 +85,14 @@ Rgba8 color_arg(const std::string& text, const std::string& what) {
   return rgba8(static_cast<std::uint8_t>(v[0]), static_cast<std::uint8_t>(v[1]), static_cast<std::uint8_t>(v[2]));
 }
 
+// A tile read as a canvas (row 0 at the bottom) as the pattern's texels (row 0 at the top).
+Pattern pattern_of(const Canvas& tile) {
+  std::vector<Rgba8> texels;
+  texels.reserve(static_cast<std::size_t>(tile.width()) * static_cast<std::size_t>(tile.height()));
+  for (int j = tile.height() - 1; j >= 0; --j) texels.insert(texels.end(), tile.row(j), tile.row(j) + tile.width());
+  return Pattern(tile.width(), tile.height(), std::move(texels));
+}
+
 void run_fill_flood(Io& io, const FillOptions& o) {
   const long long x = parse_integer_or_fail(o.x, "X"), y = parse_integer_or_fail(o.y, "Y");
   Connectivity conn;
@@ -98,28 +106,27 @@ void run_fill_flood(Io& io, const FillOptions& o) {
   if (boundary_mode && !has_color) fail("--boundary: the boundary fill takes --color, not --pattern");
   if (o.output.empty()) fail("fill flood: -o OUT.png is required");
 
-  const Image in = load_image_file(o.input);
-  if (x < 0 || y < 0 || x >= in.width() || y >= in.height())
-    fail("X, Y: " + std::to_string(x) + "," + std::to_string(y) + " is outside the " + std::to_string(in.width()) + "x" +
-         std::to_string(in.height()) + " image " + o.input);
-  // The image's rows as they are stored (row 0 at the top), packed to 8 bits; X, Y address them
-  // directly.
-  Canvas c = Canvas::from_image(in);
-  const int row = in.height() - 1 - static_cast<int>(y);  // canvas lattice row of image row Y
+  // The image packed to 8 bits as it is read (4 bytes per pixel, never a float copy); the
+  // canvas' lattice row y is image row H−1−y.
+  Canvas c = load_canvas_file(o.input);
+  if (x < 0 || y < 0 || x >= c.width() || y >= c.height())
+    fail("X, Y: " + std::to_string(x) + "," + std::to_string(y) + " is outside the " + std::to_string(c.width()) + "x" +
+         std::to_string(c.height()) + " image " + o.input);
+  const int row = c.height() - 1 - static_cast<int>(y);  // canvas lattice row of image row Y
   FloodResult r;
   if (!o.pattern.empty()) {
-    const Pattern tile = Pattern::from_image(load_image_file(o.pattern));
+    const Pattern tile = pattern_of(load_canvas_file(o.pattern));
     r = seed_fill_pattern(c, static_cast<int>(x), row, tile, conn);
   } else if (boundary_mode) {
     r = boundary_fill(PixelGrid::of(c), static_cast<int>(x), row, boundary, color, conn);
   } else {
     r = seed_fill(PixelGrid::of(c), static_cast<int>(x), row, color, conn);
   }
-  save_image_file(c.to_image(), o.output);
+  save_canvas_file(c, o.output);
   if (o.json) {
     print_json(io, {{"output", o.output},
-                    {"width", in.width()},
-                    {"height", in.height()},
+                    {"width", c.width()},
+                    {"height", c.height()},
                     {"pixels", r.pixels},
                     {"runs", r.runs},
                     {"connectivity", conn == Connectivity::Four ? 4 : 8},

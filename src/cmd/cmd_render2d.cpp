@@ -42,7 +42,7 @@ void run_render2d(Io& io, const Render2dOptions& o) {
   const auto t1 = clock::now();
   const Canvas canvas = render_svg(doc, ro);
   const auto t2 = clock::now();
-  save_image_file(canvas.to_image(), o.output);
+  save_canvas_file(canvas, o.output);
   for (const std::string& w : doc.warnings) io.err << "softgfx: warning: " << w << "\n";
   const double load_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   const double render_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();

@@ -6,11 +6,20 @@
 #include <string>
 
 #include <softgfx/image/image.h>
+#include <softgfx/raster2d/canvas.h>
 
 namespace softgfx::cli {
 
 Image load_image_file(const std::string& path);
 // Writes through a temporary file renamed into place: never a partial output.
 void save_image_file(const Image& img, const std::string& path);
+
+// The same for 8-bit canvases, which is all the 2D commands draw: image row j is canvas row
+// H−1−j (Canvas::to_image's orientation).  The file streams row by row to and from the 4 bytes
+// per pixel of the canvas, with no float copy of the picture (16 bytes per pixel), so a 16384²
+// picture needs 1 GiB, not 5.  Channels of more than 8 bits are quantised as Canvas::from_image
+// does.
+Canvas load_canvas_file(const std::string& path);
+void save_canvas_file(const Canvas& canvas, const std::string& path);
 
 }  // namespace softgfx::cli

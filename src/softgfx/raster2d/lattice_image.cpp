@@ -113,16 +113,16 @@ LatticeSize parse_lattice_size(const std::string& text, const std::string& what)
   return {static_cast<int>(w), static_cast<int>(h)};
 }
 
-Image lattice_image(const PixelList& pixels, const PixelRect& region, Rgba8 on, Rgba8 off) {
+Canvas lattice_image(const PixelList& pixels, const PixelRect& region, Rgba8 on, Rgba8 off) {
   const long long w = region_width(region), h = region_height(region);
   check_image_size(w, h, "--png");
   Canvas cv(static_cast<int>(w), static_cast<int>(h), off);
   for (const Pixel& p : pixels)
     if (region.contains(p)) cv.plot_unchecked(p.x - region.xmin, p.y - region.ymin, on);
-  return cv.to_image();
+  return cv;
 }
 
-Image teaching_view(const PixelList& pixels, const PixelRect& region, int zoom,
+Canvas teaching_view(const PixelList& pixels, const PixelRect& region, int zoom,
                     const std::vector<IdealShape>& ideal) {
   if (zoom < 1 || zoom > kMaxZoom)
     fail("--zoom: " + std::to_string(zoom) + " is out of range (1..1024)");
@@ -168,7 +168,7 @@ Image teaching_view(const PixelList& pixels, const PixelRect& region, int zoom,
   const ZoomFrame frame{region, static_cast<double>(k)};
   const double line = std::max(0.6, k / 16.0);
   for (const IdealShape& s : ideal) draw_ideal(cv, frame, s, line, kIdeal);
-  return cv.to_image();
+  return cv;
 }
 
 }  // namespace softgfx

@@ -27,7 +27,9 @@ LatticeSize parse_lattice_size(const std::string& text, const std::string& what)
 
 // One image pixel per lattice point of `region`: `on` where a pixel of the list lies, `off`
 // elsewhere (pixels outside the region are left out).  Errors for regions beyond 16384².
-Image lattice_image(const PixelList& pixels, const PixelRect& region, Rgba8 on = kWhite8, Rgba8 off = kBlack8);
+// Pictures are 8-bit canvases (4 bytes per pixel; lattice row 0 at the bottom of the image)
+// for the writers to stream to a file.
+Canvas lattice_image(const PixelList& pixels, const PixelRect& region, Rgba8 on = kWhite8, Rgba8 off = kBlack8);
 
 // The ideal (continuous) primitives a teaching view overlays, in lattice coordinates.
 struct IdealShape {
@@ -49,7 +51,7 @@ inline constexpr int kMaxZoom = 1024;
 // must stay within 16384² or it is an Error): white background, chosen pixels as blue cells, a
 // grey grid on the cell borders (K ≥ 4), the lattice points as dots (K ≥ 8), the axes x = 0 and
 // y = 0 where visible, and the ideal primitives in red on top.
-Image teaching_view(const PixelList& pixels, const PixelRect& region, int zoom,
+Canvas teaching_view(const PixelList& pixels, const PixelRect& region, int zoom,
                     const std::vector<IdealShape>& ideal);
 
 }  // namespace softgfx

@@ -14,7 +14,7 @@ TEST(LatticeImage, OnePixelPerLatticePointYUp) {
   const PixelList l{{-2, 3}, {1, 5}, {0, 4}};
   const PixelRect region = image_region(l);
   EXPECT_EQ(region, (PixelRect{-2, 3, 1, 5}));
-  const Image img = lattice_image(l, region);
+  const Image img = lattice_image(l, region).to_image();
   ASSERT_EQ(img.width(), 4);
   ASSERT_EQ(img.height(), 3);
   for (int j = 0; j < 3; ++j)
@@ -28,7 +28,7 @@ TEST(LatticeImage, SizeIsOriginBasedAndClips) {
   const PixelList l{{0, 0}, {2, 1}, {5, 5}, {-1, 0}};
   const PixelRect region = image_region(l, LatticeSize{3, 2});
   EXPECT_EQ(region, (PixelRect{0, 0, 2, 1}));
-  const Image img = lattice_image(l, region);
+  const Image img = lattice_image(l, region).to_image();
   EXPECT_TRUE(is(img.at(0, 1), kWhite8));  // (0,0): bottom-left
   EXPECT_TRUE(is(img.at(2, 0), kWhite8));  // (2,1): top-right
   int lit = 0;
@@ -46,7 +46,7 @@ TEST(TeachingView, CellsGridAndIdealPrimitive) {
   // 10x..10x+9 and rows 10(1−y)..10(1−y)+9.
   const PixelList chosen{{0, 0}, {3, 1}};
   const auto ideal = std::vector{IdealShape::segment({0, 0}, {3, 1})};
-  const Image img = teaching_view(chosen, {0, 0, 3, 1}, 10, ideal);
+  const Image img = teaching_view(chosen, {0, 0, 3, 1}, 10, ideal).to_image();
   ASSERT_EQ(img.width(), 40);
   ASSERT_EQ(img.height(), 20);
   const Rgba8 cell = rgba8(116, 166, 230), white = rgba8(255, 255, 255), grid = rgba8(200, 200, 200);
@@ -63,7 +63,7 @@ TEST(TeachingView, CellsGridAndIdealPrimitive) {
 TEST(TeachingView, CircleSeenThroughASmallWindow) {
   // A circle of radius 10^6 through the window x 0..9, y −5..4: only the arc near (10^6 − ...)
   // is near; centred at (−999995, 0), the circle crosses y = 0 at x = 5.
-  const Image img = teaching_view({}, {0, -5, 9, 4}, 8, {IdealShape::circle({-999995, 0}, 1000000)});
+  const Image img = teaching_view({}, {0, -5, 9, 4}, 8, {IdealShape::circle({-999995, 0}, 1000000)}).to_image();
   // Lattice (5, 0) → cell centre image (5·8 + 4, (4 − 0)·8 + 4) = (44, 36).
   EXPECT_TRUE(is(img.at(44, 36), rgba8(220, 30, 30)));
   EXPECT_TRUE(is(img.at(4, 36), rgba8(70, 70, 70))) << "the lattice point (0, 0)";
