@@ -1,6 +1,7 @@
 #include <softgfx/raster2d/polygon_fill.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -145,17 +146,29 @@ void PolygonFiller::scan(FillRule rule, const PixelRect& clip, Sink&& sink) {
       a.cx = static_cast<int>(c);
     }
     // Insertion sort by cx: the list is nearly sorted from the previous line (and usually holds
-    // two edges).
+    // two edges).  Its cost is the number of edge pairs that swapped order since the last line,
+    // which many crossing edges (a wide stroke of a long zigzag: thousands of pieces on one
+    // row) make quadratic; past a budget of moves proportional to the list, the rest of the
+    // list is sorted with std::sort instead, so a line costs O(n log n) at worst.
+    std::size_t moves = 0;
+    const std::size_t budget = 4 * na + 64;
     for (std::size_t i = 1; i < na; ++i) {
       if (act[i - 1].cx <= act[i].cx) continue;
+      if (moves > budget) {
+        std::sort(act, act + na, [](const Active& p, const Active& q) { return p.cx < q.cx; });
+        sort_work_ += na * static_cast<std::size_t>(std::bit_width(na));
+        break;
+      }
       const Active t = act[i];
       std::size_t j = i;
       do {
         act[j] = act[j - 1];
         --j;
+        ++moves;
       } while (j > 0 && act[j - 1].cx > t.cx);
       act[j] = t;
     }
+    sort_work_ += std::min(moves, budget + 1);
     // Pixels x_a ≤ x < x_b between paired crossings are inside.
     if (even_odd) {
       for (std::size_t i = 0; i + 1 < na; i += 2) {

@@ -56,6 +56,9 @@ class PolygonFiller {
 
   // Total pixels of the spans from the last spans() call.
   std::size_t pixel_count() const;
+  // Work spent keeping the active-edge list sorted, over this object's lifetime (element moves
+  // of the insertion sort, n·log2(n) for a full sort): at most O(n log n) per scan line.
+  std::size_t sort_work() const { return sort_work_; }
 
  private:
   // Edge-table entry (cold data, read when an edge becomes active or needs the exact test).
@@ -90,6 +93,7 @@ class PolygonFiller {
   std::vector<Edge> edges_;   // the edge table, sorted by first scan line
   std::vector<Active> active_;  // the active-edge list, sorted by cx on every line
   std::vector<Span> spans_;
+  std::size_t sort_work_ = 0;
 };
 
 // One polygon's spans with no clipping, as `softgfx fill polygon` prints them.  Coordinates

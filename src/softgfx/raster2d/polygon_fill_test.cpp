@@ -289,5 +289,44 @@ TEST(PolygonFill, Limits) {
   EXPECT_NO_THROW(fill_polygon_spans(Pts{{-1e6, -1e6}, {1e6, 1e6}, {1e6, 1e6 - 1}}, FillRule::EvenOdd));
 }
 
+// Many long edges that cross each other between scan lines (the outline of a wide stroke of a
+// random zigzag) made the active-edge insertion sort quadratic; its work now stays within
+// O(n log n) per row, and the result is still the exact rule.
+TEST(PolygonFill, CrossingEdgesSortInNLogNPerRow) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> u(0, 255);
+  PolygonFiller f;
+  const int kPieces = 3000;
+  std::vector<Pts> pieces;
+  for (int i = 0; i < kPieces; ++i) {
+    // Thin quadrilaterals between random points of the square, vertices on a 1/4 grid.
+    const double x0 = u(rng) / 4.0, y0 = u(rng) / 4.0, x1 = u(rng) / 4.0, y1 = u(rng) / 4.0;
+    pieces.push_back({{x0, y0}, {x1, y1}, {x1 + 0.5, y1}, {x0 + 0.5, y0}});
+    f.add_contour(pieces.back());
+  }
+  const PixelRect clip{0, 0, 63, 63};
+  const std::vector<Span> spans = f.spans(FillRule::EvenOdd, clip);
+  // At most about 2·kPieces edges are active on one of the 64 rows.
+  const double n = 2.0 * kPieces;
+  EXPECT_LT(static_cast<double>(f.sort_work()), 64 * (5 * n + 64 + n * std::log2(n)));
+  // Against the rule pixel by pixel (all pieces as one polygon, even-odd).
+  std::set<std::pair<int, int>> filled;
+  for (const Span& s : spans)
+    for (int x = s.x_first; x <= s.x_last; ++x) filled.insert({x, s.y});
+  for (int y = 0; y < 64; y += 3)
+    for (int x = 0; x < 64; x += 3) {
+      int count = 0;
+      for (const Pts& p : pieces)
+        for (std::size_t i = 0; i < p.size(); ++i) {
+          Vec2 a = p[i], b = p[(i + 1) % p.size()];
+          if (a.y == b.y) continue;
+          if (a.y > b.y) std::swap(a, b);
+          if (!(a.y <= y && y < b.y)) continue;
+          if (orient2d_sign(a, b, {static_cast<double>(x), static_cast<double>(y)}) <= 0) ++count;
+        }
+      EXPECT_EQ(filled.count({x, y}) == 1, count % 2 == 1) << x << "," << y;
+    }
+}
+
 }  // namespace
 }  // namespace softgfx
