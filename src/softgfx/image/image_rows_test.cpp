@@ -95,5 +95,36 @@ TEST(ImageRows, ErrorsAsForWholeImages) {
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
+TEST(ImageRows, LargePngsWrittenWithTheFastSettingsRoundTripExactly) {
+  // Beyond 4 Mpx the writer uses one filter and zlib's fastest level: a different file, the
+  // same pixels.
+  const int w = 2049, h = 2049;  // 4 198 401 pixels
+  auto px = [](int x, int j, int k) { return static_cast<unsigned char>((x * 7 + j * 3 + k * 85 + (x * j) % 13) % 256); };
+  const std::string path = scratch("large.png");
+  WriteOptions opt;
+  opt.alpha = true;
+  write_image_rgba8(
+      w, h,
+      [&](int j, unsigned char* out) {
+        for (int x = 0; x < w; ++x)
+          for (int k = 0; k < 4; ++k) out[4 * x + k] = px(x, j, k);
+      },
+      path, opt);
+  std::size_t wrong = 0, rows = 0;
+  read_image_rows(path, {[&](int ww, int hh) {
+                           EXPECT_EQ(ww, w);
+                           EXPECT_EQ(hh, h);
+                         },
+                         [&](int j, const Rgba* p) {
+                           ++rows;
+                           for (int x = 0; x < w; ++x)
+                             wrong += to_8bit(p[x].r) != px(x, j, 0) || to_8bit(p[x].g) != px(x, j, 1) ||
+                                      to_8bit(p[x].b) != px(x, j, 2) || to_8bit(p[x].a) != px(x, j, 3);
+                         }});
+  EXPECT_EQ(rows, static_cast<std::size_t>(h));
+  EXPECT_EQ(wrong, 0u);
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace softgfx

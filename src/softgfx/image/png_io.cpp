@@ -148,6 +148,12 @@ bool write_all(PngWriter& wr, std::FILE* file, int width, int height, const Writ
   // Linear values carry no colour chunk (a viewer shows the codes as they are, like OpenGL's
   // fixed-function output); sRGB-encoded ones say so.
   if (opt.srgb) png_set_sRGB_gAMA_and_cHRM(wr.png, wr.info, PNG_sRGB_INTENT_PERCEPTUAL);
+  // Large pictures (beyond 4 Mpx) trade some file size for speed: one filter (Sub) instead of
+  // trying all five on every row, and zlib's fastest level; compressing dominates writing them.
+  if (static_cast<long long>(width) * height > (1LL << 22)) {
+    png_set_filter(wr.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+    png_set_compression_level(wr.png, 1);
+  }
   png_write_info(wr.png, wr.info);
   for (int y = 0; y < height; ++y) {
     fill(y, row);
