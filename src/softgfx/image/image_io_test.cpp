@@ -466,6 +466,32 @@ TEST(ImageIo, MalformedFilesAreBadInputNamingTheFile) {
   expect_error([&] { read_png(dir.path("crc.png")); }, 2, "malformed PNG");
 }
 
+// An ancillary chunk whose header declares 1.9 GB, in a file of a hundred bytes: libpng allocates
+// (and clears) a chunk at its declared length before reading it, so the reader must cap those
+// allocations.  The read runs in a child process that reports its peak resident memory.
+TEST(ImageIo, HugeDeclaredAncillaryChunksAreNotAllocated) {
+  ScratchDir dir;
+  const std::string head = std::string("\x89PNG\r\n\x1a\n", 8) +
+                           png_chunk("IHDR", be32(1) + be32(1) + std::string("\x08\x00\x00\x00\x00", 5));
+  for (const char* type : {"iTXt", "sPLT", "zTXt", "iCCP", "abCd"}) {
+    const std::string path = dir.path(std::string(type) + ".png");
+    write_bytes(path, head + be32(0x71717171u) + type + std::string(16, 'q'));
+    EXPECT_EXIT(
+        {
+          try {
+            read_image(path);
+          } catch (const Error&) {
+          }
+          rusage use{};
+          getrusage(RUSAGE_SELF, &use);
+          std::_Exit(use.ru_maxrss < 256 * 1024 ? 0 : 1);  // kilobytes
+        },
+        ::testing::ExitedWithCode(0), "")
+        << type;
+    expect_error([&] { read_image(path); }, 2, path);
+  }
+}
+
 TEST(ImageIo, MissingAndUnwritableFilesAreIoErrors) {
   ScratchDir dir;
   expect_error([&] { read_image(dir.path("missing.png")); }, 1, "missing.png");

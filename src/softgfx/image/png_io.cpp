@@ -7,6 +7,7 @@
 #include <softgfx/image/image_io.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -52,6 +53,8 @@ bool read_header(PngReader& r) {
   png_set_sig_bytes(r.png, 8);
   // Sizes are checked against Image::kMaxSide by the caller, with the project's message.
   png_set_user_limits(r.png, 0x7fffffff, 0x7fffffff);
+  // At most 1000 text and sPLT chunks are kept (each is allocated, and there is no other bound).
+  png_set_chunk_cache_max(r.png, 1000);
   png_read_info(r.png, r.info);
   int depth = 0;
   png_get_IHDR(r.png, r.info, &r.width, &r.height, &depth, nullptr, nullptr, nullptr, nullptr);
@@ -175,6 +178,27 @@ void write_png_with(int width, int height, const std::string& path, const WriteO
   f.commit();
 }
 
+// libpng allocates an ancillary chunk (text, sPLT, iCCP, unknown) at the length its header
+// declares before reading a byte of it, and its chunk-size limit is only a warning for readers: a
+// 100-byte file declaring a 1.9 GB iTXt cost 1.9 GB.  So the chunk lengths are walked first (a
+// seek per chunk): one that runs past the end of the file is a truncation, and every allocation
+// libpng makes for a chunk is then bounded by the file's size.  Leaves the file at byte 8.
+void check_chunk_lengths(std::FILE* file, long long file_size, const std::string& path) {
+  long long pos = 8;
+  while (file_size - pos >= 8) {
+    unsigned char head[8];
+    if (std::fread(head, 1, 8, file) != 8) break;
+    const long long length = static_cast<long long>(png_get_uint_32(head));
+    const std::string type(reinterpret_cast<const char*>(head + 4), 4);
+    if (length > file_size - pos - 12)
+      fail(path + ": truncated PNG: the chunk at byte " + std::to_string(pos) + " declares " + std::to_string(length) +
+           " bytes of data, " + std::to_string(std::max(0LL, file_size - pos - 12)) + " remain");
+    pos += 12 + length;
+    if (type == "IEND" || ::fseeko(file, static_cast<off_t>(pos), SEEK_SET) != 0) break;
+  }
+  if (::fseeko(file, 8, SEEK_SET) != 0) fail_io("cannot read '" + path + "': " + std::strerror(errno));
+}
+
 }  // namespace
 
 void detail::read_png_rows(const std::string& path, const ImageRowSink& sink) {
@@ -182,6 +206,8 @@ void detail::read_png_rows(const std::string& path, const ImageRowSink& sink) {
   unsigned char sig[8] = {};
   // With nothing buffered yet, read() goes straight to the FILE*, which libpng then continues.
   if (f.read(sig, 8) != 8 || png_sig_cmp(sig, 0, 8) != 0) fail(path + ": not a PNG file (bad signature)");
+
+  if (f.remaining() >= 0) check_chunk_lengths(f.file(), f.remaining() + 8, path);
 
   PngReader r;
   r.file = f.file();
