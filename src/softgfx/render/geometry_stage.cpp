@@ -86,11 +86,10 @@ void run_geometry_stage(std::span<const GeometryMesh> meshes, const ViewTransfor
 
   // Shared vertices: one per mesh vertex.
   list.vertex_base.assign(meshes.size() + 1, 0);
-  std::size_t total_vertices = 0, total_triangles = 0;
+  std::size_t total_vertices = 0;
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     list.vertex_base[m] = static_cast<std::uint32_t>(total_vertices);
     total_vertices += meshes[m].positions.size();
-    total_triangles += meshes[m].triangles.size();
   }
   list.vertex_base[meshes.size()] = static_cast<std::uint32_t>(total_vertices);
   if (total_vertices >= 0x7fffffffu) fail("geometry stage: too many vertices");
