@@ -13,6 +13,17 @@
 
 namespace softgfx {
 
+// Rows [begin, end) of an image of known height, for rendering an image in bands (streamed to a
+// file) or in pieces on several machines: a renderer given rows renders a frame of end − begin
+// rows whose pixels equal those rows of the whole image.  end = 0 means "to the bottom"; the
+// default is the whole image.
+struct RowRange {
+  int begin = 0, end = 0;
+  constexpr bool whole() const { return begin == 0 && end == 0; }
+  constexpr int last(int height) const { return end == 0 ? height : end; }  // the end, resolved
+  constexpr bool operator==(const RowRange&) const = default;
+};
+
 struct Rgba {
   float r = 0, g = 0, b = 0, a = 1;
   constexpr bool operator==(const Rgba&) const = default;

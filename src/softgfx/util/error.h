@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace softgfx {
 
@@ -17,16 +18,31 @@ class Error : public std::runtime_error {
  public:
   explicit Error(const std::string& message, ErrorKind kind = ErrorKind::BadInput)
       : std::runtime_error(message), kind_(kind) {}
+  // An error about one field of an options struct or one named value (e.g. "max_depth"): the
+  // message is "<field>: <detail>", and a front end that calls the field by another name (the
+  // CLI's "--max-depth") rewrites it as renamed(flag).
+  Error(std::string field, std::string detail, ErrorKind kind)
+      : std::runtime_error(field + ": " + detail), kind_(kind), field_(std::move(field)), detail_(std::move(detail)) {}
 
   ErrorKind kind() const noexcept { return kind_; }
   int exit_status() const noexcept { return kind_ == ErrorKind::Io ? 1 : 2; }
+  // The field the error is about ("" when it is about no single field) and the message after it.
+  const std::string& field() const noexcept { return field_; }
+  const std::string& detail() const noexcept { return detail_; }
+  // The same error about the field under the name `name`: "<name>: <detail>".
+  Error renamed(const std::string& name) const { return field_.empty() ? *this : Error(name, detail_, kind_); }
 
  private:
   ErrorKind kind_;
+  std::string field_, detail_;
 };
 
 // Shorthand for the common case of rejecting bad input.
 [[noreturn]] inline void fail(const std::string& message) { throw Error(message); }
 [[noreturn]] inline void fail_io(const std::string& message) { throw Error(message, ErrorKind::Io); }
+// Bad input in one field: "<field>: <detail>", renamable by a front end (Error::renamed).
+[[noreturn]] inline void fail_field(const std::string& field, const std::string& detail) {
+  throw Error(field, detail, ErrorKind::BadInput);
+}
 
 }  // namespace softgfx
