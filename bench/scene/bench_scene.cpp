@@ -8,7 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include <softgfx/render/reflection.h>
+#include <softgfx/shading/reflection.h>
 #include <softgfx/scene/builtin_scenes.h>
 #include <softgfx/scene/scene_json.h>
 #include <softgfx/scene/tessellate.h>

@@ -19,7 +19,7 @@
 #include <softgfx/math/mat.h>
 #include <softgfx/math/vec.h>
 #include <softgfx/render/clip.h>
-#include <softgfx/render/cull.h>
+#include <softgfx/shading/cull.h>
 #include <softgfx/render/rasterizer.h>
 #include <softgfx/render/zbuffer.h>
 

@@ -14,9 +14,9 @@
 #include <softgfx/render/painters.h>
 #include <softgfx/render/rasterizer.h>
 #include <softgfx/render/scanline_visibility.h>
-#include <softgfx/render/shading.h>
+#include <softgfx/shading/shading.h>
 #include <softgfx/render/shadow_map.h>
-#include <softgfx/render/texture.h>
+#include <softgfx/shading/texture.h>
 #include <softgfx/render/tile_binner.h>
 #include <softgfx/render/warnock.h>
 #include <softgfx/scene/scene.h>

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include <softgfx/image/image.h>
-#include <softgfx/render/cull.h>
+#include <softgfx/shading/cull.h>
 #include <softgfx/render/visibility.h>
 #include <softgfx/render/zbuffer.h>
 

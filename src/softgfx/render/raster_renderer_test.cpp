@@ -12,7 +12,7 @@
 #include <softgfx/math/camera.h>
 #include <softgfx/render/geometry_stage.h>
 #include <softgfx/render/rasterizer.h>
-#include <softgfx/render/reflection.h>
+#include <softgfx/shading/reflection.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/scene/tessellate.h>
 #include <softgfx/util/error.h>

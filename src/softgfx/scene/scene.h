@@ -89,7 +89,7 @@ struct Light {
 
 // ---- Materials ---------------------------------------------------------------------------------
 
-// Which specular term a material uses (see render/reflection.h).
+// Which specular term a material uses (see shading/reflection.h).
 enum class ReflectionModel { Phong, Blinn, CookTorrance };
 enum class TextureWrap { Repeat, Clamp };
 

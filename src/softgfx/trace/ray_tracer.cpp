@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include <softgfx/math/camera.h>
-#include <softgfx/render/reflection.h>
-#include <softgfx/render/texture.h>
+#include <softgfx/shading/reflection.h>
+#include <softgfx/shading/texture.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/trace/optics.h>
 #include <softgfx/trace/sampling.h>

@@ -1,7 +1,7 @@
 // The ray tracer ("metoda Ray-Tracing" of the notes; Whitted, "An Improved Illumination Model for
 // Shaded Display", 1980): a primary ray from the eye through each pixel centre, the nearest
 // intersection with the scene (one BVH over all its primitives), the local reflection model there
-// (render/reflection.h, the rasterizer's own code), a shadow ray toward every light sample (an
+// (shading/reflection.h, the rasterizer's own code), a shadow ray toward every light sample (an
 // occluded one contributes nothing), and for materials with `reflect` / `transmit` the mirror and
 // the refracted ray (Snell's law with `ior`, the mirror ray instead under total internal
 // reflection), recursively up to max_depth:
@@ -19,7 +19,7 @@
 #include <vector>
 
 #include <softgfx/image/image.h>
-#include <softgfx/render/cull.h>
+#include <softgfx/shading/cull.h>
 #include <softgfx/trace/bvh.h>
 
 namespace softgfx {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include <softgfx/math/mat.h>
-#include <softgfx/render/cull.h>
+#include <softgfx/shading/cull.h>
 #include <softgfx/trace/bvh.h>
 #include <softgfx/trace/triangle.h>
 
@@ -125,7 +125,7 @@ class SceneAccel {
   explicit SceneAccel(SceneGeometry geometry, const BvhConfig& config = {});
 
   // The nearest hit in [ray.tmin, ray.tmax] (shrinks ray.tmax to it).  Back faces that `cull`
-  // removes (render/cull.h: Auto = of closed objects, On = all) are ignored: the back-face culling
+  // removes (shading/cull.h: Auto = of closed objects, On = all) are ignored: the back-face culling
   // of primary rays.
   bool intersect(Ray& ray, Hit& hit, CullMode cull = CullMode::Off) const;
   // Whether anything lies on the ray within [tmin, tmax] (shadow rays).

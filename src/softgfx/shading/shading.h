@@ -1,4 +1,4 @@
-// Shading: where the reflection model (render/reflection.h) is evaluated ("metode de shading").
+// Shading: where the reflection model (shading/reflection.h) is evaluated ("metode de shading").
 //   flat:    once per face, at its centroid with the face normal — right when the light and the
 //            eye are far away and the polygon is not an approximation of a curved surface;
 //   Gouraud: at the vertices (normals from the mesh: the mean of the adjacent faces' normals), the
@@ -22,7 +22,7 @@
 #include <span>
 #include <vector>
 
-#include <softgfx/render/reflection.h>
+#include <softgfx/shading/reflection.h>
 #include <softgfx/scene/scene.h>
 
 namespace softgfx {

@@ -1,4 +1,4 @@
-#include <softgfx/render/shading.h>
+#include <softgfx/shading/shading.h>
 
 #include <softgfx/render/geometry_stage.h>
 

@@ -1,4 +1,4 @@
-#include <softgfx/render/cull.h>
+#include <softgfx/shading/cull.h>
 
 #include <random>
 

@@ -1,7 +1,7 @@
 // Reflection models against their formulas evaluated by hand at chosen points (the derivations
 // are in the comments), plus properties: the float fast path equals the double one, nothing is
 // negative, the light behind a surface contributes nothing.
-#include <softgfx/render/reflection.h>
+#include <softgfx/shading/reflection.h>
 
 #include <cmath>
 #include <random>

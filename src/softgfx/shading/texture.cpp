@@ -1,4 +1,4 @@
-#include <softgfx/render/texture.h>
+#include <softgfx/shading/texture.h>
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
 // The double-precision entry points of the reflection models: thin wrappers over the templates
 // of reflection.h, so the rasterizer's float path and these compute the same formulas.
-#include <softgfx/render/reflection.h>
+#include <softgfx/shading/reflection.h>
 
 namespace softgfx {
 namespace {
