@@ -92,11 +92,11 @@ if(SOFTGFX_BUILD_TESTS)
   gtest_discover_tests(softgfx_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
   # One-definition-rule probe: two classes of one name in one namespace (two PixelRects once,
-  # closed in raster2d, half-open in render) make their inline members one symbol, and at -O0,
+  # closed in raster2d, half-open in raster) make their inline members one symbol, and at -O0,
   # where they are not inlined, the linker keeps whichever object comes first.  This links the
-  # render object before the raster2d one at -O0 and checks a raster2d result that depends on
+  # raster object before the raster2d one at -O0 and checks a raster2d result that depends on
   # the rectangle's empty().
-  add_executable(softgfx_odr_probe cmake/odr_probe.cpp src/softgfx/render/zbuffer.cpp
+  add_executable(softgfx_odr_probe cmake/odr_probe.cpp src/softgfx/raster/zbuffer.cpp
                  src/softgfx/raster2d/lines.cpp)
   target_compile_options(softgfx_odr_probe PRIVATE -O0)
   target_link_libraries(softgfx_odr_probe PRIVATE softgfx softgfx_options)

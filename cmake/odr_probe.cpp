@@ -1,4 +1,4 @@
-// Linked at -O0 with render/zbuffer.cpp before raster2d/lines.cpp (see CMakeLists.txt): when a
+// Linked at -O0 with raster/zbuffer.cpp before raster2d/lines.cpp (see CMakeLists.txt): when a
 // render type shares a name with a raster2d one, the linker resolves lines.cpp's calls to the
 // render type's inline members and the closed 1×1 rectangle [0,0]×[0,0] reads as empty.
 #include <cstdio>

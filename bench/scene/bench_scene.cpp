@@ -8,10 +8,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include <softgfx/shading/reflection.h>
 #include <softgfx/scene/builtin_scenes.h>
 #include <softgfx/scene/scene_json.h>
 #include <softgfx/scene/tessellate.h>
+#include <softgfx/shading/reflection.h>
 
 namespace {
 

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <softgfx/render/rasterizer.h>
-#include <softgfx/render/simd.h>
+#include <softgfx/raster/rasterizer.h>
+#include <softgfx/raster/simd.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx::radiosity {

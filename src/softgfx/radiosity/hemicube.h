@@ -4,7 +4,7 @@
 // [−1, 1]² at height 1 and four side faces of N × ⌈N/2⌉ cells over [−1, 1] × [0, 1] — with a
 // z-buffer keeping the nearest polygon per cell (an item buffer of polygon ids).  Each cell carries
 // its delta form factor ΔF; F to a polygon is the sum of ΔF over the cells it wins.  The polygons are
-// drawn by the raster service (render/rasterizer.h: exact edge functions and the top-left rule, so
+// drawn by the raster service (raster/rasterizer.h: exact edge functions and the top-left rule, so
 // polygons sharing an edge split the cells between them without gaps or overlaps).
 // Invariants: ΔF of a cell is the exact form factor of that cell's square (the contour formula),
 // so the ΔF of all cells sum to 1 to rounding and a closed enclosure's factors sum to 1; polygons

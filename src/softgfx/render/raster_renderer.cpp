@@ -8,21 +8,21 @@
 
 #include <softgfx/math/angle.h>
 #include <softgfx/math/camera.h>
-#include <softgfx/render/abuffer.h>
-#include <softgfx/render/bsp_tree.h>
-#include <softgfx/render/geometry_stage.h>
-#include <softgfx/render/painters.h>
-#include <softgfx/render/rasterizer.h>
-#include <softgfx/render/scanline_visibility.h>
-#include <softgfx/shading/shading.h>
-#include <softgfx/render/shadow_map.h>
-#include <softgfx/shading/texture.h>
-#include <softgfx/render/tile_binner.h>
-#include <softgfx/render/warnock.h>
+#include <softgfx/raster/geometry_stage.h>
+#include <softgfx/raster/rasterizer.h>
+#include <softgfx/raster/shadow_map.h>
+#include <softgfx/raster/tile_binner.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/scene/tessellate.h>
+#include <softgfx/shading/shading.h>
+#include <softgfx/shading/texture.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/parallel.h>
+#include <softgfx/visibility/abuffer.h>
+#include <softgfx/visibility/bsp_tree.h>
+#include <softgfx/visibility/painters.h>
+#include <softgfx/visibility/scanline_visibility.h>
+#include <softgfx/visibility/warnock.h>
 
 namespace softgfx {
 

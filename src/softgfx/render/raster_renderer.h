@@ -23,9 +23,9 @@
 #include <vector>
 
 #include <softgfx/image/image.h>
+#include <softgfx/raster/zbuffer.h>
 #include <softgfx/shading/cull.h>
-#include <softgfx/render/visibility.h>
-#include <softgfx/render/zbuffer.h>
+#include <softgfx/visibility/visibility.h>
 
 namespace softgfx {
 

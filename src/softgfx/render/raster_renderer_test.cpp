@@ -10,11 +10,11 @@
 
 #include <softgfx/math/angle.h>
 #include <softgfx/math/camera.h>
-#include <softgfx/render/geometry_stage.h>
-#include <softgfx/render/rasterizer.h>
-#include <softgfx/shading/reflection.h>
+#include <softgfx/raster/geometry_stage.h>
+#include <softgfx/raster/rasterizer.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/scene/tessellate.h>
+#include <softgfx/shading/reflection.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/parallel.h>
 

@@ -1,15 +1,15 @@
 // Many shadow-casting lights: no fixed-size per-light storage (69 or more lights once overran a
 // 68-float array under Phong shading), and the shadow-map memory budget (shadow_map.h).
-#include <softgfx/render/shadow_map.h>
+#include <softgfx/raster/shadow_map.h>
 
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include <softgfx/render/raster_renderer.h>
-#include <softgfx/render/visibility.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/util/error.h>
+#include <softgfx/visibility/visibility.h>
 
 namespace softgfx {
 namespace {

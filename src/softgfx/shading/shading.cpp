@@ -1,10 +1,8 @@
 #include <softgfx/shading/shading.h>
 
-#include <softgfx/render/geometry_stage.h>
-
 namespace softgfx {
 
-ShadingContext::ShadingContext(const Scene& scene, const ViewTransform& view, std::span<const int> shadow_map) {
+ShadingContext::ShadingContext(const Scene& scene, const Viewer& viewer, std::span<const int> shadow_map) {
   surfaces_.reserve(scene.materials.size());
   for (const Material& m : scene.materials) surfaces_.push_back(surface_params<float>(m, scene.ambient));
   lights_.reserve(scene.lights.size());
@@ -19,9 +17,9 @@ ShadingContext::ShadingContext(const Scene& scene, const ViewTransform& view, st
       light_group_.push_back(0);
     }
   }
-  perspective_ = view.perspective;
-  eye_ = to_float(view.eye);
-  toward_eye_ = to_float(-normalize(view.direction));
+  perspective_ = viewer.perspective;
+  eye_ = to_float(viewer.eye);
+  toward_eye_ = to_float(-normalize(viewer.direction));
 }
 
 }  // namespace softgfx

@@ -22,12 +22,11 @@
 #include <span>
 #include <vector>
 
-#include <softgfx/shading/reflection.h>
 #include <softgfx/scene/scene.h>
+#include <softgfx/shading/reflection.h>
+#include <softgfx/shading/viewer.h>
 
 namespace softgfx {
-
-struct ViewTransform;
 
 // The diffuse and specular parts of one light's term (0 where the light is behind the surface).
 template <ReflectionModel M>
@@ -47,7 +46,7 @@ inline void light_terms(const SurfaceParams<float>& s, const LightSampleT<float>
 class ShadingContext {
  public:
   // shadow_map[l] is the index of light l's shadow map, or −1 (no shadow).
-  ShadingContext(const Scene& scene, const ViewTransform& view, std::span<const int> shadow_map = {});
+  ShadingContext(const Scene& scene, const Viewer& viewer, std::span<const int> shadow_map = {});
 
   const SurfaceParams<float>& surface(std::uint32_t material) const { return surfaces_[material]; }
   ReflectionModel model(std::uint32_t material) const { return surfaces_[material].model; }

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include <softgfx/math/camera.h>
+#include <softgfx/scene/scene.h>
 #include <softgfx/shading/reflection.h>
 #include <softgfx/shading/texture.h>
-#include <softgfx/scene/scene.h>
 #include <softgfx/trace/optics.h>
 #include <softgfx/trace/sampling.h>
 #include <softgfx/trace/scene_accel.h>

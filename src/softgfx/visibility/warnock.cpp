@@ -1,4 +1,4 @@
-#include <softgfx/render/warnock.h>
+#include <softgfx/visibility/warnock.h>
 
 #include <algorithm>
 #include <bit>

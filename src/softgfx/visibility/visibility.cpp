@@ -1,6 +1,6 @@
-#include <softgfx/render/visibility.h>
+#include <softgfx/visibility/visibility.h>
 
-#include <softgfx/render/geometry_stage.h>
+#include <softgfx/raster/geometry_stage.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {

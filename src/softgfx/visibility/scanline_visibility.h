@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <softgfx/render/visibility.h>
+#include <softgfx/visibility/visibility.h>
 
 namespace softgfx {
 

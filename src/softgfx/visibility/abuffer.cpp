@@ -1,4 +1,4 @@
-#include <softgfx/render/abuffer.h>
+#include <softgfx/visibility/abuffer.h>
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include <softgfx/render/scanline_visibility.h>
+#include <softgfx/visibility/scanline_visibility.h>
 
 #include <algorithm>
 #include <limits>

@@ -1,11 +1,11 @@
-#include <softgfx/render/shadow_map.h>
+#include <softgfx/raster/shadow_map.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include <softgfx/math/angle.h>
 #include <softgfx/math/camera.h>
-#include <softgfx/render/tile_binner.h>
+#include <softgfx/raster/tile_binner.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/parallel.h>
 

@@ -1,4 +1,4 @@
-#include <softgfx/render/clip.h>
+#include <softgfx/raster/clip.h>
 
 #include <algorithm>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include <softgfx/render/rasterizer.h>
+#include <softgfx/raster/rasterizer.h>
 
 #include <cmath>
 #include <random>

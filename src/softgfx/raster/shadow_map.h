@@ -18,8 +18,8 @@
 #include <vector>
 
 #include <softgfx/geometry/mesh.h>
-#include <softgfx/render/geometry_stage.h>
-#include <softgfx/render/zbuffer.h>
+#include <softgfx/raster/geometry_stage.h>
+#include <softgfx/raster/zbuffer.h>
 #include <softgfx/scene/scene.h>
 
 namespace softgfx {

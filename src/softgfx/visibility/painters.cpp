@@ -1,4 +1,4 @@
-#include <softgfx/render/painters.h>
+#include <softgfx/visibility/painters.h>
 
 #include <algorithm>
 #include <bit>

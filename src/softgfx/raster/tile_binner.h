@@ -12,7 +12,7 @@
 #include <span>
 #include <vector>
 
-#include <softgfx/render/rasterizer.h>
+#include <softgfx/raster/rasterizer.h>
 
 namespace softgfx {
 

@@ -18,10 +18,11 @@
 #include <softgfx/math/camera.h>
 #include <softgfx/math/mat.h>
 #include <softgfx/math/vec.h>
-#include <softgfx/render/clip.h>
+#include <softgfx/raster/clip.h>
+#include <softgfx/raster/rasterizer.h>
+#include <softgfx/raster/zbuffer.h>
 #include <softgfx/shading/cull.h>
-#include <softgfx/render/rasterizer.h>
-#include <softgfx/render/zbuffer.h>
+#include <softgfx/shading/viewer.h>
 
 namespace softgfx {
 
@@ -40,6 +41,8 @@ struct ViewTransform {
   int width = 1, height = 1;
 
   DepthKey depth_key() const { return {perspective, near, far}; }
+  // The viewer the shading stage evaluates the view vector for (shading/viewer.h).
+  operator Viewer() const { return {perspective, eye, direction}; }
 };
 
 // The geometry stage's view of a camera rendering a width × height image.

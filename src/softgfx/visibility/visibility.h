@@ -16,7 +16,7 @@
 #include <vector>
 
 #include <softgfx/math/vec.h>
-#include <softgfx/render/rasterizer.h>
+#include <softgfx/raster/rasterizer.h>
 
 namespace softgfx {
 

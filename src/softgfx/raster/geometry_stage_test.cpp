@@ -1,4 +1,4 @@
-#include <softgfx/render/geometry_stage.h>
+#include <softgfx/raster/geometry_stage.h>
 
 #include <cmath>
 #include <random>

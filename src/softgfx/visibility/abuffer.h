@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <softgfx/render/rasterizer.h>
+#include <softgfx/raster/rasterizer.h>
 
 namespace softgfx {
 

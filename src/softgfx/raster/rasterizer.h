@@ -18,7 +18,7 @@
 #include <cstdint>
 
 #include <softgfx/math/vec.h>
-#include <softgfx/render/simd.h>
+#include <softgfx/raster/simd.h>
 
 namespace softgfx {
 

@@ -1,4 +1,4 @@
-#include <softgfx/render/bsp_tree.h>
+#include <softgfx/visibility/bsp_tree.h>
 
 #include <algorithm>
 #include <cmath>

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include <softgfx/render/rasterizer.h>
-#include <softgfx/render/simd.h>
+#include <softgfx/raster/rasterizer.h>
+#include <softgfx/raster/simd.h>
 
 namespace softgfx {
 

@@ -1,4 +1,4 @@
-#include <softgfx/render/zbuffer.h>
+#include <softgfx/raster/zbuffer.h>
 
 #include <cmath>
 #include <limits>
