@@ -6,6 +6,7 @@
 
 #include <softgfx/math/camera.h>
 #include <softgfx/scene/scene.h>
+#include <softgfx/shading/materials.h>
 #include <softgfx/shading/reflection.h>
 #include <softgfx/shading/texture.h>
 #include <softgfx/trace/optics.h>
@@ -67,15 +68,11 @@ struct RayTracer::Impl {
     background = scene.image.background;
     lights = scene.lights;
     for (const Light& l : lights) prepared_lights.push_back(light_params<double>(l));
+    MaterialTable<double> table = prepare_materials<double>(scene);  // the rasterizer's rule and Error
     materials = scene.materials;
-    if (materials.empty()) materials.push_back(Material{});
-    for (const Material& m : materials) {
-      surface.push_back(surface_params<double>(m, scene.ambient));
-      const bool textured = m.texture >= 0 && std::size_t(m.texture) < scene.textures.size();
-      textures.push_back(textured ? TextureSampler(scene.textures[std::size_t(m.texture)].image, m.wrap) : TextureSampler());
-    }
-    for (const SceneObject& o : scene.objects)
-      object_material.push_back(o.material < materials.size() ? o.material : 0);
+    surface = std::move(table.surfaces);
+    textures = std::move(table.textures);
+    object_material = std::move(table.object_material);
 
     trace::SceneGeometry geo = trace::scene_geometry(scene);
     stats.triangles = geo.triangle_count();
