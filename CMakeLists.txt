@@ -112,6 +112,14 @@ if(SOFTGFX_BUILD_TESTS)
   file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp CONTENT "${all_headers_source}")
   add_library(softgfx_all_headers OBJECT ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp)
   target_link_libraries(softgfx_all_headers PRIVATE softgfx softgfx_options GTest::gtest)
+
+  # The installed headers include no header that is not installed (internal ones live in detail/).
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME installed_headers
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_installed_headers.py
+                     ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})
+  endif()
 endif()
 
 if(SOFTGFX_BUILD_TESTS OR SOFTGFX_FUZZ)
@@ -128,7 +136,11 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS softgfx EXPORT softgfxTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS softgfx_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY src/softgfx DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+# Only the public API: a stage's internal headers (SIMD helpers, tile binning, test helpers) sit in
+# its detail/ folder, which is not installed, and no installed header includes one (the
+# installed_headers test).
+install(DIRECTORY src/softgfx DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h"
+        PATTERN "detail" EXCLUDE)
 install(EXPORT softgfxTargets NAMESPACE softgfx:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/softgfx)
 configure_package_config_file(cmake/softgfxConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/softgfxConfig.cmake

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include <softgfx/geometry/curve_test_util.h>
+#include <softgfx/geometry/detail/curve_test_util.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {

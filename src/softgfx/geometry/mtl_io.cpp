@@ -1,7 +1,7 @@
 // MTL material libraries: the statements the renderer uses, with texture-map options skipped.
 #include <softgfx/geometry/mtl_io.h>
 
-#include <softgfx/geometry/line_scanner.h>
+#include <softgfx/geometry/detail/line_scanner.h>
 
 namespace softgfx {
 

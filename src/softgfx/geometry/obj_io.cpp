@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <unordered_map>
 
-#include <softgfx/geometry/line_scanner.h>
+#include <softgfx/geometry/detail/line_scanner.h>
 #include <softgfx/geometry/mesh_io.h>
 #include <softgfx/geometry/mtl_io.h>
 

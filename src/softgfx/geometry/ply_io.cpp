@@ -10,7 +10,7 @@
 #include <optional>
 #include <type_traits>
 
-#include <softgfx/geometry/line_scanner.h>
+#include <softgfx/geometry/detail/line_scanner.h>
 #include <softgfx/geometry/mesh_io.h>
 
 namespace softgfx {

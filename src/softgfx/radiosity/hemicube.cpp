@@ -5,8 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <softgfx/raster/detail/rasterize.h>
+#include <softgfx/raster/detail/simd.h>
 #include <softgfx/raster/rasterizer.h>
-#include <softgfx/raster/simd.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx::radiosity {

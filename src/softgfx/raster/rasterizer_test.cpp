@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <softgfx/raster/detail/rasterize.h>
+
 namespace softgfx {
 namespace {
 

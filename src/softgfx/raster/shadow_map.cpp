@@ -5,7 +5,9 @@
 
 #include <softgfx/math/angle.h>
 #include <softgfx/math/camera.h>
-#include <softgfx/raster/tile_binner.h>
+#include <softgfx/raster/detail/depth_lanes.h>
+#include <softgfx/raster/detail/rasterize.h>
+#include <softgfx/raster/detail/tile_binner.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/parallel.h>
 

@@ -19,7 +19,6 @@
 #include <vector>
 
 #include <softgfx/raster/rasterizer.h>
-#include <softgfx/raster/simd.h>
 
 namespace softgfx {
 
@@ -46,22 +45,6 @@ enum class DepthTest { Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual, 
 DepthTest parse_depth_test(const std::string& text, const std::string& what = "--depth-test");
 const char* to_string(DepthTest t);
 
-// Lanes whose fragment key passes the test against the stored key (keys grow toward the eye).
-inline unsigned depth_pass_mask(DepthTest test, simd::F8 fragment, simd::F8 stored) {
-  using namespace simd;
-  switch (test) {
-    case DepthTest::Less: return gt_mask(fragment, stored);
-    case DepthTest::LessEqual: return ge_mask(fragment, stored);
-    case DepthTest::Greater: return lt_mask(fragment, stored);
-    case DepthTest::GreaterEqual: return le_mask(fragment, stored);
-    case DepthTest::Equal: return eq_mask(fragment, stored);
-    case DepthTest::NotEqual: return ne_mask(fragment, stored);
-    case DepthTest::Always: return 0xffu;
-    case DepthTest::Never: return 0u;
-  }
-  return 0u;
-}
-
 // Depth keys of the pixels of `rect` (row-major, row 0 = rect.y0).  Rows are padded by eight
 // floats at the end of the storage so that an eight-lane load starting at the last pixel of a row
 // stays inside the allocation (the lanes past the row are masked off by the caller).
@@ -82,13 +65,9 @@ class ZBuffer {
   float key(int x, int y) const { return keys_[index(x, y)]; }
 
   // The depth test and the write for the eight pixels (x .. x+7, y) of `candidates`: returns the
-  // lanes that passed, whose keys now hold the fragment's.
-  unsigned test_and_write(int x, int y, unsigned candidates, simd::F8 fragment, DepthTest test) {
-    float* p = at(x, y);
-    const unsigned pass = candidates & depth_pass_mask(test, fragment, simd::load(p));
-    if (pass) simd::store_masked(p, fragment, pass);
-    return pass;
-  }
+  // lanes that passed, whose keys now hold the fragment's.  Lanes is the raster stage's eight-lane
+  // float, simd::F8; the definition is internal, in raster/detail/depth_lanes.h.
+  template <typename Lanes> unsigned test_and_write(int x, int y, unsigned candidates, Lanes fragment, DepthTest test);
 
  private:
   std::size_t index(int x, int y) const {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <softgfx/raster/detail/depth_lanes.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {

@@ -8,10 +8,13 @@
 
 #include <softgfx/math/angle.h>
 #include <softgfx/math/camera.h>
+#include <softgfx/raster/detail/depth_lanes.h>
+#include <softgfx/raster/detail/rasterize.h>
+#include <softgfx/raster/detail/simd.h>
+#include <softgfx/raster/detail/tile_binner.h>
 #include <softgfx/raster/geometry_stage.h>
 #include <softgfx/raster/rasterizer.h>
 #include <softgfx/raster/shadow_map.h>
-#include <softgfx/raster/tile_binner.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/scene/tessellate.h>
 #include <softgfx/shading/shading.h>

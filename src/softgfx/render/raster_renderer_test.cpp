@@ -10,6 +10,7 @@
 
 #include <softgfx/math/angle.h>
 #include <softgfx/math/camera.h>
+#include <softgfx/raster/detail/rasterize.h>
 #include <softgfx/raster/geometry_stage.h>
 #include <softgfx/raster/rasterizer.h>
 #include <softgfx/scene/scene.h>

@@ -6,7 +6,7 @@
 
 #include <softgfx/math/transform3d.h>
 #include <softgfx/scene/tessellate.h>
-#include <softgfx/trace/testing.h>
+#include <softgfx/trace/detail/testing.h>
 
 namespace softgfx::trace {
 namespace {

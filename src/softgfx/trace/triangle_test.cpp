@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include <softgfx/trace/testing.h>
+#include <softgfx/trace/detail/testing.h>
 
 namespace softgfx::trace {
 namespace {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <softgfx/geometry/normals.h>
+#include <softgfx/raster/detail/rasterize.h>
 
 namespace softgfx {
 namespace {

@@ -4,6 +4,8 @@
 #include <bit>
 #include <limits>
 
+#include <softgfx/raster/detail/rasterize.h>
+
 namespace softgfx {
 namespace {
 

@@ -1,6 +1,7 @@
 // Eight-lane float and int32 vectors for the rasterizer's inner loops (a row of eight pixels at
 // a time): AVX2 intrinsics when the build targets x86-64-v3 (the default), plain arrays otherwise.
 // Only the handful of operations the rasterizer and fragment programs need; lane i is pixel x + i.
+// Internal to the library (detail/): the layout follows -march, so no installed header shows it.
 #pragma once
 
 #include <cstdint>
