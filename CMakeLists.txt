@@ -113,9 +113,13 @@ if(SOFTGFX_BUILD_TESTS)
   add_library(softgfx_all_headers OBJECT ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp)
   target_link_libraries(softgfx_all_headers PRIVATE softgfx softgfx_options GTest::gtest)
 
-  # The installed headers include no header that is not installed (internal ones live in detail/).
+  # The include rules as tests: every folder includes only the folders before it in the pipeline
+  # (README "Architecture"), and the installed headers include no header that is not installed.
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_Interpreter_FOUND)
+    add_test(NAME include_layers
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.py
+                     ${CMAKE_CURRENT_SOURCE_DIR}/src)
     add_test(NAME installed_headers
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_installed_headers.py
                      ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})
