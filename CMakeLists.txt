@@ -44,6 +44,8 @@ if(SOFTGFX_FUZZ)
   target_compile_options(softgfx_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(softgfx_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
+  # The internal invariants (util/check.h) are checked while fuzzing, whatever the build type.
+  target_compile_definitions(softgfx_options INTERFACE SOFTGFX_ENABLE_DCHECK)
 endif()
 
 # The library: every stage of the pipeline, one folder each (see README "Architecture").

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <softgfx/util/check.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/parallel.h>
 
@@ -79,7 +80,8 @@ ViewTransform view_transform(const Camera& camera, int width, int height) {
 void run_geometry_stage(std::span<const GeometryMesh> meshes, const ViewTransform& view, const GeometryOptions& options,
                         const VertexProgram& vertex_program, ThreadPool& pool, ScreenPolygonList& list) {
   const int k = options.attribute_count;
-  if (k < 0 || k > kMaxClipStride - 4) fail("geometry stage: too many vertex attributes (" + std::to_string(k) + ")");
+  // The renderer's attribute layout is sized to fit (raster_renderer.cpp's fits()): no input gets here.
+  SOFTGFX_DCHECK(k >= 0 && k <= kMaxClipStride - 4, "geometry stage: vertex attribute count past the clipper's stride");
   const std::size_t K = static_cast<std::size_t>(k);
   const std::size_t stride = 4 + K;
   list.attribute_count = k;
