@@ -206,4 +206,73 @@ LineClip cyrus_beck(Segment2 s, std::span<const Vec2> polygon, CyrusBeckTrace* t
   return {true, {q0, q1}};
 }
 
+// ---- the traces as data --------------------------------------------------------------------
+
+namespace {
+
+TracePoint trace_point(Vec2 p) { return {p.x, p.y}; }
+TraceValue text_or_none(bool present, const std::string& s) { return present ? TraceValue(s) : TraceValue(TraceNone{}); }
+
+}  // namespace
+
+TraceTable cohen_sutherland_table(const std::vector<CohenSutherlandStep>& steps) {
+  TraceTable t;
+  t.algorithm = "cohen-sutherland";
+  t.columns = {{"iteration", "1, 2, ...: one pass of the loop"},
+               {"p0", "the segment's P0 at the start of the iteration"},
+               {"p1", "the segment's P1 at the start of the iteration"},
+               {"code0", "the outcode b1b2b3b4 of P0 (b1: y > ymax, b2: x > xmax, b3: y < ymin, b4: x < xmin)"},
+               {"code1", "the outcode of P1"},
+               {"action", "accept (code0 | code1 = 0000), reject (code0 & code1 != 0000) or clip"},
+               {"endpoint", "the end moved: P0 or P1", true},
+               {"boundary", "the boundary line it was clipped against: top, right, bottom or left", true},
+               {"point", "the intersection that replaced it", true}};
+  long long iteration = 0;
+  for (const CohenSutherlandStep& s : steps) {
+    const bool clip = s.action == "clip";
+    t.rows.push_back({++iteration, trace_point(s.segment.p0), trace_point(s.segment.p1), outcode_bits(s.code0),
+                      outcode_bits(s.code1), s.action, text_or_none(clip, s.endpoint == 0 ? "P0" : "P1"),
+                      text_or_none(clip, s.boundary),
+                      clip ? TraceValue(trace_point(s.point)) : TraceValue(TraceNone{})});
+  }
+  return t;
+}
+
+TraceTable liang_barsky_table(const std::vector<LiangBarskyStep>& steps) {
+  TraceTable t;
+  t.algorithm = "liang-barsky";
+  t.columns = {{"boundary", "left, right, bottom or top: the inequality p·t <= q"},
+               {"p", "-dx, dx, -dy or dy"},
+               {"q", "x0 - xmin, xmax - x0, y0 - ymin or ymax - y0"},
+               {"t", "q/p, where the line crosses the boundary", true},
+               {"kind", "entering (p < 0), leaving (p > 0), parallel-inside or parallel-outside"},
+               {"t_enter", "the largest entering t so far (from 0)"},
+               {"t_leave", "the smallest leaving t so far (from 1)"}};
+  double t_enter = 0, t_leave = 1;
+  for (const LiangBarskyStep& s : steps) {
+    t.rows.push_back({s.boundary, s.p, s.q, s.p != 0 ? TraceValue(s.t) : TraceValue(TraceNone{}), s.kind,
+                      s.t_enter, s.t_leave});
+    t_enter = s.t_enter;
+    t_leave = s.t_leave;
+  }
+  t.results = {{"t_enter", t_enter}, {"t_leave", t_leave}};
+  return t;
+}
+
+TraceTable cyrus_beck_table(const CyrusBeckTrace& trace) {
+  TraceTable t;
+  t.algorithm = "cyrus-beck";
+  t.columns = {{"edge", "i: the clip polygon's edge V_i -> V_i+1"},
+               {"normal", "its outward normal n_i"},
+               {"numerator", "n_i.(P0 - P_Ei)"},
+               {"denominator", "-n_i.D with D = P1 - P0"},
+               {"t", "numerator / denominator, where the line crosses the edge", true},
+               {"kind", "PE (n_i.D < 0), PL (n_i.D > 0), parallel-inside or parallel-outside"}};
+  for (const CyrusBeckStep& s : trace.steps)
+    t.rows.push_back({static_cast<long long>(s.edge), trace_point(s.normal), s.numerator, s.denominator,
+                      s.denominator != 0 ? TraceValue(s.t) : TraceValue(TraceNone{}), s.kind});
+  t.results = {{"t_enter", trace.t_enter}, {"t_leave", trace.t_leave}};
+  return t;
+}
+
 }  // namespace softgfx

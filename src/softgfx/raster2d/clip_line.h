@@ -12,6 +12,7 @@
 
 #include <softgfx/math/transform2d.h>
 #include <softgfx/math/vec.h>
+#include <softgfx/util/trace_table.h>
 
 namespace softgfx {
 
@@ -50,6 +51,11 @@ struct CohenSutherlandStep {
 
 LineClip cohen_sutherland(Segment2 s, const Rect2& w, std::vector<CohenSutherlandStep>* trace = nullptr);
 
+// The trace as data, one row per iteration: iteration (1, 2, ...), p0, p1 (points), code0, code1
+// (the outcodes as "b1b2b3b4"), action, and for "clip" only (optional columns) endpoint ("P0" or
+// "P1"), boundary and point.
+TraceTable cohen_sutherland_table(const std::vector<CohenSutherlandStep>& steps);
+
 // ---- Liang–Barsky ------------------------------------------------------------------------
 
 // p_k·t ≤ q_k for k = left, right, bottom, top with p = (−Δx, Δx, −Δy, Δy),
@@ -63,6 +69,10 @@ struct LiangBarskyStep {
 };
 
 LineClip liang_barsky(Segment2 s, const Rect2& w, std::vector<LiangBarskyStep>* trace = nullptr);
+
+// The trace as data, one row per boundary tested: boundary, p, q, t (optional: none when p = 0),
+// kind, t_enter, t_leave; results t_enter and t_leave (the last row's; 0 and 1 without rows).
+TraceTable liang_barsky_table(const std::vector<LiangBarskyStep>& steps);
 
 // ---- Cyrus–Beck --------------------------------------------------------------------------
 
@@ -87,5 +97,9 @@ struct CyrusBeckTrace {
 // Error naming `what`.
 LineClip cyrus_beck(Segment2 s, std::span<const Vec2> polygon, CyrusBeckTrace* trace = nullptr,
                     const char* what = "--polygon");
+
+// The trace as data, one row per edge: edge, normal (a point), numerator, denominator, t
+// (optional: none when the denominator is 0), kind; results t_enter and t_leave.
+TraceTable cyrus_beck_table(const CyrusBeckTrace& trace);
 
 }  // namespace softgfx

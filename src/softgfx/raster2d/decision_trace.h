@@ -2,8 +2,11 @@
 // the pixel it chose, the decision variable it tested to choose it and the name of the move.
 #pragma once
 
+#include <string>
 #include <string_view>
 #include <vector>
+
+#include <softgfx/util/trace_table.h>
 
 namespace softgfx {
 
@@ -17,5 +20,22 @@ struct DecisionStep {
 };
 
 using DecisionTrace = std::vector<DecisionStep>;
+
+// The notes' name of the decision variable: d (lines, explicit and polygon circle), h (midpoint
+// circle), d1 or d2 by region (midpoint ellipse).  The table always has d, and the value again
+// under that name.
+enum class DecisionName { D, H, Regions };
+
+// The trace as data.  Columns: x, y (the pixel chosen), d (the decision variable; none where no
+// decision produced the point), then h (DecisionName::H) or d1 and d2 (DecisionName::Regions;
+// optional, each in the rows of its region), then step, move (optional: missing where a step has no compass move), and
+// region (DecisionName::Regions).  `algorithm` names the table ("bresenham", "midpoint ellipse").
+TraceTable decision_trace_table(const DecisionTrace& trace, std::string algorithm, DecisionName name);
+// The same in parts, for front ends that stream a long trace (a line across the coordinate range
+// has 2·10^6 steps): the columns without rows, and the row of one step.
+TraceTable decision_trace_header(std::string algorithm, DecisionName name);
+TraceRow decision_trace_row(const DecisionStep& step, DecisionName name);
+// The same into `row`, reusing its storage (one row per step without an allocation each).
+void decision_trace_row(const DecisionStep& step, DecisionName name, TraceRow& row);
 
 }  // namespace softgfx

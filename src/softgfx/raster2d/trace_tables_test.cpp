@@ -1,0 +1,199 @@
+// The traces as data: the tables of the decision traces (lines, circles, ellipse) and of the
+// line clippers, checked against values worked by hand from the algorithms' formulas.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <softgfx/raster2d/circles.h>
+#include <softgfx/raster2d/clip_line.h>
+#include <softgfx/raster2d/ellipses.h>
+#include <softgfx/raster2d/lines.h>
+
+namespace softgfx {
+namespace {
+
+std::vector<std::string> column_names(const TraceTable& t) {
+  std::vector<std::string> names;
+  for (const TraceColumn& c : t.columns) names.push_back(c.name);
+  return names;
+}
+
+using Names = std::vector<std::string>;
+
+TEST(DecisionTraceTable, BresenhamByHand) {
+  // (0,0)→(5,2): dx = 5, dy = 2, d = 2·dy − dx = −1 → E; E adds 2·dy = 4, NE adds
+  // 2·(dy − dx) = −6: −1 E, 3 NE, −3 E, 1 NE, −5 E.
+  DecisionTrace trace;
+  bresenham_line({0, 0}, {5, 2}, &trace);
+  const TraceTable t = decision_trace_table(trace, "bresenham", DecisionName::D);
+  EXPECT_EQ(t.algorithm, "bresenham");
+  EXPECT_EQ(column_names(t), (Names{"x", "y", "d", "step", "move"}));
+  EXPECT_TRUE(t.columns[t.column("move")].optional);
+  EXPECT_FALSE(t.columns[t.column("d")].optional);
+  const long long x[] = {1, 2, 3, 4, 5}, y[] = {0, 1, 1, 2, 2};
+  const double d[] = {-1, 3, -3, 1, -5};
+  const char* step[] = {"E", "NE", "E", "NE", "E"};
+  ASSERT_EQ(t.rows.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(as_integer(t.at(i, "x")), x[i]) << "row " << i;
+    EXPECT_EQ(as_integer(t.at(i, "y")), y[i]) << "row " << i;
+    EXPECT_EQ(as_real(t.at(i, "d")), d[i]) << "row " << i;
+    EXPECT_EQ(as_text(t.at(i, "step")), step[i]) << "row " << i;
+    EXPECT_EQ(as_text(t.at(i, "move")), step[i]) << "octant 0: the compass move is the step";
+  }
+  EXPECT_TRUE(t.results.empty());
+  EXPECT_EQ(trace_table_text(t),
+            "  x  y   d  step  move\n"
+            "  1  0  -1  E     E\n"
+            "  2  1   3  NE    NE\n"
+            "  3  1  -3  E     E\n"
+            "  4  2   1  NE    NE\n"
+            "  5  2  -5  E     E\n");
+  // The header and the row of one step are the table in parts.
+  const TraceTable header = decision_trace_header("bresenham", DecisionName::D);
+  EXPECT_EQ(column_names(header), column_names(t));
+  EXPECT_TRUE(header.rows.empty());
+  EXPECT_EQ(decision_trace_row(trace[3], DecisionName::D), t.rows[3]);
+}
+
+TEST(DecisionTraceTable, MidpointCircleNamesItH) {
+  // R = 2: h = 1 − R = −1 → E to (1,2); h += 2x + 3 = 3 → 2 → SE to (2,1).
+  DecisionTrace trace;
+  midpoint_circle({0, 0}, 2, &trace);
+  const TraceTable t = decision_trace_table(trace, "midpoint circle", DecisionName::H);
+  EXPECT_EQ(column_names(t), (Names{"x", "y", "d", "h", "step", "move"}));
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(as_real(t.at(0, "h")), -1);
+  EXPECT_EQ(as_real(t.at(1, "h")), 2);
+  EXPECT_EQ(t.at(1, "h"), t.at(1, "d"));
+  EXPECT_EQ(as_text(t.at(1, "step")), "SE");
+  EXPECT_EQ(as_integer(t.at(1, "x")), 2);
+  EXPECT_EQ(as_integer(t.at(1, "y")), 1);
+}
+
+TEST(DecisionTraceTable, ExplicitCircleFirstPointHasNoMove) {
+  // R = 2: y = √(R² − x²) for x = 0, 1, 2: 2, √3, 0; the first point (0, 2) is no move.
+  DecisionTrace trace;
+  explicit_circle({0, 0}, 2, &trace);
+  const TraceTable t = decision_trace_table(trace, "explicit circle", DecisionName::D);
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(as_real(t.at(1, "d")), std::sqrt(3.0));
+  EXPECT_TRUE(is_none(t.at(0, "move")));
+  EXPECT_EQ(as_text(t.at(1, "move")), "E");
+}
+
+TEST(DecisionTraceTable, EllipseRegionsByHand) {
+  // A = 3, B = 2: d1 = B² − A²B + A²/4 = 4 − 18 + 2.25 = −11.75 → E; d1 += B²(2x + 3) = 12 →
+  // 0.25 → SE to (2,1); region 2 at (2,1): d2 = B²(x + ½)² + A²(y − 1)² − A²B² = 25 + 0 − 36.
+  DecisionTrace trace;
+  midpoint_ellipse({0, 0}, 3, 2, &trace);
+  const TraceTable t = decision_trace_table(trace, "midpoint ellipse", DecisionName::Regions);
+  EXPECT_EQ(column_names(t), (Names{"x", "y", "d", "d1", "d2", "step", "move", "region"}));
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(as_real(t.at(0, "d1")), -11.75);
+  EXPECT_EQ(as_real(t.at(1, "d1")), 0.25);
+  EXPECT_EQ(as_real(t.at(2, "d2")), -11);
+  EXPECT_TRUE(is_none(t.at(0, "d2")));
+  EXPECT_TRUE(is_none(t.at(2, "d1")));
+  EXPECT_EQ(as_integer(t.at(1, "region")), 1);
+  EXPECT_EQ(as_integer(t.at(2, "region")), 2);
+  EXPECT_EQ(as_text(t.at(2, "step")), "SE");
+  // A = 10, B = 1 finishes along the axis: the last point (10, 0) tested no decision.
+  trace.clear();
+  midpoint_ellipse({0, 0}, 10, 1, &trace);
+  const TraceTable flat = decision_trace_table(trace, "midpoint ellipse", DecisionName::Regions);
+  const std::size_t last = flat.rows.size() - 1;
+  EXPECT_TRUE(is_none(flat.at(last, "d")));
+  EXPECT_TRUE(is_none(flat.at(last, "d2")));
+  EXPECT_EQ(as_integer(flat.at(last, "x")), 10);
+}
+
+TEST(ClipTraceTable, CohenSutherlandByHand) {
+  // (5,−2)→(−1,4) on the line x + y = 3 against [0,4]²: P0 is right and below (0110), P1 left
+  // (0001); P0 moves to x = 4 → (4,−1), then to y = 0 → (3,0); P1 to x = 0 → (0,3); accept.
+  std::vector<CohenSutherlandStep> steps;
+  cohen_sutherland({{5, -2}, {-1, 4}}, {0, 0, 4, 4}, &steps);
+  const TraceTable t = cohen_sutherland_table(steps);
+  EXPECT_EQ(t.algorithm, "cohen-sutherland");
+  EXPECT_EQ(column_names(t),
+            (Names{"iteration", "p0", "p1", "code0", "code1", "action", "endpoint", "boundary", "point"}));
+  ASSERT_EQ(t.rows.size(), 4u);
+  EXPECT_EQ(as_integer(t.at(0, "iteration")), 1);
+  EXPECT_EQ(as_point(t.at(0, "p0")), (TracePoint{5, -2}));
+  EXPECT_EQ(as_text(t.at(0, "code0")), "0110");
+  EXPECT_EQ(as_text(t.at(0, "code1")), "0001");
+  const char* endpoint[] = {"P0", "P0", "P1"};
+  const char* boundary[] = {"right", "bottom", "left"};
+  const TracePoint point[] = {{4, -1}, {3, 0}, {0, 3}};
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(as_text(t.at(i, "action")), "clip") << "row " << i;
+    EXPECT_EQ(as_text(t.at(i, "endpoint")), endpoint[i]) << "row " << i;
+    EXPECT_EQ(as_text(t.at(i, "boundary")), boundary[i]) << "row " << i;
+    EXPECT_EQ(as_point(t.at(i, "point")), point[i]) << "row " << i;
+  }
+  EXPECT_EQ(as_text(t.at(1, "code0")), "0010");
+  EXPECT_EQ(as_text(t.at(3, "action")), "accept");
+  EXPECT_EQ(as_text(t.at(3, "code0")) + as_text(t.at(3, "code1")), "00000000");
+  EXPECT_TRUE(is_none(t.at(3, "endpoint")));
+  EXPECT_TRUE(is_none(t.at(3, "point")));
+  EXPECT_TRUE(t.columns[t.column("point")].optional);
+}
+
+TEST(ClipTraceTable, LiangBarskyByHand) {
+  // (−2,1)→(6,1) against [0,4]²: Δ = (8, 0); left p = −8, q = −2, t = 0.25 entering; right
+  // p = 8, q = 6, t = 0.75 leaving; bottom and top p = 0 (q = 1, 3: parallel inside).
+  std::vector<LiangBarskyStep> steps;
+  liang_barsky({{-2, 1}, {6, 1}}, {0, 0, 4, 4}, &steps);
+  const TraceTable t = liang_barsky_table(steps);
+  EXPECT_EQ(column_names(t), (Names{"boundary", "p", "q", "t", "kind", "t_enter", "t_leave"}));
+  ASSERT_EQ(t.rows.size(), 4u);
+  EXPECT_EQ(as_text(t.at(0, "boundary")), "left");
+  EXPECT_EQ(as_real(t.at(0, "p")), -8);
+  EXPECT_EQ(as_real(t.at(0, "q")), -2);
+  EXPECT_EQ(as_real(t.at(0, "t")), 0.25);
+  EXPECT_EQ(as_text(t.at(0, "kind")), "entering");
+  EXPECT_EQ(as_real(t.at(1, "t")), 0.75);
+  EXPECT_EQ(as_text(t.at(1, "kind")), "leaving");
+  EXPECT_EQ(as_real(t.at(1, "t_leave")), 0.75);
+  EXPECT_EQ(as_real(t.at(2, "p")), 0);
+  EXPECT_EQ(as_real(t.at(2, "q")), 1);
+  EXPECT_TRUE(is_none(t.at(2, "t")));
+  EXPECT_EQ(as_text(t.at(3, "kind")), "parallel-inside");
+  ASSERT_NE(t.result("t_enter"), nullptr);
+  EXPECT_EQ(as_real(*t.result("t_enter")), 0.25);
+  EXPECT_EQ(as_real(*t.result("t_leave")), 0.75);
+}
+
+TEST(ClipTraceTable, CyrusBeckByHand) {
+  // (−1,1)→(5,1), D = (6, 0), against the CCW triangle (0,0) (4,0) (0,4); n = (Δy, −Δx):
+  // edge 0 n = (0,−4): −n·D = 0, n·(P0 − V0) = −4: parallel inside;
+  // edge 1 n = (4,4): n·(P0 − V1) = −20 + 4 = −16, −n·D = −24, t = 2/3, PL;
+  // edge 2 n = (−4,0): n·(P0 − V2) = 4, −n·D = 24, t = 1/6, PE.
+  CyrusBeckTrace trace;
+  const std::vector<Vec2> triangle{{0, 0}, {4, 0}, {0, 4}};
+  cyrus_beck({{-1, 1}, {5, 1}}, triangle, &trace);
+  const TraceTable t = cyrus_beck_table(trace);
+  EXPECT_EQ(column_names(t), (Names{"edge", "normal", "numerator", "denominator", "t", "kind"}));
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(as_point(t.at(0, "normal")), (TracePoint{0, -4}));
+  EXPECT_EQ(as_real(t.at(0, "numerator")), -4);
+  EXPECT_TRUE(is_none(t.at(0, "t")));
+  EXPECT_EQ(as_text(t.at(0, "kind")), "parallel-inside");
+  EXPECT_EQ(as_integer(t.at(1, "edge")), 1);
+  EXPECT_EQ(as_point(t.at(1, "normal")), (TracePoint{4, 4}));
+  EXPECT_EQ(as_real(t.at(1, "numerator")), -16);
+  EXPECT_EQ(as_real(t.at(1, "denominator")), -24);
+  EXPECT_DOUBLE_EQ(as_real(t.at(1, "t")), 2.0 / 3.0);
+  EXPECT_EQ(as_text(t.at(1, "kind")), "PL");
+  EXPECT_EQ(as_real(t.at(2, "numerator")), 4);
+  EXPECT_EQ(as_real(t.at(2, "denominator")), 24);
+  EXPECT_DOUBLE_EQ(as_real(t.at(2, "t")), 1.0 / 6.0);
+  EXPECT_EQ(as_text(t.at(2, "kind")), "PE");
+  EXPECT_DOUBLE_EQ(as_real(*t.result("t_enter")), 1.0 / 6.0);
+  EXPECT_DOUBLE_EQ(as_real(*t.result("t_leave")), 2.0 / 3.0);
+}
+
+}  // namespace
+}  // namespace softgfx
