@@ -9,6 +9,7 @@
 #include <ostream>
 
 #include "cmd/image_files.h"
+#include "cmd/trace_json.h"
 #include <softgfx/raster2d/clip_line.h>
 #include <softgfx/raster2d/clip_polygon.h>
 #include <softgfx/raster2d/diagram.h>
@@ -95,6 +96,44 @@ const Rgba8 kRegion = rgba8(40, 90, 200), kSubject = rgba8(150, 150, 150), kResu
 
 // ---- clip line ---------------------------------------------------------------------------
 
+// The trace tables' reals in JSON: without negative zeros, except the parameters t (as written
+// since the traces were added).
+nlohmann::json clip_real_json(const TraceColumn& c, double v) {
+  return c.name == "t" || c.name.starts_with("t_") ? v : num(v);
+}
+
+// One line per row of the table, in the words of the notes, then its results.
+void print_trace(Io& io, const TraceTable& t) {
+  io.out << "trace:\n";
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    auto cell = [&](std::string_view name) { return trace_value_text(t.at(i, name)); };
+    std::string line = "  ";
+    if (t.algorithm == "cohen-sutherland") {
+      line += cell("iteration") + ": P0 " + cell("p0") + " code " + cell("code0") + ", P1 " + cell("p1") + " code " +
+              cell("code1") + " -> ";
+      const std::string action = cell("action");
+      if (action == "clip")
+        line += "clip " + cell("endpoint") + " against " + cell("boundary") + " at " + cell("point");
+      else
+        line += action == "accept" ? "trivial accept (code0 | code1 = 0000)" : "trivial reject (code0 & code1 != 0000)";
+    } else if (t.algorithm == "liang-barsky") {
+      line += cell("boundary") + ": p = " + cell("p") + ", q = " + cell("q") + " -> " + cell("kind") +
+              (is_none(t.at(i, "t")) ? "" : " t = " + cell("t")) + "; t0 = " + cell("t_enter") + ", t1 = " +
+              cell("t_leave");
+    } else {
+      line += "edge " + cell("edge") + ": n = " + cell("normal") + ", n.(P0-PE) = " + cell("numerator") +
+              ", -n.D = " + cell("denominator") + " -> " + cell("kind") +
+              (is_none(t.at(i, "t")) ? "" : " t = " + cell("t"));
+    }
+    io.out << line << "\n";
+  }
+  if (t.results.empty()) return;
+  io.out << "  ";
+  for (std::size_t k = 0; k < t.results.size(); ++k)
+    io.out << (k ? ", " : "") << t.results[k].name << " = " << trace_value_text(t.results[k].value);
+  io.out << "\n";
+}
+
 void run_clip_line(Io& io, const ClipOptions& o) {
   check_output_files({{"--png", o.png}});
   if (o.coords.size() != 4) fail("clip line: expected 4 coordinates X0 Y0 X1 Y1, got " + std::to_string(o.coords.size()));
@@ -110,65 +149,19 @@ void run_clip_line(Io& io, const ClipOptions& o) {
   const auto [w, region] = region_of(o, has_window, o.polygon, "--polygon");
 
   LineClip r;
-  nlohmann::json trace = nlohmann::json::array();
-  std::vector<std::string> text_trace;
-  double t_enter = 0, t_leave = 1;
+  TraceTable trace;
   if (algo == "cohen-sutherland") {
     std::vector<CohenSutherlandStep> steps;
     r = cohen_sutherland(s, w, &steps);
-    int it = 0;
-    for (const auto& st : steps) {
-      ++it;
-      nlohmann::json j{{"iteration", it},
-                       {"p0", pt(st.segment.p0)},
-                       {"p1", pt(st.segment.p1)},
-                       {"code0", outcode_bits(st.code0)},
-                       {"code1", outcode_bits(st.code1)},
-                       {"action", st.action}};
-      std::string line = "  " + std::to_string(it) + ": P0 " + fmt(st.segment.p0) + " code " + outcode_bits(st.code0) +
-                         ", P1 " + fmt(st.segment.p1) + " code " + outcode_bits(st.code1) + " -> ";
-      if (st.action == "clip") {
-        j["endpoint"] = st.endpoint == 0 ? "P0" : "P1";
-        j["boundary"] = st.boundary;
-        j["point"] = pt(st.point);
-        line += std::string("clip ") + (st.endpoint == 0 ? "P0" : "P1") + " against " + st.boundary + " at " + fmt(st.point);
-      } else {
-        line += st.action == "accept" ? "trivial accept (code0 | code1 = 0000)" : "trivial reject (code0 & code1 != 0000)";
-      }
-      trace.push_back(j);
-      text_trace.push_back(line);
-    }
+    trace = cohen_sutherland_table(steps);
   } else if (algo == "liang-barsky") {
     std::vector<LiangBarskyStep> steps;
     r = liang_barsky(s, w, &steps);
-    for (const auto& st : steps) {
-      nlohmann::json j{{"boundary", st.boundary}, {"p", num(st.p)},     {"q", num(st.q)},
-                       {"kind", st.kind},         {"t_enter", st.t_enter}, {"t_leave", st.t_leave}};
-      if (st.p != 0) j["t"] = st.t;
-      trace.push_back(j);
-      text_trace.push_back("  " + st.boundary + ": p = " + format_number(st.p) + ", q = " + format_number(st.q) + " -> " +
-                           st.kind + (st.p != 0 ? " t = " + format_number(st.t) : "") + "; t0 = " +
-                           format_number(st.t_enter) + ", t1 = " + format_number(st.t_leave));
-      t_enter = st.t_enter;
-      t_leave = st.t_leave;
-    }
+    trace = liang_barsky_table(steps);
   } else if (algo == "cyrus-beck") {
     CyrusBeckTrace tr;
     r = cyrus_beck(s, region, &tr, "--polygon");
-    for (const auto& st : tr.steps) {
-      nlohmann::json j{{"edge", st.edge},
-                       {"normal", pt(st.normal)},
-                       {"numerator", num(st.numerator)},
-                       {"denominator", num(st.denominator)},
-                       {"kind", st.kind}};
-      if (st.denominator != 0) j["t"] = st.t;
-      trace.push_back(j);
-      text_trace.push_back("  edge " + std::to_string(st.edge) + ": n = " + fmt(st.normal) + ", n.(P0-PE) = " +
-                           format_number(st.numerator) + ", -n.D = " + format_number(st.denominator) + " -> " + st.kind +
-                           (st.denominator != 0 ? " t = " + format_number(st.t) : ""));
-    }
-    t_enter = tr.t_enter;
-    t_leave = tr.t_leave;
+    trace = cyrus_beck_table(tr);
   } else {
     fail("--algo: unknown algorithm '" + algo + "' (cohen-sutherland, liang-barsky, cyrus-beck)");
   }
@@ -190,11 +183,8 @@ void run_clip_line(Io& io, const ClipOptions& o) {
     nlohmann::json j{{"visible", r.visible}};
     if (r.visible) j["segment"] = {num(r.segment.p0.x), num(r.segment.p0.y), num(r.segment.p1.x), num(r.segment.p1.y)};
     if (o.trace) {
-      j["trace"] = trace;
-      if (algo != "cohen-sutherland") {
-        j["t_enter"] = t_enter;
-        j["t_leave"] = t_leave;
-      }
+      j["trace"] = trace_rows_json(trace, clip_real_json);
+      for (const TraceResult& res : trace.results) j[res.name] = as_real(res.value);
     }
     if (!o.png.empty()) j["png"] = o.png;
     print_json(io, j);
@@ -205,12 +195,7 @@ void run_clip_line(Io& io, const ClipOptions& o) {
     io.out << "visible " << fmt(r.segment.p0) << " -> " << fmt(r.segment.p1) << "\n";
   else
     io.out << "not visible\n";
-  if (o.trace) {
-    io.out << "trace:\n";
-    for (const auto& l : text_trace) io.out << l << "\n";
-    if (algo != "cohen-sutherland")
-      io.out << "  t_enter = " << format_number(t_enter) << ", t_leave = " << format_number(t_leave) << "\n";
-  }
+  if (o.trace) print_trace(io, trace);
 }
 
 // ---- clip polygon ------------------------------------------------------------------------

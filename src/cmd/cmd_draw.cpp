@@ -4,6 +4,7 @@
 #include "cmd/cli.h"
 #include "cmd/output_files.h"
 #include "cmd/image_files.h"
+#include "cmd/trace_json.h"
 
 #include <cmath>
 #include <optional>
@@ -15,7 +16,6 @@
 #include <softgfx/raster2d/limits.h>
 #include <softgfx/raster2d/lines.h>
 #include <softgfx/util/error.h>
-#include <softgfx/util/format.h>
 #include <softgfx/util/parse.h>
 
 namespace softgfx::cli {
@@ -51,13 +51,18 @@ nlohmann::json number_json(double v) {
   return v;
 }
 
+// Decision variables as JSON numbers: integral values as integers (they are exact).
+nlohmann::json decision_json(const TraceColumn&, double v) { return number_json(v); }
+
 struct Drawn {
   std::string title;            // "bresenham line (0,0) -> (5,2)"
   PixelList pixels;
   DecisionTrace trace;
   std::vector<IdealShape> ideal;
-  bool has_region = false;      // the trace has ellipse regions (d is d1 or d2)
-  std::string d_name = "d";     // the notes' name of the decision variable (h for the midpoint circle)
+  std::string algorithm;        // the trace table's name: "bresenham", "midpoint circle", ...
+  DecisionName d_name = DecisionName::D;  // the notes' name of the decision variable
+
+  TraceTable trace_header() const { return decision_trace_header(algorithm, d_name); }
 };
 
 Drawn draw_line_cmd(const DrawOptions& o) {
@@ -69,6 +74,7 @@ Drawn draw_line_cmd(const DrawOptions& o) {
   Drawn d;
   d.pixels = line_pixels(algo == "dda" ? LineAlgo::Dda : LineAlgo::Bresenham, {x0, y0}, {x1, y1},
                          o.trace ? &d.trace : nullptr);
+  d.algorithm = algo;
   d.title = algo + " line (" + std::to_string(x0) + "," + std::to_string(y0) + ") -> (" + std::to_string(x1) +
             "," + std::to_string(y1) + ")";
   d.ideal = {IdealShape::segment({static_cast<double>(x0), static_cast<double>(y0)},
@@ -96,7 +102,7 @@ Drawn draw_circle_cmd(const DrawOptions& o) {
   d.ideal = {IdealShape::circle(centre, static_cast<double>(r))};
   if (algo == "midpoint") {
     d.pixels = midpoint_circle(c, radius, t);
-    d.d_name = "h";
+    d.d_name = DecisionName::H;
   } else if (algo == "explicit") {
     d.pixels = explicit_circle(c, radius, t);
   } else if (algo == "polygon") {
@@ -108,6 +114,7 @@ Drawn draw_circle_cmd(const DrawOptions& o) {
   } else {
     fail("--algo: '" + algo + "' is not a circle algorithm (midpoint, explicit or polygon)");
   }
+  d.algorithm = algo + " circle";
   d.title = algo + " circle centre (" + std::to_string(xc) + "," + std::to_string(yc) + ") R " + std::to_string(r);
   if (algo == "polygon") d.title += ", " + std::to_string(segments) + " segments";
   return d;
@@ -127,27 +134,21 @@ Drawn draw_ellipse_cmd(const DrawOptions& o) {
             " B " + std::to_string(b);
   d.ideal = {IdealShape::ellipse({static_cast<double>(xc), static_cast<double>(yc)}, static_cast<double>(a),
                                  static_cast<double>(b))};
-  d.has_region = true;
+  d.algorithm = "midpoint ellipse";
+  d.d_name = DecisionName::Regions;
   return d;
 }
 
-// The trace array, written row by row: up to 2·10^6 steps (a line across the coordinate range),
-// which as one json value would take a map of small strings per step (over 1 GB).
+// The trace table's rows, written one by one: up to 2·10^6 steps (a line across the coordinate
+// range), which as one json value would take a map of small strings per step (over 1 GB).
 void write_trace_json(std::ostream& out, const Drawn& d) {
+  const TraceTable table = d.trace_header();
   out << "[";
+  TraceRow row;
   bool first = true;
   for (const DecisionStep& s : d.trace) {
-    nlohmann::json r;
-    r["x"] = s.x;
-    r["y"] = s.y;
-    r["d"] = s.has_d ? number_json(s.d) : nlohmann::json(nullptr);
-    // The same value under the notes' own name: h (midpoint circle), d1 or d2 (ellipse regions).
-    if (d.has_region && s.has_d) r[s.region == 1 ? "d1" : "d2"] = r["d"];
-    if (d.d_name != "d") r[d.d_name] = r["d"];
-    r["step"] = std::string(s.step);
-    if (!s.move.empty()) r["move"] = std::string(s.move);
-    if (d.has_region) r["region"] = s.region;
-    out << (first ? "" : ",") << r.dump();
+    decision_trace_row(s, d.d_name, row);
+    out << (first ? "" : ",") << trace_row_json(table, row, decision_json).dump();
     first = false;
   }
   out << "]";
@@ -159,21 +160,29 @@ void print_text(Io& io, const Drawn& d) {
     io.out << (i % 8 == 0 ? "  " : " ") << "(" << d.pixels[i].x << "," << d.pixels[i].y << ")"
            << (i % 8 == 7 || i + 1 == d.pixels.size() ? "\n" : "");
   if (d.trace.empty()) return;
-  const std::string dn = d.has_region ? "d1/d2" : d.d_name;
+  // The table's rows one by one, as for --json.  The decision variable goes by the notes' name:
+  // the table's d again as h, or as d1/d2 by region.
+  const TraceTable table = d.trace_header();
+  const std::size_t cx = table.column("x"), cy = table.column("y"), cd = table.column("d");
+  const std::size_t cstep = table.column("step"), cmove = table.column("move");
+  const std::optional<std::size_t> cregion = table.find_column("region");
+  const std::string dn = table.find_column("d1") ? "d1/d2" : table.find_column("h") ? "h" : "d";
   io.out << "trace (" << dn << " = the decision variable tested, x y = the pixel it chose):\n";
   io.out << "  step        x        y  " << dn << std::string(19 - dn.size(), ' ') << "step";
-  io.out << (d.has_region ? "  region\n" : "\n");
+  io.out << (cregion ? "  region\n" : "\n");
+  auto pad = [](std::string t, std::size_t w) { return t.size() >= w ? t : std::string(w - t.size(), ' ') + t; };
+  auto padr = [](std::string t, std::size_t w) { return t.size() >= w ? t : t + std::string(w - t.size(), ' '); };
+  TraceRow row;
   std::size_t i = 0;
   for (const DecisionStep& s : d.trace) {
-    std::string dv = s.has_d ? format_number(s.d) : "-";
-    std::string line = std::to_string(++i);
-    auto pad = [](std::string t, std::size_t w) { return t.size() >= w ? t : std::string(w - t.size(), ' ') + t; };
-    auto padr = [](std::string t, std::size_t w) { return t.size() >= w ? t : t + std::string(w - t.size(), ' '); };
-    const std::string step = std::string(s.step) + (s.move.empty() || s.move == s.step ? "" : " (" + std::string(s.move) + ")");
-    io.out << "  " << pad(line, 4) << " " << pad(std::to_string(s.x), 8) << " " << pad(std::to_string(s.y), 8) << "  "
-           << padr(dv, 18) << " ";
-    if (d.has_region)
-      io.out << padr(step, 10) << " " << (s.has_d ? std::to_string(s.region) : "finish");
+    decision_trace_row(s, d.d_name, row);
+    const std::string& step_name = as_text(row[cstep]);
+    const std::string move = is_none(row[cmove]) ? "" : as_text(row[cmove]);
+    const std::string step = step_name + (move.empty() || move == step_name ? "" : " (" + move + ")");
+    io.out << "  " << pad(std::to_string(++i), 4) << " " << pad(trace_value_text(row[cx]), 8) << " "
+           << pad(trace_value_text(row[cy]), 8) << "  " << padr(trace_value_text(row[cd]), 18) << " ";
+    if (cregion)
+      io.out << padr(step, 10) << " " << (is_none(row[cd]) ? "finish" : trace_value_text(row[*cregion]));
     else
       io.out << step;
     io.out << "\n";
