@@ -217,13 +217,15 @@ struct RayTracer::Impl {
     return result;
   }
 
-  void render_tile(int tile, RayTraceFrame& frame, Counters& c) const {
+  // Tiles cover the rows [row0, row1) of the image; j is the image row, j − row0 the frame's.
+  void render_tile(int tile, int row0, int row1, RayTraceFrame& frame, Counters& c) const {
     const int tiles_x = (width + kTile - 1) / kTile;
-    const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
-    const int x1 = std::min(width, x0 + kTile), y1 = std::min(height, y0 + kTile);
+    const int x0 = (tile % tiles_x) * kTile, y0 = row0 + (tile / tiles_x) * kTile;
+    const int x1 = std::min(width, x0 + kTile), y1 = std::min(row1, y0 + kTile);
     const auto n_samples = static_cast<std::uint32_t>(options.samples);
     for (int j = y0; j < y1; ++j) {
-      Rgba* row = frame.color.row(j);
+      Rgba* row = frame.color.row(j - row0);
+      const std::size_t frame_row = std::size_t(j - row0) * std::size_t(width);
       for (int i = x0; i < x1; ++i) {
         const std::uint32_t pixel = static_cast<std::uint32_t>(j) * static_cast<std::uint32_t>(width) + static_cast<std::uint32_t>(i);
         const std::uint32_t pattern = trace::hash32(pixel);
@@ -253,23 +255,29 @@ struct RayTracer::Impl {
         }
         const Color px = sum / double(n_samples);
         row[i] = {float(px.r), float(px.g), float(px.b), float(hits) / float(n_samples)};
-        if (options.keep_depth) frame.depth[std::size_t(pixel)] = depth;
+        if (options.keep_depth) frame.depth[frame_row + std::size_t(i)] = depth;
       }
     }
   }
 
-  void render(RayTraceFrame& frame) {
-    if (frame.color.width() != width || frame.color.height() != height) frame.color = Image(width, height);
-    if (options.keep_depth) frame.depth.assign(std::size_t(width) * std::size_t(height), trace::kInfinity);
+  void render(RayTraceFrame& frame, RowRange rows) {
+    const int row0 = rows.begin, row1 = rows.last(height);
+    if (row0 < 0 || row0 >= row1 || row1 > height)
+      fail_field("rows", std::to_string(row0) + ".." + std::to_string(row1) + " is not a range of rows of an image " +
+                             std::to_string(height) + " high");
+    const int rows_n = row1 - row0;
+    if (frame.color.width() != width || frame.color.height() != rows_n) frame.color = Image(width, rows_n);
+    frame.first_row = row0;
+    if (options.keep_depth) frame.depth.assign(std::size_t(width) * std::size_t(rows_n), trace::kInfinity);
     else frame.depth.clear();
-    const int tiles = ((width + kTile - 1) / kTile) * ((height + kTile - 1) / kTile);
+    const int tiles_x = (width + kTile - 1) / kTile;
+    const int tiles = tiles_x * ((rows_n + kTile - 1) / kTile);
     std::vector<Counters> counters(static_cast<std::size_t>(pool.size()));
     pool.parallel_for(static_cast<std::size_t>(tiles), [&](std::size_t tile, int worker) {
-      render_tile(static_cast<int>(tile), frame, counters[static_cast<std::size_t>(worker)]);
+      render_tile(static_cast<int>(tile), row0, row1, frame, counters[static_cast<std::size_t>(worker)]);
       if (options.progress) {
-        const int tiles_x = (width + kTile - 1) / kTile;
         const int x0 = (static_cast<int>(tile) % tiles_x) * kTile, y0 = (static_cast<int>(tile) / tiles_x) * kTile;
-        options.progress(std::size_t(std::min(kTile, width - x0)) * std::size_t(std::min(kTile, height - y0)));
+        options.progress(std::size_t(std::min(kTile, width - x0)) * std::size_t(std::min(kTile, rows_n - y0)));
       }
     });
     stats.primary_rays = stats.shadow_rays = stats.secondary_rays = 0;
@@ -287,12 +295,13 @@ RayTracer::~RayTracer() = default;
 RayTracer::RayTracer(RayTracer&&) noexcept = default;
 RayTracer& RayTracer::operator=(RayTracer&&) noexcept = default;
 
-void RayTracer::render(RayTraceFrame& frame) { impl_->render(frame); }
+void RayTracer::render(RayTraceFrame& frame) { impl_->render(frame, impl_->options.rows); }
 RayTraceFrame RayTracer::render() {
   RayTraceFrame f;
-  impl_->render(f);
+  impl_->render(f, impl_->options.rows);
   return f;
 }
+void RayTracer::render_rows(RayTraceFrame& frame, RowRange rows) { impl_->render(frame, rows); }
 const RayTraceStats& RayTracer::stats() const { return impl_->stats; }
 int RayTracer::width() const { return impl_->width; }
 int RayTracer::height() const { return impl_->height; }

@@ -40,6 +40,9 @@ struct RayTraceOptions {
   // + F·I_r).  Off by default: the contract's sum is transmit·I_t.
   bool fresnel = false;
   bool keep_depth = false;  // keep the view depth z_v per pixel (RayTraceFrame::depth)
+  // Only these rows of the image (image.h): the frame has end − begin rows, each equal to that
+  // row of the whole image (every ray is a function of the pixel's place in the whole image).
+  RowRange rows;
   trace::BvhConfig bvh;
   // Called as tiles finish with the number of pixels just done (width × height per frame in
   // all), concurrently from the worker threads: it must be thread-safe (ProgressBar::add is).
@@ -62,6 +65,7 @@ struct RayTraceStats {
 struct RayTraceFrame {
   Image color;               // linear RGBA; alpha 1 where a primary ray hit something
   std::vector<float> depth;  // with keep_depth: z_v per pixel, row 0 at the top, +inf where nothing is hit
+  int first_row = 0;         // the image row of the frame's row 0 (RayTraceOptions::rows)
 };
 
 // Prepares a scene once (tessellation of meshes and patches, the BVH: the "build" time) and
@@ -75,6 +79,9 @@ class RayTracer {
 
   void render(RayTraceFrame& frame);
   RayTraceFrame render();
+  // The frame of other rows than options.rows, with the same preparation (rendering an image in
+  // bands builds the BVH once).  An Error unless 0 ≤ begin < end ≤ height (end 0: the bottom).
+  void render_rows(RayTraceFrame& frame, RowRange rows);
   const RayTraceStats& stats() const;
   int width() const;
   int height() const;
