@@ -105,7 +105,7 @@ void run_wireframe(Io& io, const WireframeCliOptions& o) {
     for (int k = 0; k < 8; ++k) frame_pts.push_back({(k & 1) ? b.hi.x : b.lo.x, (k & 2) ? b.hi.y : b.lo.y, (k & 4) ? b.hi.z : b.lo.z});
     framing.include_vanishing_points = true;
   }
-  const Camera camera = frame_points(kind, frame_pts, width, height, framing);
+  const Camera camera = wireframe_camera(kind, frame_pts, width, height, nullptr, framing);
 
   Image img(width, height, Rgba{1, 1, 1, 1});
   WireframeRenderer r(img, camera);

@@ -123,6 +123,12 @@ Camera frame_points(ProjectionKind kind, std::span<const Vec3> points, int width
   return Camera::parallel(pose, window, z0 - pad, z1 + pad, direction);
 }
 
+Camera wireframe_camera(ProjectionKind kind, std::span<const Vec3> points, int width, int height, const Camera* own,
+                        const FramingOptions& framing) {
+  if (own && (kind == ProjectionKind::Perspective || points.empty())) return *own;
+  return frame_points(kind, points, width, height, framing);
+}
+
 std::optional<std::pair<double, double>> clip_segment(const ViewVolume& volume, Vec3 a, Vec3 b) {
   double t0 = 0, t1 = 1;
   for (const Plane& pl : volume.planes) {

@@ -55,6 +55,11 @@ struct FramingOptions {
 Camera frame_points(ProjectionKind kind, std::span<const Vec3> points, int width, int height,
                     const FramingOptions& options = {});
 
+// The camera of a wireframe: `own` (a scene's camera), when given, for the perspective projection
+// or when there are no points; otherwise the camera that frames `points` for `kind`.
+Camera wireframe_camera(ProjectionKind kind, std::span<const Vec3> points, int width, int height,
+                        const Camera* own = nullptr, const FramingOptions& framing = {});
+
 // The parametric clip of the segment a→b against a convex volume (each plane's inside is its
 // positive side): the parameters [t0, t1] ⊆ [0, 1] of the part inside, or nullopt.
 std::optional<std::pair<double, double>> clip_segment(const ViewVolume& volume, Vec3 a, Vec3 b);
@@ -103,6 +108,7 @@ void draw_vanishing_lines(WireframeRenderer& r, const Camera& camera, int width,
 void draw_vanishing_markers(WireframeRenderer& r, const Camera& camera, int width, int height);
 
 struct WireframeOptions {
+  ProjectionKind projection = ProjectionKind::Perspective;  // the camera's (wireframe_camera)
   Rgba background{1, 1, 1, 1};
   Rgba color{0.08f, 0.1f, 0.35f, 1};
 };
