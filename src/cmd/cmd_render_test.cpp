@@ -403,6 +403,17 @@ TEST_F(RenderCli, OptionsTheMethodDoesNotUseAreWarnings) {
   EXPECT_EQ(r.err,
             "softgfx: warning: --samples applies to --method raytrace only; ignored\n"
             "softgfx: warning: --projection applies to --method wireframe only; ignored\n");
+  // The options table's order and method sets, as the hand-kept checks printed them.
+  const CliResult w = run_cli({"render", "--method", "wireframe", "--cull", "on", "--shadows", "off", "--visibility",
+                               "bsp", "--hemicube-resolution", "8", "--crease-angle", "3", "--width", "8", "--height",
+                               "8", "-o", path("w.png")});
+  ASSERT_EQ(w.status, 0) << w.err;
+  EXPECT_EQ(w.err,
+            "softgfx: warning: --visibility applies to --method raster only; ignored\n"
+            "softgfx: warning: --crease-angle applies to --method raster only; ignored\n"
+            "softgfx: warning: --cull applies to --method raster and raytrace only; ignored\n"
+            "softgfx: warning: --shadows applies to --method raster and raytrace only; ignored\n"
+            "softgfx: warning: --hemicube-resolution applies to --method radiosity only; ignored\n");
 }
 
 }  // namespace

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 
 #include <softgfx/image/image_io.h>
@@ -259,7 +258,9 @@ TEST(RenderScene, RowsOfEveryMethodAreThoseRowsOfTheWholeImage) {
 
 std::string file_bytes(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
 }
 
 TEST(RenderScene, AnImageWrittenInBandsHasTheBytesOfTheWholeImage) {
