@@ -284,7 +284,7 @@ void run_render(Io& io, const RenderArgs& a) {
                         {"repeat", options.repeat}};
     if (s.want_depth) j["depth_output"] = a.depth_out;
     if (!loaded.warnings.empty()) j["warnings"] = loaded.warnings;
-    j.update(render_stats_json(r, options.raster.visibility));
+    j.update(render_stats_json(r));
     print_json(io, j);
     return;
   }

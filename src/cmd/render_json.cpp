@@ -36,7 +36,7 @@ nlohmann::json visibility_json(const RasterStats& st, Visibility visibility) {
 
 }  // namespace
 
-nlohmann::json render_stats_json(const RenderResult& r, Visibility visibility) {
+nlohmann::json render_stats_json(const RenderResult& r) {
   nlohmann::json j = nlohmann::json::object();
   switch (r.method) {
     case RenderMethod::Radiosity: {
@@ -50,11 +50,10 @@ nlohmann::json render_stats_json(const RenderResult& r, Visibility visibility) {
                         {"exposure", f.exposure},
                         {"form_factor_ms", f.form_factor_ms},
                         {"solve_ms", f.solve_ms}};
-      visibility = Visibility::ZBuffer;  // the display's
-      [[fallthrough]];
+      [[fallthrough]];  // and the figures of its display, the raster pipeline's
     }
     case RenderMethod::Raster:
-      j["visibility"] = visibility_json(r.raster, visibility);
+      j["visibility"] = visibility_json(r.raster, r.visibility);
       // The shadow maps as the budget sized them (shadow_map.h): cube faces count six per light.
       j["shadow_maps"] = {{"faces", r.raster.shadow_maps}, {"resolution", r.raster.shadow_resolution}};
       break;

@@ -9,6 +9,6 @@ namespace softgfx::cli {
 
 // {"visibility": ..., "shadow_maps": ...} for raster (and radiosity's display), {"bvh", "rays",
 // "threads"} for raytrace, "radiosity" for radiosity, nothing for wireframe.
-nlohmann::json render_stats_json(const RenderResult& r, Visibility visibility);
+nlohmann::json render_stats_json(const RenderResult& r);
 
 }  // namespace softgfx::cli

@@ -76,6 +76,7 @@ RenderResult render_raster_method(const Scene& scene, const RasterOptions& ro, i
   out.color = std::move(frame.color);
   out.depth = std::move(frame.depth);
   out.raster = renderer.stats();
+  out.visibility = ro.visibility;
   out.image_width = renderer.width();
   out.image_height = renderer.height();
   return out;

@@ -81,6 +81,7 @@ struct RenderResult {
   double median_render_ms = 0;
   // The statistics of the method that ran: raster (also radiosity's display), raytrace, radiosity.
   RasterStats raster;
+  Visibility visibility = Visibility::ZBuffer;  // the raster method's (radiosity's display: the z-buffer)
   RayTraceStats raytrace;
   std::optional<RadiosityFigures> radiosity;
 };

@@ -54,6 +54,7 @@ TEST(RenderScene, RasterIsTheRasterRenderersImage) {
   EXPECT_EQ(r.image_height, 40);
   EXPECT_GT(r.triangles, 0u);
   EXPECT_GT(r.raster.visibility.polygons, 0u);  // the BSP method's own figures, as data
+  EXPECT_EQ(r.visibility, Visibility::Bsp);
   EXPECT_FALSE(r.radiosity.has_value());
 }
 
