@@ -175,6 +175,9 @@ void validate_render_options(const RenderOptions& o) {
   check("iterations", o.radiosity.solve.iterations);
   check("hemicube_resolution", o.radiosity.solve.hemicube_resolution);
   check("exposure", o.radiosity.exposure);
+  if (o.method == RenderMethod::Radiosity && o.radiosity.solve.ambient &&
+      o.radiosity.solve.solver != radiosity::Solver::Progressive)
+    fail_field("ambient", "the ambient term belongs to the progressive solver");
 }
 
 }  // namespace softgfx

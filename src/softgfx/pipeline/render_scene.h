@@ -176,7 +176,8 @@ int parse_option_integer(const OptionDescriptor& d, std::string_view text);
 double parse_option_number(const OptionDescriptor& d, std::string_view text);
 std::string_view parse_option_choice(const OptionDescriptor& d, std::string_view text);
 
-// Every numeric option against its range: fail_field(field, "'<value>' is not a ... from ...").
+// Every numeric option of the chosen method against its range: fail_field(field, "'<value>' is not a
+// ... from ..."); the ambient term only with the progressive solver (fail_field("ambient", ...)).
 void validate_render_options(const RenderOptions& options);
 
 }  // namespace softgfx

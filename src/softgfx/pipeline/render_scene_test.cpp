@@ -140,6 +140,15 @@ TEST(RenderScene, OptionErrorsNameTheirField) {
   EXPECT_NO_THROW(render_scene(scene, o));
   o.raster.hybrid_crease_deg = 200;
   EXPECT_THROW(render_scene(scene, o), Error);
+  o = RenderOptions{};
+  o.method = RenderMethod::Radiosity;
+  o.radiosity.solve.ambient = true;  // with the full solver
+  try {
+    render_scene(scene, o);
+    FAIL() << "ambient with the full solver accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "ambient");
+  }
 }
 
 TEST(RenderScene, TheTablesDefaultsAreTheOptionsDefaults) {
