@@ -146,15 +146,7 @@ AxonometricKind classify_axonometric(const Mat4& m) {
   return AxonometricKind::Trimetric;
 }
 
-const char* to_string(AxonometricKind k) {
-  switch (k) {
-    case AxonometricKind::Isometric: return "isometric";
-    case AxonometricKind::Dimetric: return "dimetric";
-    case AxonometricKind::Trimetric: return "trimetric";
-    case AxonometricKind::NotAxonometric: break;
-  }
-  return "not axonometric";
-}
+const char* to_string(AxonometricKind k) { return enum_c_name(kAxonometricKindNames, k); }
 
 Mat4 oblique(double alpha_deg, double ratio) {
   if (!(ratio > 0) || !std::isfinite(ratio)) fail("oblique: the ratio must be positive");

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include <softgfx/math/mat.h>
+#include <softgfx/util/enum_names.h>
 
 namespace softgfx {
 
@@ -57,6 +58,10 @@ inline Mat4 trimetric(double fx, double fy, double fz) { return axonometric(fx, 
 Vec3 axis_foreshortening(const Mat4& m);
 
 enum class AxonometricKind { NotAxonometric, Isometric, Dimetric, Trimetric };
+constexpr EnumName<AxonometricKind> kAxonometricKindNames[] = {{AxonometricKind::NotAxonometric, "not axonometric"},
+                                                               {AxonometricKind::Isometric, "isometric"},
+                                                               {AxonometricKind::Dimetric, "dimetric"},
+                                                               {AxonometricKind::Trimetric, "trimetric"}};
 // Classifies an orthographic projection onto z = 0 by its foreshortenings (tolerance 1e-9):
 // NotAxonometric when one axis is perpendicular to the plane (front, top, side views).
 AxonometricKind classify_axonometric(const Mat4& m);

@@ -4,6 +4,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <softgfx/util/enum_names_test_util.h>
 
 #include <softgfx/math/angle.h>
 #include <softgfx/math/transform3d.h>
@@ -221,5 +222,13 @@ TEST(Projection, CavalierKeepsRecedingLengthsCabinetHalvesThem) {
   EXPECT_NEAR(std::hypot(q.x, q.y), 2, 1e-15);
 }
 
+TEST(Projection, AxonometricKindNameTableRoundTrips) {
+  testing::expect_name_table_round_trips(
+      kAxonometricKindNames,
+      {AxonometricKind::NotAxonometric, AxonometricKind::Isometric, AxonometricKind::Dimetric, AxonometricKind::Trimetric},
+      [](const std::string& t) { return *find_enum(kAxonometricKindNames, t); },
+      [](AxonometricKind k) { return to_string(k); });
+  EXPECT_STREQ(to_string(AxonometricKind::NotAxonometric), "not axonometric");
+}
 }  // namespace
 }  // namespace softgfx

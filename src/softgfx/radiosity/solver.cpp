@@ -20,13 +20,9 @@ double& channel(Color& c, int k) { return k == 0 ? c.r : (k == 1 ? c.g : c.b); }
 
 }  // namespace
 
-Solver parse_solver(const std::string& text, const std::string& what) {
-  if (text == "full") return Solver::Full;
-  if (text == "progressive") return Solver::Progressive;
-  fail(what + ": '" + text + "' is not one of full, progressive");
-}
+Solver parse_solver(const std::string& text, const std::string& what) { return parse_enum(kSolverNames, text, what); }
 
-const char* to_string(Solver s) { return s == Solver::Full ? "full" : "progressive"; }
+const char* to_string(Solver s) { return enum_c_name(kSolverNames, s); }
 
 std::vector<PatchPolygon> patch_polygons(const PatchSet& set) {
   std::vector<PatchPolygon> polys;

@@ -26,6 +26,7 @@
 #include <softgfx/color/color.h>
 #include <softgfx/radiosity/patches.h>
 #include <softgfx/scene/scene.h>
+#include <softgfx/util/enum_names.h>
 
 namespace softgfx {
 class ThreadPool;
@@ -34,8 +35,10 @@ class ThreadPool;
 namespace softgfx::radiosity {
 
 enum class Solver { Full, Progressive };
-// "full" or "progressive"; anything else is an Error naming `what`.
-Solver parse_solver(const std::string& text, const std::string& what = "--solver");
+constexpr EnumName<Solver> kSolverNames[] = {{Solver::Full, "full"}, {Solver::Progressive, "progressive"}};
+// "full" or "progressive"; anything else is an Error about the field `what`
+// ("<what>: 'x' is not one of full, progressive").
+Solver parse_solver(const std::string& text, const std::string& what = "solver");
 const char* to_string(Solver s);
 
 struct RadiosityOptions {

@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <softgfx/util/enum_names_test_util.h>
+#include <softgfx/util/error.h>
 
 #include <softgfx/radiosity/display.h>
 #include <softgfx/scene/builtin_scenes.h>
@@ -259,5 +261,17 @@ TEST(RadiosityDisplay, GouraudInterpolatesTheVertexRadiosities) {
   EXPECT_NEAR(frame.color.at(32, y).g, 0.4, 0.02);
 }
 
+TEST(Radiosity, SolverNameTableRoundTrips) {
+  testing::expect_name_table_round_trips(kSolverNames, {Solver::Full, Solver::Progressive},
+                                         [](const std::string& t) { return parse_solver(t); },
+                                         [](Solver s) { return to_string(s); });
+  try {
+    parse_solver("jacobi");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "solver");
+    EXPECT_STREQ(e.what(), "solver: 'jacobi' is not one of full, progressive");
+  }
+}
 }  // namespace
 }  // namespace softgfx::radiosity

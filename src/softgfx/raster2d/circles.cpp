@@ -130,7 +130,7 @@ PixelList explicit_circle(Pixel c, int r, DecisionTrace* trace) {
 PixelList circle_polygon_vertices(Pixel c, int r, int segments) {
   check_circle(c, r);
   if (segments < 3 || segments > kMaxCircleSegments)
-    fail("--segments: " + std::to_string(segments) + " is out of range (3..100000)");
+    fail_field("segments", std::to_string(segments) + " is out of range (3..100000)");
   PixelList v;
   v.reserve(static_cast<std::size_t>(segments));
   for (int k = 0; k < segments; ++k) {

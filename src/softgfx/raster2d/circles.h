@@ -8,10 +8,13 @@
 #include <softgfx/raster2d/canvas.h>
 #include <softgfx/raster2d/decision_trace.h>
 #include <softgfx/raster2d/pixel.h>
+#include <softgfx/util/enum_names.h>
 
 namespace softgfx {
 
 enum class CircleAlgo { Midpoint, Explicit, Polygon };
+constexpr EnumName<CircleAlgo> kCircleAlgoNames[] = {
+    {CircleAlgo::Midpoint, "midpoint"}, {CircleAlgo::Explicit, "explicit"}, {CircleAlgo::Polygon, "polygon"}};
 
 inline constexpr int kDefaultCircleSegments = 64;
 inline constexpr int kMaxCircleSegments = 100000;

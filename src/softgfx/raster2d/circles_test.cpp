@@ -1,6 +1,8 @@
 #include <softgfx/raster2d/circles.h>
 
 #include <gtest/gtest.h>
+#include <softgfx/util/enum_names_test_util.h>
+#include <softgfx/util/error.h>
 
 #include <cmath>
 #include <map>
@@ -240,5 +242,24 @@ TEST(Circles, CanvasPathsOfTheOtherMethodsMatchTheLists) {
   }
 }
 
+TEST(Circles, AlgorithmNameTableRoundTrips) {
+  testing::expect_name_table_round_trips(
+      kCircleAlgoNames, {CircleAlgo::Midpoint, CircleAlgo::Explicit, CircleAlgo::Polygon},
+      [](const std::string& t) { return parse_enum(kCircleAlgoNames, t, "algo"); },
+      [](CircleAlgo a) { return enum_c_name(kCircleAlgoNames, a); });
+  EXPECT_EQ(enum_choices(kCircleAlgoNames), "midpoint, explicit or polygon");
+}
+
+TEST(Circles, PolygonSidesOutOfRangeNameTheParameter) {
+  for (int segments : {2, 100001}) {
+    try {
+      circle_polygon_vertices({0, 0}, 10, segments);
+      FAIL() << "no error for " << segments;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.field(), "segments");
+      EXPECT_EQ(e.detail(), std::to_string(segments) + " is out of range (3..100000)");
+    }
+  }
+}
 }  // namespace
 }  // namespace softgfx

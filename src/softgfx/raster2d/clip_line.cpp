@@ -27,7 +27,7 @@ double snap(double v, double lo, double hi, double scale) {
 
 void check_clip_window(const Rect2& w, const char* what) {
   if (!(w.xmin <= w.xmax) || !(w.ymin <= w.ymax))
-    fail(std::string(what) + ": the window needs XMIN <= XMAX and YMIN <= YMAX");
+    fail_field(what, "the window needs XMIN <= XMAX and YMIN <= YMAX");
 }
 
 unsigned outcode(Vec2 p, const Rect2& w) {

@@ -27,7 +27,7 @@ struct LineClip {
 
 // The window must have xmin ≤ xmax and ymin ≤ ymax (a zero-size window is allowed here; the CLI
 // rejects it).  Throws Error otherwise.
-void check_clip_window(const Rect2& w, const char* what = "--window");
+void check_clip_window(const Rect2& w, const char* what = "window");
 
 // ---- Cohen–Sutherland --------------------------------------------------------------------
 
@@ -86,6 +86,6 @@ struct CyrusBeckTrace {
 // `polygon` must be convex (either orientation; repeated vertices allowed); anything else is an
 // Error naming `what`.
 LineClip cyrus_beck(Segment2 s, std::span<const Vec2> polygon, CyrusBeckTrace* trace = nullptr,
-                    const char* what = "--polygon");
+                    const char* what = "polygon");
 
 }  // namespace softgfx

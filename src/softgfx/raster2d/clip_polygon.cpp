@@ -19,7 +19,7 @@ namespace {
 Polygon2 checked_subject(std::span<const Vec2> poly, const char* what) {
   Polygon2 p = without_repeats(poly);
   if (p.size() < 3)
-    fail(std::string(what) + ": a polygon needs at least 3 distinct vertices, got " + std::to_string(p.size()));
+    fail_field(std::string(what), "a polygon needs at least 3 distinct vertices, got " + std::to_string(p.size()));
   return p;
 }
 
@@ -61,7 +61,7 @@ void clip_pass(const Polygon2& in, Polygon2& out, Side side, Cross cross) {
 }  // namespace
 
 Polygon2 sutherland_hodgman(std::span<const Vec2> subject, const Rect2& w, const char* what) {
-  if (!(w.xmin <= w.xmax) || !(w.ymin <= w.ymax)) fail("--window: the window needs XMIN <= XMAX and YMIN <= YMAX");
+  if (!(w.xmin <= w.xmax) || !(w.ymin <= w.ymax)) fail_field("window", "the window needs XMIN <= XMAX and YMIN <= YMAX");
   Polygon2 a = checked_subject(subject, what), b;
   // Crossings set the boundary coordinate exactly and interpolate the other one.
   auto at_x = [](Vec2 s, Vec2 p, double x) {
@@ -199,13 +199,13 @@ std::uint64_t edge_key(int a, int b) {
 Polygon2 prepared(std::span<const Vec2> poly, const char* what) {
   Polygon2 p = without_repeats(poly);
   if (p.size() < 3)
-    fail(std::string(what) + ": a polygon needs at least 3 distinct vertices, got " + std::to_string(p.size()));
+    fail_field(std::string(what), "a polygon needs at least 3 distinct vertices, got " + std::to_string(p.size()));
   if (p.size() > kMaxWeilerAthertonVertices)
-    fail(std::string(what) + ": " + std::to_string(p.size()) + " vertices; Weiler-Atherton takes at most " +
+    fail_field(std::string(what), std::to_string(p.size()) + " vertices; Weiler-Atherton takes at most " +
          std::to_string(kMaxWeilerAthertonVertices));
   int ea = 0, eb = 0;
   if (!is_simple(p, &ea, &eb))
-    fail(std::string(what) + ": the polygon is not simple (edges " + std::to_string(ea + 1) + " and " +
+    fail_field(std::string(what), "the polygon is not simple (edges " + std::to_string(ea + 1) + " and " +
          std::to_string(eb + 1) + " meet)");
   // Counterclockwise, so the region is on the left of every boundary edge.
   if (signed_area(p) < 0) std::reverse(p.begin(), p.end());
@@ -236,7 +236,7 @@ std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::spa
   std::size_t splits = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (static_cast<double>(n + m + splits) > max_pieces)
-      fail(std::string(subject_what) + ": the polygons meet in more than " + std::to_string(splits) +
+      fail_field(std::string(subject_what), "the polygons meet in more than " + std::to_string(splits) +
            " points, too many for Weiler-Atherton on polygons of this size");
     const Vec2 a = S[i], b = S[(i + 1) % n];
     for (std::size_t j = 0; j < m; ++j) {

@@ -20,10 +20,10 @@ namespace softgfx {
 // Subject: any polygon with at least 3 distinct vertices (an Error otherwise, naming `what`).
 // Result: the clipped polygon (consecutive repeats removed), empty when nothing of positive area
 // is inside the closed window.
-Polygon2 sutherland_hodgman(std::span<const Vec2> subject, const Rect2& window, const char* what = "POINTS");
+Polygon2 sutherland_hodgman(std::span<const Vec2> subject, const Rect2& window, const char* what = "subject");
 // Against a convex polygon of either orientation (non-convex: Error naming `clip_what`).
 Polygon2 sutherland_hodgman(std::span<const Vec2> subject, std::span<const Vec2> convex_clip,
-                            const char* what = "POINTS", const char* clip_what = "--clip");
+                            const char* what = "subject", const char* clip_what = "clip");
 
 // The intersection of two simple polygons (either orientation; concave allowed) as a list of
 // counterclockwise simple polygons, possibly empty.  A self-intersecting polygon, one with fewer
@@ -32,7 +32,7 @@ Polygon2 sutherland_hodgman(std::span<const Vec2> subject, std::span<const Vec2>
 // simply connected regions is a union of simply connected ones.
 inline constexpr std::size_t kMaxWeilerAthertonVertices = 10'000;
 std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject, std::span<const Vec2> clip,
-                                      const char* subject_what = "POINTS", const char* clip_what = "--clip");
+                                      const char* subject_what = "subject", const char* clip_what = "clip");
 
 // Whether a polygon (repeats removed) is simple: no two edges meet except consecutive edges at
 // their shared vertex.  When not, `*where` receives the two edge indices that meet.

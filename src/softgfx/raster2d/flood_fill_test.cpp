@@ -4,6 +4,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <softgfx/util/enum_names_test_util.h>
 
 #include <softgfx/util/error.h>
 
@@ -181,5 +182,17 @@ TEST(FloodFill, PatternSeedFill) {
   EXPECT_EQ(region[0], (Span{0, 9, 15}));
 }
 
+TEST(FloodFill, ConnectivityAndFillRuleNameTablesRoundTrip) {
+  testing::expect_name_table_round_trips(
+      kConnectivityNames, {Connectivity::Four, Connectivity::Eight},
+      [](const std::string& t) { return parse_enum(kConnectivityNames, t, "connectivity"); },
+      [](Connectivity c) { return enum_c_name(kConnectivityNames, c); });
+  EXPECT_EQ(enum_choices(kConnectivityNames), "4 or 8");
+  testing::expect_name_table_round_trips(
+      kFillRuleNames, {FillRule::EvenOdd, FillRule::NonZero},
+      [](const std::string& t) { return parse_enum(kFillRuleNames, t, "rule"); },
+      [](FillRule r) { return enum_c_name(kFillRuleNames, r); });
+  EXPECT_EQ(enum_choices(kFillRuleNames, ", "), "evenodd, nonzero");
+}
 }  // namespace
 }  // namespace softgfx

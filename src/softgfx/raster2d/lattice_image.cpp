@@ -14,8 +14,7 @@ namespace {
 
 void check_image_size(long long w, long long h, const char* what) {
   if (w < 1 || h < 1 || w > Image::kMaxSide || h > Image::kMaxSide)
-    fail(std::string(what) + ": the image would be " + std::to_string(w) + "x" + std::to_string(h) +
-         " pixels (at most 16384x16384)");
+    fail_field(what, "the image would be " + std::to_string(w) + "x" + std::to_string(h) + " pixels (at most 16384x16384)");
 }
 
 long long region_width(const LatticeRect& r) { return static_cast<long long>(r.xmax) - r.xmin + 1; }
@@ -115,7 +114,7 @@ LatticeSize parse_lattice_size(const std::string& text, const std::string& what)
 
 Canvas lattice_image(const PixelList& pixels, const LatticeRect& region, Rgba8 on, Rgba8 off) {
   const long long w = region_width(region), h = region_height(region);
-  check_image_size(w, h, "--png");
+  check_image_size(w, h, "region");
   Canvas cv(static_cast<int>(w), static_cast<int>(h), off);
   for (const Pixel& p : pixels)
     if (region.contains(p)) cv.plot_unchecked(p.x - region.xmin, p.y - region.ymin, on);
@@ -125,9 +124,9 @@ Canvas lattice_image(const PixelList& pixels, const LatticeRect& region, Rgba8 o
 Canvas teaching_view(const PixelList& pixels, const LatticeRect& region, int zoom,
                     const std::vector<IdealShape>& ideal) {
   if (zoom < 1 || zoom > kMaxZoom)
-    fail("--zoom: " + std::to_string(zoom) + " is out of range (1..1024)");
+    fail_field("zoom", std::to_string(zoom) + " is out of range (1..1024)");
   const long long w = region_width(region) * zoom, h = region_height(region) * zoom;
-  check_image_size(w, h, "--zoom");
+  check_image_size(w, h, "zoom");
   constexpr Rgba8 kBackground = rgba8(255, 255, 255);
   constexpr Rgba8 kCell = rgba8(116, 166, 230);
   constexpr Rgba8 kGrid = rgba8(200, 200, 200);

@@ -1,6 +1,7 @@
 #include <softgfx/raster2d/lines.h>
 
 #include <gtest/gtest.h>
+#include <softgfx/util/enum_names_test_util.h>
 
 #include <cstdlib>
 #include <random>
@@ -270,5 +271,12 @@ TEST(Bresenham, FarEndpointsAreClippedNotWalked) {
   EXPECT_THROW(draw_bresenham_line(s, {0, -kMaxLineCoordinate - 1}, {0, 0}, kWhite8), Error);
 }
 
+TEST(Lines, AlgorithmNameTableRoundTrips) {
+  testing::expect_name_table_round_trips(
+      kLineAlgoNames, {LineAlgo::Bresenham, LineAlgo::Dda},
+      [](const std::string& t) { return parse_enum(kLineAlgoNames, t, "algo"); },
+      [](LineAlgo a) { return enum_c_name(kLineAlgoNames, a); });
+  EXPECT_EQ(enum_choices(kLineAlgoNames), "bresenham or dda");
+}
 }  // namespace
 }  // namespace softgfx

@@ -65,14 +65,14 @@ bool is_convex(std::span<const Vec2> poly) { return convex_clean(without_repeats
 Polygon2 convex_ccw(std::span<const Vec2> poly, std::string_view what) {
   Polygon2 p = without_repeats(poly);
   if (p.size() < 3)
-    fail(std::string(what) + ": a convex polygon needs at least 3 distinct vertices, got " +
+    fail_field(std::string(what), "a convex polygon needs at least 3 distinct vertices, got " +
          std::to_string(p.size()));
   if (!convex_clean(p)) {
     const double a = signed_area(p);
     bool collinear = true;
     for (std::size_t i = 2; i < p.size() && collinear; ++i) collinear = orient2d_sign(p[0], p[1], p[i]) == 0;
-    if (collinear || a == 0) fail(std::string(what) + ": the polygon is degenerate (all vertices collinear)");
-    fail(std::string(what) + ": the polygon is not convex");
+    if (collinear || a == 0) fail_field(std::string(what), "the polygon is degenerate (all vertices collinear)");
+    fail_field(std::string(what), "the polygon is not convex");
   }
   if (signed_area(p) < 0) std::reverse(p.begin(), p.end());
   return p;

@@ -17,10 +17,12 @@
 #include <softgfx/math/vec.h>
 #include <softgfx/raster2d/canvas.h>
 #include <softgfx/raster2d/pixel.h>
+#include <softgfx/util/enum_names.h>
 
 namespace softgfx {
 
 enum class FillRule { EvenOdd, NonZero };
+constexpr EnumName<FillRule> kFillRuleNames[] = {{FillRule::EvenOdd, "evenodd"}, {FillRule::NonZero, "nonzero"}};
 
 // The pixels x_first..x_last (inclusive) of lattice row y.
 struct Span {

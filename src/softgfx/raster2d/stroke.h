@@ -11,11 +11,19 @@
 
 #include <softgfx/math/vec.h>
 #include <softgfx/raster2d/path2d.h>
+#include <softgfx/util/enum_names.h>
 
 namespace softgfx {
 
 enum class LineCap { Butt, Round, Square };
 enum class LineJoin { Miter, Round, Bevel };
+// SVG's names (stroke-linecap, stroke-linejoin); SVG 2's "miter-clip" and "arcs" are drawn as miters.
+constexpr EnumName<LineCap> kLineCapNames[] = {{LineCap::Butt, "butt"}, {LineCap::Round, "round"}, {LineCap::Square, "square"}};
+constexpr EnumName<LineJoin> kLineJoinNames[] = {{LineJoin::Miter, "miter"},
+                                                 {LineJoin::Miter, "miter-clip"},
+                                                 {LineJoin::Miter, "arcs"},
+                                                 {LineJoin::Round, "round"},
+                                                 {LineJoin::Bevel, "bevel"}};
 
 struct StrokeStyle {
   double width = 1;

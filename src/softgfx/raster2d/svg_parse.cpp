@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <pugixml.hpp>
@@ -376,9 +377,10 @@ void Parser::apply_style(const Props& p, Frame& f, int line) {
   if (const auto* v = p.get("stroke")) f.style.stroke = paint(*v, f.style.stroke, f.color, "stroke", line);
   if (const auto* v = p.get("fill-rule"); v && trim(*v) != "inherit") {
     const std::string r(trim(*v));
-    if (r == "nonzero") f.style.fill_rule = FillRule::NonZero;
-    else if (r == "evenodd") f.style.fill_rule = FillRule::EvenOdd;
-    else error(line, "fill-rule: '" + r + "' is not nonzero or evenodd");
+    if (const std::optional<FillRule> rule = find_enum(kFillRuleNames, r)) f.style.fill_rule = *rule;
+    else
+      error(line, "fill-rule: '" + r + "' is not " + std::string(enum_name(kFillRuleNames, FillRule::NonZero)) + " or " +
+                      std::string(enum_name(kFillRuleNames, FillRule::EvenOdd)));
   }
   if (const auto* v = p.get("stroke-width"); v && trim(*v) != "inherit") {
     const double diag = std::hypot(f.viewport.x, f.viewport.y) / std::numbers::sqrt2;
@@ -388,17 +390,13 @@ void Parser::apply_style(const Props& p, Frame& f, int line) {
   }
   if (const auto* v = p.get("stroke-linecap"); v && trim(*v) != "inherit") {
     const std::string c(trim(*v));
-    if (c == "butt") f.style.stroke_style.cap = LineCap::Butt;
-    else if (c == "round") f.style.stroke_style.cap = LineCap::Round;
-    else if (c == "square") f.style.stroke_style.cap = LineCap::Square;
-    else error(line, "stroke-linecap: '" + c + "' is not butt, round or square");
+    if (const std::optional<LineCap> cap = find_enum(kLineCapNames, c)) f.style.stroke_style.cap = *cap;
+    else error(line, "stroke-linecap: '" + c + "' is not " + enum_choices(kLineCapNames));
   }
   if (const auto* v = p.get("stroke-linejoin"); v && trim(*v) != "inherit") {
     const std::string j(trim(*v));
-    if (j == "miter" || j == "miter-clip" || j == "arcs") f.style.stroke_style.join = LineJoin::Miter;
-    else if (j == "round") f.style.stroke_style.join = LineJoin::Round;
-    else if (j == "bevel") f.style.stroke_style.join = LineJoin::Bevel;
-    else error(line, "stroke-linejoin: '" + j + "' is not miter, round or bevel");
+    if (const std::optional<LineJoin> join = find_enum(kLineJoinNames, j)) f.style.stroke_style.join = *join;
+    else error(line, "stroke-linejoin: '" + j + "' is not " + enum_choices(kLineJoinNames));
   }
   if (const auto* v = p.get("stroke-miterlimit"); v && trim(*v) != "inherit") {
     const double m = number_attr(*v, "stroke-miterlimit", line);

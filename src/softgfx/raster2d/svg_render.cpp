@@ -268,21 +268,20 @@ Mat3 svg_viewbox_transform(const Rect2& vb, double w, double h, std::string_view
 }
 
 void svg_output_size(const SvgDocument& doc, const SvgRenderOptions& opt, int& width, int& height) {
-  if (opt.width < 0 || opt.height < 0) fail("--width/--height: the size must be positive");
+  if (opt.width < 0 || opt.height < 0) fail_field(opt.width < 0 ? "width" : "height", "the size must be positive");
   auto side = [](double v, const char* what) {
     if (!(v >= 0.5) || v > Image::kMaxSide)
-      fail(std::string(what) + ": " + std::to_string(static_cast<long long>(std::llround(std::min(v, 1e18)))) +
-           " is out of range (1..16384)");
+      fail_field(what, std::to_string(static_cast<long long>(std::llround(std::min(v, 1e18)))) + " is out of range (1..16384)");
     return static_cast<int>(std::lround(v));
   };
   if (opt.width > 0 && opt.height > 0) {
-    width = side(opt.width, "--width");
-    height = side(opt.height, "--height");
+    width = side(opt.width, "width");
+    height = side(opt.height, "height");
   } else if (opt.width > 0) {
-    width = side(opt.width, "--width");
+    width = side(opt.width, "width");
     height = side(std::max(1.0, opt.width * doc.height / doc.width), "height");
   } else if (opt.height > 0) {
-    height = side(opt.height, "--height");
+    height = side(opt.height, "height");
     width = side(std::max(1.0, opt.height * doc.width / doc.height), "width");
   } else {
     width = side(doc.width, "the drawing's width");

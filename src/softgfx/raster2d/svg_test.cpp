@@ -12,6 +12,7 @@
 #include <softgfx/raster2d/ellipses.h>
 #include <softgfx/raster2d/lines.h>
 #include <softgfx/raster2d/svg_color.h>
+#include <softgfx/util/enum_names_test_util.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -415,6 +416,31 @@ TEST(Svg, ExampleDrawingsRender) {
     EXPECT_GT(c.count_not(rgba8(0, 0, 0, 0)), static_cast<std::size_t>(c.width()) * c.height() / 2) << name;
   }
   EXPECT_THROW(load_svg("/nonexistent/file.svg"), Error);
+}
+
+TEST(Svg, StrokeCapAndJoinNameTablesRoundTrip) {
+  testing::expect_name_table_round_trips(
+      kLineCapNames, {LineCap::Butt, LineCap::Round, LineCap::Square},
+      [](const std::string& t) { return parse_enum(kLineCapNames, t, "stroke-linecap"); },
+      [](LineCap c) { return enum_c_name(kLineCapNames, c); });
+  testing::expect_name_table_round_trips(
+      kLineJoinNames, {LineJoin::Miter, LineJoin::Round, LineJoin::Bevel},
+      [](const std::string& t) { return parse_enum(kLineJoinNames, t, "stroke-linejoin"); },
+      [](LineJoin j) { return enum_c_name(kLineJoinNames, j); });
+  // SVG 2's spellings are drawn as miters but never listed.
+  EXPECT_EQ(find_enum(kLineJoinNames, "arcs"), LineJoin::Miter);
+  EXPECT_EQ(enum_choices(kLineJoinNames), "miter, round or bevel");
+  for (const auto& [attribute, message] :
+       {std::pair<std::string, std::string>{"stroke-linejoin=\"sharp\"", "stroke-linejoin: 'sharp' is not miter, round or bevel"},
+        {"stroke-linecap=\"flat\"", "stroke-linecap: 'flat' is not butt, round or square"},
+        {"fill-rule=\"odd\"", "fill-rule: 'odd' is not nonzero or evenodd"}}) {
+    try {
+      parse_svg("<svg><path d=\"M0,0 L1,1\" " + attribute + "/></svg>", "t.svg");
+      FAIL() << attribute;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

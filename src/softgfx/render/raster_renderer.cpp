@@ -26,40 +26,6 @@
 
 namespace softgfx {
 
-ShadingMode parse_shading_mode(const std::string& text, const std::string& what) {
-  if (text == "flat") return ShadingMode::Flat;
-  if (text == "gouraud") return ShadingMode::Gouraud;
-  if (text == "phong") return ShadingMode::Phong;
-  if (text == "hybrid") return ShadingMode::Hybrid;
-  fail(what + ": unknown shading '" + text + "' (expected flat, gouraud, phong or hybrid)");
-}
-
-const char* to_string(ShadingMode m) {
-  switch (m) {
-    case ShadingMode::Flat: return "flat";
-    case ShadingMode::Gouraud: return "gouraud";
-    case ShadingMode::Phong: return "phong";
-    case ShadingMode::Hybrid: return "hybrid";
-  }
-  return "phong";
-}
-
-CullMode parse_cull_mode(const std::string& text, const std::string& what) {
-  if (text == "auto") return CullMode::Auto;
-  if (text == "on") return CullMode::On;
-  if (text == "off") return CullMode::Off;
-  fail(what + ": unknown culling mode '" + text + "' (expected auto, on or off)");
-}
-
-const char* to_string(CullMode m) {
-  switch (m) {
-    case CullMode::Auto: return "auto";
-    case CullMode::On: return "on";
-    case CullMode::Off: return "off";
-  }
-  return "auto";
-}
-
 namespace {
 
 // The fragment programs, chosen per triangle (never per pixel).
@@ -346,9 +312,9 @@ RasterRenderer::Impl::Impl(const Scene& scene_in, const RasterOptions& opt) : op
   }
 
   if (opt.visibility != Visibility::ZBuffer) {
-    const std::string method = std::string("--visibility ") + to_string(opt.visibility);
-    if (opt.depth_in || opt.color_in) fail(method + ": --depth-in and --color-in need the z-buffer");
-    if (opt.depth_test != DepthTest::Less) fail(method + ": --depth-test needs the z-buffer");
+    const char* method = to_string(opt.visibility);
+    if (opt.depth_in || opt.color_in) fail_field_value("visibility", method, "depth_in and color_in need the z-buffer");
+    if (opt.depth_test != DepthTest::Less) fail_field_value("visibility", method, "depth_test needs the z-buffer");
   }
   if (opt.abuffer_max_fragments < 1 || opt.abuffer_max_fragments > 65535)
     fail("A-buffer fragments per pixel must lie in 1..65535");
@@ -923,7 +889,7 @@ void RasterRenderer::Impl::draw_tile(int tile, int worker, RasterFrame& frame) {
 void RasterRenderer::Impl::render(RasterFrame& frame) {
   const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   if (options.depth_in && options.depth_in->size() != pixels)
-    fail("--depth-in: the depth image does not have the output's size " + std::to_string(width) + "x" + std::to_string(height));
+    fail_field("depth_in", "the depth image does not have the output's size " + std::to_string(width) + "x" + std::to_string(height));
   if (options.color_in && (options.color_in->width() != width || options.color_in->height() != height))
     fail("the input image does not have the output's size " + std::to_string(width) + "x" + std::to_string(height));
   if (frame.color.width() != width || frame.color.height() != height) frame.color = Image(width, height);

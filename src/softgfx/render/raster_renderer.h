@@ -26,6 +26,7 @@
 #include <softgfx/render/cull.h>
 #include <softgfx/render/visibility.h>
 #include <softgfx/render/zbuffer.h>
+#include <softgfx/util/enum_names.h>
 
 namespace softgfx {
 
@@ -38,11 +39,14 @@ enum class ShadingMode {
   Phong,    // normals interpolated and renormalised per pixel, the model evaluated per pixel
   Hybrid,   // Gouraud on flat regions, Phong on curved ones (RasterOptions::hybrid_crease_deg)
 };
-// "flat", "gouraud", "phong", "hybrid"; anything else is an Error naming `what`.
-ShadingMode parse_shading_mode(const std::string& text, const std::string& what = "--shading");
+constexpr EnumName<ShadingMode> kShadingModeNames[] = {
+    {ShadingMode::Flat, "flat"}, {ShadingMode::Gouraud, "gouraud"}, {ShadingMode::Phong, "phong"}, {ShadingMode::Hybrid, "hybrid"}};
+// A name of kShadingModeNames; anything else is an Error about the field `what`
+// ("<what>: unknown shading 'x' (expected flat, gouraud, phong or hybrid)").
+ShadingMode parse_shading_mode(const std::string& text, const std::string& what = "shading");
 const char* to_string(ShadingMode m);
-// "auto", "on", "off".
-CullMode parse_cull_mode(const std::string& text, const std::string& what = "--cull");
+// A name of kCullModeNames (cull.h): "auto", "on", "off".
+CullMode parse_cull_mode(const std::string& text, const std::string& what = "cull");
 const char* to_string(CullMode m);
 
 struct RasterOptions {

@@ -6,26 +6,11 @@
 namespace softgfx {
 
 Visibility parse_visibility(const std::string& text, const std::string& what) {
-  if (text == "zbuffer") return Visibility::ZBuffer;
-  if (text == "abuffer") return Visibility::ABuffer;
-  if (text == "painter") return Visibility::Painter;
-  if (text == "bsp") return Visibility::Bsp;
-  if (text == "scanline") return Visibility::ScanLine;
-  if (text == "warnock") return Visibility::Warnock;
-  fail(what + ": unknown visibility method '" + text + "' (expected zbuffer, abuffer, painter, bsp, scanline or warnock)");
+  if (const std::optional<Visibility> v = find_enum(kVisibilityNames, text)) return *v;
+  fail_field(what, "unknown visibility method '" + text + "' (expected " + enum_choices(kVisibilityNames) + ")");
 }
 
-const char* to_string(Visibility v) {
-  switch (v) {
-    case Visibility::ZBuffer: return "zbuffer";
-    case Visibility::ABuffer: return "abuffer";
-    case Visibility::Painter: return "painter";
-    case Visibility::Bsp: return "bsp";
-    case Visibility::ScanLine: return "scanline";
-    case Visibility::Warnock: return "warnock";
-  }
-  return "zbuffer";
-}
+const char* to_string(Visibility v) { return enum_c_name(kVisibilityNames, v); }
 
 void gather_visibility_input(const ScreenPolygonList& list, int width, int height, VisibilityInput& in) {
   in.width = width;

@@ -17,6 +17,7 @@
 
 #include <softgfx/math/vec.h>
 #include <softgfx/render/rasterizer.h>
+#include <softgfx/util/enum_names.h>
 
 namespace softgfx {
 
@@ -24,8 +25,11 @@ struct ScreenPolygonList;
 
 // The contract's --visibility zbuffer|abuffer|painter|bsp|scanline|warnock.
 enum class Visibility { ZBuffer, ABuffer, Painter, Bsp, ScanLine, Warnock };
-// Anything else is an Error naming `what`.
-Visibility parse_visibility(const std::string& text, const std::string& what = "--visibility");
+constexpr EnumName<Visibility> kVisibilityNames[] = {
+    {Visibility::ZBuffer, "zbuffer"}, {Visibility::ABuffer, "abuffer"},   {Visibility::Painter, "painter"},
+    {Visibility::Bsp, "bsp"},         {Visibility::ScanLine, "scanline"}, {Visibility::Warnock, "warnock"}};
+// A name of kVisibilityNames; anything else is an Error about the field `what`.
+Visibility parse_visibility(const std::string& text, const std::string& what = "visibility");
 const char* to_string(Visibility v);
 
 // No polygon (the background) in an id buffer.

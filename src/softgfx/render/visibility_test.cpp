@@ -13,6 +13,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <softgfx/util/enum_names_test_util.h>
 
 #include <softgfx/geometry/mesh.h>
 #include <softgfx/render/abuffer.h>
@@ -614,5 +615,46 @@ TEST(BspTree, FragmentLimitIsAnError) {
   EXPECT_THROW(t.build(polys.size(), [&](std::size_t i) { return polys[i]; }, c), Error);
 }
 
+TEST(Visibility, NameTableRoundTripsAndErrorsNameTheField) {
+  testing::expect_name_table_round_trips(kVisibilityNames,
+                                         {Visibility::ZBuffer, Visibility::ABuffer, Visibility::Painter, Visibility::Bsp,
+                                          Visibility::ScanLine, Visibility::Warnock},
+                                         [](const std::string& t) { return parse_visibility(t); },
+                                         [](Visibility v) { return to_string(v); });
+  try {
+    parse_visibility("zbufer");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "visibility");
+    EXPECT_STREQ(e.what(), "visibility: unknown visibility method 'zbufer' (expected zbuffer, abuffer, painter, bsp, "
+                           "scanline or warnock)");
+  }
+}
+
+TEST(Visibility, ZBufferOnlyOptionsNameTheMethodAndTheFields) {
+  const Scene s = cyclic();
+  RasterOptions o;
+  o.visibility = Visibility::Painter;
+  o.depth_test = DepthTest::Greater;
+  try {
+    RasterRenderer r(s, o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "visibility");
+    EXPECT_EQ(e.value(), "painter");
+    EXPECT_STREQ(e.what(), "visibility painter: depth_test needs the z-buffer");
+  }
+  o.depth_test = DepthTest::Less;
+  std::vector<float> depth(150 * 150, 1.0f);
+  o.depth_in = &depth;
+  o.visibility = Visibility::Bsp;
+  try {
+    RasterRenderer r(s, o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "visibility");
+    EXPECT_STREQ(e.what(), "visibility bsp: depth_in and color_in need the z-buffer");
+  }
+}
 }  // namespace
 }  // namespace softgfx

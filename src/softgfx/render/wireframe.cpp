@@ -12,36 +12,13 @@
 
 namespace softgfx {
 
-ProjectionKind parse_projection_kind(std::string_view name) {
-  constexpr std::array<std::pair<std::string_view, ProjectionKind>, 8> names{{
-      {"perspective", ProjectionKind::Perspective},
-      {"parallel", ProjectionKind::Parallel},
-      {"front", ProjectionKind::Front},
-      {"top", ProjectionKind::Top},
-      {"side", ProjectionKind::Side},
-      {"isometric", ProjectionKind::Isometric},
-      {"cavalier", ProjectionKind::Cavalier},
-      {"cabinet", ProjectionKind::Cabinet},
-  }};
-  for (const auto& [n, k] : names)
-    if (n == name) return k;
-  fail("--projection: unknown projection '" + std::string(name) +
-       "' (perspective, parallel, front, top, side, isometric, cavalier, cabinet)");
+ProjectionKind parse_projection_kind(std::string_view name, std::string_view what) {
+  if (const std::optional<ProjectionKind> k = find_enum(kProjectionKindNames, name)) return *k;
+  fail_field(std::string(what),
+             "unknown projection '" + std::string(name) + "' (" + enum_choices(kProjectionKindNames, ", ") + ")");
 }
 
-const char* to_string(ProjectionKind k) {
-  switch (k) {
-    case ProjectionKind::Perspective: return "perspective";
-    case ProjectionKind::Parallel: return "parallel";
-    case ProjectionKind::Front: return "front";
-    case ProjectionKind::Top: return "top";
-    case ProjectionKind::Side: return "side";
-    case ProjectionKind::Isometric: return "isometric";
-    case ProjectionKind::Cavalier: return "cavalier";
-    case ProjectionKind::Cabinet: break;
-  }
-  return "cabinet";
-}
+const char* to_string(ProjectionKind k) { return enum_c_name(kProjectionKindNames, k); }
 
 Camera frame_points(ProjectionKind kind, std::span<const Vec3> points, int width, int height, const FramingOptions& o) {
   if (points.empty()) fail("wireframe: there is nothing to draw (no vertices)");

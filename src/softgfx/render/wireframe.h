@@ -19,13 +19,21 @@
 #include <softgfx/geometry/mesh.h>
 #include <softgfx/image/image.h>
 #include <softgfx/math/camera.h>
+#include <softgfx/util/enum_names.h>
 
 namespace softgfx {
 
 // The projections of `softgfx wireframe` / `render --method wireframe`.
 enum class ProjectionKind { Perspective, Parallel, Front, Top, Side, Isometric, Cavalier, Cabinet };
-// From its CLI name; an Error lists the names otherwise.
-ProjectionKind parse_projection_kind(std::string_view name);
+constexpr EnumName<ProjectionKind> kProjectionKindNames[] = {
+    {ProjectionKind::Perspective, "perspective"}, {ProjectionKind::Parallel, "parallel"},
+    {ProjectionKind::Front, "front"},             {ProjectionKind::Top, "top"},
+    {ProjectionKind::Side, "side"},               {ProjectionKind::Isometric, "isometric"},
+    {ProjectionKind::Cavalier, "cavalier"},       {ProjectionKind::Cabinet, "cabinet"},
+};
+// A name of kProjectionKindNames; anything else is an Error about the field `what` that lists the
+// names.
+ProjectionKind parse_projection_kind(std::string_view name, std::string_view what = "projection");
 const char* to_string(ProjectionKind k);
 
 struct FramingOptions {

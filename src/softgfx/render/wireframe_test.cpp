@@ -4,6 +4,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <softgfx/util/enum_names_test_util.h>
 
 #include <softgfx/geometry/teapot.h>
 #include <softgfx/math/angle.h>
@@ -186,5 +187,23 @@ TEST(Wireframe, RenderWireframeAndBadInput) {
   EXPECT_EQ(parse_projection_kind("cabinet"), ProjectionKind::Cabinet);
 }
 
+TEST(Wireframe, ProjectionNameTableRoundTrips) {
+  testing::expect_name_table_round_trips(kProjectionKindNames,
+                                         {ProjectionKind::Perspective, ProjectionKind::Parallel, ProjectionKind::Front,
+                                          ProjectionKind::Top, ProjectionKind::Side, ProjectionKind::Isometric,
+                                          ProjectionKind::Cavalier, ProjectionKind::Cabinet},
+                                         [](const std::string& t) { return parse_projection_kind(t); },
+                                         [](ProjectionKind k) { return to_string(k); });
+  try {
+    parse_projection_kind("fisheye");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "projection");
+    EXPECT_STREQ(e.what(), "projection: unknown projection 'fisheye' (perspective, parallel, front, top, side, "
+                           "isometric, cavalier, cabinet)");
+    EXPECT_STREQ(e.renamed("--projection").what(), "--projection: unknown projection 'fisheye' (perspective, "
+                                                   "parallel, front, top, side, isometric, cavalier, cabinet)");
+  }
+}
 }  // namespace
 }  // namespace softgfx

@@ -18,35 +18,11 @@ double DepthKey::to_view_z(float k) const {
 }
 
 DepthTest parse_depth_test(const std::string& text, const std::string& what) {
-  struct Name {
-    const char* name;
-    DepthTest test;
-  };
-  static constexpr Name names[] = {
-      {"less", DepthTest::Less},          {"lequal", DepthTest::LessEqual},      {"less-equal", DepthTest::LessEqual},
-      {"greater", DepthTest::Greater},    {"gequal", DepthTest::GreaterEqual},   {"greater-equal", DepthTest::GreaterEqual},
-      {"equal", DepthTest::Equal},        {"notequal", DepthTest::NotEqual},     {"not-equal", DepthTest::NotEqual},
-      {"always", DepthTest::Always},      {"never", DepthTest::Never},
-  };
-  for (const Name& n : names)
-    if (text == n.name) return n.test;
-  fail(what + ": unknown depth test '" + text +
-       "' (expected less, lequal, greater, gequal, equal, notequal, always or never)");
+  if (const std::optional<DepthTest> t = find_enum(kDepthTestNames, text)) return *t;
+  fail_field(what, "unknown depth test '" + text + "' (expected " + enum_choices(kDepthTestNames) + ")");
 }
 
-const char* to_string(DepthTest t) {
-  switch (t) {
-    case DepthTest::Less: return "less";
-    case DepthTest::LessEqual: return "lequal";
-    case DepthTest::Greater: return "greater";
-    case DepthTest::GreaterEqual: return "gequal";
-    case DepthTest::Equal: return "equal";
-    case DepthTest::NotEqual: return "notequal";
-    case DepthTest::Always: return "always";
-    case DepthTest::Never: return "never";
-  }
-  return "less";
-}
+const char* to_string(DepthTest t) { return enum_c_name(kDepthTestNames, t); }
 
 void ZBuffer::reset(const ScreenRect& rect) {
   rect_ = rect;

@@ -20,6 +20,7 @@
 
 #include <softgfx/render/rasterizer.h>
 #include <softgfx/render/simd.h>
+#include <softgfx/util/enum_names.h>
 
 namespace softgfx {
 
@@ -40,9 +41,16 @@ struct DepthKey {
 // The depth test, named as OpenGL names it in terms of distance: `Less` draws a fragment nearer
 // than the stored surface (the default), `LessEqual` also at equal depth, `Greater` farther, …
 enum class DepthTest { Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual, Always, Never };
+// OpenGL's short names first; the spelled-out "less-equal", "greater-equal", "not-equal" are aliases.
+constexpr EnumName<DepthTest> kDepthTestNames[] = {
+    {DepthTest::Less, "less"},       {DepthTest::LessEqual, "lequal"},       {DepthTest::LessEqual, "less-equal"},
+    {DepthTest::Greater, "greater"}, {DepthTest::GreaterEqual, "gequal"},    {DepthTest::GreaterEqual, "greater-equal"},
+    {DepthTest::Equal, "equal"},     {DepthTest::NotEqual, "notequal"},      {DepthTest::NotEqual, "not-equal"},
+    {DepthTest::Always, "always"},   {DepthTest::Never, "never"},
+};
 
-// "less", "lequal" (or "less-equal"), "greater", "gequal" ("greater-equal"), "equal", "notequal"
-// ("not-equal"), "always", "never"; anything else is an Error naming `what`.
+// A name of kDepthTestNames; anything else is an Error about the field `what`.  (The default is
+// still the CLI's flag: a test pins it.)
 DepthTest parse_depth_test(const std::string& text, const std::string& what = "--depth-test");
 const char* to_string(DepthTest t);
 

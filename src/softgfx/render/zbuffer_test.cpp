@@ -4,6 +4,7 @@
 #include <limits>
 
 #include <gtest/gtest.h>
+#include <softgfx/util/enum_names_test_util.h>
 
 #include <softgfx/util/error.h>
 
@@ -89,5 +90,24 @@ TEST(ZBuffer, ViewDepthsLoadAndStore) {
   EXPECT_EQ(out[0], -1.0f);  // outside the buffer's rectangle: untouched
 }
 
+TEST(ZBuffer, DepthTestNameTableRoundTrips) {
+  testing::expect_name_table_round_trips(kDepthTestNames,
+                                         {DepthTest::Less, DepthTest::LessEqual, DepthTest::Greater, DepthTest::GreaterEqual,
+                                          DepthTest::Equal, DepthTest::NotEqual, DepthTest::Always, DepthTest::Never},
+                                         [](const std::string& t) { return parse_depth_test(t); },
+                                         [](DepthTest t) { return to_string(t); });
+  // The spelled-out aliases parse but never print, and stay out of the list of choices.
+  EXPECT_EQ(parse_depth_test("not-equal"), DepthTest::NotEqual);
+  EXPECT_STREQ(to_string(DepthTest::NotEqual), "notequal");
+  EXPECT_EQ(enum_choices(kDepthTestNames), "less, lequal, greater, gequal, equal, notequal, always or never");
+  try {
+    parse_depth_test("closer", "depth_test");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "depth_test");
+    EXPECT_STREQ(e.what(), "depth_test: unknown depth test 'closer' (expected less, lequal, greater, gequal, equal, "
+                           "notequal, always or never)");
+  }
+}
 }  // namespace
 }  // namespace softgfx

@@ -57,8 +57,8 @@ struct RayTracer::Impl {
         height(opt.height > 0 ? opt.height : scene.image.height),
         pool(opt.threads) {
     Image::check_size(width, height);
-    if (options.max_depth < 0) fail("--max-depth must be at least 0");
-    if (options.samples < 1) fail("--samples must be at least 1");
+    if (options.max_depth < 0) fail_field("max_depth", "must be at least 0");
+    if (options.samples < 1) fail_field("samples", "must be at least 1");
     camera = camera_for(scene, width, height);  // the rasterizer's camera, near/far fitted if left open
     eye = camera.pose().eye;
     z_axis = camera.frame().z_v;

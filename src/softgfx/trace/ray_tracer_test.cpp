@@ -9,6 +9,7 @@
 #include <softgfx/math/camera.h>
 #include <softgfx/math/transform3d.h>
 #include <softgfx/scene/scene.h>
+#include <softgfx/util/error.h>
 
 namespace softgfx {
 namespace {
@@ -378,6 +379,28 @@ TEST(RayTracer, StatsAndBadOptions) {
   o = opts();
   o.max_depth = -1;
   EXPECT_THROW(render_raytrace(s, o), Error);
+}
+
+TEST(RayTracer, OptionsOutOfRangeNameTheirField) {
+  const Scene s = make_scene({0, 0, 5}, {0, 0, 0}, 8, 8);
+  RayTraceOptions o;
+  o.max_depth = -1;
+  try {
+    RayTracer t(s, o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "max_depth");
+    EXPECT_STREQ(e.what(), "max_depth: must be at least 0");
+  }
+  o = {};
+  o.samples = 0;
+  try {
+    RayTracer t(s, o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "samples");
+    EXPECT_STREQ(e.what(), "samples: must be at least 1");
+  }
 }
 
 }  // namespace

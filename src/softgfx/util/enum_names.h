@@ -39,30 +39,61 @@ constexpr std::string_view enum_name(std::span<const EnumName<E>> table, E value
   return {};
 }
 
-// The canonical names, aliases left out, joined by ", " with `last` before the final one:
-// enum_choices(t) = "flat, gouraud, phong or hybrid", enum_choices(t, ", ") = "flat, gouraud,
-// phong, hybrid".
+// The canonical name as a C string, for interfaces that hand out const char*: the tables are
+// made of string literals, so a name ends in '\0' ("" for a value missing from the table).
 template <typename E>
-std::string enum_choices(std::span<const EnumName<E>> table, std::string_view last = " or ") {
+constexpr const char* enum_c_name(std::span<const EnumName<E>> table, E value) {
+  const std::string_view name = enum_name(table, value);
+  return name.empty() ? "" : name.data();
+}
+
+// The canonical names, aliases left out, joined by `separator` with `last` before the final one:
+// enum_choices(t) = "flat, gouraud, phong or hybrid", enum_choices(t, ", ") = "flat, gouraud,
+// phong, hybrid", enum_choices(t, "|", "|") = "flat|gouraud|phong|hybrid".
+template <typename E>
+std::string enum_choices(std::span<const EnumName<E>> table, std::string_view last = " or ",
+                         std::string_view separator = ", ") {
   std::string out;
   std::size_t listed = 0, canonical = 0;
   for (std::size_t i = 0; i < table.size(); ++i)
     if (enum_name(table, table[i].value) == table[i].name) ++canonical;
   for (std::size_t i = 0; i < table.size(); ++i) {
     if (enum_name(table, table[i].value) != table[i].name) continue;  // an alias
-    if (listed > 0) out += listed + 1 == canonical ? std::string(last) : std::string(", ");
+    if (listed > 0) out += listed + 1 == canonical ? last : separator;
     out += table[i].name;
     ++listed;
   }
   return out;
 }
 
-// `text` as a value of the table; anything else is an Error
+// `text` as a value of the table; anything else is an Error about the field `what`
 //   "<what>: '<text>' is not one of <names, comma-separated>".
 template <typename E>
 E parse_enum(std::span<const EnumName<E>> table, std::string_view text, std::string_view what) {
   if (const std::optional<E> v = find_enum(table, text)) return *v;
-  fail(std::string(what) + ": '" + std::string(text) + "' is not one of " + enum_choices(table, ", "));
+  fail_field(std::string(what), "'" + std::string(text) + "' is not one of " + enum_choices(table, ", "));
+}
+
+// The same for a table written as an array (`kXNames`), which a span parameter cannot deduce.
+template <typename E, std::size_t N>
+constexpr std::optional<E> find_enum(const EnumName<E> (&table)[N], std::string_view text) {
+  return find_enum(std::span<const EnumName<E>>(table), text);
+}
+template <typename E, std::size_t N>
+constexpr std::string_view enum_name(const EnumName<E> (&table)[N], E value) {
+  return enum_name(std::span<const EnumName<E>>(table), value);
+}
+template <typename E, std::size_t N>
+constexpr const char* enum_c_name(const EnumName<E> (&table)[N], E value) {
+  return enum_c_name(std::span<const EnumName<E>>(table), value);
+}
+template <typename E, std::size_t N>
+std::string enum_choices(const EnumName<E> (&table)[N], std::string_view last = " or ", std::string_view separator = ", ") {
+  return enum_choices(std::span<const EnumName<E>>(table), last, separator);
+}
+template <typename E, std::size_t N>
+E parse_enum(const EnumName<E> (&table)[N], std::string_view text, std::string_view what) {
+  return parse_enum(std::span<const EnumName<E>>(table), text, what);
 }
 
 }  // namespace softgfx
