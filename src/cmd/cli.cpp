@@ -1,4 +1,5 @@
 #include "cmd/cli.h"
+#include "cmd/flag_names.h"
 
 #include <iostream>
 #include <sstream>
@@ -65,8 +66,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 consumes from the back
     app.parse(reversed);
+    // The library's errors about its fields are told in the command's flags (flag_names.h).
     for (auto& [sub, action] : actions)
-      if (sub->parsed()) action(io);
+      if (sub->parsed()) naming_flags(flag_names_of(sub->get_name()), [&] { action(io); });
   } catch (const CLI::CallForHelp&) {
     // Help for the subcommand that was asked, or the whole tool.
     const CLI::App* target = &app;

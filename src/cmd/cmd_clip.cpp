@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <ostream>
 
 #include "cmd/image_files.h"
@@ -13,12 +14,22 @@
 #include <softgfx/raster2d/clip_polygon.h>
 #include <softgfx/raster2d/diagram.h>
 #include <softgfx/raster2d/limits.h>
+#include <softgfx/util/enum_names.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
 #include <softgfx/util/parse.h>
 
 namespace softgfx::cli {
 namespace {
+
+// The algorithms of clip line (clip_line.h) and clip polygon (clip_polygon.h), by --algo name.
+enum class LineClipAlgo { CohenSutherland, LiangBarsky, CyrusBeck };
+constexpr EnumName<LineClipAlgo> kLineClipAlgoNames[] = {{LineClipAlgo::CohenSutherland, "cohen-sutherland"},
+                                                         {LineClipAlgo::LiangBarsky, "liang-barsky"},
+                                                         {LineClipAlgo::CyrusBeck, "cyrus-beck"}};
+enum class PolygonClipAlgo { SutherlandHodgman, WeilerAtherton };
+constexpr EnumName<PolygonClipAlgo> kPolygonClipAlgoNames[] = {{PolygonClipAlgo::SutherlandHodgman, "sutherland-hodgman"},
+                                                               {PolygonClipAlgo::WeilerAtherton, "weiler-atherton"}};
 
 struct ClipOptions {
   std::vector<std::string> coords;  // clip line: X0 Y0 X1 Y1; clip polygon: POINTS
@@ -103,17 +114,21 @@ void run_clip_line(Io& io, const ClipOptions& o) {
   if (!o.clip.empty()) fail("clip line: --clip is for clip polygon; use --window or --polygon");
   const bool has_window = !o.window.empty(), has_polygon = !o.polygon.empty();
   if (has_window == has_polygon) fail("clip line: give exactly one of --window XMIN YMIN XMAX YMAX or --polygon POINTS");
-  std::string algo = o.algo.empty() ? (has_polygon ? "cyrus-beck" : "cohen-sutherland") : o.algo;
-  if (has_polygon && algo != "cyrus-beck")
+  const std::string algo =
+      o.algo.empty() ? std::string(enum_name(kLineClipAlgoNames, has_polygon ? LineClipAlgo::CyrusBeck : LineClipAlgo::CohenSutherland))
+                     : o.algo;
+  const std::optional<LineClipAlgo> line_algo = find_enum(kLineClipAlgoNames, algo);
+  if (has_polygon && line_algo != LineClipAlgo::CyrusBeck)
     fail("--algo: " + algo + " clips against a rectangle; use --window, or --algo cyrus-beck with --polygon");
 
   const auto [w, region] = region_of(o, has_window, o.polygon, "--polygon");
+  if (!line_algo) fail("--algo: unknown algorithm '" + algo + "' (" + enum_choices(kLineClipAlgoNames, ", ") + ")");
 
   LineClip r;
   nlohmann::json trace = nlohmann::json::array();
   std::vector<std::string> text_trace;
   double t_enter = 0, t_leave = 1;
-  if (algo == "cohen-sutherland") {
+  if (*line_algo == LineClipAlgo::CohenSutherland) {
     std::vector<CohenSutherlandStep> steps;
     r = cohen_sutherland(s, w, &steps);
     int it = 0;
@@ -138,7 +153,7 @@ void run_clip_line(Io& io, const ClipOptions& o) {
       trace.push_back(j);
       text_trace.push_back(line);
     }
-  } else if (algo == "liang-barsky") {
+  } else if (*line_algo == LineClipAlgo::LiangBarsky) {
     std::vector<LiangBarskyStep> steps;
     r = liang_barsky(s, w, &steps);
     for (const auto& st : steps) {
@@ -152,7 +167,7 @@ void run_clip_line(Io& io, const ClipOptions& o) {
       t_enter = st.t_enter;
       t_leave = st.t_leave;
     }
-  } else if (algo == "cyrus-beck") {
+  } else {
     CyrusBeckTrace tr;
     r = cyrus_beck(s, region, &tr, "--polygon");
     for (const auto& st : tr.steps) {
@@ -169,8 +184,6 @@ void run_clip_line(Io& io, const ClipOptions& o) {
     }
     t_enter = tr.t_enter;
     t_leave = tr.t_leave;
-  } else {
-    fail("--algo: unknown algorithm '" + algo + "' (cohen-sutherland, liang-barsky, cyrus-beck)");
   }
 
   if (!o.png.empty()) {
@@ -191,7 +204,7 @@ void run_clip_line(Io& io, const ClipOptions& o) {
     if (r.visible) j["segment"] = {num(r.segment.p0.x), num(r.segment.p0.y), num(r.segment.p1.x), num(r.segment.p1.y)};
     if (o.trace) {
       j["trace"] = trace;
-      if (algo != "cohen-sutherland") {
+      if (*line_algo != LineClipAlgo::CohenSutherland) {
         j["t_enter"] = t_enter;
         j["t_leave"] = t_leave;
       }
@@ -208,7 +221,7 @@ void run_clip_line(Io& io, const ClipOptions& o) {
   if (o.trace) {
     io.out << "trace:\n";
     for (const auto& l : text_trace) io.out << l << "\n";
-    if (algo != "cohen-sutherland")
+    if (*line_algo != LineClipAlgo::CohenSutherland)
       io.out << "  t_enter = " << format_number(t_enter) << ", t_leave = " << format_number(t_leave) << "\n";
   }
 }
@@ -223,13 +236,17 @@ void run_clip_polygon(Io& io, const ClipOptions& o) {
   const std::vector<Vec2> subject = point_list(o.coords[0], "POINTS");
   const bool has_window = !o.window.empty(), has_clip = !o.clip.empty();
   if (has_window == has_clip) fail("clip polygon: give exactly one of --window XMIN YMIN XMAX YMAX or --clip POINTS");
-  const std::string algo = o.algo.empty() ? (has_window ? "sutherland-hodgman" : "weiler-atherton") : o.algo;
-  if (algo != "sutherland-hodgman" && algo != "weiler-atherton")
-    fail("--algo: unknown polygon algorithm '" + algo + "' (sutherland-hodgman, weiler-atherton)");
+  const std::string algo =
+      o.algo.empty()
+          ? std::string(enum_name(kPolygonClipAlgoNames, has_window ? PolygonClipAlgo::SutherlandHodgman : PolygonClipAlgo::WeilerAtherton))
+          : o.algo;
+  const std::optional<PolygonClipAlgo> polygon_algo = find_enum(kPolygonClipAlgoNames, algo);
+  if (!polygon_algo)
+    fail("--algo: unknown polygon algorithm '" + algo + "' (" + enum_choices(kPolygonClipAlgoNames, ", ") + ")");
 
   const auto [w, region] = region_of(o, has_window, o.clip, "--clip");
   std::vector<Polygon2> result;
-  const bool single = algo == "sutherland-hodgman";
+  const bool single = *polygon_algo == PolygonClipAlgo::SutherlandHodgman;
   if (single) {
     Polygon2 p = has_window ? sutherland_hodgman(subject, w, "POINTS") : sutherland_hodgman(subject, region, "POINTS", "--clip");
     if (!p.empty()) result.push_back(std::move(p));

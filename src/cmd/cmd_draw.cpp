@@ -63,12 +63,11 @@ struct Drawn {
 Drawn draw_line_cmd(const DrawOptions& o) {
   const int x0 = integer_arg(o.args[0], "X0"), y0 = integer_arg(o.args[1], "Y0");
   const int x1 = integer_arg(o.args[2], "X1"), y1 = integer_arg(o.args[3], "Y1");
-  const std::string algo = o.algo.empty() ? "bresenham" : o.algo;
-  if (algo != "bresenham" && algo != "dda")
-    fail("--algo: '" + algo + "' is not a line algorithm (bresenham or dda)");
+  const std::string algo = o.algo.empty() ? std::string(enum_name(kLineAlgoNames, LineAlgo::Bresenham)) : o.algo;
+  const std::optional<LineAlgo> line_algo = find_enum(kLineAlgoNames, algo);
+  if (!line_algo) fail("--algo: '" + algo + "' is not a line algorithm (" + enum_choices(kLineAlgoNames) + ")");
   Drawn d;
-  d.pixels = line_pixels(algo == "dda" ? LineAlgo::Dda : LineAlgo::Bresenham, {x0, y0}, {x1, y1},
-                         o.trace ? &d.trace : nullptr);
+  d.pixels = line_pixels(*line_algo, {x0, y0}, {x1, y1}, o.trace ? &d.trace : nullptr);
   d.title = algo + " line (" + std::to_string(x0) + "," + std::to_string(y0) + ") -> (" + std::to_string(x1) +
             "," + std::to_string(y1) + ")";
   d.ideal = {IdealShape::segment({static_cast<double>(x0), static_cast<double>(y0)},
@@ -80,7 +79,7 @@ Drawn draw_circle_cmd(const DrawOptions& o) {
   const int xc = integer_arg(o.args[0], "XC"), yc = integer_arg(o.args[1], "YC");
   const long long r = parse_integer_or_fail(o.args[2], "argument R");
   check_radius(r, "argument R");
-  const std::string algo = o.algo.empty() ? "midpoint" : o.algo;
+  const std::string algo = o.algo.empty() ? std::string(enum_name(kCircleAlgoNames, CircleAlgo::Midpoint)) : o.algo;
   int segments = kDefaultCircleSegments;
   if (!o.segments.empty()) {
     const long long n = parse_integer_or_fail(o.segments, "--segments");
@@ -88,28 +87,31 @@ Drawn draw_circle_cmd(const DrawOptions& o) {
       fail("--segments: " + std::to_string(n) + " is out of range (3..100000)");
     segments = static_cast<int>(n);
   }
+  const std::optional<CircleAlgo> circle_algo = find_enum(kCircleAlgoNames, algo);
+  if (!circle_algo) fail("--algo: '" + algo + "' is not a circle algorithm (" + enum_choices(kCircleAlgoNames) + ")");
   Drawn d;
   DecisionTrace* t = o.trace ? &d.trace : nullptr;
   const Pixel c{xc, yc};
   const int radius = static_cast<int>(r);
   const Vec2 centre{static_cast<double>(xc), static_cast<double>(yc)};
   d.ideal = {IdealShape::circle(centre, static_cast<double>(r))};
-  if (algo == "midpoint") {
-    d.pixels = midpoint_circle(c, radius, t);
-    d.d_name = "h";
-  } else if (algo == "explicit") {
-    d.pixels = explicit_circle(c, radius, t);
-  } else if (algo == "polygon") {
-    d.pixels = polygon_circle(c, radius, segments, t);
-    std::vector<Vec2> v;
-    for (const Pixel& p : circle_polygon_vertices(c, radius, segments))
-      v.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
-    d.ideal.push_back(IdealShape::polygon(std::move(v)));
-  } else {
-    fail("--algo: '" + algo + "' is not a circle algorithm (midpoint, explicit or polygon)");
+  switch (*circle_algo) {
+    case CircleAlgo::Midpoint:
+      d.pixels = midpoint_circle(c, radius, t);
+      d.d_name = "h";
+      break;
+    case CircleAlgo::Explicit: d.pixels = explicit_circle(c, radius, t); break;
+    case CircleAlgo::Polygon: {
+      d.pixels = polygon_circle(c, radius, segments, t);
+      std::vector<Vec2> v;
+      for (const Pixel& p : circle_polygon_vertices(c, radius, segments))
+        v.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
+      d.ideal.push_back(IdealShape::polygon(std::move(v)));
+      break;
+    }
   }
   d.title = algo + " circle centre (" + std::to_string(xc) + "," + std::to_string(yc) + ") R " + std::to_string(r);
-  if (algo == "polygon") d.title += ", " + std::to_string(segments) + " segments";
+  if (*circle_algo == CircleAlgo::Polygon) d.title += ", " + std::to_string(segments) + " segments";
   return d;
 }
 
@@ -248,7 +250,8 @@ Action register_draw(CLI::App& app) {
 
   auto line = std::make_shared<DrawOptions>();
   line->args.resize(4);
-  CLI::App* l = draw->add_subcommand("line", "draw line X0 Y0 X1 Y1 [--algo bresenham|dda]: both endpoints included");
+  CLI::App* l = draw->add_subcommand(
+      "line", "draw line X0 Y0 X1 Y1 [--algo " + enum_choices(kLineAlgoNames, "|", "|") + "]: both endpoints included");
   for (int i = 0; i < 4; ++i)
     l->add_option(std::array{"X0", "Y0", "X1", "Y1"}[i], line->args[i], "Integer endpoint coordinate")->required();
   add_common(l, *line, true, false);
@@ -256,7 +259,8 @@ Action register_draw(CLI::App& app) {
 
   auto circle = std::make_shared<DrawOptions>();
   circle->args.resize(3);
-  CLI::App* c = draw->add_subcommand("circle", "draw circle XC YC R [--algo midpoint|explicit|polygon] [--segments N]");
+  CLI::App* c = draw->add_subcommand(
+      "circle", "draw circle XC YC R [--algo " + enum_choices(kCircleAlgoNames, "|", "|") + "] [--segments N]");
   for (int i = 0; i < 3; ++i)
     c->add_option(std::array{"XC", "YC", "R"}[i], circle->args[i], "Integer centre coordinate / radius")->required();
   add_common(c, *circle, true, true);

@@ -29,9 +29,8 @@ struct FillOptions {
 };
 
 FillRule rule_of(const std::string& r) {
-  if (r == "evenodd") return FillRule::EvenOdd;
-  if (r == "nonzero") return FillRule::NonZero;
-  fail("--rule: unknown fill rule '" + r + "' (evenodd, nonzero)");
+  if (const std::optional<FillRule> rule = find_enum(kFillRuleNames, r)) return *rule;
+  fail("--rule: unknown fill rule '" + r + "' (" + enum_choices(kFillRuleNames, ", ") + ")");
 }
 
 void run_fill_polygon(Io& io, const FillOptions& o) {
@@ -97,10 +96,9 @@ Pattern pattern_of(const Canvas& tile) {
 
 void run_fill_flood(Io& io, const FillOptions& o) {
   const long long x = parse_integer_or_fail(o.x, "X"), y = parse_integer_or_fail(o.y, "Y");
-  Connectivity conn;
-  if (o.connectivity == "4") conn = Connectivity::Four;
-  else if (o.connectivity == "8") conn = Connectivity::Eight;
-  else fail("--connectivity: '" + o.connectivity + "' must be 4 or 8");
+  const std::optional<Connectivity> connectivity = find_enum(kConnectivityNames, o.connectivity);
+  if (!connectivity) fail("--connectivity: '" + o.connectivity + "' must be " + enum_choices(kConnectivityNames));
+  const Connectivity conn = *connectivity;
   if (o.color.empty() == o.pattern.empty()) fail("fill flood: give exactly one of --color R,G,B or --pattern TILE.png");
   const bool has_color = !o.color.empty(), boundary_mode = !o.boundary.empty();
   const Rgba8 color = has_color ? color_arg(o.color, "--color") : kBlack8;

@@ -9,6 +9,7 @@
 #include <softgfx/radiosity/form_factor.h>
 #include <softgfx/radiosity/hemicube.h>
 #include <softgfx/radiosity/ray_form_factor.h>
+#include <softgfx/util/enum_names.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
 #include <softgfx/util/parse.h>
@@ -24,6 +25,11 @@ struct FormFactorOptions {
   bool json = false;
   CLI::Option *o_resolution = nullptr, *o_samples = nullptr;
 };
+
+// The three ways of computing a form factor (radiosity/form_factor.h, hemicube.h, ray_form_factor.h).
+enum class FormFactorMethod { Analytic, Hemicube, Raycast };
+constexpr EnumName<FormFactorMethod> kFormFactorMethodNames[] = {
+    {FormFactorMethod::Analytic, "analytic"}, {FormFactorMethod::Hemicube, "hemicube"}, {FormFactorMethod::Raycast, "raycast"}};
 
 inline constexpr int kDefaultHemicubeResolution = 256;
 inline constexpr int kDefaultRayResolution = 64;
@@ -59,20 +65,19 @@ int whole_in(const std::string& text, const char* what, int lo, int hi) {
 }
 
 void run_formfactor(Io& io, const FormFactorOptions& o) {
-  if (o.method != "analytic" && o.method != "hemicube" && o.method != "raycast")
-    fail("--method: '" + o.method + "' is not one of analytic, hemicube, raycast");
+  const FormFactorMethod method = parse_enum(kFormFactorMethodNames, o.method, "--method");
   const radiosity::Quad from = parse_quad(o.from, "--from");
   const radiosity::Quad to = parse_quad(o.to, "--to");
   const bool given_resolution = o.o_resolution->count() > 0;
   const bool given_samples = o.o_samples->count() > 0;
-  if (o.method == "analytic" && (given_resolution || given_samples))
+  if (method == FormFactorMethod::Analytic && (given_resolution || given_samples))
     io.err << "softgfx: warning: --resolution and --samples apply to --method hemicube and raycast only; ignored\n";
   if (o.point && given_samples) io.err << "softgfx: warning: --samples does not apply with --point; ignored\n";
   int resolution = 0, samples = 0;
   double f = 0;
-  if (o.method == "analytic") {
+  if (method == FormFactorMethod::Analytic) {
     f = o.point ? radiosity::point_form_factor(from, to) : radiosity::analytic_form_factor(from, to);
-  } else if (o.method == "hemicube") {
+  } else if (method == FormFactorMethod::Hemicube) {
     resolution = given_resolution ? whole_in(o.resolution, "--resolution", 2, 2048) : kDefaultHemicubeResolution;
     samples = whole_in(o.samples, "--samples", 1, 64);
     check_budget("hemicube", resolution, samples, o.point, kHemicubeCellBudget, "hemicube cells");
@@ -86,7 +91,7 @@ void run_formfactor(Io& io, const FormFactorOptions& o) {
   const double area_from = radiosity::polygon_area(from), area_to = radiosity::polygon_area(to);
   if (o.json) {
     nlohmann::json j{{"F", f}, {"method", o.method}, {"point", o.point}, {"area_from", area_from}, {"area_to", area_to}};
-    if (o.method != "analytic") {
+    if (method != FormFactorMethod::Analytic) {
       j["resolution"] = resolution;
       if (!o.point) j["samples"] = samples;
     }
@@ -95,9 +100,9 @@ void run_formfactor(Io& io, const FormFactorOptions& o) {
   }
   io.out << "F = " << format_number(f) << "  (" << o.method << ", "
          << (o.point ? "from the differential area at the centre of --from" : "area to area");
-  if (o.method == "hemicube") io.out << ", " << resolution << "x" << resolution << " cells";
-  if (o.method == "raycast") io.out << ", " << resolution << "x" << resolution << " rays";
-  if (o.method != "analytic" && !o.point) io.out << " at " << samples << "x" << samples << " points";
+  if (method == FormFactorMethod::Hemicube) io.out << ", " << resolution << "x" << resolution << " cells";
+  if (method == FormFactorMethod::Raycast) io.out << ", " << resolution << "x" << resolution << " rays";
+  if (method != FormFactorMethod::Analytic && !o.point) io.out << " at " << samples << "x" << samples << " points";
   io.out << ")\n";
 }
 
@@ -109,7 +114,9 @@ Action register_formfactor(CLI::App& app) {
   sub->add_option("--from", o->from, "Source quad \"x,y,z x,y,z x,y,z x,y,z\", counterclockwise seen from its front")
       ->required();
   sub->add_option("--to", o->to, "Receiving quad, same form")->required();
-  sub->add_option("--method", o->method, "analytic, hemicube or raycast [analytic]");
+  sub->add_option("--method", o->method,
+                  enum_choices(kFormFactorMethodNames) + " [" +
+                      std::string(enum_name(kFormFactorMethodNames, FormFactorMethod::Analytic)) + "]");
   sub->add_flag("--point", o->point, "From the differential area at the centre of --from instead of area to area");
   o->o_resolution = sub->add_option("--resolution", o->resolution,
                                     "hemicube: N x N cells on the top face [256]; raycast: N x N rays per point [64]");

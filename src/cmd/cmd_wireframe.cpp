@@ -54,7 +54,7 @@ void run_wireframe(Io& io, const WireframeCliOptions& o) {
   using clock = std::chrono::steady_clock;
   const auto t_start = clock::now();
   check_output_files({{"-o", o.output}});
-  const ProjectionKind kind = parse_projection_kind(o.projection);
+  const ProjectionKind kind = parse_projection_kind(o.projection, "--projection");
   const long long w = parse_integer_or_fail(o.width, "--width"), h = parse_integer_or_fail(o.height, "--height");
   if (w < 1 || h < 1 || w > Image::kMaxSide || h > Image::kMaxSide)
     fail("--width/--height: " + std::to_string(w) + "x" + std::to_string(h) + " is outside 1..16384 on each side");
@@ -161,7 +161,9 @@ Action register_wireframe(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("wireframe", "Draw the edges of a mesh (OBJ/PLY) or the built-in teapot in any projection");
   sub->add_option("MODEL", o->model, "FILE.obj, FILE.ply or teapot")->required();
   sub->add_option("-o,--output", o->output, "Output PNG")->required();
-  sub->add_option("--projection", o->projection, "perspective|parallel|front|top|side|isometric|cavalier|cabinet [perspective]");
+  sub->add_option("--projection", o->projection,
+                  enum_choices(kProjectionKindNames, "|", "|") + " [" +
+                      std::string(enum_name(kProjectionKindNames, ProjectionKind::Perspective)) + "]");
   sub->add_option("--width", o->width, "Image width [640]");
   sub->add_option("--height", o->height, "Image height [480]");
   sub->add_flag("--control-polygon", o->control_polygon, "Also draw the control nets (teapot)");

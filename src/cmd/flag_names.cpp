@@ -1,0 +1,74 @@
+#include "cmd/flag_names.h"
+
+#include <string>
+
+namespace softgfx::cli {
+namespace {
+
+// render: RasterOptions, RayTraceOptions and radiosity's fields that reach the user's messages.
+constexpr FieldFlag kRenderFlags[] = {
+    {"max_depth", "--max-depth"}, {"samples", "--samples"},       {"visibility", "--visibility"},
+    {"depth_test", "--depth-test"}, {"depth_in", "--depth-in"},   {"color_in", "--color-in"},
+    {"shading", "--shading"},     {"cull", "--cull"},             {"projection", "--projection"},
+    {"solver", "--solver"},
+};
+// draw and fill: the lattice picture (lattice_image.h); draw: the circle polygon (circles.h).
+constexpr FieldFlag kDrawFlags[] = {{"region", "--png"}, {"zoom", "--zoom"}, {"segments", "--segments"}};
+constexpr FieldFlag kFillFlags[] = {{"region", "--png"}, {"zoom", "--zoom"}};
+constexpr FieldFlag kClipFlags[] = {{"window", "--window"}, {"polygon", "--polygon"}, {"clip", "--clip"}, {"subject", "POINTS"}};
+constexpr FieldFlag kRender2dFlags[] = {{"width", "--width"}, {"height", "--height"}};
+constexpr FieldFlag kWireframeFlags[] = {{"projection", "--projection"}};
+
+struct CommandFlags {
+  std::string_view command;
+  std::span<const FieldFlag> flags;
+};
+constexpr CommandFlags kCommands[] = {
+    {"render", kRenderFlags}, {"draw", kDrawFlags},          {"fill", kFillFlags},
+    {"clip", kClipFlags},     {"render2d", kRender2dFlags},     {"wireframe", kWireframeFlags},
+};
+
+const FieldFlag* find_field(std::span<const FieldFlag> flags, std::string_view field) {
+  for (const FieldFlag& f : flags)
+    if (f.field == field) return &f;
+  return nullptr;
+}
+
+bool identifier_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+
+// The identifiers with an '_' in `text` that are fields of `flags`, as their flags.
+std::string rename_fields_in(std::string_view text, std::span<const FieldFlag> flags) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    if (!identifier_char(text[i])) {
+      out += text[i++];
+      continue;
+    }
+    std::size_t end = i;
+    while (end < text.size() && identifier_char(text[end])) ++end;
+    const std::string_view word = text.substr(i, end - i);
+    const FieldFlag* f = word.find('_') != std::string_view::npos ? find_field(flags, word) : nullptr;
+    out += f ? f->flag : word;
+    i = end;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::span<const FieldFlag> flag_names_of(std::string_view command) {
+  for (const CommandFlags& c : kCommands)
+    if (c.command == command) return c.flags;
+  return {};
+}
+
+Error with_flag_names(const Error& e, std::span<const FieldFlag> flags) {
+  const FieldFlag* f = find_field(flags, e.field());
+  if (!f) return e;
+  return e.renamed(std::string(f->flag), rename_fields_in(e.detail(), flags));
+}
+
+}  // namespace softgfx::cli

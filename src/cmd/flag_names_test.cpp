@@ -1,0 +1,73 @@
+// The CLI's names for the library's fields: a library error about a field reaches the user under
+// the command's flag, the other fields its detail names too, and every other error unchanged.
+#include "cmd/flag_names.h"
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cmd/cli_test_util.h"
+
+namespace softgfx::cli {
+namespace {
+
+TEST(FlagNames, AFieldErrorTakesTheCommandsFlag) {
+  const Error e("max_depth", "must be at least 0", ErrorKind::BadInput);
+  const Error cli = with_flag_names(e, flag_names_of("render"));
+  EXPECT_STREQ(cli.what(), "--max-depth: must be at least 0");
+  EXPECT_EQ(cli.field(), "--max-depth");
+  EXPECT_EQ(cli.detail(), "must be at least 0");
+  EXPECT_EQ(cli.exit_status(), 2);
+}
+
+TEST(FlagNames, OtherFieldsTheDetailNamesAreRenamedToo) {
+  const Error e("visibility", "painter", "depth_in and color_in need the z-buffer", ErrorKind::BadInput);
+  EXPECT_STREQ(with_flag_names(e, flag_names_of("render")).what(),
+               "--visibility painter: --depth-in and --color-in need the z-buffer");
+  // Only identifiers with an '_' are taken for fields in a detail: plain words stay words.
+  const Error words("depth_test", "samples of the visibility need depth_test", ErrorKind::BadInput);
+  EXPECT_STREQ(with_flag_names(words, flag_names_of("render")).what(),
+               "--depth-test: samples of the visibility need --depth-test");
+}
+
+TEST(FlagNames, OtherErrorsPassUnchanged) {
+  // No field; a field the command does not name; a command without flags for the library's fields.
+  const Error plain("max_depth must be at least 0");
+  EXPECT_STREQ(with_flag_names(plain, flag_names_of("render")).what(), "max_depth must be at least 0");
+  const Error other("--max-depth", "'x' is not a whole number", ErrorKind::BadInput);
+  EXPECT_STREQ(with_flag_names(other, flag_names_of("render")).what(), "--max-depth: 'x' is not a whole number");
+  const Error io("max_depth", "cannot be read", ErrorKind::Io);
+  EXPECT_STREQ(with_flag_names(io, flag_names_of("color")).what(), "max_depth: cannot be read");
+  EXPECT_EQ(with_flag_names(io, flag_names_of("render")).exit_status(), 1);
+  EXPECT_TRUE(flag_names_of("no-such-command").empty());
+}
+
+TEST(FlagNames, NamingFlagsRunsAndRenames) {
+  EXPECT_EQ(naming_flags(flag_names_of("draw"), [] { return 7; }), 7);
+  try {
+    naming_flags(flag_names_of("draw"), [] { fail_field("zoom", "2000 is out of range (1..1024)"); });
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "--zoom: 2000 is out of range (1..1024)");
+  }
+}
+
+TEST(FlagNames, EveryCommandsFlagsAreFlagsOfThatCommand) {
+  // Each flag a command maps a field to is one the command accepts (its --help lists it).
+  for (const char* command : {"render", "draw", "fill", "clip", "render2d", "wireframe"}) {
+    std::string help;
+    if (std::string(command) == "draw" || std::string(command) == "fill" || std::string(command) == "clip") {
+      for (const char* sub : {"line", "circle", "polygon"}) {
+        const testing::Result r = testing::run_cli({command, sub, "--help"});
+        if (r.status == 0) help += r.out;
+      }
+    } else {
+      help = testing::run_cli({command, "--help"}).out;
+    }
+    for (const FieldFlag& f : flag_names_of(command))
+      EXPECT_NE(help.find(std::string(f.flag)), std::string::npos) << command << " " << f.flag;
+  }
+}
+
+}  // namespace
+}  // namespace softgfx::cli
