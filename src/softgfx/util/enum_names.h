@@ -71,7 +71,11 @@ std::string enum_choices(std::span<const EnumName<E>> table, std::string_view la
 template <typename E>
 E parse_enum(std::span<const EnumName<E>> table, std::string_view text, std::string_view what) {
   if (const std::optional<E> v = find_enum(table, text)) return *v;
-  fail_field(std::string(what), "'" + std::string(text) + "' is not one of " + enum_choices(table, ", "));
+  std::string detail = "'";  // (built by appending: GCC 12 misreads "'" + std::string(...) as overlapping copies)
+  detail += text;
+  detail += "' is not one of ";
+  detail += enum_choices(table, ", ");
+  fail_field(std::string(what), detail);
 }
 
 // The same for a table written as an array (`kXNames`), which a span parameter cannot deduce.
