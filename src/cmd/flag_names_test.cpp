@@ -69,5 +69,22 @@ TEST(FlagNames, EveryCommandsFlagsAreFlagsOfThatCommand) {
   }
 }
 
+TEST(FlagNames, LibraryFieldErrorsReachTheUserUnderTheFlags) {
+  // The lattice picture's size (library field "region") and the visibility method's refusal of
+  // z-buffer options (field "visibility" with its value, fields named in the detail).
+  const std::string dir = ::testing::TempDir();
+  testing::Result r = testing::run_cli({"draw", "line", "0", "0", "20000", "0", "--png", dir + "/flag_names_big.png"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "softgfx: error: --png: the image would be 20001x1 pixels (at most 16384x16384)\n");
+  r = testing::run_cli({"draw", "line", "0", "0", "100", "0", "--png", dir + "/flag_names_zoom.png", "--zoom", "200"});
+  EXPECT_EQ(r.err, "softgfx: error: --zoom: the image would be 20200x200 pixels (at most 16384x16384)\n");
+  const std::string depth = dir + "/flag_names_depth.pfm";
+  r = testing::run_cli({"render", "--width", "16", "--height", "16", "-o", dir + "/flag_names_a.png", "--depth-out", depth});
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = testing::run_cli({"render", "--visibility", "bsp", "--depth-in", depth, "-o", dir + "/flag_names_b.png"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "softgfx: error: --visibility bsp: --depth-in and --color-in need the z-buffer\n");
+}
+
 }  // namespace
 }  // namespace softgfx::cli
