@@ -28,7 +28,7 @@ struct LineClip {
 
 // The window must have xmin ≤ xmax and ymin ≤ ymax (a zero-size window is allowed here; the CLI
 // rejects it).  Throws Error otherwise.
-void check_clip_window(const Rect2& w, const char* what = "--window");
+void check_clip_window(const Rect2& w, const char* what = "window");
 
 // ---- Cohen–Sutherland --------------------------------------------------------------------
 
@@ -96,7 +96,7 @@ struct CyrusBeckTrace {
 // `polygon` must be convex (either orientation; repeated vertices allowed); anything else is an
 // Error naming `what`.
 LineClip cyrus_beck(Segment2 s, std::span<const Vec2> polygon, CyrusBeckTrace* trace = nullptr,
-                    const char* what = "--polygon");
+                    const char* what = "polygon");
 
 // The trace as data, one row per edge: edge, normal (a point), numerator, denominator, t
 // (optional: none when the denominator is 0), kind; results t_enter and t_leave.
