@@ -315,5 +315,31 @@ TEST(ABuffer, TranslucentQuadOverAnOpaqueOneFollowsTheCompositingFormula) {
   EXPECT_EQ(r.stats().visibility.max_fragments, 2u);
 }
 
+
+TEST(Visibility, ZBufferOnlyOptionsNameTheMethodAndTheFields) {
+  const Scene s = cyclic();
+  RasterOptions o;
+  o.visibility = Visibility::Painter;
+  o.depth_test = DepthTest::Greater;
+  try {
+    RasterRenderer r(s, o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "visibility");
+    EXPECT_EQ(e.value(), "painter");
+    EXPECT_STREQ(e.what(), "visibility painter: depth_test needs the z-buffer");
+  }
+  o.depth_test = DepthTest::Less;
+  std::vector<float> depth(150 * 150, 1.0f);
+  o.depth_in = &depth;
+  o.visibility = Visibility::Bsp;
+  try {
+    RasterRenderer r(s, o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "visibility");
+    EXPECT_STREQ(e.what(), "visibility bsp: depth_in and color_in need the z-buffer");
+  }
+}
 }  // namespace
 }  // namespace softgfx
