@@ -25,11 +25,11 @@ namespace {
 
 // The algorithms of clip line (clip_line.h) and clip polygon (clip_polygon.h), by --algo name.
 enum class LineClipAlgo { CohenSutherland, LiangBarsky, CyrusBeck };
-constexpr EnumName<LineClipAlgo> kLineClipAlgoNames[] = {{LineClipAlgo::CohenSutherland, "cohen-sutherland"},
+inline constexpr EnumName<LineClipAlgo> kLineClipAlgoNames[] = {{LineClipAlgo::CohenSutherland, "cohen-sutherland"},
                                                          {LineClipAlgo::LiangBarsky, "liang-barsky"},
                                                          {LineClipAlgo::CyrusBeck, "cyrus-beck"}};
 enum class PolygonClipAlgo { SutherlandHodgman, WeilerAtherton };
-constexpr EnumName<PolygonClipAlgo> kPolygonClipAlgoNames[] = {{PolygonClipAlgo::SutherlandHodgman, "sutherland-hodgman"},
+inline constexpr EnumName<PolygonClipAlgo> kPolygonClipAlgoNames[] = {{PolygonClipAlgo::SutherlandHodgman, "sutherland-hodgman"},
                                                                {PolygonClipAlgo::WeilerAtherton, "weiler-atherton"}};
 
 struct ClipOptions {

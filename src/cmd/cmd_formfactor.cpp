@@ -28,7 +28,7 @@ struct FormFactorOptions {
 
 // The three ways of computing a form factor (radiosity/form_factor.h, hemicube.h, ray_form_factor.h).
 enum class FormFactorMethod { Analytic, Hemicube, Raycast };
-constexpr EnumName<FormFactorMethod> kFormFactorMethodNames[] = {
+inline constexpr EnumName<FormFactorMethod> kFormFactorMethodNames[] = {
     {FormFactorMethod::Analytic, "analytic"}, {FormFactorMethod::Hemicube, "hemicube"}, {FormFactorMethod::Raycast, "raycast"}};
 
 inline constexpr int kDefaultHemicubeResolution = 256;

@@ -58,7 +58,7 @@ inline Mat4 trimetric(double fx, double fy, double fz) { return axonometric(fx, 
 Vec3 axis_foreshortening(const Mat4& m);
 
 enum class AxonometricKind { NotAxonometric, Isometric, Dimetric, Trimetric };
-constexpr EnumName<AxonometricKind> kAxonometricKindNames[] = {{AxonometricKind::NotAxonometric, "not axonometric"},
+inline constexpr EnumName<AxonometricKind> kAxonometricKindNames[] = {{AxonometricKind::NotAxonometric, "not axonometric"},
                                                                {AxonometricKind::Isometric, "isometric"},
                                                                {AxonometricKind::Dimetric, "dimetric"},
                                                                {AxonometricKind::Trimetric, "trimetric"}};

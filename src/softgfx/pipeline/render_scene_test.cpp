@@ -186,6 +186,28 @@ TEST(RenderScene, TheTablesDefaultsAreTheOptionsDefaults) {
   EXPECT_EQ(parse_option_number(render_option("exposure"), "auto"), 0.0);
 }
 
+// The table's choices are the enums' own names (util/enum_names.h), in the tables' order, so the
+// CLI's help, its checks and the library's parsers list the same values.
+TEST(RenderScene, TheTablesChoicesAreTheEnumsNames) {
+  EXPECT_EQ(render_option("method").choices, enum_choices(kRenderMethodNames, ", "));
+  EXPECT_EQ(render_option("visibility").choices, enum_choices(kVisibilityNames, ", "));
+  EXPECT_EQ(render_option("shading").choices, enum_choices(kShadingModeNames, ", "));
+  EXPECT_EQ(render_option("depth_test").choices, enum_choices(kDepthTestNames, ", "));
+  EXPECT_EQ(render_option("cull").choices, enum_choices(kCullModeNames, ", "));
+  EXPECT_EQ(render_option("projection").choices, enum_choices(kProjectionKindNames, ", "));
+  EXPECT_EQ(render_option("solver").choices, enum_choices(radiosity::kSolverNames, ", "));
+  // Each Choice's help names every one of them.
+  for (const OptionDescriptor& d : render_option_descriptors()) {
+    if (d.type != OptionType::Choice) continue;
+    std::string_view rest = d.choices;
+    while (!rest.empty()) {
+      const std::size_t comma = rest.find(", ");
+      EXPECT_NE(d.help.find(rest.substr(0, comma)), std::string_view::npos) << d.field << ": " << d.help;
+      rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 2);
+    }
+  }
+}
+
 TEST(RenderScene, RaytracedRowsAreThoseRowsOfTheWholeImage) {
   const Scene scene = small("glass", 37, 29);
   RayTraceOptions ro;

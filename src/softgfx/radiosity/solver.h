@@ -35,7 +35,7 @@ class ThreadPool;
 namespace softgfx::radiosity {
 
 enum class Solver { Full, Progressive };
-constexpr EnumName<Solver> kSolverNames[] = {{Solver::Full, "full"}, {Solver::Progressive, "progressive"}};
+inline constexpr EnumName<Solver> kSolverNames[] = {{Solver::Full, "full"}, {Solver::Progressive, "progressive"}};
 // "full" or "progressive"; anything else is an Error about the field `what`
 // ("<what>: 'x' is not one of full, progressive").
 Solver parse_solver(const std::string& text, const std::string& what = "solver");

@@ -41,7 +41,7 @@ struct DepthKey {
 // than the stored surface (the default), `LessEqual` also at equal depth, `Greater` farther, …
 enum class DepthTest { Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual, Always, Never };
 // OpenGL's short names first; the spelled-out "less-equal", "greater-equal", "not-equal" are aliases.
-constexpr EnumName<DepthTest> kDepthTestNames[] = {
+inline constexpr EnumName<DepthTest> kDepthTestNames[] = {
     {DepthTest::Less, "less"},       {DepthTest::LessEqual, "lequal"},       {DepthTest::LessEqual, "less-equal"},
     {DepthTest::Greater, "greater"}, {DepthTest::GreaterEqual, "gequal"},    {DepthTest::GreaterEqual, "greater-equal"},
     {DepthTest::Equal, "equal"},     {DepthTest::NotEqual, "notequal"},      {DepthTest::NotEqual, "not-equal"},

@@ -13,7 +13,7 @@
 namespace softgfx {
 
 enum class CircleAlgo { Midpoint, Explicit, Polygon };
-constexpr EnumName<CircleAlgo> kCircleAlgoNames[] = {
+inline constexpr EnumName<CircleAlgo> kCircleAlgoNames[] = {
     {CircleAlgo::Midpoint, "midpoint"}, {CircleAlgo::Explicit, "explicit"}, {CircleAlgo::Polygon, "polygon"}};
 
 inline constexpr int kDefaultCircleSegments = 64;

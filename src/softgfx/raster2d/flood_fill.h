@@ -21,7 +21,7 @@
 namespace softgfx {
 
 enum class Connectivity { Four = 4, Eight = 8 };
-constexpr EnumName<Connectivity> kConnectivityNames[] = {{Connectivity::Four, "4"}, {Connectivity::Eight, "8"}};
+inline constexpr EnumName<Connectivity> kConnectivityNames[] = {{Connectivity::Four, "4"}, {Connectivity::Eight, "8"}};
 
 // Rows of packed pixels: row r starts at data + r·stride.  The fills only use adjacency, so the
 // same code serves a Canvas (row = lattice y, y up) and an image (row 0 at the top).

@@ -16,7 +16,7 @@
 namespace softgfx {
 
 enum class LineAlgo { Bresenham, Dda };
-constexpr EnumName<LineAlgo> kLineAlgoNames[] = {{LineAlgo::Bresenham, "bresenham"}, {LineAlgo::Dda, "dda"}};
+inline constexpr EnumName<LineAlgo> kLineAlgoNames[] = {{LineAlgo::Bresenham, "bresenham"}, {LineAlgo::Dda, "dda"}};
 
 // The pixels from p0 to p1 in drawing order (max(|dx|, |dy|) + 1 of them, no duplicates).
 // With `trace`, one DecisionStep per step after the first pixel.  Coordinates must lie within

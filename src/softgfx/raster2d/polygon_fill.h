@@ -22,7 +22,7 @@
 namespace softgfx {
 
 enum class FillRule { EvenOdd, NonZero };
-constexpr EnumName<FillRule> kFillRuleNames[] = {{FillRule::EvenOdd, "evenodd"}, {FillRule::NonZero, "nonzero"}};
+inline constexpr EnumName<FillRule> kFillRuleNames[] = {{FillRule::EvenOdd, "evenodd"}, {FillRule::NonZero, "nonzero"}};
 
 // The pixels x_first..x_last (inclusive) of lattice row y.
 struct Span {

@@ -18,8 +18,8 @@ namespace softgfx {
 enum class LineCap { Butt, Round, Square };
 enum class LineJoin { Miter, Round, Bevel };
 // SVG's names (stroke-linecap, stroke-linejoin); SVG 2's "miter-clip" and "arcs" are drawn as miters.
-constexpr EnumName<LineCap> kLineCapNames[] = {{LineCap::Butt, "butt"}, {LineCap::Round, "round"}, {LineCap::Square, "square"}};
-constexpr EnumName<LineJoin> kLineJoinNames[] = {{LineJoin::Miter, "miter"},
+inline constexpr EnumName<LineCap> kLineCapNames[] = {{LineCap::Butt, "butt"}, {LineCap::Round, "round"}, {LineCap::Square, "square"}};
+inline constexpr EnumName<LineJoin> kLineJoinNames[] = {{LineJoin::Miter, "miter"},
                                                  {LineJoin::Miter, "miter-clip"},
                                                  {LineJoin::Miter, "arcs"},
                                                  {LineJoin::Round, "round"},

@@ -39,7 +39,7 @@ enum class ShadingMode {
   Phong,    // normals interpolated and renormalised per pixel, the model evaluated per pixel
   Hybrid,   // Gouraud on flat regions, Phong on curved ones (RasterOptions::hybrid_crease_deg)
 };
-constexpr EnumName<ShadingMode> kShadingModeNames[] = {
+inline constexpr EnumName<ShadingMode> kShadingModeNames[] = {
     {ShadingMode::Flat, "flat"}, {ShadingMode::Gouraud, "gouraud"}, {ShadingMode::Phong, "phong"}, {ShadingMode::Hybrid, "hybrid"}};
 // A name of kShadingModeNames; anything else is an Error about the field `what`
 // ("<what>: unknown shading 'x' (expected flat, gouraud, phong or hybrid)").

@@ -25,7 +25,7 @@ namespace softgfx {
 
 // The projections of `softgfx wireframe` / `render --method wireframe`.
 enum class ProjectionKind { Perspective, Parallel, Front, Top, Side, Isometric, Cavalier, Cabinet };
-constexpr EnumName<ProjectionKind> kProjectionKindNames[] = {
+inline constexpr EnumName<ProjectionKind> kProjectionKindNames[] = {
     {ProjectionKind::Perspective, "perspective"}, {ProjectionKind::Parallel, "parallel"},
     {ProjectionKind::Front, "front"},             {ProjectionKind::Top, "top"},
     {ProjectionKind::Side, "side"},               {ProjectionKind::Isometric, "isometric"},

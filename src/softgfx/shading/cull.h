@@ -15,7 +15,7 @@ namespace softgfx {
 // Which objects lose their back faces: Auto = closed ones (spheres, boxes, closed meshes), On =
 // every object, Off = none (the contract's --cull auto|on|off).
 enum class CullMode { Auto, On, Off };
-constexpr EnumName<CullMode> kCullModeNames[] = {{CullMode::Auto, "auto"}, {CullMode::On, "on"}, {CullMode::Off, "off"}};
+inline constexpr EnumName<CullMode> kCullModeNames[] = {{CullMode::Auto, "auto"}, {CullMode::On, "on"}, {CullMode::Off, "off"}};
 
 constexpr bool culls_back_faces(CullMode mode, bool closed) {
   return mode == CullMode::On || (mode == CullMode::Auto && closed);

@@ -14,7 +14,7 @@ namespace {
 
 enum class Fruit { Apple, Pear, Plum, Quince };
 // "pome" is an alias of Pear, written after the canonical row.
-constexpr EnumName<Fruit> kFruitNames[] = {
+inline constexpr EnumName<Fruit> kFruitNames[] = {
     {Fruit::Apple, "apple"}, {Fruit::Pear, "pear"}, {Fruit::Pear, "pome"}, {Fruit::Plum, "plum"}, {Fruit::Quince, "quince"}};
 
 Fruit parse_fruit(const std::string& text) { return parse_enum(kFruitNames, text, "fruit"); }

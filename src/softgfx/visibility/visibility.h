@@ -25,7 +25,7 @@ struct ScreenPolygonList;
 
 // The contract's --visibility zbuffer|abuffer|painter|bsp|scanline|warnock.
 enum class Visibility { ZBuffer, ABuffer, Painter, Bsp, ScanLine, Warnock };
-constexpr EnumName<Visibility> kVisibilityNames[] = {
+inline constexpr EnumName<Visibility> kVisibilityNames[] = {
     {Visibility::ZBuffer, "zbuffer"}, {Visibility::ABuffer, "abuffer"},   {Visibility::Painter, "painter"},
     {Visibility::Bsp, "bsp"},         {Visibility::ScanLine, "scanline"}, {Visibility::Warnock, "warnock"}};
 // A name of kVisibilityNames; anything else is an Error about the field `what`.
