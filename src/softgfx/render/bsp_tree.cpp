@@ -203,4 +203,18 @@ void BspTree::back_to_front(const Vec3& eye, bool perspective, const Vec3& direc
   }
 }
 
+bool BspTree::line_meets_fragment(std::size_t f, const Vec3& a, const Vec3& b) const {
+  const std::span<const Cut> fragment_cuts = cuts(f);
+  if (fragment_cuts.empty()) return true;
+  const Vec4& pl = planes_[f];
+  const Vec3 d = b - a;
+  const double den = pl.x * d.x + pl.y * d.y + pl.z * d.z;
+  if (den == 0) return true;
+  const double t = -(pl.x * a.x + pl.y * a.y + pl.z * a.z + pl.w) / den;
+  const Vec3 p = a + d * t;  // where the line meets the polygon's plane
+  for (const Cut& c : fragment_cuts)
+    if (!c.contains(p)) return false;
+  return true;
+}
+
 }  // namespace softgfx

@@ -80,6 +80,10 @@ class BspTree {
   }
   std::span<const Cut> cuts(std::size_t f) const { return {cuts_.data() + fragments_[f].first_cut, fragments_[f].cut_count}; }
   const Vec4& plane(std::size_t f) const { return planes_[f]; }  // its source polygon's plane
+  // Does the line through a and b (a pixel's ray) meet the plane of fragment f's source polygon
+  // at a point of the fragment, inside all its cuts?  True for a fragment that was never cut and
+  // for a line parallel to the plane: the caller has already found the pixel on the polygon.
+  bool line_meets_fragment(std::size_t f, const Vec3& a, const Vec3& b) const;
   // The fragments the tree draws (a split fragment is replaced by its two parts).
   std::span<const std::uint32_t> drawn_fragments() const { return node_fragments_; }
   std::size_t splits() const { return splits_; }

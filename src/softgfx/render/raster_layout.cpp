@@ -1,0 +1,117 @@
+// The raster renderer's prepared scene: tessellation into float meshes and the per-vertex
+// attributes (colour, lighting terms, normals, position, uv) the shading mode interpolates.
+// Invariants: every vertex index of a mesh is in range; face normals are computed in double.
+#include <softgfx/render/detail/raster_layout.h>
+
+#include <cmath>
+
+#include <softgfx/math/angle.h>
+#include <softgfx/render/clip.h>
+#include <softgfx/render/shading.h>
+#include <softgfx/scene/scene.h>
+#include <softgfx/scene/tessellate.h>
+#include <softgfx/util/error.h>
+#include <softgfx/util/parallel.h>
+
+namespace softgfx::raster_detail {
+
+Layout attribute_layout(const LayoutNeeds& needs, int groups) {
+  const bool gouraud = needs.mode == ShadingMode::Gouraud || needs.mode == ShadingMode::Hybrid;
+  const bool phong = needs.mode == ShadingMode::Phong || needs.mode == ShadingMode::Hybrid;
+  Layout l;
+  const bool shadows = groups > 1;
+  if (gouraud) {
+    if (needs.any_texture || shadows)
+      l.terms = l.add(6 * groups);  // Gouraud must interpolate (D, S) per light group
+    else
+      l.color = l.add(3);
+  }
+  if (phong) l.normal = l.add(3);
+  if (needs.two_sided && l.count > 0) l.back = l.add(l.count);
+  if (phong || shadows) l.position = l.add(3);
+  if (needs.any_texture) l.uv = l.add(2);
+  return l;
+}
+
+bool layout_fits(const LayoutNeeds& needs, int groups) {
+  const int flat_planes = 6 * groups + (groups > 1 ? 3 : 0) + (needs.any_texture ? 2 : 0);
+  return attribute_layout(needs, groups).count <= kMaxClipStride - 4 &&
+         (needs.mode != ShadingMode::Flat || flat_planes <= kMaxClipStride - 4);
+}
+
+std::vector<MeshData> prepare_meshes(const Scene& scene, const RasterOptions& options, ThreadPool& pool) {
+  TessellationLevels levels;
+  if (options.sphere_segments > 0) levels.sphere_segments = options.sphere_segments;
+  if (options.patch_steps > 0) levels.patch_steps = options.patch_steps;
+  std::vector<TriangleMesh> tess = tessellate(scene, levels);
+  const float cos_crease = static_cast<float>(std::cos(radians(options.hybrid_crease_deg)));
+  std::vector<MeshData> meshes(tess.size());
+  pool.parallel_for(tess.size(), [&](std::size_t i, int) {
+    MeshData& md = meshes[i];
+    md.material = tess[i].material;
+    md.closed = tess[i].closed;
+    md.positions = std::move(tess[i].positions);
+    md.normals = std::move(tess[i].normals);
+    md.uvs = std::move(tess[i].uvs);
+    md.colors = std::move(tess[i].colors);
+    md.triangles = std::move(tess[i].triangles);
+    const std::size_t nv = md.positions.size();
+    md.normals.resize(nv);  // (the tessellation gives one per position; be safe)
+    if (!md.uvs.empty()) md.uvs.resize(nv);
+    if (!md.colors.empty()) md.colors.resize(nv);
+    md.face_normals.reserve(md.triangles.size());
+    md.curved.reserve(md.triangles.size());
+    for (const auto& tri : md.triangles) {
+      if (tri[0] >= nv || tri[1] >= nv || tri[2] >= nv) fail("tessellation produced a vertex index out of range");
+      // The face normal in double: thin triangles lose it in float.
+      const Vec3 n = normalize(outward_normal(to_double(md.positions[tri[0]]), to_double(md.positions[tri[1]]),
+                                              to_double(md.positions[tri[2]])));
+      const Vec3f nf = to_float(n);
+      md.face_normals.push_back(nf);
+      md.curved.push_back(is_curved(nf, md.normals[tri[0]], md.normals[tri[1]], md.normals[tri[2]], cos_crease) ? 1 : 0);
+    }
+  });
+  return meshes;
+}
+
+void vertex_attributes(const MeshData& md, const Layout& layout, bool both_sides, const ShadingContext& shading,
+                       std::size_t first, std::size_t count, float* out) {
+  const std::size_t k = static_cast<std::size_t>(layout.count);
+  const Vec3f* pos = md.positions.data() + first;
+  const Vec3f* nrm = md.normals.data() + first;
+  auto put3 = [&](int at, auto value_of) {
+    if (at < 0) return;
+    for (std::size_t i = 0; i < count; ++i) {
+      const Vec3f v = value_of(i);
+      float* a = out + i * k + at;
+      a[0] = v.x, a[1] = v.y, a[2] = v.z;
+    }
+  };
+  // The side-dependent attributes for the front (normal n) and, where the mesh is seen from both
+  // sides, for the back (−n).
+  const int sides = both_sides ? 2 : 1;
+  for (int side = 0; side < sides; ++side) {
+    const float sign = side == 0 ? 1.0f : -1.0f;
+    const int shift = side == 0 ? 0 : layout.back;
+    with_reflection_model(shading.model(md.material), [&](auto model) {
+      constexpr ReflectionModel M = decltype(model)::value;
+      if (layout.color >= 0 && !md.colors.empty())
+        put3(layout.color + shift, [&](std::size_t i) { return md.colors[first + i]; });
+      else if (layout.color >= 0)
+        put3(layout.color + shift, [&](std::size_t i) { return shading.color<M>(md.material, pos[i], nrm[i] * sign); });
+      if (layout.terms >= 0)
+        for (std::size_t i = 0; i < count; ++i)
+          shading.terms<M>(md.material, pos[i], nrm[i] * sign, out + i * k + static_cast<std::size_t>(layout.terms + shift));
+    });
+    if (layout.normal >= 0) put3(layout.normal + shift, [&](std::size_t i) { return nrm[i] * sign; });
+  }
+  put3(layout.position, [&](std::size_t i) { return pos[i]; });
+  if (layout.uv >= 0)
+    for (std::size_t i = 0; i < count; ++i) {
+      const Vec2f uv = md.uvs.empty() ? Vec2f{} : md.uvs[first + i];
+      out[i * k + static_cast<std::size_t>(layout.uv)] = uv.x;
+      out[i * k + static_cast<std::size_t>(layout.uv) + 1] = uv.y;
+    }
+}
+
+}  // namespace softgfx::raster_detail

@@ -1,0 +1,133 @@
+// Triangle set-up for the tiles: each polygon of the list is fan-triangulated, given its fragment
+// program, its edge functions and its attribute planes, and binned into the tiles it touches.
+// Invariants: planes are set up against the whole viewport, so they do not depend on the bands
+// or row ranges; a part's bins are written by one thread in polygon order.
+#include <softgfx/render/detail/raster_impl.h>
+
+namespace softgfx {
+
+namespace {
+
+using raster_detail::Program;
+
+// The program of one polygon: per triangle, never per pixel.  `plain`: untextured and unshadowed;
+// `curved`: the hybrid mode's choice of Phong.
+Program choose_program(ShadingMode mode, bool plain, bool curved) {
+  switch (mode) {
+    case ShadingMode::Flat: return plain ? Program::Constant : Program::Terms;
+    case ShadingMode::Gouraud: return plain ? Program::Gouraud : Program::Terms;
+    case ShadingMode::Phong: return Program::Phong;
+    case ShadingMode::Hybrid:
+    default: return curved ? Program::Phong : (plain ? Program::Gouraud : Program::Terms);
+  }
+}
+
+}  // namespace
+
+// Fan-triangulates, sets up and bins the polygons of one part for the current band.
+void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band, bool count) {
+  const ScreenPolygonList::Part& part = list.parts[p];
+  std::size_t rasterized = 0;
+  const ScreenRect viewport{0, 0, width, height};
+  const bool persp = view.perspective;
+  const int groups = shading->groups();
+  float face_terms[kMaxClipStride];
+  // Scratch for one triangle's plane values at its vertices and its planes (+1: the extra plane).
+  float va[kMaxClipStride], vb[kMaxClipStride], vc[kMaxClipStride];
+  ScreenPlane pl[kMaxClipStride + 1];
+  // The attribute indices each program interpolates, in the order the programs read them, for a
+  // front-facing [0] and a back-facing [1] polygon.
+  // Terms: Gouraud's interpolated (D, S) per group then the world position (with shadows); flat
+  // shading has its terms per face and interpolates only the position.
+  int gouraud_index[2][3], terms_index[2][kMaxClipStride], phong_index[2][8];
+  const int position_index[3] = {layout.position, layout.position + 1, layout.position + 2};
+  const int position_count = groups > 1 ? 3 : 0;
+  int terms_count = 0, phong_count = 0;
+  for (int side = 0; side < 2; ++side) {
+    const int shift = side == 0 ? 0 : layout.back;
+    terms_count = phong_count = 0;
+    for (int c = 0; c < 3; ++c) gouraud_index[side][c] = layout.color + shift + c;
+    if (layout.terms >= 0) {
+      for (int c = 0; c < 6 * groups; ++c) terms_index[side][terms_count++] = layout.terms + shift + c;
+      for (int c = 0; c < position_count; ++c) terms_index[side][terms_count++] = position_index[c];
+    }
+    for (int c = 0; c < 3; ++c) phong_index[side][phong_count++] = layout.normal + shift + c;
+    for (int c = 0; c < 3; ++c) phong_index[side][phong_count++] = layout.position + c;
+  }
+
+  const bool with_ids = options.visibility != Visibility::ZBuffer;
+  for (const ScreenPolygon& poly : part.polygons) {
+    const std::uint32_t id = with_ids ? poly_base[p] + static_cast<std::uint32_t>(&poly - part.polygons.data()) : 0;
+    const MeshData& md = meshes[poly.mesh];
+    const std::uint32_t material = md.material;
+    const bool back = poly.flags & ScreenPolygon::kBackFacing;
+    const bool textured = !samplers[material].empty();
+    const Program program = choose_program(options.shading, plain(material), md.curved[poly.triangle] != 0);
+    const bool flat = options.shading == ShadingMode::Flat;
+    TileRecord rec;
+    rec.material = static_cast<std::uint16_t>(material);
+    rec.program = program;
+    rec.model = shading->model(material);
+    Vec3f extra = back ? -md.face_normals[poly.triangle] : md.face_normals[poly.triangle];
+    // Flat shading: the model once per face, at the centroid of its source triangle.
+    if (flat) {
+      const auto& t = md.triangles[poly.triangle];
+      const Vec3f centroid = (md.positions[t[0]] + md.positions[t[1]] + md.positions[t[2]]) * (1.0f / 3.0f);
+      const Vec3f n = extra;
+      with_reflection_model(rec.model, [&](auto model) {
+        constexpr ReflectionModel M = decltype(model)::value;
+        if (program == Program::Constant)
+          extra = shading->color<M>(material, centroid, n);
+        else
+          shading->terms<M>(material, centroid, n, face_terms);
+      });
+    }
+    // Which attributes become planes.
+    const int* index = nullptr;
+    int n_attr = 0, n_const = 0;
+    const int side = back ? 1 : 0;
+    switch (program) {
+      case Program::Constant: break;
+      case Program::Gouraud: index = gouraud_index[side], n_attr = 3; break;
+      case Program::Terms:
+        if (flat) {
+          n_const = 6 * groups;  // the face's terms, constant over it
+          index = position_index, n_attr = position_count;
+        } else {
+          index = terms_index[side], n_attr = terms_count;
+        }
+        break;
+      case Program::Phong: index = phong_index[side], n_attr = phong_count; break;
+    }
+    const int uv_planes = (program == Program::Terms || program == Program::Phong) && textured ? 2 : 0;
+
+    // Set up against the whole viewport, so that a triangle's planes do not depend on the bands.
+    for_each_fan_triangle(list, part, poly, viewport, [&](const RasterTriangle& tri, const std::uint32_t* corner) {
+      ++rasterized;
+      if (tri.bounds.intersect(band).empty()) return;
+      const float* a0 = list.attributes_of(part, corner[0]);
+      const float* a1 = list.attributes_of(part, corner[1]);
+      const float* a2 = list.attributes_of(part, corner[2]);
+      const float z[3] = {list.vertex(part, corner[0]).depth, list.vertex(part, corner[1]).depth,
+                          list.vertex(part, corner[2]).depth};
+      // Attribute planes: a·ζ under perspective (divided by ζ = 1/w per pixel: perspective-correct),
+      // a itself under a parallel projection (w = 1).
+      int n = 0;
+      const float z0 = persp ? z[0] : 1.0f, z1 = persp ? z[1] : 1.0f, z2 = persp ? z[2] : 1.0f;
+      for (int c = 0; c < n_const; ++c, ++n) va[n] = face_terms[c] * z0, vb[n] = face_terms[c] * z1, vc[n] = face_terms[c] * z2;
+      for (int c = 0; c < n_attr; ++c, ++n) va[n] = a0[index[c]] * z0, vb[n] = a1[index[c]] * z1, vc[n] = a2[index[c]] * z2;
+      for (int c = 0; c < uv_planes; ++c, ++n)
+        va[n] = a0[layout.uv + c] * z0, vb[n] = a1[layout.uv + c] * z1, vc[n] = a2[layout.uv + c] * z2;
+      tri.planes(va, vb, vc, n, pl);
+      if (program != Program::Gouraud) pl[n++] = {extra.x, extra.y, extra.z};
+      rec.edges = tri;
+      rec.plane_count = static_cast<std::uint8_t>(n);
+      record_bins.add(p, tri.bounds, rec);
+      plane_bins.add(p, tri.bounds, pl, static_cast<std::size_t>(n));
+      if (with_ids) id_bins.add(p, tri.bounds, id);
+    });
+  }
+  if (count) part_rasterized[p] = rasterized;
+}
+
+}  // namespace softgfx

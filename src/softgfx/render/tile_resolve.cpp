@@ -1,0 +1,52 @@
+// The resolve of a tile into the frame: planar float colour → interleaved RGBA rows (AVX2: four
+// pixels per 4×4 transpose, streamed past the caches), depth keys → view depths.
+// Invariants: the values written are the tile's own, bit for bit, with or without AVX2.
+#include <softgfx/render/detail/tile_resolve.h>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace softgfx::raster_detail {
+
+// The image is written once per frame and not read back, so the stores bypass the caches.
+void resolve_tile_colors(const TileTarget& tt, const ScreenRect& rect, int y0, int y1, Image& color, int first_row) {
+  const std::size_t stride = static_cast<std::size_t>(rect.width());
+  for (int y = y0; y < y1; ++y) {
+    const std::size_t o = static_cast<std::size_t>(y - rect.y0) * stride;
+    const float* r = tt.r() + o;
+    const float* g = tt.g() + o;
+    const float* b = tt.b() + o;
+    Rgba* row = color.row(y - first_row) + rect.x0;
+    std::size_t i = 0;
+#if SOFTGFX_SIMD_AVX2
+    if (reinterpret_cast<std::uintptr_t>(row) % 16 == 0) {
+      const __m128 one = _mm_set1_ps(1.0f);
+      for (; i + 4 <= stride; i += 4) {
+        __m128 c0 = _mm_loadu_ps(r + i), c1 = _mm_loadu_ps(g + i), c2 = _mm_loadu_ps(b + i), c3 = one;
+        _MM_TRANSPOSE4_PS(c0, c1, c2, c3);
+        float* dst = reinterpret_cast<float*>(row + i);
+        _mm_stream_ps(dst, c0);
+        _mm_stream_ps(dst + 4, c1);
+        _mm_stream_ps(dst + 8, c2);
+        _mm_stream_ps(dst + 12, c3);
+      }
+    }
+#endif
+    for (; i < stride; ++i) row[i] = Rgba{r[i], g[i], b[i], 1.0f};
+  }
+#if SOFTGFX_SIMD_AVX2
+  _mm_sfence();
+#endif
+}
+
+void resolve_tile_depths(const ZBuffer& depth, int y0, int y1, std::vector<float>& view_z, int width, int first_row,
+                         const DepthKey& key) {
+  const ScreenRect& r = depth.rect();
+  for (int y = y0; y < y1; ++y) {
+    float* dst = view_z.data() + static_cast<std::size_t>(y - first_row) * static_cast<std::size_t>(width);
+    const float* src = depth.at(r.x0, y);
+    for (int x = r.x0; x < r.x1; ++x) dst[x] = static_cast<float>(key.to_view_z(src[x - r.x0]));
+  }
+}
+
+}  // namespace softgfx::raster_detail
