@@ -23,6 +23,7 @@ void RasterRenderer::Impl::collect_fragments(const ScreenRect& rect, int tile, T
       const std::uint32_t id = part_ids[i];
       const float alpha = opacity[records[i].material];
       rasterize(records[i].edges, rect, [&](int x, int y, unsigned mask, simd::F8 z) {
+        if (y < tt.out_y0 || y >= tt.out_y1) return;  // a row outside the frame's rows
         float key[8];
         simd::store(key, z);
         for (unsigned m = mask; m; m &= m - 1) {

@@ -105,7 +105,11 @@ void RasterRenderer::Impl::draw_triangles(const ScreenRect& rect, int tile, Tile
   // Which fragments a record shades: the depth test, or the visibility method's decision.
   std::uint32_t id = 0;
   float weight[8] = {1, 1, 1, 1, 1, 1, 1, 1};
-  auto test_lanes = [&](int x, int y, unsigned mask, F8 z, LaneMask& lanes) {
+  // Rows of the tile outside the frame's rows are walked (for their depth steps) but not drawn.
+  const int out_y0 = tt.out_y0;
+  const unsigned out_rows = static_cast<unsigned>(tt.out_y1 - tt.out_y0);
+  auto test_lanes = [&](int x, int y, unsigned mask, F8 z, LaneMask& lanes) -> unsigned {
+    if (static_cast<unsigned>(y - out_y0) >= out_rows) return 0;
     if constexpr (kById)
       return visible_lanes<D>(tt.depth, vs, id, x, y, mask, z, weight, lanes);
     else

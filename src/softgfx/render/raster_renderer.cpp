@@ -73,6 +73,21 @@ RasterRenderer::Impl::Impl(const Scene& scene_in, const RasterOptions& opt) : op
     fail("shadow resolution " + std::to_string(opt.shadow_resolution) + " is out of range (1..16384)");
   if (!(opt.shadow_bias >= 0) || !std::isfinite(opt.shadow_bias)) fail("shadow bias must be a finite number ≥ 0");
   if (opt.band_height < 0) fail("band height must be ≥ 0");
+  row_begin = opt.rows.begin;
+  row_end = opt.rows.last(height);
+  if (row_begin < 0 || opt.rows.end < 0 || row_end > height || row_begin >= row_end) {
+    // (Appended piece by piece: GCC 12 warns, wrongly, about "[" + std::to_string(…).)
+    std::string detail = "[";
+    detail += std::to_string(opt.rows.begin);
+    detail += ", ";
+    detail += std::to_string(opt.rows.end);
+    detail += ") is not a range of the image's ";
+    detail += std::to_string(height);
+    detail += " rows (0 ≤ begin < end ≤ ";
+    detail += std::to_string(height);
+    detail += "; end 0: to the bottom)";
+    fail_field("rows", detail);
+  }
   if (!(opt.hybrid_crease_deg >= 0 && opt.hybrid_crease_deg <= 180)) fail("hybrid crease angle must lie in [0, 180] degrees");
   background = scene_in.image.background;
 
@@ -206,7 +221,8 @@ void RasterRenderer::Impl::run_visibility() {
       Vec4 column[4];
       for (std::size_t c = 0; c < 4; ++c)
         column[c] = {clip_to_world.m[0][c], clip_to_world.m[1][c], clip_to_world.m[2][c], clip_to_world.m[3][c]};
-      const ScreenRect viewport{0, 0, width, height};
+      // (Only the frame's rows are painted: coverage is exact, so they get the whole image's ids.)
+      const ScreenRect viewport{0, row_begin, width, row_end};
       const std::size_t stride = static_cast<std::size_t>(width);
       // Back to front for this eye: each fragment painted under its polygon's id.
       bsp.back_to_front(view.eye, view.perspective, view.direction, bsp_order);
@@ -245,6 +261,8 @@ void RasterRenderer::Impl::run_visibility() {
 void RasterRenderer::Impl::draw_tile(int tile, int worker, RasterFrame& frame) {
   TileTarget& tt = targets[static_cast<std::size_t>(worker)];
   const ScreenRect rect = record_bins.grid().tile(tile);
+  tt.out_y0 = std::max(rect.y0, row_begin);
+  tt.out_y1 = std::min(rect.y1, row_end);
   const std::size_t stride = static_cast<std::size_t>(rect.width());
   const std::size_t count = stride * static_cast<std::size_t>(rect.height());
   tt.depth.reset(rect);
@@ -277,8 +295,9 @@ void RasterRenderer::Impl::draw_tile(int tile, int worker, RasterFrame& frame) {
     default: draw_triangles<DrawMode::Ids>(rect, tile, tt, vs); break;
   }
   // Resolve the tile into the image (and the view depths).
-  raster_detail::resolve_tile_colors(tt, rect, rect.y0, rect.y1, frame.color, 0);
-  if (options.keep_depth) raster_detail::resolve_tile_depths(tt.depth, rect.y0, rect.y1, frame.depth, width, 0, key);
+  raster_detail::resolve_tile_colors(tt, rect, tt.out_y0, tt.out_y1, frame.color, row_begin);
+  if (options.keep_depth)
+    raster_detail::resolve_tile_depths(tt.depth, tt.out_y0, tt.out_y1, frame.depth, width, row_begin, key);
 }
 
 void RasterRenderer::Impl::render(RasterFrame& frame) {
@@ -287,9 +306,10 @@ void RasterRenderer::Impl::render(RasterFrame& frame) {
     fail("--depth-in: the depth image does not have the output's size " + std::to_string(width) + "x" + std::to_string(height));
   if (options.color_in && (options.color_in->width() != width || options.color_in->height() != height))
     fail("the input image does not have the output's size " + std::to_string(width) + "x" + std::to_string(height));
-  if (frame.color.width() != width || frame.color.height() != height) frame.color = Image(width, height);
+  const int rows = row_end - row_begin;
+  if (frame.color.width() != width || frame.color.height() != rows) frame.color = Image(width, rows);
   if (options.keep_depth)
-    frame.depth.resize(pixels);
+    frame.depth.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(rows));
   else
     frame.depth.clear();
 
@@ -326,17 +346,21 @@ void RasterRenderer::Impl::render(RasterFrame& frame) {
     stats.visibility_ms = ms(tv, Clock::now());
   }
 
-  // Bands of whole tile rows (the whole image when band_height is 0).
+  // Bands of whole tile rows (the whole image when band_height is 0) over the tile rows that the
+  // frame's rows reach; a triangle is binned when it reaches the band's part of those rows.
   const int band = options.band_height > 0 ? ((options.band_height + kTileSize - 1) / kTileSize) * kTileSize : height;
+  const int tiles_y0 = row_begin / kTileSize * kTileSize;
+  const int tiles_y1 = std::min(height, (row_end + kTileSize - 1) / kTileSize * kTileSize);
   int bands = 0;
-  for (int y0 = 0; y0 < height; y0 += band, ++bands) {
-    const ScreenRect band_rect{0, y0, width, std::min(height, y0 + band)};
+  for (int y0 = tiles_y0; y0 < tiles_y1; y0 += band, ++bands) {
+    const ScreenRect band_rect{0, y0, width, std::min(tiles_y1, y0 + band)};
+    const ScreenRect band_rows = band_rect.intersect(ScreenRect{0, row_begin, width, row_end});
     record_bins.reset(TileGrid(band_rect), parts);
     plane_bins.reset(TileGrid(band_rect), parts);
     if (options.visibility != Visibility::ZBuffer) id_bins.reset(TileGrid(band_rect), parts);
-    const bool first = y0 == 0;
+    const bool first = y0 == tiles_y0;
     const Clock::time_point t1 = Clock::now();
-    pool.parallel_for(parts, [&](std::size_t p, int) { setup_part(p, band_rect, first); });
+    pool.parallel_for(parts, [&](std::size_t p, int) { setup_part(p, band_rows, first); });
     const Clock::time_point t2 = Clock::now();
     pool.parallel_for(static_cast<std::size_t>(record_bins.grid().count()),
                       [&](std::size_t tile, int worker) { draw_tile(static_cast<int>(tile), worker, frame); });

@@ -11,10 +11,16 @@
 // decides while drawing; the A-buffer keeps per-pixel fragment lists per tile; painter's, BSP,
 // scan-line and Warnock first write an id buffer of visible polygons, which the tiles then shade
 // with the z-buffer's own programs ("visibility separate from shading").
-// Invariants: the image and depths are identical for any thread count and any band height
+// RasterOptions::rows renders a range of rows only (band by band into a streamed file, or one
+// piece per machine): the tiles cover just those rows, and the frame equals those rows of the
+// whole frame.
+// Invariants: the image and depths are identical for any thread count, band height and row range
 // (tiles are independent and each draws its triangles in scene order); every pixel whose centre a
 // visible triangle covers is written once per frame; every method shades a visible polygon with
 // the same code, so opaque scenes render the same under all six.
+// Files: raster_renderer.cpp (preparation, frame loop), raster_layout.cpp (meshes, vertex
+// attributes), raster_setup.cpp (set-up, program choice, binning), fragment_programs.cpp,
+// abuffer_pass.cpp, tile_resolve.cpp; their shared internals in render/detail/.
 #pragma once
 
 #include <cstddef>
@@ -60,6 +66,14 @@ struct RasterOptions {
   // binning only the polygons that reach it: bounds the binning memory for huge scenes, as the
   // notes' z-buffer in strips.  0 = the whole image at once.  Same image either way.
   int band_height = 0;
+  // Render only rows [rows.begin, rows.end) of the image (RowRange, image.h; end 0 = to the
+  // bottom): the frame has end − begin rows, byte for byte those rows of the whole frame, for every
+  // method and option.  The tiles cover only those rows (rounded out to whole 64-row tiles) and
+  // bin only the polygons that reach them, so an image rendered as N ranges costs about one frame
+  // plus N − 1 geometry stages (and, for painter's, scan-line and Warnock, N − 1 visibility
+  // passes, which decide the whole image).  depth_in and color_in stay whole-image inputs (the
+  // rows are read from them).  Invalid ranges are Errors about the field "rows".
+  RowRange rows;
 
   // Shadows from point, spot and directional lights (and area lights at their centre) by shadow
   // maps: a depth image rendered from each light (a cube of six faces for point and area lights
@@ -84,12 +98,15 @@ struct RasterOptions {
   bool keep_depth = false;
   // --depth-in: draw the scene into an earlier result instead of the background: view depths z_v
   // (row 0 at the top, +∞ where empty, as --depth-out writes them) and, optionally, the colours of
-  // that image.  Both must have the output's size.  Not owned; must outlive render().
+  // that image.  Both must have the whole image's size (also when `rows` renders a part of it).
+  // Not owned; must outlive render().
   const std::vector<float>* depth_in = nullptr;
   const Image* color_in = nullptr;
 };
 
-// What a frame did (the same for any thread count).
+// What a frame did (the same for any thread count).  With RasterOptions::rows, the pixel counts
+// (fragments; the A-buffer's fragments, dropped, translucent) are the range's own and add up over
+// the ranges of an image; the geometry figures (triangles … rasterized) are the whole view's.
 struct RasterStats {
   std::size_t triangles = 0;   // after tessellation
   std::size_t culled = 0;      // back faces removed
@@ -109,6 +126,8 @@ struct RasterStats {
   VisibilityStats visibility;  // the method's own figures
 };
 
+// The rows RasterOptions::rows asked for (the whole image by default): row 0 is image row
+// rows.begin.
 struct RasterFrame {
   Image color;               // linear RGBA, alpha 1 where something was drawn (or color_in's)
   std::vector<float> depth;  // with keep_depth: view z_v per pixel, row 0 at the top, +∞ where empty
@@ -132,7 +151,7 @@ class RasterRenderer {
   const RasterStats& stats() const;      // of the last frame
   std::size_t triangle_count() const;    // after tessellation
   int width() const;
-  int height() const;
+  int height() const;                    // of the whole image (a frame has options.rows' rows)
 
  private:
   struct Impl;

@@ -604,6 +604,39 @@ TEST(BspTree, CrossingPolygonIsSplitIntoPiecesOnEachSide) {
     }
 }
 
+TEST(BspTree, EveryPointOfASplitPolygonLiesInExactlyOneOfItsFragments) {
+  // The same crossing squares: one is cut along the y axis into two halves.  A line through a
+  // point of a polygon, crossing its plane, meets exactly one of the polygon's drawn fragments
+  // there (points on the cut included: the halves are closed and open on the cut).
+  const std::vector<std::vector<Vec3>> polys = {square(0), {{0, -1, -1}, {0, -1, 1}, {0, 1, 1}, {0, 1, -1}}};
+  BspTree t;
+  t.build(polys.size(), [&](std::size_t i) { return polys[i]; });
+  ASSERT_EQ(t.splits(), 1u);
+  std::size_t cut_fragments = 0;
+  for (const double u : {-0.5, -0.25, 0.0, 0.25, 0.5})
+    for (const double v : {-0.5, 0.0, 0.75}) {
+      // Source 0 lies in z = 0 (points (u, v, 0)), source 1 in x = 0 (points (0, v, u)).
+      const Vec3 a[2][2] = {{{u, v, -1}, {u, v, 1}}, {{-1, v, u}, {1, v, u}}};
+      for (std::uint32_t source = 0; source < 2; ++source) {
+        int hits = 0;
+        for (std::uint32_t f : t.drawn_fragments()) {
+          if (t.fragments()[f].source != source) continue;
+          if (!t.cuts(f).empty()) ++cut_fragments;
+          hits += t.line_meets_fragment(f, a[source][0], a[source][1]) ? 1 : 0;
+        }
+        EXPECT_EQ(hits, 1) << "source " << source << " at " << u << ", " << v;
+      }
+    }
+  EXPECT_EQ(cut_fragments, 2u * 15u) << "the two halves of the split polygon, at every point";
+  // A line parallel to the plane is not rejected (the caller has found the pixel on the polygon).
+  for (std::uint32_t f : t.drawn_fragments()) {
+    const Vec4& pl = t.plane(f);
+    const Vec3 n{pl.x, pl.y, pl.z};
+    const Vec3 along = std::fabs(n.x) > 0.5 ? Vec3{0, 1, 0} : Vec3{1, 0, 0};
+    EXPECT_TRUE(t.line_meets_fragment(f, Vec3{5, 5, 5}, Vec3{5, 5, 5} + along));
+  }
+}
+
 TEST(BspTree, FragmentLimitIsAnError) {
   std::vector<std::vector<Vec3>> polys;
   for (int k = 0; k < 20; ++k) polys.push_back(square(k * 0.1 - 1, -2, 2));

@@ -57,6 +57,10 @@ struct TileTarget {
   const float* g() const { return rgb.data() + kPlane; }
   const float* b() const { return rgb.data() + 2 * kPlane; }
   std::size_t fragments = 0;
+  // The rows of the current tile that reach the frame (RasterOptions::rows): only their pixels
+  // are shaded, counted and resolved; the walk itself covers the whole tile, so that every pixel
+  // is computed exactly as in the whole frame (the rasterizer steps depth from the tile's top).
+  int out_y0 = 0, out_y1 = 0;
   ABufferTile abuffer;     // DrawMode::Layers
   VisibilityStats visibility;
   // One pixel's shadow-map visibilities, one per shadowed light: sized from the scene (Phong
@@ -88,6 +92,7 @@ struct RasterRenderer::Impl {
 
   RasterOptions options;
   int width = 0, height = 0;
+  int row_begin = 0, row_end = 0;  // options.rows, resolved
   Color background;
   ThreadPool pool;
   ViewTransform view;
