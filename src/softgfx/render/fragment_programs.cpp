@@ -204,7 +204,7 @@ void RasterRenderer::Impl::draw_triangles(const ScreenRect& rect, int tile, Tile
           // (Kept out of line so that the per-pixel model is inlined into it.  Without it GCC merges
           // this into each of the four draw modes and calls the model out of line: measured with
           // callgrind, 4% more instructions per Phong frame of the bunny.)
-          with_reflection_model(rec.model, [&](auto model) __attribute__((noinline)) {
+          with_reflection_model(rec.model, [&](auto model) __attribute__((noinline, flatten)) {
             constexpr ReflectionModel M = decltype(model)::value;
             rasterize(t, rect, [&](int x, int y, unsigned mask, F8 z) {
               LaneMask lanes;

@@ -358,9 +358,8 @@ void RasterRenderer::Impl::render(RasterFrame& frame) {
     record_bins.reset(TileGrid(band_rect), parts);
     plane_bins.reset(TileGrid(band_rect), parts);
     if (options.visibility != Visibility::ZBuffer) id_bins.reset(TileGrid(band_rect), parts);
-    const bool first = y0 == tiles_y0;
     const Clock::time_point t1 = Clock::now();
-    pool.parallel_for(parts, [&](std::size_t p, int) { setup_part(p, band_rows, first); });
+    pool.parallel_for(parts, [&](std::size_t p, int) { setup_part(p, band_rows); });
     const Clock::time_point t2 = Clock::now();
     pool.parallel_for(static_cast<std::size_t>(record_bins.grid().count()),
                       [&](std::size_t tile, int worker) { draw_tile(static_cast<int>(tile), worker, frame); });

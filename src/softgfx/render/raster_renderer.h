@@ -106,7 +106,8 @@ struct RasterOptions {
 
 // What a frame did (the same for any thread count).  With RasterOptions::rows, the pixel counts
 // (fragments; the A-buffer's fragments, dropped, translucent) are the range's own and add up over
-// the ranges of an image; the geometry figures (triangles … rasterized) are the whole view's.
+// the ranges of an image; the geometry figures (triangles … polygons) are the whole view's, and
+// rasterized counts the triangles that reach the range.
 struct RasterStats {
   std::size_t triangles = 0;   // after tessellation
   std::size_t culled = 0;      // back faces removed

@@ -79,18 +79,21 @@ void expect_pieces_make_the_frame(const Scene& s, const RasterOptions& o, const 
   const Pieces p = render_pieces(s, o, ranges);
   EXPECT_TRUE(same_bytes(p.color, whole.color.pixels())) << what << ": colour";
   EXPECT_TRUE(same_bytes(p.depth, whole.depth)) << what << ": depth";
-  std::size_t fragments = 0, ab_fragments = 0, dropped = 0, translucent = 0, max_fragments = 0;
+  std::size_t rasterized = 0, fragments = 0, ab_fragments = 0, dropped = 0, translucent = 0, max_fragments = 0;
   for (const RasterStats& r : p.stats) {
     fragments += r.fragments;
     ab_fragments += r.visibility.fragments;
     dropped += r.visibility.dropped;
     translucent += r.visibility.translucent;
     max_fragments = std::max(max_fragments, r.visibility.max_fragments);
-    // The geometry stage works on the whole view: its figures are the whole frame's.
+    // The geometry stage works on the whole view: its figures are the whole frame's; a range
+    // sets up only the triangles that reach it.
     EXPECT_EQ(r.triangles, w.triangles) << what;
     EXPECT_EQ(r.polygons, w.polygons) << what;
-    EXPECT_EQ(r.rasterized, w.rasterized) << what;
+    EXPECT_LE(r.rasterized, w.rasterized) << what;
+    rasterized += r.rasterized;
   }
+  EXPECT_GE(rasterized, w.rasterized) << what << ": every triangle is set up for some range";
   EXPECT_EQ(fragments, w.fragments) << what << ": fragments";
   if (o.visibility == Visibility::ABuffer) {
     EXPECT_EQ(ab_fragments, w.visibility.fragments) << what;

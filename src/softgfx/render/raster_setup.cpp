@@ -4,6 +4,9 @@
 // or row ranges; a part's bins are written by one thread in polygon order.
 #include <softgfx/render/detail/raster_impl.h>
 
+#include <algorithm>
+#include <limits>
+
 namespace softgfx {
 
 namespace {
@@ -24,8 +27,9 @@ Program choose_program(ShadingMode mode, bool plain, bool curved) {
 
 }  // namespace
 
-// Fan-triangulates, sets up and bins the polygons of one part for the current band.
-void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band, bool count) {
+// Fan-triangulates, sets up and bins the polygons of one part for the current band (its rows that
+// the frame renders).  A triangle is counted in the band of its first row in the frame.
+void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
   const ScreenPolygonList::Part& part = list.parts[p];
   std::size_t rasterized = 0;
   const ScreenRect viewport{0, 0, width, height};
@@ -57,6 +61,13 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band, boo
 
   const bool with_ids = options.visibility != Visibility::ZBuffer;
   for (const ScreenPolygon& poly : part.polygons) {
+    // A polygon whose rows (with a pixel to spare for snapping) miss the band has no triangle in it.
+    float y_min = std::numeric_limits<float>::infinity(), y_max = -y_min;
+    for (int k = 0; k < poly.count; ++k) {
+      const float y = list.vertex(part, part.corners[poly.first + static_cast<std::uint32_t>(k)]).y;
+      y_min = std::min(y_min, y), y_max = std::max(y_max, y);
+    }
+    if (!(y_max + 1.0f >= static_cast<float>(band.y0) && y_min - 1.0f <= static_cast<float>(band.y1))) continue;
     const std::uint32_t id = with_ids ? poly_base[p] + static_cast<std::uint32_t>(&poly - part.polygons.data()) : 0;
     const MeshData& md = meshes[poly.mesh];
     const std::uint32_t material = md.material;
@@ -103,8 +114,8 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band, boo
 
     // Set up against the whole viewport, so that a triangle's planes do not depend on the bands.
     for_each_fan_triangle(list, part, poly, viewport, [&](const RasterTriangle& tri, const std::uint32_t* corner) {
-      ++rasterized;
       if (tri.bounds.intersect(band).empty()) return;
+      if (std::max(tri.bounds.y0, row_begin) >= band.y0) ++rasterized;
       const float* a0 = list.attributes_of(part, corner[0]);
       const float* a1 = list.attributes_of(part, corner[1]);
       const float* a2 = list.attributes_of(part, corner[2]);
@@ -127,7 +138,7 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band, boo
       if (with_ids) id_bins.add(p, tri.bounds, id);
     });
   }
-  if (count) part_rasterized[p] = rasterized;
+  part_rasterized[p] += rasterized;
 }
 
 }  // namespace softgfx

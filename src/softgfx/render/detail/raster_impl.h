@@ -130,7 +130,7 @@ struct RasterRenderer::Impl {
   Impl(const Scene& scene, const RasterOptions& opt);
   bool plain(std::uint32_t material) const { return samplers[material].empty() && shading->groups() == 1; }
   // raster_setup.cpp: fan triangulation, set-up, program choice and binning of one part.
-  void setup_part(std::size_t part, const ScreenRect& band, bool count);
+  void setup_part(std::size_t part, const ScreenRect& band);
   void draw_tile(int tile, int worker, RasterFrame& frame);
   // fragment_programs.cpp: the four programs over the tile's bins, under draw mode D.
   template <DrawMode D>
