@@ -89,8 +89,10 @@ inline void eval_planes(const RasterEdges& t, const ScreenPlane* pl, int n, int 
 
 }  // namespace
 
+// (Flattened: each program's walk and pixel code inlined into it, as when the programs shared the
+// frame loop's file; the Phong model stays in its own out-of-line function, below.)
 template <DrawMode D>
-void RasterRenderer::Impl::draw_triangles(const ScreenRect& rect, int tile, TileTarget& tt, const VisibleSurfaces& vs) {
+__attribute__((flatten)) void RasterRenderer::Impl::draw_triangles(const ScreenRect& rect, int tile, TileTarget& tt, const VisibleSurfaces& vs) {
   using namespace simd;
   const int stride = rect.width();
   float* R = tt.r();

@@ -60,14 +60,17 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
   }
 
   const bool with_ids = options.visibility != Visibility::ZBuffer;
+  const bool whole_image = band.y0 == 0 && band.y1 == height;
   for (const ScreenPolygon& poly : part.polygons) {
     // A polygon whose rows (with a pixel to spare for snapping) miss the band has no triangle in it.
-    float y_min = std::numeric_limits<float>::infinity(), y_max = -y_min;
-    for (int k = 0; k < poly.count; ++k) {
-      const float y = list.vertex(part, part.corners[poly.first + static_cast<std::uint32_t>(k)]).y;
-      y_min = std::min(y_min, y), y_max = std::max(y_max, y);
+    if (!whole_image) {
+      float y_min = std::numeric_limits<float>::infinity(), y_max = -y_min;
+      for (int k = 0; k < poly.count; ++k) {
+        const float y = list.vertex(part, part.corners[poly.first + static_cast<std::uint32_t>(k)]).y;
+        y_min = std::min(y_min, y), y_max = std::max(y_max, y);
+      }
+      if (!(y_max + 1.0f >= static_cast<float>(band.y0) && y_min - 1.0f <= static_cast<float>(band.y1))) continue;
     }
-    if (!(y_max + 1.0f >= static_cast<float>(band.y0) && y_min - 1.0f <= static_cast<float>(band.y1))) continue;
     const std::uint32_t id = with_ids ? poly_base[p] + static_cast<std::uint32_t>(&poly - part.polygons.data()) : 0;
     const MeshData& md = meshes[poly.mesh];
     const std::uint32_t material = md.material;
