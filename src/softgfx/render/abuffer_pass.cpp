@@ -2,6 +2,7 @@
 // triangles binned to it, sorted and weighted, and the background's share T · background.
 // Invariants: a fragment is a pixel centre the rasterizer covers, with its own depth key; the
 // second pass (fragment_programs.cpp, DrawMode::Layers) adds each layer's colour by its weight.
+#include <softgfx/raster/detail/rasterize.h>
 #include <softgfx/render/detail/raster_impl.h>
 
 #include <algorithm>

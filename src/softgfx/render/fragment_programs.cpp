@@ -2,6 +2,8 @@
 // draw mode: the z-buffer's depth test (`less` or any test), an id buffer, or A-buffer layers.
 // Invariants: a tile's triangles are drawn in scene order; the program is chosen per triangle at
 // set-up, never per pixel; every mode shades a visible fragment with the same code.
+#include <softgfx/raster/detail/depth_lanes.h>
+#include <softgfx/raster/detail/rasterize.h>
 #include <softgfx/render/detail/raster_impl.h>
 
 #include <bit>

@@ -15,6 +15,7 @@
 #include <softgfx/raster/geometry_stage.h>
 #include <softgfx/raster/rasterizer.h>
 #include <softgfx/raster/shadow_map.h>
+#include <softgfx/raster/detail/rasterize.h>
 #include <softgfx/render/detail/raster_impl.h>
 #include <softgfx/render/detail/tile_resolve.h>
 #include <softgfx/scene/scene.h>
