@@ -42,7 +42,7 @@ RasterOptions raster_options(const RenderOptions& o) {
   if (o.height > 0) ro.height = o.height;
   ro.threads = o.threads;
   ro.keep_depth = o.keep_depth;
-  // ro.rows = o.rows;  // enabled when RasterOptions::rows exists
+  ro.rows = o.rows;
   return ro;
 }
 
@@ -77,6 +77,7 @@ RenderResult render_raster_method(const Scene& scene, const RasterOptions& ro, i
   out.depth = std::move(frame.depth);
   out.raster = renderer.stats();
   out.visibility = ro.visibility;
+  out.first_row = ro.rows.begin;
   out.image_width = renderer.width();
   out.image_height = renderer.height();
   return out;
@@ -132,6 +133,7 @@ RenderResult render_radiosity_method(const Scene& scene, const RenderOptions& o,
   ro.shadows = false;
   ro.depth_in = nullptr;
   ro.color_in = nullptr;
+  ro.rows = {};  // radiosity's rows are cut out of the whole display (render_method_supports_rows)
   RenderResult out = render_raster_method(display, ro, o.repeat, progress);
   out.build_ms += solve_ms;
   out.radiosity = figures(result, opt.hemicube_resolution, exposure);
@@ -198,11 +200,14 @@ Camera scene_wireframe_camera(const Scene& scene, const Mesh& world, ProjectionK
 
 // ---- Rows ------------------------------------------------------------------------------------
 
-bool render_method_supports_rows(RenderMethod method) { return method == RenderMethod::Raytrace; }
+bool render_method_supports_rows(RenderMethod method) {
+  return method == RenderMethod::Raster || method == RenderMethod::Raytrace;
+}
 
 struct SceneRowRenderer::Impl {
   RenderResult result;
-  std::optional<RayTracer> tracer;  // the methods with rows
+  std::optional<RasterRenderer> raster;  // the methods with rows: prepared once, any rows
+  std::optional<RayTracer> tracer;
   Image whole;                      // the others: the whole image
   int width = 0, height = 0;
 };
@@ -215,7 +220,18 @@ SceneRowRenderer::SceneRowRenderer(const Scene& scene, const RenderOptions& opti
   one.rows = {};
   one.keep_depth = false;
   Impl& m = *impl_;
-  if (render_method_supports_rows(options.method)) {
+  if (options.method == RenderMethod::Raster) {
+    const Clock::time_point t0 = Clock::now();
+    const RasterOptions ro = raster_options(one);
+    m.raster.emplace(scene, ro);
+    m.result.method = options.method;
+    m.result.build_ms = ms_since(t0);
+    m.result.triangles = m.raster->triangle_count();
+    m.result.visibility = ro.visibility;
+    m.result.render_ms = {0.0};
+    m.width = m.result.image_width = m.raster->width();
+    m.height = m.result.image_height = m.raster->height();
+  } else if (options.method == RenderMethod::Raytrace) {
     const Clock::time_point t0 = Clock::now();
     m.tracer.emplace(scene, raytrace_options(one, progress));
     m.result.method = options.method;
@@ -243,6 +259,18 @@ const RenderResult& SceneRowRenderer::result() const { return impl_->result; }
 
 Image SceneRowRenderer::render(RowRange rows) {
   Impl& m = *impl_;
+  if (m.raster) {
+    const Clock::time_point t0 = Clock::now();
+    RasterFrame frame;
+    m.raster->render_rows(frame, rows);
+    m.result.render_ms[0] += ms_since(t0);
+    m.result.median_render_ms = m.result.render_ms[0];
+    // The frame's figures are the last band's; the fragments add up over the bands.
+    const std::size_t fragments = m.result.raster.fragments + m.raster->stats().fragments;
+    m.result.raster = m.raster->stats();
+    m.result.raster.fragments = fragments;
+    return std::move(frame.color);
+  }
   if (m.tracer) {
     const Clock::time_point t0 = Clock::now();
     RayTraceFrame frame;

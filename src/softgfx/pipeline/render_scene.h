@@ -97,7 +97,7 @@ RenderResult render_scene(const Scene& scene, const RenderOptions& options, cons
 
 // Rendering an image a few rows at a time, for huge images in bounded memory: prepared once (the
 // build), then any rows on request.  Methods that render rows (render_method_supports_rows:
-// raytrace) hold one band at a time; the others render the whole image at construction and hand
+// raster, raytrace) hold one band at a time; the others render the whole image at construction and hand
 // out its rows.  options.repeat is not used (one frame); options.rows bounds nothing here.
 bool render_method_supports_rows(RenderMethod method);
 class SceneRowRenderer {

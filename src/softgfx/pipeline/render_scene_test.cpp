@@ -250,7 +250,8 @@ TEST(RenderScene, BandsAreTheWholeImage) {
     const Scene scene = small("cornell", 30, 23);
     RenderOptions o;
     o.method = method;
-    const Image whole = render_scene(scene, o).color;
+    const RenderResult whole_result = render_scene(scene, o);
+    const Image& whole = whole_result.color;
     Image joined(30, 23, Rgba{9, 9, 9, 9});
     int next = 0;
     const RenderResult r = render_scene_rows(scene, o, 7, [&](int first, const Image& band) {
@@ -264,16 +265,22 @@ TEST(RenderScene, BandsAreTheWholeImage) {
     EXPECT_GT(r.triangles, 0u);
     if (method == RenderMethod::Raytrace) {
       EXPECT_EQ(r.raytrace.primary_rays, 30u * 23u);  // all bands'
+    } else {
+      EXPECT_EQ(r.raster.fragments, whole_result.raster.fragments);  // all bands'
+      EXPECT_GT(r.raster.fragments, 0u);
     }
   }
 }
 
 TEST(RenderScene, RowsOfEveryMethodAreThoseRowsOfTheWholeImage) {
   const Scene scene = small("cornell", 24, 20);
-  for (const RenderMethod method : {RenderMethod::Raster, RenderMethod::Raytrace, RenderMethod::Wireframe}) {
+  for (const RenderMethod method :
+       {RenderMethod::Raster, RenderMethod::Raytrace, RenderMethod::Radiosity, RenderMethod::Wireframe}) {
     RenderOptions o;
     o.method = method;
     o.keep_depth = method != RenderMethod::Wireframe;
+    o.radiosity.solve.patches.patch_size = 1e6;  // one patch per face: a quick solution
+    o.radiosity.solve.hemicube_resolution = 16;
     const RenderResult whole = render_scene(scene, o);
     o.rows = {6, 15};
     const RenderResult part = render_scene(scene, o);
@@ -297,25 +304,27 @@ std::string file_bytes(const std::filesystem::path& p) {
 
 TEST(RenderScene, AnImageWrittenInBandsHasTheBytesOfTheWholeImage) {
   const Scene scene = small("glass", 33, 21);
-  RenderOptions o;
-  o.method = RenderMethod::Raytrace;
-  const Image whole = render_scene(scene, o).color;
   const auto dir = std::filesystem::temp_directory_path() / "softgfx_render_rows_test";
   std::filesystem::create_directories(dir);
-  for (const char* ext : {".png", ".ppm"})
-    for (const bool srgb : {false, true}) {
-      WriteOptions wo;
-      wo.srgb = srgb;
-      const auto a = dir / (std::string("whole") + ext), b = dir / (std::string("bands") + ext);
-      write_image(whole, a.string(), wo);
-      SceneRowRenderer renderer(scene, o);
-      write_rendered_rows(renderer, b.string(), wo, 4);
-      const std::string bytes = file_bytes(a);
-      EXPECT_GT(bytes.size(), 33u * 21u);
-      EXPECT_EQ(bytes, file_bytes(b)) << ext << " srgb " << srgb;
-    }
-  SceneRowRenderer renderer(scene, o);
-  EXPECT_THROW(write_rendered_rows(renderer, (dir / "x.pfm").string(), {}, 4), Error);
+  for (const RenderMethod method : {RenderMethod::Raytrace, RenderMethod::Raster}) {
+    RenderOptions o;
+    o.method = method;
+    const Image whole = render_scene(scene, o).color;
+    for (const char* ext : {".png", ".ppm"})
+      for (const bool srgb : {false, true}) {
+        WriteOptions wo;
+        wo.srgb = srgb;
+        const auto a = dir / (std::string("whole") + ext), b = dir / (std::string("bands") + ext);
+        write_image(whole, a.string(), wo);
+        SceneRowRenderer renderer(scene, o);
+        write_rendered_rows(renderer, b.string(), wo, 4);
+        const std::string bytes = file_bytes(a);
+        EXPECT_GT(bytes.size(), 33u * 21u);
+        EXPECT_EQ(bytes, file_bytes(b)) << ext << " srgb " << srgb << " method " << static_cast<int>(method);
+      }
+    SceneRowRenderer renderer(scene, o);
+    EXPECT_THROW(write_rendered_rows(renderer, (dir / "x.pfm").string(), {}, 4), Error);
+  }
   std::filesystem::remove_all(dir);
 }
 

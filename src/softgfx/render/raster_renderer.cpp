@@ -40,21 +40,7 @@ RasterRenderer::Impl::Impl(const Scene& scene_in, const RasterOptions& opt) : op
     fail("shadow resolution " + std::to_string(opt.shadow_resolution) + " is out of range (1..16384)");
   if (!(opt.shadow_bias >= 0) || !std::isfinite(opt.shadow_bias)) fail("shadow bias must be a finite number ≥ 0");
   if (opt.band_height < 0) fail("band height must be ≥ 0");
-  row_begin = opt.rows.begin;
-  row_end = opt.rows.last(height);
-  if (row_begin < 0 || opt.rows.end < 0 || row_end > height || row_begin >= row_end) {
-    // (Appended piece by piece: GCC 12 warns, wrongly, about "[" + std::to_string(…).)
-    std::string detail = "[";
-    detail += std::to_string(opt.rows.begin);
-    detail += ", ";
-    detail += std::to_string(opt.rows.end);
-    detail += ") is not a range of the image's ";
-    detail += std::to_string(height);
-    detail += " rows (0 ≤ begin < end ≤ ";
-    detail += std::to_string(height);
-    detail += "; end 0: to the bottom)";
-    fail_field("rows", detail);
-  }
+  set_rows(opt.rows);
   if (!(opt.hybrid_crease_deg >= 0 && opt.hybrid_crease_deg <= 180)) fail("hybrid crease angle must lie in [0, 180] degrees");
   background = scene_in.image.background;
 
@@ -363,7 +349,31 @@ RasterRenderer::~RasterRenderer() = default;
 RasterRenderer::RasterRenderer(RasterRenderer&&) noexcept = default;
 RasterRenderer& RasterRenderer::operator=(RasterRenderer&&) noexcept = default;
 
+// Rows [begin, end) of the image for the next frames (RasterOptions::rows).
+void RasterRenderer::Impl::set_rows(RowRange rows) {
+  row_begin = rows.begin;
+  row_end = rows.last(height);
+  if (row_begin < 0 || rows.end < 0 || row_end > height || row_begin >= row_end) {
+    // (Appended piece by piece: GCC 12 warns, wrongly, about "[" + std::to_string(…).)
+    std::string detail = "[";
+    detail += std::to_string(rows.begin);
+    detail += ", ";
+    detail += std::to_string(rows.end);
+    detail += ") is not a range of the image's ";
+    detail += std::to_string(height);
+    detail += " rows (0 ≤ begin < end ≤ ";
+    detail += std::to_string(height);
+    detail += "; end 0: to the bottom)";
+    fail_field("rows", detail);
+  }
+  options.rows = rows;
+}
+
 void RasterRenderer::render(RasterFrame& frame) { impl_->render(frame); }
+void RasterRenderer::render_rows(RasterFrame& frame, RowRange rows) {
+  impl_->set_rows(rows);
+  impl_->render(frame);
+}
 RasterFrame RasterRenderer::render() {
   RasterFrame f;
   impl_->render(f);

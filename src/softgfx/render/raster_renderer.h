@@ -152,6 +152,9 @@ class RasterRenderer {
   // Renders one frame into `frame`, reusing its storage when the size matches.
   void render(RasterFrame& frame);
   RasterFrame render();
+  // Renders rows [begin, end) of the image (as RasterOptions::rows) with the scene as prepared, and
+  // keeps that range for later frames: an image in bands is prepared (shadow maps, BSP) only once.
+  void render_rows(RasterFrame& frame, RowRange rows);
 
   const RasterStats& stats() const;      // of the last frame
   std::size_t triangle_count() const;    // after tessellation

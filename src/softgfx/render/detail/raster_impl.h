@@ -93,6 +93,7 @@ struct RasterRenderer::Impl {
   RasterOptions options;
   int width = 0, height = 0;
   int row_begin = 0, row_end = 0;  // options.rows, resolved
+  void set_rows(RowRange rows);    // checks and sets them
   Color background;
   ThreadPool pool;
   ViewTransform view;
