@@ -113,6 +113,26 @@ TEST(RenderScene, RadiosityWithDefaultOptionsIsTheGouraudDisplayOfTheSolution) {
   EXPECT_EQ(r.radiosity->iterations, solved.iterations);
 }
 
+// The one material rule (shading/materials.h): an object naming no material is the same Error
+// from every method that shades, radiosity's patches included.
+TEST(RenderScene, AMaterialIndexNamingNoMaterialIsOneErrorForEveryMethod) {
+  Scene s = small("cornell", 16, 16);
+  ASSERT_FALSE(s.objects.empty());
+  s.objects.back().material = static_cast<std::uint32_t>(s.materials.size());
+  for (const RenderMethod method : {RenderMethod::Raster, RenderMethod::Raytrace, RenderMethod::Radiosity}) {
+    RenderOptions o;
+    o.method = method;
+    o.radiosity.solve.patches.patch_size = 1e6;
+    try {
+      render_scene(s, o);
+      ADD_FAILURE() << "no error from method " << static_cast<int>(method);
+    } catch (const Error& e) {
+      EXPECT_STREQ(e.what(), "mesh material index out of range") << static_cast<int>(method);
+      EXPECT_EQ(e.exit_status(), 2);
+    }
+  }
+}
+
 TEST(RenderScene, OptionErrorsNameTheirField) {
   const Scene scene = small("cornell", 16, 16);
   RenderOptions o;

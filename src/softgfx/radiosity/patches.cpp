@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include <softgfx/scene/tessellate.h>
+#include <softgfx/shading/materials.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
 
@@ -141,6 +142,7 @@ PatchSet make_patches(const Scene& scene, const PatchOptions& options) {
   PatchSet set;
   set.patch_size = options.patch_size > 0 ? options.patch_size : automatic_patch_size(scene);
   if (!(set.patch_size > 0) || !std::isfinite(set.patch_size)) fail("radiosity: the patch size must be a positive number");
+  check_material_indices(scene);  // the one rule of every renderer (shading/materials.h)
   Builder builder(set, set.patch_size, options.max_patches);
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
     const SceneObject& object = scene.objects[o];

@@ -20,6 +20,7 @@
 #include <softgfx/render/detail/tile_resolve.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/scene/tessellate.h>
+#include <softgfx/shading/materials.h>
 #include <softgfx/shading/shading.h>
 #include <softgfx/shading/texture.h>
 #include <softgfx/util/error.h>
@@ -55,15 +56,11 @@ RasterRenderer::Impl::Impl(const Scene& scene_in, const RasterOptions& opt) : op
     triangle_total += md.triangles.size();
   }
 
-  samplers.resize(scene->materials.size());
-  for (std::size_t m = 0; m < scene->materials.size(); ++m) {
-    const Material& mat = scene->materials[m];
-    if (mat.texture >= 0 && static_cast<std::size_t>(mat.texture) < scene->textures.size() &&
-        !scene->textures[static_cast<std::size_t>(mat.texture)].image.empty())
-      samplers[m] = TextureSampler(scene->textures[static_cast<std::size_t>(mat.texture)].image, mat.wrap);
-  }
+  // The materials by the one rule every renderer follows (shading/materials.h); a mesh's material
+  // is its object's or one of its parts', checked again here.
+  samplers = prepare_materials<float>(*scene).textures;
   for (const MeshData& md : meshes)
-    if (md.material >= scene->materials.size()) fail("mesh material index out of range");
+    if (md.material >= scene->materials.size()) fail(kMaterialIndexOutOfRange);
   if (scene->materials.size() > 65535) fail("too many materials for the raster renderer (at most 65535)");
 
   // The vertex attributes the shading mode needs, for G light groups (1 + the shadowed lights).
