@@ -10,7 +10,7 @@ constexpr FieldFlag kRenderFlags[] = {
     {"max_depth", "--max-depth"}, {"samples", "--samples"},       {"visibility", "--visibility"},
     {"depth_test", "--depth-test"}, {"depth_in", "--depth-in"},   {"color_in", "--color-in"},
     {"shading", "--shading"},     {"cull", "--cull"},             {"projection", "--projection"},
-    {"solver", "--solver"},
+    {"solver", "--solver"},       {"patch_size", "--patch-size"},
 };
 // draw and fill: the lattice picture (lattice_image.h); draw: the circle polygon (circles.h).
 constexpr FieldFlag kDrawFlags[] = {{"region", "--png"}, {"zoom", "--zoom"}, {"segments", "--segments"}};
@@ -66,6 +66,12 @@ std::span<const FieldFlag> flag_names_of(std::string_view command) {
 }
 
 Error with_flag_names(const Error& e, std::span<const FieldFlag> flags) {
+  // An error about no single field may still name fields in its advice ("choose a larger
+  // patch_size").
+  if (e.field().empty()) {
+    const std::string message = rename_fields_in(e.what(), flags);
+    return message == e.what() ? e : Error(message, e.kind());
+  }
   const FieldFlag* f = find_field(flags, e.field());
   if (!f) return e;
   return e.renamed(std::string(f->flag), rename_fields_in(e.detail(), flags));

@@ -23,8 +23,9 @@ std::span<const FieldFlag> flag_names_of(std::string_view command);
 
 // `e` in the CLI's words: when its field is in `flags`, the field becomes the flag, and so does
 // each other field of `flags` that its detail names as an identifier with an '_' ("depth_in and
-// color_in need the z-buffer" → "--depth-in and --color-in need the z-buffer").  Any other error
-// is returned as it is.
+// color_in need the z-buffer" → "--depth-in and --color-in need the z-buffer").  An error about no
+// field gets the same renaming of the fields its message names ("choose a larger patch_size" →
+// "choose a larger --patch-size").  Any other error is returned as it is.
 Error with_flag_names(const Error& e, std::span<const FieldFlag> flags);
 
 // Runs `run`, rethrowing each Error it throws with_flag_names(e, flags).

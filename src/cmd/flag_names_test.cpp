@@ -32,14 +32,24 @@ TEST(FlagNames, OtherFieldsTheDetailNamesAreRenamedToo) {
 
 TEST(FlagNames, OtherErrorsPassUnchanged) {
   // No field; a field the command does not name; a command without flags for the library's fields.
-  const Error plain("max_depth must be at least 0");
-  EXPECT_STREQ(with_flag_names(plain, flag_names_of("render")).what(), "max_depth must be at least 0");
+  const Error plain("maxdepth must be at least 0");
+  EXPECT_STREQ(with_flag_names(plain, flag_names_of("render")).what(), "maxdepth must be at least 0");
   const Error other("--max-depth", "'x' is not a whole number", ErrorKind::BadInput);
   EXPECT_STREQ(with_flag_names(other, flag_names_of("render")).what(), "--max-depth: 'x' is not a whole number");
   const Error io("max_depth", "cannot be read", ErrorKind::Io);
   EXPECT_STREQ(with_flag_names(io, flag_names_of("color")).what(), "max_depth: cannot be read");
   EXPECT_EQ(with_flag_names(io, flag_names_of("render")).exit_status(), 1);
   EXPECT_TRUE(flag_names_of("no-such-command").empty());
+}
+
+TEST(FlagNames, AnErrorAboutNoFieldHasTheFieldsItsAdviceNamesRenamed) {
+  const Error advice("radiosity: more than 5 patches at patch size 0.1 (choose a larger patch_size)");
+  const Error cli = with_flag_names(advice, flag_names_of("render"));
+  EXPECT_STREQ(cli.what(), "radiosity: more than 5 patches at patch size 0.1 (choose a larger --patch-size)");
+  EXPECT_TRUE(cli.field().empty());
+  EXPECT_EQ(cli.exit_status(), 2);
+  // Under a command that has no such field, the advice stays as the library wrote it.
+  EXPECT_STREQ(with_flag_names(advice, flag_names_of("draw")).what(), advice.what());
 }
 
 TEST(FlagNames, NamingFlagsRunsAndRenames) {
@@ -84,6 +94,18 @@ TEST(FlagNames, LibraryFieldErrorsReachTheUserUnderTheFlags) {
   r = testing::run_cli({"render", "--visibility", "bsp", "--depth-in", depth, "-o", dir + "/flag_names_b.png"});
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "softgfx: error: --visibility bsp: --depth-in and --color-in need the z-buffer\n");
+  // Radiosity's advice names the patch_size field; the user reads the flag.
+  r = testing::run_cli({"render", "--method", "radiosity", "--patch-size", "0.4", "--width", "8", "--height", "8", "-o",
+                        dir + "/flag_names_c.png"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "softgfx: error: radiosity: more than 200000 patches at patch size 0.4 (choose a larger --patch-size)\n");
+  r = testing::run_cli({"render", "--method", "radiosity", "--patch-size", "6", "--width", "8", "--height", "8", "-o",
+                        dir + "/flag_names_c.png"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("patches are too many for the full solution's matrix (at most 12000; use a larger --patch-size "
+                       "or the progressive solver)\n"),
+            std::string::npos)
+      << r.err;
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ class Builder {
     if (!(area > 0)) return;
     if (set_.patches.size() >= max_)
       fail("radiosity: more than " + std::to_string(max_) + " patches at patch size " + format_number(size_) +
-           " (choose a larger --patch-size)");
+           " (choose a larger patch_size)");
     Patch p;
     p.polygon.count = static_cast<int>(poly.size());
     for (std::size_t k = 0; k < poly.size(); ++k) {

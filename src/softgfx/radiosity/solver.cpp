@@ -129,7 +129,7 @@ RadiosityResult solve_radiosity(const Scene& scene, const RadiosityOptions& opti
   if (options.solver == Solver::Full) {
     if (n > options.max_matrix_patches)
       fail("radiosity: " + std::to_string(n) + " patches are too many for the full solution's matrix (at most " +
-           std::to_string(options.max_matrix_patches) + "; use a larger --patch-size or --solver progressive)");
+           std::to_string(options.max_matrix_patches) + "; use a larger patch_size or the progressive solver)");
     Clock::time_point t0 = Clock::now();
     std::vector<float> f = form_factor_matrix(set, options.hemicube_resolution, pool);
     gathering_matrix(set, f);

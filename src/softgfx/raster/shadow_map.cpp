@@ -68,7 +68,7 @@ int budget_shadow_resolution(int requested, int image_width, int image_height, s
   if (r < std::min(requested, kMinShadowResolution))
     fail("shadow maps: " + std::to_string(faces) + " map faces of at least " + std::to_string(kMinShadowResolution) +
          "x" + std::to_string(kMinShadowResolution) + " texels exceed the shadow-map budget of " +
-         std::to_string(kShadowTexelBudget) + " texels (use fewer shadow-casting lights or --shadows off)");
+         std::to_string(kShadowTexelBudget) + " texels (use fewer shadow-casting lights or turn shadows off)");
   return static_cast<int>(r);
 }
 
