@@ -35,24 +35,22 @@ std::vector<double> timed_repeats(int repeat, F&& render_once) {
   return ms;
 }
 
-// The method's options with the shared fields of RenderOptions applied.
-RasterOptions raster_options(const RenderOptions& o) {
-  RasterOptions ro = o.raster;
-  if (o.width > 0) ro.width = o.width;
-  if (o.height > 0) ro.height = o.height;
-  ro.threads = o.threads;
-  ro.keep_depth = o.keep_depth;
-  ro.rows = o.rows;
-  return ro;
+// The method's options with the shared fields of RenderOptions applied (RasterOptions and
+// RayTraceOptions name them alike).
+template <typename MethodOptions>
+MethodOptions with_shared_fields(MethodOptions mo, const RenderOptions& o) {
+  if (o.width > 0) mo.width = o.width;
+  if (o.height > 0) mo.height = o.height;
+  mo.threads = o.threads;
+  mo.keep_depth = o.keep_depth;
+  mo.rows = o.rows;
+  return mo;
 }
 
+RasterOptions raster_options(const RenderOptions& o) { return with_shared_fields(o.raster, o); }
+
 RayTraceOptions raytrace_options(const RenderOptions& o, const RenderProgress& progress) {
-  RayTraceOptions ro = o.raytrace;
-  if (o.width > 0) ro.width = o.width;
-  if (o.height > 0) ro.height = o.height;
-  ro.threads = o.threads;
-  ro.keep_depth = o.keep_depth;
-  ro.rows = o.rows;
+  RayTraceOptions ro = with_shared_fields(o.raytrace, o);
   if (progress) ro.progress = progress;
   return ro;
 }
