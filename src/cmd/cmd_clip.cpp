@@ -1,6 +1,6 @@
 // softgfx clip line|polygon: analytic clipping of a segment (Cohen–Sutherland, Liang–Barsky,
-// Cyrus–Beck) or a polygon (Sutherland–Hodgman, Weiler–Atherton), with the decision traces of
-// the line clippers and an optional picture of the result.
+// Cyrus–Beck) or a polygon (Sutherland–Hodgman, Weiler–Atherton), with the traces of the
+// clippers and an optional picture of the result.
 #include "cmd/cli.h"
 #include "cmd/output_files.h"
 
@@ -131,6 +131,12 @@ void print_trace(Io& io, const TraceTable& t) {
       line += cell("boundary") + ": p = " + cell("p") + ", q = " + cell("q") + " -> " + cell("kind") +
               (is_none(t.at(i, "t")) ? "" : " t = " + cell("t")) + "; t0 = " + cell("t_enter") + ", t1 = " +
               cell("t_leave");
+      if (!is_none(t.at(i, "action"))) {
+        if (cell("action") == "accept")
+          line += " -> accept (t0 <= t1)";
+        else
+          line += cell("kind") == "parallel-outside" ? " -> reject (parallel to it and outside)" : " -> reject (t0 > t1)";
+      }
     } else {
       line += "edge " + cell("edge") + ": n = " + cell("normal") + ", n.(P0-PE) = " + cell("numerator") +
               ", -n.D = " + cell("denominator") + " -> " + cell("kind") +
@@ -213,10 +219,68 @@ void run_clip_line(Io& io, const ClipOptions& o) {
 
 // ---- clip polygon ------------------------------------------------------------------------
 
+// Sutherland–Hodgman pass by pass: each vertex pair's case, crossing and what it emits, then the
+// polygon the pass leaves.
+void print_sutherland_hodgman_trace(Io& io, const SutherlandHodgmanTrace& tr) {
+  const TraceTable steps = sutherland_hodgman_table(tr);
+  const TraceTable passes = sutherland_hodgman_passes_table(tr);
+  io.out << "trace (per boundary, each edge s -> p of the polygon so far: in->in emits p, in->out the "
+            "crossing I, out->in I and p, out->out nothing):\n";
+  std::size_t i = 0, k = 0;
+  for (long long pass = 1; pass <= static_cast<long long>(tr.passes.size()); ++pass) {
+    io.out << "  pass " << pass << ": " << tr.passes[static_cast<std::size_t>(pass - 1)].boundary << "\n";
+    for (; i < steps.rows.size() && as_integer(steps.at(i, "pass")) == pass; ++i) {
+      auto cell = [&](std::string_view name) { return trace_value_text(steps.at(i, name)); };
+      io.out << "    " << cell("s") << " -> " << cell("p") << ": " << cell("case")
+             << (is_none(steps.at(i, "crossing")) ? "" : ", I = " + cell("crossing")) << " -> emit " << cell("emitted")
+             << "\n";
+    }
+    std::string out;
+    for (; k < passes.rows.size() && as_integer(passes.at(k, "pass")) == pass; ++k)
+      if (!is_none(passes.at(k, "point"))) out += " " + trace_value_text(passes.at(k, "point"));
+    io.out << "    output:" << (out.empty() ? " (empty)" : out) << "\n";
+  }
+}
+
+// Weiler–Atherton: the two vertex lists with the intersections inserted and labelled, then the
+// traversal loop by loop.
+void print_weiler_atherton_trace(Io& io, const WeilerAthertonTrace& tr) {
+  io.out << "trace (both polygons counterclockwise; entry/exit: the subject boundary enters/leaves the clip region):\n";
+  for (int list = 0; list < 2; ++list) {
+    const TraceTable t = weiler_atherton_list_table(tr, list);
+    io.out << "  " << (list == 0 ? "subject" : "clip") << " list:\n";
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      auto cell = [&](std::string_view name) { return trace_value_text(t.at(i, name)); };
+      io.out << "    " << cell("index") << " " << cell("point");
+      if (!is_none(t.at(i, "label")))
+        io.out << "  intersection " << cell("label") << " (" << (list == 0 ? "clip " : "subject ") << cell("other") << ")";
+      io.out << "\n";
+    }
+  }
+  const TraceTable x = weiler_atherton_intersections_table(tr);
+  io.out << "  intersections:" << (x.rows.empty() ? " none" : "") << "\n";
+  for (std::size_t i = 0; i < x.rows.size(); ++i)
+    io.out << "    " << trace_value_text(x.at(i, "intersection")) << " " << trace_value_text(x.at(i, "point")) << " "
+           << trace_value_text(x.at(i, "label")) << " (subject " << trace_value_text(x.at(i, "subject")) << ", clip "
+           << trace_value_text(x.at(i, "clip")) << ")\n";
+  const TraceTable t = weiler_atherton_traversal_table(tr);
+  io.out << "  traversal:\n";
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    auto cell = [&](std::string_view name) { return trace_value_text(t.at(i, name)); };
+    const std::string action = cell("action");
+    io.out << "    polygon " << cell("polygon") << ": ";
+    if (action == "close")
+      io.out << "back at " << cell("point") << ": close -> output polygon " << cell("result") << "\n";
+    else if (action == "discard")
+      io.out << "back at " << cell("point") << ": no area, discarded\n";
+    else
+      io.out << action << " " << cell("list") << " " << cell("index") << " " << cell("point") << "\n";
+  }
+}
+
 void run_clip_polygon(Io& io, const ClipOptions& o) {
   check_output_files({{"--png", o.png}});
   if (o.coords.size() != 1) fail("clip polygon: expected one POINTS argument \"x,y x,y ...\", got " + std::to_string(o.coords.size()));
-  if (o.trace) fail("--trace is available for clip line");
   if (!o.polygon.empty()) fail("clip polygon: --polygon is for clip line; use --clip POINTS");
   const std::vector<Vec2> subject = point_list(o.coords[0], "POINTS");
   const bool has_window = !o.window.empty(), has_clip = !o.clip.empty();
@@ -232,11 +296,15 @@ void run_clip_polygon(Io& io, const ClipOptions& o) {
   const auto [w, region] = region_of(o, has_window, o.clip, "--clip");
   std::vector<Polygon2> result;
   const bool single = *polygon_algo == PolygonClipAlgo::SutherlandHodgman;
+  SutherlandHodgmanTrace sh_trace;
+  WeilerAthertonTrace wa_trace;
   if (single) {
-    Polygon2 p = has_window ? sutherland_hodgman(subject, w, "POINTS") : sutherland_hodgman(subject, region, "POINTS", "--clip");
+    SutherlandHodgmanTrace* t = o.trace ? &sh_trace : nullptr;
+    Polygon2 p = has_window ? sutherland_hodgman(subject, w, "POINTS", t)
+                            : sutherland_hodgman(subject, region, "POINTS", "--clip", t);
     if (!p.empty()) result.push_back(std::move(p));
   } else {
-    result = weiler_atherton(subject, region, "POINTS", has_window ? "--window" : "--clip");
+    result = weiler_atherton(subject, region, "POINTS", has_window ? "--window" : "--clip", o.trace ? &wa_trace : nullptr);
   }
 
   if (!o.png.empty()) {
@@ -261,6 +329,15 @@ void run_clip_polygon(Io& io, const ClipOptions& o) {
       j["polygons"] = nlohmann::json::array();
       for (const auto& p : result) j["polygons"].push_back(poly_json(p));
     }
+    if (o.trace && single) {
+      j["trace"] = trace_rows_json(sutherland_hodgman_table(sh_trace), clip_real_json);
+      j["trace_passes"] = trace_rows_json(sutherland_hodgman_passes_table(sh_trace), clip_real_json);
+    } else if (o.trace) {
+      j["trace"] = trace_rows_json(weiler_atherton_traversal_table(wa_trace), clip_real_json);
+      j["trace_intersections"] = trace_rows_json(weiler_atherton_intersections_table(wa_trace), clip_real_json);
+      j["trace_subject"] = trace_rows_json(weiler_atherton_list_table(wa_trace, 0), clip_real_json);
+      j["trace_clip"] = trace_rows_json(weiler_atherton_list_table(wa_trace, 1), clip_real_json);
+    }
     if (!o.png.empty()) j["png"] = o.png;
     print_json(io, j);
     return;
@@ -271,6 +348,8 @@ void run_clip_polygon(Io& io, const ClipOptions& o) {
     for (const Vec2& v : p) io.out << " " << format_number(v.x) << "," << format_number(v.y);
     io.out << "   (area " << format_number(std::fabs(signed_area(p))) << ")\n";
   }
+  if (o.trace && single) print_sutherland_hodgman_trace(io, sh_trace);
+  else if (o.trace) print_weiler_atherton_trace(io, wa_trace);
 }
 
 void add_common(CLI::App* sub, const std::shared_ptr<ClipOptions>& o) {
@@ -298,7 +377,9 @@ Action register_clip(CLI::App& app) {
   add_common(poly, o);
   poly->add_option("--clip", o->clip, "Clip polygon \"x,y x,y ...\" (concave allowed with weiler-atherton)");
   poly->add_option("--polygon", o->polygon, "(for clip line)")->group("");
-  poly->add_flag("--trace", o->trace, "(for clip line)")->group("");
+  poly->add_flag("--trace", o->trace,
+                 "Print each pass's vertex pairs (Sutherland-Hodgman) or the vertex lists, intersections and "
+                 "traversal (Weiler-Atherton)");
   poly->footer("--algo sutherland-hodgman (default with --window; convex --clip) | weiler-atherton (default with --clip)");
   return [o, line, poly](Io& io) {
     if (line->parsed()) run_clip_line(io, *o);

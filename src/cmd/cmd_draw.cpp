@@ -9,6 +9,8 @@
 #include <cmath>
 #include <optional>
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include <softgfx/raster2d/circles.h>
 #include <softgfx/raster2d/ellipses.h>
@@ -74,6 +76,7 @@ Drawn draw_line_cmd(const DrawOptions& o) {
   Drawn d;
   d.pixels = line_pixels(*line_algo, {x0, y0}, {x1, y1}, o.trace ? &d.trace : nullptr);
   d.algorithm = algo;
+  if (*line_algo == LineAlgo::Dda) d.d_name = dda_trace_name({x0, y0}, {x1, y1});
   d.title = algo + " line (" + std::to_string(x0) + "," + std::to_string(y0) + ") -> (" + std::to_string(x1) +
             "," + std::to_string(y1) + ")";
   d.ideal = {IdealShape::segment({static_cast<double>(x0), static_cast<double>(y0)},
@@ -106,7 +109,10 @@ Drawn draw_circle_cmd(const DrawOptions& o) {
       d.pixels = midpoint_circle(c, radius, t);
       d.d_name = DecisionName::H;
       break;
-    case CircleAlgo::Explicit: d.pixels = explicit_circle(c, radius, t); break;
+    case CircleAlgo::Explicit:
+      d.pixels = explicit_circle(c, radius, t);
+      d.d_name = DecisionName::Explicit;
+      break;
     case CircleAlgo::Polygon: {
       d.pixels = polygon_circle(c, radius, segments, t);
       std::vector<Vec2> v;
@@ -162,16 +168,47 @@ void print_text(Io& io, const Drawn& d) {
     io.out << (i % 8 == 0 ? "  " : " ") << "(" << d.pixels[i].x << "," << d.pixels[i].y << ")"
            << (i % 8 == 7 || i + 1 == d.pixels.size() ? "\n" : "");
   if (d.trace.empty()) return;
-  // The table's rows one by one, as for --json.  The decision variable goes by the notes' name:
-  // the table's d again as h, or as d1/d2 by region.
+  // The table's rows one by one, as for --json.  The values go by the notes' names: the decision
+  // variable d, again as h or as d1/d2 by region; the DDA's accumulated coordinate and increment;
+  // the explicit circle's exact y.
   const TraceTable table = d.trace_header();
-  const std::size_t cx = table.column("x"), cy = table.column("y"), cd = table.column("d");
+  const std::size_t cx = table.column("x"), cy = table.column("y");
   const std::size_t cstep = table.column("step"), cmove = table.column("move");
   const std::optional<std::size_t> cregion = table.find_column("region");
-  const std::string dn = table.find_column("d1") ? "d1/d2" : table.find_column("h") ? "h" : "d";
-  io.out << "trace (" << dn << " = the decision variable tested, x y = the pixel it chose):\n";
-  io.out << "  step        x        y  " << dn << std::string(19 - dn.size(), ' ') << "step";
-  io.out << (cregion ? "  region\n" : "\n");
+  struct Shown {
+    std::string label;
+    std::size_t column;
+    std::size_t width = 18;  // the DDA's and the explicit circle's reals take up to 20 characters
+  };
+  std::vector<Shown> shown;
+  std::string legend;
+  switch (d.d_name) {
+    case DecisionName::D:
+    case DecisionName::H:
+    case DecisionName::Regions: {
+      const std::string dn = d.d_name == DecisionName::Regions ? "d1/d2" : d.d_name == DecisionName::H ? "h" : "d";
+      shown = {{dn, table.column("d")}};
+      legend = dn + " = the decision variable tested, x y = the pixel it chose";
+      break;
+    }
+    case DecisionName::DdaXMajor:
+    case DecisionName::DdaYMajor: {
+      const bool xm = d.d_name == DecisionName::DdaXMajor;
+      const std::string real = xm ? "y_real" : "x_real";
+      shown = {{real, table.column(real), 21}, {"increment", table.column("increment"), 21}};
+      legend = real + " = the " + (xm ? "y" : "x") + " accumulated before rounding, increment = " +
+               (xm ? "dy/dx" : "dx/dy") + " added each step, x y = the pixel it chose";
+      break;
+    }
+    case DecisionName::Explicit:
+      shown = {{"y_real", table.column("y_real"), 21}};
+      legend = "y_real = sqrt(R^2 - x^2), x y = the pixel it chose, y = round(y_real)";
+      break;
+  }
+  io.out << "trace (" << legend << "):\n";
+  io.out << "     #        x        y  ";
+  for (const Shown& v : shown) io.out << v.label << std::string(v.width + 1 - v.label.size(), ' ');
+  io.out << "step" << (cregion ? "  region\n" : "\n");
   auto pad = [](std::string t, std::size_t w) { return t.size() >= w ? t : std::string(w - t.size(), ' ') + t; };
   auto padr = [](std::string t, std::size_t w) { return t.size() >= w ? t : t + std::string(w - t.size(), ' '); };
   TraceRow row;
@@ -182,9 +219,10 @@ void print_text(Io& io, const Drawn& d) {
     const std::string move = is_none(row[cmove]) ? "" : as_text(row[cmove]);
     const std::string step = step_name + (move.empty() || move == step_name ? "" : " (" + move + ")");
     io.out << "  " << pad(std::to_string(++i), 4) << " " << pad(trace_value_text(row[cx]), 8) << " "
-           << pad(trace_value_text(row[cy]), 8) << "  " << padr(trace_value_text(row[cd]), 18) << " ";
+           << pad(trace_value_text(row[cy]), 8) << "  ";
+    for (const Shown& v : shown) io.out << padr(trace_value_text(row[v.column]), v.width) << " ";
     if (cregion)
-      io.out << padr(step, 10) << " " << (is_none(row[cd]) ? "finish" : trace_value_text(row[*cregion]));
+      io.out << padr(step, 10) << " " << (is_none(row[shown[0].column]) ? "finish" : trace_value_text(row[*cregion]));
     else
       io.out << step;
     io.out << "\n";

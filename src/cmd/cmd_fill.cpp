@@ -8,11 +8,13 @@
 #include <ostream>
 
 #include "cmd/image_files.h"
+#include "cmd/trace_json.h"
 #include <softgfx/raster2d/flood_fill.h>
 #include <softgfx/raster2d/lattice_image.h>
 #include <softgfx/raster2d/limits.h>
 #include <softgfx/raster2d/pattern_fill.h>
 #include <softgfx/raster2d/polygon_fill.h>
+#include <softgfx/raster2d/polygon_fill_trace.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
 #include <softgfx/util/parse.h>
@@ -26,7 +28,55 @@ struct FillOptions {
   // fill flood
   std::string input, x, y, color, boundary, pattern, output, connectivity = "4";
   bool json = false;
+  // both: --trace and the rows it keeps
+  bool trace = false;
+  std::string trace_limit;
 };
+
+constexpr long long kDefaultTraceLimit = 5000, kMaxTraceLimit = 1'000'000;
+
+std::size_t trace_limit_of(const FillOptions& o) {
+  if (o.trace_limit.empty()) return static_cast<std::size_t>(kDefaultTraceLimit);
+  if (!o.trace) fail("--trace-limit needs --trace");
+  const long long n = parse_integer_or_fail(o.trace_limit, "--trace-limit");
+  if (n < 1 || n > kMaxTraceLimit) fail("--trace-limit: " + std::to_string(n) + " is out of range (1..1000000)");
+  return static_cast<std::size_t>(n);
+}
+
+// The traces' reals in JSON: integral values as integers where they are exact, no negative zeros.
+nlohmann::json fill_real_json(const TraceColumn&, double v) {
+  if (v == 0) return 0;
+  if (std::floor(v) == v && std::fabs(v) < 9007199254740992.0) return static_cast<long long>(v);
+  return v;
+}
+
+// The scan lines of the trace in words, one line per scan line: the active-edge list in sorted
+// order, the spans filled, the edges' x on the next line.
+void print_scan_lines(Io& io, const TraceTable& t) {
+  const bool even_odd = t.find_column("count").has_value();
+  const std::string after = even_odd ? "count" : "winding_sum";
+  std::size_t i = 0;
+  while (i < t.rows.size()) {
+    const long long y = as_integer(t.at(i, "y"));
+    std::string ael, spans, next;
+    for (; i < t.rows.size() && as_integer(t.at(i, "y")) == y; ++i) {
+      auto cell = [&](std::string_view name) { return trace_value_text(t.at(i, name)); };
+      if (as_text(t.at(i, "entry")) == "span") {
+        spans += (spans.empty() ? "" : ", ") + cell("first") + ".." + cell("last");
+        continue;
+      }
+      const long long w = as_integer(t.at(i, "winding"));
+      ael += (ael.empty() ? "" : ", ") + cell("x") + " (e" + cell("edge") + (even_odd ? "" : w > 0 ? " +1" : " -1") +
+             ", pixel " + cell("pixel") + ", " + (even_odd ? "count " : "sum ") + cell(after) + ")";
+      next += (next.empty() ? "" : ", ") + std::string("e") + cell("edge") + " " +
+              (is_none(t.at(i, "next_x")) ? std::string("leaves") : cell("next_x"));
+    }
+    io.out << "  y = " << y << ": AEL " << (ael.empty() ? "empty" : ael) << "; "
+           << (spans.empty() ? "no span" : "span" + std::string(spans.find(',') != std::string::npos ? "s " : " ") + spans)
+           << "; next x: " << next << "\n";
+  }
+}
+
 
 FillRule rule_of(const std::string& r) {
   if (const std::optional<FillRule> rule = find_enum(kFillRuleNames, r)) return *rule;
@@ -45,7 +95,14 @@ void run_fill_polygon(Io& io, const FillOptions& o) {
   }
   if (o.png.empty() && (!o.size.empty() || !o.zoom.empty()))
     fail(std::string(!o.size.empty() ? "--size" : "--zoom") + " needs --png FILE");
-  const std::vector<Span> spans = fill_polygon_spans(pts, rule, kMaxResultPixels);
+  const std::size_t limit = trace_limit_of(o);
+  std::optional<PolygonFillTrace> trace;
+  if (o.trace) {
+    trace.emplace();
+    trace->limit = limit;
+  }
+  const std::vector<Span> spans =
+      trace ? fill_polygon_spans_traced(pts, rule, *trace, kMaxResultPixels) : fill_polygon_spans(pts, rule, kMaxResultPixels);
   std::size_t count = 0;
   for (const Span& s : spans) count += static_cast<std::size_t>(s.x_last - s.x_first + 1);
 
@@ -71,12 +128,30 @@ void run_fill_polygon(Io& io, const FillOptions& o) {
   if (o.json) {
     nlohmann::json a = nlohmann::json::array();
     for (const Span& s : spans) a.push_back({s.y, s.x_first, s.x_last});
-    print_json(io, {{"spans", a}, {"count", count}});
+    nlohmann::json j{{"spans", a}, {"count", count}};
+    if (trace) {
+      j["trace"] = trace_rows_json(polygon_fill_scan_table(*trace), fill_real_json);
+      j["trace_edges"] = trace_rows_json(polygon_fill_edge_table(*trace), fill_real_json);
+      j["trace_cut"] = trace->cut();
+      j["trace_rows"] = trace->entry_count;
+      j["trace_edge_rows"] = trace->edge_count;
+    }
+    print_json(io, j);
     return;
   }
   io.out << count << (count == 1 ? " pixel" : " pixels") << " in " << spans.size() << (spans.size() == 1 ? " span" : " spans")
          << " (" << o.rule << ")\n";
   for (const Span& s : spans) io.out << "  y = " << s.y << ": x = " << s.x_first << " .. " << s.x_last << "\n";
+  if (!trace) return;
+  io.out << "edge table (non-horizontal edges by first scan line; an edge covers ymin <= y < ymax):\n"
+         << trace_table_text(polygon_fill_edge_table(*trace));
+  if (trace->edge_count > trace->edges.size())
+    io.out << "  ... cut: " << trace->edges.size() << " of " << trace->edge_count << " edges shown (--trace-limit)\n";
+  io.out << "scan lines (AEL: x (edge, first pixel at or right of x, " << (rule == FillRule::EvenOdd ? "crossings so far" : "winding sum")
+         << "); pixels between crossings filled; x += 1/m to the next line):\n";
+  print_scan_lines(io, polygon_fill_scan_table(*trace));
+  if (trace->entry_count > trace->entries.size())
+    io.out << "  ... cut: " << trace->entries.size() << " of " << trace->entry_count << " rows shown (--trace-limit)\n";
 }
 
 Rgba8 color_arg(const std::string& text, const std::string& what) {
@@ -115,27 +190,45 @@ void run_fill_flood(Io& io, const FillOptions& o) {
          std::to_string(c.height()) + " image " + o.input);
   const int row = c.height() - 1 - static_cast<int>(y);  // canvas lattice row of image row Y
   FloodResult r;
+  const std::size_t limit = trace_limit_of(o);
+  FloodTrace trace_steps;
+  trace_steps.limit = limit;
+  FloodTrace* trace = o.trace ? &trace_steps : nullptr;
   if (!o.pattern.empty()) {
     const Pattern tile = pattern_of(load_canvas_file(o.pattern));
-    r = seed_fill_pattern(c, static_cast<int>(x), row, tile, conn);
+    r = seed_fill_pattern(c, static_cast<int>(x), row, tile, conn, trace);
   } else if (boundary_mode) {
-    r = boundary_fill(PixelGrid::of(c), static_cast<int>(x), row, boundary, color, conn);
+    r = boundary_fill(PixelGrid::of(c), static_cast<int>(x), row, boundary, color, conn, trace);
   } else {
-    r = seed_fill(PixelGrid::of(c), static_cast<int>(x), row, color, conn);
+    r = seed_fill(PixelGrid::of(c), static_cast<int>(x), row, color, conn, trace);
   }
   save_canvas_file(c, o.output);
+  // The trace names image rows (row 0 at the top), as X and Y do.
+  const TraceTable table = trace ? flood_trace_table(*trace, c.height()) : TraceTable{};
   if (o.json) {
-    print_json(io, {{"output", o.output},
-                    {"width", c.width()},
-                    {"height", c.height()},
-                    {"pixels", r.pixels},
-                    {"runs", r.runs},
-                    {"connectivity", conn == Connectivity::Four ? 4 : 8},
-                    {"mode", boundary_mode ? "boundary" : "seed"}});
+    nlohmann::json j{{"output", o.output},
+                     {"width", c.width()},
+                     {"height", c.height()},
+                     {"pixels", r.pixels},
+                     {"runs", r.runs},
+                     {"connectivity", conn == Connectivity::Four ? 4 : 8},
+                     {"mode", boundary_mode ? "boundary" : "seed"}};
+    if (trace) {
+      j["trace"] = trace_rows_json(table, fill_real_json);
+      j["trace_cut"] = trace->cut();
+      j["trace_steps"] = trace->count;
+    }
+    print_json(io, j);
     return;
   }
   io.out << (boundary_mode ? "boundary" : "seed") << " fill from (" << x << ", " << y << "), " << (conn == Connectivity::Four ? 4 : 8)
          << "-connected: " << r.pixels << " pixels in " << r.runs << " runs -> " << o.output << "\n";
+  if (!trace) return;
+  io.out << "trace (fill: a maximal run of row y; push: a range of a neighbouring row to scan, going on in direction "
+            "dy; pop: the range taken from the stack; y = image row, 0 at the top):\n"
+         << trace_table_text(table);
+  if (trace->cut())
+    io.out << "  ... cut: " << trace->steps.size() << " of " << trace->count << " steps shown (--trace-limit)\n";
 }
 
 }  // namespace
@@ -150,6 +243,8 @@ Action register_fill(CLI::App& app) {
   poly->add_option("--png", o->png, "Also write the pixels to this image (lattice y up)");
   poly->add_option("--size", o->size, "With --png: show the origin-based WxH lattice region");
   poly->add_option("--zoom", o->zoom, "With --png: enlarged teaching view, K×K image pixels per lattice point");
+  poly->add_flag("--trace", o->trace, "Print the edge table and, per scan line, the active-edge list and spans");
+  poly->add_option("--trace-limit", o->trace_limit, "With --trace: rows kept per table (1..1000000) [5000]");
   add_json_flag(*poly, o->json);
   CLI::App* flood = fill->add_subcommand("flood", "Seed fill (or boundary fill) of an image region");
   flood->add_option("IN", o->input, "Input image")->required();
@@ -160,6 +255,8 @@ Action register_fill(CLI::App& app) {
   flood->add_option("--boundary", o->boundary, "Boundary fill: stop at this colour R,G,B (and at the fill colour)");
   flood->add_option("--connectivity", o->connectivity, "4 (default) or 8");
   flood->add_option("-o,--output", o->output, "Output image")->required();
+  flood->add_flag("--trace", o->trace, "Print the visiting order: runs filled, ranges pushed and popped");
+  flood->add_option("--trace-limit", o->trace_limit, "With --trace: steps kept (1..1000000) [5000]");
   add_json_flag(*flood, o->json);
   return [o, poly, flood](Io& io) {
     if (poly->parsed()) run_fill_polygon(io, *o);

@@ -103,8 +103,8 @@ PixelList midpoint_circle(Pixel c, int r, DecisionTrace* trace) {
       },
       [&](int x, int y, long long h, bool se) {
         if (trace)
-          trace->push_back({c.x + x + 1, c.y + (se ? y - 1 : y), static_cast<double>(h), true,
-                            se ? "SE" : "E", se ? "SE" : "E", 0});
+          trace->push_back({c.x + x + 1, c.y + (se ? y - 1 : y), static_cast<double>(h), 0,
+                            se ? "SE" : "E", se ? "SE" : "E", 0, true});
       });
   return out;
 }
@@ -113,6 +113,7 @@ PixelList explicit_circle(Pixel c, int r, DecisionTrace* trace) {
   check_circle(c, r);
   PixelList out;
   out.reserve(4 * (static_cast<std::size_t>(r) + 1));
+  int prev_y = r;
   explicit_quadrant(r, [&](int x, int y, long long n) {
     // One point per column, so the 4 images are distinct except on the axes.
     out.push_back({c.x + x, c.y + y});
@@ -121,8 +122,15 @@ PixelList explicit_circle(Pixel c, int r, DecisionTrace* trace) {
       out.push_back({c.x - x, c.y + y});
       if (y != 0) out.push_back({c.x - x, c.y - y});
     }
-    if (trace)
-      trace->push_back({c.x + x, c.y + y, std::sqrt(static_cast<double>(n)), true, "E", x == 0 ? "" : "E", 0});
+    if (trace) {
+      // The move from the previous column's point: E (same row), SE (one row down), or a gap
+      // (the steep part, where the curve drops more than one row per column and leaves holes).
+      const int drop = prev_y - y;
+      const std::string_view step = x == 0 ? "start" : drop == 0 ? "E" : drop == 1 ? "SE" : "gap";
+      trace->push_back({c.x + x, c.y + y, std::sqrt(static_cast<double>(n)), 0, step,
+                        x == 0 || drop > 1 ? "" : step, 0, true});
+    }
+    prev_y = y;
   });
   return out;
 }
@@ -148,7 +156,7 @@ PixelList polygon_circle(Pixel c, int r, int segments, DecisionTrace* trace) {
     const PixelList edge = bresenham_line(v[k], v[(k + 1) % segments]);
     raw.insert(raw.end(), edge.begin(), edge.end());
     if (trace)
-      trace->push_back({v[k].x, v[k].y, 360.0 * k / segments, true, "vertex", "", 0});
+      trace->push_back({v[k].x, v[k].y, 360.0 * k / segments, 0, "vertex", "", 0, true});
   }
   return unique_in_order(raw);
 }

@@ -111,7 +111,7 @@ LineClip liang_barsky(Segment2 s, const Rect2& w, std::vector<LiangBarskyStep>* 
   int k0 = -1, k1 = -1;  // the boundaries that set t0 and t1 (for exact snapping)
   bool visible = true;
   for (int k = 0; k < 4; ++k) {
-    LiangBarskyStep st{names[k], p[k], q[k], 0, "", t0, t1};
+    LiangBarskyStep st{names[k], p[k], q[k], 0, "", t0, t1, ""};
     if (p[k] == 0) {
       // Parallel to this boundary: entirely outside it when q < 0 (the window is closed).
       st.kind = q[k] < 0 ? "parallel-outside" : "parallel-inside";
@@ -130,19 +130,28 @@ LineClip liang_barsky(Segment2 s, const Rect2& w, std::vector<LiangBarskyStep>* 
     }
     st.t_enter = t0;
     st.t_leave = t1;
+    if (!visible) st.action = "reject";
     if (trace) trace->push_back(st);
     if (!visible) return {};
   }
-  auto point_at = [&](double t, int k, Vec2 end) {
+  // The point on boundary k: its coordinate across the boundary is the boundary's, the other one
+  // is interpolated as x0 + Δx·(q/p) written (Δx·q)/p — one rounding less than with t itself, so
+  // a crossing at a lattice point comes out exactly (1, not 0.9999999999999998), as from
+  // Cohen–Sutherland's formula.
+  auto point_at = [&](int k, Vec2 end) {
     if (k < 0) return end;  // t = 0 or 1 exactly: the original endpoint
-    Vec2 r = s.p0 + d * t;
-    if (k == 0) r.x = w.xmin;
-    else if (k == 1) r.x = w.xmax;
-    else if (k == 2) r.y = w.ymin;
-    else r.y = w.ymax;
+    Vec2 r;
+    if (k <= 1) {
+      r.x = k == 0 ? w.xmin : w.xmax;
+      r.y = s.p0.y + d.y * (r.x - s.p0.x) / d.x;
+    } else {
+      r.y = k == 2 ? w.ymin : w.ymax;
+      r.x = s.p0.x + d.x * (r.y - s.p0.y) / d.y;
+    }
     return clamp_to(r, w);
   };
-  return {true, {point_at(t0, k0, s.p0), point_at(t1, k1, s.p1)}};
+  if (trace && !trace->empty()) trace->back().action = "accept";
+  return {true, {point_at(k0, s.p0), point_at(k1, s.p1)}};
 }
 
 LineClip cyrus_beck(Segment2 s, std::span<const Vec2> polygon, CyrusBeckTrace* trace, const char* what) {
@@ -247,11 +256,13 @@ TraceTable liang_barsky_table(const std::vector<LiangBarskyStep>& steps) {
                {"t", "q/p, where the line crosses the boundary", true},
                {"kind", "entering (p < 0), leaving (p > 0), parallel-inside or parallel-outside"},
                {"t_enter", "the largest entering t so far (from 0)"},
-               {"t_leave", "the smallest leaving t so far (from 1)"}};
+               {"t_leave", "the smallest leaving t so far (from 1)"},
+               {"action", "the decision, on the last row: accept (t_enter <= t_leave after all four) or reject "
+                          "(t_enter > t_leave, or parallel and outside)", true}};
   double t_enter = 0, t_leave = 1;
   for (const LiangBarskyStep& s : steps) {
     t.rows.push_back({s.boundary, s.p, s.q, s.p != 0 ? TraceValue(s.t) : TraceValue(TraceNone{}), s.kind,
-                      s.t_enter, s.t_leave});
+                      s.t_enter, s.t_leave, text_or_none(!s.action.empty(), s.action)});
     t_enter = s.t_enter;
     t_leave = s.t_leave;
   }

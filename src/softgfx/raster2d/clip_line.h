@@ -66,12 +66,14 @@ struct LiangBarskyStep {
   double t = 0;          // q/p (0 when p = 0)
   std::string kind;      // "entering" (p < 0) | "leaving" (p > 0) | "parallel-inside" | "parallel-outside"
   double t_enter = 0, t_leave = 1;  // after this boundary
+  std::string action;    // on the last step only: "accept" or "reject" (empty before)
 };
 
 LineClip liang_barsky(Segment2 s, const Rect2& w, std::vector<LiangBarskyStep>* trace = nullptr);
 
 // The trace as data, one row per boundary tested: boundary, p, q, t (optional: none when p = 0),
-// kind, t_enter, t_leave; results t_enter and t_leave (the last row's; 0 and 1 without rows).
+// kind, t_enter, t_leave, action (optional: "accept" or "reject" on the last row); results
+// t_enter and t_leave (the last row's; 0 and 1 without rows).
 TraceTable liang_barsky_table(const std::vector<LiangBarskyStep>& steps);
 
 // ---- Cyrus–Beck --------------------------------------------------------------------------

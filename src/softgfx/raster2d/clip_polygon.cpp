@@ -12,6 +12,7 @@
 
 #include <softgfx/raster2d/orient2d.h>
 #include <softgfx/util/error.h>
+#include <softgfx/util/format.h>
 
 namespace softgfx {
 namespace {
@@ -35,10 +36,14 @@ Polygon2 finish(Polygon2 p) {
 
 // One Sutherland–Hodgman pass against a closed half-plane given by `side(p) ≥ 0` (inside) and
 // `cross(s, p)`, the intersection of edge s→p with the boundary line.
+// With `trace`, the pass `boundary` is recorded: every pair and the output.
 template <class Side, class Cross>
-void clip_pass(const Polygon2& in, Polygon2& out, Side side, Cross cross) {
+void clip_pass(const Polygon2& in, Polygon2& out, Side side, Cross cross, SutherlandHodgmanTrace* trace = nullptr,
+               std::string boundary = {}) {
   out.clear();
   const std::size_t n = in.size();
+  const std::size_t pass = trace ? trace->passes.size() : 0;
+  if (trace) trace->passes.push_back({std::move(boundary), {}});
   if (n == 0) return;
   Vec2 s = in[n - 1];
   bool s_in = side(s);
@@ -47,20 +52,26 @@ void clip_pass(const Polygon2& in, Polygon2& out, Side side, Cross cross) {
     const bool p_in = side(p);
     // The four cases of the algorithm: in→in emits p; in→out emits the crossing; out→in emits
     // the crossing and p; out→out emits nothing.
+    Vec2 crossing{};
     if (p_in) {
-      if (!s_in) out.push_back(cross(s, p));
+      if (!s_in) out.push_back(crossing = cross(s, p));
       out.push_back(p);
     } else if (s_in) {
-      out.push_back(cross(s, p));
+      out.push_back(crossing = cross(s, p));
     }
+    if (trace) trace->steps.push_back({pass, s, p, s_in, p_in, crossing});
     s = p;
     s_in = p_in;
   }
+  if (trace) trace->passes.back().output = out;
 }
+
+std::string num_text(double v) { return format_number(v); }
 
 }  // namespace
 
-Polygon2 sutherland_hodgman(std::span<const Vec2> subject, const Rect2& w, const char* what) {
+Polygon2 sutherland_hodgman(std::span<const Vec2> subject, const Rect2& w, const char* what,
+                            SutherlandHodgmanTrace* trace) {
   if (!(w.xmin <= w.xmax) || !(w.ymin <= w.ymax)) fail_field("window", "the window needs XMIN <= XMAX and YMIN <= YMAX");
   Polygon2 a = checked_subject(subject, what), b;
   // Crossings set the boundary coordinate exactly and interpolate the other one.
@@ -70,17 +81,21 @@ Polygon2 sutherland_hodgman(std::span<const Vec2> subject, const Rect2& w, const
   auto at_y = [](Vec2 s, Vec2 p, double y) {
     return Vec2{s.x + (p.x - s.x) * ((y - s.y) / (p.y - s.y)), y};
   };
-  clip_pass(a, b, [&](Vec2 p) { return p.x >= w.xmin; }, [&](Vec2 s, Vec2 p) { return at_x(s, p, w.xmin); });
-  clip_pass(b, a, [&](Vec2 p) { return p.x <= w.xmax; }, [&](Vec2 s, Vec2 p) { return at_x(s, p, w.xmax); });
-  clip_pass(a, b, [&](Vec2 p) { return p.y >= w.ymin; }, [&](Vec2 s, Vec2 p) { return at_y(s, p, w.ymin); });
-  clip_pass(b, a, [&](Vec2 p) { return p.y <= w.ymax; }, [&](Vec2 s, Vec2 p) { return at_y(s, p, w.ymax); });
+  clip_pass(a, b, [&](Vec2 p) { return p.x >= w.xmin; }, [&](Vec2 s, Vec2 p) { return at_x(s, p, w.xmin); },
+            trace, "left (x >= " + num_text(w.xmin) + ")");
+  clip_pass(b, a, [&](Vec2 p) { return p.x <= w.xmax; }, [&](Vec2 s, Vec2 p) { return at_x(s, p, w.xmax); },
+            trace, "right (x <= " + num_text(w.xmax) + ")");
+  clip_pass(a, b, [&](Vec2 p) { return p.y >= w.ymin; }, [&](Vec2 s, Vec2 p) { return at_y(s, p, w.ymin); },
+            trace, "bottom (y >= " + num_text(w.ymin) + ")");
+  clip_pass(b, a, [&](Vec2 p) { return p.y <= w.ymax; }, [&](Vec2 s, Vec2 p) { return at_y(s, p, w.ymax); },
+            trace, "top (y <= " + num_text(w.ymax) + ")");
   // Interpolated coordinates may stray by an ulp; the result must lie in the window.
   for (Vec2& p : a) p = {std::clamp(p.x, w.xmin, w.xmax), std::clamp(p.y, w.ymin, w.ymax)};
   return finish(std::move(a));
 }
 
 Polygon2 sutherland_hodgman(std::span<const Vec2> subject, std::span<const Vec2> convex_clip, const char* what,
-                            const char* clip_what) {
+                            const char* clip_what, SutherlandHodgmanTrace* trace) {
   Polygon2 a = checked_subject(subject, what), b;
   const Polygon2 clip = convex_ccw(convex_clip, clip_what);
   const std::size_t m = clip.size();
@@ -93,7 +108,10 @@ Polygon2 sutherland_hodgman(std::span<const Vec2> subject, std::span<const Vec2>
       const double t = ds / (ds - dp);
       return s + (p - s) * t;
     };
-    clip_pass(a, b, side, cross);
+    clip_pass(a, b, side, cross, trace,
+              trace ? "edge " + std::to_string(k + 1) + " (" + num_text(e0.x) + ", " + num_text(e0.y) + ") -> (" +
+                          num_text(e1.x) + ", " + num_text(e1.y) + ")"
+                    : std::string());
     std::swap(a, b);
   }
   return finish(std::move(a));
@@ -196,6 +214,45 @@ std::uint64_t edge_key(int a, int b) {
   return static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32 | static_cast<std::uint32_t>(b);
 }
 
+// The trace's vertex lists: the subject list is the start vertices of the subject pieces in
+// order (every vertex and every split point), the clip list the same for the clip; a vertex of
+// both is an intersection, labelled by the subject pieces around it (`sel_list`/`sel_pos` name
+// the selected pieces: those inside the other polygon).
+void record_lists(const std::vector<Vec2>& pts, const std::vector<SubEdge>& se, const std::vector<SubEdge>& ce,
+                  const std::vector<int>& sel_list, const std::vector<int>& sel_pos, WeilerAthertonTrace& trace) {
+  std::vector<char> s_in(se.size(), 0);
+  for (std::size_t k = 0; k < sel_list.size(); ++k)
+    if (sel_list[k] == 0) s_in[static_cast<std::size_t>(sel_pos[k])] = 1;
+  std::unordered_map<int, int> at_subject, at_clip;
+  for (std::size_t i = 0; i < se.size(); ++i) at_subject.try_emplace(se[i].from, static_cast<int>(i));
+  for (std::size_t j = 0; j < ce.size(); ++j) at_clip.try_emplace(ce[j].from, static_cast<int>(j));
+  trace.subject.clear();
+  trace.clip.clear();
+  for (std::size_t i = 0; i < se.size(); ++i) {
+    WeilerAthertonVertex v;
+    v.point = pts[static_cast<std::size_t>(se[i].from)];
+    if (const auto it = at_clip.find(se[i].from); it != at_clip.end()) {
+      v.intersection = true;
+      v.other = it->second;
+      const bool before = s_in[(i + se.size() - 1) % se.size()] != 0, after = s_in[i] != 0;
+      v.label = after && !before ? WeilerAthertonLabel::Entry
+                : before && !after ? WeilerAthertonLabel::Exit
+                                   : WeilerAthertonLabel::None;
+    }
+    trace.subject.push_back(v);
+  }
+  for (std::size_t j = 0; j < ce.size(); ++j) {
+    WeilerAthertonVertex v;
+    v.point = pts[static_cast<std::size_t>(ce[j].from)];
+    if (const auto it = at_subject.find(ce[j].from); it != at_subject.end()) {
+      v.intersection = true;
+      v.other = it->second;
+      v.label = trace.subject[static_cast<std::size_t>(it->second)].label;
+    }
+    trace.clip.push_back(v);
+  }
+}
+
 Polygon2 prepared(std::span<const Vec2> poly, const char* what) {
   Polygon2 p = without_repeats(poly);
   if (p.size() < 3)
@@ -215,7 +272,7 @@ Polygon2 prepared(std::span<const Vec2> poly, const char* what) {
 }  // namespace
 
 std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::span<const Vec2> clip_in,
-                                      const char* subject_what, const char* clip_what) {
+                                      const char* subject_what, const char* clip_what, WeilerAthertonTrace* trace) {
   const Polygon2 S = prepared(subject_in, subject_what);
   const Polygon2 C = prepared(clip_in, clip_what);
   const std::size_t n = S.size(), m = C.size();
@@ -283,16 +340,28 @@ std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::spa
   for (const SubEdge& e : se) subject_keys.insert(edge_key(e.from, e.to));
 
   std::vector<SubEdge> sel;
+  // For the trace: which list each selected piece comes from (0 subject, 1 clip) and where.
+  std::vector<int> sel_list, sel_pos;
+  auto select = [&](const SubEdge& e, int list, std::size_t pos) {
+    sel.push_back(e);
+    if (trace) {
+      sel_list.push_back(list);
+      sel_pos.push_back(static_cast<int>(pos));
+    }
+  };
   auto midpoint = [&](const SubEdge& e) { return (g.pts[static_cast<std::size_t>(e.from)] + g.pts[static_cast<std::size_t>(e.to)]) * 0.5; };
-  for (const SubEdge& e : se) {
-    if (clip_keys.count(edge_key(e.from, e.to))) sel.push_back(e);
+  for (std::size_t i = 0; i < se.size(); ++i) {
+    const SubEdge& e = se[i];
+    if (clip_keys.count(edge_key(e.from, e.to))) select(e, 0, i);
     else if (clip_keys.count(edge_key(e.to, e.from))) continue;
-    else if (point_in_polygon(C, midpoint(e))) sel.push_back(e);
+    else if (point_in_polygon(C, midpoint(e))) select(e, 0, i);
   }
-  for (const SubEdge& e : ce) {
+  for (std::size_t j = 0; j < ce.size(); ++j) {
+    const SubEdge& e = ce[j];
     if (subject_keys.count(edge_key(e.from, e.to)) || subject_keys.count(edge_key(e.to, e.from))) continue;
-    if (point_in_polygon(S, midpoint(e))) sel.push_back(e);
+    if (point_in_polygon(S, midpoint(e))) select(e, 1, j);
   }
+  if (trace) record_lists(g.pts, se, ce, sel_list, sel_pos, *trace);
 
   // Trace the loops.  At a vertex where two output polygons touch, the next piece is the first
   // one clockwise from the reversed incoming direction: it keeps the region on the left and
@@ -324,9 +393,15 @@ std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::spa
     Polygon2 loop;
     int k = static_cast<int>(k0);
     while (k >= 0 && !used[static_cast<std::size_t>(k)]) {
-      used[static_cast<std::size_t>(k)] = 1;
-      loop.push_back(g.pts[static_cast<std::size_t>(sel[static_cast<std::size_t>(k)].from)]);
-      k = next[static_cast<std::size_t>(k)];
+      const std::size_t uk = static_cast<std::size_t>(k);
+      used[uk] = 1;
+      loop.push_back(g.pts[static_cast<std::size_t>(sel[uk].from)]);
+      if (trace) {
+        const bool first = loop.size() == 1;
+        trace->moves.push_back({static_cast<int>(trace->loops.size()) + 1, sel_list[uk], sel_pos[uk], loop.back(),
+                                !first && sel_list[uk] != trace->moves.back().list});
+      }
+      k = next[uk];
     }
     // Drop vertices that only split a straight edge (the intersection points on a through edge).
     Polygon2 simple;
@@ -336,7 +411,9 @@ std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::spa
       if (orient2d_sign(prev, cur, nxt) == 0 && strictly_between(prev, nxt, cur)) continue;
       simple.push_back(cur);
     }
-    if (simple.size() >= 3 && signed_area(simple) > 0) result.push_back(std::move(simple));
+    const bool kept = simple.size() >= 3 && signed_area(simple) > 0;
+    if (kept) result.push_back(std::move(simple));
+    if (trace) trace->loops.push_back({kept ? static_cast<int>(result.size()) : 0});
   }
   return result;
 }

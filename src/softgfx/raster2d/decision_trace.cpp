@@ -8,14 +8,31 @@ TraceTable decision_trace_header(std::string algorithm, DecisionName name) {
   TraceTable t;
   t.algorithm = std::move(algorithm);
   t.columns = {{"x", "the x of the lattice point this step chose"},
-               {"y", "the y of the lattice point this step chose"},
-               {"d", "the decision variable tested to choose it"}};
-  if (name == DecisionName::H) t.columns.push_back({"h", "d under the notes' name h (midpoint circle)"});
-  if (name == DecisionName::Regions) {
-    t.columns.push_back({"d1", "d in region 1 (midpoint ellipse)", true});
-    t.columns.push_back({"d2", "d in region 2 (midpoint ellipse)", true});
+               {"y", "the y of the lattice point this step chose"}};
+  switch (name) {
+    case DecisionName::D: t.columns.push_back({"d", "the decision variable tested to choose it"}); break;
+    case DecisionName::H:
+      t.columns.push_back({"d", "the decision variable tested to choose it"});
+      t.columns.push_back({"h", "d under the notes' name h (midpoint circle)"});
+      break;
+    case DecisionName::Regions:
+      t.columns.push_back({"d", "the decision variable tested to choose it"});
+      t.columns.push_back({"d1", "d in region 1 (midpoint ellipse)", true});
+      t.columns.push_back({"d2", "d in region 2 (midpoint ellipse)", true});
+      break;
+    case DecisionName::DdaXMajor:
+      t.columns.push_back({"y_real", "y0 + i*m, the y accumulated before rounding (y = round half up)"});
+      t.columns.push_back({"increment", "m = dy/dx, added to y_real each step"});
+      break;
+    case DecisionName::DdaYMajor:
+      t.columns.push_back({"x_real", "x0 + i*m, the x accumulated before rounding (x = round half up)"});
+      t.columns.push_back({"increment", "m = dx/dy, added to x_real each step"});
+      break;
+    case DecisionName::Explicit:
+      t.columns.push_back({"y_real", "sqrt(R^2 - x^2), which y rounds"});
+      break;
   }
-  t.columns.push_back({"step", "the move in the algorithm's own frame (E/NE, E/SE, S/SE)"});
+  t.columns.push_back({"step", "the move in the algorithm's own frame (E/NE, E/SE, S/SE; gap: the column skips rows)"});
   t.columns.push_back({"move", "the same move as a compass direction on the lattice", true});
   if (name == DecisionName::Regions) t.columns.push_back({"region", "region 1 or 2 of the midpoint ellipse"});
   return t;
@@ -23,12 +40,14 @@ TraceTable decision_trace_header(std::string algorithm, DecisionName name) {
 
 void decision_trace_row(const DecisionStep& s, DecisionName name, TraceRow& row) {
   const TraceValue d = s.has_d ? TraceValue(s.d) : TraceValue(TraceNone{});
-  row.resize(name == DecisionName::D ? 5 : name == DecisionName::H ? 6 : 8);
+  const bool dda = name == DecisionName::DdaXMajor || name == DecisionName::DdaYMajor;
+  row.resize(name == DecisionName::H || dda ? 6 : name == DecisionName::Regions ? 8 : 5);
   std::size_t i = 0;
   row[i++] = static_cast<long long>(s.x);
   row[i++] = static_cast<long long>(s.y);
   row[i++] = d;
   if (name == DecisionName::H) row[i++] = d;
+  if (dda) row[i++] = s.increment;
   if (name == DecisionName::Regions) {
     row[i++] = s.region == 1 ? d : TraceValue(TraceNone{});
     row[i++] = s.region == 1 ? TraceValue(TraceNone{}) : d;

@@ -1,5 +1,6 @@
-// The per-step decision table of the teaching algorithms (`draw ... --trace`): for every step
-// the pixel it chose, the decision variable it tested to choose it and the name of the move.
+// The per-step table of the teaching scan-conversion algorithms (`draw ... --trace`): for every
+// step the pixel it chose, the value it computed to choose it (a decision variable, or the exact
+// coordinate for the DDA and the explicit circle) and the name of the move.
 #pragma once
 
 #include <string>
@@ -12,24 +13,33 @@ namespace softgfx {
 
 struct DecisionStep {
   int x = 0, y = 0;          // the lattice point this step produced (absolute coordinates)
-  double d = 0;              // the decision variable tested to produce it (exact: integers or quarters)
-  bool has_d = true;         // false for points no decision produced (the flat ellipse's finish)
+  // The value computed to produce it: the decision variable tested (exact: integers or quarters);
+  // DDA: the accumulated minor coordinate before rounding; explicit circle: √(R² − x²).
+  double d = 0;
+  double increment = 0;      // DDA: the slope added to the minor coordinate each step
   std::string_view step;     // the move in the algorithm's own frame: "E"/"NE", "E"/"SE", "S"/"SE"
   std::string_view move;     // the same move as a compass direction on the lattice ("N", "SW", ...)
   int region = 0;            // ellipse: region 1 or 2 of the midpoint algorithm; 0 elsewhere
+  bool has_d = true;         // false for points no decision produced (the flat ellipse's finish)
 };
 
 using DecisionTrace = std::vector<DecisionStep>;
 
-// The notes' name of the decision variable: d (lines, explicit and polygon circle), h (midpoint
-// circle), d1 or d2 by region (midpoint ellipse).  The table always has d, and the value again
-// under that name.
-enum class DecisionName { D, H, Regions };
+// The notes' names of the values in the table: d (Bresenham's line, the polygon circle), h
+// (midpoint circle), d1 or d2 by region (midpoint ellipse), the accumulated y (x-major DDA) or x
+// (y-major DDA) with its increment, and the exact y of the explicit circle.
+enum class DecisionName { D, H, Regions, DdaXMajor, DdaYMajor, Explicit };
 
-// The trace as data.  Columns: x, y (the pixel chosen), d (the decision variable; none where no
-// decision produced the point), then h (DecisionName::H) or d1 and d2 (DecisionName::Regions;
-// optional, each in the rows of its region), then step, move (optional: missing where a step has no compass move), and
-// region (DecisionName::Regions).  `algorithm` names the table ("bresenham", "midpoint ellipse").
+// The trace as data.  Columns: x, y (the pixel chosen), then by name
+//   D:        d (the decision variable)
+//   H:        d, h (the same value under the notes' name)
+//   Regions:  d (none where no decision produced the point), d1 and d2 (optional, each in the
+//             rows of its region)
+//   DdaXMajor / DdaYMajor: y_real / x_real (the minor coordinate accumulated before rounding),
+//             increment (Δy/Δx or Δx/Δy, added each step)
+//   Explicit: y_real (√(R² − x²), which y rounds)
+// then step, move (optional: missing where a step has no compass move), and region (Regions).
+// `algorithm` names the table ("bresenham", "midpoint ellipse").
 TraceTable decision_trace_table(const DecisionTrace& trace, std::string algorithm, DecisionName name);
 // The same in parts, for front ends that stream a long trace (a line across the coordinate range
 // has 2·10^6 steps): the columns without rows, and the row of one step.

@@ -110,8 +110,8 @@ PixelList midpoint_ellipse(Pixel c, int a, int b, DecisionTrace* trace) {
         const long long nx = (m == Move::S) ? x : x + 1;
         const long long ny = (m == Move::SE || m == Move::S) ? y - 1 : y;
         trace->push_back({c.x + static_cast<int>(nx), c.y + static_cast<int>(ny),
-                          static_cast<double>(d4) / 4.0, m != Move::Finish, step_name(m), step_name(m),
-                          region});
+                          static_cast<double>(d4) / 4.0, 0, step_name(m), step_name(m), region,
+                          m != Move::Finish});
       });
   return out;
 }

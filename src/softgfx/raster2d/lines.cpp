@@ -117,8 +117,8 @@ PixelList bresenham_line(Pixel p0, Pixel p1, DecisionTrace* trace) {
     const Pixel p = w.pixel(i, v);
     out.push_back(p);
     if (trace)
-      trace->push_back({p.x, p.y, static_cast<double>(tested), true, ne ? "NE" : "E",
-                        ne ? w.move_diagonal() : w.move_major(), 0});
+      trace->push_back({p.x, p.y, static_cast<double>(tested), 0, ne ? "NE" : "E",
+                        ne ? w.move_diagonal() : w.move_major(), 0, true});
   }
   return out;
 }
@@ -129,17 +129,25 @@ PixelList dda_line(Pixel p0, Pixel p1, DecisionTrace* trace) {
   PixelList out;
   out.reserve(static_cast<std::size_t>(w.major) + 1);
   long long prev = 0;
+  // The increment the walk adds (the same expression as in dda_walk), for the trace.
+  const double m = w.major == 0 ? 0.0
+                                : static_cast<double>(w.s_minor) * static_cast<double>(w.minor) /
+                                      static_cast<double>(w.major);
   dda_walk(w, [&](long long i, long long v, double y) {
     const Pixel p = w.pixel(i, w.s_minor * v);
     out.push_back(p);
     if (trace && i > 0) {
       const bool moved = v != prev;
-      trace->push_back({p.x, p.y, static_cast<double>(w.min0) + y, true, moved ? "NE" : "E",
-                        moved ? w.move_diagonal() : w.move_major(), 0});
+      trace->push_back({p.x, p.y, static_cast<double>(w.min0) + y, m, moved ? "NE" : "E",
+                        moved ? w.move_diagonal() : w.move_major(), 0, true});
     }
     prev = v;
   });
   return out;
+}
+
+DecisionName dda_trace_name(Pixel p0, Pixel p1) {
+  return Walk(p0, p1).x_major ? DecisionName::DdaXMajor : DecisionName::DdaYMajor;
 }
 
 PixelList line_pixels(LineAlgo algo, Pixel p0, Pixel p1, DecisionTrace* trace) {

@@ -25,8 +25,11 @@ PixelList bresenham_line(Pixel p0, Pixel p1, DecisionTrace* trace = nullptr);
 // Incremental floating-point DDA: the minor coordinate advances by the slope each step
 // (compensated summation, so its error does not grow with the length) and is rounded half up;
 // every pixel is within 0.5 of the ideal line along the minor axis.  Trace: d is the minor
-// coordinate before rounding.
+// coordinate accumulated before rounding, increment the slope added each step (the table's
+// y_real / x_real and increment, named by dda_trace_name).
 PixelList dda_line(Pixel p0, Pixel p1, DecisionTrace* trace = nullptr);
+// The names of the DDA trace's values: DdaXMajor (y accumulated) when |dx| ≥ |dy|, else DdaYMajor.
+DecisionName dda_trace_name(Pixel p0, Pixel p1);
 PixelList line_pixels(LineAlgo algo, Pixel p0, Pixel p1, DecisionTrace* trace = nullptr);
 
 // Endpoint range accepted by the line routines (keeps every decision product inside 64 bits).

@@ -8,10 +8,16 @@
 #include <softgfx/raster2d/limits.h>
 #include <softgfx/raster2d/orient2d.h>
 #include <softgfx/raster2d/pattern_fill.h>
+#include <softgfx/raster2d/polygon_fill_trace.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
 namespace {
+
+// The observer of the untraced scans: nothing to record.
+struct NoObserver {
+  void operator()(int, const void*, std::size_t) const {}
+};
 
 constexpr double kEps = 1.1102230246251565e-16;  // unit roundoff 2^-53
 
@@ -100,8 +106,8 @@ void PolygonFiller::prepare(const LatticeRect& clip) {
   std::sort(edges_.begin(), edges_.end(), [](const Edge& p, const Edge& q) { return p.y_start < q.y_start; });
 }
 
-template <class Sink>
-void PolygonFiller::scan(FillRule rule, const LatticeRect& clip, Sink&& sink) {
+template <class Sink, class Observer>
+void PolygonFiller::scan(FillRule rule, const LatticeRect& clip, Sink&& sink, Observer&& observer) {
   prepare(clip);
   if (edges_.empty()) return;
   // The active list lives in a buffer that only grows (no allocation per polygon); it is
@@ -169,6 +175,7 @@ void PolygonFiller::scan(FillRule rule, const LatticeRect& clip, Sink&& sink) {
       act[j] = t;
     }
     sort_work_ += std::min(moves, budget + 1);
+    observer(y, static_cast<const Active*>(act), na);
     // Pixels x_a ≤ x < x_b between paired crossings are inside.
     if (even_odd) {
       for (std::size_t i = 0; i + 1 < na; i += 2) {
@@ -202,16 +209,74 @@ void PolygonFiller::scan(FillRule rule, const LatticeRect& clip, Sink&& sink) {
 const std::vector<Span>& PolygonFiller::spans(FillRule rule, const LatticeRect& clip, std::size_t max_pixels) {
   spans_.clear();
   std::size_t count = 0;
-  scan(rule, clip, [&](int y, int a, int b) {
-    count += static_cast<std::size_t>(b - a + 1);
-    if (count > max_pixels) fail("the filled polygon has more than " + std::to_string(max_pixels) + " pixels");
-    // Spans of one row arrive left to right; touching ones (a shared crossing) are merged.
-    if (!spans_.empty() && spans_.back().y == y && spans_.back().x_last + 1 >= a) {
-      spans_.back().x_last = std::max(spans_.back().x_last, b);
-      return;
+  scan(
+      rule, clip,
+      [&](int y, int a, int b) {
+        count += static_cast<std::size_t>(b - a + 1);
+        if (count > max_pixels) fail("the filled polygon has more than " + std::to_string(max_pixels) + " pixels");
+        // Spans of one row arrive left to right; touching ones (a shared crossing) are merged.
+        if (!spans_.empty() && spans_.back().y == y && spans_.back().x_last + 1 >= a) {
+          spans_.back().x_last = std::max(spans_.back().x_last, b);
+          return;
+        }
+        spans_.push_back({y, a, b});
+      },
+      NoObserver{});
+  return spans_;
+}
+
+const std::vector<Span>& PolygonFiller::spans(FillRule rule, const LatticeRect& clip, std::size_t max_pixels,
+                                              PolygonFillTrace& trace) {
+  trace.rule = rule;
+  trace.edges.clear();
+  trace.entries.clear();
+  trace.edge_count = trace.entry_count = 0;
+  auto keep = [&](const FillTraceEntry& e) {
+    if (trace.entry_count++ < trace.limit) trace.entries.push_back(e);
+  };
+  spans_.clear();
+  std::size_t count = 0;
+  auto on_line = [&](int y, const Active* act, std::size_t na) {
+    int after = 0;
+    for (std::size_t i = 0; i < na; ++i) {
+      const Active& a = act[i];
+      after = rule == FillRule::EvenOdd ? after + 1 : after + a.winding;
+      FillTraceEntry e;
+      e.y = y;
+      e.edge = a.edge;
+      e.x = a.x;
+      e.pixel = a.cx;
+      e.winding = a.winding;
+      e.after = after;
+      e.leaves = a.y_end <= y + 1;
+      e.next_x = e.leaves ? 0 : a.x + a.dxdy;  // the step the scan applies next
+      keep(e);
     }
-    spans_.push_back({y, a, b});
-  });
+  };
+  scan(
+      rule, clip,
+      [&](int y, int a, int b) {
+        count += static_cast<std::size_t>(b - a + 1);
+        if (count > max_pixels) fail("the filled polygon has more than " + std::to_string(max_pixels) + " pixels");
+        FillTraceEntry e;
+        e.y = y;
+        e.span = true;
+        e.first = a;
+        e.last = b;
+        keep(e);
+        if (!spans_.empty() && spans_.back().y == y && spans_.back().x_last + 1 >= a) {
+          spans_.back().x_last = std::max(spans_.back().x_last, b);
+          return;
+        }
+        spans_.push_back({y, a, b});
+      },
+      on_line);
+  // The edge table the scan used (prepare() keeps it).
+  trace.edge_count = edges_.size();
+  for (std::size_t i = 0; i < edges_.size() && i < trace.limit; ++i) {
+    const Edge& e = edges_[i];
+    trace.edges.push_back({e.lo.y, e.hi.y, e.lo.x, e.dxdy, e.winding, e.y_start, e.y_end - 1, e.x0});
+  }
   return spans_;
 }
 
@@ -222,16 +287,19 @@ std::size_t PolygonFiller::pixel_count() const {
 }
 
 void PolygonFiller::fill(Canvas& canvas, Rgba8 color, FillRule rule) {
-  scan(rule, canvas.scissor(), [&](int y, int a, int b) { canvas.fill_span_unchecked(y, a, b, color); });
+  scan(rule, canvas.scissor(), [&](int y, int a, int b) { canvas.fill_span_unchecked(y, a, b, color); },
+       NoObserver{});
 }
 
 void PolygonFiller::fill(Canvas& canvas, const Pattern& pattern, FillRule rule) {
-  scan(rule, canvas.scissor(), [&](int y, int a, int b) { pattern_span(canvas, pattern, y, a, b); });
+  scan(rule, canvas.scissor(), [&](int y, int a, int b) { pattern_span(canvas, pattern, y, a, b); }, NoObserver{});
 }
 
-std::vector<Span> fill_polygon_spans(std::span<const Vec2> vertices, FillRule rule, std::size_t max_pixels) {
-  PolygonFiller f;
-  if (vertices.empty()) return {};
+namespace {
+
+// The lattice rectangle fill_polygon_spans fills in: the vertices' bounding box and a margin
+// (after the contract's input checks).
+LatticeRect checked_polygon_box(std::span<const Vec2> vertices) {
   double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
   for (const Vec2& v : vertices) {
     if (!std::isfinite(v.x) || !std::isfinite(v.y)) fail("fill polygon: vertices must be finite numbers");
@@ -243,10 +311,31 @@ std::vector<Span> fill_polygon_spans(std::span<const Vec2> vertices, FillRule ru
   const double lim = static_cast<double>(kMaxCoordinate);
   if (xmin < -lim || xmax > lim || ymin < -lim || ymax > lim)
     fail("fill polygon: coordinates must be at most 1e6 in magnitude");
-  const LatticeRect box{static_cast<int>(std::floor(xmin)) - 1, static_cast<int>(std::floor(ymin)) - 1,
-                      static_cast<int>(std::ceil(xmax)) + 1, static_cast<int>(std::ceil(ymax)) + 1};
+  return {static_cast<int>(std::floor(xmin)) - 1, static_cast<int>(std::floor(ymin)) - 1,
+          static_cast<int>(std::ceil(xmax)) + 1, static_cast<int>(std::ceil(ymax)) + 1};
+}
+
+}  // namespace
+
+std::vector<Span> fill_polygon_spans(std::span<const Vec2> vertices, FillRule rule, std::size_t max_pixels) {
+  if (vertices.empty()) return {};
+  const LatticeRect box = checked_polygon_box(vertices);
+  PolygonFiller f;
   f.add_contour(vertices);
   return f.spans(rule, box, max_pixels);
+}
+
+std::vector<Span> fill_polygon_spans_traced(std::span<const Vec2> vertices, FillRule rule, PolygonFillTrace& trace,
+                                            std::size_t max_pixels) {
+  trace.rule = rule;
+  trace.edges.clear();
+  trace.entries.clear();
+  trace.edge_count = trace.entry_count = 0;
+  if (vertices.empty()) return {};
+  const LatticeRect box = checked_polygon_box(vertices);
+  PolygonFiller f;
+  f.add_contour(vertices);
+  return f.spans(rule, box, max_pixels, trace);
 }
 
 }  // namespace softgfx

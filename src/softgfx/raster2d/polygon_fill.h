@@ -35,6 +35,9 @@ struct Span {
 // tile appears upright in the written image).  See pattern_fill.h.
 struct Pattern;
 
+// The trace of a fill: edge table, active-edge lists, spans (polygon_fill_trace.h).
+struct PolygonFillTrace;
+
 // Reusable rasteriser state.  Filling many polygons through one PolygonFiller allocates only
 // while its buffers grow, never per polygon.
 class PolygonFiller {
@@ -50,6 +53,11 @@ class PolygonFiller {
   // `max_pixels` pixels is an Error (the result is then not built).
   const std::vector<Span>& spans(FillRule rule, const LatticeRect& clip,
                                  std::size_t max_pixels = static_cast<std::size_t>(-1));
+
+  // The same spans, recording the edge table and every scan line's active-edge list and spans
+  // into `trace` (its rows capped at trace.limit per table; trace.rule is set to `rule`).
+  const std::vector<Span>& spans(FillRule rule, const LatticeRect& clip, std::size_t max_pixels,
+                                 PolygonFillTrace& trace);
 
   // Paints the polygon onto the canvas within its scissor rectangle (the clipping is analytic:
   // only rows and columns inside it are visited).
@@ -86,8 +94,9 @@ class PolygonFiller {
     int winding;
     int edge;      // index into the edge table
   };
-  template <class Sink>
-  void scan(FillRule rule, const LatticeRect& clip, Sink&& sink);
+  // observer(y, act, na) sees every scan line's sorted active-edge list before its spans.
+  template <class Sink, class Observer>
+  void scan(FillRule rule, const LatticeRect& clip, Sink&& sink, Observer&& observer);
   void prepare(const LatticeRect& clip);
 
   std::vector<Vec2> points_;

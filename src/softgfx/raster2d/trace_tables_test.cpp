@@ -74,14 +74,66 @@ TEST(DecisionTraceTable, MidpointCircleNamesItH) {
 }
 
 TEST(DecisionTraceTable, ExplicitCircleFirstPointHasNoMove) {
-  // R = 2: y = √(R² − x²) for x = 0, 1, 2: 2, √3, 0; the first point (0, 2) is no move.
+  // R = 2: y = √(R² − x²) for x = 0, 1, 2: 2, √3, 0; the first point (0, 2) is no move, then
+  // y = round(√3) = 2 (E), then 0: a drop of two rows, a gap.
   DecisionTrace trace;
   explicit_circle({0, 0}, 2, &trace);
-  const TraceTable t = decision_trace_table(trace, "explicit circle", DecisionName::D);
+  const TraceTable t = decision_trace_table(trace, "explicit circle", DecisionName::Explicit);
+  EXPECT_EQ(column_names(t), (Names{"x", "y", "y_real", "step", "move"}));
   ASSERT_EQ(t.rows.size(), 3u);
-  EXPECT_EQ(as_real(t.at(1, "d")), std::sqrt(3.0));
+  EXPECT_EQ(as_real(t.at(1, "y_real")), std::sqrt(3.0));
   EXPECT_TRUE(is_none(t.at(0, "move")));
+  EXPECT_EQ(as_text(t.at(0, "step")), "start");
   EXPECT_EQ(as_text(t.at(1, "move")), "E");
+  EXPECT_EQ(as_text(t.at(2, "step")), "gap");
+  EXPECT_TRUE(is_none(t.at(2, "move")));
+}
+
+TEST(DecisionTraceTable, ExplicitCircleStepsSayHowFarYDropped) {
+  // R = 5: y = round(√(25 − x²)) = 5, 5 (√24 ≈ 4.90), 5 (√21 ≈ 4.58), 4, 3, 0 for x = 0..5.
+  DecisionTrace trace;
+  explicit_circle({10, -3}, 5, &trace);
+  const TraceTable t = decision_trace_table(trace, "explicit circle", DecisionName::Explicit);
+  const long long y[] = {5, 5, 5, 4, 3, 0};
+  const char* step[] = {"start", "E", "E", "SE", "SE", "gap"};
+  ASSERT_EQ(t.rows.size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(as_integer(t.at(i, "x")), 10 + static_cast<long long>(i)) << "row " << i;
+    EXPECT_EQ(as_integer(t.at(i, "y")), -3 + y[i]) << "row " << i;
+    EXPECT_EQ(as_real(t.at(i, "y_real")), std::sqrt(25.0 - static_cast<double>(i * i))) << "row " << i;
+    EXPECT_EQ(as_text(t.at(i, "step")), step[i]) << "row " << i;
+  }
+}
+
+TEST(DecisionTraceTable, DdaShowsTheAccumulatedCoordinateNotADecision) {
+  // (0,0)→(7,3): x-major, m = 3/7; after i steps y_real = 3i/7 and y = round(y_real) half up:
+  // 0.43→0, 0.86→1, 1.29→1, 1.71→2, 2.14→2, 2.57→3, 3.
+  DecisionTrace trace;
+  dda_line({0, 0}, {7, 3}, &trace);
+  EXPECT_EQ(dda_trace_name({0, 0}, {7, 3}), DecisionName::DdaXMajor);
+  const TraceTable t = decision_trace_table(trace, "dda", DecisionName::DdaXMajor);
+  EXPECT_EQ(column_names(t), (Names{"x", "y", "y_real", "increment", "step", "move"}));
+  EXPECT_FALSE(t.find_column("d").has_value());
+  const long long y[] = {0, 1, 1, 2, 2, 3, 3};
+  ASSERT_EQ(t.rows.size(), 7u);
+  for (std::size_t i = 0; i < 7; ++i) {
+    EXPECT_EQ(as_integer(t.at(i, "x")), static_cast<long long>(i + 1)) << "row " << i;
+    EXPECT_EQ(as_integer(t.at(i, "y")), y[i]) << "row " << i;
+    EXPECT_NEAR(as_real(t.at(i, "y_real")), 3.0 * static_cast<double>(i + 1) / 7.0, 1e-12) << "row " << i;
+    EXPECT_EQ(as_real(t.at(i, "increment")), 3.0 / 7.0) << "row " << i;
+    EXPECT_EQ(as_text(t.at(i, "step")), i == 0 || y[i] == y[i - 1] ? "E" : "NE") << "row " << i;
+  }
+  // Steep and walked down-left: (0,0)→(−2,−5) is y-major, x accumulates −2/5 per step.
+  trace.clear();
+  dda_line({0, 0}, {-2, -5}, &trace);
+  EXPECT_EQ(dda_trace_name({0, 0}, {-2, -5}), DecisionName::DdaYMajor);
+  const TraceTable s = decision_trace_table(trace, "dda", DecisionName::DdaYMajor);
+  EXPECT_EQ(column_names(s), (Names{"x", "y", "x_real", "increment", "step", "move"}));
+  ASSERT_EQ(s.rows.size(), 5u);
+  EXPECT_EQ(as_real(s.at(0, "increment")), -0.4);
+  EXPECT_NEAR(as_real(s.at(1, "x_real")), -0.8, 1e-15);
+  EXPECT_EQ(as_integer(s.at(1, "x")), -1);  // round(−0.8) = −1
+  EXPECT_EQ(as_integer(s.at(1, "y")), -2);
 }
 
 TEST(DecisionTraceTable, EllipseRegionsByHand) {
@@ -164,6 +216,42 @@ TEST(ClipTraceTable, LiangBarskyByHand) {
   ASSERT_NE(t.result("t_enter"), nullptr);
   EXPECT_EQ(as_real(*t.result("t_enter")), 0.25);
   EXPECT_EQ(as_real(*t.result("t_leave")), 0.75);
+  EXPECT_EQ(as_text(t.at(3, "action")), "accept") << "the decision is on the last row";
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_TRUE(is_none(t.at(i, "action"))) << "row " << i;
+}
+
+TEST(ClipTraceTable, LiangBarskySaysRejected) {
+  // (−1,5)→(5,6) against [0,4]²: left t = 1/6 entering, right t = 5/6 leaving, bottom t = −5
+  // entering (no change), top p = 1, q = −1: t = −1 < t_enter: rejected there.
+  std::vector<LiangBarskyStep> steps;
+  EXPECT_FALSE(liang_barsky({{-1, 5}, {5, 6}}, {0, 0, 4, 4}, &steps).visible);
+  const TraceTable t = liang_barsky_table(steps);
+  ASSERT_EQ(t.rows.size(), 4u);
+  EXPECT_EQ(as_real(t.at(3, "t")), -1);
+  EXPECT_EQ(as_text(t.at(3, "action")), "reject");
+  // Parallel and outside: the first boundary already rejects.
+  steps.clear();
+  EXPECT_FALSE(liang_barsky({{-2, 1}, {-1, 1}}, {0, 0, 4, 4}, &steps).visible);
+  EXPECT_EQ(as_text(liang_barsky_table(steps).at(steps.size() - 1, "action")), "reject");
+}
+
+TEST(ClipTraceTable, LiangBarskyCrossingsAtLatticePointsAreExact) {
+  // (−1,−1)→(5,2) on y = (x + 1)/2 − 1: it enters [0,4]² through y = 0 at x = 1 and leaves
+  // through x = 4 at y = 1.5, both exact in binary; Cohen–Sutherland gives the same numbers.
+  const Segment2 s{{-1, -1}, {5, 2}};
+  const LineClip lb = liang_barsky(s, {0, 0, 4, 4});
+  const LineClip cs = cohen_sutherland(s, {0, 0, 4, 4});
+  ASSERT_TRUE(lb.visible);
+  EXPECT_EQ(lb.segment.p0.x, 1.0);
+  EXPECT_EQ(lb.segment.p0.y, 0.0);
+  EXPECT_EQ(lb.segment.p1.x, 4.0);
+  EXPECT_EQ(lb.segment.p1.y, 1.5);
+  EXPECT_EQ(cs.segment.p0.x, lb.segment.p0.x);
+  // (0,0)→(3,10) leaves through y = 4 at x = 1.2: the same double as Cohen–Sutherland's.
+  const LineClip lb2 = liang_barsky({{0, 0}, {3, 10}}, {0, 0, 4, 4});
+  const LineClip cs2 = cohen_sutherland({{0, 0}, {3, 10}}, {0, 0, 4, 4});
+  EXPECT_EQ(lb2.segment.p1.x, cs2.segment.p1.x);
+  EXPECT_EQ(lb2.segment.p1.x, 1.2);
 }
 
 TEST(ClipTraceTable, CyrusBeckByHand) {
