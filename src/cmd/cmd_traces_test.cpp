@@ -7,12 +7,25 @@
 
 #include "cmd/cli_test_util.h"
 #include "cmd/image_files.h"
+#include <softgfx/util/error.h>
 
 namespace softgfx::cli {
 namespace {
 
 using testing::run_cli;
 using testing::run_json;
+
+// The flood test needs image files; it is skipped in a build without PNG support.
+bool image_files_available() {
+  const std::string probe = ::testing::TempDir() + "trace_probe.png";
+  try {
+    save_image_file(Image(1, 1), probe);
+  } catch (const Error&) {
+    return false;
+  }
+  std::remove(probe.c_str());
+  return true;
+}
 
 TEST(TraceCommands, FillPolygonTraceRowsAndSameSpans) {
   // Triangle (0,0) (4,0) (0,3): two edges in the table (the bottom one is horizontal); per line

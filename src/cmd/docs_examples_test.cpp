@@ -1,5 +1,7 @@
-// The console examples of docs/curves.md, docs/projections.md and docs/radiosity.md, run in-process: the
+// The console examples of docs/curves.md, docs/projections.md, docs/radiosity.md, docs/raster2d.md
+// and docs/raster2d-fill-clip.md, run in-process: the
 // documentation shows exactly what the commands print.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -75,13 +77,18 @@ void run_examples(const std::string& doc) {
   ASSERT_FALSE(examples.empty()) << "no console examples in " << file;
   const auto dir = std::filesystem::temp_directory_path() / ("softgfx_docs_" + doc);
   std::filesystem::create_directories(dir);
+  std::vector<std::string> written;  // the files earlier examples wrote, which later ones may read
   for (Example e : examples) {
-    // Output files go to a scratch folder; the printed name follows.
+    // Output files (-o, --png) go to a scratch folder; the printed name follows, and so does a
+    // later example that reads the file.
     for (std::size_t k = 0; k + 1 < e.args.size(); ++k)
-      if (e.args[k] == "-o") {
+      if (e.args[k] == "-o" || e.args[k] == "--png") {
+        written.push_back(e.args[k + 1]);
         const std::string scratch = (dir / e.args[k + 1]).string();
         replace_all(e.expected, e.args[k + 1], scratch);
         e.args[k + 1] = scratch;
+      } else if (std::find(written.begin(), written.end(), e.args[k]) != written.end()) {
+        e.args[k] = (dir / e.args[k]).string();
       }
     std::ostringstream out, err;
     const int status = run(e.args, out, err);
@@ -94,6 +101,8 @@ void run_examples(const std::string& doc) {
 TEST(DocsExamples, Curves) { run_examples("curves.md"); }
 TEST(DocsExamples, Projections) { run_examples("projections.md"); }
 TEST(DocsExamples, Radiosity) { run_examples("radiosity.md"); }
+TEST(DocsExamples, Raster2d) { run_examples("raster2d.md"); }
+TEST(DocsExamples, Raster2dFillClip) { run_examples("raster2d-fill-clip.md"); }
 
 }  // namespace
 }  // namespace softgfx::cli

@@ -106,9 +106,9 @@ TEST(PolygonFillTrace, LargePolygonTraceIsCut) {
 // ---- flood fill ----------------------------------------------------------------------------
 
 TEST(FloodTrace, VisitingOrderByHand) {
-  // A 4×3 grid, all one colour except a wall at (2, 1): seed (0, 1).  Row 1's run is 0..1, then
-  // row 2 (pushed last) is popped first: run 0..3, which sticks out right of 0..1, so row 1's
-  // 2..3 is pushed back: its run is 3..3.
+  // A 4×3 grid, all one colour except a wall at (2, 1): seed (0, 1).  Row 1's run is 0..1; rows
+  // 2 and 0 get the range 0..1 (4-connected: no diagonal widening); row 0, pushed last, is popped
+  // first: its run 0..3 sticks out right of 0..1, so row 1's 2..3 is pushed back (run 3..3).
   std::vector<Rgba8> px(12, kBlack8);
   PixelGrid g{px.data(), 4, 3, 4};
   g.row(1)[2] = kWhite8;
@@ -128,10 +128,12 @@ TEST(FloodTrace, VisitingOrderByHand) {
            std::to_string(as_integer(t.at(i, "x_first"))) + ".." + std::to_string(as_integer(t.at(i, "x_last")));
   };
   EXPECT_EQ(row(0), "fill 1 0..1");
-  EXPECT_EQ(row(1), "push 2 -1..2");
-  EXPECT_EQ(row(2), "push 0 -1..2");
-  EXPECT_EQ(row(3), "pop 0 -1..2");  // the last pushed, first popped
+  EXPECT_EQ(row(1), "push 2 0..1");
+  EXPECT_EQ(row(2), "push 0 0..1");
+  EXPECT_EQ(row(3), "pop 0 0..1");  // the last pushed, first popped
   EXPECT_EQ(row(4), "fill 0 0..3");
+  EXPECT_EQ(row(5), "push -1 0..3");
+  EXPECT_EQ(row(6), "push 1 2..3");
   EXPECT_EQ(as_integer(t.at(1, "stack")), 1);
   EXPECT_EQ(as_integer(t.at(2, "stack")), 2);
   EXPECT_EQ(as_integer(t.at(3, "stack")), 1);
@@ -241,7 +243,9 @@ TEST(WeilerAthertonTrace, TwoOverlappingSquaresByHand) {
     EXPECT_EQ(as_integer(t.at(i, "polygon")), 1) << "row " << i;
     EXPECT_EQ(as_point(t.at(i, "point")), pt[i]) << "row " << i;
     EXPECT_EQ(as_text(t.at(i, "action")), action[i]) << "row " << i;
-    if (i < 4) EXPECT_EQ(as_text(t.at(i, "list")), list[i]) << "row " << i;
+    if (i < 4) {
+      EXPECT_EQ(as_text(t.at(i, "list")), list[i]) << "row " << i;
+    }
   }
   EXPECT_EQ(as_integer(t.at(4, "result")), 1);
 }

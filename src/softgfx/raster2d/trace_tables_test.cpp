@@ -199,7 +199,7 @@ TEST(ClipTraceTable, LiangBarskyByHand) {
   std::vector<LiangBarskyStep> steps;
   liang_barsky({{-2, 1}, {6, 1}}, {0, 0, 4, 4}, &steps);
   const TraceTable t = liang_barsky_table(steps);
-  EXPECT_EQ(column_names(t), (Names{"boundary", "p", "q", "t", "kind", "t_enter", "t_leave"}));
+  EXPECT_EQ(column_names(t), (Names{"boundary", "p", "q", "t", "kind", "t_enter", "t_leave", "action"}));
   ASSERT_EQ(t.rows.size(), 4u);
   EXPECT_EQ(as_text(t.at(0, "boundary")), "left");
   EXPECT_EQ(as_real(t.at(0, "p")), -8);
