@@ -33,13 +33,14 @@ struct FillOptions {
   std::string trace_limit;
 };
 
-constexpr long long kDefaultTraceLimit = 5000, kMaxTraceLimit = 1'000'000;
+// At most 10^5 rows a table: the --json rows are built as json values (about 1 KB each).
+constexpr long long kDefaultTraceLimit = 5000, kMaxTraceLimit = 100'000;
 
 std::size_t trace_limit_of(const FillOptions& o) {
   if (o.trace_limit.empty()) return static_cast<std::size_t>(kDefaultTraceLimit);
   if (!o.trace) fail("--trace-limit needs --trace");
   const long long n = parse_integer_or_fail(o.trace_limit, "--trace-limit");
-  if (n < 1 || n > kMaxTraceLimit) fail("--trace-limit: " + std::to_string(n) + " is out of range (1..1000000)");
+  if (n < 1 || n > kMaxTraceLimit) fail("--trace-limit: " + std::to_string(n) + " is out of range (1..100000)");
   return static_cast<std::size_t>(n);
 }
 
@@ -244,7 +245,7 @@ Action register_fill(CLI::App& app) {
   poly->add_option("--size", o->size, "With --png: show the origin-based WxH lattice region");
   poly->add_option("--zoom", o->zoom, "With --png: enlarged teaching view, K×K image pixels per lattice point");
   poly->add_flag("--trace", o->trace, "Print the edge table and, per scan line, the active-edge list and spans");
-  poly->add_option("--trace-limit", o->trace_limit, "With --trace: rows kept per table (1..1000000) [5000]");
+  poly->add_option("--trace-limit", o->trace_limit, "With --trace: rows kept per table (1..100000) [5000]");
   add_json_flag(*poly, o->json);
   CLI::App* flood = fill->add_subcommand("flood", "Seed fill (or boundary fill) of an image region");
   flood->add_option("IN", o->input, "Input image")->required();
@@ -256,7 +257,7 @@ Action register_fill(CLI::App& app) {
   flood->add_option("--connectivity", o->connectivity, "4 (default) or 8");
   flood->add_option("-o,--output", o->output, "Output image")->required();
   flood->add_flag("--trace", o->trace, "Print the visiting order: runs filled, ranges pushed and popped");
-  flood->add_option("--trace-limit", o->trace_limit, "With --trace: steps kept (1..1000000) [5000]");
+  flood->add_option("--trace-limit", o->trace_limit, "With --trace: steps kept (1..100000) [5000]");
   add_json_flag(*flood, o->json);
   return [o, poly, flood](Io& io) {
     if (poly->parsed()) run_fill_polygon(io, *o);

@@ -62,7 +62,7 @@ TEST(TraceCommands, TraceLimitCutsAndSaysSo) {
   EXPECT_EQ(j["trace_rows"], 300);
   const auto text = run_cli({"fill", "polygon", "0,0 100,0 0,100", "--trace", "--trace-limit", "7"});
   EXPECT_NE(text.out.find("cut: 7 of 300 rows shown (--trace-limit)"), std::string::npos) << text.out;
-  for (const char* bad : {"0", "1000001", "x"}) {
+  for (const char* bad : {"0", "100001", "x"}) {
     const auto r = run_cli({"fill", "polygon", "0,0 1,0 0,1", "--trace", "--trace-limit", bad});
     EXPECT_TRUE(testing::is_contract_error(r)) << bad << ": " << r.err;
     EXPECT_NE(r.err.find("--trace-limit"), std::string::npos) << r.err;
