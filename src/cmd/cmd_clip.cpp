@@ -264,7 +264,7 @@ void print_weiler_atherton_trace(Io& io, const WeilerAthertonTrace& tr) {
            << trace_value_text(x.at(i, "label")) << " (subject " << trace_value_text(x.at(i, "subject")) << ", clip "
            << trace_value_text(x.at(i, "clip")) << ")\n";
   const TraceTable t = weiler_atherton_traversal_table(tr);
-  io.out << "  traversal:\n";
+  io.out << "  traversal:" << (t.rows.empty() ? " none (no piece of either boundary lies inside the other)" : "") << "\n";
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     auto cell = [&](std::string_view name) { return trace_value_text(t.at(i, name)); };
     const std::string action = cell("action");
