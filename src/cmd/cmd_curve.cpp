@@ -1,15 +1,25 @@
 // softgfx curve bezier|bspline|hermite|lagrange: evaluates a curve of the notes at one parameter
-// (--at T) or at N evenly spaced ones (--samples N, T = i/(N − 1)); lagrange gives y at --at X.
+// (--at T) or at N evenly spaced ones (--samples N, T = i/(N − 1)); lagrange gives y at --at X or
+// the points (x, y(x)) at N abscissae spread over the nodes.  --trace prints the construction at
+// --at (de Casteljau's, de Boor's levels: geometry/curve_trace.h), --png FILE draws the curve
+// (geometry/curve_picture.h).
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 
 #include "cmd/cli.h"
+#include "cmd/image_files.h"
+#include "cmd/output_files.h"
 #include "cmd/points_arg.h"
+#include "cmd/trace_json.h"
 
 #include <softgfx/geometry/bezier.h>
 #include <softgfx/geometry/bspline.h>
+#include <softgfx/geometry/curve_picture.h>
+#include <softgfx/geometry/curve_trace.h>
 #include <softgfx/geometry/hermite.h>
 #include <softgfx/geometry/lagrange.h>
 #include <softgfx/util/error.h>
@@ -22,10 +32,19 @@ namespace {
 // Evaluations cost about (degree + 1)² steps each; beyond this many in all the request is refused
 // (a couple of seconds of work), so no input can make the command hang.
 constexpr double kMaxWork = 4e8;
+// A construction trace prints one row per point of de Casteljau's triangle (or de Boor's); beyond
+// this many rows it is refused rather than printed.
+constexpr double kMaxTraceRows = 1e5;
 
 struct CurveOptions {
-  std::string points, tangents, knots, at, samples, degree;
-  bool json = false;
+  std::string points, tangents, knots, at, samples, degree, png;
+  bool json = false, trace = false;
+};
+
+// A construction trace and the line that introduces it in the text output.
+struct CurveTrace {
+  TraceTable table;
+  std::string heading;
 };
 
 struct Sampling {
@@ -61,12 +80,43 @@ std::vector<Vec3> evaluate_all(const Sampling& s, Eval eval) {
   return out;
 }
 
-void print_curve(Io& io, const CurveOptions& o, const std::vector<Vec3>& pts, int dim) {
+// --png and the work its picture takes (kCurvePictureSamples evaluations).
+void check_picture(const CurveOptions& o, double per_point, const std::string& name) {
+  if (o.png.empty()) return;
+  check_output_files({{"--png", o.png}});
+  if (per_point * kCurvePictureSamples > kMaxWork)
+    fail("--png: drawing this curve " + name + " is too much work for one request (" + format_number(per_point) +
+         " steps per point); use fewer control points");
+}
+
+// --trace needs the one parameter of --at, and a table of bounded size.
+void check_trace(const CurveOptions& o, const Sampling& s, double rows) {
+  if (!o.trace) return;
+  if (!s.single) fail("--trace: the construction is traced at one parameter; give --at T instead of --samples");
+  if (rows > kMaxTraceRows)
+    fail("--trace: the construction has " + format_number(rows) + " points, more than " + format_number(kMaxTraceRows) +
+         " to print; use fewer control points or a lower degree");
+}
+
+nlohmann::json value_json(const TraceValue& v) {
+  if (const auto* i = std::get_if<long long>(&v)) return *i;
+  return as_real(v);
+}
+
+void print_curve(Io& io, const CurveOptions& o, const std::vector<Vec3>& pts, int dim,
+                 const std::optional<CurveTrace>& trace = std::nullopt) {
   if (o.json) {
-    print_json(io, {{"points", points_json(pts, dim)}});
+    nlohmann::json j{{"points", points_json(pts, dim)}};
+    if (trace) {
+      j["trace"] = trace_rows_json(trace->table, [](const TraceColumn&, double v) { return nlohmann::json(v); });
+      for (const TraceResult& r : trace->table.results) j[r.name] = value_json(r.value);
+    }
+    if (!o.png.empty()) j["png"] = o.png;
+    print_json(io, j);
     return;
   }
   print_points_text(io.out, pts, dim);
+  if (trace) io.out << trace->heading << "\n" << trace_table_text(trace->table);
 }
 
 void run_bezier(Io& io, const CurveOptions& o) {
@@ -75,7 +125,16 @@ void run_bezier(Io& io, const CurveOptions& o) {
   const Sampling s = sampling(o, "bezier");
   const double n1 = c.degree() + 1.0;
   check_work(n1 * n1 / 2, s, "bezier");
-  print_curve(io, o, evaluate_all(s, [&](double t) { return c.evaluate(t); }), dim);
+  check_trace(o, s, n1 * (n1 + 1) / 2);
+  check_picture(o, n1 * n1 / 2, "bezier");
+  const std::optional<double> at = s.single ? std::optional<double>(s.t) : std::nullopt;
+  if (!o.png.empty()) save_canvas_file(bezier_picture(c, at), o.png);
+  std::optional<CurveTrace> trace;
+  if (o.trace)
+    trace = CurveTrace{de_casteljau_table(c.de_casteljau_levels(s.t), s.t, dim == 3),
+                       "de Casteljau at t = " + format_number(s.t) + ": P_i^r = (1 - t) P_i^(r-1) + t P_(i+1)^(r-1), P(t) = P_0^" +
+                           std::to_string(c.degree())};
+  print_curve(io, o, evaluate_all(s, [&](double t) { return c.evaluate(t); }), dim, trace);
 }
 
 void run_bspline(Io& io, const CurveOptions& o) {
@@ -104,7 +163,19 @@ void run_bspline(Io& io, const CurveOptions& o) {
   const BSplineCurve c(std::move(pts), kk, std::move(knots));
   const Sampling s = sampling(o, "bspline");
   check_work((kk + 1.0) * (kk + 1.0) / 2 + 16, s, "bspline");
-  print_curve(io, o, evaluate_all(s, [&](double t) { return c.evaluate_normalized(t); }), dim);
+  check_trace(o, s, (kk + 1.0) * (kk + 2.0) / 2);
+  check_picture(o, (kk + 1.0) * (kk + 1.0) / 2 + 16, "bspline");
+  const std::optional<double> at = s.single ? std::optional<double>(s.t) : std::nullopt;
+  if (!o.png.empty()) save_canvas_file(bspline_picture(c, at), o.png);
+  std::optional<CurveTrace> trace;
+  if (o.trace) {
+    const DeBoorTrace tr = c.de_boor_trace(c.parameter(s.t));
+    trace = CurveTrace{de_boor_table(tr, kk, dim == 3),
+                       "de Boor at T = " + format_number(s.t) + " (t = " + format_number(tr.t) + ", span s = " +
+                           std::to_string(tr.span) + ", K = " + std::to_string(kk) +
+                           "): d_i^r = (1 - alpha) d_(i-1)^(r-1) + alpha d_i^(r-1), alpha = (t - t_i)/(t_(i+K+1-r) - t_i)"};
+  }
+  print_curve(io, o, evaluate_all(s, [&](double t) { return c.evaluate_normalized(t); }), dim, trace);
 }
 
 void run_hermite(Io& io, const CurveOptions& o) {
@@ -116,25 +187,55 @@ void run_hermite(Io& io, const CurveOptions& o) {
   if (t.size() != 2) fail("--tangents: hermite takes exactly 2 tangents, got " + std::to_string(t.size()));
   const HermiteCurve c = make_hermite(p[0], p[1], t[0], t[1]);
   const Sampling s = sampling(o, "hermite");
+  check_picture(o, 1, "hermite");
+  if (!o.png.empty()) save_canvas_file(hermite_picture(c, s.single ? std::optional<double>(s.t) : std::nullopt), o.png);
   print_curve(io, o, evaluate_all(s, [&](double x) { return c.evaluate(x); }), dim);
 }
 
 void run_lagrange(Io& io, const CurveOptions& o) {
   const auto p3 = parse_points_arg(o.points, 2, "--points");
-  if (!o.samples.empty()) fail("curve lagrange: takes --at X (the abscissa), not --samples");
-  if (o.at.empty()) fail("curve lagrange: --at X is required");
-  const double x = parse_double_or_fail(o.at, "--at");
-  if (std::fabs(x) > kMaxCoordinate) fail("--at: " + format_number(x) + " is beyond the limit of 10^6");
+  const bool has_at = !o.at.empty(), has_samples = !o.samples.empty();
+  if (has_at == has_samples) fail("curve lagrange: give exactly one of --at X (the abscissa) or --samples N");
   const double n = static_cast<double>(p3.size());
   if (n * n > kMaxWork) fail("--points: too many points for one Lagrange polynomial");
   std::vector<Vec2> pts;
   pts.reserve(p3.size());
   for (const Vec3& q : p3) pts.push_back({q.x, q.y});
   const LagrangePolynomial l(std::move(pts));
-  const double y = l(x);
-  if (!std::isfinite(y)) fail("curve lagrange: the value at x = " + format_number(x) + " overflows");
+  auto value = [&](double x) {
+    const double y = l(x);
+    if (!std::isfinite(y)) fail("curve lagrange: the value at x = " + format_number(x) + " overflows");
+    return y;
+  };
+  if (!o.png.empty()) {
+    check_output_files({{"--png", o.png}});
+    if (n * n * kCurvePictureSamples > kMaxWork) fail("--png: too many points to draw one Lagrange polynomial");
+  }
+  if (has_samples) {
+    // N abscissae evenly spaced over [min x_i, max x_i] (N = 1: the smallest).
+    const int count = parse_samples(o.samples, "--samples");
+    if (n * n * count > kMaxWork)
+      fail("curve lagrange: too much work for one request (" + format_number(n * n) +
+           " steps per point); use fewer points or samples");
+    double lo = p3[0].x, hi = p3[0].x;
+    for (const Vec3& q : p3) lo = std::min(lo, q.x), hi = std::max(hi, q.x);
+    std::vector<Vec3> out(static_cast<std::size_t>(count));
+    for (int i = 0; i < count; ++i) {
+      const double x = i == count - 1 && count > 1 ? hi : lo + (hi - lo) * (count == 1 ? 0.0 : static_cast<double>(i) / (count - 1));
+      out[static_cast<std::size_t>(i)] = {x, value(x), 0};
+    }
+    if (!o.png.empty()) save_canvas_file(lagrange_picture(l, std::nullopt), o.png);
+    print_curve(io, o, out, 2);
+    return;
+  }
+  const double x = parse_double_or_fail(o.at, "--at");
+  if (std::fabs(x) > kMaxCoordinate) fail("--at: " + format_number(x) + " is beyond the limit of 10^6");
+  const double y = value(x);
+  if (!o.png.empty()) save_canvas_file(lagrange_picture(l, x), o.png);
   if (o.json) {
-    print_json(io, {{"y", y}});
+    nlohmann::json j{{"y", y}};
+    if (!o.png.empty()) j["png"] = o.png;
+    print_json(io, j);
     return;
   }
   io.out << "y = " << format_number(y) << "\n";
@@ -144,6 +245,7 @@ CLI::App* add_curve_kind(CLI::App& curve, const std::string& name, const std::st
                          const std::shared_ptr<CurveOptions>& o) {
   CLI::App* sub = curve.add_subcommand(name, help);
   sub->add_option("--points", o->points, "Points: \"x,y x,y ...\" or \"x,y,z ...\"")->required();
+  sub->add_option("--png", o->png, "Also draw the curve, its control points and, with --at, the point to a PNG");
   add_json_flag(*sub, o->json);
   return sub;
 }
@@ -158,12 +260,14 @@ Action register_curve(CLI::App& app) {
   CLI::App* bez = add_curve_kind(*curve, "bezier", "Bezier curve of any degree (de Casteljau)", o);
   bez->add_option("--at", o->at, "Parameter T in [0,1]");
   bez->add_option("--samples", o->samples, "N points at T = i/(N-1)");
+  bez->add_flag("--trace", o->trace, "With --at: print de Casteljau's points P_i^r level by level");
 
   CLI::App* bsp = add_curve_kind(*curve, "bspline", "B-spline of degree K (de Boor)", o);
   bsp->add_option("--degree", o->degree, "Degree K (n >= K + 1 control points)")->required();
   bsp->add_option("--knots", o->knots, "n + K + 1 non-decreasing knots \"k0,k1,...\" [clamped uniform]");
   bsp->add_option("--at", o->at, "Parameter T in [0,1], mapped onto [t_K, t_n]");
   bsp->add_option("--samples", o->samples, "N points at T = i/(N-1)");
+  bsp->add_flag("--trace", o->trace, "With --at: print the span and de Boor's alphas and points level by level");
 
   CLI::App* her = add_curve_kind(*curve, "hermite", "Cubic Hermite segment", o);
   her->add_option("--tangents", o->tangents, "End tangents \"tx0,ty0 tx1,ty1\"")->required();
@@ -171,7 +275,8 @@ Action register_curve(CLI::App& app) {
   her->add_option("--samples", o->samples, "N points at t = i/(N-1)");
 
   CLI::App* lag = add_curve_kind(*curve, "lagrange", "Lagrange interpolation polynomial y(x) through \"x,y ...\"", o);
-  lag->add_option("--at", o->at, "Abscissa X")->required();
+  lag->add_option("--at", o->at, "Abscissa X");
+  lag->add_option("--samples", o->samples, "N points (x, y(x)), x evenly spaced over [min x, max x] of the nodes");
 
   return [o, bez, bsp, her, lag](Io& io) {
     if (bez->parsed()) run_bezier(io, *o);

@@ -1,4 +1,5 @@
 // The curve and surface subcommands, in-process, against hand-computed values of the contract.
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -6,6 +7,7 @@
 
 #include "cmd/cli.h"
 #include "cmd/cli_test_util.h"
+#include "cmd/image_files.h"
 
 namespace softgfx::cli {
 namespace {
@@ -113,6 +115,146 @@ TEST(CurveCli, BadInputIsExitTwoWithOneLine) {
   expect_error({"surface", "bezier", "--size", "1.5,1", "--points", "0,0,0 1,1,1", "--at", "0,0"});
   expect_error({"surface", "bezier", "--size", "0,0", "--points", "0,0,0", "--at", "0,2"});
   expect_error({"surface", "bezier", "--size", "0,0", "--points", "0,0,0", "--at", "0"});
+}
+
+TEST(CurveCli, BezierTraceIsDeCasteljausTriangle) {
+  // The quadratic (0,0) (2,4) (4,0) at t = 1/2: level 1 the legs' midpoints (1,2), (3,2), level 2
+  // their midpoint (2,2) = P(1/2).
+  auto j = run_json({"curve", "bezier", "--points", "0,0 2,4 4,0", "--at", "0.5", "--trace"});
+  expect_point(j["points"][0], {2, 2}, "P(1/2)");
+  const auto& rows = j["trace"];
+  ASSERT_EQ(rows.size(), 6u);
+  const double want[6][4] = {{0, 0, 0, 0}, {0, 1, 2, 4}, {0, 2, 4, 0}, {1, 0, 1, 2}, {1, 1, 3, 2}, {2, 0, 2, 2}};
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_EQ(rows[k]["r"], want[k][0]) << "row " << k;
+    EXPECT_EQ(rows[k]["i"], want[k][1]) << "row " << k;
+    EXPECT_EQ(rows[k]["x"].get<double>(), want[k][2]) << "row " << k;
+    EXPECT_EQ(rows[k]["y"].get<double>(), want[k][3]) << "row " << k;
+    EXPECT_FALSE(rows[k].contains("z")) << "2D";
+  }
+  EXPECT_EQ(j["t"], 0.5);
+  // 3D: a z column.
+  j = run_json({"curve", "bezier", "--points", "0,0,0 1,2,0 3,2,1", "--at", "0.5", "--trace"});
+  EXPECT_EQ(j["trace"][5]["z"].get<double>(), 0.25);
+  // Text: the heading, then the table.
+  const Result r = run_cli({"curve", "bezier", "--points", "0,0 2,4 4,0", "--at", "0.5", "--trace"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("(2, 2)\nde Casteljau at t = 0.5: ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("\n  r  i  x  y\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n  2  0  2  2\n"), std::string::npos) << r.out;
+}
+
+TEST(CurveCli, BsplineTraceGivesTheSpanAndAlphas) {
+  // Clamped knots with n = K + 1 are a Bezier curve: de Boor's α is t at every step and its points
+  // are de Casteljau's.
+  const auto b = run_json({"curve", "bspline", "--points", "0,0 2,4 4,0", "--degree", "2", "--at", "0.25", "--trace"});
+  const auto z = run_json({"curve", "bezier", "--points", "0,0 2,4 4,0", "--at", "0.25", "--trace"});
+  EXPECT_EQ(b["span"], 2);
+  EXPECT_EQ(b["t"], 0.25);
+  ASSERT_EQ(b["trace"].size(), 6u);
+  for (std::size_t k = 0; k < 6; ++k) {
+    const auto& row = b["trace"][k];
+    if (row["r"] == 0) {
+      EXPECT_FALSE(row.contains("alpha")) << "level 0";
+    } else {
+      EXPECT_NEAR(row["alpha"].get<double>(), 0.25, 1e-15) << "row " << k;
+    }
+    // de Boor's d_i^r is de Casteljau's P_{i-r}^r: the same rows in the same order.
+    EXPECT_NEAR(row["x"].get<double>(), z["trace"][k]["x"].get<double>(), 1e-12) << "row " << k;
+    EXPECT_NEAR(row["y"].get<double>(), z["trace"][k]["y"].get<double>(), 1e-12) << "row " << k;
+  }
+  // Uniform knots 0..7, K = 3, T = 0.25: t = 3 + 0.25 · 1 = 3.25 in span 3; the last α is
+  // (3.25 − 3)/(4 − 3) = 0.25, the first of level 1 (3.25 − 1)/(4 − 1) = 0.75.
+  const auto u = run_json({"curve", "bspline", "--points", "0,0 6,0 6,6 0,6", "--degree", "3", "--knots",
+                           "0,1,2,3,4,5,6,7", "--at", "0.25", "--trace"});
+  EXPECT_EQ(u["span"], 3);
+  EXPECT_EQ(u["t"], 3.25);
+  ASSERT_EQ(u["trace"].size(), 10u);
+  EXPECT_NEAR(u["trace"][4]["alpha"].get<double>(), 0.75, 1e-15);
+  EXPECT_EQ(u["trace"][4]["t_i"], 1.0);
+  EXPECT_EQ(u["trace"][4]["t_i+K+1-r"], 4.0);
+  EXPECT_NEAR(u["trace"][9]["alpha"].get<double>(), 0.25, 1e-15);
+  expect_point({u["trace"][9]["x"], u["trace"][9]["y"]}, {u["points"][0][0].get<double>(), u["points"][0][1].get<double>()},
+               "the last row is the point");
+}
+
+TEST(CurveCli, TraceNeedsOneParameter) {
+  expect_error({"curve", "bezier", "--points", "0,0 1,1", "--samples", "3", "--trace"});
+  expect_error({"curve", "bspline", "--points", "0,0 1,1 2,0", "--degree", "1", "--samples", "3", "--trace"});
+  expect_error({"curve", "hermite", "--points", "0,0 1,0", "--tangents", "0,1 0,-1", "--at", "0.5", "--trace"});
+  std::string many;
+  for (int i = 0; i < 500; ++i) many += std::to_string(i) + ",0 ";
+  expect_error({"curve", "bezier", "--points", many, "--at", "0.5", "--trace"});  // 125 250 rows
+}
+
+TEST(CurveCli, LagrangeSamplesSpanTheNodes) {
+  // y = x² + x + 1 through x = 0, 1, 2 sampled at x = -1, 0.5, 2 (nodes given out of order).
+  auto j = run_json({"curve", "lagrange", "--points", "2,7 -1,1 0,1", "--samples", "3"});
+  ASSERT_EQ(j["points"].size(), 3u);
+  expect_point(j["points"][0], {-1, 1}, "x = min");
+  expect_point(j["points"][1], {0.5, 1.75}, "x = middle");
+  expect_point(j["points"][2], {2, 7}, "x = max");
+  j = run_json({"curve", "lagrange", "--points", "0,1 1,3", "--samples", "1"});
+  expect_point(j["points"][0], {0, 1}, "N = 1: the smallest x");
+  EXPECT_EQ(run_cli({"curve", "lagrange", "--points", "0,1 1,3", "--samples", "2"}).out, "(0, 1)\n(1, 3)\n");
+  expect_error({"curve", "lagrange", "--points", "0,1 1,3", "--samples", "2", "--at", "1"});
+  expect_error({"curve", "lagrange", "--points", "0,1 1,3"});
+  expect_error({"curve", "lagrange", "--points", "0,1 1,3", "--samples", "0"});
+}
+
+TEST(CurveCli, SurfaceSamplesAreAnNByNGrid) {
+  // The bilinear patch z = u·v over the unit square (P00 (0,0,0), P01 (0,1,0), P10 (1,0,0), P11 (1,1,1)):
+  // point i·N + j at (u_i, v_j) = (x, y), z = x·y.
+  auto j = run_json({"surface", "bezier", "--size", "1,1", "--points", "0,0,0 0,1,0 1,0,0 1,1,1", "--samples", "3"});
+  ASSERT_EQ(j["points"].size(), 9u);
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k)
+      expect_point(j["points"][static_cast<std::size_t>(i * 3 + k)], {i / 2.0, k / 2.0, i * k / 4.0},
+                   "u " + std::to_string(i) + " v " + std::to_string(k));
+  j = run_json({"surface", "bezier", "--size", "1,1", "--points", "0,0,0 0,1,0 1,0,0 1,1,1", "--samples", "2", "--normal"});
+  ASSERT_EQ(j["normals"].size(), 4u);
+  // At (0,0): P_u = (1,0,v) = (1,0,0), P_v = (0,1,u) = (0,1,0): normal +z.
+  expect_point(j["normals"][0], {0, 0, 1}, "normal at (0,0)");
+  expect_error({"surface", "bezier", "--size", "1,1", "--points", "0,0,0 0,1,0 1,0,0 1,1,1", "--samples", "2", "--at", "0,0"});
+  expect_error({"surface", "bezier", "--size", "1,1", "--points", "0,0,0 0,1,0 1,0,0 1,1,1"});
+  expect_error({"surface", "bezier", "--size", "1,1", "--points", "0,0,0 0,1,0 1,0,0 1,1,1", "--samples", "1001"});
+}
+
+class CurvePng : public testing::ScratchDirTest {};
+
+int count_color(const Canvas& c, Rgba8 color) {
+  int n = 0;
+  for (int y = 0; y < c.height(); ++y)
+    for (int x = 0; x < c.width(); ++x) n += c.at(x, y) == color;
+  return n;
+}
+
+TEST_F(CurvePng, EveryKindDrawsAndTheJsonNamesTheFile) {
+  const Rgba8 black = rgba8(0, 0, 0), red = rgba8(220, 30, 30);
+  const std::vector<std::vector<std::string>> cases = {
+      {"curve", "bezier", "--points", "0,0 0,1 1,1 1,0", "--at", "0.5"},
+      {"curve", "bspline", "--points", "0,0 1,2 3,2 4,0 6,1", "--degree", "3", "--at", "0.3"},
+      {"curve", "hermite", "--points", "0,0 1,0", "--tangents", "0,1 0,-1", "--at", "0.5"},
+      {"curve", "lagrange", "--points", "0,1 1,3 2,7", "--at", "1.5"},
+      {"surface", "bezier", "--size", "1,1", "--points", "0,0,0 0,1,0 1,0,0 1,1,1", "--at", "0.5,0.5"},
+      {"curve", "bezier", "--points", "0,0,0 1,2,0 3,2,1", "--samples", "4"},
+      {"curve", "lagrange", "--points", "0,1 1,3 2,7", "--samples", "4"},
+  };
+  int k = 0;
+  for (auto args : cases) {
+    const std::string file = path("p" + std::to_string(k++) + ".png");
+    const bool at = std::find(args.begin(), args.end(), "--at") != args.end();
+    args.insert(args.end(), {"--png", file});
+    const auto j = run_json(args);
+    EXPECT_EQ(j["png"], file) << args[1];
+    const Canvas c = load_canvas_file(file);
+    EXPECT_GT(count_color(c, red), 40) << file << ": control points or nodes";
+    EXPECT_EQ(count_color(c, black) > 0, at) << file << ": the point at --at";
+  }
+  // Unwritable: status 1, nothing printed.
+  const Result r = run_cli({"curve", "bezier", "--points", "0,0 1,1", "--at", "0", "--png", path("no/such/dir/x.png")});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(r.out.empty());
 }
 
 TEST(CurveCli, GarbageNeverCrashes) {

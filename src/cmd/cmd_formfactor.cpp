@@ -1,10 +1,13 @@
 // softgfx formfactor --from QUAD --to QUAD [--method analytic|hemicube|raycast] [--point]
-// [--resolution N] [--samples S]: the form factor from one quad patch to another (radiosity/).
+// [--resolution N] [--samples S] [--trace]: the form factor from one quad patch to another
+// (radiosity/); --trace gives the hemicube's five faces' shares.
 #include "cmd/cli.h"
 
+#include <optional>
 #include <ostream>
 
 #include "cmd/points_arg.h"
+#include "cmd/trace_json.h"
 
 #include <softgfx/radiosity/form_factor.h>
 #include <softgfx/radiosity/hemicube.h>
@@ -23,6 +26,7 @@ struct FormFactorOptions {
   std::string resolution, samples = "16";
   bool point = false;
   bool json = false;
+  bool trace = false;
   CLI::Option *o_resolution = nullptr, *o_samples = nullptr;
 };
 
@@ -68,6 +72,8 @@ void run_formfactor(Io& io, const FormFactorOptions& o) {
   const FormFactorMethod method = parse_enum(kFormFactorMethodNames, o.method, "--method");
   const radiosity::Quad from = parse_quad(o.from, "--from");
   const radiosity::Quad to = parse_quad(o.to, "--to");
+  if (o.trace && method != FormFactorMethod::Hemicube)
+    fail("--trace: the per-face trace belongs to --method hemicube");
   const bool given_resolution = o.o_resolution->count() > 0;
   const bool given_samples = o.o_samples->count() > 0;
   if (method == FormFactorMethod::Analytic && (given_resolution || given_samples))
@@ -75,13 +81,16 @@ void run_formfactor(Io& io, const FormFactorOptions& o) {
   if (o.point && given_samples) io.err << "softgfx: warning: --samples does not apply with --point; ignored\n";
   int resolution = 0, samples = 0;
   double f = 0;
+  std::optional<TraceTable> trace;
   if (method == FormFactorMethod::Analytic) {
     f = o.point ? radiosity::point_form_factor(from, to) : radiosity::analytic_form_factor(from, to);
   } else if (method == FormFactorMethod::Hemicube) {
     resolution = given_resolution ? whole_in(o.resolution, "--resolution", 2, 2048) : kDefaultHemicubeResolution;
     samples = whole_in(o.samples, "--samples", 1, 64);
     check_budget("hemicube", resolution, samples, o.point, kHemicubeCellBudget, "hemicube cells");
-    f = radiosity::hemicube_form_factor(from, to, resolution, samples, o.point);
+    radiosity::HemicubeFaces faces;
+    f = radiosity::hemicube_form_factor(from, to, resolution, samples, o.point, o.trace ? &faces : nullptr);
+    if (o.trace) trace = radiosity::hemicube_face_table(faces, resolution, o.point ? 1 : samples * samples, f);
   } else {
     resolution = given_resolution ? whole_in(o.resolution, "--resolution", 1, 1024) : kDefaultRayResolution;
     samples = whole_in(o.samples, "--samples", 1, 64);
@@ -95,6 +104,7 @@ void run_formfactor(Io& io, const FormFactorOptions& o) {
       j["resolution"] = resolution;
       if (!o.point) j["samples"] = samples;
     }
+    if (trace) j["trace"] = trace_rows_json(*trace, [](const TraceColumn&, double v) { return nlohmann::json(v); });
     print_json(io, j);
     return;
   }
@@ -104,6 +114,10 @@ void run_formfactor(Io& io, const FormFactorOptions& o) {
   if (method == FormFactorMethod::Raycast) io.out << ", " << resolution << "x" << resolution << " rays";
   if (method != FormFactorMethod::Analytic && !o.point) io.out << " at " << samples << "x" << samples << " points";
   io.out << ")\n";
+  if (trace)
+    io.out << "hemicube faces (covered: cells won by --to, summed over the " << as_integer(*trace->result("points"))
+           << (o.point ? " point" : " points") << "; F: their delta form factors, averaged as F is):\n"
+           << trace_table_text(*trace) << "  total F = " << format_number(f) << "\n";
 }
 
 }  // namespace
@@ -121,6 +135,7 @@ Action register_formfactor(CLI::App& app) {
   o->o_resolution = sub->add_option("--resolution", o->resolution,
                                     "hemicube: N x N cells on the top face [256]; raycast: N x N rays per point [64]");
   o->o_samples = sub->add_option("--samples", o->samples, "hemicube, raycast: S x S points spread over --from [16]");
+  sub->add_flag("--trace", o->trace, "hemicube: per face, the cells covered and their delta form factors summed");
   add_json_flag(*sub, o->json);
   sub->footer(
       "Output: F = the fraction of the energy leaving --from that reaches the front of --to\n"

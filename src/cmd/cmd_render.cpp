@@ -7,6 +7,7 @@
 #include "cmd/cli.h"
 #include "cmd/output_files.h"
 #include "cmd/render_json.h"
+#include "cmd/trace_json.h"
 
 #include <algorithm>
 #include <chrono>
@@ -40,6 +41,7 @@ struct RenderArgs {
   std::map<std::string_view, CLI::Option*> given;
   bool ambient = false;
   bool progress = false, quiet = false, json = false, srgb = false;
+  bool radiosity_trace = false;  // --radiosity-trace: the solution's iterations (radiosity/solver.h)
   CLI::Option *o_scene_file = nullptr, *o_scene = nullptr;
 };
 
@@ -138,6 +140,7 @@ RenderSettings check_settings(const RenderArgs& a) {
   o.radiosity.solve.hemicube_resolution = integer(a, "hemicube_resolution");
   o.radiosity.exposure = number(a, "exposure");
   o.radiosity.solve.ambient = a.ambient;
+  o.radiosity.solve.keep_log = a.radiosity_trace;
   if (a.ambient && o.radiosity.solve.solver != radiosity::Solver::Progressive)
     fail("--ambient: the ambient term belongs to --solver progressive");
   if (s.want_depth && o.method == RenderMethod::Radiosity) fail("--depth-out: not available with --method radiosity");
@@ -234,6 +237,8 @@ void run_render(Io& io, const RenderArgs& a) {
   // Every output is known writable (and distinct) before anything is loaded or rendered.
   check_output_files({{"-o", a.output}, {"--depth-out", a.depth_out}});
   warn_unused(io, a, options.method);
+  if (a.radiosity_trace && options.method != RenderMethod::Radiosity)
+    io.err << "softgfx: warning: --radiosity-trace applies to --method radiosity only; ignored\n";
 
   const Clock::time_point t_load = Clock::now();
   SceneLoad loaded = load(a);
@@ -285,6 +290,10 @@ void run_render(Io& io, const RenderArgs& a) {
     if (s.want_depth) j["depth_output"] = a.depth_out;
     if (!loaded.warnings.empty()) j["warnings"] = loaded.warnings;
     j.update(render_stats_json(r));
+    if (a.radiosity_trace && r.radiosity)
+      j["radiosity_trace"] =
+          trace_rows_json(radiosity::radiosity_log_table(r.radiosity->log, r.radiosity->solver, options.radiosity.solve.tolerance),
+                          [](const TraceColumn&, double v) { return nlohmann::json(v); });
     print_json(io, j);
     return;
   }
@@ -295,6 +304,11 @@ void run_render(Io& io, const RenderArgs& a) {
          << format_number(std::round(r.build_ms * 100) / 100) << " ms, render "
          << format_number(std::round(render_ms * 100) / 100) << " ms"
          << (options.repeat > 1 ? " (median of " + std::to_string(options.repeat) + ")" : std::string()) << "\n";
+  if (a.radiosity_trace && r.radiosity) {
+    const TraceTable t = radiosity::radiosity_log_table(r.radiosity->log, r.radiosity->solver, options.radiosity.solve.tolerance);
+    io.out << "radiosity trace (" << t.algorithm << ", tolerance " << format_number(options.radiosity.solve.tolerance) << "):\n"
+           << trace_table_text(t);
+  }
 }
 
 }  // namespace
@@ -315,6 +329,8 @@ Action register_render(CLI::App& app) {
                         "shadow_bias", "hybrid_crease_deg", "patch_size", "solver", "iterations", "hemicube_resolution",
                         "exposure", "ambient"})
     bind(*sub, *a, f);
+  sub->add_flag("--radiosity-trace", a->radiosity_trace,
+                "radiosity: print each iteration (sweep: change, residual; shooting step: patch, power shot, unshot)");
   sub->add_flag("--srgb", a->srgb, "Encode 8-bit outputs with the sRGB curve (default: linear, as OpenGL stores)");
   add_json_flag(*sub, a->json);
   sub->footer(

@@ -59,6 +59,20 @@ Vec3 BezierCurve::evaluate(double u) const {
   return de_casteljau(w, u);
 }
 
+std::vector<std::vector<Vec3>> BezierCurve::de_casteljau_levels(double u) const {
+  // P_i^r = (1 − u) P_i^{r−1} + u P_{i+1}^{r−1}, written as de_casteljau() computes it.
+  const double v = 1 - u;
+  std::vector<std::vector<Vec3>> levels{cp_};
+  levels.reserve(cp_.size());
+  for (std::size_t r = 1; r < cp_.size(); ++r) {
+    const std::vector<Vec3>& prev = levels.back();
+    std::vector<Vec3> next(prev.size() - 1);
+    for (std::size_t i = 0; i < next.size(); ++i) next[i] = prev[i] * v + prev[i + 1] * u;
+    levels.push_back(std::move(next));
+  }
+  return levels;
+}
+
 Vec3 BezierCurve::evaluate_bernstein(double u) const {
   const std::vector<double> b = bernstein_basis(degree(), u);
   Vec3 p;

@@ -32,6 +32,9 @@ class BezierCurve {
 
   // de Casteljau: P_i^r = (1 − u) P_i^{r−1} + u P_{i+1}^{r−1}; P(u) = P_0^n.  O(n²).
   Vec3 evaluate(double u) const;
+  // The whole de Casteljau triangle at u: levels[r][i] = P_i^r for r = 0..n, i = 0..n − r (level 0
+  // is the control points, levels[n][0] = evaluate(u), computed by the same operations).
+  std::vector<std::vector<Vec3>> de_casteljau_levels(double u) const;
   // The Bernstein form Σ P_i B_{i,n}(u), evaluated with bernstein_basis.  O(n²), same value.
   Vec3 evaluate_bernstein(double u) const;
   // The hodograph: degree n − 1 with control points n(P_{i+1} − P_i) (a degree-0 curve's derivative

@@ -115,6 +115,34 @@ Vec3 BSplineCurve::evaluate(double t) const {
   return d[k];
 }
 
+DeBoorTrace BSplineCurve::de_boor_trace(double t) const {
+  const auto [a, b] = domain();
+  DeBoorTrace tr;
+  tr.t = t = std::clamp(t, a, b);
+  const std::size_t s = span(t), k = static_cast<std::size_t>(k_);
+  tr.span = s;
+  // The same recurrence as evaluate(), d[j] = d_{s−K+j}; level r is written from j = K down to r,
+  // so d[j − 1] still holds level r − 1 when d[j] is computed.  Each level is recorded, then
+  // appended in increasing i.
+  std::vector<Vec3> d(k + 1);
+  for (std::size_t j = 0; j <= k; ++j) {
+    d[j] = cp_[s - k + j];
+    tr.points.push_back({0, s - k + j, 0, 0, 0, d[j]});
+  }
+  std::vector<DeBoorPoint> level;
+  for (std::size_t r = 1; r <= k; ++r) {
+    level.clear();
+    for (std::size_t j = k; j >= r; --j) {
+      const std::size_t i = s - k + j;
+      const double alpha = (t - t_[i]) / (t_[i + k + 1 - r] - t_[i]);
+      d[j] = d[j - 1] * (1 - alpha) + d[j] * alpha;
+      level.push_back({static_cast<int>(r), i, alpha, t_[i], t_[i + k + 1 - r], d[j]});
+    }
+    tr.points.insert(tr.points.end(), level.rbegin(), level.rend());
+  }
+  return tr;
+}
+
 double BSplineCurve::basis(std::size_t i, double t) const {
   const std::size_t k = static_cast<std::size_t>(k_);
   if (i >= cp_.size()) return 0;

@@ -25,6 +25,25 @@ std::vector<double> uniform_knots(int n, int degree);
 // non-decreasing values with t_K < t_n.
 void validate_knots(const std::vector<double>& knots, int n, int degree);
 
+// One point of de Boor's construction: d_i^r = (1 − α) d_{i−1}^{r−1} + α d_i^{r−1} with
+// α = (t − t_i)/(t_{i+K+1−r} − t_i) (level 0: the control points d_i^0 = P_i, no α).
+struct DeBoorPoint {
+  int r = 0;
+  std::size_t i = 0;
+  double alpha = 0;
+  double t_lo = 0, t_hi = 0;  // the knots t_i and t_{i+K+1−r} of α (level r ≥ 1)
+  Vec3 point{};
+};
+
+// de Boor's algorithm step by step at the knot parameter t: the span s (t_s ≤ t < t_{s+1}) and
+// the points level by level, r = 0..K, each level in increasing i (s − K + r ≤ i ≤ s); the last
+// point is the curve's point.
+struct DeBoorTrace {
+  double t = 0;
+  std::size_t span = 0;
+  std::vector<DeBoorPoint> points;
+};
+
 // Points are Vec3; a 2D curve lies in z = 0 (kept exactly).
 class BSplineCurve {
  public:
@@ -47,6 +66,9 @@ class BSplineCurve {
   std::size_t span(double t) const;
   // de Boor at the knot-space parameter t (clamped to the domain).
   Vec3 evaluate(double t) const;
+  // The same evaluation with every intermediate point recorded (t clamped to the domain); its
+  // last point equals evaluate(t).
+  DeBoorTrace de_boor_trace(double t) const;
   // At the normalised T ∈ [0, 1].
   Vec3 evaluate_normalized(double T) const { return evaluate(parameter(T)); }
   // N_{i,K}(t) by the Cox–de Boor recursion (independent of de Boor's algorithm); the right end

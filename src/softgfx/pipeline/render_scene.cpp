@@ -57,7 +57,7 @@ RayTraceOptions raytrace_options(const RenderOptions& o, const RenderProgress& p
 
 RadiosityFigures figures(const radiosity::RadiosityResult& r, int hemicube_resolution, double exposure) {
   return {r.patches.patches.size(), r.patches.patch_size, r.solver, r.iterations, r.converged, hemicube_resolution,
-          exposure, r.form_factor_ms, r.solve_ms};
+          exposure, r.form_factor_ms, r.solve_ms, r.log};
 }
 
 RenderResult render_raster_method(const Scene& scene, const RasterOptions& ro, int repeat, const RenderProgress& progress) {

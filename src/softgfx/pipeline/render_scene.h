@@ -67,6 +67,7 @@ struct RadiosityFigures {
   int hemicube_resolution = 0;
   double exposure = 0;  // the one used (the automatic one when 0 was asked)
   double form_factor_ms = 0, solve_ms = 0;
+  std::vector<radiosity::RadiosityIteration> log;  // with solve.keep_log: the solution's iterations
 };
 
 struct RenderResult {

@@ -164,7 +164,7 @@ void Hemicube::draw(Face& face, bool top, std::span<const Vec3> poly, std::int32
 }
 
 void Hemicube::gather(Vec3 x, Vec3 n, Vec3 tangent, std::span<const PatchPolygon> polygons, std::span<double> factors,
-                      std::int64_t skip) {
+                      std::int64_t skip, HemicubeFaces* faces) {
   if (factors.size() != polygons.size()) fail("hemicube: one factor per polygon expected");
   const Vec3 bitangent = cross(n, tangent);
   for (std::size_t k = 0; k < polygons.size(); ++k) {
@@ -204,6 +204,14 @@ void Hemicube::gather(Vec3 x, Vec3 n, Vec3 tangent, std::span<const PatchPolygon
   for (int f = 0; f < 5; ++f) {
     Face& face = faces_[static_cast<std::size_t>(f)];
     const std::vector<double>& delta = f == 0 ? top_delta_ : side_delta_;
+    if (faces) {
+      HemicubeFaceSum& sum = (*faces)[static_cast<std::size_t>(f)];
+      for (int y = face.y0; y < face.y1; ++y)
+        for (int xx = face.x0; xx < face.x1; ++xx) {
+          const std::size_t c = static_cast<std::size_t>(y) * static_cast<std::size_t>(face.width) + static_cast<std::size_t>(xx);
+          if (face.id[c] >= 0) ++sum.cells, sum.factor += delta[c];
+        }
+    }
     for (int y = face.y0; y < face.y1; ++y)
       for (int xx = face.x0; xx < face.x1; ++xx) {
         const std::size_t c = static_cast<std::size_t>(y) * static_cast<std::size_t>(face.width) + static_cast<std::size_t>(xx);
@@ -217,7 +225,8 @@ void Hemicube::gather(Vec3 x, Vec3 n, Vec3 tangent, std::span<const PatchPolygon
   }
 }
 
-double hemicube_form_factor(const Quad& from, const Quad& to, int resolution, int samples, bool point) {
+double hemicube_form_factor(const Quad& from, const Quad& to, int resolution, int samples, bool point,
+                            HemicubeFaces* faces) {
   Hemicube cube(resolution);
   const Vec3 n = polygon_normal(from);
   const Vec3 t = normalize(from[1] - from[0]);
@@ -226,18 +235,42 @@ double hemicube_form_factor(const Quad& from, const Quad& to, int resolution, in
   target.count = 4;
   const std::span<const PatchPolygon> targets(&target, 1);
   double f = 0;
+  if (faces) *faces = {};
   if (point) {
-    cube.gather(polygon_centroid(from), n, t, targets, {&f, 1});
+    cube.gather(polygon_centroid(from), n, t, targets, {&f, 1}, -1, faces);
     return f;
   }
   double sum = 0, weights = 0;
+  HemicubeFaces at_point;
   for (const SamplePoint& s : quad_sample_points(from, samples)) {
     double fk = 0;
-    cube.gather(s.position, n, t, targets, {&fk, 1});
+    at_point = {};
+    cube.gather(s.position, n, t, targets, {&fk, 1}, -1, faces ? &at_point : nullptr);
     sum += s.weight * fk;
     weights += s.weight;
+    if (faces)
+      for (std::size_t k = 0; k < at_point.size(); ++k) {
+        (*faces)[k].cells += at_point[k].cells;
+        (*faces)[k].factor += s.weight * at_point[k].factor;
+      }
   }
+  if (faces)
+    for (HemicubeFaceSum& face : *faces) face.factor = weights > 0 ? face.factor / weights : 0.0;
   return weights > 0 ? sum / weights : 0.0;
+}
+
+TraceTable hemicube_face_table(const HemicubeFaces& faces, int resolution, int points, double total) {
+  TraceTable t;
+  t.algorithm = "hemicube";
+  t.columns = {{"face", "top, or the side facing +a, -a, +b, -b (a: the tangent along --from's first edge, b = n x a)"},
+               {"cells", "the face's cells: N x N on top, N x ceil(N/2) on a side"},
+               {"covered", "the cells --to won on this face, summed over the sample points"},
+               {"F", "the sum of the delta form factors of those cells (averaged over the points as F is)"}};
+  const long long n = resolution, m = (resolution + 1) / 2;
+  for (std::size_t k = 0; k < faces.size(); ++k)
+    t.rows.push_back({std::string(kHemicubeFaceNames[k]), k == 0 ? n * n : n * m, faces[k].cells, faces[k].factor});
+  t.results = {{"F", total}, {"points", static_cast<long long>(points)}};
+  return t;
 }
 
 }  // namespace softgfx::radiosity

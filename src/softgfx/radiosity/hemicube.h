@@ -18,6 +18,7 @@
 
 #include <softgfx/math/vec.h>
 #include <softgfx/radiosity/form_factor.h>
+#include <softgfx/util/trace_table.h>
 
 namespace softgfx::radiosity {
 
@@ -28,6 +29,15 @@ struct PatchPolygon {
   Vec3 normal{};  // unit front normal; zero: computed from the vertices when needed
   std::span<const Vec3> vertices() const { return {v.data(), static_cast<std::size_t>(count)}; }
 };
+
+// What one face of the hemicube contributed: the cells won by a polygon and the sum of their ΔF.
+// Faces in the order top, +a, −a, +b, −b of the frame (a, b, n) = (tangent, n × tangent, normal).
+struct HemicubeFaceSum {
+  long long cells = 0;
+  double factor = 0;
+};
+using HemicubeFaces = std::array<HemicubeFaceSum, 5>;
+inline constexpr const char* kHemicubeFaceNames[5] = {"top", "+a", "-a", "+b", "-b"};
 
 class Hemicube {
  public:
@@ -44,8 +54,10 @@ class Hemicube {
   // tangent plane orienting the cube about n) and adds to factors[k] the form factor from the
   // differential area at x to polygons[k] with the others as occluders.  factors.size() must be
   // polygons.size().  Polygon `skip` (the source patch itself, or −1) is not drawn.
+  // With `faces`, also adds there per face the cells any polygon won and their ΔF (a trace: the
+  // five sums add up to what `factors` gained).
   void gather(Vec3 x, Vec3 n, Vec3 tangent, std::span<const PatchPolygon> polygons, std::span<double> factors,
-              std::int64_t skip = -1);
+              std::int64_t skip = -1, HemicubeFaces* faces = nullptr);
 
  private:
   struct Face {
@@ -64,6 +76,13 @@ class Hemicube {
 // F from quad `from` to quad `to` by hemicubes of resolution N at samples × samples points spread
 // over `from` (cell centres of its bilinear grid), averaged with the cells' areas as weights;
 // with `point`, from the one hemicube at the centroid of `from`.
-double hemicube_form_factor(const Quad& from, const Quad& to, int resolution, int samples, bool point);
+// With `faces`: per face, the cells covered summed over the sample points, and the face's part of
+// F averaged with the same weights (so the five parts sum to F to rounding).
+double hemicube_form_factor(const Quad& from, const Quad& to, int resolution, int samples, bool point,
+                            HemicubeFaces* faces = nullptr);
+
+// The per-face trace of hemicube_form_factor: rows face, cells (the face's size), covered, F;
+// results F (the total) and points (the hemicubes averaged).
+TraceTable hemicube_face_table(const HemicubeFaces& faces, int resolution, int points, double total);
 
 }  // namespace softgfx::radiosity

@@ -71,7 +71,7 @@ void gathering_matrix(const PatchSet& set, std::vector<float>& f) {
 }
 
 int gauss_seidel(const PatchSet& set, const std::vector<float>& f, std::vector<Color>& b, int max_sweeps,
-                 double tolerance, bool& converged) {
+                 double tolerance, bool& converged, std::vector<RadiosityIteration>* log) {
   const std::size_t n = set.patches.size();
   converged = false;
   b.resize(n);
@@ -94,12 +94,42 @@ int gauss_seidel(const PatchSet& set, const std::vector<float>& f, std::vector<C
       largest = std::max(largest, next.max_component());
       b[i] = next;
     }
+    if (log) {
+      RadiosityIteration it;
+      it.iteration = sweep;
+      it.change = change;
+      it.residual = largest > 0 ? change / largest : 0.0;
+      log->push_back(it);
+    }
     if (change <= tolerance * largest) {
       converged = true;
       break;
     }
   }
   return sweep;
+}
+
+TraceTable radiosity_log_table(const std::vector<RadiosityIteration>& log, Solver solver, double tolerance) {
+  TraceTable t;
+  t.algorithm = solver == Solver::Full ? "gauss-seidel" : "progressive refinement";
+  t.columns.push_back({"iteration", solver == Solver::Full ? "the sweep, 1, 2, ..." : "the shooting step, 1, 2, ..."});
+  if (solver == Solver::Full) {
+    t.columns.push_back({"change", "the largest |B_new - B_old| of the sweep (any channel)"});
+    t.columns.push_back({"residual", "change / the largest B: converged at or below the tolerance"});
+  } else {
+    t.columns.push_back({"patch", "the patch that shot: the most unshot power dB_i A_i"});
+    t.columns.push_back({"shot", "the power it shot, (dB_r + dB_g + dB_b) A_i"});
+    t.columns.push_back({"unshot", "the total unshot power of all patches after the step"});
+    t.columns.push_back({"residual", "the largest unshot power of one patch / the emitted power: converged below the tolerance"});
+  }
+  for (const RadiosityIteration& it : log) {
+    if (solver == Solver::Full)
+      t.rows.push_back({static_cast<long long>(it.iteration), it.change, it.residual});
+    else
+      t.rows.push_back({static_cast<long long>(it.iteration), static_cast<long long>(it.patch), it.shot, it.unshot, it.residual});
+  }
+  t.results = {{"tolerance", tolerance}};
+  return t;
 }
 
 std::vector<Color> vertex_radiosities(const PatchSet& set, const std::vector<Color>& b) {
@@ -136,7 +166,8 @@ RadiosityResult solve_radiosity(const Scene& scene, const RadiosityOptions& opti
     result.form_factor_ms = ms_since(t0);
     t0 = Clock::now();
     const int sweeps = options.iterations > 0 ? options.iterations : 1000;
-    result.iterations = gauss_seidel(set, f, b, sweeps, options.tolerance, result.converged);
+    result.iterations =
+        gauss_seidel(set, f, b, sweeps, options.tolerance, result.converged, options.keep_log ? &result.log : nullptr);
     result.solve_ms = ms_since(t0);
   } else {
     const Clock::time_point t0 = Clock::now();
@@ -176,6 +207,21 @@ RadiosityResult solve_radiosity(const Scene& scene, const RadiosityOptions& opti
         unshot[j] += received;
       }
       ++result.iterations;
+      if (options.keep_log) {
+        // The trace: what was shot, and the unshot power left (the next step's stopping test).
+        RadiosityIteration it;
+        it.iteration = result.iterations;
+        it.patch = static_cast<std::int64_t>(s);
+        it.shot = most;
+        double largest = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          const double power = (unshot[i].r + unshot[i].g + unshot[i].b) * set.patches[i].area;
+          it.unshot += power;
+          largest = std::max(largest, power);
+        }
+        it.residual = largest / emitted;
+        result.log.push_back(it);
+      }
     }
     if (options.ambient) {
       // Cohen et al.'s ambient term: the unshot radiosity, spread as if reflected uniformly,

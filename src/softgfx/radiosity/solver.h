@@ -27,6 +27,7 @@
 #include <softgfx/radiosity/patches.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/util/enum_names.h>
+#include <softgfx/util/trace_table.h>
 
 namespace softgfx {
 class ThreadPool;
@@ -54,7 +55,25 @@ struct RadiosityOptions {
   bool ambient = false;  // progressive: add Cohen's ambient term to the displayed radiosities
   int threads = 0;       // 0 = all hardware threads
   std::size_t max_matrix_patches = 12000;  // full: the matrix is n² floats; more is an Error
+  bool keep_log = false;  // record one RadiosityIteration per sweep or shooting step (a trace)
 };
+
+// One iteration of a solution, for its trace.  full (Gauss–Seidel): patch −1, shot and unshot 0,
+// change the largest |ΔB| of the sweep, residual = change / the largest B (converged when it is
+// at most the tolerance).  progressive: the patch that shot, the power it shot Σ_channels ΔB_s A_s,
+// unshot the total unshot power Σ_j Σ_channels ΔB_j A_j after the step, residual = the largest
+// unshot power of one patch after the step / the emitted power (the next step's stopping test).
+struct RadiosityIteration {
+  int iteration = 0;  // 1, 2, ...
+  std::int64_t patch = -1;
+  double shot = 0, unshot = 0;
+  double change = 0;
+  double residual = 0;
+};
+
+// The log as a trace table: full, the columns iteration, change, residual; progressive,
+// iteration, patch, shot, unshot, residual.  Result: tolerance.
+TraceTable radiosity_log_table(const std::vector<RadiosityIteration>& log, Solver solver, double tolerance);
 
 struct RadiosityResult {
   PatchSet patches;
@@ -64,6 +83,7 @@ struct RadiosityResult {
   int iterations = 0;    // sweeps or shooting steps done
   bool converged = false;
   double form_factor_ms = 0, solve_ms = 0;
+  std::vector<RadiosityIteration> log;  // with RadiosityOptions::keep_log: one per iteration
 };
 
 // Row i: the form factors F_ij from patch i (a hemicube at its centre) to every patch j, row-major
@@ -82,8 +102,9 @@ void gathering_matrix(const PatchSet& set, std::vector<float>& f);
 
 // Gauss–Seidel on B_i = E_i + ρ_i Σ_j K_ij B_j for a row-major n × n matrix K (the raw hemicube
 // rows F, or gathering_matrix(F)); returns the sweeps done, `converged` set when the tolerance was met.
+// With `log`, one RadiosityIteration per sweep is appended to it.
 int gauss_seidel(const PatchSet& set, const std::vector<float>& f, std::vector<Color>& b, int max_sweeps,
-                 double tolerance, bool& converged);
+                 double tolerance, bool& converged, std::vector<RadiosityIteration>* log = nullptr);
 
 // Patches, form factors, solution, vertex radiosities.
 RadiosityResult solve_radiosity(const Scene& scene, const RadiosityOptions& options);
