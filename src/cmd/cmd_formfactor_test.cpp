@@ -93,6 +93,40 @@ TEST(CmdFormFactor, TextOutput) {
   EXPECT_NE(h.out.find("32x32 cells at 2x2 points"), std::string::npos) << h.out;
 }
 
+TEST(CmdFormFactor, HemicubeTraceFacesAddUpToF) {
+  // The floor to the wall along its edge x = 0: the five faces' shares sum to F; the wall is never
+  // on the side toward +x (a = +x, along the floor's first edge), and the two sides along the wall
+  // see it alike (the set-up is symmetric about y = 1/2).
+  const auto j = run_json({"formfactor", "--from", kFloor, "--to", kWall, "--method", "hemicube", "--resolution", "32",
+                           "--samples", "2", "--trace"});
+  ASSERT_EQ(j["trace"].size(), 5u);
+  double sum = 0;
+  for (const auto& row : j["trace"]) sum += row["F"].get<double>();
+  EXPECT_NEAR(sum, j["F"].get<double>(), 1e-15);
+  EXPECT_EQ(j["trace"][0]["face"], "top");
+  EXPECT_EQ(j["trace"][0]["cells"], 32 * 32);
+  EXPECT_EQ(j["trace"][1]["cells"], 32 * 16);
+  EXPECT_EQ(j["trace"][1]["covered"], 0);
+  EXPECT_GT(j["trace"][2]["covered"].get<long long>(), 0);
+  EXPECT_EQ(j["trace"][3]["covered"], j["trace"][4]["covered"]);
+  EXPECT_NEAR(j["trace"][3]["F"].get<double>(), j["trace"][4]["F"].get<double>(), 1e-15);
+  // Without --trace the same F and no trace.
+  const auto plain = run_json({"formfactor", "--from", kFloor, "--to", kWall, "--method", "hemicube", "--resolution",
+                               "32", "--samples", "2"});
+  EXPECT_EQ(plain["F"], j["F"]);
+  EXPECT_FALSE(plain.contains("trace"));
+  // Text: the table and the total.
+  const auto r = run_cli({"formfactor", "--from", kFloor, "--to", kCeiling, "--method", "hemicube", "--resolution", "16",
+                          "--point", "--trace"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\n  face  cells  covered"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n  top     256       64"), std::string::npos) << r.out;  // the middle 8 x 8 cells
+  EXPECT_NE(r.out.find("summed over the 1 point;"), std::string::npos) << r.out;
+  // Only the hemicube has faces.
+  EXPECT_TRUE(is_contract_error(run_cli({"formfactor", "--from", kFloor, "--to", kWall, "--trace"})));
+  EXPECT_TRUE(is_contract_error(run_cli({"formfactor", "--from", kFloor, "--to", kWall, "--method", "raycast", "--trace"})));
+}
+
 TEST(CmdFormFactor, BadInputIsAOneLineErrorWithStatus2) {
   const std::vector<std::vector<std::string>> bad = {
       {"formfactor", "--to", kCeiling},                                              // --from missing

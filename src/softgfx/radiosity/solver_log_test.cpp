@@ -29,7 +29,9 @@ TEST(RadiosityLog, GaussSeidelSweepsEndUnderTheTolerance) {
   for (std::size_t k = 0; k < r.log.size(); ++k) {
     EXPECT_EQ(r.log[k].iteration, static_cast<int>(k) + 1);
     EXPECT_EQ(r.log[k].patch, -1);
-    if (k + 1 < r.log.size()) EXPECT_GT(r.log[k].residual, 1e-5) << "sweep " << k + 1 << " did not stop";
+    if (k + 1 < r.log.size()) {
+      EXPECT_GT(r.log[k].residual, 1e-5) << "sweep " << k + 1 << " did not stop";
+    }
   }
   EXPECT_LE(r.log.back().residual, 1e-5);
   // The first sweep starts from B = E: the light's radiosity is unchanged, the rest grows from 0,
@@ -67,7 +69,9 @@ TEST(RadiosityLog, ProgressiveUnshotPowerFalls) {
     }
     // The residual is the largest one patch still holds, so at most the total.
     EXPECT_LE(it.residual * emitted, it.unshot * (1 + 1e-12)) << "step " << k + 1;
-    if (k + 1 < r.log.size()) EXPECT_GT(it.residual, 1e-5) << "step " << k + 1 << " did not stop";
+    if (k + 1 < r.log.size()) {
+      EXPECT_GT(it.residual, 1e-5) << "step " << k + 1 << " did not stop";
+    }
   }
   EXPECT_LE(r.log.back().residual, 1e-5);
   const TraceTable t = radiosity_log_table(r.log, Solver::Progressive, 1e-5);
