@@ -81,10 +81,10 @@ std::vector<Vec3> evaluate_all(const Sampling& s, Eval eval) {
 }
 
 // --png and the work its picture takes (kCurvePictureSamples evaluations).
-void check_picture(const CurveOptions& o, double per_point, const std::string& name) {
+void check_picture(const CurveOptions& o, double per_point, const std::string& name, double extra_points = 0) {
   if (o.png.empty()) return;
   check_output_files({{"--png", o.png}});
-  if (per_point * kCurvePictureSamples > kMaxWork)
+  if (per_point * (kCurvePictureSamples + extra_points) > kMaxWork)
     fail("--png: drawing this curve " + name + " is too much work for one request (" + format_number(per_point) +
          " steps per point); use fewer control points");
 }
@@ -164,7 +164,8 @@ void run_bspline(Io& io, const CurveOptions& o) {
   const Sampling s = sampling(o, "bspline");
   check_work((kk + 1.0) * (kk + 1.0) / 2 + 16, s, "bspline");
   check_trace(o, s, (kk + 1.0) * (kk + 2.0) / 2);
-  check_picture(o, (kk + 1.0) * (kk + 1.0) / 2 + 16, "bspline");
+  // The picture: the samples, up to 2 more per span, and the knots C(t_i).
+  check_picture(o, (kk + 1.0) * (kk + 1.0) / 2 + 16, "bspline", 3.0 * n + kk + 1);
   const std::optional<double> at = s.single ? std::optional<double>(s.t) : std::nullopt;
   if (!o.png.empty()) save_canvas_file(bspline_picture(c, at), o.png);
   std::optional<CurveTrace> trace;

@@ -114,10 +114,22 @@ Canvas bspline_picture(const BSplineCurve& curve, std::optional<double> at, int 
   const std::vector<Vec3>& cp = curve.control_points();
   Sketch s(all_planar(cp));
   control_polygon(s, cp);
-  s.polyline(sampled([&](double t) { return curve.evaluate_normalized(t); }), kCurve, 2);
-  // The knots on the curve: C(t_i) for each distinct knot of the domain [t_K, t_n].
+  // One polyline per non-empty span [t_s, t_{s+1}], its share of the samples by length, so that a
+  // break (a knot of multiplicity K + 1, every knot of degree 0) is not bridged; the span's right
+  // end is taken just inside it (t_{s+1} itself belongs to the next span).
   const auto [a, b] = curve.domain();
   const std::vector<double>& t = curve.knots();
+  for (std::size_t k = static_cast<std::size_t>(curve.degree()); k < curve.size(); ++k) {
+    const double lo = t[k], hi = t[k + 1];
+    if (!(lo < hi)) continue;
+    const int count = 2 + static_cast<int>((kCurvePictureSamples - 1) * (hi - lo) / (b - a));
+    std::vector<Vec3> pts(static_cast<std::size_t>(count));
+    for (int i = 0; i < count; ++i)
+      pts[static_cast<std::size_t>(i)] =
+          curve.evaluate(i == count - 1 ? (k + 1 == curve.size() ? hi : std::nextafter(hi, lo)) : lo + (hi - lo) * i / (count - 1));
+    s.polyline(pts, kCurve, 2);
+  }
+  // The knots on the curve: C(t_i) for each distinct knot of the domain [t_K, t_n].
   for (std::size_t i = 0; i < t.size(); ++i)
     if (t[i] >= a && t[i] <= b && (i == 0 || t[i] != t[i - 1])) s.dot(curve.evaluate(t[i]), kKnot, 3);
   std::optional<Vec3> point;

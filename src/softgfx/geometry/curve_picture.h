@@ -21,7 +21,8 @@ namespace softgfx {
 
 // Evaluations a picture makes (for front ends that bound the work of a request): a curve is drawn
 // through this many points, a patch as 2·kPatchPictureLines iso-parameter lines of
-// kPatchPictureSamples points each.
+// kPatchPictureSamples points each (a B-spline: one polyline per non-empty knot span, so up to
+// 2 more points per span).
 inline constexpr int kCurvePictureSamples = 401;
 inline constexpr int kPatchPictureLines = 9;
 inline constexpr int kPatchPictureSamples = 49;
@@ -34,6 +35,7 @@ Vec2 picture_point(Vec3 p, bool planar);
 Canvas bezier_picture(const BezierCurve& curve, std::optional<double> at, int side = 512);
 // The same for a B-spline, with the points C(t_i) of its distinct knots in the domain marked
 // (teal); `at` is the normalised T ∈ [0, 1] and the construction de Boor's levels r = 1..K − 1.
+// Each span is drawn on its own, so a discontinuity (a knot of multiplicity K + 1) is not bridged.
 Canvas bspline_picture(const BSplineCurve& curve, std::optional<double> at, int side = 512);
 // The segment, its end points and its tangents drawn at a third of their length (the handles
 // P0 + T0/3 and P1 − T1/3 of the equivalent cubic Bezier curve), and P(at).

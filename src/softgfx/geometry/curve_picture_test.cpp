@@ -59,6 +59,23 @@ TEST(CurvePicture, BSplineMarksItsKnotsOnTheCurve) {
   EXPECT_GT(count(at, kGreen), 20);
 }
 
+TEST(CurvePicture, BSplineBreaksAreNotBridged) {
+  // Quadratic with the interior knot 1 of multiplicity 3: two pieces, P0 P1 P2 and P3 P4 P5, and no
+  // curve between P2 = (3, 2) and P3 = (4, 0).  Around the middle of that leg only the grey
+  // control polygon is drawn; the same leg bridged by a joined polyline would be blue.
+  const std::vector<Vec3> p{{0, 0, 0}, {1, 2, 0}, {3, 2, 0}, {4, 0, 0}, {6, 1, 0}, {7, 3, 0}};
+  const Canvas c = bspline_picture(BSplineCurve(p, 2, {0, 0, 0, 1, 1, 1, 2, 2, 2}), std::nullopt);
+  const double s = (512 - 48) / 7.0;  // the box is [0, 7] × [0, 3]
+  const int cx = static_cast<int>(std::lround(24 + 3.5 * s)), cy = static_cast<int>(std::lround(24 + 1 * s));
+  int grey = 0;
+  for (int y = cy - 4; y <= cy + 4; ++y)
+    for (int x = cx - 4; x <= cx + 4; ++x) {
+      EXPECT_NE(c.at(x, y), kBlue) << x << "," << y;
+      grey += c.at(x, y) == rgba8(160, 160, 160);
+    }
+  EXPECT_GT(grey, 0) << "the control polygon's leg passes there";
+}
+
 TEST(CurvePicture, HermiteLagrangeAndPatchDraw) {
   const HermiteCurve h = make_hermite({0, 0, 0}, {1, 0, 0}, {0, 3, 0}, {0, -3, 0});
   const Canvas hc = hermite_picture(h, 0.5);
