@@ -1,3 +1,5 @@
+// The curve construction tables (see curve_trace.h): one row per point of de Casteljau's triangle or
+// of de Boor's levels, in the order the algorithm computes the levels.
 #include <softgfx/geometry/curve_trace.h>
 
 #include <string>
