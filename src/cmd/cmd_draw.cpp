@@ -195,14 +195,15 @@ void print_text(Io& io, const Drawn& d) {
     case DecisionName::DdaYMajor: {
       const bool xm = d.d_name == DecisionName::DdaXMajor;
       const std::string real = xm ? "y_real" : "x_real";
-      shown = {{real, table.column(real), 21}, {"increment", table.column("increment"), 21}};
-      legend = real + " = the " + (xm ? "y" : "x") + " accumulated before rounding, increment = " +
-               (xm ? "dy/dx" : "dx/dy") + " added each step, x y = the pixel it chose";
+      shown = {{real, table.column(real), 21}, {"d", table.column("d"), 21}, {"increment", table.column("increment"), 21}};
+      legend = real + " = the " + (xm ? "y" : "x") + " accumulated before rounding, d = " + real + " - " +
+               (xm ? "y" : "x") + ", increment = " + (xm ? "dy/dx" : "dx/dy") +
+               " added each step, x y = the pixel it chose";
       break;
     }
     case DecisionName::Explicit:
-      shown = {{"y_real", table.column("y_real"), 21}};
-      legend = "y_real = sqrt(R^2 - x^2), x y = the pixel it chose, y = round(y_real)";
+      shown = {{"y_real", table.column("y_real"), 21}, {"d", table.column("d"), 21}};
+      legend = "y_real = sqrt(R^2 - x^2), x y = the pixel it chose, y = round(y_real), d = y_real - y";
       break;
   }
   io.out << "trace (" << legend << "):\n";

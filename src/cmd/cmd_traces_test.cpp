@@ -130,10 +130,11 @@ TEST(TraceCommands, ClipPolygonTraces) {
 }
 
 TEST(TraceCommands, DdaAndExplicitCircleTraces) {
-  // DDA (0,0)→(2,5): y-major, x accumulates 0.4 per step; no decision variable d.
+  // DDA (0,0)→(2,5): y-major, x accumulates 0.4 per step; d is what rounding x removed.
   const auto j = run_json({"draw", "line", "0", "0", "2", "5", "--algo", "dda", "--trace"});
   ASSERT_EQ(j["trace"].size(), 5u);
-  EXPECT_FALSE(j["trace"][0].contains("d"));
+  EXPECT_EQ(j["trace"][0]["d"], 0.4);  // x_real 0.4 rounds to 0
+  EXPECT_NEAR(j["trace"][1]["d"].get<double>(), -0.2, 1e-15);  // 0.8 rounds to 1
   EXPECT_EQ(j["trace"][0]["increment"], 0.4);
   EXPECT_EQ(j["trace"][1]["x_real"], 0.8);
   EXPECT_EQ(j["trace"][1]["x"], 1);

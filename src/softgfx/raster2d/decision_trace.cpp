@@ -22,14 +22,17 @@ TraceTable decision_trace_header(std::string algorithm, DecisionName name) {
       break;
     case DecisionName::DdaXMajor:
       t.columns.push_back({"y_real", "y0 + i*m, the y accumulated before rounding (y = round half up)"});
+      t.columns.push_back({"d", "y_real - y, what the rounding decided away (in [-1/2, 1/2))"});
       t.columns.push_back({"increment", "m = dy/dx, added to y_real each step"});
       break;
     case DecisionName::DdaYMajor:
       t.columns.push_back({"x_real", "x0 + i*m, the x accumulated before rounding (x = round half up)"});
+      t.columns.push_back({"d", "x_real - x, what the rounding decided away (in [-1/2, 1/2))"});
       t.columns.push_back({"increment", "m = dx/dy, added to x_real each step"});
       break;
     case DecisionName::Explicit:
       t.columns.push_back({"y_real", "sqrt(R^2 - x^2), which y rounds"});
+      t.columns.push_back({"d", "y_real - y, what the rounding decided away (in [-1/2, 1/2])"});
       break;
   }
   t.columns.push_back({"step", "the move in the algorithm's own frame (E/NE, E/SE, S/SE; gap: the column skips rows)"});
@@ -41,12 +44,19 @@ TraceTable decision_trace_header(std::string algorithm, DecisionName name) {
 void decision_trace_row(const DecisionStep& s, DecisionName name, TraceRow& row) {
   const TraceValue d = s.has_d ? TraceValue(s.d) : TraceValue(TraceNone{});
   const bool dda = name == DecisionName::DdaXMajor || name == DecisionName::DdaYMajor;
-  row.resize(name == DecisionName::H || dda ? 6 : name == DecisionName::Regions ? 8 : 5);
+  const bool rounded = dda || name == DecisionName::Explicit;
+  row.resize(name == DecisionName::H ? 6 : dda ? 7 : name == DecisionName::Regions ? 8 : rounded ? 6 : 5);
   std::size_t i = 0;
   row[i++] = static_cast<long long>(s.x);
   row[i++] = static_cast<long long>(s.y);
   row[i++] = d;
   if (name == DecisionName::H) row[i++] = d;
+  // The rounding algorithms decide by rounding the ideal coordinate: their decision variable is
+  // what that rounding removed (a tie is d = -1/2).
+  if (rounded) {
+    const double chosen = name == DecisionName::DdaYMajor ? s.x : s.y;
+    row[i++] = s.has_d ? TraceValue(s.d - chosen) : TraceValue(TraceNone{});
+  }
   if (dda) row[i++] = s.increment;
   if (name == DecisionName::Regions) {
     row[i++] = s.region == 1 ? d : TraceValue(TraceNone{});

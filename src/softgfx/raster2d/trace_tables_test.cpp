@@ -79,9 +79,10 @@ TEST(DecisionTraceTable, ExplicitCircleFirstPointHasNoMove) {
   DecisionTrace trace;
   explicit_circle({0, 0}, 2, &trace);
   const TraceTable t = decision_trace_table(trace, "explicit circle", DecisionName::Explicit);
-  EXPECT_EQ(column_names(t), (Names{"x", "y", "y_real", "step", "move"}));
+  EXPECT_EQ(column_names(t), (Names{"x", "y", "y_real", "d", "step", "move"}));
   ASSERT_EQ(t.rows.size(), 3u);
   EXPECT_EQ(as_real(t.at(1, "y_real")), std::sqrt(3.0));
+  EXPECT_EQ(as_real(t.at(1, "d")), std::sqrt(3.0) - 2);  // rounded up to 2: d = √3 − 2 ≈ −0.27
   EXPECT_TRUE(is_none(t.at(0, "move")));
   EXPECT_EQ(as_text(t.at(0, "step")), "start");
   EXPECT_EQ(as_text(t.at(1, "move")), "E");
@@ -101,25 +102,29 @@ TEST(DecisionTraceTable, ExplicitCircleStepsSayHowFarYDropped) {
     EXPECT_EQ(as_integer(t.at(i, "x")), 10 + static_cast<long long>(i)) << "row " << i;
     EXPECT_EQ(as_integer(t.at(i, "y")), -3 + y[i]) << "row " << i;
     EXPECT_EQ(as_real(t.at(i, "y_real")), std::sqrt(25.0 - static_cast<double>(i * i))) << "row " << i;
+    const double d = as_real(t.at(i, "d"));  // y_real − y, what rounding removed: |d| ≤ 1/2
+    EXPECT_NEAR(d, std::sqrt(25.0 - static_cast<double>(i * i)) - static_cast<double>(y[i]), 1e-15) << "row " << i;
+    EXPECT_LE(std::abs(d), 0.5) << "row " << i;
     EXPECT_EQ(as_text(t.at(i, "step")), step[i]) << "row " << i;
   }
 }
 
-TEST(DecisionTraceTable, DdaShowsTheAccumulatedCoordinateNotADecision) {
+TEST(DecisionTraceTable, DdaShowsTheAccumulatedCoordinateAndWhatRoundingRemoved) {
   // (0,0)→(7,3): x-major, m = 3/7; after i steps y_real = 3i/7 and y = round(y_real) half up:
   // 0.43→0, 0.86→1, 1.29→1, 1.71→2, 2.14→2, 2.57→3, 3.
   DecisionTrace trace;
   dda_line({0, 0}, {7, 3}, &trace);
   EXPECT_EQ(dda_trace_name({0, 0}, {7, 3}), DecisionName::DdaXMajor);
   const TraceTable t = decision_trace_table(trace, "dda", DecisionName::DdaXMajor);
-  EXPECT_EQ(column_names(t), (Names{"x", "y", "y_real", "increment", "step", "move"}));
-  EXPECT_FALSE(t.find_column("d").has_value());
+  EXPECT_EQ(column_names(t), (Names{"x", "y", "y_real", "d", "increment", "step", "move"}));
   const long long y[] = {0, 1, 1, 2, 2, 3, 3};
   ASSERT_EQ(t.rows.size(), 7u);
   for (std::size_t i = 0; i < 7; ++i) {
     EXPECT_EQ(as_integer(t.at(i, "x")), static_cast<long long>(i + 1)) << "row " << i;
     EXPECT_EQ(as_integer(t.at(i, "y")), y[i]) << "row " << i;
     EXPECT_NEAR(as_real(t.at(i, "y_real")), 3.0 * static_cast<double>(i + 1) / 7.0, 1e-12) << "row " << i;
+    // d = y_real − y: 3/7, 6/7 − 1, 9/7 − 1, 12/7 − 2, … each in [−1/2, 1/2).
+    EXPECT_NEAR(as_real(t.at(i, "d")), 3.0 * static_cast<double>(i + 1) / 7.0 - static_cast<double>(y[i]), 1e-12) << "row " << i;
     EXPECT_EQ(as_real(t.at(i, "increment")), 3.0 / 7.0) << "row " << i;
     EXPECT_EQ(as_text(t.at(i, "step")), i == 0 || y[i] == y[i - 1] ? "E" : "NE") << "row " << i;
   }
@@ -128,11 +133,12 @@ TEST(DecisionTraceTable, DdaShowsTheAccumulatedCoordinateNotADecision) {
   dda_line({0, 0}, {-2, -5}, &trace);
   EXPECT_EQ(dda_trace_name({0, 0}, {-2, -5}), DecisionName::DdaYMajor);
   const TraceTable s = decision_trace_table(trace, "dda", DecisionName::DdaYMajor);
-  EXPECT_EQ(column_names(s), (Names{"x", "y", "x_real", "increment", "step", "move"}));
+  EXPECT_EQ(column_names(s), (Names{"x", "y", "x_real", "d", "increment", "step", "move"}));
   ASSERT_EQ(s.rows.size(), 5u);
   EXPECT_EQ(as_real(s.at(0, "increment")), -0.4);
   EXPECT_NEAR(as_real(s.at(1, "x_real")), -0.8, 1e-15);
   EXPECT_EQ(as_integer(s.at(1, "x")), -1);  // round(−0.8) = −1
+  EXPECT_NEAR(as_real(s.at(1, "d")), 0.2, 1e-15);  // −0.8 − (−1)
   EXPECT_EQ(as_integer(s.at(1, "y")), -2);
 }
 
