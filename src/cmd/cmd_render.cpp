@@ -5,6 +5,7 @@
 // median of --repeat) and writes the files, only after a successful render.  A huge image from a
 // method that renders rows is rendered band by band while its PNG/PPM is written.
 #include "cmd/cli.h"
+#include "cmd/flag_names.h"
 #include "cmd/output_files.h"
 #include "cmd/render_json.h"
 
@@ -22,6 +23,7 @@
 #include <softgfx/pipeline/render_scene.h>
 #include <softgfx/scene/builtin_scenes.h>
 #include <softgfx/scene/scene_json.h>
+#include <softgfx/util/check.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
 #include <softgfx/util/progress.h>
@@ -43,17 +45,18 @@ struct RenderArgs {
   CLI::Option *o_scene_file = nullptr, *o_scene = nullptr;
 };
 
-// The flag of a library field: max_depth → --max-depth (the hybrid crease angle is --crease-angle).
+// The flag of a library field (max_depth → --max-depth): the render command's one list of them,
+// the one its errors are renamed with (flag_names.cpp).
 std::string flag_name(std::string_view field) {
-  if (field == "hybrid_crease_deg") return "--crease-angle";
-  std::string flag = "--" + std::string(field);
-  std::replace(flag.begin(), flag.end(), '_', '-');
-  return flag;
+  const std::string_view flag = flag_of(flag_names_of("render"), field);
+  SOFTGFX_DCHECK(!flag.empty(), "a render option without a flag");
+  return std::string(flag);
 }
 
-// The help line: the table's text, its range when it shows it, and [default: note].
+// The help line: the table's text with flags for the fields it names, its range when it shows
+// it, and [default: note].
 std::string help_line(const OptionDescriptor& d) {
-  std::string h(d.help);
+  std::string h = render_option_help(d, flag_name);
   if (d.show_range) h += " (" + format_number(d.min) + " to " + format_number(d.max) + ")";
   if (!d.default_value.empty() && !d.default_note.empty())
     h += " [" + std::string(d.default_value) + ": " + std::string(d.default_note) + "]";
@@ -123,7 +126,7 @@ RenderSettings check_settings(const RenderArgs& a) {
   s.want_depth = o.keep_depth = !a.depth_out.empty();
   if (s.want_depth && o.method == RenderMethod::Wireframe)
     fail("--depth-out: a wireframe has no depths (use --method raster or raytrace)");
-  o.raster.depth_test = parse_depth_test(a.text.at("depth_test"), "--depth-test");
+  o.raster.depth_test = as_flag("depth_test", [&] { return parse_depth_test(a.text.at("depth_test")); });
   o.raster.band_height = integer(a, "band_height");
   o.raster.shadow_resolution = integer(a, "shadow_resolution");
   o.raster.shadow_bias = number(a, "shadow_bias");
@@ -137,6 +140,7 @@ RenderSettings check_settings(const RenderArgs& a) {
   o.radiosity.solve.iterations = integer(a, "iterations");
   o.radiosity.solve.hemicube_resolution = integer(a, "hemicube_resolution");
   o.radiosity.exposure = number(a, "exposure");
+  o.radiosity.display = parse_enum<RadiosityDisplay>(kRadiosityDisplayNames, choice(a, "display"), "display");
   o.radiosity.solve.ambient = a.ambient;
   if (a.ambient && o.radiosity.solve.solver != radiosity::Solver::Progressive)
     fail("--ambient: the ambient term belongs to --solver progressive");
@@ -151,9 +155,10 @@ void warn_unused(Io& io, const RenderArgs& a, RenderMethod method) {
     const auto given = a.given.find(d.field);
     if (given == a.given.end() || given->second->count() == 0) continue;
     std::string applies;
-    if (!(d.methods & render_methods(method)))
+    const bool own = d.methods & render_methods(method), also = d.also_methods & render_methods(method);
+    if (!own && !also)
       applies = "--method " + render_method_list(d.methods);
-    else if (!d.when_field.empty() && a.text.at(d.when_field) != d.when_value)
+    else if (!d.when_field.empty() && (also || d.also_methods == 0) && a.text.at(d.when_field) != d.when_value)
       applies = flag_name(d.when_field) + " " + std::string(d.when_value);
     if (!applies.empty())
       io.err << "softgfx: warning: " << flag_name(d.field) << " applies to " << applies << " only; ignored\n";
@@ -313,7 +318,7 @@ Action register_render(CLI::App& app) {
   sub->add_flag("--quiet", a->quiet, "Never show a progress bar");
   for (const char* f : {"repeat", "cull", "depth_in", "color_in", "depth_test", "band_height", "shadow_resolution",
                         "shadow_bias", "hybrid_crease_deg", "patch_size", "solver", "iterations", "hemicube_resolution",
-                        "exposure", "ambient"})
+                        "exposure", "display", "ambient"})
     bind(*sub, *a, f);
   sub->add_flag("--srgb", a->srgb, "Encode 8-bit outputs with the sRGB curve (default: linear, as OpenGL stores)");
   add_json_flag(*sub, a->json);

@@ -5,12 +5,25 @@
 namespace softgfx::cli {
 namespace {
 
-// render: RasterOptions, RayTraceOptions and radiosity's fields that reach the user's messages.
+// render: every field of the render options' table (pipeline/render_scene.h), keep_depth and the
+// fields of RasterOptions, RayTraceOptions and radiosity's that reach the user's messages.  The
+// flags are the fields with '-' for '_', except the crease angle's and keep_depth's.  It is also
+// what `softgfx render` binds its flags from (cmd_render.cpp), so there is one such list.
 constexpr FieldFlag kRenderFlags[] = {
-    {"max_depth", "--max-depth"}, {"samples", "--samples"},       {"visibility", "--visibility"},
-    {"depth_test", "--depth-test"}, {"depth_in", "--depth-in"},   {"color_in", "--color-in"},
-    {"shading", "--shading"},     {"cull", "--cull"},             {"projection", "--projection"},
-    {"solver", "--solver"},       {"patch_size", "--patch-size"},
+    {"method", "--method"},         {"width", "--width"},
+    {"height", "--height"},         {"threads", "--threads"},
+    {"repeat", "--repeat"},         {"visibility", "--visibility"},
+    {"shading", "--shading"},       {"depth_in", "--depth-in"},
+    {"color_in", "--color-in"},     {"depth_test", "--depth-test"},
+    {"band_height", "--band-height"}, {"shadow_resolution", "--shadow-resolution"},
+    {"shadow_bias", "--shadow-bias"}, {"hybrid_crease_deg", "--crease-angle"},
+    {"cull", "--cull"},             {"max_depth", "--max-depth"},
+    {"samples", "--samples"},       {"shadows", "--shadows"},
+    {"projection", "--projection"}, {"patch_size", "--patch-size"},
+    {"solver", "--solver"},         {"iterations", "--iterations"},
+    {"hemicube_resolution", "--hemicube-resolution"}, {"exposure", "--exposure"},
+    {"display", "--display"},       {"ambient", "--ambient"},
+    {"keep_depth", "--depth-out"},
 };
 // draw and fill: the lattice picture (lattice_image.h); draw: the circle polygon (circles.h).
 constexpr FieldFlag kDrawFlags[] = {{"region", "--png"}, {"zoom", "--zoom"}, {"segments", "--segments"}};
@@ -58,6 +71,11 @@ std::string rename_fields_in(std::string_view text, std::span<const FieldFlag> f
 }
 
 }  // namespace
+
+std::string_view flag_of(std::span<const FieldFlag> flags, std::string_view field) {
+  const FieldFlag* f = find_field(flags, field);
+  return f ? f->flag : std::string_view();
+}
 
 std::span<const FieldFlag> flag_names_of(std::string_view command) {
   for (const CommandFlags& c : kCommands)

@@ -21,6 +21,9 @@ struct FieldFlag {
 // for them (empty for a command that has none).
 std::span<const FieldFlag> flag_names_of(std::string_view command);
 
+// The flag of `field` in `flags` ("" when it has none).
+std::string_view flag_of(std::span<const FieldFlag> flags, std::string_view field);
+
 // `e` in the CLI's words: when its field is in `flags`, the field becomes the flag, and so does
 // each other field of `flags` that its detail names as an identifier with an '_' ("depth_in and
 // color_in need the z-buffer" → "--depth-in and --color-in need the z-buffer").  An error about no

@@ -38,9 +38,9 @@ constexpr OptionDescriptor kOptions[] = {
     {.field = "shading", .methods = kRaster, .type = T::Choice, .choices = "flat, gouraud, phong, hybrid",
      .default_value = "phong", .help = "raster: flat, gouraud, phong or hybrid"},
     {.field = "depth_in", .methods = kRaster, .type = T::File,
-     .help = "raster: draw into the view depths of an earlier --depth-out (.pfm); the image takes its size"},
+     .help = "raster: draw into the view depths of an earlier `keep_depth` (.pfm); the image takes its size"},
     {.field = "color_in", .methods = kRaster, .type = T::File,
-     .help = "raster: draw into this image instead of the background (with --depth-in: the image that depth belongs "
+     .help = "raster: draw into this image instead of the background (with `depth_in`: the image that depth belongs "
              "to)"},
     {.field = "depth_test", .methods = kRaster, .type = T::Choice,
      .choices = "less, lequal, greater, gequal, equal, notequal, always, never", .default_value = "less",
@@ -52,14 +52,17 @@ constexpr OptionDescriptor kOptions[] = {
     {.field = "shadow_bias", .methods = kRaster, .type = T::Number, .min = 0, .max = 1000, .default_value = "1.5",
      .help = "raster: shadow-map bias against acne, in texels"},
     {.field = "hybrid_crease_deg", .methods = kRaster, .type = T::Number, .min = 0, .max = 180, .default_value = "5",
-     .help = "raster, --shading hybrid: degrees between vertex and face normals above which a triangle gets Phong",
+     .help = "raster, `shading` hybrid: degrees between vertex and face normals above which a triangle gets Phong",
      .when_field = "shading", .when_value = "hybrid"},
     {.field = "cull", .methods = kRasterRaytrace, .type = T::Choice, .choices = "auto, on, off", .default_value = "auto",
      .help = "Back-face culling: auto (closed objects), on or off"},
+    // The ray tracer's own options serve radiosity's ray-traced display too.
     {.field = "max_depth", .methods = kRaytrace, .min = 0, .max = 64, .default_value = "5",
-     .help = "raytrace: recursion depth, 0 = direct light only"},
+     .help = "raytrace: recursion depth, 0 = direct light only", .when_field = "display", .when_value = "raytrace",
+     .also_methods = kRadiosity},
     {.field = "samples", .methods = kRaytrace, .min = 1, .max = 4096, .default_value = "1",
-     .help = "raytrace: samples per pixel"},
+     .help = "raytrace: samples per pixel", .when_field = "display", .when_value = "raytrace",
+     .also_methods = kRadiosity},
     {.field = "shadows", .methods = kRasterRaytrace, .type = T::Choice, .choices = "on, off", .default_value = "on",
      .help = "on or off"},
     {.field = "projection", .methods = kWireframe, .type = T::Choice,
@@ -77,6 +80,8 @@ constexpr OptionDescriptor kOptions[] = {
     {.field = "exposure", .methods = kRadiosity, .type = T::Number, .min = 1e-300, .max = 1e300, .default_value = "auto",
      .default_note = "the 95th percentile of the lit surfaces at 1", .help = "radiosity: displayed colour = exposure x B",
      .zero_is_automatic = true},
+    {.field = "display", .methods = kRadiosity, .type = T::Choice, .choices = "raster, raytrace", .default_value = "raster",
+     .help = "radiosity: show the solution by raster (Gouraud) or raytrace (unlit, with mirror and refracted rays)"},
     {.field = "ambient", .methods = kRadiosity, .type = T::Flag,
      .help = "radiosity, progressive: add the ambient term of the unshot light"},
 };
@@ -103,6 +108,18 @@ void check_value(std::string_view field, double v) {
 }  // namespace
 
 std::span<const OptionDescriptor> render_option_descriptors() { return kOptions; }
+
+std::string render_option_help(const OptionDescriptor& d, const std::function<std::string(std::string_view)>& name_of) {
+  std::string out;
+  std::string_view rest = d.help;
+  for (std::size_t open; (open = rest.find('`')) != std::string_view::npos;) {
+    const std::size_t close = rest.find('`', open + 1);
+    if (close == std::string_view::npos) break;
+    out.append(rest.substr(0, open)).append(name_of(rest.substr(open + 1, close - open - 1)));
+    rest = rest.substr(close + 1);
+  }
+  return out.append(rest);
+}
 
 const OptionDescriptor& render_option(std::string_view field) {
   for (const OptionDescriptor& d : kOptions)
@@ -169,8 +186,12 @@ void validate_render_options(const RenderOptions& o) {
     check_value("shadow_bias", o.raster.shadow_bias);
     check_value("hybrid_crease_deg", o.raster.hybrid_crease_deg);
   }
-  check("max_depth", o.raytrace.max_depth);
-  check("samples", o.raytrace.samples);
+  const bool traced = o.method == RenderMethod::Raytrace ||
+                      (o.method == RenderMethod::Radiosity && o.radiosity.display == RadiosityDisplay::Raytrace);
+  if (traced) {
+    check_value("max_depth", o.raytrace.max_depth);
+    check_value("samples", o.raytrace.samples);
+  }
   check("patch_size", o.radiosity.solve.patches.patch_size);
   check("iterations", o.radiosity.solve.iterations);
   check("hemicube_resolution", o.radiosity.solve.hemicube_resolution);

@@ -1,6 +1,7 @@
 // render_scene: the method dispatch and the stages each method composes (render_scene.h).
 // Radiosity = solve → exposure → display scene → the raster pipeline with Gouraud shading and no
-// shadows, the only set-up under which the display scene's baked radiance shows.
+// shadows, the only set-up under which the display scene's baked radiance shows; or, with
+// radiosity.display = Raytrace, → the ray tracer, which shows baked radiance unlit.
 // Invariant: the image is the one the method's renderer gives for the same options.
 #include <softgfx/pipeline/render_scene.h>
 
@@ -81,13 +82,18 @@ RenderResult render_raster_method(const Scene& scene, const RasterOptions& ro, i
   return out;
 }
 
-RenderResult render_raytrace_method(const Scene& scene, const RenderOptions& o, const RenderProgress& progress) {
+// `frame_progress`: called once a frame (the ray tracer's own progress counts pixels).
+RenderResult render_raytrace_frames(const Scene& scene, const RayTraceOptions& ro, int repeat,
+                                    const RenderProgress& frame_progress) {
   RenderResult out;
   const Clock::time_point t0 = Clock::now();
-  RayTracer tracer(scene, raytrace_options(o, progress));
+  RayTracer tracer(scene, ro);
   out.build_ms = ms_since(t0);
   RayTraceFrame frame;
-  out.render_ms = timed_repeats(o.repeat, [&] { tracer.render(frame); });
+  out.render_ms = timed_repeats(repeat, [&] {
+    tracer.render(frame);
+    if (frame_progress) frame_progress(1);
+  });
   out.raytrace = tracer.stats();
   out.triangles = out.raytrace.triangles;
   out.color = std::move(frame.color);
@@ -96,6 +102,10 @@ RenderResult render_raytrace_method(const Scene& scene, const RenderOptions& o, 
   out.image_width = tracer.width();
   out.image_height = tracer.height();
   return out;
+}
+
+RenderResult render_raytrace_method(const Scene& scene, const RenderOptions& o, const RenderProgress& progress) {
+  return render_raytrace_frames(scene, raytrace_options(o, progress), o.repeat, {});
 }
 
 RenderResult render_wireframe_method(const Scene& scene, const RenderOptions& o, const RenderProgress& progress) {
@@ -122,8 +132,19 @@ RenderResult render_radiosity_method(const Scene& scene, const RenderOptions& o,
   const radiosity::RadiosityResult result = radiosity::solve_radiosity(scene, opt);
   const double exposure =
       o.radiosity.exposure > 0 ? o.radiosity.exposure : radiosity::automatic_exposure(result, scene.objects.size());
-  const Scene display = radiosity::display_scene(scene, result, exposure);
+  const bool traced = o.radiosity.display == RadiosityDisplay::Raytrace;
+  const Scene display = radiosity::display_scene(
+      scene, result, exposure, traced ? radiosity::DisplayMaterials::Specular : radiosity::DisplayMaterials::Unlit);
   const double solve_ms = ms_since(t0);
+  if (traced) {
+    // The ray tracer shows baked radiance unlit (trace/ray_tracer.h): its options as given.
+    RayTraceOptions rt = with_shared_fields(o.raytrace, o);
+    rt.rows = {};  // cut out of the whole display, as the raster display's
+    RenderResult out = render_raytrace_frames(display, rt, o.repeat, progress);
+    out.build_ms += solve_ms;
+    out.radiosity = figures(result, opt.hemicube_resolution, exposure);
+    return out;
+  }
   // The display scene's vertex colours are radiance: interpolated (Gouraud), never lit or shadowed.
   RasterOptions ro = raster_options(o);
   ro.visibility = Visibility::ZBuffer;

@@ -1,6 +1,7 @@
 // The one entry point that renders a scene, for every front end (the CLI; later a Python module,
 // a WebAssembly playground, an MPI driver): the method, its options, the composition of the
-// stages (radiosity: solve → exposure → display scene → raster Gouraud without shadows), the
+// stages (radiosity: solve → exposure → display scene → raster Gouraud without shadows, or the
+// ray tracer showing the baked radiance unlit), the
 // timings and the statistics as data.  Every option's default, range and help text is in one table
 // (render_option_descriptors) that front ends bind to their own names.
 // Invariants: render_scene's image equals the method's own renderer called with the same options;
@@ -33,10 +34,20 @@ inline constexpr EnumName<RenderMethod> kRenderMethodNames[] = {{RenderMethod::R
                                                                  {RenderMethod::Radiosity, "radiosity"},
                                                                  {RenderMethod::Wireframe, "wireframe"}};
 
+// Which renderer shows a radiosity solution (radiosity/display.h): the raster pipeline (Gouraud
+// over the patch mesh) or the ray tracer (primary rays take the patch mesh's interpolated vertex
+// radiance, unlit; materials with reflect / transmit add their mirror and refracted rays).
+enum class RadiosityDisplay { Raster, Raytrace };
+inline constexpr EnumName<RadiosityDisplay> kRadiosityDisplayNames[] = {{RadiosityDisplay::Raster, "raster"},
+                                                                         {RadiosityDisplay::Raytrace, "raytrace"}};
+
 // Radiosity as a render method: the solution and how it is shown.
 struct RadiosityRenderOptions {
   radiosity::RadiosityOptions solve;
   double exposure = 0;  // displayed colour = exposure × B; 0 = automatic (radiosity/display.h)
+  // raster: with RenderOptions::raster (below); raytrace: with RenderOptions::raytrace (its
+  // samples, max_depth, cull, bvh; shadows and area samples have nothing to do: no lights).
+  RadiosityDisplay display = RadiosityDisplay::Raster;
 };
 
 struct RenderOptions {
@@ -50,7 +61,8 @@ struct RenderOptions {
   RowRange rows;
   // Each method's own options.  The fields above override theirs (size, threads, keep_depth,
   // rows).  Radiosity is displayed by the raster pipeline with `raster`, except that the display
-  // is always the z-buffer with Gouraud shading, no shadows and no depth_in / color_in.
+  // is always the z-buffer with Gouraud shading, no shadows and no depth_in / color_in; or, with
+  // radiosity.display = Raytrace, by the ray tracer with `raytrace`.
   RasterOptions raster;
   RayTraceOptions raytrace;
   RadiosityRenderOptions radiosity;
@@ -156,9 +168,14 @@ struct OptionDescriptor {
   std::string_view choices = {};  // Choice: the values, ", "-separated
   std::string_view default_value = {};  // "5", "phong", "auto" (= 0, automatic), "" (none)
   std::string_view default_note = {};   // what the default means, if it needs saying ("the scene's")
-  std::string_view help = {};           // one line; "raytrace: " etc. names the methods
+  // One line; "raytrace: " etc. names the methods.  Other options are named by field between
+  // backquotes (`depth_in`): a front end puts its own name for them there (render_option_help).
+  std::string_view help = {};
   // Applies only when the option `when_field` has the value `when_value` (crease angle: hybrid).
   std::string_view when_field = {}, when_value = {};
+  // Also these methods, when `when_field` has the value `when_value` (the ray tracer's samples:
+  // radiosity with display raytrace).  With none, the condition restricts `methods` instead.
+  RenderMethodSet also_methods = 0;
   bool show_range = false;        // the help states the range
   bool zero_is_automatic = false; // the library also takes 0 (automatic / the scene's)
 };
@@ -166,6 +183,9 @@ struct OptionDescriptor {
 std::span<const OptionDescriptor> render_option_descriptors();
 // The descriptor of a field; a missing field is a programming error (std::out_of_range).
 const OptionDescriptor& render_option(std::string_view field);
+// The help line of `d` with each `field` in it replaced by name_of(field) (a CLI's flags, a
+// binding's keyword arguments); a backquote without its pair is left as it is.
+std::string render_option_help(const OptionDescriptor& d, const std::function<std::string(std::string_view)>& name_of);
 // "raster", "raster and raytrace", ...: the methods of a set, in enum order.
 std::string render_method_list(RenderMethodSet methods);
 

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <memory>
+#include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -28,34 +30,109 @@ double automatic_exposure(const RadiosityResult& result, std::size_t object_coun
   return 1.0;
 }
 
-Scene display_scene(const Scene& scene, const RadiosityResult& result, double exposure) {
-  Scene out;
-  out.name = scene.name;
-  out.camera = scene.camera;
-  out.image = scene.image;
-  Material unlit;
-  unlit.name = "radiosity";
-  unlit.ka = unlit.kd = unlit.ks = 0;
-  out.add_material(unlit);
+namespace {
 
-  auto mesh = std::make_shared<Mesh>();
+Material unlit_material(std::string name) {
+  Material unlit;
+  unlit.name = std::move(name);
+  unlit.ka = unlit.kd = unlit.ks = 0;
+  return unlit;
+}
+
+// The mesh of the patches `patches` (indices into set.patches) over the vertices they use, in the
+// order they first use them, with baked vertex radiance exposure · B.
+SceneObject patch_object(const RadiosityResult& result, std::span<const std::uint32_t> patches, double exposure,
+                         std::uint32_t material, std::string name) {
   const PatchSet& set = result.patches;
-  mesh->positions = set.vertices;
-  mesh->colors.reserve(set.vertices.size());
-  for (const Color& b : result.vertex_radiosity) {
-    const Color c = b * exposure;
-    mesh->colors.push_back({c.r, c.g, c.b});
+  auto mesh = std::make_shared<Mesh>();
+  std::vector<std::uint32_t> local(set.vertices.size(), kNoIndex);
+  std::vector<std::uint32_t> corners;
+  for (std::uint32_t pi : patches) {
+    const Patch& p = set.patches[pi];
+    corners.clear();
+    for (int k = 0; k < p.polygon.count; ++k) {
+      const std::uint32_t v = p.corners[static_cast<std::size_t>(k)];
+      if (local[v] == kNoIndex) {
+        local[v] = static_cast<std::uint32_t>(mesh->positions.size());
+        mesh->positions.push_back(set.vertices[v]);
+        const Color c = result.vertex_radiosity[v] * exposure;
+        mesh->colors.push_back({c.r, c.g, c.b});
+      }
+      corners.push_back(local[v]);
+    }
+    mesh->add_face(corners);
   }
-  for (const Patch& p : set.patches)
-    mesh->add_face(std::span<const std::uint32_t>(p.corners.data(), static_cast<std::size_t>(p.polygon.count)));
   MeshShape shape;
   shape.mesh = std::move(mesh);
   shape.crease_angle_deg = 0;  // (normals are not used for baked radiance)
   shape.baked_radiance = true;
   SceneObject object;
   object.shape = std::move(shape);
-  object.name = "radiosity patches";
-  out.objects.push_back(std::move(object));
+  object.material = material;
+  object.name = std::move(name);
+  return object;
+}
+
+}  // namespace
+
+Scene display_scene(const Scene& scene, const RadiosityResult& result, double exposure, DisplayMaterials materials) {
+  Scene out;
+  out.name = scene.name;
+  out.camera = scene.camera;
+  out.image = scene.image;
+  out.add_material(unlit_material("radiosity"));
+  const PatchSet& set = result.patches;
+  if (materials == DisplayMaterials::Unlit) {
+    auto mesh = std::make_shared<Mesh>();
+    mesh->positions = set.vertices;
+    mesh->colors.reserve(set.vertices.size());
+    for (const Color& b : result.vertex_radiosity) {
+      const Color c = b * exposure;
+      mesh->colors.push_back({c.r, c.g, c.b});
+    }
+    for (const Patch& p : set.patches)
+      mesh->add_face(std::span<const std::uint32_t>(p.corners.data(), static_cast<std::size_t>(p.polygon.count)));
+    MeshShape shape;
+    shape.mesh = std::move(mesh);
+    shape.crease_angle_deg = 0;  // (normals are not used for baked radiance)
+    shape.baked_radiance = true;
+    SceneObject object;
+    object.shape = std::move(shape);
+    object.name = "radiosity patches";
+    out.objects.push_back(std::move(object));
+    return out;
+  }
+  // Specular: the patches grouped by source object (counting sort, each group in patch order),
+  // the light patches last.
+  const std::size_t groups = scene.objects.size() + 1;
+  auto group_of = [&](const Patch& p) { return p.object < scene.objects.size() ? std::size_t(p.object) : groups - 1; };
+  std::vector<std::uint32_t> start(groups + 1, 0), order(set.patches.size());
+  for (const Patch& p : set.patches) ++start[group_of(p) + 1];
+  for (std::size_t g = 0; g < groups; ++g) start[g + 1] += start[g];
+  std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+  std::vector<std::uint32_t> specular_of(scene.materials.size(), kNoIndex);  // per source material
+  for (std::size_t i = 0; i < set.patches.size(); ++i) order[next[group_of(set.patches[i])]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t g = 0; g < groups; ++g) {
+    if (start[g] == start[g + 1]) continue;
+    const std::span<const std::uint32_t> patches(order.data() + start[g], start[g + 1] - start[g]);
+    std::uint32_t material = 0;  // the light patches and the objects without specular terms
+    std::string name = "radiosity light patches";
+    if (g + 1 < groups) {
+      const SceneObject& source = scene.objects[g];
+      const Material& m = scene.materials.at(source.material);
+      name = "radiosity patches of " + source.name;
+      if ((m.reflect > 0 || m.transmit > 0) && specular_of[source.material] == kNoIndex) {
+        Material specular = unlit_material("radiosity " + m.name);
+        specular.reflect = m.reflect;
+        specular.transmit = m.transmit;
+        specular.ior = m.ior;
+        specular_of[source.material] = static_cast<std::uint32_t>(out.materials.size());
+        out.materials.push_back(std::move(specular));  // (names may repeat: no lookup by name here)
+      }
+      if (specular_of[source.material] != kNoIndex) material = specular_of[source.material];
+    }
+    out.objects.push_back(patch_object(result, patches, exposure, material, std::move(name)));
+  }
   return out;
 }
 

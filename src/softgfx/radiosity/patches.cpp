@@ -148,7 +148,7 @@ PatchSet make_patches(const Scene& scene, const PatchOptions& options) {
     const SceneObject& object = scene.objects[o];
     const Material& m = scene.materials.at(object.material);
     const Color rho = clamp(m.color * m.kd, 0.0, 0.999);
-    const Mesh mesh = transformed(object_mesh(object), object.transform);
+    const Mesh mesh = world_polygons(object);  // every renderer's polygons (scene/tessellate.h)
     std::vector<Vec3> poly;
     for (std::size_t f = 0; f < mesh.face_count(); ++f) {
       poly.clear();

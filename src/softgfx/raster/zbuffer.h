@@ -48,9 +48,9 @@ inline constexpr EnumName<DepthTest> kDepthTestNames[] = {
     {DepthTest::Always, "always"},   {DepthTest::Never, "never"},
 };
 
-// A name of kDepthTestNames; anything else is an Error about the field `what`.  (The default is
-// still the CLI's flag: a test pins it.)
-DepthTest parse_depth_test(const std::string& text, const std::string& what = "--depth-test");
+// A name of kDepthTestNames; anything else is an Error about the field `what` (by default
+// RasterOptions' field; a front end names its own flag, the CLI through flag_names.h).
+DepthTest parse_depth_test(const std::string& text, const std::string& what = "depth_test");
 const char* to_string(DepthTest t);
 
 // Depth keys of the pixels of `rect` (row-major, row 0 = rect.y0).  Rows are padded by eight

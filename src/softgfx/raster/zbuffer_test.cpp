@@ -55,7 +55,7 @@ TEST(ZBuffer, ParseDepthTest) {
     parse_depth_test("closer");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("--depth-test"), std::string::npos) << e.what();
+    EXPECT_EQ(e.field(), "depth_test") << e.what();
     EXPECT_EQ(e.exit_status(), 2);
   }
 }

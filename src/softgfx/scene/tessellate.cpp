@@ -191,35 +191,43 @@ struct ObjectPolygons {
   FaceFilter faces{};             // of `mesh`, the ones that belong to the object
 };
 
+// Whether a shape's surface is closed: solids always, quads never, the others by their topology.
+ObjectPolygons::Closed shape_closure(const Shape& shape) {
+  return std::visit(Overloaded{[](const SphereShape&) { return ObjectPolygons::Solid; },
+                               [](const BoxShape&) { return ObjectPolygons::Solid; },
+                               [](const QuadShape&) { return ObjectPolygons::Open; },
+                               [](const auto&) { return ObjectPolygons::FromTopology; }},
+                    shape);
+}
+
 ObjectPolygons object_polygons(const SceneObject& object, const TessellationLevels& levels, Mesh& storage) {
   const int steps = object.tessellation > 0 ? object.tessellation : levels.patch_steps;
   const int segments = object.tessellation > 0 ? object.tessellation : levels.sphere_segments;
-  auto generated = [&](Mesh m, ObjectPolygons::Closed closed) {
+  const ObjectPolygons::Closed closure = shape_closure(object.shape);
+  auto generated = [&](Mesh m) {
     storage = std::move(m);
-    return ObjectPolygons{&storage, 180, closed};
+    return ObjectPolygons{&storage, 180, closure};
   };
   static const Mesh kEmpty;
   return std::visit(
       Overloaded{
           [&](const MeshShape& s) {
-            return ObjectPolygons{s.mesh ? s.mesh.get() : &kEmpty, s.crease_angle_deg, ObjectPolygons::FromTopology,
-                                  {s.face_material}};
+            return ObjectPolygons{s.mesh ? s.mesh.get() : &kEmpty, s.crease_angle_deg, closure, {s.face_material}};
           },
-          [&](const SphereShape& s) { return generated(sphere_mesh(s, segments), ObjectPolygons::Solid); },
-          [&](const QuadShape& s) { return generated(quad_mesh(s), ObjectPolygons::Open); },
+          [&](const SphereShape& s) { return generated(sphere_mesh(s, segments)); },
+          [&](const QuadShape& s) { return generated(quad_mesh(s)); },
           // One normal per face (crease 0): no smoothing across the 90° edges.
           [&](const BoxShape& s) {
-            ObjectPolygons p = generated(make_box(s.min, s.max), ObjectPolygons::Solid);
+            ObjectPolygons p = generated(make_box(s.min, s.max));
             p.crease_angle_deg = 0;
             return p;
           },
           // Patches welded along shared borders, with the patches' exact normals.
           [&](const TeapotShape&) {
-            return generated(tessellate(teapot_patches(), {steps, steps, true}), ObjectPolygons::FromTopology);
+            return generated(tessellate(teapot_patches(), {steps, steps, true}));
           },
           [&](const BezierShape& s) {
-            return generated(tessellate(std::span<const BezierPatch>(s.patches), {steps, steps, true}),
-                             ObjectPolygons::FromTopology);
+            return generated(tessellate(std::span<const BezierPatch>(s.patches), {steps, steps, true}));
           }},
       object.shape);
 }
@@ -371,10 +379,14 @@ Mesh object_mesh(const SceneObject& object, const TessellationLevels& levels) {
   return part;
 }
 
+Mesh world_polygons(const SceneObject& object, const TessellationLevels& levels) {
+  return transformed(object_mesh(object, levels), object.transform);
+}
+
 Mesh world_mesh(const Scene& scene, const TessellationLevels& levels) {
   Mesh all;
   for (const SceneObject& o : scene.objects) {
-    const Mesh m = transformed(object_mesh(o, levels), o.transform);
+    const Mesh m = world_polygons(o, levels);
     const auto base = static_cast<std::uint32_t>(all.positions.size());
     all.positions.insert(all.positions.end(), m.positions.begin(), m.positions.end());
     std::vector<std::uint32_t> face;
@@ -387,14 +399,32 @@ Mesh world_mesh(const Scene& scene, const TessellationLevels& levels) {
   return all;
 }
 
-std::vector<TriangleMesh> tessellate(const Scene& scene, const TessellationLevels& options) {
-  std::vector<TriangleMesh> meshes;
-  meshes.reserve(scene.objects.size());
+bool is_analytic(const SceneObject& object) {
+  return std::holds_alternative<SphereShape>(object.shape) || std::holds_alternative<QuadShape>(object.shape) ||
+         std::holds_alternative<BoxShape>(object.shape);
+}
+
+TriangleMesh prepare_object(const SceneObject& object, const TessellationLevels& levels, AnalyticShapes analytic) {
+  if (analytic == AnalyticShapes::Tessellate || !is_analytic(object)) return tessellate(object, levels);
+  // Kept exact: no triangles; closed as its tessellation would be (solids closed, quads open).
+  TriangleMesh out;
+  out.material = object.material;
+  out.closed = shape_closure(object.shape) == ObjectPolygons::Solid;
+  return out;
+}
+
+PreparedScene prepare_scene(const Scene& scene, const TessellationLevels& levels, AnalyticShapes analytic) {
+  PreparedScene prepared;
+  prepared.meshes.reserve(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    meshes.push_back(tessellate(scene.objects[i], options));
-    meshes.back().object = static_cast<std::uint32_t>(i);
+    prepared.meshes.push_back(prepare_object(scene.objects[i], levels, analytic));
+    prepared.meshes.back().object = static_cast<std::uint32_t>(i);
   }
-  return meshes;
+  return prepared;
+}
+
+std::vector<TriangleMesh> tessellate(const Scene& scene, const TessellationLevels& options) {
+  return prepare_scene(scene, options).meshes;
 }
 
 std::size_t triangle_count(const std::vector<TriangleMesh>& meshes) {

@@ -37,14 +37,46 @@ struct TessellationLevels {
 };
 
 TriangleMesh tessellate(const SceneObject& object, const TessellationLevels& options = {});
-// Every object of the scene, in order (mesh i comes from object i).
+// Every object of the scene, in order (mesh i comes from object i): prepare_scene(scene,
+// options).meshes.
 std::vector<TriangleMesh> tessellate(const Scene& scene, const TessellationLevels& options = {});
 
 std::size_t triangle_count(const std::vector<TriangleMesh>& meshes);
 
+// ---- The one scene preparation of every renderer ----------------------------------------------
+// The rasterizer and the ray tracer draw an object's world-space triangles (prepare_object); the
+// ray tracer keeps the shapes it intersects exactly (spheres, quads, boxes) as they are; radiosity
+// and wireframes work on the polygons before triangulation (world_polygons: a quad stays one
+// face, to be cut into a patch grid or drawn without its diagonal).  Materials are shading's
+// (shading/materials.h), shared the same way.
+
+// Which objects get triangles: all, or all but the analytic ones (is_analytic), which a renderer
+// that intersects them exactly keeps as shapes.
+enum class AnalyticShapes { Tessellate, Keep };
+// Spheres, quads and boxes: the shapes with an exact ray intersection and normal.
+bool is_analytic(const SceneObject& object);
+
+// The object's world-space triangles with vertex normals, texture coordinates and baked radiance,
+// its material and closedness (tessellate(object, levels)); with AnalyticShapes::Keep an analytic
+// object has no triangles, only its material and closedness (spheres and boxes are closed, quads
+// open).
+TriangleMesh prepare_object(const SceneObject& object, const TessellationLevels& levels = {},
+                            AnalyticShapes analytic = AnalyticShapes::Tessellate);
+
+// The scene prepared for drawing: one mesh per object, in order.
+struct PreparedScene {
+  std::vector<TriangleMesh> meshes;  // mesh i: object i (TriangleMesh::object == i)
+  std::size_t triangle_count() const { return softgfx::triangle_count(meshes); }
+};
+PreparedScene prepare_scene(const Scene& scene, const TessellationLevels& levels = {},
+                            AnalyticShapes analytic = AnalyticShapes::Tessellate);
+
 // The object's polygons before triangulation, in object space (quads of a sphere's bands, of a
 // patch grid, a box's six faces, a mesh's own faces), with normals where the shape defines them.
 Mesh object_mesh(const SceneObject& object, const TessellationLevels& levels = {});
+// The object's polygons in world space (object_mesh under its transform): what radiosity cuts
+// into patches.
+Mesh world_polygons(const SceneObject& object, const TessellationLevels& levels = {});
 // Every object's polygons in world space, positions and faces only: what a wireframe draws.
 Mesh world_mesh(const Scene& scene, const TessellationLevels& levels = {});
 

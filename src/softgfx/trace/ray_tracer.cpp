@@ -181,7 +181,9 @@ struct RayTracer::Impl {
     }
     if (dot(n, ng) <= 0) n = ng;  // an interpolated normal pointing into the surface
 
-    Color result = with_reflection_model(s.model, [&](auto model) {
+    // Baked radiance (a radiosity solution) is the light leaving the surface already: shown as it
+    // is, unlit — no ambient, emission or shadow rays; the Whitted terms below still apply.
+    Color result = sp.has_radiance ? to_color(sp.radiance) : with_reflection_model(s.model, [&](auto model) {
       return s.ambient + s.emission + direct_all<decltype(model)::value>(s, p, n, ng, v, seed, c);
     });
     if (depth >= options.max_depth) return result;

@@ -8,6 +8,10 @@
 //   I = I_local + reflect · I(reflected ray) + transmit · I(transmitted ray).
 // Beyond the notes (distribution ray tracing, Cook, Porter & Carpenter 1984): `samples` stratified
 // rays per pixel, area lights sampled over their rectangle for soft shadows.
+// A mesh with baked radiance (MeshShape::baked_radiance: a radiosity display, radiosity/display.h)
+// is not lit: a hit shows its vertex radiance interpolated over the triangle, plus the mirror and
+// refracted rays of its material (Wallace, Cohen & Greenberg's two-pass method, 1987, in its
+// simplest form: the diffuse light from the radiosity solution, the specular from the ray tracer).
 // Invariants: every random number is a function of (pixel, sample, bounce, light), so the image
 // is identical for any thread count; with samples = 1 the primary ray goes exactly through the
 // pixel centre; primary rays count only hits with near ≤ z_v ≤ far.

@@ -110,29 +110,34 @@ SceneGeometry scene_geometry(const Scene& scene) {
     const auto id = static_cast<std::uint32_t>(i);
     const Mat4& m = obj.transform;
     try {
+      // Every renderer's preparation (scene/tessellate.h), the analytic shapes kept exact.
+      const TriangleMesh tm = prepare_object(obj, {}, AnalyticShapes::Keep);
+      const PrimTag tag{id, tm.closed};
       if (const auto* s = std::get_if<SphereShape>(&obj.shape)) {
-        geo.add_sphere(s->center, s->radius, m, {id, true});
+        geo.add_sphere(s->center, s->radius, m, tag);
       } else if (const auto* q = std::get_if<QuadShape>(&obj.shape)) {
         // A mirroring transform turns edge1 × edge2 against the image of the front; exchanging
         // the edges keeps the front where the tessellation (which reverses the winding) has it.
         const Vec3 e1 = apply_direction(m, q->edge1), e2 = apply_direction(m, q->edge2);
         const bool mirrored = determinant(m) < 0;
-        geo.add_quad(apply_affine(m, q->corner), mirrored ? e2 : e1, mirrored ? e1 : e2, {id, false}, mirrored);
+        geo.add_quad(apply_affine(m, q->corner), mirrored ? e2 : e1, mirrored ? e1 : e2, tag, mirrored);
       } else if (const auto* b = std::get_if<BoxShape>(&obj.shape)) {
-        geo.add_box(b->min, b->max, m, {id, true});
+        geo.add_box(b->min, b->max, m, tag);
       } else {
-        const TriangleMesh tm = tessellate(obj);
         const bool normals = tm.normals.size() == tm.positions.size();
         const bool uvs = tm.uvs.size() == tm.positions.size();
+        const bool radiance = tm.colors.size() == tm.positions.size();
         for (const auto& t : tm.triangles) {
           TriangleShading sh;
           sh.has_normals = normals;
           sh.has_uvs = uvs;
+          sh.has_radiance = radiance;
           for (std::size_t k = 0; k < 3; ++k) {
             if (normals) sh.normals[k] = tm.normals[t[k]];
             if (uvs) sh.uvs[k] = tm.uvs[t[k]];
+            if (radiance) sh.radiance[k] = tm.colors[t[k]];
           }
-          geo.add_triangle(tm.positions[t[0]], tm.positions[t[1]], tm.positions[t[2]], {id, tm.closed}, sh);
+          geo.add_triangle(tm.positions[t[0]], tm.positions[t[1]], tm.positions[t[2]], tag, sh);
         }
       }
     } catch (const Error& e) {
@@ -280,6 +285,10 @@ SurfacePoint SceneAccel::surface(const Ray& ray, const Hit& hit) const {
       if (sh.has_uvs) {
         sp.uv = sh.uvs[0] * b0 + sh.uvs[1] * hit.u + sh.uvs[2] * hit.v;
         sp.has_uv = true;
+      }
+      if (sh.has_radiance) {
+        sp.radiance = sh.radiance[0] * b0 + sh.radiance[1] * hit.u + sh.radiance[2] * hit.v;
+        sp.has_radiance = true;
       }
       break;
     }

@@ -31,12 +31,15 @@ struct PrimTag {
   bool closed = false;
 };
 
-// Per-vertex shading attributes of a triangle (each set optional).
+// Per-vertex shading attributes of a triangle (each set optional).  `radiance` is baked radiance
+// (MeshShape::baked_radiance, a radiosity display): the surface shows it unlit.
 struct TriangleShading {
   std::array<Vec3f, 3> normals{};  // unit
   std::array<Vec2f, 3> uvs{};
+  std::array<Vec3f, 3> radiance{};
   bool has_normals = false;
   bool has_uvs = false;
+  bool has_radiance = false;
 };
 
 // The primitives of a scene in world space, as the caller adds them.
@@ -103,12 +106,17 @@ struct Hit {
 // toward the ray; `shading_normal` is the interpolated vertex normal where the mesh has them
 // (else the geometric one), also unflipped.  Texture coordinates: the mesh's, a quad's (u, v),
 // a sphere's (φ/2π, 1 − θ/π) with θ from its +y axis (the rasterizer's tessellation agrees).
+// `radiance`: a triangle's baked vertex radiance interpolated by the barycentric weights (the
+// ray tracer's Gouraud: linear over the world-space triangle, which is what the rasterizer's
+// perspective-correct interpolation gives too).
 struct SurfacePoint {
   Vec3f position;
   Vec3f geometric_normal;
   Vec3f shading_normal;
   Vec2f uv;
+  Vec3f radiance;
   bool has_uv = false;
+  bool has_radiance = false;
   PrimTag tag;
   bool front = true;
 };
