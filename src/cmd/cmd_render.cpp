@@ -20,6 +20,8 @@
 
 #include <softgfx/image/image_io.h>
 #include <softgfx/pipeline/render_scene.h>
+#include <softgfx/pipeline/render_stage.h>
+#include <softgfx/util/atomic_file.h>
 #include <softgfx/scene/builtin_scenes.h>
 #include <softgfx/scene/scene_json.h>
 #include <softgfx/util/error.h>
@@ -36,11 +38,12 @@ struct RenderArgs {
   std::string scene_name;
   std::string output = "softgfx.png";
   std::string depth_out;
+  std::string stage;  // --stage NAME (render/stage_images.h): a stage's picture instead of the image
   std::map<std::string_view, std::string> text;
   std::map<std::string_view, CLI::Option*> given;
   bool ambient = false;
   bool progress = false, quiet = false, json = false, srgb = false;
-  CLI::Option *o_scene_file = nullptr, *o_scene = nullptr;
+  CLI::Option *o_scene_file = nullptr, *o_scene = nullptr, *o_stage = nullptr;
 };
 
 // The flag of a library field: max_depth → --max-depth (the hybrid crease angle is --crease-angle).
@@ -97,7 +100,39 @@ struct RenderSettings {
   RenderOptions options;
   std::string method_name;
   bool want_depth = false;
+  std::optional<RasterStage> stage;
+  StageFormat stage_format = StageFormat::Image;
 };
+
+bool is_svg_path(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext.size() == 4 && (ext[1] | 0x20) == 's' && (ext[2] | 0x20) == 'v' && (ext[3] | 0x20) == 'g';
+}
+
+// --stage: the stage, its format (.svg: the BSP tree's diagram) and the visibility method it
+// belongs to, chosen when --visibility is not given and an error when another one is.
+void check_stage(const RenderArgs& a, RenderSettings& s) {
+  if (a.o_stage->count() == 0) return;
+  const RasterStage stage = as_flag("stage", [&] { return parse_raster_stage(a.stage); });
+  const std::string name = to_string(stage);
+  RenderOptions& o = s.options;
+  if (o.method != RenderMethod::Raster) fail("--stage " + name + " needs --method raster");
+  if (const std::optional<Visibility> need = stage_visibility(stage)) {
+    if (a.given.at("visibility")->count() == 0)
+      o.raster.visibility = *need;
+    else if (o.raster.visibility != *need)
+      fail("--stage " + name + " needs --visibility " + to_string(*need));
+  }
+  if (is_svg_path(a.output)) {
+    if (!stage_supports(stage, StageFormat::Svg))
+      fail("--stage " + name + ": '" + a.output + "' must be a .png, .ppm or .pfm file (only --stage bsp draws an .svg)");
+    s.stage_format = StageFormat::Svg;
+  }
+  if (!a.depth_out.empty()) fail("--depth-out: not with --stage (--stage depth is the depth picture)");
+  if (o.repeat != 1) fail("--repeat: not with --stage (a stage picture is one frame)");
+  s.stage = stage;
+}
+
 
 RenderSettings check_settings(const RenderArgs& a) {
   RenderSettings s;
@@ -116,8 +151,9 @@ RenderSettings check_settings(const RenderArgs& a) {
   if (a.progress && a.quiet) fail("--progress and --quiet exclude each other");
   if (a.o_scene_file->count() > 0 && a.o_scene->count() > 0)
     fail("give the scene either as SCENE or with --scene, not both");
+  check_stage(a, s);
   // The output formats are known before anything is rendered.
-  image_format_for(a.output);
+  if (s.stage_format != StageFormat::Svg) image_format_for(a.output);
   if (!a.depth_out.empty() && image_format_for(a.depth_out) != ImageFormat::Pfm)
     fail("--depth-out: '" + a.depth_out + "' must be a .pfm file (depths are floating point)");
   s.want_depth = o.keep_depth = !a.depth_out.empty();
@@ -228,11 +264,26 @@ RenderResult render_streamed(const Scene& scene, const RenderOptions& options, c
   return renderer->result();
 }
 
+// The BSP tree's diagram (--stage bsp -o FILE.svg) is no image: checked as check_output_files
+// checks an image (not a directory, writable, with nothing written).
+void check_svg_output(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail_io("-o: cannot write '" + path + "': it is a directory");
+  try {
+    AtomicFile probe(path);  // removed again when it goes out of scope
+  } catch (const Error& e) {
+    throw Error("-o: " + std::string(e.what()), e.kind());
+  }
+}
+
 void run_render(Io& io, const RenderArgs& a) {
   RenderSettings s = check_settings(a);
   RenderOptions& options = s.options;
   // Every output is known writable (and distinct) before anything is loaded or rendered.
-  check_output_files({{"-o", a.output}, {"--depth-out", a.depth_out}});
+  if (s.stage_format == StageFormat::Svg)
+    check_svg_output(a.output);
+  else
+    check_output_files({{"-o", a.output}, {"--depth-out", a.depth_out}});
   warn_unused(io, a, options.method);
 
   const Clock::time_point t_load = Clock::now();
@@ -255,10 +306,26 @@ void run_render(Io& io, const RenderArgs& a) {
   wo.srgb = a.srgb;
   std::vector<OutputWriter> writers;
   RenderResult r;
-  const bool streamed = render_method_supports_rows(options.method) && options.repeat == 1 && !s.want_depth &&
+  std::optional<StageRenderResult> staged;
+  const bool streamed = !s.stage && render_method_supports_rows(options.method) && options.repeat == 1 && !s.want_depth &&
                         image_format_for(a.output) != ImageFormat::Pfm &&
                         static_cast<long long>(scene.image.width) * scene.image.height > kStreamPixels;
-  if (streamed) {
+  if (s.stage) {
+    // A stage's picture instead of the image (pipeline/render_stage.h).
+    staged = as_flag("stage", [&] { return render_stage(scene, options, *s.stage, s.stage_format); });
+    progress.add(render_progress_units(scene, options));
+    progress.finish();
+    r = staged->result;
+    if (s.stage_format == StageFormat::Svg)
+      writers.push_back({a.output, [&] {
+                           AtomicFile f(a.output);
+                           f.write(staged->stage.svg);
+                           f.commit();
+                         }});
+    else
+      writers.push_back({a.output, [&] { write_image(staged->stage.image, a.output, wo); }});
+    write_output_files(writers);
+  } else if (streamed) {
     r = render_streamed(scene, options, on_progress, a.output, wo, writers);
     progress.finish();
   } else {
@@ -285,7 +352,14 @@ void run_render(Io& io, const RenderArgs& a) {
     if (s.want_depth) j["depth_output"] = a.depth_out;
     if (!loaded.warnings.empty()) j["warnings"] = loaded.warnings;
     j.update(render_stats_json(r));
+    if (staged) j["stage"] = stage_json(staged->stage);
     print_json(io, j);
+    return;
+  }
+  if (staged) {
+    // (No timings: the line is the picture's, the same on every run; --json has them.)
+    io.out << a.output << ": " << to_string(*s.stage) << " stage of scene " << scene.name << ", " << r.image_width << "x"
+           << r.image_height << ", raster " << to_string(r.visibility) << ": " << staged->stage.legend << "\n";
     return;
   }
   io.out << a.output << ": " << r.image_width << "x" << r.image_height << ", scene " << scene.name << ", "
@@ -308,6 +382,9 @@ Action register_render(CLI::App& app) {
   for (const char* f : {"width", "height", "method", "visibility", "shading", "projection", "max_depth", "shadows", "samples",
                         "threads"})
     bind(*sub, *a, f);
+  a->o_stage = sub->add_option("--stage", a->stage,
+                               "Write what one pipeline stage sees instead of the image: " +
+                                   enum_choices(kRasterStageNames, " or ") + " (raster; docs/visibility.md)");
   sub->add_option("--depth-out", a->depth_out, "Also write the view depth z_v of every pixel to a .pfm (inf = nothing)");
   sub->add_flag("--progress", a->progress, "Show a progress bar on stderr even when it is not a terminal");
   sub->add_flag("--quiet", a->quiet, "Never show a progress bar");

@@ -1,4 +1,4 @@
-// The console examples of docs/curves.md, docs/projections.md and docs/radiosity.md, run in-process: the
+// The console examples of docs/curves.md, projections.md, radiosity.md, visibility.md and raster.md, run in-process: the
 // documentation shows exactly what the commands print.
 #include <filesystem>
 #include <fstream>
@@ -94,6 +94,8 @@ void run_examples(const std::string& doc) {
 TEST(DocsExamples, Curves) { run_examples("curves.md"); }
 TEST(DocsExamples, Projections) { run_examples("projections.md"); }
 TEST(DocsExamples, Radiosity) { run_examples("radiosity.md"); }
+TEST(DocsExamples, Visibility) { run_examples("visibility.md"); }
+TEST(DocsExamples, Raster) { run_examples("raster.md"); }
 
 }  // namespace
 }  // namespace softgfx::cli

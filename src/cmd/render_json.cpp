@@ -56,6 +56,10 @@ nlohmann::json render_stats_json(const RenderResult& r) {
       j["visibility"] = visibility_json(r.raster, r.visibility);
       // The shadow maps as the budget sized them (shadow_map.h): cube faces count six per light.
       j["shadow_maps"] = {{"faces", r.raster.shadow_maps}, {"resolution", r.raster.shadow_resolution}};
+      // The geometry stage's triangle counts (geometry_stage.h): back faces culled, wholly outside
+      // the view volume, crossing a plane and clipped, and the polygons it passed on (visible).
+      j["geometry"] = {{"triangles", r.raster.triangles}, {"culled", r.raster.culled},   {"outside", r.raster.outside},
+                       {"clipped", r.raster.clipped},     {"visible", r.raster.polygons}, {"rasterized", r.raster.rasterized}};
       break;
     case RenderMethod::Raytrace: {
       const RayTraceStats& st = r.raytrace;
@@ -67,6 +71,13 @@ nlohmann::json render_stats_json(const RenderResult& r) {
     }
     case RenderMethod::Wireframe: break;
   }
+  return j;
+}
+
+nlohmann::json stage_json(const StageImage& stage) {
+  nlohmann::json j = {{"name", to_string(stage.stage)}, {"legend", stage.legend}, {"min", stage.min},
+                      {"max", stage.max},               {"items", stage.items},   {"marked", stage.marked}};
+  if (stage.stage == RasterStage::Warnock) j["windows"] = stage.windows.size();
   return j;
 }
 

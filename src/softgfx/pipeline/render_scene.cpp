@@ -165,6 +165,8 @@ std::size_t render_progress_units(const Scene& scene, const RenderOptions& optio
   return frames * static_cast<std::size_t>(std::max(w, 0)) * static_cast<std::size_t>(std::max(rows, 0));
 }
 
+RasterOptions render_raster_options(const RenderOptions& options) { return raster_options(options); }
+
 RenderResult render_scene(const Scene& scene, const RenderOptions& options, const RenderProgress& progress) {
   validate_render_options(options);
   RenderResult out;

@@ -91,6 +91,10 @@ struct RenderResult {
 using RenderProgress = std::function<void(std::size_t units)>;
 std::size_t render_progress_units(const Scene& scene, const RenderOptions& options);
 
+// The raster renderer's options of `options`: options.raster with the shared fields applied (what
+// render_scene gives the raster method).
+RasterOptions render_raster_options(const RenderOptions& options);
+
 // Validates the options (validate_render_options), prepares and renders.  Errors are softgfx::Error;
 // those about one option name its field (Error::field, e.g. "max_depth").
 RenderResult render_scene(const Scene& scene, const RenderOptions& options, const RenderProgress& progress = {});

@@ -35,6 +35,12 @@ void RasterRenderer::Impl::collect_fragments(const ScreenRect& rect, int tile, T
     }
   }
   ab.resolve();
+  // A stage picture's fragment counts (stage_images.h): the frame's rows of this tile.
+  if (capture.abuffer_counts)
+    for (int y = tt.out_y0; y < tt.out_y1; ++y)
+      for (int x = rect.x0; x < rect.x1; ++x)
+        capture.counts[static_cast<std::size_t>(y - row_begin) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] =
+            static_cast<std::uint32_t>(ab.list_length(x, y));
   VisibilityStats& v = tt.visibility;
   v.fragments += ab.fragments();
   v.max_fragments = std::max(v.max_fragments, ab.max_fragments());

@@ -140,7 +140,7 @@ void RasterRenderer::Impl::run_visibility() {
   switch (options.visibility) {
     case Visibility::Painter:
       gather_visibility_input(list, width, height, vis_input);
-      painters_visibility(vis_input, ids, v);
+      painters_visibility(vis_input, ids, v, {}, capture.painter ? &capture.painter_trace : nullptr);
       break;
     case Visibility::ScanLine:
       gather_visibility_input(list, width, height, vis_input);
@@ -148,7 +148,7 @@ void RasterRenderer::Impl::run_visibility() {
       break;
     case Visibility::Warnock:
       gather_visibility_input(list, width, height, vis_input);
-      warnock_visibility(vis_input, ids, v);
+      warnock_visibility(vis_input, ids, v, capture.warnock ? &capture.windows : nullptr);
       break;
     case Visibility::Bsp: {
       // The polygon of each source triangle this frame (none where culled or outside the view).
@@ -177,6 +177,7 @@ void RasterRenderer::Impl::run_visibility() {
       // Back to front for this eye: each fragment painted under its polygon's id.
       bsp.back_to_front(view.eye, view.perspective, view.direction, bsp_order);
       ids.assign(stride * static_cast<std::size_t>(height), kNoPolygon);
+      if (capture.bsp_fragments) capture.fragments.assign(ids.size(), kNoPolygon);
       for (std::uint32_t f : bsp_order) {
         const std::uint32_t id = source_polygon[bsp.fragments()[f].source];
         if (id == kNoPolygon) continue;
@@ -193,7 +194,10 @@ void RasterRenderer::Impl::run_visibility() {
             std::uint32_t* row = ids.data() + static_cast<std::size_t>(y) * stride;
             for (unsigned m = mask; m; m &= m - 1) {
               const int px = x + std::countr_zero(m);
-              if (inside(px, y)) row[px] = id;
+              if (inside(px, y)) {
+                row[px] = id;
+                if (capture.bsp_fragments) capture.fragments[static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(px)] = f;
+              }
             }
           });
       }

@@ -37,6 +37,9 @@
 namespace softgfx {
 
 struct Scene;
+struct StageImage;
+enum class RasterStage;
+enum class StageFormat;
 
 // Where lighting is evaluated (the contract's --shading flat|gouraud|phong, plus hybrid).
 enum class ShadingMode {
@@ -155,6 +158,10 @@ class RasterRenderer {
   // Renders rows [begin, end) of the image (as RasterOptions::rows) with the scene as prepared, and
   // keeps that range for later frames: an image in bands is prepared (shadow maps, BSP) only once.
   void render_rows(RasterFrame& frame, RowRange rows);
+
+  // Renders one frame of the whole image and returns what one stage of it saw instead of the shaded
+  // image (stage_images.h, which defines the types); stats() are that frame's.
+  StageImage render_stage(RasterStage stage, StageFormat format);
 
   const RasterStats& stats() const;      // of the last frame
   std::size_t triangle_count() const;    // after tessellation

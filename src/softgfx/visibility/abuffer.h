@@ -42,6 +42,8 @@ class ABufferTile {
     return layers_.data() + layer_first_[p];
   }
   float transmittance(int x, int y) const { return transmittance_[index(x, y)]; }
+  // The fragments kept in the list of pixel (x, y) (at most max_per_pixel), before or after resolve().
+  int list_length(int x, int y) const { return count_[index(x, y)]; }
 
   std::size_t fragments() const { return fragments_; }
   std::size_t max_fragments() const { return max_fragments_; }

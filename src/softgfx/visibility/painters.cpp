@@ -133,9 +133,13 @@ void split(const Poly& p, const Poly& by, const Tests& t, Poly& front, Poly& bac
 }  // namespace
 
 void painters_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& ids, VisibilityStats& stats,
-                         const PainterLimits& limits) {
+                         const PainterLimits& limits, PainterTrace* trace) {
   const std::size_t n = in.polygon_count();
   ids.assign(static_cast<std::size_t>(in.width) * static_cast<std::size_t>(in.height), kNoPolygon);
+  if (trace) {
+    trace->order.clear();
+    trace->pixel_piece.assign(ids.size(), kNoPolygon);
+  }
   stats.polygons = n;
   if (n == 0) return;
 
@@ -166,6 +170,8 @@ void painters_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& 
   const ScreenRect viewport{0, 0, in.width, in.height};
   const std::size_t stride = static_cast<std::size_t>(in.width);
   auto paint = [&](const Poly& P) {
+    const auto rank = static_cast<std::uint32_t>(trace ? trace->order.size() : 0);
+    if (trace) trace->order.push_back({P.id, !P.cuts.empty()});
     for (std::uint32_t k = first_triangle[P.id]; k < first_triangle[P.id + 1]; ++k)
       rasterize(in.triangles[k], viewport, [&](int x, int y, unsigned mask, simd::F8) {
         std::uint32_t* row = ids.data() + static_cast<std::size_t>(y) * stride;
@@ -183,7 +189,10 @@ void painters_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& 
               }
             }
           }
-          if (inside) row[px] = P.id;
+          if (inside) {
+            row[px] = P.id;
+            if (trace) trace->pixel_piece[static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(px)] = rank;
+          }
         }
       });
   };

@@ -32,9 +32,20 @@ struct PainterLimits {
   std::size_t max_tests = std::size_t{1} << 28;
 };
 
+// The painting order, for the stage picture of the method (render/stage_images.h): the pieces in
+// the order painted (far first), and per pixel the piece that painted it last.
+struct PainterTrace {
+  struct Piece {
+    std::uint32_t id = 0;  // the input polygon
+    bool split = false;    // a piece of a polygon that was split
+  };
+  std::vector<Piece> order;
+  std::vector<std::uint32_t> pixel_piece;  // per pixel (row-major): index into order, kNoPolygon where none
+};
+
 // Paints the polygons of `in` far to near into `ids` (in.width × in.height, row-major, starting
-// as kNoPolygon) and fills the painter's fields of `stats`.
+// as kNoPolygon) and fills the painter's fields of `stats`; with `trace`, also records the order.
 void painters_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& ids, VisibilityStats& stats,
-                         const PainterLimits& limits = {});
+                         const PainterLimits& limits = {}, PainterTrace* trace = nullptr);
 
 }  // namespace softgfx

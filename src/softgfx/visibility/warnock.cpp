@@ -47,7 +47,12 @@ void depth_range(const RasterEdges& t, const ScreenRect& w, float& lo, float& hi
 
 }  // namespace
 
-void warnock_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& ids, VisibilityStats& stats) {
+void warnock_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& ids, VisibilityStats& stats,
+                        std::vector<WarnockWindow>* windows) {
+  if (windows) windows->clear();
+  auto record = [&](const ScreenRect& r, WarnockCase c) {
+    if (windows) windows->push_back({r, c});
+  };
   const std::size_t stride = static_cast<std::size_t>(in.width);
   ids.assign(stride * static_cast<std::size_t>(in.height), kNoPolygon);
   stats.polygons = in.polygon_count();
@@ -81,12 +86,14 @@ void warnock_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& i
     // Case 1: nothing reaches the window.
     if (win.tris.empty()) {
       ++stats.empty;
+      record(w, WarnockCase::Empty);
       continue;
     }
     // Case 2: one polygon only (its fan triangles do not overlap each other).
     const std::uint32_t first_owner = in.owner[win.tris[0]];
     if (std::all_of(win.tris.begin(), win.tris.end(), [&](std::uint32_t t) { return in.owner[t] == first_owner; })) {
       ++stats.single;
+      record(w, WarnockCase::Single);
       for (std::uint32_t t : win.tris)
         rasterize(in.triangles[t], w, [&](int x, int y, unsigned mask, simd::F8) {
           std::uint32_t* row = ids.data() + static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(x);
@@ -98,6 +105,7 @@ void warnock_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& i
     // before case 3, which at one pixel would always apply.)
     if (w.width() == 1 && w.height() == 1) {
       ++stats.pixels;
+      record(w, WarnockCase::Pixel);
       float best = -std::numeric_limits<float>::infinity();
       std::uint32_t id = kNoPolygon;
       for (std::uint32_t t : win.tris) {
@@ -131,11 +139,13 @@ void warnock_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& i
       }
       if (in_front) {
         ++stats.surrounded;
+        record(w, WarnockCase::Surrounded);
         for (int y = w.y0; y < w.y1; ++y)
           std::fill_n(ids.data() + static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(w.x0), w.width(), owner);
         continue;
       }
     }
+    record(w, WarnockCase::Subdivided);
     // Otherwise: subdivide into quarters (halves where the window is one pixel thin), pushed so
     // that they are examined top-left first.
     const int xm = w.width() > 1 ? w.x0 + w.width() / 2 : w.x1;

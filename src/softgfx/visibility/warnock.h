@@ -24,8 +24,19 @@
 
 namespace softgfx {
 
+// How a window examined by the subdivision was decided (the cases above), or that it was cut.
+enum class WarnockCase : std::uint8_t { Empty, Single, Surrounded, Pixel, Subdivided };
+
+// One window the subdivision examined, in the order examined (for the stage picture of the method,
+// render/stage_images.h).
+struct WarnockWindow {
+  ScreenRect rect;
+  WarnockCase decided = WarnockCase::Subdivided;
+};
+
 // Writes the visible polygon of every pixel of `in` into `ids` (row-major) and fills the Warnock
-// fields of `stats`.
-void warnock_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& ids, VisibilityStats& stats);
+// fields of `stats`; with `windows`, also lists every window examined (stats.windows of them).
+void warnock_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& ids, VisibilityStats& stats,
+                        std::vector<WarnockWindow>* windows = nullptr);
 
 }  // namespace softgfx

@@ -11,9 +11,12 @@
 
 #include <softgfx/visibility/abuffer.h>
 #include <softgfx/visibility/bsp_tree.h>
+#include <softgfx/visibility/painters.h>
+#include <softgfx/visibility/warnock.h>
 #include <softgfx/render/detail/raster_layout.h>
 #include <softgfx/raster/geometry_stage.h>
 #include <softgfx/render/raster_renderer.h>
+#include <softgfx/render/stage_images.h>
 #include <softgfx/raster/rasterizer.h>
 #include <softgfx/shading/shading.h>
 #include <softgfx/raster/shadow_map.h>
@@ -128,6 +131,17 @@ struct RasterRenderer::Impl {
   std::vector<std::uint32_t> source_polygon;   // per source triangle: its polygon id this frame
   std::vector<std::uint32_t> bsp_order;
 
+  // What a stage picture (stage_images.h) asks the next frame to keep beside its image: off in
+  // every ordinary frame, so that they cost nothing there.  Per-pixel buffers cover the frame.
+  struct StageCapture {
+    bool abuffer_counts = false;             // per pixel: the A-buffer list's length
+    bool bsp_fragments = false;              // per pixel: the BSP fragment painted there last
+    bool painter = false, warnock = false;   // the painter's order, Warnock's windows
+    std::vector<std::uint32_t> counts, fragments;
+    PainterTrace painter_trace;
+    std::vector<WarnockWindow> windows;
+  } capture;
+
   Impl(const Scene& scene, const RasterOptions& opt);
   bool plain(std::uint32_t material) const { return samplers[material].empty() && shading->groups() == 1; }
   // raster_setup.cpp: fan triangulation, set-up, program choice and binning of one part.
@@ -142,6 +156,10 @@ struct RasterRenderer::Impl {
   void prepare_bsp();
   void run_visibility();
   void render(RasterFrame& frame);
+  // stage_images.cpp: the picture of one stage after a frame.
+  StageImage render_stage(RasterStage stage, StageFormat format);
+  template <typename Fn>
+  void replay_zbuffer(Fn&& fn) const;
 };
 
 }  // namespace softgfx

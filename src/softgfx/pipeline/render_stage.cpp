@@ -1,0 +1,39 @@
+// render_stage (render_stage.h): the raster method's preparation and one frame, with the stage's
+// picture taken from it.
+#include <softgfx/pipeline/render_stage.h>
+
+#include <chrono>
+#include <string>
+
+#include <softgfx/util/error.h>
+
+namespace softgfx {
+
+StageRenderResult render_stage(const Scene& scene, const RenderOptions& options, RasterStage stage, StageFormat format) {
+  validate_render_options(options);
+  const std::string name = to_string(stage);
+  if (options.method != RenderMethod::Raster) fail_field_value("stage", name, "needs method raster");
+  if (!options.rows.whole()) fail_field("rows", "a stage picture shows the whole image");
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point a) { return std::chrono::duration<double, std::milli>(Clock::now() - a).count(); };
+  const RasterOptions ro = stage_raster_options(render_raster_options(options), stage);
+  StageRenderResult out;
+  RenderResult& r = out.result;
+  const Clock::time_point t0 = Clock::now();
+  RasterRenderer renderer(scene, ro);
+  r.build_ms = ms(t0);
+  const Clock::time_point t1 = Clock::now();
+  out.stage = renderer.render_stage(stage, format);
+  r.render_ms = {ms(t1)};
+  r.median_render_ms = r.render_ms.front();
+  r.method = RenderMethod::Raster;
+  r.color = out.stage.image;
+  r.triangles = renderer.triangle_count();
+  r.raster = renderer.stats();
+  r.visibility = ro.visibility;
+  r.image_width = renderer.width();
+  r.image_height = renderer.height();
+  return out;
+}
+
+}  // namespace softgfx
