@@ -312,7 +312,12 @@ void run_render(Io& io, const RenderArgs& a) {
                         static_cast<long long>(scene.image.width) * scene.image.height > kStreamPixels;
   if (s.stage) {
     // A stage's picture instead of the image (pipeline/render_stage.h).
-    staged = as_flag("stage", [&] { return render_stage(scene, options, *s.stage, s.stage_format); });
+    try {
+      staged = render_stage(scene, options, *s.stage, s.stage_format);
+    } catch (const Error& e) {
+      if (e.field() != "stage") throw;  // (the others are named as in any render)
+      throw e.renamed("--stage");
+    }
     progress.add(render_progress_units(scene, options));
     progress.finish();
     r = staged->result;

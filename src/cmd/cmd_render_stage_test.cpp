@@ -56,7 +56,7 @@ TEST_F(StageCli, DepthPictureGreysOfFacingQuads) {
                   {"type": "quad", "corner": [-1.5,-1.5,-1], "edge1": [3,0,0], "edge2": [0,3,0]}]})");
   const CliResult r = run_cli({"render", scene, "--stage", "depth", "-o", path("d.png")});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out, path("d.png") + ": depth stage of scene q, 64x64, raster zbuffer: view depth z_v from 4 (white) to 6 (grey "
+  EXPECT_EQ(r.out, path("d.png") + ": depth stage of scene " + scene + ", 64x64, raster zbuffer: view depth z_v from 4 (white) to 6 (grey "
                                    "0.25), linear; black: nothing\n");
   const Image img = read_image(path("d.png"));
   EXPECT_NEAR(img.at(32, 32).r * 255, 255, 1e-3);
@@ -109,10 +109,10 @@ TEST_F(StageCli, StagesThatDoNotApplyAreExitTwo) {
 // triangles go on.
 TEST_F(StageCli, JsonCountsCulledClippedAndVisibleTriangles) {
   std::ofstream(path("tri.obj")) << "v -0.1 -0.1 4.5\nv 0.3 -0.2 2\nv 0 0.3 2\nf 1 2 3\n";
-  const std::string scene = write("b.json", R"({"camera": {"eye": [0,0,5], "target": [0,0,0], "near": 1, "far": 20},
+  const std::string scene = write("b.json", R"J({"camera": {"eye": [0,0,5], "target": [0,0,0], "near": 1, "far": 20},
       "image": {"width": 64, "height": 64},
       "objects": [{"type": "box", "min": [-0.5,-0.5,-0.5], "max": [0.5,0.5,0.5], "transform": "rotate_x(30) rotate_y(40)"},
-                  {"type": "mesh", "file": "tri.obj"}]})");
+                  {"type": "mesh", "file": "tri.obj"}]})J");
   const auto j = run_json({"render", scene, "-o", path("b.png")});
   ASSERT_TRUE(j.contains("geometry"));
   const auto& g = j["geometry"];

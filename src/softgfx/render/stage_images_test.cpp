@@ -69,7 +69,7 @@ StageImage stage_of(const Scene& s, RasterStage stage, RasterOptions o = {}, Ras
 float value(const StageImage& img, int x, int y) { return img.values[static_cast<std::size_t>(y) * 64 + static_cast<std::size_t>(x)]; }
 
 TEST(StageImages, NamesParseAndEveryVisibilityStageNamesItsMethod) {
-  for (const auto& row : kRasterStageNames) EXPECT_EQ(parse_raster_stage(row.name), row.value);
+  for (const auto& row : kRasterStageNames) EXPECT_EQ(parse_raster_stage(std::string(row.name)), row.value);
   EXPECT_THROW(parse_raster_stage("zbuffer"), Error);
   EXPECT_EQ(stage_visibility(RasterStage::Warnock), Visibility::Warnock);
   EXPECT_EQ(stage_visibility(RasterStage::Overdraw), Visibility::ZBuffer);

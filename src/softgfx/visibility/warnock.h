@@ -37,6 +37,9 @@ struct WarnockWindow {
 // Writes the visible polygon of every pixel of `in` into `ids` (row-major) and fills the Warnock
 // fields of `stats`; with `windows`, also lists every window examined (stats.windows of them).
 void warnock_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& ids, VisibilityStats& stats,
-                        std::vector<WarnockWindow>* windows = nullptr);
+                        std::vector<WarnockWindow>* windows);
+inline void warnock_visibility(const VisibilityInput& in, std::vector<std::uint32_t>& ids, VisibilityStats& stats) {
+  warnock_visibility(in, ids, stats, nullptr);
+}
 
 }  // namespace softgfx
