@@ -56,6 +56,18 @@ QuadShape facing_quad(double x0, double y0, double x1, double y1, double z) {
   return QuadShape{{x0, y0, z}, {x1 - x0, 0, 0}, {0, y1 - y0, 0}};
 }
 
+// One triangle (a polygon of its own: the geometry stage's polygons are triangles, a quad is two).
+MeshShape triangle(Vec3 a, Vec3 b, Vec3 c) {
+  auto mesh = std::make_shared<Mesh>();
+  mesh->add_vertex(a);
+  mesh->add_vertex(b);
+  mesh->add_vertex(c);
+  mesh->add_face({0, 1, 2});
+  MeshShape m;
+  m.mesh = mesh;
+  return m;
+}
+
 StageImage stage_of(const Scene& s, RasterStage stage, RasterOptions o = {}, RasterStats* stats = nullptr,
                     StageFormat format = StageFormat::Image) {
   o.shadow_resolution = 256;
@@ -152,11 +164,12 @@ TEST(StageImages, ABufferCountsListEveryFragmentOfStackedQuads) {
   EXPECT_EQ(img.items, 3u * 32 * 32);
 }
 
-// One quad: the whole screen is decided at once (one polygon reaches it).  Two quads in the
+// One triangle: the whole screen is decided at once (one polygon reaches it).  Two triangles in the
 // top-left and bottom-right quarters: the screen is cut once, two quarters are single, two empty.
-TEST(StageImages, WarnockWindowsAroundOneAndTwoQuads) {
+// (A quad would be two polygons, its two triangles: windows along its diagonal would be cut.)
+TEST(StageImages, WarnockWindowsAroundOneAndTwoTriangles) {
   Scene one = scene_base(true);
-  add(one, facing_quad(-1.5, 0.5, -0.5, 1.5, 0));
+  add(one, triangle({-1.5, 0.5, 0}, {-0.5, 0.5, 0}, {-1.5, 1.5, 0}));
   RasterStats st;
   const StageImage a = stage_of(one, RasterStage::Warnock, {}, &st);
   ASSERT_EQ(a.windows.size(), 1u);
@@ -164,7 +177,7 @@ TEST(StageImages, WarnockWindowsAroundOneAndTwoQuads) {
   EXPECT_EQ(st.visibility.windows, 1u);
 
   Scene two = one;
-  add(two, facing_quad(0.5, -1.5, 1.5, -0.5, 0));
+  add(two, triangle({0.5, -1.5, 0}, {1.5, -1.5, 0}, {1.5, -0.5, 0}));
   const StageImage b = stage_of(two, RasterStage::Warnock, {}, &st);
   ASSERT_EQ(b.windows.size(), 5u);
   EXPECT_EQ(st.visibility.windows, 5u);
@@ -187,21 +200,31 @@ TEST(StageImages, WarnockWindowsAroundOneAndTwoQuads) {
   EXPECT_NEAR(b.image.at(40, 10).b, 0.3f * 0.45f, 1e-6) << "the background, dimmed";
 }
 
-// The painter's order: the farther quad is painted first (rank 0, blue), the nearer last (rank 1,
-// red), whatever the scene order; crossing quads are split.
+// The painter's order: the farther quad's two triangles are painted first (ranks 0 and 1, blue
+// to cyan), the nearer quad's last (ranks 2 and 3, yellow-green to red), whatever the scene
+// order; crossing quads are split.
 TEST(StageImages, PainterOrderIsFarFirstAndSplitPiecesAreMarked) {
   Scene s = scene_base(true);
   add(s, facing_quad(-0.5, -0.5, 1.5, 1.5, 0));
   add(s, facing_quad(-1.5, -1.5, 0.5, 0.5, -1));
   const StageImage img = stage_of(s, RasterStage::Painter);
-  EXPECT_EQ(img.items, 2u);
+  EXPECT_EQ(img.items, 4u);
   EXPECT_EQ(img.marked, 0u);
-  EXPECT_EQ(value(img, 12, 52), 0.0f);
-  EXPECT_EQ(value(img, 36, 28), 1.0f);
-  EXPECT_EQ(value(img, 52, 12), 1.0f);
-  EXPECT_LT(img.image.at(12, 52).r, 0.2f);
-  EXPECT_EQ(img.image.at(12, 52).b, 1.0f);
-  EXPECT_EQ(img.image.at(52, 12).r, 1.0f);
+  EXPECT_LT(value(img, 12, 52), 2.0f);
+  EXPECT_GE(value(img, 36, 28), 2.0f);
+  EXPECT_GE(value(img, 52, 12), 2.0f);
+  EXPECT_GT(img.image.at(12, 52).b, img.image.at(12, 52).r);
+  EXPECT_GT(img.image.at(52, 12).r, img.image.at(52, 12).b);
+  // The rank-0 triangle is pure blue: hue 240 at saturation 0.85 → (0.15, 0.15, 1).
+  bool first = false;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+      if (value(img, x, y) == 0.0f) {
+        first = true;
+        EXPECT_NEAR(img.image.at(x, y).r, 0.15f, 1e-6);
+        EXPECT_EQ(img.image.at(x, y).b, 1.0f);
+      }
+  EXPECT_TRUE(first);
 
   Scene x = scene_base(false);
   x.camera.eye = {0.3, 0.8, 4};
