@@ -99,6 +99,9 @@ TEST_F(StageCli, StagesThatDoNotApplyAreExitTwo) {
     EXPECT_EQ(r.err, "softgfx: error: " + c.message + "\n");
     EXPECT_FALSE(std::filesystem::exists(out));
   }
+  const CliResult big = run_cli({"render", "--width", "5000", "--height", "4000", "--stage", "depth", "-o", out});
+  EXPECT_TRUE(is_contract_error(big)) << big.err;
+  EXPECT_EQ(big.err, "softgfx: error: --stage depth: a stage picture has at most 4096 x 4096 pixels (the image is 5000x4000)\n");
   const CliResult svg = run_cli({"render", "--stage", "clip", "-o", path("c.svg")});
   EXPECT_TRUE(is_contract_error(svg)) << svg.err;
   EXPECT_FALSE(std::filesystem::exists(path("c.svg")));

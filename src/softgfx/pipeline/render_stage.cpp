@@ -17,6 +17,11 @@ StageRenderResult render_stage(const Scene& scene, const RenderOptions& options,
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point a) { return std::chrono::duration<double, std::milli>(Clock::now() - a).count(); };
   const RasterOptions ro = stage_raster_options(render_raster_options(options), stage);
+  // (Checked again by the renderer; here before anything is prepared.)
+  const int w = ro.width > 0 ? ro.width : scene.image.width, h = ro.height > 0 ? ro.height : scene.image.height;
+  if (static_cast<long long>(w) * h > kMaxStagePixels)
+    fail_field_value("stage", name, "a stage picture has at most 4096 x 4096 pixels (the image is " + std::to_string(w) + "x" +
+                                        std::to_string(h) + ")");
   StageRenderResult out;
   RenderResult& r = out.result;
   const Clock::time_point t0 = Clock::now();
@@ -27,7 +32,6 @@ StageRenderResult render_stage(const Scene& scene, const RenderOptions& options,
   r.render_ms = {ms(t1)};
   r.median_render_ms = r.render_ms.front();
   r.method = RenderMethod::Raster;
-  r.color = out.stage.image;
   r.triangles = renderer.triangle_count();
   r.raster = renderer.stats();
   r.visibility = ro.visibility;

@@ -11,7 +11,7 @@
 namespace softgfx {
 
 struct StageRenderResult {
-  RenderResult result;  // result.color is stage.image; timings, triangles and statistics of the frame
+  RenderResult result;  // timings, triangles and statistics of the frame (no image: that is stage.image)
   StageImage stage;
 };
 

@@ -118,6 +118,10 @@ void RasterRenderer::Impl::replay_zbuffer(Fn&& fn) const {
 StageImage RasterRenderer::Impl::render_stage(RasterStage stage, StageFormat format) {
   const std::string name = to_string(stage);
   if (row_begin != 0 || row_end != height) fail_field("rows", "a stage picture shows the whole image");
+  // A picture holds the frame, its own image and per-pixel values (about 40 bytes a pixel).
+  if (static_cast<long long>(width) * height > kMaxStagePixels)
+    fail_field_value("stage", name, "a stage picture has at most 4096 x 4096 pixels (the image is " + std::to_string(width) +
+                                        "x" + std::to_string(height) + ")");
   if (const std::optional<Visibility> need = stage_visibility(stage); need && *need != options.visibility)
     fail_field_value("stage", name, std::string("needs visibility ") + to_string(*need));
   if (!stage_supports(stage, format)) fail_field_value("stage", name, "has no SVG diagram (only bsp has)");

@@ -22,6 +22,9 @@
 
 namespace softgfx {
 
+// A stage picture is made of the whole image at once: at most this many pixels (4096²).
+inline constexpr long long kMaxStagePixels = 4096LL * 4096LL;
+
 // The stages a picture can show (the CLI's render --stage NAME).
 enum class RasterStage { Depth, Normals, ShadowMap, Clip, Overdraw, Warnock, Painter, Bsp, ABufferCount };
 inline constexpr EnumName<RasterStage> kRasterStageNames[] = {
@@ -51,8 +54,8 @@ struct StageImage {
   // Per pixel of `image` (row-major) the quantity shown, NaN where there is none: depth z_v (depth),
   // depth along the light's axis (shadow-map), fragments (overdraw, abuffer-count), the position
   // in the painting order (painter), the BSP node (bsp), the deciding case of Warnock's window
-  // (warnock: WarnockCase), the number of polygon outlines through the pixel (clip); empty for
-  // normals.
+  // (warnock: WarnockCase), 1 on an outline of a triangle the geometry stage passed on whole and 2
+  // on one the clipper made (clip); empty for normals.
   std::vector<float> values;
   double min = 0, max = 0;  // the range of `values` mapped onto colours (over the pixels that have one)
   // What was drawn: polygons (clip), windows (warnock), pieces (painter), nodes (bsp), faces
