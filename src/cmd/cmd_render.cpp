@@ -3,7 +3,8 @@
 // The command only binds the library's options (pipeline/render_scene.h: one table of options) to
 // flags, loads the scene (time_ms.load), calls render_scene (time_ms.build, time_ms.render: the
 // median of --repeat) and writes the files, only after a successful render.  A huge image from a
-// method that renders rows is rendered band by band while its PNG/PPM is written.
+// method that renders rows is rendered band by band while its PNG/PPM is written.  --stage NAME
+// writes what one raster stage saw instead of the image (pipeline/render_stage.h).
 #include "cmd/cli.h"
 #include "cmd/output_files.h"
 #include "cmd/render_json.h"
@@ -21,9 +22,9 @@
 #include <softgfx/image/image_io.h>
 #include <softgfx/pipeline/render_scene.h>
 #include <softgfx/pipeline/render_stage.h>
-#include <softgfx/util/atomic_file.h>
 #include <softgfx/scene/builtin_scenes.h>
 #include <softgfx/scene/scene_json.h>
+#include <softgfx/util/atomic_file.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
 #include <softgfx/util/progress.h>
@@ -132,7 +133,6 @@ void check_stage(const RenderArgs& a, RenderSettings& s) {
   if (o.repeat != 1) fail("--repeat: not with --stage (a stage picture is one frame)");
   s.stage = stage;
 }
-
 
 RenderSettings check_settings(const RenderArgs& a) {
   RenderSettings s;
