@@ -1,5 +1,5 @@
-// The console examples of docs/curves.md, docs/projections.md, docs/radiosity.md, docs/raster2d.md
-// and docs/raster2d-fill-clip.md, run in-process: the
+// The console examples of docs/curves.md, docs/projections.md, docs/radiosity.md, docs/raster2d.md,
+// docs/raster2d-fill-clip.md, docs/visibility.md and docs/raster.md, run in-process: the
 // documentation shows exactly what the commands print.
 #include <algorithm>
 #include <filesystem>
@@ -103,6 +103,8 @@ TEST(DocsExamples, Projections) { run_examples("projections.md"); }
 TEST(DocsExamples, Radiosity) { run_examples("radiosity.md"); }
 TEST(DocsExamples, Raster2d) { run_examples("raster2d.md"); }
 TEST(DocsExamples, Raster2dFillClip) { run_examples("raster2d-fill-clip.md"); }
+TEST(DocsExamples, Visibility) { run_examples("visibility.md"); }
+TEST(DocsExamples, Raster) { run_examples("raster.md"); }
 
 }  // namespace
 }  // namespace softgfx::cli
