@@ -5,6 +5,7 @@
 #include "cmd/output_files.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <optional>
 #include <ostream>
@@ -36,6 +37,7 @@ struct ClipOptions {
   std::vector<std::string> coords;  // clip line: X0 Y0 X1 Y1; clip polygon: POINTS
   std::vector<std::string> window;
   std::string polygon, clip, algo, png;
+  std::string svg;  // --svg: the picture as SVG (also --png FILE.svg)
   bool trace = false, json = false;
 };
 
@@ -104,6 +106,50 @@ Rect2 bounds_of(std::initializer_list<std::span<const Vec2>> sets) {
 
 const Rgba8 kRegion = rgba8(40, 90, 200), kSubject = rgba8(150, 150, 150), kResult = rgba8(220, 30, 30),
             kResultFill = rgba8(250, 190, 170), kEnter = rgba8(0, 160, 0), kLeave = rgba8(230, 140, 0);
+const Rgba8 kPoint = rgba8(60, 60, 60), kEdgeRegion = rgba8(255, 246, 220), kCornerRegion = rgba8(238, 232, 250),
+            kRegionLine = rgba8(200, 200, 200), kCode = rgba8(120, 110, 90);
+
+// ---- pictures ------------------------------------------------------------------------------
+
+// A label beside a point, on the side away from the nearer picture edges so it stays inside.
+void label_point(Diagram& d, Vec2 p, const std::string& text, Rgba8 color) {
+  const Rect2 v = d.visible_world();
+  const bool right = p.x > (v.xmin + v.xmax) / 2, up = p.y > (v.ymin + v.ymax) / 2;
+  d.text(p, text, color, right ? HAlign::Right : HAlign::Left, up ? VAlign::Top : VAlign::Bottom,
+         {right ? -7.0 : 7.0, up ? -7.0 : 7.0}, 0, kWhite8);
+}
+
+// Cohen–Sutherland's nine outcode regions around the window, shaded and labelled with their
+// codes b1b2b3b4 (clip_line.h's outcode of a point inside each), and the window's edge lines.
+void outcode_regions(Diagram& d, const Rect2& w) {
+  const Rect2 v = d.visible_world();
+  const double xs[4] = {std::min(v.xmin, w.xmin), w.xmin, w.xmax, std::max(v.xmax, w.xmax)};
+  const double ys[4] = {std::min(v.ymin, w.ymin), w.ymin, w.ymax, std::max(v.ymax, w.ymax)};
+  d.set_role("outcode-region");
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      const Rect2 cell{xs[c], ys[r], xs[c + 1], ys[r + 1]};
+      const unsigned code = outcode({(cell.xmin + cell.xmax) / 2, (cell.ymin + cell.ymax) / 2}, w);
+      const int bits = std::popcount(code);
+      if (bits > 0) d.fill(rect_polygon(cell), bits == 1 ? kEdgeRegion : kCornerRegion);
+    }
+  d.set_role("outcode-line");
+  for (double x : {w.xmin, w.xmax}) d.segment({x, v.ymin}, {x, v.ymax}, kRegionLine, 1);
+  for (double y : {w.ymin, w.ymax}) d.segment({v.xmin, y}, {v.xmax, y}, kRegionLine, 1);
+  d.set_role("outcode");
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      const Vec2 m{(std::max(xs[c], v.xmin) + std::min(xs[c + 1], v.xmax)) / 2,
+                   (std::max(ys[r], v.ymin) + std::min(ys[r + 1], v.ymax)) / 2};
+      // Codes of the side regions sit near the window's corners' lines, not on the segment's middle.
+      d.text(m, outcode_bits(outcode(m, w)), kCode, HAlign::Centre, VAlign::Middle);
+    }
+  d.set_role("");
+}
+
+void write_diagram(Diagram& d, const ClipOptions& o) {
+  write_picture(&d.canvas(), &d.picture(), o.png, o.svg);
+}
 
 // ---- clip line ---------------------------------------------------------------------------
 
@@ -146,7 +192,7 @@ void print_trace(Io& io, const TraceTable& t) {
 }
 
 void run_clip_line(Io& io, const ClipOptions& o) {
-  check_output_files({{"--png", o.png}});
+  check_picture_files({{"--png", o.png}, {"--svg", o.svg}});
   if (o.coords.size() != 4) fail("clip line: expected 4 coordinates X0 Y0 X1 Y1, got " + std::to_string(o.coords.size()));
   const Segment2 s{{coordinate(o.coords[0], "X0"), coordinate(o.coords[1], "Y0")},
                    {coordinate(o.coords[2], "X1"), coordinate(o.coords[3], "Y1")}};
@@ -179,17 +225,64 @@ void run_clip_line(Io& io, const ClipOptions& o) {
     trace = cyrus_beck_table(tr);
   }
 
-  if (!o.png.empty()) {
-    Diagram d(bounds_of({region, std::span<const Vec2>(&s.p0, 2)}));
+  if (!o.png.empty() || !o.svg.empty()) {
+    Rect2 b = bounds_of({region, std::span<const Vec2>(&s.p0, 2)});
+    const bool outcodes = *line_algo == LineClipAlgo::CohenSutherland;
+    if (outcodes) {
+      // Room for all nine outcode regions: a third of the window's size beyond each edge.
+      const double m = std::max(w.xmax - w.xmin, w.ymax - w.ymin) / 3;
+      b = {std::min(b.xmin, w.xmin - m), std::min(b.ymin, w.ymin - m), std::max(b.xmax, w.xmax + m), std::max(b.ymax, w.ymax + m)};
+    }
+    Diagram d(b);
+    if (outcodes) outcode_regions(d, w);
+    d.set_role("window");
     d.outline(region, kRegion, 2);
+    d.set_role("segment");
     d.segment(s.p0, s.p1, kSubject, 1);
+    d.set_role("visible");
     if (r.visible) d.segment(r.segment.p0, r.segment.p1, kResult, 3);
+    d.set_role("endpoint");
     d.mark(s.p0, kSubject);
+    d.mark(s.p1, kSubject);
+    // The intersections each Cohen–Sutherland iteration computed, then the visible part's ends.
+    std::vector<Vec2> labelled{s.p0, s.p1};
+    auto is_new = [&](Vec2 p) { return std::none_of(labelled.begin(), labelled.end(), [&](Vec2 q) { return q == p; }); };
+    d.set_role("intersection");
+    if (outcodes)
+      for (std::size_t i = 0; i < trace.rows.size(); ++i)
+        if (trace_value_text(trace.at(i, "action")) == "clip") {
+          const TracePoint tp = as_point(trace.at(i, "point"));
+          const Vec2 p{tp.x, tp.y};
+          if (r.visible && (p == r.segment.p0 || p == r.segment.p1)) continue;
+          if (!is_new(p)) continue;
+          d.mark(p, kPoint, 3);
+          label_point(d, p, fmt(p), kPoint);
+          labelled.push_back(p);
+        }
     if (r.visible) {
       d.mark(r.segment.p0, kEnter);
       d.mark(r.segment.p1, kLeave);
+      for (const Vec2& p : {r.segment.p0, r.segment.p1})
+        if (is_new(p)) {
+          label_point(d, p, fmt(p), p == r.segment.p0 ? kEnter : kLeave);
+          labelled.push_back(p);
+        }
     }
-    save_canvas_file(d.canvas(), o.png);
+    d.set_role("label");
+    label_point(d, s.p0, "P0", kPoint);
+    label_point(d, s.p1, "P1", kPoint);
+    std::vector<LegendEntry> legend{{LegendEntry::Swatch::Outline, kRegion, has_window ? "window" : "clip polygon"},
+                                    {LegendEntry::Swatch::Line, kSubject, "segment P0P1"},
+                                    {LegendEntry::Swatch::Line, kResult, "visible part"},
+                                    {LegendEntry::Swatch::Dot, kEnter, "visible from"},
+                                    {LegendEntry::Swatch::Dot, kLeave, "visible to"}};
+    if (outcodes) {
+      legend.push_back({LegendEntry::Swatch::Dot, kPoint, "intersection"});
+      legend.push_back({LegendEntry::Swatch::Text, kCode, "outcode: above right below left", "1001"});
+    }
+    d.set_role("legend");
+    d.legend(legend);
+    write_diagram(d, o);
   }
 
   if (o.json) {
@@ -200,6 +293,7 @@ void run_clip_line(Io& io, const ClipOptions& o) {
       for (const TraceResult& res : trace.results) j[res.name] = as_real(res.value);
     }
     if (!o.png.empty()) j["png"] = o.png;
+    if (!o.svg.empty()) j["svg"] = o.svg;
     print_json(io, j);
     return;
   }
@@ -214,7 +308,7 @@ void run_clip_line(Io& io, const ClipOptions& o) {
 // ---- clip polygon ------------------------------------------------------------------------
 
 void run_clip_polygon(Io& io, const ClipOptions& o) {
-  check_output_files({{"--png", o.png}});
+  check_picture_files({{"--png", o.png}, {"--svg", o.svg}});
   if (o.coords.size() != 1) fail("clip polygon: expected one POINTS argument \"x,y x,y ...\", got " + std::to_string(o.coords.size()));
   if (o.trace) fail("--trace is available for clip line");
   if (!o.polygon.empty()) fail("clip polygon: --polygon is for clip line; use --clip POINTS");
@@ -239,13 +333,23 @@ void run_clip_polygon(Io& io, const ClipOptions& o) {
     result = weiler_atherton(subject, region, "POINTS", has_window ? "--window" : "--clip");
   }
 
-  if (!o.png.empty()) {
+  if (!o.png.empty() || !o.svg.empty()) {
     Diagram d(bounds_of({subject, region}));
+    d.set_role("result");
     for (const auto& p : result) d.fill(p, kResultFill);
+    d.set_role("window");
     d.outline(region, kRegion, 2);
+    d.set_role("subject");
     d.outline(subject, kSubject, 1);
+    d.set_role("result");
     for (const auto& p : result) d.outline(p, kResult, 3);
-    save_canvas_file(d.canvas(), o.png);
+    const std::vector<LegendEntry> legend{
+        {LegendEntry::Swatch::Outline, kRegion, has_window ? "window" : "clip polygon"},
+        {LegendEntry::Swatch::Line, kSubject, "subject polygon"},
+        {LegendEntry::Swatch::Outline, kResult, result.size() == 1 ? "clipped polygon" : "clipped polygons", "", kResultFill}};
+    d.set_role("legend");
+    d.legend(legend);
+    write_diagram(d, o);
   }
 
   auto poly_json = [](const Polygon2& p) {
@@ -262,6 +366,7 @@ void run_clip_polygon(Io& io, const ClipOptions& o) {
       for (const auto& p : result) j["polygons"].push_back(poly_json(p));
     }
     if (!o.png.empty()) j["png"] = o.png;
+    if (!o.svg.empty()) j["svg"] = o.svg;
     print_json(io, j);
     return;
   }
@@ -277,6 +382,7 @@ void add_common(CLI::App* sub, const std::shared_ptr<ClipOptions>& o) {
   sub->add_option("--window", o->window, "Clip rectangle XMIN YMIN XMAX YMAX (closed)")->expected(4)->allow_extra_args(false);
   sub->add_option("--algo", o->algo, "Algorithm");
   sub->add_option("--png", o->png, "Also draw the result to this PNG");
+  sub->add_option("--svg", o->svg, "Also draw the result as SVG to this file (as does --png FILE.svg)");
   add_json_flag(*sub, o->json);
 }
 

@@ -15,6 +15,7 @@
 #include <softgfx/raster2d/lattice_image.h>
 #include <softgfx/raster2d/limits.h>
 #include <softgfx/raster2d/lines.h>
+#include <softgfx/raster2d/step_marks.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/parse.h>
 
@@ -32,6 +33,8 @@ struct DrawOptions {
   std::string png;
   std::string size;
   std::string zoom;
+  std::string view, svg;
+  bool steps = false, midpoints = false;
 };
 
 struct ShapeCommand {
@@ -191,26 +194,67 @@ void print_text(Io& io, const Drawn& d) {
   }
 }
 
+// The algorithm's steps for --steps / --midpoints: step numbers and the midpoints tested
+// (step_marks.h), from the trace of the same drawing.
+std::vector<StepMark> picture_steps(Shape shape, const DrawOptions& o, const Drawn& d) {
+  DecisionTrace trace = d.trace;
+  if (!o.trace) {
+    DrawOptions t = o;
+    t.trace = true;
+    trace = (shape == Shape::Line ? draw_line_cmd(t) : shape == Shape::Circle ? draw_circle_cmd(t) : draw_ellipse_cmd(t)).trace;
+  }
+  const IdealShape& ideal = d.ideal[0];
+  auto pixel = [](Vec2 p) { return Pixel{static_cast<int>(p.x), static_cast<int>(p.y)}; };
+  if (o.midpoints && d.algorithm != "bresenham" && d.algorithm != "midpoint circle" && d.algorithm != "midpoint ellipse")
+    fail("--midpoints: the " + d.algorithm + " algorithm tests no midpoint (bresenham, midpoint circle and midpoint ellipse do)");
+  if (shape == Shape::Line) return line_steps(pixel(ideal.points[0]), pixel(ideal.points[1]), trace);
+  if (d.algorithm == "midpoint circle") return circle_steps(pixel(ideal.centre), static_cast<int>(ideal.rx), trace);
+  if (shape == Shape::Ellipse) return ellipse_steps(pixel(ideal.centre), static_cast<int>(ideal.ry), trace);
+  return numbered_steps(trace);
+}
+
 void run_draw(Io& io, Shape shape, const DrawOptions& o) {
-  check_output_files({{"--png", o.png}});
-  if (o.png.empty() && (!o.size.empty() || !o.zoom.empty()))
-    fail(std::string(!o.size.empty() ? "--size" : "--zoom") + " needs --png FILE");
+  check_picture_files({{"--png", o.png}, {"--svg", o.svg}});
+  const bool want_picture = !o.png.empty() || !o.svg.empty();
+  if (!want_picture && (!o.size.empty() || !o.zoom.empty() || !o.view.empty()))
+    fail(std::string(!o.size.empty() ? "--size" : !o.zoom.empty() ? "--zoom" : "--view") + " needs --png FILE (or --svg FILE)");
+  if (o.zoom.empty() && (o.steps || o.midpoints))
+    fail(std::string(o.steps ? "--steps" : "--midpoints") + " needs the teaching view (--png FILE --zoom K)");
+  if (!o.size.empty() && !o.view.empty()) fail("--view: give --size or --view, not both");
   Drawn d = shape == Shape::Line ? draw_line_cmd(o) : shape == Shape::Circle ? draw_circle_cmd(o) : draw_ellipse_cmd(o);
   check_result_size(d.pixels.size(), "draw");
 
+  // The picture: the plain image (one image pixel per lattice point) or the teaching view, as a
+  // raster canvas for --png and as a display list for SVG.
   std::optional<Canvas> picture;
-  if (!o.png.empty()) {
+  int picture_w = 0, picture_h = 0;
+  if (want_picture) {
     std::optional<LatticeSize> size;
     if (!o.size.empty()) size = parse_lattice_size(o.size, "--size");
-    const LatticeRect region = image_region(d.pixels, size);
+    std::optional<LatticeRect> view;
+    if (!o.view.empty()) view = parse_lattice_view(o.view, "--view");
+    const bool svg_only = o.png.empty() || is_svg_path(o.png);
+    std::optional<Picture> vector;
     if (!o.zoom.empty()) {
       const long long k = parse_integer_or_fail(o.zoom, "--zoom");
       if (k < 1 || k > kMaxZoom) fail("--zoom: " + std::to_string(k) + " is out of range (1..1024)");
-      picture = teaching_view(d.pixels, region, static_cast<int>(k), d.ideal);
+      // Framed on the whole ideal shape with a lattice point of margin, unless a region is given.
+      const LatticeRect region = view ? *view : size ? image_region(d.pixels, size) : teaching_region(d.pixels, d.ideal);
+      TeachingOptions t;
+      t.labels = t.legend = true;
+      t.numbers = o.steps;
+      t.midpoints = o.midpoints;
+      if (o.steps || o.midpoints) t.steps = picture_steps(shape, o, d);
+      vector = teaching_picture(d.pixels, region, static_cast<int>(k), d.ideal, t);
+      if (!svg_only) picture = render_picture(*vector);
     } else {
-      picture = lattice_image(d.pixels, region);
+      const LatticeRect region = view ? *view : image_region(d.pixels, size);
+      if (!svg_only) picture = lattice_image(d.pixels, region);
+      if (svg_only || !o.svg.empty()) vector = lattice_picture(d.pixels, region);
     }
-    save_canvas_file(*picture, o.png);
+    picture_w = picture ? picture->width() : vector->width;
+    picture_h = picture ? picture->height() : vector->height;
+    write_picture(picture ? &*picture : nullptr, vector ? &*vector : nullptr, o.png, o.svg);
   }
 
   if (o.json) {
@@ -219,9 +263,10 @@ void run_draw(Io& io, Shape shape, const DrawOptions& o) {
     // per pixel would cost two allocations each.
     nlohmann::json head;
     head["count"] = d.pixels.size();
-    if (picture) {
-      head["png"] = o.png;
-      head["height"] = picture->height();
+    if (want_picture) {
+      if (!o.png.empty()) head["png"] = o.png;
+      if (!o.svg.empty()) head["svg"] = o.svg;
+      head["height"] = picture_h;
     }
     io.out << "{\"pixels\":[";
     for (std::size_t i = 0; i < d.pixels.size(); ++i)
@@ -232,12 +277,13 @@ void run_draw(Io& io, Shape shape, const DrawOptions& o) {
       io.out << ",\"trace\":";
       write_trace_json(io.out, d);
     }
-    if (picture) io.out << ",\"width\":" << picture->width();
+    if (want_picture) io.out << ",\"width\":" << picture_w;
     io.out << "}\n";
     return;
   }
   print_text(io, d);
-  if (picture) io.out << "wrote " << o.png << " (" << picture->width() << "x" << picture->height() << ")\n";
+  for (const std::string& f : {o.png, o.svg})
+    if (!f.empty()) io.out << "wrote " << f << " (" << picture_w << "x" << picture_h << ")\n";
 }
 
 void add_common(CLI::App* sub, DrawOptions& o, bool algo, bool segments) {
@@ -247,6 +293,10 @@ void add_common(CLI::App* sub, DrawOptions& o, bool algo, bool segments) {
   sub->add_option("--png", o.png, "Also write the pixels to this image (one image pixel per lattice point)");
   sub->add_option("--size", o.size, "With --png: show the origin-based WxH lattice rectangle instead of the bounding box");
   sub->add_option("--zoom", o.zoom, "With --png: the teaching view, K×K image pixels per lattice point, grid and ideal primitive");
+  sub->add_option("--view", o.view, "With --png: show the lattice rectangle X0,Y0,X1,Y1 (plain or teaching view)");
+  sub->add_option("--svg", o.svg, "Also write the picture as SVG to this file (as does --png FILE.svg)");
+  sub->add_flag("--steps", o.steps, "With --zoom: number each step's pixel as the trace does (the start is 0)");
+  sub->add_flag("--midpoints", o.midpoints, "With --zoom: mark the midpoint each decision tested (bresenham, midpoint circle/ellipse)");
   add_json_flag(*sub, o.json);
 }
 

@@ -23,6 +23,7 @@ namespace {
 struct FillOptions {
   // fill polygon
   std::string points, rule = "evenodd", png, size, zoom;
+  std::string view, svg;
   // fill flood
   std::string input, x, y, color, boundary, pattern, output, connectivity = "4";
   bool json = false;
@@ -34,7 +35,7 @@ FillRule rule_of(const std::string& r) {
 }
 
 void run_fill_polygon(Io& io, const FillOptions& o) {
-  check_output_files({{"--png", o.png}});
+  check_picture_files({{"--png", o.png}, {"--svg", o.svg}});
   const FillRule rule = rule_of(o.rule);
   std::vector<Vec2> pts;
   for (const auto& p : parse_point_list(o.points, 2, "POINTS")) {
@@ -43,29 +44,43 @@ void run_fill_polygon(Io& io, const FillOptions& o) {
         fail("POINTS: point " + std::to_string(pts.size() + 1) + " is out of range (at most 1e6 in magnitude)");
     pts.push_back({p[0], p[1]});
   }
-  if (o.png.empty() && (!o.size.empty() || !o.zoom.empty()))
-    fail(std::string(!o.size.empty() ? "--size" : "--zoom") + " needs --png FILE");
+  const bool want_picture = !o.png.empty() || !o.svg.empty();
+  if (!want_picture && (!o.size.empty() || !o.zoom.empty() || !o.view.empty()))
+    fail(std::string(!o.size.empty() ? "--size" : !o.zoom.empty() ? "--zoom" : "--view") + " needs --png FILE (or --svg FILE)");
+  if (!o.size.empty() && !o.view.empty()) fail("--view: give --size or --view, not both");
   const std::vector<Span> spans = fill_polygon_spans(pts, rule, kMaxResultPixels);
   std::size_t count = 0;
   for (const Span& s : spans) count += static_cast<std::size_t>(s.x_last - s.x_first + 1);
 
-  if (!o.png.empty()) {
+  if (want_picture) {
     PixelList pixels;
     pixels.reserve(count);
     for (const Span& s : spans)
       for (int x = s.x_first; x <= s.x_last; ++x) pixels.push_back({x, s.y});
     std::optional<LatticeSize> size;
     if (!o.size.empty()) size = parse_lattice_size(o.size, "--size");
-    const LatticeRect region = image_region(pixels, size);
+    std::optional<LatticeRect> view;
+    if (!o.view.empty()) view = parse_lattice_view(o.view, "--view");
+    const bool svg_only = o.png.empty() || is_svg_path(o.png);
     std::optional<Canvas> picture;
+    std::optional<Picture> vector;
     if (!o.zoom.empty()) {
       const long long k = parse_integer_or_fail(o.zoom, "--zoom");
       if (k < 1 || k > kMaxZoom) fail("--zoom: " + std::to_string(k) + " is out of range (1..1024)");
-      picture = teaching_view(pixels, region, static_cast<int>(k), {IdealShape::polygon(pts)});
+      // Framed on the whole ideal polygon with a lattice point of margin, unless a region is given.
+      const std::vector<IdealShape> ideal{IdealShape::polygon(pts)};
+      const LatticeRect region = view ? *view : size ? image_region(pixels, size) : teaching_region(pixels, ideal);
+      TeachingOptions t;
+      t.labels = t.legend = true;
+      t.ideal_name = "ideal polygon";
+      vector = teaching_picture(pixels, region, static_cast<int>(k), ideal, t);
+      if (!svg_only) picture = render_picture(*vector);
     } else {
-      picture = lattice_image(pixels, region);
+      const LatticeRect region = view ? *view : image_region(pixels, size);
+      if (!svg_only) picture = lattice_image(pixels, region);
+      if (svg_only || !o.svg.empty()) vector = lattice_picture(pixels, region);
     }
-    save_canvas_file(*picture, o.png);
+    write_picture(picture ? &*picture : nullptr, vector ? &*vector : nullptr, o.png, o.svg);
   }
 
   if (o.json) {
@@ -150,6 +165,8 @@ Action register_fill(CLI::App& app) {
   poly->add_option("--png", o->png, "Also write the pixels to this image (lattice y up)");
   poly->add_option("--size", o->size, "With --png: show the origin-based WxH lattice region");
   poly->add_option("--zoom", o->zoom, "With --png: enlarged teaching view, K×K image pixels per lattice point");
+  poly->add_option("--view", o->view, "With --png: show the lattice rectangle X0,Y0,X1,Y1 (plain or teaching view)");
+  poly->add_option("--svg", o->svg, "Also write the picture as SVG to this file (as does --png FILE.svg)");
   add_json_flag(*poly, o->json);
   CLI::App* flood = fill->add_subcommand("flood", "Seed fill (or boundary fill) of an image region");
   flood->add_option("IN", o->input, "Input image")->required();

@@ -87,7 +87,7 @@ TEST(FlagNames, LibraryFieldErrorsReachTheUserUnderTheFlags) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "softgfx: error: --png: the image would be 20001x1 pixels (at most 16384x16384)\n");
   r = testing::run_cli({"draw", "line", "0", "0", "100", "0", "--png", dir + "/flag_names_zoom.png", "--zoom", "200"});
-  EXPECT_EQ(r.err, "softgfx: error: --zoom: the image would be 20200x200 pixels (at most 16384x16384)\n");
+  EXPECT_EQ(r.err, "softgfx: error: --zoom: the image would be 20600x600 pixels (at most 16384x16384)\n");
   const std::string depth = dir + "/flag_names_depth.pfm";
   r = testing::run_cli({"render", "--width", "16", "--height", "16", "-o", dir + "/flag_names_a.png", "--depth-out", depth});
   ASSERT_EQ(r.status, 0) << r.err;

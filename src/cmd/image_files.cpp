@@ -1,9 +1,16 @@
 #include "cmd/image_files.h"
 
 #include <algorithm>
+#include <cctype>
+#include <filesystem>
 #include <optional>
 
 #include <softgfx/image/image_io.h>
+#include <softgfx/raster2d/svg_writer.h>
+#include <softgfx/util/atomic_file.h>
+#include <softgfx/util/error.h>
+
+#include "cmd/output_files.h"
 
 namespace softgfx::cli {
 
@@ -45,6 +52,55 @@ void save_canvas_file(const Canvas& c, const std::string& path) {
                       }
                     },
                     path, opt);
+}
+
+bool is_svg_path(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".svg";
+}
+
+void check_picture_files(const std::vector<std::pair<std::string, std::string>>& option_and_path) {
+  // The images go through check_output_files; an SVG path is probed the same way (a temporary
+  // file created and removed beside it), and no two outputs may name the same file.
+  std::vector<OutputFile> images;
+  for (const auto& [option, path] : option_and_path)
+    if (!path.empty() && !is_svg_path(path)) images.push_back({option, path});
+  check_output_files(images);
+  for (std::size_t i = 0; i < option_and_path.size(); ++i) {
+    const auto& [option, path] = option_and_path[i];
+    if (path.empty()) continue;
+    for (std::size_t j = 0; j < i; ++j)
+      if (option_and_path[j].second == path)
+        fail(option + ": '" + path + "' is the same file as " + option_and_path[j].first + " (one would overwrite the other)");
+    if (!is_svg_path(path)) continue;
+    if (std::filesystem::is_directory(path)) fail_io(option + ": cannot write '" + path + "': it is a directory");
+    try {
+      AtomicFile probe(path);
+    } catch (const Error& e) {
+      throw Error(option + ": " + e.what(), e.kind());
+    }
+  }
+}
+
+void save_svg_file(const std::string& svg, const std::string& path) {
+  AtomicFile f(path);
+  f.write(svg);
+  f.commit();
+}
+
+void write_picture(const Canvas* raster, const Picture* vector, const std::string& png, const std::string& svg) {
+  std::vector<OutputWriter> writers;
+  for (int k = 0; k < 2; ++k) {
+    const std::string& path = k == 0 ? png : svg;
+    if (path.empty()) continue;
+    if (k == 1 || is_svg_path(path))
+      writers.push_back({path, [vector, path] { save_svg_file(picture_svg(*vector), path); }});
+    else
+      writers.push_back({path, [raster, path] { save_canvas_file(*raster, path); }});
+  }
+  write_output_files(writers);
 }
 
 }  // namespace softgfx::cli

@@ -4,9 +4,12 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <softgfx/image/image.h>
 #include <softgfx/raster2d/canvas.h>
+#include <softgfx/raster2d/picture.h>
 
 namespace softgfx::cli {
 
@@ -21,5 +24,18 @@ void save_image_file(const Image& img, const std::string& path);
 // does.
 Canvas load_canvas_file(const std::string& path);
 void save_canvas_file(const Canvas& canvas, const std::string& path);
+
+// Pictures (draw, fill and clip --png/--svg): a path ending in .svg (any case) takes the vector
+// form of the picture, every other path an image format by extension.
+bool is_svg_path(const std::string& path);
+// check_output_files (output_files.h) for picture outputs: .svg paths are checked for
+// writability and for naming the same file as another output, the others as images.
+void check_picture_files(const std::vector<std::pair<std::string, std::string>>& option_and_path);
+// Writes SVG text through a temporary file renamed into place (never a partial output).
+void save_svg_file(const std::string& svg, const std::string& path);
+// Writes a picture to `png` (its raster form, or the vector form where the path ends in .svg)
+// and to `svg` (the vector form), each path optional; both or neither are written.  `raster`
+// may be null where no raster file is asked, `vector` where no SVG is.
+void write_picture(const Canvas* raster, const Picture* vector, const std::string& png, const std::string& svg);
 
 }  // namespace softgfx::cli

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <string>
 
+#include <softgfx/raster2d/bitmap_font.h>
+#include <softgfx/raster2d/limits.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/parse.h>
 
@@ -19,81 +21,6 @@ void check_image_size(long long w, long long h, const char* what) {
 
 long long region_width(const LatticeRect& r) { return static_cast<long long>(r.xmax) - r.xmin + 1; }
 long long region_height(const LatticeRect& r) { return static_cast<long long>(r.ymax) - r.ymin + 1; }
-
-// The teaching view's drawing surface: canvas pixel (i, j), y up like the lattice, and the map
-// from lattice coordinates (u, v) to continuous canvas coordinates ((u − xmin + ½)K, (v − ymin + ½)K)
-// (a lattice point sits at the centre of its K×K cell).
-struct ZoomFrame {
-  LatticeRect region;
-  double k;
-  Vec2 to_canvas(Vec2 lattice) const {
-    return {(lattice.x - region.xmin + 0.5) * k, (lattice.y - region.ymin + 0.5) * k};
-  }
-};
-
-void stamp_disc(Canvas& cv, Vec2 c, double radius, Rgba8 color) {
-  const int i0 = std::max(0, static_cast<int>(std::floor(c.x - radius)));
-  const int i1 = std::min(cv.width() - 1, static_cast<int>(std::ceil(c.x + radius)));
-  const int j0 = std::max(0, static_cast<int>(std::floor(c.y - radius)));
-  const int j1 = std::min(cv.height() - 1, static_cast<int>(std::ceil(c.y + radius)));
-  const double r2 = radius * radius;
-  for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) {
-      const double dx = i + 0.5 - c.x, dy = j + 0.5 - c.y;
-      if (dx * dx + dy * dy <= r2) cv.plot_unchecked(i, j, color);
-    }
-}
-
-// Draws the curve f(t), t in [t0, t1], whose speed |f'(t)| is at most `speed` canvas pixels per
-// unit of t, as a chain of discs half a pixel apart.  Away from the canvas the parameter jumps by
-// the distance to it divided by the speed: the curve cannot get there any sooner, so nothing
-// visible is skipped and a huge circle seen through a small window costs little.
-template <class F>
-void stamp_curve(Canvas& cv, F&& f, double t0, double t1, double speed, double radius, Rgba8 color) {
-  const double margin = radius + 1;
-  auto distance_outside = [&](Vec2 p) {
-    const double dx = std::max({-margin - p.x, 0.0, p.x - (cv.width() + margin)});
-    const double dy = std::max({-margin - p.y, 0.0, p.y - (cv.height() + margin)});
-    return std::max(dx, dy);
-  };
-  if (!(speed > 0)) {
-    const Vec2 p = f(t0);
-    if (distance_outside(p) == 0) stamp_disc(cv, p, radius, color);
-    return;
-  }
-  for (double t = t0; t < t1;) {
-    const Vec2 p = f(t);
-    const double out = distance_outside(p);
-    if (out == 0) stamp_disc(cv, p, radius, color);
-    t += std::max(0.5, out) / speed;
-  }
-  const Vec2 end = f(t1);
-  if (distance_outside(end) == 0) stamp_disc(cv, end, radius, color);
-}
-
-void draw_ideal(Canvas& cv, const ZoomFrame& z, const IdealShape& s, double radius, Rgba8 color) {
-  auto segment = [&](Vec2 a, Vec2 b) {
-    const Vec2 ca = z.to_canvas(a), cb = z.to_canvas(b);
-    const Vec2 d = cb - ca;
-    stamp_curve(cv, [&](double t) { return ca + d * t; }, 0.0, 1.0, std::hypot(d.x, d.y), radius, color);
-  };
-  switch (s.kind) {
-    case IdealShape::Kind::Segment:
-      if (s.points.size() == 2) segment(s.points[0], s.points[1]);
-      break;
-    case IdealShape::Kind::Polygon:
-      for (std::size_t i = 0; i < s.points.size(); ++i) segment(s.points[i], s.points[(i + 1) % s.points.size()]);
-      break;
-    case IdealShape::Kind::Circle:
-    case IdealShape::Kind::Ellipse: {
-      const Vec2 c = z.to_canvas(s.centre);
-      const double ax = s.rx * z.k, ay = s.ry * z.k;
-      stamp_curve(cv, [&](double t) { return Vec2{c.x + ax * std::cos(t), c.y + ay * std::sin(t)}; }, 0.0,
-                  2 * std::numbers::pi, std::max(ax, ay), radius, color);
-      break;
-    }
-  }
-}
 
 }  // namespace
 
@@ -121,53 +48,249 @@ Canvas lattice_image(const PixelList& pixels, const LatticeRect& region, Rgba8 o
   return cv;
 }
 
+LatticeRect parse_lattice_view(const std::string& text, const std::string& what) {
+  const std::vector<double> v = parse_number_tuple(text, 4, what);
+  for (double c : v)
+    if (c != std::floor(c) || std::fabs(c) > static_cast<double>(kMaxCoordinate))
+      fail(what + ": '" + text + "' needs four integers X0,Y0,X1,Y1 (at most 1e6 in magnitude)");
+  if (v[0] > v[2] || v[1] > v[3]) fail(what + ": '" + text + "' needs X0 <= X1 and Y0 <= Y1");
+  return {static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3])};
+}
+
+LatticeRect teaching_region(const PixelList& pixels, const std::vector<IdealShape>& ideal, int margin) {
+  double xmin = INFINITY, ymin = INFINITY, xmax = -INFINITY, ymax = -INFINITY;
+  auto add = [&](double x0, double y0, double x1, double y1) {
+    xmin = std::min(xmin, x0);
+    ymin = std::min(ymin, y0);
+    xmax = std::max(xmax, x1);
+    ymax = std::max(ymax, y1);
+  };
+  if (!pixels.empty()) {
+    const LatticeRect b = bounding_box(pixels);
+    add(b.xmin, b.ymin, b.xmax, b.ymax);
+  }
+  for (const IdealShape& s : ideal) {
+    if (s.kind == IdealShape::Kind::Circle || s.kind == IdealShape::Kind::Ellipse)
+      add(s.centre.x - s.rx, s.centre.y - s.ry, s.centre.x + s.rx, s.centre.y + s.ry);
+    for (const Vec2& p : s.points) add(p.x, p.y, p.x, p.y);
+  }
+  if (!(xmin <= xmax)) add(0, 0, 0, 0);
+  // Whole lattice points around the shape (coordinates are bounded by the 2D limits, so int holds them).
+  auto lo = [&](double v) { return static_cast<int>(std::clamp(std::floor(v), -4e6, 4e6)) - margin; };
+  auto hi = [&](double v) { return static_cast<int>(std::clamp(std::ceil(v), -4e6, 4e6)) + margin; };
+  return {lo(xmin), lo(ymin), hi(xmax), hi(ymax)};
+}
+
+namespace {
+
+// The pixels of `pixels` inside `region`, merged into runs along rows, as canvas rectangles of
+// k×k pixels per lattice point with the region's lower-left cell at canvas pixel (ox, oy).
+std::vector<LatticeRect> pixel_runs(const PixelList& pixels, const LatticeRect& region, int k, int ox, int oy) {
+  std::vector<Pixel> inside;
+  for (const Pixel& p : pixels)
+    if (region.contains(p)) inside.push_back(p);
+  std::sort(inside.begin(), inside.end(), [](Pixel a, Pixel b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
+  std::vector<LatticeRect> runs;
+  for (std::size_t i = 0; i < inside.size();) {
+    std::size_t j = i;
+    while (j + 1 < inside.size() && inside[j + 1].y == inside[i].y && inside[j + 1].x <= inside[j].x + 1) ++j;
+    const int i0 = ox + (inside[i].x - region.xmin) * k, j0 = oy + (inside[i].y - region.ymin) * k;
+    runs.push_back({i0, j0, ox + (inside[j].x - region.xmin + 1) * k - 1, j0 + k - 1});
+    i = j + 1;
+  }
+  return runs;
+}
+
+}  // namespace
+
+Picture lattice_picture(const PixelList& pixels, const LatticeRect& region, Rgba8 on, Rgba8 off) {
+  const long long w = region_width(region), h = region_height(region);
+  check_image_size(w, h, "region");
+  Picture pic;
+  pic.width = static_cast<int>(w);
+  pic.height = static_cast<int>(h);
+  pic.background = off;
+  pic.rects(pixel_runs(pixels, region, 1, 0, 0), on, "pixel");
+  return pic;
+}
+
 Canvas teaching_view(const PixelList& pixels, const LatticeRect& region, int zoom,
                     const std::vector<IdealShape>& ideal) {
+  return render_picture(teaching_picture(pixels, region, zoom, ideal));
+}
+
+namespace {
+
+constexpr Rgba8 kCell = rgba8(116, 166, 230);
+constexpr Rgba8 kGrid = rgba8(200, 200, 200);
+constexpr Rgba8 kAxis = rgba8(110, 110, 110);
+constexpr Rgba8 kPoint = rgba8(70, 70, 70);
+constexpr Rgba8 kIdeal = rgba8(220, 30, 30);
+constexpr Rgba8 kIdeal2 = rgba8(150, 60, 200);
+constexpr Rgba8 kMidpoint = rgba8(0, 150, 60);
+constexpr Rgba8 kNumber = rgba8(20, 30, 90);
+constexpr Rgba8 kLabel = rgba8(60, 60, 60);
+
+// The smallest of 1, 2, 5, 10, 20, 50, ... with n·k ≥ need: labels every n lattice points.
+int label_step(int k, int need) {
+  for (long long n = 1;; n *= 10)
+    for (long long m : {1, 2, 5})
+      if (n * m * k >= need || n * m >= 10'000'000) return static_cast<int>(n * m);
+}
+
+int widest_label(int lo, int hi, int scale) {
+  return std::max(text_width(std::to_string(lo), scale), text_width(std::to_string(hi), scale));
+}
+
+std::string ideal_name(const IdealShape& s, bool first) {
+  switch (s.kind) {
+    case IdealShape::Kind::Segment: return "ideal line";
+    case IdealShape::Kind::Circle: return "ideal circle";
+    case IdealShape::Kind::Ellipse: return "ideal ellipse";
+    case IdealShape::Kind::Polygon: return first ? "ideal polygon" : "polygon";
+  }
+  return "ideal";
+}
+
+}  // namespace
+
+Picture teaching_picture(const PixelList& pixels, const LatticeRect& region, int zoom,
+                         const std::vector<IdealShape>& ideal, const TeachingOptions& opt) {
   if (zoom < 1 || zoom > kMaxZoom)
     fail_field("zoom", std::to_string(zoom) + " is out of range (1..1024)");
-  const long long w = region_width(region) * zoom, h = region_height(region) * zoom;
-  check_image_size(w, h, "zoom");
-  constexpr Rgba8 kBackground = rgba8(255, 255, 255);
-  constexpr Rgba8 kCell = rgba8(116, 166, 230);
-  constexpr Rgba8 kGrid = rgba8(200, 200, 200);
-  constexpr Rgba8 kAxis = rgba8(110, 110, 110);
-  constexpr Rgba8 kPoint = rgba8(70, 70, 70);
-  constexpr Rgba8 kIdeal = rgba8(220, 30, 30);
-  Canvas cv(static_cast<int>(w), static_cast<int>(h), kBackground);
+  const long long cells_w = region_width(region) * zoom, cells_h = region_height(region) * zoom;
+  check_image_size(cells_w, cells_h, "zoom");
   const int k = zoom;
   const int cols = static_cast<int>(region_width(region)), rows = static_cast<int>(region_height(region));
+  const int w0 = static_cast<int>(cells_w), h0 = static_cast<int>(cells_h);
+  const int s = k >= 16 ? 2 : 1;  // text scale of labels and legend
+  const int th = text_height(s);
 
-  // Chosen pixels: their whole cells.
-  for (const Pixel& p : pixels) {
-    if (!region.contains(p)) continue;
-    const int i0 = (p.x - region.xmin) * k, j0 = (p.y - region.ymin) * k;
-    for (int j = j0; j < j0 + k; ++j) cv.fill_span_unchecked(j, i0, i0 + k - 1, kCell);
+  // Margins: labels left and below the cells, the legend band below everything.
+  int left = 0, bottom = 0, right = 0, top = 0, nx = 1, ny = 1;
+  if (opt.labels) {
+    const int wx = widest_label(region.xmin, region.xmax, s), wy = widest_label(region.ymin, region.ymax, s);
+    nx = label_step(k, wx + 3 * s);
+    ny = label_step(k, th + 2 * s);
+    left = wy + 3 * s;
+    bottom = th + 3 * s;
+    right = std::max(s, (wx - k) / 2 + s);
+    top = std::max(s, (th - k) / 2 + s);
   }
+  std::vector<LegendEntry> legend;
+  const bool axis_x = region.xmin <= 0 && region.xmax >= 0, axis_y = region.ymin <= 0 && region.ymax >= 0;
+  if (opt.legend) {
+    legend.push_back({LegendEntry::Swatch::Cell, kCell, "chosen pixel"});
+    for (std::size_t i = 0; i < ideal.size() && i < 2; ++i)
+      legend.push_back({LegendEntry::Swatch::Line, i == 0 ? kIdeal : kIdeal2,
+                        i == 0 && !opt.ideal_name.empty() ? opt.ideal_name : ideal_name(ideal[i], i == 0)});
+    if (k >= 8) legend.push_back({LegendEntry::Swatch::Dot, kPoint, "lattice point"});
+    if (axis_x || axis_y) legend.push_back({LegendEntry::Swatch::Line, kAxis, axis_x && axis_y ? "axes x=0, y=0" : axis_x ? "axis x=0" : "axis y=0"});
+    if (opt.midpoints) legend.push_back({LegendEntry::Swatch::Dot, kMidpoint, "midpoint the decision tested"});
+    if (opt.numbers) legend.push_back({LegendEntry::Swatch::Text, kNumber, "step (trace row)", "3"});
+  }
+  long long width = left + static_cast<long long>(w0) + right;
+  if (!legend.empty()) {
+    int widest = 0;
+    for (const LegendEntry& e : legend) widest = std::max(widest, 2 * th + 2 * s + text_width(e.text, s));
+    width = std::max(width, static_cast<long long>(widest + 6 * s));
+  }
+  check_image_size(width, h0 + bottom + top, "zoom");
+  const int band = legend.empty() ? 0 : legend_height(legend, static_cast<int>(width), s);
+  const long long height = static_cast<long long>(band) + bottom + h0 + top;
+  check_image_size(width, height, "zoom");
+
+  Picture pic;
+  pic.width = static_cast<int>(width);
+  pic.height = static_cast<int>(height);
+  pic.background = rgba8(255, 255, 255);
+  const int ox = left, oy = band + bottom;  // canvas pixel of the cells' lower-left corner
+  // Lattice (u, v) → canvas coordinates of the centre of its K×K cell (pixel centres at integers).
+  auto centre = [&](Vec2 u) {
+    return Vec2{ox + (u.x - region.xmin + 0.5) * k - 0.5, oy + (u.y - region.ymin + 0.5) * k - 0.5};
+  };
+
+  // Chosen pixels: their whole cells, runs of a row as one rectangle.
+  pic.rects(pixel_runs(pixels, region, k, ox, oy), kCell, "pixel");
   // The grid on the cell borders (the pixels' extents, half-way between lattice points).
   if (k >= 4) {
+    std::vector<LatticeRect> lines;
     for (int c = 0; c <= cols; ++c) {
-      const int i = std::min(c * k, static_cast<int>(w) - 1);
-      for (int j = 0; j < h; ++j) cv.plot_unchecked(i, j, kGrid);
+      const int i = ox + std::min(c * k, w0 - 1);
+      lines.push_back({i, oy, i, oy + h0 - 1});
     }
-    for (int r = 0; r <= rows; ++r) cv.fill_span_unchecked(std::min(r * k, static_cast<int>(h) - 1), 0, static_cast<int>(w) - 1, kGrid);
+    for (int r = 0; r <= rows; ++r) {
+      const int j = oy + std::min(r * k, h0 - 1);
+      lines.push_back({ox, j, ox + w0 - 1, j});
+    }
+    pic.rects(std::move(lines), kGrid, "grid");
   }
   // The axes through the lattice points x = 0 and y = 0.
-  if (region.xmin <= 0 && region.xmax >= 0) {
-    const int i = (0 - region.xmin) * k + k / 2;
-    for (int j = 0; j < h; ++j) cv.plot_unchecked(i, j, kAxis);
+  if (axis_x) {
+    const int i = ox + (0 - region.xmin) * k + k / 2;
+    pic.rects({{i, oy, i, oy + h0 - 1}}, kAxis, "axis");
   }
-  if (region.ymin <= 0 && region.ymax >= 0) cv.fill_span_unchecked((0 - region.ymin) * k + k / 2, 0, static_cast<int>(w) - 1, kAxis);
+  if (axis_y) {
+    const int j = oy + (0 - region.ymin) * k + k / 2;
+    pic.rects({{ox, j, ox + w0 - 1, j}}, kAxis, "axis");
+  }
   // The lattice points themselves.
   if (k >= 8) {
-    const double dot = std::max(1.0, k / 12.0);
-    for (int r = 0; r < rows; ++r)
-      for (int c = 0; c < cols; ++c) stamp_disc(cv, {(c + 0.5) * k, (r + 0.5) * k}, dot, kPoint);
+    PictureItem dots;
+    dots.kind = PictureItem::Kind::Dots;
+    dots.at = centre({static_cast<double>(region.xmin), static_cast<double>(region.ymin)});
+    dots.size = {static_cast<double>(k), static_cast<double>(k)};
+    dots.nx = cols;
+    dots.ny = rows;
+    dots.width = std::max(1.0, k / 12.0);
+    dots.color = kPoint;
+    pic.add(std::move(dots), "lattice-point");
   }
-  // The ideal primitive on top.
-  const ZoomFrame frame{region, static_cast<double>(k)};
-  const double line = std::max(0.6, k / 16.0);
-  for (const IdealShape& s : ideal) draw_ideal(cv, frame, s, line, kIdeal);
-  return cv;
+  // The ideal primitives on top (the first red, the others, e.g. the inscribed polygon, purple).
+  const double line = 2 * std::max(0.6, k / 16.0);
+  for (std::size_t n = 0; n < ideal.size(); ++n) {
+    const IdealShape& sh = ideal[n];
+    PictureItem it;
+    it.color = n == 0 ? kIdeal : kIdeal2;
+    it.width = line;
+    if (sh.kind == IdealShape::Kind::Circle || sh.kind == IdealShape::Kind::Ellipse) {
+      it.kind = PictureItem::Kind::Ellipse;
+      it.at = centre(sh.centre);
+      it.size = {sh.rx * k, sh.ry * k};
+    } else {
+      it.kind = PictureItem::Kind::Curve;
+      for (const Vec2& p : sh.points) it.points.push_back(centre(p));
+      it.closed = sh.kind == IdealShape::Kind::Polygon;
+    }
+    pic.add(std::move(it), "ideal");
+  }
+  // The algorithm's steps: the midpoints it tested, the step numbers in the cells.
+  auto near = [&](Vec2 u) { return u.x >= region.xmin - 1 && u.x <= region.xmax + 1 && u.y >= region.ymin - 1 && u.y <= region.ymax + 1; };
+  if (opt.midpoints)
+    for (const StepMark& m : opt.steps)
+      if (m.midpoint && near(*m.midpoint)) pic.spot(centre(*m.midpoint), std::max(1.5, k / 7.0), kMidpoint, "midpoint");
+  if (opt.numbers) {
+    const int ns = k >= 28 ? 2 : 1;
+    for (const StepMark& m : opt.steps) {
+      if (!region.contains(m.pixel)) continue;
+      const Vec2 c = centre({static_cast<double>(m.pixel.x), static_cast<double>(m.pixel.y)});
+      const double half = (k - 1) / 2.0;
+      pic.text({c.x - half + 1 + ns, c.y + half - 1 - ns}, std::to_string(m.step), ns, kNumber, HAlign::Left, VAlign::Top,
+               "step");
+    }
+  }
+  // Coordinates along the bottom and the left edge, every nx and ny lattice points.
+  if (opt.labels) {
+    auto first_multiple = [](int lo, int n) { return static_cast<int>(std::ceil(static_cast<double>(lo) / n) * n); };
+    for (long long x = first_multiple(region.xmin, nx); x <= region.xmax; x += nx)
+      pic.text({centre({static_cast<double>(x), 0}).x, oy - 2.0 * s}, std::to_string(x), s, kLabel, HAlign::Centre,
+               VAlign::Top, "label");
+    for (long long y = first_multiple(region.ymin, ny); y <= region.ymax; y += ny)
+      pic.text({ox - 2.0 * s, centre({0, static_cast<double>(y)}).y}, std::to_string(y), s, kLabel, HAlign::Right,
+               VAlign::Middle, "label");
+  }
+  if (!legend.empty()) add_legend(pic, legend, 0, 0, pic.width, s);
+  return pic;
 }
 
 }  // namespace softgfx

@@ -10,7 +10,9 @@
 #include <softgfx/image/image.h>
 #include <softgfx/math/vec.h>
 #include <softgfx/raster2d/canvas.h>
+#include <softgfx/raster2d/picture.h>
 #include <softgfx/raster2d/pixel.h>
+#include <softgfx/raster2d/step_marks.h>
 
 namespace softgfx {
 
@@ -24,12 +26,18 @@ LatticeRect image_region(const PixelList& pixels, std::optional<LatticeSize> siz
 
 // "WxH" (1..16384 each) for --size; `what` names the option in errors.
 LatticeSize parse_lattice_size(const std::string& text, const std::string& what);
+// "X0,Y0,X1,Y1" for --view: the lattice rectangle [X0, X1] × [Y0, Y1], integers at most 10^6 in
+// magnitude, X0 ≤ X1 and Y0 ≤ Y1.
+LatticeRect parse_lattice_view(const std::string& text, const std::string& what);
 
 // One image pixel per lattice point of `region`: `on` where a pixel of the list lies, `off`
 // elsewhere (pixels outside the region are left out).  Errors for regions beyond 16384².
 // Pictures are 8-bit canvases (4 bytes per pixel; lattice row 0 at the bottom of the image)
 // for the writers to stream to a file.
 Canvas lattice_image(const PixelList& pixels, const LatticeRect& region, Rgba8 on = kWhite8, Rgba8 off = kBlack8);
+// The same picture as a display list (for SVG): background `off`, each run of pixels along a row
+// one rectangle in `on`.
+Picture lattice_picture(const PixelList& pixels, const LatticeRect& region, Rgba8 on = kWhite8, Rgba8 off = kBlack8);
 
 // The ideal (continuous) primitives a teaching view overlays, in lattice coordinates.
 struct IdealShape {
@@ -53,5 +61,26 @@ inline constexpr int kMaxZoom = 1024;
 // y = 0 where visible, and the ideal primitives in red on top.
 Canvas teaching_view(const PixelList& pixels, const LatticeRect& region, int zoom,
                     const std::vector<IdealShape>& ideal);
+
+// The region a teaching view frames: the pixels' bounding box and the whole ideal shapes (a
+// segment's end points, a circle's or ellipse's extent, a polygon's vertices), widened by
+// `margin` lattice points on every side.
+LatticeRect teaching_region(const PixelList& pixels, const std::vector<IdealShape>& ideal, int margin = 1);
+
+// What a teaching view adds around and over the cells.
+struct TeachingOptions {
+  bool labels = false;     // the lattice coordinates along the bottom and left edges
+  bool legend = false;     // a band below saying what each colour and mark means
+  std::vector<StepMark> steps;  // marks of the algorithm's steps (step_marks.h)
+  bool numbers = false;    // each step's number in its pixel's cell
+  bool midpoints = false;  // each step's tested midpoint as a green dot
+  std::string ideal_name;  // the legend's word for the first ideal shape ("ideal line"); "" by kind
+};
+
+// The teaching view as a display list: exactly teaching_view's picture with default options;
+// labels and legend add margins (left, bottom) around the cells.  The size check (16384²) comes
+// before anything is built.
+Picture teaching_picture(const PixelList& pixels, const LatticeRect& region, int zoom,
+                         const std::vector<IdealShape>& ideal, const TeachingOptions& options = {});
 
 }  // namespace softgfx
