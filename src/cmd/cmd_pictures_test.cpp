@@ -246,11 +246,15 @@ TEST_F(Pictures, BadPictureOptions) {
            {"draw", "line", "0", "0", "3", "1", "--png", png, "--view", "0,0,20000,1"},
            {"fill", "polygon", "0,0 4,0 0,4", "--view", "0,0,3,3"},
            {"draw", "line", "0", "0", "3", "1", "--png", path("a.svg"), "--svg", path("a.svg")},
+           {"draw", "line", "0", "0", "3", "1", "--png", png, "--svg", (dir_ / "." / "x.png").string()},
        }) {
     const auto r = run_cli(args);
     EXPECT_TRUE(testing::is_contract_error(r)) << args.back() << ": " << r.status << " " << r.err;
   }
   EXPECT_FALSE(std::filesystem::exists(png));
+  // --svg writes SVG whatever the file is called.
+  run_json({"draw", "line", "0", "0", "3", "1", "--svg", path("drawing.txt")});
+  EXPECT_TRUE(load_svg_doc(path("drawing.txt")).child("svg"));
   const auto r = run_cli({"draw", "line", "0", "0", "3", "1", "--svg", "/nonexistent/dir/x.svg"});
   EXPECT_TRUE(testing::is_contract_error(r, 1)) << r.err;
 }

@@ -62,20 +62,30 @@ bool is_svg_path(const std::string& path) {
 }
 
 void check_picture_files(const std::vector<std::pair<std::string, std::string>>& option_and_path) {
-  // The images go through check_output_files; an SVG path is probed the same way (a temporary
-  // file created and removed beside it), and no two outputs may name the same file.
+  // The images go through check_output_files; an SVG output (--svg, or a path ending in .svg) is
+  // probed the same way (a temporary file created and removed beside it), and no two outputs
+  // may name the same file.
+  auto svg = [](const std::string& option, const std::string& path) { return option == "--svg" || is_svg_path(path); };
   std::vector<OutputFile> images;
   for (const auto& [option, path] : option_and_path)
-    if (!path.empty() && !is_svg_path(path)) images.push_back({option, path});
+    if (!path.empty() && !svg(option, path)) images.push_back({option, path});
   check_output_files(images);
+  auto same = [](const std::string& a, const std::string& b) {
+    std::error_code ea, eb;
+    const std::filesystem::path pa = std::filesystem::weakly_canonical(std::filesystem::absolute(a, ea), ea).lexically_normal();
+    const std::filesystem::path pb = std::filesystem::weakly_canonical(std::filesystem::absolute(b, eb), eb).lexically_normal();
+    return a == b || (!ea && !eb && pa == pb);
+  };
   for (std::size_t i = 0; i < option_and_path.size(); ++i) {
     const auto& [option, path] = option_and_path[i];
     if (path.empty()) continue;
     for (std::size_t j = 0; j < i; ++j)
-      if (option_and_path[j].second == path)
-        fail(option + ": '" + path + "' is the same file as " + option_and_path[j].first + " (one would overwrite the other)");
-    if (!is_svg_path(path)) continue;
-    if (std::filesystem::is_directory(path)) fail_io(option + ": cannot write '" + path + "': it is a directory");
+      if (!option_and_path[j].second.empty() && same(option_and_path[j].second, path))
+        fail(option + ": '" + path + "' is the same file as " + option_and_path[j].first + " '" +
+             option_and_path[j].second + "' (one would overwrite the other)");
+    if (!svg(option, path)) continue;
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) fail_io(option + ": cannot write '" + path + "': it is a directory");
     try {
       AtomicFile probe(path);
     } catch (const Error& e) {

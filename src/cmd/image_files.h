@@ -28,8 +28,9 @@ void save_canvas_file(const Canvas& canvas, const std::string& path);
 // Pictures (draw, fill and clip --png/--svg): a path ending in .svg (any case) takes the vector
 // form of the picture, every other path an image format by extension.
 bool is_svg_path(const std::string& path);
-// check_output_files (output_files.h) for picture outputs: .svg paths are checked for
-// writability and for naming the same file as another output, the others as images.
+// check_output_files (output_files.h) for picture outputs: the SVG ones (option "--svg", or a
+// path ending in .svg) are checked for writability and for naming the same file as another
+// output, the others as images.
 void check_picture_files(const std::vector<std::pair<std::string, std::string>>& option_and_path);
 // Writes SVG text through a temporary file renamed into place (never a partial output).
 void save_svg_file(const std::string& svg, const std::string& path);
