@@ -274,8 +274,8 @@ void run_clip_line(Io& io, const ClipOptions& o) {
     std::vector<LegendEntry> legend{{LegendEntry::Swatch::Outline, kRegion, has_window ? "window" : "clip polygon"},
                                     {LegendEntry::Swatch::Line, kSubject, "segment P0P1"},
                                     {LegendEntry::Swatch::Line, kResult, "visible part"},
-                                    {LegendEntry::Swatch::Dot, kEnter, "visible from"},
-                                    {LegendEntry::Swatch::Dot, kLeave, "visible to"}};
+                                    {LegendEntry::Swatch::Dot, kEnter, "start of visible part"},
+                                    {LegendEntry::Swatch::Dot, kLeave, "end of visible part"}};
     if (outcodes) {
       legend.push_back({LegendEntry::Swatch::Dot, kPoint, "intersection"});
       legend.push_back({LegendEntry::Swatch::Text, kCode, "outcode: above right below left", "1001"});

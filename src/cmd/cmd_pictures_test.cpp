@@ -210,7 +210,7 @@ TEST_F(Pictures, CohenSutherlandShowsTheNineOutcodeRegions) {
   EXPECT_EQ(points, (std::set<std::string>{"(4, -1)", "(3, 0)", "(0, 3)"}));
   std::set<std::string> legend;
   for (const auto& t : with_class(root, "text", "legend")) legend.insert(t.child_value());
-  for (const char* w : {"window", "segment P0P1", "visible part", "visible from", "visible to", "intersection"})
+  for (const char* w : {"window", "segment P0P1", "visible part", "start of visible part", "end of visible part", "intersection"})
     EXPECT_EQ(legend.count(w), 1u) << w;
   // The PNG of the same picture has the same size.
   const std::string png = path("cs.png");
