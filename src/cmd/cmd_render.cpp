@@ -170,13 +170,19 @@ struct RenderInputs {
 };
 
 // SCENE (a file, or else a built-in name), --scene NAME, or the default built-in scene.
-SceneLoad load(const RenderArgs& a) {
+SceneLoad load(Io& io, const RenderArgs& a) {
   if (a.o_scene->count() > 0) return {builtin_scene(a.scene_name), {}};
   if (a.o_scene_file->count() == 0) return {builtin_scene(builtin_scenes().front().name), {}};
   std::error_code ec;
   if (!std::filesystem::exists(a.scene_file, ec) && is_builtin_scene(a.scene_file))
     return {builtin_scene(a.scene_file), {}};
-  return load_scene(a.scene_file);
+  std::vector<std::string> warnings;  // shown also when the load fails: a typo is often the cause
+  try {
+    return load_scene(a.scene_file, &warnings);
+  } catch (const Error&) {
+    for (const std::string& w : warnings) io.err << "softgfx: warning: " << w << "\n";
+    throw;
+  }
 }
 
 // --depth-in and --color-in (raster only).  Without --width/--height the image takes their size;
@@ -236,7 +242,7 @@ void run_render(Io& io, const RenderArgs& a) {
   warn_unused(io, a, options.method);
 
   const Clock::time_point t_load = Clock::now();
-  SceneLoad loaded = load(a);
+  SceneLoad loaded = load(io, a);
   const double load_ms = ms_since(t_load);
   for (const std::string& w : loaded.warnings) io.err << "softgfx: warning: " << w << "\n";
   Scene& scene = loaded.scene;

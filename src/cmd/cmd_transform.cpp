@@ -8,6 +8,7 @@
 #include <softgfx/math/transform_expr.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
+#include <softgfx/util/format_digits.h>
 #include <softgfx/util/parse.h>
 
 namespace softgfx::cli {
@@ -18,12 +19,21 @@ struct TransformOptions {
   std::string apply;
   bool apply_given = false;
   bool json = false;
+  int digits = -1;  // --digits: decimal places shown; -1 = every digit (the shortest exact form)
+  bool digits_given = false;
 };
 
+// A number as shown: as it is, or rounded to --digits decimal places (6.1e-17 shows as 0).
+double shown(double v, int digits) { return digits < 0 ? v : round_to_digits(v, digits); }
+
 template <std::size_t N>
-nlohmann::json matrix_json(const Mat<N>& m) {
+nlohmann::json matrix_json(const Mat<N>& m, int digits) {
   nlohmann::json rows = nlohmann::json::array();
-  for (const auto& row : m.m) rows.push_back(nlohmann::json(std::vector<double>(row.begin(), row.end())));
+  for (const auto& row : m.m) {
+    std::vector<double> r;
+    for (double v : row) r.push_back(shown(v, digits));
+    rows.push_back(nlohmann::json(r));
+  }
   return rows;
 }
 
@@ -52,6 +62,9 @@ std::vector<std::vector<double>> apply_all(const Mat<N>& m, const std::vector<st
 }
 
 void run_transform(Io& io, const TransformOptions& o) {
+  if (o.digits_given && (o.digits < 0 || o.digits > kMaxDisplayDigits))
+    fail("--digits: must be an integer from 0 to " + std::to_string(kMaxDisplayDigits) + " (decimal places shown), got " +
+         std::to_string(o.digits));
   const TransformExpr e = parse_transform(o.expr);
   // The composed matrix itself may overflow (scale(1e200) scale(1e200)); JSON has no infinity.
   auto check_finite = [](const auto& m) {
@@ -71,15 +84,23 @@ void run_transform(Io& io, const TransformOptions& o) {
   if (o.json) {
     nlohmann::json j;
     j["dim"] = e.dim;
-    j["matrix"] = e.dim == 2 ? matrix_json(e.m3) : matrix_json(e.m4);
-    if (o.apply_given) j["points"] = points;
+    j["matrix"] = e.dim == 2 ? matrix_json(e.m3, o.digits) : matrix_json(e.m4, o.digits);
+    if (o.apply_given) {
+      nlohmann::json pj = nlohmann::json::array();
+      for (const auto& p : points) {
+        std::vector<double> q;
+        for (double v : p) q.push_back(shown(v, o.digits));
+        pj.push_back(q);
+      }
+      j["points"] = pj;
+    }
     print_json(io, j);
     return;
   }
   io.out << e.dim << "D transform (" << (e.dim == 2 ? "3x3" : "4x4") << ", p' = M p):\n";
   auto print_row = [&](const auto& row) {
     io.out << "  [";
-    for (std::size_t k = 0; k < row.size(); ++k) io.out << (k ? ", " : "") << format_number(row[k]);
+    for (std::size_t k = 0; k < row.size(); ++k) io.out << (k ? ", " : "") << format_number(shown(row[k], o.digits));
     io.out << "]\n";
   };
   if (e.dim == 2)
@@ -90,7 +111,7 @@ void run_transform(Io& io, const TransformOptions& o) {
     io.out << "points:\n";
     for (const auto& p : points) {
       io.out << "  (";
-      for (std::size_t k = 0; k < p.size(); ++k) io.out << (k ? ", " : "") << format_number(p[k]);
+      for (std::size_t k = 0; k < p.size(); ++k) io.out << (k ? ", " : "") << format_number(shown(p[k], o.digits));
       io.out << ")\n";
     }
   }
@@ -104,6 +125,9 @@ Action register_transform(CLI::App& app) {
   sub->add_option("EXPR", o->expr, "Product of terms, left to right (\"A B C\" = A·B·C, C applied first)")->required();
   sub->add_option("--apply", o->apply, "Points to transform: \"x,y x,y ...\" or \"x,y,z ...\"")
       ->each([o](const std::string&) { o->apply_given = true; });
+  sub->add_option("--digits", o->digits,
+                  "Show numbers rounded to N decimal places (0..15; rotate(90)'s 6.1e-17 shows as 0) [every digit]")
+      ->each([o](const std::string&) { o->digits_given = true; });
   add_json_flag(*sub, o->json);
   sub->footer(
       "2D terms: translate(tx,ty) rotate(t) rotate(t,cx,cy) scale(sx,sy) shear_x(a) shear_y(b) reflect_x reflect_y\n"

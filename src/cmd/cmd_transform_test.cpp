@@ -90,3 +90,41 @@ TEST(CmdTransform, HelpAndVersionExitZero) {
 
 }  // namespace
 }  // namespace softgfx::cli
+
+namespace softgfx::cli {
+namespace {
+
+TEST(CmdTransformDigits, RoundsTheDisplayedNumbers) {
+  // rotate(90): cos 90° is 6.123233995736766e-17 in doubles; at 6 places it is 0.
+  auto plain = testing::run_cli({"transform", "rotate(90)"});
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_NE(plain.out.find("6.123233995736766e-17"), std::string::npos) << plain.out;
+  auto r = testing::run_cli({"transform", "rotate(90)", "--digits", "6"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "2D transform (3x3, p' = M p):\n  [0, -1, 0]\n  [1, 0, 0]\n  [0, 0, 1]\n");
+}
+
+TEST(CmdTransformDigits, JsonPointsOfTheAxisRotation) {
+  // 120° about (1,1,1) permutes the axes: x → y, exactly in reals; the doubles leave ~1e-16.
+  auto r = testing::run_cli({"transform", "rotate_axis(0,0,0,1,1,1,120)", "--apply", "1,0,0", "--json", "--digits", "6"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = r.json();
+  EXPECT_EQ(j["points"].dump(), "[[0.0,1.0,0.0]]");
+  EXPECT_EQ(j["matrix"][0].dump(), "[0.0,0.0,1.0,0.0]");
+  // 0.1 survives 6 places, 1/3 is cut to 6.
+  r = testing::run_cli({"transform", "scale(0.1,0.333333333333)", "--json", "--digits", "6"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.json()["matrix"][0][0].get<double>(), 0.1);
+  EXPECT_EQ(r.json()["matrix"][1][1].get<double>(), 0.333333);
+}
+
+TEST(CmdTransformDigits, OutOfRangeIsAUsageError) {
+  for (const char* d : {"-1", "16", "x"}) {
+    auto r = testing::run_cli({"transform", "rotate(90)", "--digits", d});
+    EXPECT_TRUE(testing::is_contract_error(r)) << d << ": " << r.err;
+    EXPECT_NE(r.err.find("--digits"), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace softgfx::cli

@@ -1,99 +1,77 @@
-// The console examples of docs/curves.md, docs/projections.md and docs/radiosity.md, run in-process: the
-// documentation shows exactly what the commands print.
+// Every console example of docs/*.md, run in-process: the documentation shows exactly what the
+// commands print (cmd/console_examples.h says how examples are found and compared).  The files are
+// listed when the tests start, so a new page or a new example is tested without a change here.
+#include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <gtest/gtest.h>
 
-#include "cmd/cli.h"
+#include "cmd/console_examples.h"
 
 namespace softgfx::cli {
 namespace {
 
-struct Example {
-  std::vector<std::string> args;
-  std::string expected;
-  int line;
-};
+using testing::check_console_examples;
+using testing::console_examples;
+using testing::lines_match;
 
-// Splits a command line at spaces, keeping "double-quoted" words together.
-std::vector<std::string> split_command(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false, any = false;
-  for (char c : s) {
-    if (c == '"') {
-      quoted = !quoted;
-      any = true;
-    } else if (c == ' ' && !quoted) {
-      if (any) out.push_back(cur);
-      cur.clear();
-      any = false;
-    } else {
-      cur += c;
-      any = true;
-    }
+std::vector<std::string> docs_pages() {
+  std::vector<std::string> pages;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(SOFTGFX_SOURCE_DIR) + "/docs"))
+    if (entry.path().extension() == ".md") pages.push_back(entry.path().filename().string());
+  std::sort(pages.begin(), pages.end());
+  return pages;
+}
+
+class DocsPage : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DocsPage, ConsoleExamplesPrintWhatThePageShows) {
+  check_console_examples(std::filesystem::path(SOFTGFX_SOURCE_DIR) / "docs" / GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Docs, DocsPage, ::testing::ValuesIn(docs_pages()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param.substr(0, info.param.size() - 3);
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
+
+TEST(DocsExamples, TheHarnessFindsTheExamplesOfThePagesThatHaveThem) {
+  // Pages known to hold console examples: a harness that found none would pass vacuously.
+  for (const char* page : {"curves.md", "radiosity.md", "raytrace.md", "scenes.md", "color.md"})
+    EXPECT_FALSE(console_examples(std::filesystem::path(SOFTGFX_SOURCE_DIR) / "docs" / page).empty()) << page;
+}
+
+TEST(DocsExamples, ParsingJoinsWrappedJsonContinuationsAndComments) {
+  const auto file = std::filesystem::temp_directory_path() / "softgfx-console-parse-test.md";
+  {
+    std::ofstream out(file);
+    out << "text\n```\n$ softgfx draw line 0 0 2 1 --json  # a comment\n{\"a\":1,\n \"b\":2}\n\n"
+           "$ build/softgfx render \\\n    --quiet\nwrote x\n$ ls\nnot an output\n```\n"
+           "<!-- console: run-only -->\n```console\n$ softgfx color rgb:1,0,0 --to hex\nanything\n```\n";
   }
-  if (any) out.push_back(cur);
-  return out;
+  const auto ex = console_examples(file);
+  std::filesystem::remove(file);
+  ASSERT_EQ(ex.size(), 3u);
+  EXPECT_EQ(ex[0].command, "draw line 0 0 2 1 --json");
+  EXPECT_EQ(ex[0].output, std::vector<std::string>{"{\"a\":1,\"b\":2}"});
+  EXPECT_FALSE(ex[0].run_only);
+  EXPECT_EQ(ex[1].command, "render --quiet");
+  EXPECT_EQ(ex[1].output, std::vector<std::string>{"wrote x"});
+  EXPECT_TRUE(ex[2].run_only);
+  EXPECT_EQ(ex[2].line, 15);
 }
 
-std::vector<Example> console_examples(const std::string& file) {
-  std::ifstream in(file);
-  std::vector<Example> out;
-  std::string line;
-  bool inside = false;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (!inside && line == "```console") {
-      inside = true;
-      continue;
-    }
-    if (inside && line == "```") {
-      inside = false;
-      continue;
-    }
-    if (!inside) continue;
-    if (line.rfind("$ softgfx ", 0) == 0) {
-      out.push_back({split_command(line.substr(10)), "", n});
-    } else if (!out.empty()) {
-      out.back().expected += line + "\n";
-    }
-  }
-  return out;
+TEST(DocsExamples, EllipsesMatchAnyTextAndAnyLines) {
+  EXPECT_TRUE(lines_match({"{\"dim\":3,\"matrix\":[...],\"points\":[[1]]}"}, 0, {"{\"dim\":3,\"matrix\":[[1,0],[0,1]],\"points\":[[1]]}"}, 0));
+  EXPECT_FALSE(lines_match({"{\"dim\":3,\"matrix\":[...],\"points\":[[1]]}"}, 0, {"{\"dim\":3,\"matrix\":[[1]],\"points\":[[2]]}"}, 0));
+  EXPECT_TRUE(lines_match({"a", "...", "d"}, 0, {"a", "b", "c", "d"}, 0));
+  EXPECT_TRUE(lines_match({"a", "...", "d"}, 0, {"a", "d"}, 0));
+  EXPECT_FALSE(lines_match({"a", "...", "d"}, 0, {"a", "b", "c"}, 0));
+  EXPECT_FALSE(lines_match({"a (1+1)"}, 0, {"a 11"}, 0));  // no other character is special
+  EXPECT_EQ(testing::without_timings("load 0.173 ms, render 12 ms"), "load # ms, render # ms");
 }
-
-void replace_all(std::string& s, const std::string& from, const std::string& to) {
-  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
-}
-
-void run_examples(const std::string& doc) {
-  const std::string file = std::string(SOFTGFX_SOURCE_DIR) + "/docs/" + doc;
-  const auto examples = console_examples(file);
-  ASSERT_FALSE(examples.empty()) << "no console examples in " << file;
-  const auto dir = std::filesystem::temp_directory_path() / ("softgfx_docs_" + doc);
-  std::filesystem::create_directories(dir);
-  for (Example e : examples) {
-    // Output files go to a scratch folder; the printed name follows.
-    for (std::size_t k = 0; k + 1 < e.args.size(); ++k)
-      if (e.args[k] == "-o") {
-        const std::string scratch = (dir / e.args[k + 1]).string();
-        replace_all(e.expected, e.args[k + 1], scratch);
-        e.args[k + 1] = scratch;
-      }
-    std::ostringstream out, err;
-    const int status = run(e.args, out, err);
-    EXPECT_EQ(status, 0) << doc << ":" << e.line << ": " << err.str();
-    EXPECT_EQ(out.str(), e.expected) << doc << ":" << e.line;
-  }
-  std::filesystem::remove_all(dir);
-}
-
-TEST(DocsExamples, Curves) { run_examples("curves.md"); }
-TEST(DocsExamples, Projections) { run_examples("projections.md"); }
-TEST(DocsExamples, Radiosity) { run_examples("radiosity.md"); }
 
 }  // namespace
 }  // namespace softgfx::cli

@@ -9,6 +9,7 @@
 #include <softgfx/image/image_io.h>
 #include <softgfx/util/atomic_file.h>
 #include <softgfx/util/error.h>
+#include <softgfx/util/input_file.h>
 
 namespace softgfx::cli {
 namespace {
@@ -48,11 +49,15 @@ void check_output_files(const std::vector<OutputFile>& outputs) {
   for (const OutputFile& o : outputs) {
     if (o.path.empty()) continue;
     std::error_code ec;
-    if (fs::is_directory(o.path, ec)) fail_io(o.option + ": cannot write '" + o.path + "': it is a directory");
+    if (fs::is_directory(o.path, ec)) fail_io(o.option + ": cannot write " + quoted_path(o.path) + ": it is a directory");
     try {
       AtomicFile probe(o.path);  // removed again when it goes out of scope
     } catch (const Error& e) {
-      throw Error(o.option + ": " + e.what(), e.kind());
+      // The message names the path as written; a relative one also as the file it resolves to.
+      std::string what = e.what();
+      const std::string written = "'" + o.path + "'";
+      if (const auto at = what.find(written); at != std::string::npos) what.replace(at, written.size(), quoted_path(o.path));
+      throw Error(o.option + ": " + what, e.kind());
     }
   }
 }

@@ -31,8 +31,9 @@ std::uint32_t resolve(long long i, std::size_t count, LineScanner& s, const char
   long long r = i > 0 ? i - 1 : n + i;
   if (i == 0) s.error(std::string(what) + " index 0 (OBJ indices start at 1)");
   if (r < 0 || r >= n)
-    s.error(std::string(what) + " index " + std::to_string(i) + " out of range (" + std::to_string(n) + " " + what +
-            (n == 1 ? "" : "s") + " defined so far)");
+    s.error(std::string(what) + " index " + std::to_string(i) + " out of range (" + std::to_string(n) + " " +
+            (n == 1 ? std::string(what) : std::string_view(what) == "vertex" ? std::string("vertices") : std::string(what) + "s") +
+            " defined so far)");
   return static_cast<std::uint32_t>(r);
 }
 

@@ -15,6 +15,7 @@
 #include <softgfx/image/image_io.h>
 #include <softgfx/math/transform3d.h>
 #include <softgfx/math/transform_expr.h>
+#include <softgfx/scene/mesh_scene.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
 #include <softgfx/util/input_file.h>
@@ -581,7 +582,23 @@ std::string json_message(const std::string& what) {
 
 }  // namespace
 
-SceneLoad parse_scene(std::string_view text, const std::string& name, const std::string& base_dir) {
+namespace {
+
+// A scene that shows objects with no light on them renders black: say so (a light or an ambient
+// term forgotten, or misspelt and warned about above).
+void warn_if_unlit(const Scene& scene, const std::string& name, std::vector<std::string>& warnings) {
+  if (scene.objects.empty() || !scene.lights.empty()) return;
+  if (scene.ambient.r > 0 || scene.ambient.g > 0 || scene.ambient.b > 0) return;
+  for (const SceneObject& o : scene.objects) {
+    const Color& e = scene.materials[o.material].emission;
+    if (e.r > 0 || e.g > 0 || e.b > 0) return;  // radiosity lights the scene from its emitters
+  }
+  warnings.push_back(name + ": the scene has no lights, no ambient light and nothing emitting: shaded renders will be "
+                            "black (add \"lights\" or \"ambient\")");
+}
+
+// Fills `out` as it reads, so the warnings found before an error are there when it is thrown.
+void parse_scene_into(SceneLoad& out, std::string_view text, const std::string& name, const std::string& base_dir) {
   json root;
   try {
     root = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
@@ -590,7 +607,6 @@ SceneLoad parse_scene(std::string_view text, const std::string& name, const std:
   } catch (const json::exception& e) {
     fail(name + ": malformed JSON: " + json_message(e.what()));
   }
-  SceneLoad out;
   Reader r(name, base_dir, out.warnings);
   if (!root.is_object()) fail(name + ": a scene must be a JSON object ({...})");
   r.check_keys(root, "", "", {"camera", "image", "ambient", "lights", "materials", "objects"});
@@ -609,15 +625,31 @@ SceneLoad parse_scene(std::string_view text, const std::string& name, const std:
   } catch (const Error& e) {
     fail(name + ": " + e.what());
   }
+  warn_if_unlit(scene, name, out.warnings);
+}
+
+}  // namespace
+
+SceneLoad parse_scene(std::string_view text, const std::string& name, const std::string& base_dir,
+                      std::vector<std::string>* warnings_on_error) {
+  SceneLoad out;
+  try {
+    parse_scene_into(out, text, name, base_dir);
+  } catch (const Error&) {
+    if (warnings_on_error) warnings_on_error->insert(warnings_on_error->end(), out.warnings.begin(), out.warnings.end());
+    throw;
+  }
   return out;
 }
 
-SceneLoad load_scene(const std::string& path) {
+SceneLoad load_scene(const std::string& path, std::vector<std::string>* warnings_on_error) {
+  // A bare mesh is a scene of its own: fitted camera, default light (scene/mesh_scene.h).
+  if (is_mesh_file(path)) return scene_from_mesh_file(path);
   // Regular files only (a directory, FIFO or device is an Io Error naming the path), at most
   // kMaxSceneFileBytes.
   const std::string text = read_input_file(path, kMaxSceneFileBytes, "a scene file");
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scene(text, path, dir);
+  return parse_scene(text, path, dir, warnings_on_error);
 }
 
 }  // namespace softgfx

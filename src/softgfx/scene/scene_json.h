@@ -28,10 +28,16 @@ inline constexpr std::uint64_t kMaxSceneFileBytes = std::uint64_t{64} << 20;
 // file's directory.  Messages name the file as `path` is written.  Only regular files are read
 // (util/input_file.h): a directory, FIFO or device as the scene, a mesh, an MTL library or a
 // texture is an Io Error (exit 1) naming the path and why.
-SceneLoad load_scene(const std::string& path);
+// An .obj or .ply file is read as a mesh and made a scene (scene_from_mesh_file, mesh_scene.h).
+// When the load fails, the warnings found before the error (unknown keys: often the typo behind
+// it) are appended to `*warnings_on_error` when it is given, so a front end can still show them.
+SceneLoad load_scene(const std::string& path, std::vector<std::string>* warnings_on_error = nullptr);
 
 // Parses scene text.  `name` is used in messages; relative file references resolve against
 // `base_dir` ("" = the current directory).
-SceneLoad parse_scene(std::string_view text, const std::string& name, const std::string& base_dir = "");
+// `warnings_on_error` as for load_scene.  A scene with objects but no lights, no ambient light
+// and no emitting material gets the warning that shaded renders of it are black.
+SceneLoad parse_scene(std::string_view text, const std::string& name, const std::string& base_dir = "",
+                      std::vector<std::string>* warnings_on_error = nullptr);
 
 }  // namespace softgfx

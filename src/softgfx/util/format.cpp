@@ -1,4 +1,5 @@
 #include <softgfx/util/format.h>
+#include <softgfx/util/format_digits.h>
 
 #include <charconv>
 #include <cmath>
@@ -13,5 +14,19 @@ std::string format_number(double v) {
   auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
   return ec == std::errc{} ? std::string(buf, end) : std::string("nan");
 }
+
+double round_to_digits(double v, int digits) {
+  if (!std::isfinite(v)) return v;
+  digits = digits < 0 ? 0 : digits > kMaxDisplayDigits ? kMaxDisplayDigits : digits;
+  // The fixed form of a double up to 1.8e308 has at most 309 integer digits.
+  char buf[400];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, digits);
+  if (ec != std::errc{}) return v;
+  double r = v;
+  std::from_chars(buf, end, r, std::chars_format::fixed);
+  return r == 0 ? 0.0 : r;  // -0 (from -1e-20) reads as 0
+}
+
+std::string format_number(double v, int digits) { return format_number(round_to_digits(v, digits)); }
 
 }  // namespace softgfx

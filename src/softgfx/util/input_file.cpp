@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -10,10 +11,20 @@
 #include <softgfx/util/error.h>
 
 namespace softgfx {
+
+std::string quoted_path(const std::string& path) {
+  const std::filesystem::path p(path);
+  if (path.empty() || p.is_absolute()) return "'" + path + "'";
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(p, ec);
+  if (ec) return "'" + path + "'";
+  return "'" + path + "' (" + abs.lexically_normal().string() + ")";
+}
+
 namespace {
 
 [[noreturn]] void fail_read(const std::string& path, const std::string& reason) {
-  fail_io("cannot read '" + path + "': " + reason);
+  fail_io("cannot read " + quoted_path(path) + ": " + reason);
 }
 
 // Why a file of this type is not read, or "" for a regular file.

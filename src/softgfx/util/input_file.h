@@ -16,9 +16,15 @@
 
 namespace softgfx {
 
+// A path for a message: 'PATH' as it was written, followed by the absolute path it resolves to
+// when it is relative ("'scene.json' (/home/me/scene.json)"), so a reader run from another folder
+// than the user expects sees which file was meant.
+std::string quoted_path(const std::string& path);
+
 class InputFile {
  public:
-  // Io Error "cannot read 'PATH': REASON" unless `path` names a readable regular file.
+  // Io Error "cannot read 'PATH': REASON" (PATH as quoted_path gives it; REASON the system's
+  // strerror, or why the file type is refused) unless `path` names a readable regular file.
   explicit InputFile(const std::string& path);
   InputFile(const InputFile&) = delete;
   InputFile& operator=(const InputFile&) = delete;
