@@ -38,12 +38,12 @@ bool is_number(const std::string& s) {
   static const std::regex number(R"([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)");
   return std::regex_match(s, number);
 }
-bool is_option(const std::string& s) { return s.size() > 1 && s[0] == '-' && !is_number(s); }
 // "4,0" or "1.5,-2,3": one point of a point list.
 bool is_point(const std::string& s) {
   static const std::regex point(R"([-+]?[\d.eE+-]+(,[-+]?[\d.eE+-]+){1,2})");
   return std::regex_match(s, point);
 }
+bool is_option(const std::string& s) { return s.size() > 1 && s[0] == '-' && !is_number(s) && !is_point(s); }
 
 std::vector<CLI::App*> subcommands_of(const CLI::App& app) {
   return const_cast<CLI::App&>(app).get_subcommands([](CLI::App*) { return true; });

@@ -60,6 +60,10 @@ TEST(CliErrors, UnquotedPointListGetsTheHintToQuoteIt) {
   auto r = run_cli({"fill", "polygon", "0,0", "4,0", "2,3"});
   ASSERT_TRUE(is_contract_error(r)) << r.err;
   EXPECT_EQ(r.err, "softgfx: error: fill polygon: a list of points is one argument; quote it: \"0,0 4,0 2,3\"\n");
+  // Negative coordinates are points too, and an option's list is found the same way.
+  r = run_cli({"transform", "translate(1,1)", "--apply", "-1,0", "0,-2"});
+  ASSERT_TRUE(is_contract_error(r)) << r.err;
+  EXPECT_EQ(r.err, "softgfx: error: transform: a list of points is one argument; quote it: \"-1,0 0,-2\"\n");
 }
 
 TEST(CliErrors, WrongArgumentCountsAreInOurWords) {
@@ -67,12 +71,14 @@ TEST(CliErrors, WrongArgumentCountsAreInOurWords) {
   ASSERT_TRUE(is_contract_error(r)) << r.err;
   for (const char* cli11 : {"At least", "At Most", "required but received", "Expected", "Could not convert"})
     EXPECT_FALSE(has(r.err, cli11)) << r.err;
-  EXPECT_TRUE(has(r.err, "got 3")) << r.err;
-  EXPECT_TRUE(has(r.err, "usage: softgfx draw line")) << r.err;
+  EXPECT_EQ(r.err, "softgfx: error: draw line: Y1 is required (usage: softgfx draw line X0 Y0 X1 Y1 [options])\n");
   r = run_cli({"clip", "line", "0", "0", "1", "1", "--window", "0", "0", "1"});
   ASSERT_TRUE(is_contract_error(r)) << r.err;
-  EXPECT_FALSE(has(r.err, "required but received")) << r.err;
-  EXPECT_TRUE(has(r.err, "--window")) << r.err;
+  EXPECT_TRUE(has(r.err, "clip line: --window: takes 4 values, got 3 (usage: softgfx clip line X0 Y0 X1 Y1 [options])"))
+      << r.err;
+  r = run_cli({"draw", "line", "0", "0", "3", "3", "--algo"});
+  ASSERT_TRUE(is_contract_error(r)) << r.err;
+  EXPECT_TRUE(has(r.err, "draw line: --algo: needs a value")) << r.err;
 }
 
 TEST(CliErrors, ExtraPositionalShowsTheUsage) {

@@ -120,7 +120,8 @@ TEST_F(RenderCli, CornellByDefaultWithTheJsonSummary) {
 }
 
 TEST_F(RenderCli, UnknownKeysWarnOnStderrAndJsonStaysClean) {
-  const std::string scene = write("w.json", R"({"image": {"width": 8, "height": 8}, "colour": 1,
+  // (Lit by an ambient term: an unlit scene would add the warning that it renders black.)
+  const std::string scene = write("w.json", R"({"image": {"width": 8, "height": 8}, "colour": 1, "ambient": [0.2, 0.2, 0.2],
       "objects": [{"type": "quad", "corner": [-1,-1,0], "edge1": [2,0,0], "edge2": [0,2,0], "colr": 1}]})");
   const CliResult r = run_cli({"render", scene, "-o", path("w.ppm"), "--json"});
   ASSERT_EQ(r.status, 0) << r.err;

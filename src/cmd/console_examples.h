@@ -100,7 +100,9 @@ inline std::vector<ConsoleExample> console_examples(const std::filesystem::path&
       std::string more = line.substr(std::min(line.find_first_not_of(' '), line.size()));
       continued = !more.empty() && more.back() == '\\';
       if (continued) more.pop_back();
-      out.back().command += " " + strip_comment(more);
+      more = strip_comment(more);
+      while (!more.empty() && more.back() == ' ') more.pop_back();
+      out.back().command += " " + more;
       continue;
     }
     if (line.rfind("$ ", 0) == 0) {
@@ -110,7 +112,9 @@ inline std::vector<ConsoleExample> console_examples(const std::filesystem::path&
           std::string cmd = line.substr(std::string(prompt).size());
           continued = !cmd.empty() && cmd.back() == '\\';
           if (continued) cmd.pop_back();
-          out.push_back({n, strip_comment(cmd), {}, run_only});
+          cmd = strip_comment(cmd);
+          while (!cmd.empty() && cmd.back() == ' ') cmd.pop_back();
+          out.push_back({n, cmd, {}, run_only});
           collecting = true;
         }
       continue;
@@ -226,7 +230,9 @@ inline void check_console_examples(const std::filesystem::path& file, bool must_
   namespace fs = std::filesystem;
   const fs::path source = SOFTGFX_SOURCE_DIR;
   const auto examples = console_examples(file);
-  if (must_have_examples) ASSERT_FALSE(examples.empty()) << "no console examples in " << file;
+  if (must_have_examples) {
+    ASSERT_FALSE(examples.empty()) << "no console examples in " << file;
+  }
   if (examples.empty()) return;
   const fs::path scratch = fs::temp_directory_path() / ("softgfx-console-" + file.stem().string());
   fs::remove_all(scratch);

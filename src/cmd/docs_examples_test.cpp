@@ -30,8 +30,8 @@ TEST_P(DocsPage, ConsoleExamplesPrintWhatThePageShows) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Docs, DocsPage, ::testing::ValuesIn(docs_pages()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param.substr(0, info.param.size() - 3);
+                         [](const ::testing::TestParamInfo<std::string>& page) {
+                           std::string name = page.param.substr(0, page.param.size() - 3);
                            for (char& c : name)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return name;
