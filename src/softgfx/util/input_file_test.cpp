@@ -62,6 +62,21 @@ Outcome read_without_hanging(const std::string& path) {
   return pending.get();
 }
 
+TEST(InputFile, RelativePathsAreNamedWithTheFileTheyResolveTo) {
+  EXPECT_EQ(quoted_path("/abs/x.json"), "'/abs/x.json'");
+  const fs::path cwd = fs::current_path();
+  EXPECT_EQ(quoted_path("a/../b.json"), "'a/../b.json' (" + (cwd / "b.json").string() + ")");
+  EXPECT_EQ(quoted_path("x.json"), "'x.json' (" + (cwd / "x.json").string() + ")");
+  try {
+    InputFile f("softgfx-no-such-file.json");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot read 'softgfx-no-such-file.json' (" + (cwd / "softgfx-no-such-file.json").string() +
+                                         "): No such file or directory");
+    EXPECT_EQ(e.exit_status(), 1);
+  }
+}
+
 TEST(InputFile, RegularFileIsReadWhole) {
   TempDir dir;
   std::ofstream(dir.file("a.txt")) << "hello\nworld\n";
