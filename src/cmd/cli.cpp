@@ -1,6 +1,7 @@
 #include "cmd/cli.h"
 #include "cmd/flag_names.h"
 
+#include <algorithm>
 #include <iostream>
 #include <regex>
 #include <sstream>
@@ -106,7 +107,17 @@ const CLI::App* deepest_parsed(const CLI::App& app) {
 void check_command_words(const CLI::App& app, const std::vector<std::string>& args) {
   const CLI::App* level = &app;
   for (const std::string& a : args) {
-    if (subcommands_of(*level).empty() || a.empty() || is_option(a)) return;
+    if (subcommands_of(*level).empty() || a.empty()) return;
+    if (is_option(a)) {
+      // Before its command an option can only be the level's own (--help, --version).
+      const std::string flag = a.substr(0, a.find('='));
+      std::vector<std::string> own = option_names(level);
+      for (const char* h : {"--help", "-h", "--help-all"}) own.push_back(h);
+      if (std::find(own.begin(), own.end(), flag) != own.end()) return;
+      const std::string where = level == &app ? "" : command_words(level) + ": ";
+      throw UsageError{where + "unknown option " + one_line(flag) + did_you_mean(flag, own) + " (a command comes first: " +
+                       list_names(subcommand_names(*level)) + ")"};
+    }
     if (CLI::App* sub = find_subcommand(*level, a)) {
       level = sub;
       continue;

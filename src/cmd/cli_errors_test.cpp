@@ -56,6 +56,16 @@ TEST(CliErrors, MisspeltOptionSuggestsTheNearestAndListsTheOptions) {
   EXPECT_TRUE(has(r.err, "(did you mean --json?)")) << r.err;
 }
 
+TEST(CliErrors, OptionBeforeTheCommandIsNamed) {
+  auto r = run_cli({"--verison"});
+  ASSERT_TRUE(is_contract_error(r)) << r.err;
+  EXPECT_TRUE(has(r.err, "unknown option --verison (did you mean --version?)")) << r.err;
+  r = run_cli({"draw", "--foo"});
+  ASSERT_TRUE(is_contract_error(r)) << r.err;
+  EXPECT_EQ(r.err, "softgfx: error: draw: unknown option --foo (a command comes first: line, circle or ellipse)\n");
+  EXPECT_EQ(run_cli({"--version"}).status, 0);
+}
+
 TEST(CliErrors, UnquotedPointListGetsTheHintToQuoteIt) {
   auto r = run_cli({"fill", "polygon", "0,0", "4,0", "2,3"});
   ASSERT_TRUE(is_contract_error(r)) << r.err;
