@@ -11,9 +11,6 @@
 
 namespace softgfx::cli {
 
-// cmd_compare.cpp (declared here rather than in cli.h, which every command includes).
-Action register_compare(CLI::App& app);
-
 void print_json(Io& io, const nlohmann::json& j) { io.out << j.dump() << "\n"; }
 
 void add_json_flag(CLI::App& sub, bool& flag) {

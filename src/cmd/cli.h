@@ -46,5 +46,6 @@ Action register_fill(CLI::App& app);
 Action register_clip(CLI::App& app);
 Action register_render2d(CLI::App& app);
 Action register_formfactor(CLI::App& app);
+Action register_compare(CLI::App& app);
 
 }  // namespace softgfx::cli
