@@ -23,7 +23,7 @@ constexpr FieldFlag kRenderFlags[] = {
     {"solver", "--solver"},         {"iterations", "--iterations"},
     {"hemicube_resolution", "--hemicube-resolution"}, {"exposure", "--exposure"},
     {"display", "--display"},       {"ambient", "--ambient"},
-    {"keep_depth", "--depth-out"},
+    {"keep_depth", "--depth-out"},  {"stage", "--stage"},
 };
 // draw and fill: the lattice picture (lattice_image.h); draw: the circle polygon (circles.h).
 constexpr FieldFlag kDrawFlags[] = {{"region", "--png"}, {"zoom", "--zoom"}, {"segments", "--segments"}};

@@ -1,5 +1,6 @@
 #include <softgfx/raster2d/decision_trace.h>
 
+#include <cmath>
 #include <utility>
 
 namespace softgfx {
@@ -53,10 +54,9 @@ void decision_trace_row(const DecisionStep& s, DecisionName name, TraceRow& row)
   if (name == DecisionName::H) row[i++] = d;
   // The rounding algorithms decide by rounding the ideal coordinate: their decision variable is
   // what that rounding removed (a tie is d = -1/2).
-  if (rounded) {
-    const double chosen = name == DecisionName::DdaYMajor ? s.x : s.y;
-    row[i++] = s.has_d ? TraceValue(s.d - chosen) : TraceValue(TraceNone{});
-  }
+  // (y_real is the value rounded half up, relative to the circle's centre for the explicit
+  // circle, so the rounded value is floor(y_real + 1/2) in both frames.)
+  if (rounded) row[i++] = s.has_d ? TraceValue(s.d - std::floor(s.d + 0.5)) : TraceValue(TraceNone{});
   if (dda) row[i++] = s.increment;
   if (name == DecisionName::Regions) {
     row[i++] = s.region == 1 ? d : TraceValue(TraceNone{});
