@@ -12,6 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cmd/cli.h"
+#include "cmd/image_files.h"
+
+#include <softgfx/image/image.h>
+#include <softgfx/util/error.h>
 
 namespace softgfx::cli::testing {
 
@@ -65,5 +69,18 @@ class ScratchDirTest : public ::testing::Test {
   }
   std::filesystem::path dir_;
 };
+
+// Whether this build writes image files (the end-to-end tests that need them are skipped
+// without PNG support).
+inline bool image_files_available() {
+  const std::string probe = ::testing::TempDir() + "softgfx_image_probe.png";
+  try {
+    save_image_file(Image(1, 1), probe);
+  } catch (const Error&) {
+    return false;
+  }
+  std::filesystem::remove(probe);
+  return true;
+}
 
 }  // namespace softgfx::cli::testing

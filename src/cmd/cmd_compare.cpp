@@ -15,6 +15,7 @@
 
 #include "cmd/image_files.h"
 #include "cmd/output_files.h"
+#include "cmd/shell_words.h"
 
 #include <softgfx/image/image_compare.h>
 #include <softgfx/image/image_io.h>
@@ -30,33 +31,6 @@ struct CompareOptions {
   double tolerance = 0;
   bool json = false;
 };
-
-// Splits a command the way a POSIX shell does for simple quoting ('...' and "...").
-std::vector<std::string> split_words(const std::string& line) {
-  std::vector<std::string> words;
-  std::string cur;
-  bool in_word = false;
-  char quote = 0;
-  for (char c : line) {
-    if (quote) {
-      if (c == quote) quote = 0;
-      else cur += c;
-    } else if (c == '"' || c == '\'') {
-      quote = c;
-      in_word = true;
-    } else if (c == ' ' || c == '\t') {
-      if (in_word) words.push_back(cur);
-      cur.clear();
-      in_word = false;
-    } else {
-      cur += c;
-      in_word = true;
-    }
-  }
-  if (quote) fail("the command has an unclosed quote: " + line);
-  if (in_word) words.push_back(cur);
-  return words;
-}
 
 // A private scratch folder for the images the commands write, removed afterwards.
 class ScratchDir {
@@ -83,7 +57,7 @@ bool is_command(const std::string& arg) { return arg.find("{}") != std::string::
 // `arg` as an image: a file, or the image a softgfx command writes to "{}".
 Image input_image(const std::string& arg, const char* which, const ScratchDir* scratch) {
   if (!is_command(arg)) return load_image_file(arg);
-  std::vector<std::string> words = split_words(arg);
+  std::vector<std::string> words = shell_words(arg);
   if (!words.empty() && words[0] == "softgfx") words.erase(words.begin());
   if (words.empty()) fail(std::string(which) + ": an empty command");
   if (words[0] == "compare") fail(std::string(which) + ": a command to compare cannot be compare itself");

@@ -14,6 +14,7 @@ namespace softgfx::cli {
 namespace {
 
 using testing::Result;
+using testing::image_files_available;
 using testing::run_cli;
 using testing::run_json;
 
@@ -155,17 +156,6 @@ TEST(Render2dCommand, BadInput) {
   std::remove(good.c_str());
 }
 
-// The end-to-end tests below need image files; they are skipped in a build without PNG support.
-bool image_files_available() {
-  const std::string probe = ::testing::TempDir() + "probe.png";
-  try {
-    save_image_file(Image(1, 1), probe);
-  } catch (const Error&) {
-    return false;
-  }
-  std::remove(probe.c_str());
-  return true;
-}
 
 TEST(Render2dCommand, DrawsKnownPixels) {
   if (!image_files_available()) GTEST_SKIP() << "no image file support in this build";

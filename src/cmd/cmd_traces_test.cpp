@@ -12,20 +12,10 @@
 namespace softgfx::cli {
 namespace {
 
+using testing::image_files_available;
 using testing::run_cli;
 using testing::run_json;
 
-// The flood test needs image files; it is skipped in a build without PNG support.
-bool image_files_available() {
-  const std::string probe = ::testing::TempDir() + "trace_probe.png";
-  try {
-    save_image_file(Image(1, 1), probe);
-  } catch (const Error&) {
-    return false;
-  }
-  std::remove(probe.c_str());
-  return true;
-}
 
 TEST(TraceCommands, FillPolygonTraceRowsAndSameSpans) {
   // Triangle (0,0) (4,0) (0,3): two edges in the table (the bottom one is horizontal); per line

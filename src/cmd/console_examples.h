@@ -24,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include "cmd/cli.h"
+#include "cmd/shell_words.h"
 
 namespace softgfx::cli::testing {
 
@@ -33,32 +34,6 @@ struct ConsoleExample {
   std::vector<std::string> output;
   bool run_only = false;
 };
-
-// Splits a command line the way a POSIX shell does for the simple quoting of the docs.
-inline std::vector<std::string> shell_words(const std::string& line) {
-  std::vector<std::string> args;
-  std::string cur;
-  bool in_word = false;
-  char quote = 0;
-  for (char c : line) {
-    if (quote) {
-      if (c == quote) quote = 0;
-      else cur += c;
-    } else if (c == '"' || c == '\'') {
-      quote = c;
-      in_word = true;
-    } else if (c == ' ') {
-      if (in_word) args.push_back(cur);
-      cur.clear();
-      in_word = false;
-    } else {
-      cur += c;
-      in_word = true;
-    }
-  }
-  if (in_word) args.push_back(cur);
-  return args;
-}
 
 // `line` without an unquoted " # comment".
 inline std::string strip_comment(const std::string& line) {
