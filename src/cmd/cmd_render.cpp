@@ -215,11 +215,11 @@ struct RenderInputs {
 
 // SCENE (a file, or else a built-in name), --scene NAME, or the default built-in scene.
 SceneLoad load(Io& io, const RenderArgs& a) {
-  if (a.o_scene->count() > 0) return {builtin_scene(a.scene_name), {}};
-  if (a.o_scene_file->count() == 0) return {builtin_scene(builtin_scenes().front().name), {}};
+  if (a.o_scene->count() > 0) return {builtin_scene(a.scene_name), {}, {}};
+  if (a.o_scene_file->count() == 0) return {builtin_scene(builtin_scenes().front().name), {}, {}};
   std::error_code ec;
   if (!std::filesystem::exists(a.scene_file, ec) && is_builtin_scene(a.scene_file))
-    return {builtin_scene(a.scene_file), {}};
+    return {builtin_scene(a.scene_file), {}, {}};
   std::vector<std::string> warnings;  // shown also when the load fails: a typo is often the cause
   try {
     return load_scene(a.scene_file, &warnings);
@@ -305,6 +305,9 @@ void run_render(Io& io, const RenderArgs& a) {
   const Clock::time_point t_load = Clock::now();
   SceneLoad loaded = load(io, a);
   const double load_ms = ms_since(t_load);
+  // The black-render warning concerns the shading methods only: a wireframe needs no light.
+  if (!loaded.unlit_warning.empty() && options.method != RenderMethod::Wireframe)
+    loaded.warnings.push_back(loaded.unlit_warning);
   for (const std::string& w : loaded.warnings) io.err << "softgfx: warning: " << w << "\n";
   Scene& scene = loaded.scene;
   if (a.given.at("width")->count() > 0) scene.image.width = integer(a, "width");
@@ -372,7 +375,7 @@ void run_render(Io& io, const RenderArgs& a) {
                         {"repeat", options.repeat}};
     if (s.want_depth) j["depth_output"] = a.depth_out;
     if (!loaded.warnings.empty()) j["warnings"] = loaded.warnings;
-    j.update(render_stats_json(r));
+    j.update(render_stats_json(r, options.radiosity.display));
     if (a.radiosity_trace && r.radiosity)
       j["radiosity_trace"] =
           trace_rows_json(radiosity::radiosity_log_table(r.radiosity->log, r.radiosity->solver, options.radiosity.solve.tolerance),

@@ -93,6 +93,26 @@ TEST_F(RenderSceneLoad, UnlitSceneWarnsThatItWillBeBlack) {
   }
 }
 
+TEST_F(RenderSceneLoad, UnlitSceneDoesNotWarnForWireframe) {
+  // A wireframe draws edges, never shading: a scene without light is no reason to warn.  The same
+  // scene still warns for the shading methods (--json lists the warnings too).
+  const std::string dark = write("dark.json", R"({"objects": [{"type": "sphere"}]})");
+  auto r = run_cli({"render", dark, "--method", "wireframe", "--width", "16", "--height", "12", "-o", path("w.png"),
+                    "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.find("no lights"), std::string::npos) << r.err;
+  r = run_cli({"render", dark, "--method", "wireframe", "--width", "16", "--height", "12", "-o", path("w.png"),
+               "--quiet", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.find("no lights"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err.find("no lights"), std::string::npos) << r.err;
+  for (const char* method : {"raster", "raytrace"}) {
+    r = run_cli({"render", dark, "--method", method, "--width", "16", "--height", "12", "-o", path("s.png"), "--quiet"});
+    ASSERT_EQ(r.status, 0) << method << ": " << r.err;
+    EXPECT_NE(r.err.find("softgfx: warning: " + dark + ": the scene has no lights"), std::string::npos) << method << ": " << r.err;
+  }
+}
+
 TEST_F(RenderSceneLoad, RelativeMissingFileNamesTheAbsolutePathAndTheReason) {
   const auto old = std::filesystem::current_path();
   std::filesystem::current_path(dir_);

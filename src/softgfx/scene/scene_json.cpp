@@ -586,15 +586,15 @@ namespace {
 
 // A scene that shows objects with no light on them renders black: say so (a light or an ambient
 // term forgotten, or misspelt and warned about above).
-void warn_if_unlit(const Scene& scene, const std::string& name, std::vector<std::string>& warnings) {
+void warn_if_unlit(const Scene& scene, const std::string& name, std::string& warning) {
   if (scene.objects.empty() || !scene.lights.empty()) return;
   if (scene.ambient.r > 0 || scene.ambient.g > 0 || scene.ambient.b > 0) return;
   for (const SceneObject& o : scene.objects) {
     const Color& e = scene.materials[o.material].emission;
     if (e.r > 0 || e.g > 0 || e.b > 0) return;  // radiosity lights the scene from its emitters
   }
-  warnings.push_back(name + ": the scene has no lights, no ambient light and nothing emitting: shaded renders will be "
-                            "black (add \"lights\" or \"ambient\")");
+  warning = name + ": the scene has no lights, no ambient light and nothing emitting: shaded renders will be "
+                   "black (add \"lights\" or \"ambient\")";
 }
 
 // Fills `out` as it reads, so the warnings found before an error are there when it is thrown.
@@ -625,7 +625,7 @@ void parse_scene_into(SceneLoad& out, std::string_view text, const std::string& 
   } catch (const Error& e) {
     fail(name + ": " + e.what());
   }
-  warn_if_unlit(scene, name, out.warnings);
+  warn_if_unlit(scene, name, out.unlit_warning);
 }
 
 }  // namespace

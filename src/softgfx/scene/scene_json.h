@@ -18,6 +18,10 @@ namespace softgfx {
 struct SceneLoad {
   Scene scene;
   std::vector<std::string> warnings;  // one line each, "scene.json: objects[0].colour: unknown key ..."
+  // The warning that shaded renders will be black (objects, but no light, no ambient light and no
+  // emitter), or empty: kept apart from `warnings` because it depends on the method (a wireframe
+  // needs no light), so the front end adds it for the methods that shade.
+  std::string unlit_warning;
 };
 
 // A scene file is read whole: at most 64 MiB (exit status 2 beyond; the parsed JSON takes about
@@ -36,7 +40,8 @@ SceneLoad load_scene(const std::string& path, std::vector<std::string>* warnings
 // Parses scene text.  `name` is used in messages; relative file references resolve against
 // `base_dir` ("" = the current directory).
 // `warnings_on_error` as for load_scene.  A scene with objects but no lights, no ambient light
-// and no emitting material gets the warning that shaded renders of it are black.
+// and no emitting material gets the warning that shaded renders of it are black (in
+// SceneLoad::unlit_warning, not in `warnings`).
 SceneLoad parse_scene(std::string_view text, const std::string& name, const std::string& base_dir = "",
                       std::vector<std::string>* warnings_on_error = nullptr);
 
