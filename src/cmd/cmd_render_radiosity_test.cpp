@@ -47,6 +47,30 @@ TEST_F(RadiosityCli, ProgressiveWithAmbientAndOptions) {
   EXPECT_TRUE(std::filesystem::exists(out));
 }
 
+TEST_F(RadiosityCli, JsonShowsTheFiguresOfTheRendererThatDisplayedIt) {
+  // --display raytrace: the ray tracer's figures (one primary ray per pixel sample, no shadow
+  // rays: the display scene is unlit and has no lights), not the raster pass's that never ran.
+  const auto rt = run_json({"render", "--method", "radiosity", "--display", "raytrace", "--patch-size", "100",
+                            "--width", "24", "--height", "16", "--samples", "2", "-o", path("rt.png")});
+  ASSERT_TRUE(rt.contains("radiosity")) << rt.dump();
+  EXPECT_FALSE(rt.contains("visibility")) << rt.dump();
+  EXPECT_FALSE(rt.contains("shadow_maps")) << rt.dump();
+  EXPECT_FALSE(rt.contains("geometry")) << rt.dump();
+  ASSERT_TRUE(rt.contains("rays") && rt.contains("bvh") && rt.contains("threads")) << rt.dump();
+  EXPECT_EQ(rt["rays"]["primary"], 24 * 16 * 2);
+  EXPECT_EQ(rt["rays"]["shadow"], 0);
+  // The BVH holds the display mesh's triangles, the summary's count.
+  EXPECT_EQ(rt["bvh"]["primitives"], rt["triangles"]) << rt.dump();
+  EXPECT_GT(rt["bvh"]["nodes"].get<int>(), 0);
+  // The raster display keeps the raster pipeline's figures.
+  const auto ra = run_json({"render", "--method", "radiosity", "--patch-size", "100", "--width", "24", "--height", "16",
+                            "-o", path("ra.png")});
+  ASSERT_TRUE(ra.contains("visibility") && ra.contains("shadow_maps")) << ra.dump();
+  EXPECT_EQ(ra["visibility"]["method"], "zbuffer");
+  EXPECT_FALSE(ra.contains("rays")) << ra.dump();
+  EXPECT_EQ(ra["geometry"]["triangles"], ra["triangles"]) << ra.dump();
+}
+
 TEST_F(RadiosityCli, BadOptionsAreExitTwo) {
   const std::string out = path("never.png");
   const std::vector<std::vector<std::string>> cases = {

@@ -36,22 +36,25 @@ nlohmann::json visibility_json(const RasterStats& st, Visibility visibility) {
 
 }  // namespace
 
-nlohmann::json render_stats_json(const RenderResult& r) {
+nlohmann::json render_stats_json(const RenderResult& r, RadiosityDisplay display) {
   nlohmann::json j = nlohmann::json::object();
-  switch (r.method) {
-    case RenderMethod::Radiosity: {
-      const RadiosityFigures& f = *r.radiosity;
-      j["radiosity"] = {{"patches", f.patches},
-                        {"patch_size", f.patch_size},
-                        {"solver", radiosity::to_string(f.solver)},
-                        {"iterations", f.iterations},
-                        {"converged", f.converged},
-                        {"hemicube_resolution", f.hemicube_resolution},
-                        {"exposure", f.exposure},
-                        {"form_factor_ms", f.form_factor_ms},
-                        {"solve_ms", f.solve_ms}};
-      [[fallthrough]];  // and the figures of its display, the raster pipeline's
-    }
+  // Radiosity shows its solution through another renderer: after its own object, that renderer's.
+  const RenderMethod shown = r.method != RenderMethod::Radiosity ? r.method
+                             : display == RadiosityDisplay::Raytrace ? RenderMethod::Raytrace
+                                                                     : RenderMethod::Raster;
+  if (r.method == RenderMethod::Radiosity) {
+    const RadiosityFigures& f = *r.radiosity;
+    j["radiosity"] = {{"patches", f.patches},
+                      {"patch_size", f.patch_size},
+                      {"solver", radiosity::to_string(f.solver)},
+                      {"iterations", f.iterations},
+                      {"converged", f.converged},
+                      {"hemicube_resolution", f.hemicube_resolution},
+                      {"exposure", f.exposure},
+                      {"form_factor_ms", f.form_factor_ms},
+                      {"solve_ms", f.solve_ms}};
+  }
+  switch (shown) {
     case RenderMethod::Raster:
       j["visibility"] = visibility_json(r.raster, r.visibility);
       // The shadow maps as the budget sized them (shadow_map.h): cube faces count six per light.
@@ -69,6 +72,7 @@ nlohmann::json render_stats_json(const RenderResult& r) {
       j["threads"] = st.threads;
       break;
     }
+    case RenderMethod::Radiosity:  // never shown: `shown` is its display
     case RenderMethod::Wireframe: break;
   }
   return j;

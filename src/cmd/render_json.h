@@ -8,9 +8,11 @@
 
 namespace softgfx::cli {
 
-// {"visibility": ..., "shadow_maps": ...} for raster (and radiosity's display), {"bvh", "rays",
-// "threads"} for raytrace, "radiosity" for radiosity, nothing for wireframe.
-nlohmann::json render_stats_json(const RenderResult& r);
+// {"visibility": ..., "shadow_maps": ...} for raster, {"bvh", "rays", "threads"} for raytrace,
+// nothing for wireframe; for radiosity its "radiosity" object and the figures of the renderer
+// that displayed the solution, `display` (the raster pipeline's, or with --display raytrace the
+// ray tracer's).
+nlohmann::json render_stats_json(const RenderResult& r, RadiosityDisplay display = RadiosityDisplay::Raster);
 
 // The "stage" object of render --stage: {"name", "legend", "min", "max", "items", "marked"} and,
 // for warnock, "windows".
