@@ -118,6 +118,7 @@ Drawn draw_circle_cmd(const DrawOptions& o) {
       break;
     case CircleAlgo::Polygon: {
       d.pixels = polygon_circle(c, radius, segments, t);
+      d.d_name = DecisionName::Polygon;
       std::vector<Vec2> v;
       for (const Pixel& p : circle_polygon_vertices(c, radius, segments))
         v.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
@@ -204,6 +205,10 @@ void print_text(Io& io, const Drawn& d) {
                " added each step, x y = the pixel it chose";
       break;
     }
+    case DecisionName::Polygon:
+      shown = {{"d", table.column("d")}, {"angle", table.column("angle")}};
+      legend = "x y = vertex k of the polygon, d = angle = 360k/N, its angle in degrees: no decision is tested";
+      break;
     case DecisionName::Explicit:
       shown = {{"y_real", table.column("y_real"), 21}, {"d", table.column("d"), 21}};
       legend = "y_real = sqrt(R^2 - x^2), x y = the pixel it chose, y = round(y_real), d = y_real - y";

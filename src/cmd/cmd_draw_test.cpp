@@ -66,6 +66,30 @@ TEST(DrawCommand, CircleAndEllipseSets) {
   EXPECT_EQ(j["pixels"], (nlohmann::json{{0, 0}}));
 }
 
+TEST(DrawCommand, PolygonCircleTraceHasAnAngleColumn) {
+  // R = 3, N = 4: the vertices (3,0), (0,3), (−3,0), (0,−3) at 0, 90, 180, 270 degrees; d keeps
+  // the key every trace row has and holds the same angle.
+  const auto j = run_json({"draw", "circle", "0", "0", "3", "--algo", "polygon", "--segments", "4", "--trace"});
+  ASSERT_EQ(j["trace"].size(), 4u);
+  const int xs[4] = {3, 0, -3, 0}, ys[4] = {0, 3, 0, -3};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto& row = j["trace"][k];
+    EXPECT_EQ(row["x"], xs[k]) << k;
+    EXPECT_EQ(row["y"], ys[k]) << k;
+    EXPECT_EQ(row["angle"], 90 * static_cast<int>(k)) << k;
+    EXPECT_EQ(row["d"], row["angle"]) << k;
+    EXPECT_EQ(row["step"], "vertex") << k;
+  }
+  // The text table's legend says what d is here, and the table shows the angle column.
+  const Result r = run_cli({"draw", "circle", "0", "0", "3", "--algo", "polygon", "--segments", "4", "--trace"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("d = angle = 360k/N"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("decision variable tested"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("angle"), r.out.rfind("angle")) << "legend and column header: " << r.out;
+  // The other circles keep their legends.
+  EXPECT_NE(run_cli({"draw", "circle", "0", "0", "3", "--trace"}).out.find("h = the decision variable tested"), std::string::npos);
+}
+
 TEST(DrawCommand, TextOutput) {
   const Result r = run_cli({"draw", "line", "0", "0", "4", "2", "--trace"});
   ASSERT_EQ(r.status, 0) << r.err;

@@ -31,6 +31,12 @@ TraceTable decision_trace_header(std::string algorithm, DecisionName name) {
       t.columns.push_back({"d", "x_real - x, what the rounding decided away (in [-1/2, 1/2))"});
       t.columns.push_back({"increment", "m = dx/dy, added to x_real each step"});
       break;
+    case DecisionName::Polygon:
+      // The polygon circle decides nothing: each row is a vertex, and the value it computed is the
+      // vertex's angle (the d key stays, as in every decision table).
+      t.columns.push_back({"d", "the vertex angle 360k/N in degrees (the polygon circle tests no decision)"});
+      t.columns.push_back({"angle", "the vertex angle 360k/N in degrees: vertex k = round(centre + R (cos, sin))"});
+      break;
     case DecisionName::Explicit:
       t.columns.push_back({"y_real", "sqrt(R^2 - x^2), which y rounds"});
       t.columns.push_back({"d", "y_real - y, what the rounding decided away (in [-1/2, 1/2])"});
@@ -46,12 +52,13 @@ void decision_trace_row(const DecisionStep& s, DecisionName name, TraceRow& row)
   const TraceValue d = s.has_d ? TraceValue(s.d) : TraceValue(TraceNone{});
   const bool dda = name == DecisionName::DdaXMajor || name == DecisionName::DdaYMajor;
   const bool rounded = dda || name == DecisionName::Explicit;
-  row.resize(name == DecisionName::H ? 6 : dda ? 7 : name == DecisionName::Regions ? 8 : rounded ? 6 : 5);
+  const bool twice = name == DecisionName::H || name == DecisionName::Polygon;  // d under a second name
+  row.resize(twice ? 6 : dda ? 7 : name == DecisionName::Regions ? 8 : rounded ? 6 : 5);
   std::size_t i = 0;
   row[i++] = static_cast<long long>(s.x);
   row[i++] = static_cast<long long>(s.y);
   row[i++] = d;
-  if (name == DecisionName::H) row[i++] = d;
+  if (twice) row[i++] = d;
   // The rounding algorithms decide by rounding the ideal coordinate: their decision variable is
   // what that rounding removed (a tie is d = -1/2).
   // (y_real is the value rounded half up, relative to the circle's centre for the explicit

@@ -25,10 +25,11 @@ struct DecisionStep {
 
 using DecisionTrace = std::vector<DecisionStep>;
 
-// The notes' names of the values in the table: d (Bresenham's line, the polygon circle), h
-// (midpoint circle), d1 or d2 by region (midpoint ellipse), the accumulated y (x-major DDA) or x
-// (y-major DDA) with its increment, and the exact y of the explicit circle.
-enum class DecisionName { D, H, Regions, DdaXMajor, DdaYMajor, Explicit };
+// The notes' names of the values in the table: d (Bresenham's line), h (midpoint circle), d1 or
+// d2 by region (midpoint ellipse), the accumulated y (x-major DDA) or x (y-major DDA) with its
+// increment, the exact y of the explicit circle, and the vertex angle of the polygon circle (which
+// tests no decision: its d is that angle).
+enum class DecisionName { D, H, Regions, DdaXMajor, DdaYMajor, Explicit, Polygon };
 
 // The trace as data.  Columns: x, y (the pixel chosen), then by name
 //   D:        d (the decision variable)
@@ -38,6 +39,8 @@ enum class DecisionName { D, H, Regions, DdaXMajor, DdaYMajor, Explicit };
 //   DdaXMajor / DdaYMajor: y_real / x_real (the minor coordinate accumulated before rounding),
 //             increment (Δy/Δx or Δx/Δy, added each step)
 //   Explicit: y_real (√(R² − x²), which y rounds)
+//   Polygon:  d (the vertex angle 360k/N in degrees: no decision is tested), angle (the same value
+//             under its own name)
 // then step, move (optional: missing where a step has no compass move), and region (Regions).
 // `algorithm` names the table ("bresenham", "midpoint ellipse").
 TraceTable decision_trace_table(const DecisionTrace& trace, std::string algorithm, DecisionName name);

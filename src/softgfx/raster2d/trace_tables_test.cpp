@@ -22,6 +22,25 @@ std::vector<std::string> column_names(const TraceTable& t) {
 
 using Names = std::vector<std::string>;
 
+TEST(DecisionTraceTable, PolygonCircleNamesTheVertexAngle) {
+  // R = 10, N = 8: vertex k at angle 45k degrees, (round(10 cos), round(10 sin)); no decision is
+  // tested, so d holds that angle, and the angle column the same value under its own name.
+  DecisionTrace trace;
+  polygon_circle({0, 0}, 10, 8, &trace);
+  const TraceTable t = decision_trace_table(trace, "polygon circle", DecisionName::Polygon);
+  EXPECT_EQ(column_names(t), (Names{"x", "y", "d", "angle", "step", "move"}));
+  ASSERT_EQ(t.rows.size(), 8u);
+  const int xs[8] = {10, 7, 0, -7, -10, -7, 0, 7}, ys[8] = {0, 7, 10, 7, 0, -7, -10, -7};
+  for (std::size_t k = 0; k < 8; ++k) {
+    EXPECT_EQ(as_integer(t.at(k, "x")), xs[k]) << k;
+    EXPECT_EQ(as_integer(t.at(k, "y")), ys[k]) << k;
+    EXPECT_EQ(as_real(t.at(k, "d")), 45.0 * static_cast<double>(k)) << k;
+    EXPECT_EQ(as_real(t.at(k, "angle")), 45.0 * static_cast<double>(k)) << k;
+    EXPECT_EQ(as_text(t.at(k, "step")), "vertex") << k;
+  }
+  EXPECT_NE(t.columns[3].meaning.find("angle"), std::string::npos);
+}
+
 TEST(DecisionTraceTable, BresenhamByHand) {
   // (0,0)→(5,2): dx = 5, dy = 2, d = 2·dy − dx = −1 → E; E adds 2·dy = 4, NE adds
   // 2·(dy − dx) = −6: −1 E, 3 NE, −3 E, 1 NE, −5 E.
