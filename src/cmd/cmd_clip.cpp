@@ -2,6 +2,7 @@
 // Cyrus–Beck) or a polygon (Sutherland–Hodgman, Weiler–Atherton), with the traces of the
 // clippers and an optional picture of the result.
 #include "cmd/cli.h"
+#include "cmd/digits_option.h"
 #include "cmd/output_files.h"
 
 #include <algorithm>
@@ -39,6 +40,7 @@ struct ClipOptions {
   std::string polygon, clip, algo, png;
   std::string svg;  // --svg: the picture as SVG (also --png FILE.svg)
   bool trace = false, json = false;
+  DigitsOption digits;  // --digits: the result's numbers rounded (the traces keep every digit)
 };
 
 double coordinate(const std::string& text, const std::string& what) {
@@ -71,6 +73,7 @@ Rect2 window_of(const std::vector<std::string>& w) {
 double num(double v) { return v == 0 ? 0.0 : v; }
 nlohmann::json pt(Vec2 p) { return nlohmann::json::array({num(p.x), num(p.y)}); }
 std::string fmt(Vec2 p) { return "(" + format_number(p.x) + ", " + format_number(p.y) + ")"; }
+Vec2 shown_point(Vec2 p, const DigitsOption& shown) { return {shown(p.x), shown(p.y)}; }
 
 std::vector<Vec2> rect_polygon(const Rect2& w) {
   return {{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}};
@@ -198,6 +201,7 @@ void print_trace(Io& io, const TraceTable& t) {
 }
 
 void run_clip_line(Io& io, const ClipOptions& o) {
+  o.digits.check();
   check_picture_files({{"--png", o.png}, {"--svg", o.svg}});
   if (o.coords.size() != 4) fail("clip line: expected 4 coordinates X0 Y0 X1 Y1, got " + std::to_string(o.coords.size()));
   const Segment2 s{{coordinate(o.coords[0], "X0"), coordinate(o.coords[1], "Y0")},
@@ -293,7 +297,10 @@ void run_clip_line(Io& io, const ClipOptions& o) {
 
   if (o.json) {
     nlohmann::json j{{"visible", r.visible}};
-    if (r.visible) j["segment"] = {num(r.segment.p0.x), num(r.segment.p0.y), num(r.segment.p1.x), num(r.segment.p1.y)};
+    const DigitsOption& shown = o.digits;
+    if (r.visible)
+      j["segment"] = {num(shown(r.segment.p0.x)), num(shown(r.segment.p0.y)), num(shown(r.segment.p1.x)),
+                      num(shown(r.segment.p1.y))};
     if (o.trace) {
       j["trace"] = trace_rows_json(trace, clip_real_json);
       for (const TraceResult& res : trace.results) j[res.name] = as_real(res.value);
@@ -305,7 +312,7 @@ void run_clip_line(Io& io, const ClipOptions& o) {
   }
   io.out << algo << ": ";
   if (r.visible)
-    io.out << "visible " << fmt(r.segment.p0) << " -> " << fmt(r.segment.p1) << "\n";
+    io.out << "visible " << fmt(shown_point(r.segment.p0, o.digits)) << " -> " << fmt(shown_point(r.segment.p1, o.digits)) << "\n";
   else
     io.out << "not visible\n";
   if (o.trace) print_trace(io, trace);
@@ -373,6 +380,7 @@ void print_weiler_atherton_trace(Io& io, const WeilerAthertonTrace& tr) {
 }
 
 void run_clip_polygon(Io& io, const ClipOptions& o) {
+  o.digits.check();
   check_picture_files({{"--png", o.png}, {"--svg", o.svg}});
   if (o.coords.size() != 1) fail("clip polygon: expected one POINTS argument \"x,y x,y ...\", got " + std::to_string(o.coords.size()));
   if (!o.polygon.empty()) fail("clip polygon: --polygon is for clip line; use --clip POINTS");
@@ -420,9 +428,9 @@ void run_clip_polygon(Io& io, const ClipOptions& o) {
     write_diagram(d, o);
   }
 
-  auto poly_json = [](const Polygon2& p) {
+  auto poly_json = [&o](const Polygon2& p) {
     nlohmann::json a = nlohmann::json::array();
-    for (const Vec2& v : p) a.push_back(pt(v));
+    for (const Vec2& v : p) a.push_back(pt(shown_point(v, o.digits)));
     return a;
   };
   if (o.json) {
@@ -450,8 +458,8 @@ void run_clip_polygon(Io& io, const ClipOptions& o) {
   io.out << algo << ": " << result.size() << (result.size() == 1 ? " polygon" : " polygons") << "\n";
   for (const auto& p : result) {
     io.out << " ";
-    for (const Vec2& v : p) io.out << " " << format_number(v.x) << "," << format_number(v.y);
-    io.out << "   (area " << format_number(std::fabs(signed_area(p))) << ")\n";
+    for (const Vec2& v : p) io.out << " " << format_number(o.digits(v.x)) << "," << format_number(o.digits(v.y));
+    io.out << "   (area " << format_number(o.digits(std::fabs(signed_area(p)))) << ")\n";
   }
   if (o.trace && single) print_sutherland_hodgman_trace(io, sh_trace);
   else if (o.trace) print_weiler_atherton_trace(io, wa_trace);
@@ -462,6 +470,7 @@ void add_common(CLI::App* sub, const std::shared_ptr<ClipOptions>& o) {
   sub->add_option("--algo", o->algo, "Algorithm");
   sub->add_option("--png", o->png, "Also draw the result to this PNG");
   sub->add_option("--svg", o->svg, "Also draw the result as SVG to this file (as does --png FILE.svg)");
+  add_digits_option(*sub, o->digits, "the result's coordinates; traces keep every digit");
   add_json_flag(*sub, o->json);
 }
 

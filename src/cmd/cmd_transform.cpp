@@ -1,6 +1,7 @@
 // softgfx transform EXPR [--apply POINTS] [--json]: evaluates a transform expression and
 // optionally applies it to points (with the homogeneous division).
 #include "cmd/cli.h"
+#include "cmd/digits_option.h"
 
 #include <cmath>
 #include <ostream>
@@ -19,19 +20,15 @@ struct TransformOptions {
   std::string apply;
   bool apply_given = false;
   bool json = false;
-  int digits = -1;  // --digits: decimal places shown; -1 = every digit (the shortest exact form)
-  bool digits_given = false;
+  DigitsOption digits;  // --digits
 };
 
-// A number as shown: as it is, or rounded to --digits decimal places (6.1e-17 shows as 0).
-double shown(double v, int digits) { return digits < 0 ? v : round_to_digits(v, digits); }
-
 template <std::size_t N>
-nlohmann::json matrix_json(const Mat<N>& m, int digits) {
+nlohmann::json matrix_json(const Mat<N>& m, const DigitsOption& shown) {
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& row : m.m) {
     std::vector<double> r;
-    for (double v : row) r.push_back(shown(v, digits));
+    for (double v : row) r.push_back(shown(v));
     rows.push_back(nlohmann::json(r));
   }
   return rows;
@@ -62,9 +59,8 @@ std::vector<std::vector<double>> apply_all(const Mat<N>& m, const std::vector<st
 }
 
 void run_transform(Io& io, const TransformOptions& o) {
-  if (o.digits_given && (o.digits < 0 || o.digits > kMaxDisplayDigits))
-    fail("--digits: must be an integer from 0 to " + std::to_string(kMaxDisplayDigits) + " (decimal places shown), got " +
-         std::to_string(o.digits));
+  o.digits.check();
+  const DigitsOption& shown = o.digits;
   const TransformExpr e = parse_transform(o.expr);
   // The composed matrix itself may overflow (scale(1e200) scale(1e200)); JSON has no infinity.
   auto check_finite = [](const auto& m) {
@@ -84,12 +80,12 @@ void run_transform(Io& io, const TransformOptions& o) {
   if (o.json) {
     nlohmann::json j;
     j["dim"] = e.dim;
-    j["matrix"] = e.dim == 2 ? matrix_json(e.m3, o.digits) : matrix_json(e.m4, o.digits);
+    j["matrix"] = e.dim == 2 ? matrix_json(e.m3, shown) : matrix_json(e.m4, shown);
     if (o.apply_given) {
       nlohmann::json pj = nlohmann::json::array();
       for (const auto& p : points) {
         std::vector<double> q;
-        for (double v : p) q.push_back(shown(v, o.digits));
+        for (double v : p) q.push_back(shown(v));
         pj.push_back(q);
       }
       j["points"] = pj;
@@ -100,7 +96,7 @@ void run_transform(Io& io, const TransformOptions& o) {
   io.out << e.dim << "D transform (" << (e.dim == 2 ? "3x3" : "4x4") << ", p' = M p):\n";
   auto print_row = [&](const auto& row) {
     io.out << "  [";
-    for (std::size_t k = 0; k < row.size(); ++k) io.out << (k ? ", " : "") << format_number(shown(row[k], o.digits));
+    for (std::size_t k = 0; k < row.size(); ++k) io.out << (k ? ", " : "") << format_number(shown(row[k]));
     io.out << "]\n";
   };
   if (e.dim == 2)
@@ -111,7 +107,7 @@ void run_transform(Io& io, const TransformOptions& o) {
     io.out << "points:\n";
     for (const auto& p : points) {
       io.out << "  (";
-      for (std::size_t k = 0; k < p.size(); ++k) io.out << (k ? ", " : "") << format_number(shown(p[k], o.digits));
+      for (std::size_t k = 0; k < p.size(); ++k) io.out << (k ? ", " : "") << format_number(shown(p[k]));
       io.out << ")\n";
     }
   }
@@ -125,9 +121,7 @@ Action register_transform(CLI::App& app) {
   sub->add_option("EXPR", o->expr, "Product of terms, left to right (\"A B C\" = A·B·C, C applied first)")->required();
   sub->add_option("--apply", o->apply, "Points to transform: \"x,y x,y ...\" or \"x,y,z ...\"")
       ->each([o](const std::string&) { o->apply_given = true; });
-  sub->add_option("--digits", o->digits,
-                  "Show numbers rounded to N decimal places (0..15; rotate(90)'s 6.1e-17 shows as 0) [every digit]")
-      ->each([o](const std::string&) { o->digits_given = true; });
+  add_digits_option(*sub, o->digits, "rotate(90)'s 6.1e-17 shows as 0");
   add_json_flag(*sub, o->json);
   sub->footer(
       "2D terms: translate(tx,ty) rotate(t) rotate(t,cx,cy) scale(sx,sy) shear_x(a) shear_y(b) reflect_x reflect_y\n"
