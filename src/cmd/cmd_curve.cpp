@@ -2,7 +2,7 @@
 // (--at T) or at N evenly spaced ones (--samples N, T = i/(N − 1)); lagrange gives y at --at X or
 // the points (x, y(x)) at N abscissae spread over the nodes.  --trace prints the construction at
 // --at (de Casteljau's, de Boor's levels: geometry/curve_trace.h), --png FILE draws the curve
-// (geometry/curve_picture.h).
+// (geometry/curve_picture.h; --svg FILE or --png FILE.svg as SVG), --digits N rounds what is shown.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -11,6 +11,7 @@
 #include <string>
 
 #include "cmd/cli.h"
+#include "cmd/digits_option.h"
 #include "cmd/image_files.h"
 #include "cmd/output_files.h"
 #include "cmd/points_arg.h"
@@ -38,8 +39,32 @@ constexpr double kMaxTraceRows = 1e5;
 
 struct CurveOptions {
   std::string points, tangents, knots, at, samples, degree, png;
+  std::string svg;  // --svg: the picture as SVG (also --png FILE.svg)
   bool json = false, trace = false;
+  DigitsOption digits;
+
+  bool picture() const { return !png.empty() || !svg.empty(); }
 };
+
+// The picture's raster form to --png, its display list to --svg (or to --png FILE.svg).
+void write_curve_picture(const CurveOptions& o, Diagram d) {
+  write_picture(&d.canvas(), &d.picture(), o.png, o.svg);
+}
+
+// The picture's files in the JSON summary, as draw gives them.
+void picture_json(const CurveOptions& o, nlohmann::json& j) {
+  if (!o.png.empty()) j["png"] = o.png;
+  if (!o.svg.empty()) j["svg"] = o.svg;
+}
+
+// The points as shown (--digits).
+std::vector<Vec3> shown_points(const std::vector<Vec3>& pts, const DigitsOption& shown) {
+  if (shown.digits < 0) return pts;
+  std::vector<Vec3> out;
+  out.reserve(pts.size());
+  for (const Vec3& p : pts) out.push_back({shown(p.x), shown(p.y), shown(p.z)});
+  return out;
+}
 
 // A construction trace and the line that introduces it in the text output.
 struct CurveTrace {
@@ -80,12 +105,12 @@ std::vector<Vec3> evaluate_all(const Sampling& s, Eval eval) {
   return out;
 }
 
-// --png and the work its picture takes (kCurvePictureSamples evaluations).
+// --png / --svg and the work its picture takes (kCurvePictureSamples evaluations).
 void check_picture(const CurveOptions& o, double per_point, const std::string& name, double extra_points = 0) {
-  if (o.png.empty()) return;
-  check_output_files({{"--png", o.png}});
+  if (!o.picture()) return;
+  check_picture_files({{"--png", o.png}, {"--svg", o.svg}});
   if (per_point * (kCurvePictureSamples + extra_points) > kMaxWork)
-    fail("--png: drawing this curve " + name + " is too much work for one request (" + format_number(per_point) +
+    fail(std::string(o.png.empty() ? "--svg" : "--png") + ": drawing this curve " + name + " is too much work for one request (" + format_number(per_point) +
          " steps per point); use fewer control points");
 }
 
@@ -106,20 +131,21 @@ nlohmann::json value_json(const TraceValue& v) {
 void print_curve(Io& io, const CurveOptions& o, const std::vector<Vec3>& pts, int dim,
                  const std::optional<CurveTrace>& trace = std::nullopt) {
   if (o.json) {
-    nlohmann::json j{{"points", points_json(pts, dim)}};
+    nlohmann::json j{{"points", points_json(shown_points(pts, o.digits), dim)}};
     if (trace) {
       j["trace"] = trace_rows_json(trace->table, [](const TraceColumn&, double v) { return nlohmann::json(v); });
       for (const TraceResult& r : trace->table.results) j[r.name] = value_json(r.value);
     }
-    if (!o.png.empty()) j["png"] = o.png;
+    picture_json(o, j);
     print_json(io, j);
     return;
   }
-  print_points_text(io.out, pts, dim);
+  print_points_text(io.out, shown_points(pts, o.digits), dim);
   if (trace) io.out << trace->heading << "\n" << trace_table_text(trace->table);
 }
 
 void run_bezier(Io& io, const CurveOptions& o) {
+  o.digits.check();
   const int dim = point_list_dimension(o.points, "--points");
   const BezierCurve c(parse_points_arg(o.points, dim, "--points"));
   const Sampling s = sampling(o, "bezier");
@@ -128,7 +154,7 @@ void run_bezier(Io& io, const CurveOptions& o) {
   check_trace(o, s, n1 * (n1 + 1) / 2);
   check_picture(o, n1 * n1 / 2, "bezier");
   const std::optional<double> at = s.single ? std::optional<double>(s.t) : std::nullopt;
-  if (!o.png.empty()) save_canvas_file(bezier_picture(c, at), o.png);
+  if (o.picture()) write_curve_picture(o, bezier_diagram(c, at));
   std::optional<CurveTrace> trace;
   if (o.trace)
     trace = CurveTrace{de_casteljau_table(c.de_casteljau_levels(s.t), s.t, dim == 3),
@@ -138,6 +164,7 @@ void run_bezier(Io& io, const CurveOptions& o) {
 }
 
 void run_bspline(Io& io, const CurveOptions& o) {
+  o.digits.check();
   const int dim = point_list_dimension(o.points, "--points");
   auto pts = parse_points_arg(o.points, dim, "--points");
   if (o.degree.empty()) fail("curve bspline: --degree K is required");
@@ -167,7 +194,7 @@ void run_bspline(Io& io, const CurveOptions& o) {
   // The picture: the samples, up to 2 more per span, and the knots C(t_i).
   check_picture(o, (kk + 1.0) * (kk + 1.0) / 2 + 16, "bspline", 3.0 * n + kk + 1);
   const std::optional<double> at = s.single ? std::optional<double>(s.t) : std::nullopt;
-  if (!o.png.empty()) save_canvas_file(bspline_picture(c, at), o.png);
+  if (o.picture()) write_curve_picture(o, bspline_diagram(c, at));
   std::optional<CurveTrace> trace;
   if (o.trace) {
     const DeBoorTrace tr = c.de_boor_trace(c.parameter(s.t));
@@ -180,6 +207,7 @@ void run_bspline(Io& io, const CurveOptions& o) {
 }
 
 void run_hermite(Io& io, const CurveOptions& o) {
+  o.digits.check();
   const int dim = point_list_dimension(o.points, "--points");
   const auto p = parse_points_arg(o.points, dim, "--points");
   if (p.size() != 2) fail("--points: hermite takes exactly 2 end points, got " + std::to_string(p.size()));
@@ -189,11 +217,12 @@ void run_hermite(Io& io, const CurveOptions& o) {
   const HermiteCurve c = make_hermite(p[0], p[1], t[0], t[1]);
   const Sampling s = sampling(o, "hermite");
   check_picture(o, 1, "hermite");
-  if (!o.png.empty()) save_canvas_file(hermite_picture(c, s.single ? std::optional<double>(s.t) : std::nullopt), o.png);
+  if (o.picture()) write_curve_picture(o, hermite_diagram(c, s.single ? std::optional<double>(s.t) : std::nullopt));
   print_curve(io, o, evaluate_all(s, [&](double x) { return c.evaluate(x); }), dim);
 }
 
 void run_lagrange(Io& io, const CurveOptions& o) {
+  o.digits.check();
   const auto p3 = parse_points_arg(o.points, 2, "--points");
   const bool has_at = !o.at.empty(), has_samples = !o.samples.empty();
   if (has_at == has_samples) fail("curve lagrange: give exactly one of --at X (the abscissa) or --samples N");
@@ -208,9 +237,10 @@ void run_lagrange(Io& io, const CurveOptions& o) {
     if (!std::isfinite(y)) fail("curve lagrange: the value at x = " + format_number(x) + " overflows");
     return y;
   };
-  if (!o.png.empty()) {
-    check_output_files({{"--png", o.png}});
-    if (n * n * kCurvePictureSamples > kMaxWork) fail("--png: too many points to draw one Lagrange polynomial");
+  if (o.picture()) {
+    check_picture_files({{"--png", o.png}, {"--svg", o.svg}});
+    if (n * n * kCurvePictureSamples > kMaxWork)
+      fail(std::string(o.png.empty() ? "--svg" : "--png") + ": too many points to draw one Lagrange polynomial");
   }
   if (has_samples) {
     // N abscissae evenly spaced over [min x_i, max x_i] (N = 1: the smallest).
@@ -225,21 +255,21 @@ void run_lagrange(Io& io, const CurveOptions& o) {
       const double x = i == count - 1 && count > 1 ? hi : lo + (hi - lo) * (count == 1 ? 0.0 : static_cast<double>(i) / (count - 1));
       out[static_cast<std::size_t>(i)] = {x, value(x), 0};
     }
-    if (!o.png.empty()) save_canvas_file(lagrange_picture(l, std::nullopt), o.png);
+    if (o.picture()) write_curve_picture(o, lagrange_diagram(l, std::nullopt));
     print_curve(io, o, out, 2);
     return;
   }
   const double x = parse_double_or_fail(o.at, "--at");
   if (std::fabs(x) > kMaxCoordinate) fail("--at: " + format_number(x) + " is beyond the limit of 10^6");
   const double y = value(x);
-  if (!o.png.empty()) save_canvas_file(lagrange_picture(l, x), o.png);
+  if (o.picture()) write_curve_picture(o, lagrange_diagram(l, x));
   if (o.json) {
-    nlohmann::json j{{"y", y}};
-    if (!o.png.empty()) j["png"] = o.png;
+    nlohmann::json j{{"y", o.digits(y)}};
+    picture_json(o, j);
     print_json(io, j);
     return;
   }
-  io.out << "y = " << format_number(y) << "\n";
+  io.out << "y = " << format_number(o.digits(y)) << "\n";
 }
 
 CLI::App* add_curve_kind(CLI::App& curve, const std::string& name, const std::string& help,
@@ -247,6 +277,8 @@ CLI::App* add_curve_kind(CLI::App& curve, const std::string& name, const std::st
   CLI::App* sub = curve.add_subcommand(name, help);
   sub->add_option("--points", o->points, "Points: \"x,y x,y ...\" or \"x,y,z ...\"")->required();
   sub->add_option("--png", o->png, "Also draw the curve, its control points and, with --at, the point to a PNG");
+  sub->add_option("--svg", o->svg, "Also write the picture as SVG to this file (as does --png FILE.svg)");
+  add_digits_option(*sub, o->digits, "the points, or y; traces keep every digit");
   add_json_flag(*sub, o->json);
   return sub;
 }

@@ -1,6 +1,7 @@
 // softgfx surface bezier --size M,N --points "P00 P01 ..." (--at U,V | --samples N): a point (or an
 // N × N grid of points) of the tensor-product Bezier patch of degree M in u and N in v, control
-// points row-major P[i·(N+1) + j], i along u; --png FILE draws the patch (geometry/curve_picture.h).
+// points row-major P[i·(N+1) + j], i along u; --png FILE draws the patch (geometry/curve_picture.h;
+// --svg FILE or --png FILE.svg as SVG).
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -27,6 +28,7 @@ constexpr int kMaxGridSide = 1000;
 
 struct SurfaceOptions {
   std::string size, points, at, samples, png;
+  std::string svg;  // --svg: the picture as SVG (also --png FILE.svg)
   bool normal = false;
   bool json = false;
 };
@@ -68,10 +70,11 @@ void run_bezier_surface(Io& io, const SurfaceOptions& o) {
     for (int i = 0; i < k; ++i)
       for (int j = 0; j < k; ++j) params.push_back({at(i), at(j)});
   }
-  if (!o.png.empty()) {
-    check_output_files({{"--png", o.png}});
+  const bool picture = !o.png.empty() || !o.svg.empty();
+  if (picture) {
+    check_picture_files({{"--png", o.png}, {"--svg", o.svg}});
     if (2.0 * kPatchPictureLines * kPatchPictureSamples * count * (m + n + 2.0) > kMaxWork)
-      fail("--png: a patch of degree " + std::to_string(m) + "," + std::to_string(n) + " is too large to draw");
+      fail(std::string(o.png.empty() ? "--svg" : "--png") + ": a patch of degree " + std::to_string(m) + "," + std::to_string(n) + " is too large to draw");
   }
   const BezierPatch patch(m, n, std::move(pts));
   std::vector<Vec3> points, normals;
@@ -79,12 +82,16 @@ void run_bezier_surface(Io& io, const SurfaceOptions& o) {
     points.push_back(patch.evaluate(u, v));
     if (o.normal) normals.push_back(patch.normal(u, v));
   }
-  if (!o.png.empty())
-    save_canvas_file(bezier_patch_picture(patch, has_at ? std::optional(params[0]) : std::nullopt), o.png);
+  if (picture) {
+    // The raster form to --png, the display list to --svg (or to --png FILE.svg).
+    Diagram d = bezier_patch_diagram(patch, has_at ? std::optional(params[0]) : std::nullopt);
+    write_picture(&d.canvas(), &d.picture(), o.png, o.svg);
+  }
   if (o.json) {
     nlohmann::json j{{"points", points_json(points, 3)}};
     if (o.normal) j["normals"] = points_json(normals, 3);
     if (!o.png.empty()) j["png"] = o.png;
+    if (!o.svg.empty()) j["svg"] = o.svg;
     print_json(io, j);
     return;
   }
@@ -109,6 +116,7 @@ Action register_surface(CLI::App& app) {
   bez->add_option("--at", o->at, "Parameters \"U,V\" in [0,1]");
   bez->add_option("--samples", o->samples, "N x N points at u_i = i/(N-1), v_j = j/(N-1), point i*N + j at (u_i, v_j)");
   bez->add_option("--png", o->png, "Also draw the patch (iso-parameter lines, isometric view) and its control net to a PNG");
+  bez->add_option("--svg", o->svg, "Also write the picture as SVG to this file (as does --png FILE.svg)");
   bez->add_flag("--normal", o->normal, "Also give the unit normal (P_u x P_v)");
   add_json_flag(*bez, o->json);
   return [o, bez](Io& io) {

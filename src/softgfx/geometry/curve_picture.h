@@ -16,6 +16,7 @@
 #include <softgfx/geometry/lagrange.h>
 #include <softgfx/math/vec.h>
 #include <softgfx/raster2d/canvas.h>
+#include <softgfx/raster2d/diagram.h>
 
 namespace softgfx {
 
@@ -29,6 +30,18 @@ inline constexpr int kPatchPictureSamples = 49;
 
 // The picture plane's point of p: (x, y) when `planar`, else the isometric view (z up) above.
 Vec2 picture_point(Vec3 p, bool planar);
+
+// Each picture is drawn on a Diagram (raster2d/diagram.h), whose canvas is the raster form and whose
+// display list (Diagram::picture(), svg()) the vector form of the same drawing; the *_picture
+// functions give the canvas alone.  Every item carries its SVG class: "curve" (each polyline a
+// chain of <line> segments), "control-polygon" ("control-net" for a patch), "control-point" (one
+// <circle> each), "point" (P(at)), "level-r" (construction level r), "knot", "handle",
+// "iso-line".
+Diagram bezier_diagram(const BezierCurve& curve, std::optional<double> at, int side = 512);
+Diagram bspline_diagram(const BSplineCurve& curve, std::optional<double> at, int side = 512);
+Diagram hermite_diagram(const HermiteCurve& curve, std::optional<double> at, int side = 512);
+Diagram lagrange_diagram(const LagrangePolynomial& poly, std::optional<double> at, int side = 512);
+Diagram bezier_patch_diagram(const BezierPatch& patch, std::optional<std::pair<double, double>> at, int side = 512);
 
 // The curve (blue), control polygon (grey), control points (red); with `at`, de Casteljau's levels
 // r = 1..n − 1 (one colour per level) and P(at) (black).
