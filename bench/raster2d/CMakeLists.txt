@@ -13,3 +13,7 @@ target_link_libraries(compare_raster2d PRIVATE softgfx softgfx_options ZLIB::ZLI
 # AGG's rasterizer_scanline_aa::add_path reads vertices through an out-parameter interface that
 # GCC cannot prove initialised (agg_rasterizer_scanline_aa.h:169).
 target_compile_options(compare_raster2d PRIVATE -Wno-maybe-uninitialized)
+
+# SVG loading speed on a generated 100 000-line drawing (docs/raster2d-bench.md).
+add_executable(svg_load svg_load.cpp)
+target_link_libraries(svg_load PRIVATE softgfx softgfx_options)

@@ -145,6 +145,19 @@ Path2 Path2::transformed(const Mat3& m) const {
   return r;
 }
 
+void Path2::transform_into(const Mat3& m, Path2& out) const {
+  out.cmds_.resize(cmds_.size());
+  for (std::size_t i = 0; i < cmds_.size(); ++i) {
+    const PathCommand& c = cmds_[i];
+    PathCommand& o = out.cmds_[i];
+    o.op = c.op;
+    for (int k = 0; k < 3; ++k) o.p[k] = apply(m, c.p[k]);
+  }
+  out.current_ = apply(m, current_);
+  out.start_ = apply(m, start_);
+  out.has_current_ = has_current_;
+}
+
 namespace {
 
 // Whether the points all lie beyond one side of the view.
@@ -219,6 +232,76 @@ void flatten(const Path2& path, const FlattenOptions& opt, std::vector<Polyline>
       fail("the drawing flattens to more than " + std::to_string(opt.max_points) + " points");
   }
   finish();
+}
+
+std::size_t flatten_reuse(const Path2& path, const FlattenOptions& opt, std::vector<Polyline>& pool) {
+  // flatten() step for step, with the polylines written into the pool's slots in turn (each
+  // slot's points cleared, keeping its capacity).
+  const double tol = opt.tolerance;
+  std::size_t total = 0;  // points added by this call
+  std::size_t n = 0;      // finished polylines
+  auto take = [&]() -> Polyline& {
+    if (pool.size() <= n) pool.emplace_back();
+    Polyline& l = pool[n];
+    l.points.clear();
+    l.closed = false;
+    return l;
+  };
+  Polyline* cur = &take();
+  bool open = false;
+  bool drawn = false;
+  Vec2 pen{}, start{};
+  auto finish = [&]() {
+    if (open && drawn) ++n;
+    cur = &take();
+    open = drawn = false;
+  };
+  auto begin = [&]() {
+    if (!open) {
+      cur->points.push_back(pen);
+      open = true;
+    }
+    drawn = true;
+  };
+  for (const PathCommand& c : path.commands()) {
+    const std::size_t before = cur->points.size();
+    switch (c.op) {
+      case PathCommand::Op::Move:
+        finish();
+        pen = start = c.p[0];
+        cur->points.push_back(pen);
+        open = true;
+        break;
+      case PathCommand::Op::Line:
+        begin();
+        cur->points.push_back(c.p[0]);
+        pen = c.p[0];
+        break;
+      case PathCommand::Op::Quad:
+        begin();
+        if (opt.cull && outside(opt, {pen, c.p[0], c.p[1]})) cur->points.push_back(c.p[1]);
+        else flatten_quad(pen, c.p[0], c.p[1], tol, 0, cur->points);
+        pen = c.p[1];
+        break;
+      case PathCommand::Op::Cubic:
+        begin();
+        if (opt.cull && outside(opt, {pen, c.p[0], c.p[1], c.p[2]})) cur->points.push_back(c.p[2]);
+        else flatten_cubic(pen, c.p[0], c.p[1], c.p[2], tol, 0, cur->points);
+        pen = c.p[2];
+        break;
+      case PathCommand::Op::Close:
+        begin();
+        cur->closed = true;
+        finish();
+        pen = start;
+        break;
+    }
+    total += cur->points.size() > before ? cur->points.size() - before : 0;
+    if (total > opt.max_points)
+      fail("the drawing flattens to more than " + std::to_string(opt.max_points) + " points");
+  }
+  if (open && drawn) ++n;
+  return n;
 }
 
 double max_stretch(const Mat3& m) {

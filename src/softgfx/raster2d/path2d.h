@@ -32,6 +32,8 @@ class Path2 {
   // small, F.6.6).  Zero radii give a straight line.
   void arc_to(double rx, double ry, double phi_deg, bool large_arc, bool sweep, Vec2 p);
   void close();
+  // Room for n commands (a shape whose command count is known allocates once).
+  void reserve(std::size_t n) { cmds_.reserve(n); }
 
   bool empty() const { return cmds_.empty(); }
   std::size_t size() const { return cmds_.size(); }
@@ -41,6 +43,8 @@ class Path2 {
   bool has_current() const { return has_current_; }
 
   Path2 transformed(const Mat3& m) const;
+  // The same into `out`, reusing its storage (no allocation once it has grown).
+  void transform_into(const Mat3& m, Path2& out) const;
 
  private:
   std::vector<PathCommand> cmds_;
@@ -73,6 +77,11 @@ inline void flatten(const Path2& path, double tolerance, std::vector<Polyline>& 
   o.tolerance = tolerance;
   flatten(path, o, out);
 }
+
+// flatten() into the first slots of `pool`, reusing their storage (the pool only grows): returns
+// the number of polylines, pool[0 .. n); the slots beyond n hold nothing of this call.  The same
+// polylines and errors as flatten(), without an allocation per subpath once the pool has grown.
+std::size_t flatten_reuse(const Path2& path, const FlattenOptions& opt, std::vector<Polyline>& pool);
 
 // Largest factor by which the linear part of `m` stretches a length (its largest singular value).
 double max_stretch(const Mat3& m);

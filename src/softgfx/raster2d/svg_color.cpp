@@ -4,7 +4,8 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <string>
+#include <cctype>
+#include <string_view>
 
 namespace softgfx {
 namespace {
@@ -102,10 +103,15 @@ std::optional<Rgba8> parse_svg_color(std::string_view text) {
     return rgba8(static_cast<std::uint8_t>(d[0] * 16 + d[1]), static_cast<std::uint8_t>(d[2] * 16 + d[3]),
                  static_cast<std::uint8_t>(d[4] * 16 + d[5]));
   }
-  std::string lower(t);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (lower.rfind("rgb(", 0) == 0 && lower.back() == ')') {
-    const std::string_view inner = std::string_view(lower).substr(4, lower.size() - 5);
+  // rgb(...) in any case; its inside is read as written (from_chars takes e and E alike).
+  auto ci_prefix = [&](std::string_view lc) {
+    if (t.size() < lc.size()) return false;
+    for (std::size_t i = 0; i < lc.size(); ++i)
+      if (static_cast<char>(std::tolower(static_cast<unsigned char>(t[i]))) != lc[i]) return false;
+    return true;
+  };
+  if (ci_prefix("rgb(") && t.back() == ')') {
+    const std::string_view inner = t.substr(4, t.size() - 5);
     std::uint8_t c[3];
     std::size_t start = 0;
     for (int k = 0; k < 3; ++k) {
@@ -118,9 +124,14 @@ std::optional<Rgba8> parse_svg_color(std::string_view text) {
     }
     return rgba8(c[0], c[1], c[2]);
   }
+  // Keywords: lower-cased into a stack buffer (no keyword is longer than 20 characters).
+  char buf[24];
+  if (t.size() >= sizeof buf) return std::nullopt;
+  for (std::size_t i = 0; i < t.size(); ++i) buf[i] = static_cast<char>(std::tolower(static_cast<unsigned char>(t[i])));
+  const std::string_view lower(buf, t.size());
   if (lower == "transparent") return rgba8(0, 0, 0, 0);
   const auto it = std::lower_bound(kNamed.begin(), kNamed.end(), lower,
-                                   [](const Named& n, const std::string& s) { return std::string_view(n.name) < s; });
+                                   [](const Named& n, std::string_view s) { return std::string_view(n.name) < s; });
   if (it == kNamed.end() || lower != it->name) return std::nullopt;
   return rgba8(static_cast<std::uint8_t>(it->rgb >> 16), static_cast<std::uint8_t>(it->rgb >> 8),
                static_cast<std::uint8_t>(it->rgb));

@@ -1,13 +1,16 @@
-// The SVG reader: XML by pugixml, then an iterative walk of the element tree (explicit stack, so
-// nesting depth costs heap, not call stack) that resolves inherited style and transforms and
-// turns every shape into a path in user units.
+// The SVG reader: XML by pugixml (parsed in place, once), then an iterative walk of the element
+// tree (an explicit stack of open groups, so nesting depth costs heap, not call stack) that
+// resolves inherited style and transforms and turns every shape into a path in user units.
+// Attribute values are string_views into the parsed buffer and numbers are read by from_chars:
+// nothing is allocated per attribute, only per shape (its display-list item and path).
 #include <softgfx/raster2d/svg.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
-#include <map>
+#include <cstring>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -30,10 +33,37 @@ std::string_view trim(std::string_view t) {
   return t;
 }
 
-std::string lower(std::string_view t) {
-  std::string s(t);
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
+char lower_ascii(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+
+// Whether t, lower-cased (ASCII), equals the lower-case `lc`.
+bool iequals(std::string_view t, std::string_view lc) {
+  if (t.size() != lc.size()) return false;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (lower_ascii(t[i]) != lc[i]) return false;
+  return true;
+}
+
+// The presentation properties the reader uses (presentation attributes and style declarations).
+enum class Prop {
+  Color, Fill, Stroke, FillRule, StrokeWidth, StrokeLinecap, StrokeLinejoin, StrokeMiterlimit,
+  FillOpacity, StrokeOpacity, Opacity, Visibility, StrokeDasharray, Display, Transform
+};
+constexpr std::string_view kPropNames[] = {"color", "fill", "stroke", "fill-rule", "stroke-width", "stroke-linecap",
+                                           "stroke-linejoin", "stroke-miterlimit", "fill-opacity", "stroke-opacity",
+                                           "opacity", "visibility", "stroke-dasharray", "display", "transform"};
+constexpr std::size_t kProps = std::size(kPropNames);
+
+// The property named exactly `name` (attributes are case-sensitive), or -1.
+int prop_index(std::string_view name) {
+  for (std::size_t i = 0; i < kProps; ++i)
+    if (kPropNames[i] == name) return static_cast<int>(i);
+  return -1;
+}
+// The property whose name is `name` in any case (style declarations), or -1.
+int prop_index_ci(std::string_view name) {
+  for (std::size_t i = 0; i < kProps; ++i)
+    if (iequals(name, kPropNames[i])) return static_cast<int>(i);
+  return -1;
 }
 
 // A reader of the number lists of SVG attributes (points, viewBox, path data, transforms):
@@ -136,6 +166,7 @@ class Scanner {
 
 struct Frame {
   pugi::xml_node node;
+  pugi::xml_node next;       // for an open group: its next child element to read
   SvgStyle style;
   Rgba8 color = kBlack8;     // the 'color' property, for currentColor
   Mat3 ctm = Mat3::identity();
@@ -149,17 +180,31 @@ class Parser {
   Parser(std::string_view text, const std::string& name, const SvgLimits& limits)
       : text_(text), limits_(limits) {
     doc_.name = name;
-    for (std::size_t i = 0; i < text.size(); ++i)
-      if (text[i] == '\n') newlines_.push_back(i);
   }
 
   SvgDocument run();
 
  private:
+  // The line of a byte offset in the original text.  Elements come in document order, so the
+  // newlines are counted onward from the previous answer (one pass over the text in all); an
+  // offset before it counts again from the start.
   int line_of(std::ptrdiff_t offset) const {
     if (offset < 0) return 0;
-    return static_cast<int>(std::upper_bound(newlines_.begin(), newlines_.end(), static_cast<std::size_t>(offset)) -
-                            newlines_.begin()) + 1;
+    const std::size_t o = std::min(static_cast<std::size_t>(offset), text_.size());
+    if (o < line_pos_) {
+      line_pos_ = 0;
+      line_count_ = 0;
+    }
+    const char* p = text_.data() + line_pos_;
+    const char* const end = text_.data() + o;
+    while (p < end) {
+      const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+      if (!nl) break;
+      ++line_count_;
+      p = static_cast<const char*>(nl) + 1;
+    }
+    line_pos_ = o;
+    return static_cast<int>(line_count_) + 1;
   }
   int line_of(const pugi::xml_node& n) const { return line_of(n.offset_debug()); }
   [[noreturn]] void error(int line, const std::string& msg) const {
@@ -172,45 +217,63 @@ class Parser {
     error(line, what + ": " + msg);
   }
   [[noreturn]] void out_of_range(int line, const std::string& what, const std::string& text) const {
-    error(line, "<" + element_ + "> " + what + ": '" + text + "' is out of range (at most 1e15 in magnitude)");
+    error(line, "<" + std::string(element_) + "> " + what + ": '" + text + "' is out of range (at most 1e15 in magnitude)");
   }
   void warn(int line, const std::string& msg) {
     ++warning_count_;
     if (doc_.warnings.size() < kMaxWarnings) doc_.warnings.push_back(doc_.name + ":" + std::to_string(line) + ": " + msg);
   }
 
-  // Attribute values: the style attribute's declarations override presentation attributes.
+  // Attribute values (views into the parsed buffer): the style attribute's declarations override
+  // presentation attributes.
   struct Props {
-    std::map<std::string, std::string, std::less<>> v;
-    const std::string* get(std::string_view k) const {
-      auto it = v.find(k);
-      return it == v.end() ? nullptr : &it->second;
+    std::array<std::string_view, kProps> v{};
+    std::array<bool, kProps> has{};
+    const std::string_view* get(Prop k) const {
+      const auto i = static_cast<std::size_t>(k);
+      return has[i] ? &v[i] : nullptr;
+    }
+    void set(int i, std::string_view value) {
+      if (i < 0) return;
+      v[static_cast<std::size_t>(i)] = value;
+      has[static_cast<std::size_t>(i)] = true;
     }
   };
   Props props_of(const pugi::xml_node& n, int line);
 
-  double number_attr(const std::string& text, const std::string& what, int line) {
+  // What a message names: `prefix` then `name` ("attribute " "x1", or "stroke-width" alone); the
+  // string is built only for an error.
+  struct What {
+    std::string_view prefix, name;
+    What(const char* n) : name(n) {}  // NOLINT(google-explicit-constructor): labels are literals
+    What(std::string_view p, std::string_view n) : prefix(p), name(n) {}
+    std::string str() const { return std::string(prefix) + std::string(name); }
+  };
+
+  double number_attr(std::string_view text, What what, int line) {
     Scanner s(text);
     double v = 0;
-    if (!s.number(v)) bad_number(line, s, what, "'" + text + "' is not a number");
-    if (!s.done()) error(line, what + ": '" + text + "' is not a number");
+    if (!s.number(v)) bad_number(line, s, what.str(), "'" + std::string(text) + "' is not a number");
+    if (!s.done()) error(line, what.str() + ": '" + std::string(text) + "' is not a number");
     return v;
   }
   // A length in user units: a number with an optional unit (px, pt, pc, mm, cm, in, em, ex) or a
   // percentage of `ref`.
-  double length(const std::string& text, const std::string& what, int line, double ref);
+  double length(std::string_view text, What what, int line, double ref);
   double length_attr(const pugi::xml_node& n, const char* attr, double def, int line, double ref) {
     const pugi::xml_attribute a = n.attribute(attr);
     if (!a) return def;
-    return length(a.value(), std::string("attribute ") + attr, line, ref);
+    return length(a.value(), What("attribute ", attr), line, ref);
   }
-  std::vector<double> number_list(std::string_view text, const std::string& what, int line);
+  std::vector<double> number_list(std::string_view text, std::string_view what, int line);
+  // The same into `out` (cleared first; its capacity is reused from shape to shape).
+  void number_list(std::string_view text, std::string_view what, int line, std::vector<double>& out);
   Mat3 transform_attr(std::string_view text, int line);
   void apply_style(const Props& p, Frame& f, int line);
-  SvgPaint paint(const std::string& v, const SvgPaint& inherited, Rgba8 current, const char* prop, int line);
+  SvgPaint paint(std::string_view v, const SvgPaint& inherited, Rgba8 current, const char* prop, int line);
   void parse_aspect(std::string_view text, std::string& align, bool& slice, int line);
   void path_data(std::string_view d, Path2& path, int line);
-  void shape(const pugi::xml_node& n, const std::string& name, const Frame& f, int line);
+  void shape(const pugi::xml_node& n, std::string_view name, const Frame& f, int line);
   void count_commands(std::size_t n, int line) {
     commands_ += n;
     if (commands_ > limits_.max_path_commands)
@@ -221,15 +284,24 @@ class Parser {
   std::string_view text_;
   SvgLimits limits_;
   SvgDocument doc_;
-  std::vector<std::size_t> newlines_;
+  mutable std::size_t line_pos_ = 0, line_count_ = 0;  // newlines before text_[line_pos_]
+  std::vector<double> numbers_;                          // reused by the shapes' point lists
   std::size_t commands_ = 0, warning_count_ = 0;
-  std::string element_ = "svg";  // the element being read, for messages
+  std::string_view element_ = "svg";  // the element being read, for messages (a view into the buffer)
 };
 
 Parser::Props Parser::props_of(const pugi::xml_node& n, int line) {
   Props p;
-  for (const pugi::xml_attribute& a : n.attributes()) p.v[a.name()] = a.value();
-  if (const pugi::xml_attribute st = n.attribute("style")) {
+  pugi::xml_attribute style;
+  for (const pugi::xml_attribute& a : n.attributes()) {
+    const std::string_view name = a.name();
+    if (name == "style") {
+      if (!style) style = a;  // the first, as pugixml's attribute("style") finds it
+    } else {
+      p.set(prop_index(name), a.value());
+    }
+  }
+  if (const pugi::xml_attribute st = style) {
     std::string_view s = st.value();
     while (!s.empty()) {
       const std::size_t semi = s.find(';');
@@ -238,47 +310,52 @@ Parser::Props Parser::props_of(const pugi::xml_node& n, int line) {
       if (trim(decl).empty()) continue;
       const std::size_t colon = decl.find(':');
       if (colon == std::string_view::npos) error(line, "style: '" + std::string(trim(decl)) + "' is not 'property: value'");
-      std::string value(trim(decl.substr(colon + 1)));
+      std::string_view value = trim(decl.substr(colon + 1));
       // "!important" makes no difference without style sheets.
-      if (const std::size_t imp = value.find("!important"); imp != std::string::npos) value = std::string(trim(value.substr(0, imp)));
-      p.v[lower(trim(decl.substr(0, colon)))] = value;
+      if (const std::size_t imp = value.find("!important"); imp != std::string_view::npos) value = trim(value.substr(0, imp));
+      p.set(prop_index_ci(trim(decl.substr(0, colon))), value);
     }
   }
   return p;
 }
 
-double Parser::length(const std::string& text, const std::string& what, int line, double ref) {
+double Parser::length(std::string_view text, What what, int line, double ref) {
   Scanner s(text);
   double v = 0;
-  if (!s.number(v)) bad_number(line, s, what, "'" + text + "' is not a length");
-  std::string unit = lower(trim(std::string_view(text).substr(s.pos())));
+  if (!s.number(v)) bad_number(line, s, what.str(), "'" + std::string(text) + "' is not a length");
+  const std::string_view unit = trim(text.substr(s.pos()));
   double k = 1;
-  if (unit.empty() || unit == "px") k = 1;
-  else if (unit == "pt") k = 96.0 / 72.0;
-  else if (unit == "pc") k = 16;
-  else if (unit == "mm") k = 96.0 / 25.4;
-  else if (unit == "cm") k = 96.0 / 2.54;
-  else if (unit == "in") k = 96;
-  else if (unit == "em") k = 16;  // the initial font size of CSS
-  else if (unit == "ex") k = 8;
+  if (unit.empty() || iequals(unit, "px")) k = 1;
+  else if (iequals(unit, "pt")) k = 96.0 / 72.0;
+  else if (iequals(unit, "pc")) k = 16;
+  else if (iequals(unit, "mm")) k = 96.0 / 25.4;
+  else if (iequals(unit, "cm")) k = 96.0 / 2.54;
+  else if (iequals(unit, "in")) k = 96;
+  else if (iequals(unit, "em")) k = 16;  // the initial font size of CSS
+  else if (iequals(unit, "ex")) k = 8;
   else if (unit == "%") k = ref / 100;
-  else error(line, what + ": unknown unit in '" + text + "'");
+  else error(line, what.str() + ": unknown unit in '" + std::string(text) + "'");
   const double r = v * k;
-  if (!(std::fabs(r) <= kMaxSvgNumber)) out_of_range(line, what, text);
+  if (!(std::fabs(r) <= kMaxSvgNumber)) out_of_range(line, what.str(), std::string(text));
   return r;
 }
 
-std::vector<double> Parser::number_list(std::string_view text, const std::string& what, int line) {
-  Scanner s(text);
+std::vector<double> Parser::number_list(std::string_view text, std::string_view what, int line) {
   std::vector<double> out;
+  number_list(text, what, line, out);
+  return out;
+}
+
+void Parser::number_list(std::string_view text, std::string_view what, int line, std::vector<double>& out) {
+  Scanner s(text);
+  out.clear();
   while (!s.done()) {
     double v = 0;
     if (!s.number(v))
-      bad_number(line, s, what, "unexpected '" + std::string(1, s.peek()) + "' at character " + std::to_string(s.pos() + 1));
+      bad_number(line, s, std::string(what), "unexpected '" + std::string(1, s.peek()) + "' at character " + std::to_string(s.pos() + 1));
     out.push_back(v);
     s.skip_sep();
   }
-  return out;
 }
 
 Mat3 Parser::transform_attr(std::string_view text, int line) {
@@ -340,8 +417,8 @@ Mat3 Parser::transform_attr(std::string_view text, int line) {
   return m;
 }
 
-SvgPaint Parser::paint(const std::string& v0, const SvgPaint& inherited, Rgba8 current, const char* prop, int line) {
-  const std::string v(trim(v0));
+SvgPaint Parser::paint(std::string_view v0, const SvgPaint& inherited, Rgba8 current, const char* prop, int line) {
+  const std::string_view v = trim(v0);
   if (v == "inherit") return inherited;
   if (v == "none") return {true, kBlack8};
   if (v == "currentColor") return {false, current};
@@ -350,69 +427,71 @@ SvgPaint Parser::paint(const std::string& v0, const SvgPaint& inherited, Rgba8 c
     // written after the reference, else nothing.
     const std::size_t close = v.find(')');
     const std::string fallback = close == std::string::npos ? "" : std::string(trim(std::string_view(v).substr(close + 1)));
-    warn(line, std::string(prop) + ": paint server '" + v.substr(0, close == std::string::npos ? v.size() : close + 1) +
+    warn(line, std::string(prop) + ": paint server '" + std::string(v.substr(0, close == std::string::npos ? v.size() : close + 1)) +
                    "' is not supported; " + (fallback.empty() ? "not painted" : "using " + fallback));
     if (fallback.empty()) return {true, kBlack8};
     return paint(fallback, inherited, current, prop, line);
   }
   const auto c = parse_svg_color(v);
-  if (!c) error(line, std::string(prop) + ": '" + v + "' is not a colour");
+  if (!c) error(line, std::string(prop) + ": '" + std::string(v) + "' is not a colour");
   return {false, *c};
 }
 
 void Parser::apply_style(const Props& p, Frame& f, int line) {
-  auto opacity = [&](const std::string& v, const char* what) {
+  auto opacity = [&](std::string_view v, const char* what) {
     double o = 0;
-    const std::string t(trim(v));
+    const std::string_view t = trim(v);
     if (!t.empty() && t.back() == '%') o = number_attr(t.substr(0, t.size() - 1), what, line) / 100;
     else o = number_attr(t, what, line);
     return std::clamp(o, 0.0, 1.0);
   };
-  if (const auto* v = p.get("color"); v && trim(*v) != "inherit") {
+  const auto S = [](std::string_view v) { return std::string(v); };  // for messages
+  if (const auto* v = p.get(Prop::Color); v && trim(*v) != "inherit") {
     const auto c = parse_svg_color(*v);
-    if (!c) error(line, "color: '" + *v + "' is not a colour");
+    if (!c) error(line, "color: '" + S(*v) + "' is not a colour");
     f.color = *c;
   }
-  if (const auto* v = p.get("fill")) f.style.fill = paint(*v, f.style.fill, f.color, "fill", line);
-  if (const auto* v = p.get("stroke")) f.style.stroke = paint(*v, f.style.stroke, f.color, "stroke", line);
-  if (const auto* v = p.get("fill-rule"); v && trim(*v) != "inherit") {
-    const std::string r(trim(*v));
+  if (const auto* v = p.get(Prop::Fill)) f.style.fill = paint(*v, f.style.fill, f.color, "fill", line);
+  if (const auto* v = p.get(Prop::Stroke)) f.style.stroke = paint(*v, f.style.stroke, f.color, "stroke", line);
+  if (const auto* v = p.get(Prop::FillRule); v && trim(*v) != "inherit") {
+    const std::string_view r = trim(*v);
     if (const std::optional<FillRule> rule = find_enum(kFillRuleNames, r)) f.style.fill_rule = *rule;
     else
-      error(line, "fill-rule: '" + r + "' is not " + std::string(enum_name(kFillRuleNames, FillRule::NonZero)) + " or " +
+      error(line, "fill-rule: '" + S(r) + "' is not " + std::string(enum_name(kFillRuleNames, FillRule::NonZero)) + " or " +
                       std::string(enum_name(kFillRuleNames, FillRule::EvenOdd)));
   }
-  if (const auto* v = p.get("stroke-width"); v && trim(*v) != "inherit") {
+  if (const auto* v = p.get(Prop::StrokeWidth); v && trim(*v) != "inherit") {
     const double diag = std::hypot(f.viewport.x, f.viewport.y) / std::numbers::sqrt2;
     const double w = length(*v, "stroke-width", line, diag);
-    if (w < 0) error(line, "stroke-width: '" + *v + "' is negative");
+    if (w < 0) error(line, "stroke-width: '" + S(*v) + "' is negative");
     f.style.stroke_style.width = w;
   }
-  if (const auto* v = p.get("stroke-linecap"); v && trim(*v) != "inherit") {
-    const std::string c(trim(*v));
+  if (const auto* v = p.get(Prop::StrokeLinecap); v && trim(*v) != "inherit") {
+    const std::string_view c = trim(*v);
     if (const std::optional<LineCap> cap = find_enum(kLineCapNames, c)) f.style.stroke_style.cap = *cap;
-    else error(line, "stroke-linecap: '" + c + "' is not " + enum_choices(kLineCapNames));
+    else error(line, "stroke-linecap: '" + S(c) + "' is not " + enum_choices(kLineCapNames));
   }
-  if (const auto* v = p.get("stroke-linejoin"); v && trim(*v) != "inherit") {
-    const std::string j(trim(*v));
+  if (const auto* v = p.get(Prop::StrokeLinejoin); v && trim(*v) != "inherit") {
+    const std::string_view j = trim(*v);
     if (const std::optional<LineJoin> join = find_enum(kLineJoinNames, j)) f.style.stroke_style.join = *join;
-    else error(line, "stroke-linejoin: '" + j + "' is not " + enum_choices(kLineJoinNames));
+    else error(line, "stroke-linejoin: '" + S(j) + "' is not " + enum_choices(kLineJoinNames));
   }
-  if (const auto* v = p.get("stroke-miterlimit"); v && trim(*v) != "inherit") {
+  if (const auto* v = p.get(Prop::StrokeMiterlimit); v && trim(*v) != "inherit") {
     const double m = number_attr(*v, "stroke-miterlimit", line);
-    if (m < 1) error(line, "stroke-miterlimit: '" + *v + "' is less than 1");
+    if (m < 1) error(line, "stroke-miterlimit: '" + S(*v) + "' is less than 1");
     f.style.stroke_style.miter_limit = m;
   }
-  if (const auto* v = p.get("fill-opacity"); v && trim(*v) != "inherit") f.style.fill_opacity = opacity(*v, "fill-opacity");
-  if (const auto* v = p.get("stroke-opacity"); v && trim(*v) != "inherit") f.style.stroke_opacity = opacity(*v, "stroke-opacity");
+  if (const auto* v = p.get(Prop::FillOpacity); v && trim(*v) != "inherit") f.style.fill_opacity = opacity(*v, "fill-opacity");
+  if (const auto* v = p.get(Prop::StrokeOpacity); v && trim(*v) != "inherit")
+    f.style.stroke_opacity = opacity(*v, "stroke-opacity");
   // Group opacity is applied to each shape of the group (exact where the shapes do not overlap).
-  if (const auto* v = p.get("opacity"); v && trim(*v) != "inherit") f.style.opacity *= opacity(*v, "opacity");
-  if (const auto* v = p.get("visibility")) {
-    const std::string s(trim(*v));
+  if (const auto* v = p.get(Prop::Opacity); v && trim(*v) != "inherit") f.style.opacity *= opacity(*v, "opacity");
+  if (const auto* v = p.get(Prop::Visibility)) {
+    const std::string_view s = trim(*v);
     if (s == "hidden" || s == "collapse") f.visible = false;
     else if (s == "visible") f.visible = true;
   }
-  if (const auto* v = p.get("stroke-dasharray"); v && trim(*v) != "none" && trim(*v) != "inherit")
+  if (const auto* v = p.get(Prop::StrokeDasharray); v && trim(*v) != "none" && trim(*v) != "inherit")
     warn(line, "stroke-dasharray is not supported; the stroke is drawn solid");
 }
 
@@ -454,7 +533,7 @@ void Parser::path_data(std::string_view d, Path2& path, int line) {
     s.skip_sep();
     if (!s.number(v)) {
       if (!s.out_of_range().empty())
-        error(line, "<" + element_ + "> attribute d: '" + s.out_of_range() + "' at character " +
+        error(line, "<" + std::string(element_) + "> attribute d: '" + s.out_of_range() + "' at character " +
                         std::to_string(s.pos() + 1) + " is out of range (at most 1e15 in magnitude)");
       bad(std::string("expected a number for '") + cmd + "'");
     }
@@ -558,13 +637,14 @@ void Parser::path_data(std::string_view d, Path2& path, int line) {
   count_commands(count % 4096, line);
 }
 
-void Parser::shape(const pugi::xml_node& n, const std::string& name, const Frame& f, int line) {
+void Parser::shape(const pugi::xml_node& n, std::string_view name, const Frame& f, int line) {
   SvgItem item;
   item.ctm = f.ctm;
   item.style = f.style;
   item.line = line;
-  item.element = name;
+  item.element = std::string(name);
   Path2& p = item.path;
+  if (name == "line") p.reserve(2);
   const double vw = f.viewport.x, vh = f.viewport.y, diag = std::hypot(vw, vh) / std::numbers::sqrt2;
   if (name == "line") {
     item.fillable = false;
@@ -572,7 +652,8 @@ void Parser::shape(const pugi::xml_node& n, const std::string& name, const Frame
     p.line_to({length_attr(n, "x2", 0, line, vw), length_attr(n, "y2", 0, line, vh)});
     count_commands(2, line);
   } else if (name == "polyline" || name == "polygon") {
-    const std::vector<double> v = number_list(n.attribute("points").value(), "attribute points", line);
+    number_list(n.attribute("points").value(), "attribute points", line, numbers_);
+    const std::vector<double>& v = numbers_;
     if (v.size() % 2) error(line, "attribute points: an odd number of coordinates (" + std::to_string(v.size()) + ")");
     count_commands(v.size() / 2, line);
     for (std::size_t i = 0; i + 1 < v.size(); i += 2) {
@@ -626,7 +707,7 @@ void Parser::shape(const pugi::xml_node& n, const std::string& name, const Frame
       if (rx < 0) rx = ry;
       if (ry < 0) ry = rx;
     }
-    if (rx < 0 || ry < 0) error(line, name + ": negative radius");
+    if (rx < 0 || ry < 0) error(line, std::string(name) + ": negative radius");
     count_commands(5, line);
     if (rx > 0 && ry > 0) {
       item.ellipse = SvgEllipse{cx, cy, rx, ry};
@@ -650,8 +731,14 @@ SvgDocument Parser::run() {
   if (text_.size() > limits_.max_bytes)
     fail(doc_.name + ": the file has " + std::to_string(text_.size()) + " bytes (at most " +
          std::to_string(limits_.max_bytes) + ")");
+  // Parsed once, in place, in a copy of the text (the parser writes its terminators into the
+  // buffer; text_ stays intact for line numbers).  parse_default less parse_cdata: the flags that
+  // change attribute values (entities, whitespace and line-end normalisation) stay, so the values
+  // are the same as before; character data is never read.
+  std::string buffer(text_);
   pugi::xml_document xml;
-  const pugi::xml_parse_result res = xml.load_buffer(text_.data(), text_.size(), pugi::parse_default, pugi::encoding_utf8);
+  constexpr unsigned kFlags = pugi::parse_escapes | pugi::parse_wconv_attribute | pugi::parse_eol;
+  const pugi::xml_parse_result res = xml.load_buffer_inplace(buffer.data(), buffer.size(), kFlags, pugi::encoding_utf8);
   if (!res) error(line_of(res.offset), std::string("malformed XML: ") + res.description());
   const pugi::xml_node root = xml.document_element();
   std::string root_name = root.name();
@@ -674,7 +761,7 @@ SvgDocument Parser::run() {
   auto size_attr = [&](const char* a, double vb_len, double def) -> double {
     const pugi::xml_attribute at = root.attribute(a);
     if (!at || trim(at.value()) == "auto") return -1;
-    const double v = length(at.value(), std::string("attribute ") + a, rl, doc_.has_viewbox ? vb_len : def);
+    const double v = length(at.value(), What("attribute ", a), rl, doc_.has_viewbox ? vb_len : def);
     if (v <= 0) error(rl, std::string("attribute ") + a + ": the drawing must have a positive size");
     return v;
   };
@@ -696,44 +783,46 @@ SvgDocument Parser::run() {
   doc_.width = w;
   doc_.height = h;
 
-  // Walk the tree in document order (painter's order) with an explicit stack.
+  // Walk the tree in document order (painter's order) with an explicit stack of the open groups,
+  // each with its next child: a shape is read where it is met, never copied onto the stack.
   std::vector<Frame> stack;
   Frame top;
   top.node = root;
   top.viewport = {vbw > 0 && doc_.has_viewbox ? vbw : w, vbh > 0 && doc_.has_viewbox ? vbh : h};
-  stack.push_back(top);
+  auto next_element = [](pugi::xml_node c) {
+    while (c && c.type() != pugi::node_element) c = c.next_sibling();
+    return c;
+  };
   std::size_t elements = 0;
-  std::map<std::string, int> unsupported;
   bool first = true;
-  while (!stack.empty()) {
-    Frame f = std::move(stack.back());
-    stack.pop_back();
+  // Reads element f.node (style, transform, viewport); a group is pushed to have its children read.
+  auto visit = [&](Frame&& f) {
     const pugi::xml_node n = f.node;
     const int line = line_of(n);
     if (++elements > limits_.max_elements)
       error(line, "more than " + std::to_string(limits_.max_elements) + " elements");
     if (f.depth > limits_.max_depth) error(line, "elements nested deeper than " + std::to_string(limits_.max_depth) + " levels");
-    std::string name = n.name();
+    std::string_view name = n.name();
     if (name.rfind("svg:", 0) == 0) name = name.substr(4);
-    if (name.find(':') != std::string::npos) continue;  // another namespace (editor metadata)
+    if (name.find(':') != std::string_view::npos) return;  // another namespace (editor metadata)
     element_ = name;
     const bool is_root = first;
     first = false;
 
-    static const char* const kSilent[] = {"defs", "symbol", "title", "desc", "metadata", "clipPath", "mask", "marker",
-                                          "pattern", "linearGradient", "radialGradient", "filter", "script"};
-    if (std::find(std::begin(kSilent), std::end(kSilent), name) != std::end(kSilent)) continue;
-    static const char* const kShapes[] = {"line", "polyline", "polygon", "rect", "circle", "ellipse", "path"};
+    static constexpr std::string_view kSilent[] = {"defs", "symbol", "title", "desc", "metadata", "clipPath", "mask", "marker",
+                                                   "pattern", "linearGradient", "radialGradient", "filter", "script"};
+    if (std::find(std::begin(kSilent), std::end(kSilent), name) != std::end(kSilent)) return;
+    static constexpr std::string_view kShapes[] = {"line", "polyline", "polygon", "rect", "circle", "ellipse", "path"};
     const bool is_shape = std::find(std::begin(kShapes), std::end(kShapes), name) != std::end(kShapes);
     const bool is_group = name == "g" || name == "a" || name == "switch" || name == "svg";
     if (!is_shape && !is_group) {
-      warn(line, "<" + name + "> is not supported; skipped");
-      continue;
+      warn(line, "<" + std::string(name) + "> is not supported; skipped");
+      return;
     }
     const Props p = props_of(n, line);
-    if (const auto* d = p.get("display"); d && trim(*d) == "none") continue;
+    if (const auto* d = p.get(Prop::Display); d && trim(*d) == "none") return;
     apply_style(p, f, line);
-    if (const auto* t = p.get("transform")) f.ctm = f.ctm * transform_attr(*t, line);
+    if (const auto* t = p.get(Prop::Transform)) f.ctm = f.ctm * transform_attr(*t, line);
     if (name == "svg" && !is_root) {
       // A nested viewport: x, y, width, height and its own viewBox (no clipping to it).
       const double x = length_attr(n, "x", 0, line, f.viewport.x), y = length_attr(n, "y", 0, line, f.viewport.y);
@@ -754,18 +843,23 @@ SvgDocument Parser::run() {
     }
     if (is_shape) {
       shape(n, name, f, line);
+      return;
+    }
+    f.next = next_element(n.first_child());
+    stack.push_back(std::move(f));
+  };
+  visit(std::move(top));
+  while (!stack.empty()) {
+    Frame& g = stack.back();
+    if (!g.next) {
+      stack.pop_back();
       continue;
     }
-    // Children in reverse onto the stack, so they come off in document order.
-    std::vector<pugi::xml_node> kids;
-    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling())
-      if (c.type() == pugi::node_element) kids.push_back(c);
-    for (auto it = kids.rbegin(); it != kids.rend(); ++it) {
-      Frame child = f;
-      child.node = *it;
-      child.depth = f.depth + 1;
-      stack.push_back(std::move(child));
-    }
+    Frame child = g;  // inherits style, transform and viewport
+    child.node = g.next;
+    child.depth = g.depth + 1;
+    g.next = next_element(g.next.next_sibling());
+    visit(std::move(child));  // may push (g is not used after this)
   }
   if (warning_count_ > doc_.warnings.size())
     doc_.warnings.push_back(doc_.name + ": " + std::to_string(warning_count_ - doc_.warnings.size()) + " more warnings");

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 
 #include <softgfx/raster2d/circles.h>
@@ -77,7 +78,9 @@ class Renderer {
     // Every value is finite and bounded when the geometry reaches the raster code, which clips
     // it to the canvas in floating point before any conversion to integers.
     if (!finite(m)) out_of_range(it);
-    const Path2 lattice_path = it.path.transformed(m);
+    // Into a reused path: no allocation per item once the buffers have grown.
+    it.path.transform_into(m, lattice_path_);
+    const Path2& lattice_path = lattice_path_;
     for (const PathCommand& c : lattice_path.commands())
       for (const Vec2& q : c.p)
         if (!in_lattice_range(q)) out_of_range(it);
@@ -153,10 +156,9 @@ class Renderer {
   }
 
   void fill(const Path2& lattice_path, Rgba8 color, double a, FillRule rule) {
-    lines_.clear();
-    flatten(lattice_path, lattice_flattening(), lines_);
+    const std::size_t n = flatten_reuse(lattice_path, lattice_flattening(), lines_);
     filler_.clear();
-    for (const Polyline& l : lines_) {
+    for (const Polyline& l : std::span(lines_).first(n)) {
       count_points(l.points.size());
       if (l.points.size() >= 3) filler_.add_contour(l.points);
     }
@@ -170,13 +172,12 @@ class Renderer {
     // SVG requires), then mapped to the canvas; tolerances are divided by the largest stretch.
     const double stretch = std::max(max_stretch(m), 1e-300);
     const double tol = opt_.tolerance / stretch;
-    lines_.clear();
     FlattenOptions f;
     f.tolerance = tol;
     f.max_points = limits_.max_points - std::min(points_, limits_.max_points);
-    flatten(user_path, f, lines_);
+    const std::size_t n = flatten_reuse(user_path, f, lines_);
     contours_.clear();
-    for (const Polyline& l : lines_) {
+    for (const Polyline& l : std::span(lines_).first(n)) {
       count_points(l.points.size());
       stroke_outline(l, st.stroke_style, tol, contours_);
       if (contours_.points.size() > limits_.max_points) count_points(contours_.points.size());  // fails
@@ -194,12 +195,11 @@ class Renderer {
   }
 
   void thin_stroke(const Path2& lattice_path, const SvgStyle& st, double a) {
-    lines_.clear();
-    flatten(lattice_path, lattice_flattening(), lines_);
+    const std::size_t count = flatten_reuse(lattice_path, lattice_flattening(), lines_);
     const Rgba8 opaque = rgba8(red8(st.stroke.color), green8(st.stroke.color), blue8(st.stroke.color));
     translucent_.clear();
     const bool blended = a < 1;
-    for (const Polyline& l : lines_) {
+    for (const Polyline& l : std::span(lines_).first(count)) {
       count_points(l.points.size());
       const std::size_t n = l.points.size();
       if (n == 1 || (n == 2 && l.points[0] == l.points[1])) {
@@ -246,7 +246,8 @@ class Renderer {
   const std::string& name_;
   PolygonFiller filler_;
   ContourSet contours_;
-  std::vector<Polyline> lines_;
+  Path2 lattice_path_;           // the item's path on the lattice
+  std::vector<Polyline> lines_;  // a pool: flatten_reuse fills its first slots
   std::vector<Pixel> translucent_;
   std::size_t points_ = 0;
 };
