@@ -19,7 +19,7 @@ while (($#)); do
 done
 if ((build)); then
   cmake --preset bench >/dev/null
-  cmake --build --preset bench --target compare_raster2d softgfx_cli >/dev/null
+  cmake --build --preset bench --target compare_raster2d svg_load softgfx_cli >/dev/null
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -78,3 +78,16 @@ awk -F'\t' -v cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/
     }
   }' "$tmp/compare.tsv" "$tmp/render2d.tsv"
 if [[ -n "$r2d_note" ]]; then printf '\n(render2d column empty: %s)\n' "$r2d_note"; fi
+
+# SVG loading: parse_svg in process (thread CPU), then render2d's time_ms.load (wall-clock, the
+# file read included) on the same generated 100 000-line drawing.
+echo
+build-bench/bench/raster2d/svg_load --reps "$reps" --write "$tmp/lines_load.svg"
+: >"$tmp/load"
+for ((i = 0; i < reps; i++)); do
+  build-bench/softgfx render2d "$tmp/lines_load.svg" -o "$tmp/lines_load.png" --json |
+    sed -n 's/.*"load":[[:space:]]*\([0-9.eE+-]*\).*/\1/p' >>"$tmp/load"
+done
+sort -g "$tmp/load" | awk -v bytes="$(stat -c %s "$tmp/lines_load.svg")" '{a[NR] = $1} END {
+  m = (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2
+  printf "softgfx render2d time_ms.load: median %.1f ms over %d runs, %.0f MB/s\n", m, NR, bytes / 1e3 / m }'

@@ -73,10 +73,11 @@ int main(int argc, char** argv) {
     ms.push_back(thread_cpu_ms() - t0);
     items = doc.items.size();
   }
+  const double first = ms.front();  // the cold pass: the display list's memory is new to the process
   std::sort(ms.begin(), ms.end());
   const double med = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
   const double mb = static_cast<double>(text.size()) / 1e6;
-  std::printf("%zu bytes, %zu items: parse_svg median %.1f ms (thread CPU) over %d passes, %.0f MB/s\n", text.size(), items, med, reps,
-              mb / (med / 1e3));
+  std::printf("%zu bytes, %zu items: parse_svg median %.1f ms (thread CPU) over %d passes, %.0f MB/s; first pass %.1f ms, %.0f MB/s\n",
+              text.size(), items, med, reps, mb / (med / 1e3), first, mb / (first / 1e3));
   return 0;
 }

@@ -72,7 +72,7 @@ struct SvgItem {
   SvgStyle style;
   bool fillable = true;  // false for <line>, which has no interior
   int line = 0;          // source line, for messages
-  std::string element;   // the element's name ("path", "rect", ...), for messages
+  std::string_view element;  // the element's name ("path", "rect", ...; a static string), for messages
 };
 
 struct SvgDocument {

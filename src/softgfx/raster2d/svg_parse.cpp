@@ -642,7 +642,7 @@ void Parser::shape(const pugi::xml_node& n, std::string_view name, const Frame& 
   item.ctm = f.ctm;
   item.style = f.style;
   item.line = line;
-  item.element = std::string(name);
+  item.element = name;
   Path2& p = item.path;
   if (name == "line") p.reserve(2);
   const double vw = f.viewport.x, vh = f.viewport.y, diag = std::hypot(vw, vh) / std::numbers::sqrt2;
@@ -783,6 +783,10 @@ SvgDocument Parser::run() {
   doc_.width = w;
   doc_.height = h;
 
+  // Room for the display list at once (an element has at least one '<'), so that it is not
+  // copied as it grows; bounded by the element limit.
+  doc_.items.reserve(std::min<std::size_t>(static_cast<std::size_t>(std::count(text_.begin(), text_.end(), '<')),
+                                           limits_.max_elements));
   // Walk the tree in document order (painter's order) with an explicit stack of the open groups,
   // each with its next child: a shape is read where it is met, never copied onto the stack.
   std::vector<Frame> stack;
@@ -813,7 +817,9 @@ SvgDocument Parser::run() {
                                                    "pattern", "linearGradient", "radialGradient", "filter", "script"};
     if (std::find(std::begin(kSilent), std::end(kSilent), name) != std::end(kSilent)) return;
     static constexpr std::string_view kShapes[] = {"line", "polyline", "polygon", "rect", "circle", "ellipse", "path"};
-    const bool is_shape = std::find(std::begin(kShapes), std::end(kShapes), name) != std::end(kShapes);
+    const auto shape_name = std::find(std::begin(kShapes), std::end(kShapes), name);
+    const bool is_shape = shape_name != std::end(kShapes);
+    if (is_shape) name = *shape_name;  // the static name, which the display list keeps
     const bool is_group = name == "g" || name == "a" || name == "switch" || name == "svg";
     if (!is_shape && !is_group) {
       warn(line, "<" + std::string(name) + "> is not supported; skipped");

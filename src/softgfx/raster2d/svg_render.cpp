@@ -108,7 +108,7 @@ class Renderer {
 
  private:
   [[noreturn]] void out_of_range(const SvgItem& it) const {
-    fail(name_ + ":" + std::to_string(it.line) + ": <" + it.element +
+    fail(name_ + ":" + std::to_string(it.line) + ": <" + std::string(it.element) +
          ">: the geometry lies beyond 1e18 pixels after the transforms (a coordinate, length or transform is too "
          "large)");
   }
