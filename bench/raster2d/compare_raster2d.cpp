@@ -42,6 +42,7 @@
 #include <softgfx/raster2d/circles.h>
 #include <softgfx/raster2d/lines.h>
 #include <softgfx/raster2d/polygon_fill.h>
+#include <softgfx/raster2d/svg.h>
 
 #include "prims2d.h"
 
@@ -345,8 +346,14 @@ int run(int argc, char** argv) {
   SoftgfxEngine soft(p.width, p.height);
   CairoEngine cairo(p.width, p.height);
   AggEngine agg_scan(p.width, p.height, false), agg_prim(p.width, p.height, true);
-  const char* names[] = {"softgfx", "cairo", "agg", "agg-prim"};
-  constexpr int kEngines = 4;
+  const char* names[] = {"softgfx", "cairo", "agg", "agg-prim", "render2d"};
+  constexpr int kEngines = 5;
+  // With --svg: the SVG files parsed once, then render_svg (what `softgfx render2d` times as
+  // time_ms.render: canvas, drawing, row order) timed in the same interleaved passes.
+  std::vector<SvgDocument> docs;
+  if (!svg_dir.empty())
+    for (const char* file : {"lines.svg", "polygons.svg", "circles_outline.svg", "circles_filled.svg"})
+      docs.push_back(load_svg(svg_dir + "/" + file));
 
   std::vector<double> ms[kKinds][kEngines], wall[kKinds][kEngines];
   double agree[kKinds][kEngines] = {};
@@ -366,6 +373,13 @@ int run(int argc, char** argv) {
       timed(1, cairo);
       timed(2, agg_scan);
       if (agg_prim.supports(kind)) timed(3, agg_prim);
+      if (!docs.empty()) {
+        const auto w0 = Clock::now();
+        const double c0 = thread_cpu_ms();
+        const Canvas c = render_svg(docs[static_cast<std::size_t>(k)]);
+        ms[k][4].push_back(thread_cpu_ms() - c0);
+        wall[k][4].push_back(std::chrono::duration<double, std::milli>(Clock::now() - w0).count());
+      }
       if (rep == reps - 1) {
         agree[k][0] = 1;
         agree[k][1] = agreement(soft, cairo, p.width, p.height);

@@ -54,18 +54,20 @@ awk -F'\t' -v cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/
   function cell(k, e) { return seen[k, e] ? sprintf("%.1f ms (%.0f)", ms[k, e], mp[k, e]) : "–" }
   END {
     printf "Median of %d passes on %s; CPU ms of the drawing thread (Mpixel/s in brackets).\n", reps, cpu
-    print "render2d: its own time_ms.render, wall-clock, beside the library pass measured the same way.\n"
-    print "| primitives | pixels | softgfx | softgfx render2d | Cairo | AGG scanline | AGG primitives | faster anchor | softgfx speed-up |"
-    print "|---|---:|---:|---:|---:|---:|---:|---|---:|"
+    print "render2d: render_svg on the primitives written as SVG, in the same passes (CPU ms); the CLI column is"
+    print "`softgfx render2d`'"'"'s own time_ms.render (wall-clock, separate runs).\n"
+    print "| primitives | pixels | softgfx | render2d | render2d CLI | Cairo | AGG scanline | AGG primitives | faster anchor | softgfx speed-up | render2d speed-up |"
+    print "|---|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|"
     for (i = 1; i <= n; i++) {
       k = kinds[i]
       best = ""; bt = 0
       split("cairo agg agg-prim", anchors, " ")
       for (j = 1; j <= 3; j++) { e = anchors[j]; if (seen[k, e] && (best == "" || ms[k, e] < bt)) { best = e; bt = ms[k, e] } }
       name = best == "cairo" ? "Cairo" : best == "agg" ? "AGG scanline" : "AGG primitives"
-      r = (k in r2d) ? sprintf("%.1f ms (library %.1f)", r2d[k], wall[k, "softgfx"]) : "–"
-      printf "| %s | %.1f M | %s | %s | %s | %s | %s | %s | %.1f× |\n", k, px[k] / 1e6, cell(k, "softgfx"), r,
-             cell(k, "cairo"), cell(k, "agg"), cell(k, "agg-prim"), name, bt / ms[k, "softgfx"]
+      r = (k in r2d) ? sprintf("%.1f ms", r2d[k]) : "–"
+      printf "| %s | %.1f M | %s | %s | %s | %s | %s | %s | %s | %.1f× | %s |\n", k, px[k] / 1e6, cell(k, "softgfx"),
+             cell(k, "render2d"), r, cell(k, "cairo"), cell(k, "agg"), cell(k, "agg-prim"), name, bt / ms[k, "softgfx"],
+             seen[k, "render2d"] ? sprintf("%.2f×", bt / ms[k, "render2d"]) : "–"
     }
     print ""
     print "Pixel agreement with the softgfx image (share of touched pixels of equal colour):"

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <span>
 #include <string>
 
@@ -74,7 +75,16 @@ class Renderer {
       : canvas_(c), opt_(o), limits_(l), name_(name) {}
 
   void item(const SvgItem& it, const Mat3& to_lattice, const Mat3& user_to_device) {
-    const Mat3 m = to_lattice * it.ctm;
+    // The matrices depend on the item's CTM only, which consecutive items mostly share: computed
+    // again only when its bits change (so the results are those of computing them every time).
+    if (!have_ctm_ || std::memcmp(&ctm_, &it.ctm, sizeof(Mat3)) != 0) {
+      ctm_ = it.ctm;
+      have_ctm_ = true;
+      m_ = to_lattice * it.ctm;
+      const Mat3 d = user_to_device * it.ctm;
+      det_ = std::fabs(d.m[0][0] * d.m[1][1] - d.m[0][1] * d.m[1][0]);
+    }
+    const Mat3& m = m_;
     // Every value is finite and bounded when the geometry reaches the raster code, which clips
     // it to the canvas in floating point before any conversion to integers.
     if (!finite(m)) out_of_range(it);
@@ -94,8 +104,7 @@ class Renderer {
     if (!st.stroke.none && st.stroke_style.width > 0) {
       const double a = alpha8(st.stroke.color) / 255.0 * st.stroke_opacity * st.opacity;
       if (a <= 0) return;
-      const Mat3 d = user_to_device * it.ctm;
-      const double det = std::fabs(d.m[0][0] * d.m[1][1] - d.m[0][1] * d.m[1][0]);
+      const double det = det_;
       // 1-pixel (or thinner) strokes are Bresenham lines; wider ones are filled outlines.
       if (st.stroke_style.width * std::sqrt(det) <= 1 + 1e-9) {
         if (lattice && a >= 1) midpoint(*lattice, opaque(st.stroke.color), false);
@@ -195,8 +204,22 @@ class Renderer {
   }
 
   void thin_stroke(const Path2& lattice_path, const SvgStyle& st, double a) {
-    const std::size_t count = flatten_reuse(lattice_path, lattice_flattening(), lines_);
     const Rgba8 opaque = rgba8(red8(st.stroke.color), green8(st.stroke.color), blue8(st.stroke.color));
+    const auto& cmds = lattice_path.commands();
+    if (a >= 1 && cmds.size() == 2 && cmds[0].op == PathCommand::Op::Move && cmds[1].op == PathCommand::Op::Line &&
+        points_ + 2 <= limits_.max_points) {
+      // One straight segment (a <line>) within the point budget: the polyline flatten() would
+      // make, without making it.
+      count_points(2);
+      const Vec2 p0 = cmds[0].p[0], p1 = cmds[1].p[0];
+      if (p0 == p1) {
+        if (st.stroke_style.cap != LineCap::Butt) segment(p0, p0, opaque, false);
+      } else {
+        segment(p0, p1, opaque, false);
+      }
+      return;
+    }
+    const std::size_t count = flatten_reuse(lattice_path, lattice_flattening(), lines_);
     translucent_.clear();
     const bool blended = a < 1;
     for (const Polyline& l : std::span(lines_).first(count)) {
@@ -227,7 +250,9 @@ class Renderer {
   void segment(Vec2 a, Vec2 b, Rgba8 color, bool blended) {
     const double m = 1 << 20;
     const Rect2 big{-m, -m, canvas_.width() + m, canvas_.height() + m};
-    const LineClip c = liang_barsky({a, b}, big);
+    auto inside = [&](Vec2 p) { return p.x >= big.xmin && p.x <= big.xmax && p.y >= big.ymin && p.y <= big.ymax; };
+    // Both ends inside: Liang–Barsky would return them unchanged (t stays 0 and 1 exactly).
+    const LineClip c = inside(a) && inside(b) ? LineClip{true, {a, b}} : liang_barsky({a, b}, big);
     if (!c.visible) return;
     auto px = [](Vec2 p) { return Pixel{static_cast<int>(std::floor(p.x + 0.5)), static_cast<int>(std::floor(p.y + 0.5))}; };
     const Pixel p0 = px(c.segment.p0), p1 = px(c.segment.p1);
@@ -246,6 +271,9 @@ class Renderer {
   const std::string& name_;
   PolygonFiller filler_;
   ContourSet contours_;
+  Mat3 ctm_, m_;  // the last item's CTM, and to_lattice · CTM
+  double det_ = 0;  // |det| of user_to_device · CTM
+  bool have_ctm_ = false;
   Path2 lattice_path_;           // the item's path on the lattice
   std::vector<Polyline> lines_;  // a pool: flatten_reuse fills its first slots
   std::vector<Pixel> translucent_;
