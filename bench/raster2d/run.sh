@@ -19,7 +19,7 @@ while (($#)); do
 done
 if ((build)); then
   cmake --preset bench >/dev/null
-  cmake --build --preset bench --target compare_raster2d softgfx_cli >/dev/null
+  cmake --build --preset bench --target compare_raster2d svg_load softgfx_cli >/dev/null
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -54,18 +54,20 @@ awk -F'\t' -v cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/
   function cell(k, e) { return seen[k, e] ? sprintf("%.1f ms (%.0f)", ms[k, e], mp[k, e]) : "–" }
   END {
     printf "Median of %d passes on %s; CPU ms of the drawing thread (Mpixel/s in brackets).\n", reps, cpu
-    print "render2d: its own time_ms.render, wall-clock, beside the library pass measured the same way.\n"
-    print "| primitives | pixels | softgfx | softgfx render2d | Cairo | AGG scanline | AGG primitives | faster anchor | softgfx speed-up |"
-    print "|---|---:|---:|---:|---:|---:|---:|---|---:|"
+    print "render2d: render_svg on the primitives written as SVG, in the same passes (CPU ms); the CLI column is"
+    print "`softgfx render2d`'"'"'s own time_ms.render (wall-clock, separate runs).\n"
+    print "| primitives | pixels | softgfx | render2d | render2d CLI | Cairo | AGG scanline | AGG primitives | faster anchor | softgfx speed-up | render2d speed-up |"
+    print "|---|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|"
     for (i = 1; i <= n; i++) {
       k = kinds[i]
       best = ""; bt = 0
       split("cairo agg agg-prim", anchors, " ")
       for (j = 1; j <= 3; j++) { e = anchors[j]; if (seen[k, e] && (best == "" || ms[k, e] < bt)) { best = e; bt = ms[k, e] } }
       name = best == "cairo" ? "Cairo" : best == "agg" ? "AGG scanline" : "AGG primitives"
-      r = (k in r2d) ? sprintf("%.1f ms (library %.1f)", r2d[k], wall[k, "softgfx"]) : "–"
-      printf "| %s | %.1f M | %s | %s | %s | %s | %s | %s | %.1f× |\n", k, px[k] / 1e6, cell(k, "softgfx"), r,
-             cell(k, "cairo"), cell(k, "agg"), cell(k, "agg-prim"), name, bt / ms[k, "softgfx"]
+      r = (k in r2d) ? sprintf("%.1f ms", r2d[k]) : "–"
+      printf "| %s | %.1f M | %s | %s | %s | %s | %s | %s | %s | %.1f× | %s |\n", k, px[k] / 1e6, cell(k, "softgfx"),
+             cell(k, "render2d"), r, cell(k, "cairo"), cell(k, "agg"), cell(k, "agg-prim"), name, bt / ms[k, "softgfx"],
+             seen[k, "render2d"] ? sprintf("%.2f×", bt / ms[k, "render2d"]) : "–"
     }
     print ""
     print "Pixel agreement with the softgfx image (share of touched pixels of equal colour):"
@@ -78,3 +80,16 @@ awk -F'\t' -v cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/
     }
   }' "$tmp/compare.tsv" "$tmp/render2d.tsv"
 if [[ -n "$r2d_note" ]]; then printf '\n(render2d column empty: %s)\n' "$r2d_note"; fi
+
+# SVG loading: parse_svg in process (thread CPU), then render2d's time_ms.load (wall-clock, the
+# file read included) on the same generated 100 000-line drawing.
+echo
+build-bench/bench/raster2d/svg_load --reps "$reps" --write "$tmp/lines_load.svg"
+: >"$tmp/load"
+for ((i = 0; i < reps; i++)); do
+  build-bench/softgfx render2d "$tmp/lines_load.svg" -o "$tmp/lines_load.png" --json |
+    sed -n 's/.*"load":[[:space:]]*\([0-9.eE+-]*\).*/\1/p' >>"$tmp/load"
+done
+sort -g "$tmp/load" | awk -v bytes="$(stat -c %s "$tmp/lines_load.svg")" '{a[NR] = $1} END {
+  m = (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2
+  printf "softgfx render2d time_ms.load: median %.1f ms over %d runs, %.0f MB/s\n", m, NR, bytes / 1e3 / m }'

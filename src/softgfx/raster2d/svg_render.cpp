@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <span>
 #include <string>
 
 #include <softgfx/raster2d/circles.h>
@@ -73,11 +75,22 @@ class Renderer {
       : canvas_(c), opt_(o), limits_(l), name_(name) {}
 
   void item(const SvgItem& it, const Mat3& to_lattice, const Mat3& user_to_device) {
-    const Mat3 m = to_lattice * it.ctm;
+    // The matrices depend on the item's CTM only, which consecutive items mostly share: computed
+    // again only when its bits change (so the results are those of computing them every time).
+    if (!have_ctm_ || std::memcmp(&ctm_, &it.ctm, sizeof(Mat3)) != 0) {
+      ctm_ = it.ctm;
+      have_ctm_ = true;
+      m_ = to_lattice * it.ctm;
+      const Mat3 d = user_to_device * it.ctm;
+      det_ = std::fabs(d.m[0][0] * d.m[1][1] - d.m[0][1] * d.m[1][0]);
+    }
+    const Mat3& m = m_;
     // Every value is finite and bounded when the geometry reaches the raster code, which clips
     // it to the canvas in floating point before any conversion to integers.
     if (!finite(m)) out_of_range(it);
-    const Path2 lattice_path = it.path.transformed(m);
+    // Into a reused path: no allocation per item once the buffers have grown.
+    it.path.transform_into(m, lattice_path_);
+    const Path2& lattice_path = lattice_path_;
     for (const PathCommand& c : lattice_path.commands())
       for (const Vec2& q : c.p)
         if (!in_lattice_range(q)) out_of_range(it);
@@ -91,8 +104,7 @@ class Renderer {
     if (!st.stroke.none && st.stroke_style.width > 0) {
       const double a = alpha8(st.stroke.color) / 255.0 * st.stroke_opacity * st.opacity;
       if (a <= 0) return;
-      const Mat3 d = user_to_device * it.ctm;
-      const double det = std::fabs(d.m[0][0] * d.m[1][1] - d.m[0][1] * d.m[1][0]);
+      const double det = det_;
       // 1-pixel (or thinner) strokes are Bresenham lines; wider ones are filled outlines.
       if (st.stroke_style.width * std::sqrt(det) <= 1 + 1e-9) {
         if (lattice && a >= 1) midpoint(*lattice, opaque(st.stroke.color), false);
@@ -105,7 +117,7 @@ class Renderer {
 
  private:
   [[noreturn]] void out_of_range(const SvgItem& it) const {
-    fail(name_ + ":" + std::to_string(it.line) + ": <" + it.element +
+    fail(name_ + ":" + std::to_string(it.line) + ": <" + std::string(it.element) +
          ">: the geometry lies beyond 1e18 pixels after the transforms (a coordinate, length or transform is too "
          "large)");
   }
@@ -153,10 +165,9 @@ class Renderer {
   }
 
   void fill(const Path2& lattice_path, Rgba8 color, double a, FillRule rule) {
-    lines_.clear();
-    flatten(lattice_path, lattice_flattening(), lines_);
+    const std::size_t n = flatten_reuse(lattice_path, lattice_flattening(), lines_);
     filler_.clear();
-    for (const Polyline& l : lines_) {
+    for (const Polyline& l : std::span(lines_).first(n)) {
       count_points(l.points.size());
       if (l.points.size() >= 3) filler_.add_contour(l.points);
     }
@@ -170,13 +181,12 @@ class Renderer {
     // SVG requires), then mapped to the canvas; tolerances are divided by the largest stretch.
     const double stretch = std::max(max_stretch(m), 1e-300);
     const double tol = opt_.tolerance / stretch;
-    lines_.clear();
     FlattenOptions f;
     f.tolerance = tol;
     f.max_points = limits_.max_points - std::min(points_, limits_.max_points);
-    flatten(user_path, f, lines_);
+    const std::size_t n = flatten_reuse(user_path, f, lines_);
     contours_.clear();
-    for (const Polyline& l : lines_) {
+    for (const Polyline& l : std::span(lines_).first(n)) {
       count_points(l.points.size());
       stroke_outline(l, st.stroke_style, tol, contours_);
       if (contours_.points.size() > limits_.max_points) count_points(contours_.points.size());  // fails
@@ -194,12 +204,25 @@ class Renderer {
   }
 
   void thin_stroke(const Path2& lattice_path, const SvgStyle& st, double a) {
-    lines_.clear();
-    flatten(lattice_path, lattice_flattening(), lines_);
     const Rgba8 opaque = rgba8(red8(st.stroke.color), green8(st.stroke.color), blue8(st.stroke.color));
+    const auto& cmds = lattice_path.commands();
+    if (a >= 1 && cmds.size() == 2 && cmds[0].op == PathCommand::Op::Move && cmds[1].op == PathCommand::Op::Line &&
+        points_ + 2 <= limits_.max_points) {
+      // One straight segment (a <line>) within the point budget: the polyline flatten() would
+      // make, without making it.
+      count_points(2);
+      const Vec2 p0 = cmds[0].p[0], p1 = cmds[1].p[0];
+      if (p0 == p1) {
+        if (st.stroke_style.cap != LineCap::Butt) segment(p0, p0, opaque, false);
+      } else {
+        segment(p0, p1, opaque, false);
+      }
+      return;
+    }
+    const std::size_t count = flatten_reuse(lattice_path, lattice_flattening(), lines_);
     translucent_.clear();
     const bool blended = a < 1;
-    for (const Polyline& l : lines_) {
+    for (const Polyline& l : std::span(lines_).first(count)) {
       count_points(l.points.size());
       const std::size_t n = l.points.size();
       if (n == 1 || (n == 2 && l.points[0] == l.points[1])) {
@@ -227,7 +250,9 @@ class Renderer {
   void segment(Vec2 a, Vec2 b, Rgba8 color, bool blended) {
     const double m = 1 << 20;
     const Rect2 big{-m, -m, canvas_.width() + m, canvas_.height() + m};
-    const LineClip c = liang_barsky({a, b}, big);
+    auto inside = [&](Vec2 p) { return p.x >= big.xmin && p.x <= big.xmax && p.y >= big.ymin && p.y <= big.ymax; };
+    // Both ends inside: Liang–Barsky would return them unchanged (t stays 0 and 1 exactly).
+    const LineClip c = inside(a) && inside(b) ? LineClip{true, {a, b}} : liang_barsky({a, b}, big);
     if (!c.visible) return;
     auto px = [](Vec2 p) { return Pixel{static_cast<int>(std::floor(p.x + 0.5)), static_cast<int>(std::floor(p.y + 0.5))}; };
     const Pixel p0 = px(c.segment.p0), p1 = px(c.segment.p1);
@@ -246,7 +271,11 @@ class Renderer {
   const std::string& name_;
   PolygonFiller filler_;
   ContourSet contours_;
-  std::vector<Polyline> lines_;
+  Mat3 ctm_, m_;  // the last item's CTM, and to_lattice · CTM
+  double det_ = 0;  // |det| of user_to_device · CTM
+  bool have_ctm_ = false;
+  Path2 lattice_path_;           // the item's path on the lattice
+  std::vector<Polyline> lines_;  // a pool: flatten_reuse fills its first slots
   std::vector<Pixel> translucent_;
   std::size_t points_ = 0;
 };
