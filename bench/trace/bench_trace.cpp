@@ -1,5 +1,6 @@
 // Google Benchmark micro-benchmarks of the ray tracer's acceleration structure: binned SAH
-// build and nearest-hit / any-hit queries on a benchmark scene's primary rays.
+// build (1 and 2 threads, and the builder alone) and nearest-hit / any-hit queries on a
+// benchmark scene's primary rays.
 //   bench_trace [--benchmark_*]          (scene: $SOFTGFX_BENCH_SCENE, default the bunny)
 #include <benchmark/benchmark.h>
 
@@ -8,6 +9,7 @@
 #include "bench_scene.h"
 
 #include <softgfx/trace/scene_accel.h>
+#include <softgfx/util/parallel.h>
 
 namespace {
 
@@ -39,6 +41,38 @@ void BM_BuildBvh(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BuildBvh)->Unit(benchmark::kMillisecond);
+
+// The same build on a pool of state.range(0) threads (the same tree; wall time is what drops).
+void BM_BuildBvhThreads(benchmark::State& state) {
+  ThreadPool pool(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    state.PauseTiming();
+    trace::SceneGeometry geo = geometry();
+    state.ResumeTiming();
+    trace::SceneAccel accel(std::move(geo), {}, pool);
+    benchmark::DoNotOptimize(accel.stats().nodes);
+  }
+}
+BENCHMARK(BM_BuildBvhThreads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The binned SAH builder alone, from boxes and centroids (no SceneAccel reordering).
+void BM_BuildBvhAlone(benchmark::State& state) {
+  const auto& s = scene();
+  std::vector<trace::Aabb> boxes;
+  std::vector<Vec3f> centers;
+  for (std::size_t k = 0; k < s.triangles(); ++k) {
+    trace::Aabb b = trace::Aabb::of_point(s.vertices[3 * k]);
+    b.extend(s.vertices[3 * k + 1]);
+    b.extend(s.vertices[3 * k + 2]);
+    boxes.push_back(b);
+    centers.push_back(b.center());
+  }
+  for (auto _ : state) {
+    const trace::Bvh bvh = trace::build_bvh(boxes, centers);
+    benchmark::DoNotOptimize(bvh.nodes.data());
+  }
+}
+BENCHMARK(BM_BuildBvhAlone)->Unit(benchmark::kMillisecond);
 
 void BM_PrimaryRays(benchmark::State& state) {
   const trace::SceneAccel accel(geometry());

@@ -1,10 +1,13 @@
 // Binned SAH construction (Wald 2007): per node, the primitive centroids are sorted into
-// `bins` equal slabs along each axis, the SAH cost of the bins−1 planes between slabs is
-// evaluated with one sweep from each side, and the cheapest plane over the three axes splits the
-// node's range in place.  O(N log N) for N primitives, no sorting.
+// `bins` equal slabs along each axis, the SAH cost of the planes between slabs is evaluated with
+// one sweep from each side, and the cheapest plane over the three axes splits the node's range in
+// place.  O(N log N) for N primitives, no sorting.
 // The primitives are copied once into contiguous 48-byte records (box, centroid, index) that the
-// partition moves, so every pass over a node reads memory sequentially, and boxes are extended
-// four lanes at a time with SSE min/max (one instruction per corner instead of three).
+// partition moves, so every pass over a node reads memory sequentially; boxes are extended four
+// lanes at a time with SSE min/max.  One pass bins a node, one partitions it (and bounds the
+// children's centroids on the way); the sweep visits only the planes after non-empty bins.
+// Invariant: the tree is the same for any thread count, and the same as the earlier builder's
+// (trace/detail/bvh_reference.h; bvh_test checks it node for node).
 #include <softgfx/trace/bvh.h>
 
 #include <immintrin.h>
@@ -12,8 +15,10 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <numeric>
 
 #include <softgfx/util/error.h>
+#include <softgfx/util/parallel.h>
 
 namespace softgfx::trace {
 namespace {
@@ -65,11 +70,51 @@ struct Split {
   Box4 left, right;
 };
 
+// A node still to be split: its range of records, its box and the box of its centroids.
+struct Task {
+  std::uint32_t begin = 0, end = 0;
+  int depth = 0;
+  Box4 box, centroids;
+};
+
+// What one node becomes: a leaf, or two child tasks (left = [begin, mid)).
+struct Step {
+  bool leaf = true;
+  Task left, right;
+};
+
+// Per-thread scratch of the split search.  The bins are all empty between calls (each call
+// empties the bins it filled), so no node pays for clearing bins it does not use.
+struct Scratch {
+  std::vector<Bin> bins, bins2;  // 3 axes × bins; bins2: second set for large nodes
+  std::vector<float> right_cost;
+  std::vector<Box4> right_box;
+  explicit Scratch(int b)
+      : bins(std::size_t(3 * b)), bins2(std::size_t(3 * b)), right_cost(std::size_t(b)), right_box(std::size_t(b)) {}
+};
+
+// Centroid → bin coordinate on all three axes at once: clamp((c − lo)·scale, 0, bins − 1); its
+// integer part is the bin.
+struct BinMap {
+  __m128 lo, scale, last;
+  __m128 coord(__m128 c) const {
+    return _mm_min_ps(_mm_max_ps(_mm_mul_ps(_mm_sub_ps(c, lo), scale), _mm_setzero_ps()), last);
+  }
+  std::array<int, 4> bins(__m128 c) const {
+    alignas(16) std::array<int, 4> b;
+    _mm_store_si128(reinterpret_cast<__m128i*>(b.data()), _mm_cvttps_epi32(coord(c)));
+    return b;
+  }
+};
+
+// Nodes this large bin into two alternating sets of bins: consecutive primitives of a mesh mostly
+// fall into the same bin, and one set would make each update wait for the previous one's store.
+constexpr std::uint32_t kTwoBinSets = 128;
+
 class Builder {
  public:
   Builder(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config)
-      : config_(config), bins_(std::clamp(config.bins, 2, kMaxBins)), bins_buf_(std::size_t(3 * bins_)),
-        right_cost_(std::size_t(bins_)), right_box_(std::size_t(bins_)) {
+      : config_(config), bins_(std::clamp(config.bins, 2, kMaxBins)) {
     refs_.resize(bounds.size());
     for (std::size_t i = 0; i < bounds.size(); ++i) {
       const Aabb& b = bounds[i];
@@ -82,88 +127,30 @@ class Builder {
     }
   }
 
-  Bvh build() {
+  Bvh build(ThreadPool* pool) {
     Bvh bvh;
     const auto n = static_cast<std::uint32_t>(refs_.size());
     if (n == 0) return bvh;
-    bvh.nodes.reserve(2 * std::size_t{n});
-    Box4 root;
-    for (const PrimRef& r : refs_) root.extend(r.box);
-    bvh.nodes.push_back({root.aabb(), 0, n});
-
-    struct Task {
-      std::uint32_t node, begin, end;
-      int depth;
-      Box4 box;
-    };
-    std::vector<Task> tasks{{0, 0, n, 0, root}};
-    while (!tasks.empty()) {
-      const Task task = tasks.back();
-      tasks.pop_back();
-      bvh.depth = std::max(bvh.depth, task.depth);
-      PrimRef* refs = refs_.data();
-      const std::uint32_t count = task.end - task.begin;
-
-      // Compute bound of primitive centroids and choose split plane
-      Box4 centroids;
-      for (std::uint32_t i = task.begin; i < task.end; ++i) centroids.extend(refs[i].center);
-      const float leaf_cost = config_.intersection_cost * static_cast<float>(count);
-      const bool may_split = count > 1 && task.depth + 1 < Bvh::kMaxDepth;
-      Split split;
-      if (may_split) split = best_split(refs + task.begin, count, centroids);
-      if (split.axis >= 0) {
-        split.cost = config_.traversal_cost +
-                     config_.intersection_cost * split.cost / std::max(task.box.half_area(), 1e-30f);
-      }
-      const bool too_big = count > static_cast<std::uint32_t>(config_.max_leaf_size);
-      if (!may_split || (split.cost >= leaf_cost && !too_big)) {
-        bvh.nodes[task.node] = {task.box.aabb(), task.begin, count};
-        continue;
-      }
-
-      // Partition the range; all centroids in one point (no plane separates them) split in the middle
-      std::uint32_t mid;
-      Box4 left, right;
-      if (split.axis >= 0) {
-        const BinMap map = bin_map(centroids);
-        const int axis = split.axis;
-        PrimRef* pivot = std::partition(refs + task.begin, refs + task.end, [&](const PrimRef& r) {
-          return map.bins(r.center)[axis] < split.bin;
-        });
-        mid = static_cast<std::uint32_t>(pivot - refs);
-        left = split.left;
-        right = split.right;
-      } else {
-        mid = task.begin + count / 2;
-        for (std::uint32_t i = task.begin; i < mid; ++i) left.extend(refs[i].box);
-        for (std::uint32_t i = mid; i < task.end; ++i) right.extend(refs[i].box);
-      }
-
-      const auto first_child = static_cast<std::uint32_t>(bvh.nodes.size());
-      bvh.nodes.push_back({left.aabb(), 0, mid - task.begin});
-      bvh.nodes.push_back({right.aabb(), 0, task.end - mid});
-      bvh.nodes[task.node] = {task.box.aabb(), first_child, 0};
-      // The left child is processed first, so a subtree's nodes lie close together in memory.
-      tasks.push_back({first_child + 1, mid, task.end, task.depth + 1, right});
-      tasks.push_back({first_child, task.begin, mid, task.depth + 1, left});
+    Task root{0, n, 0, {}, {}};
+    for (const PrimRef& r : refs_) {
+      root.box.extend(r.box);
+      root.centroids.extend(r.center);
     }
-    bvh.nodes.shrink_to_fit();
+    // At most 2n − 1 nodes; the capacity beyond the nodes written is never touched, so it costs
+    // address space only (shrinking would copy the whole array).
+    bvh.nodes.reserve(2 * std::size_t{n});
+    if (pool == nullptr || pool->size() == 1) {
+      Scratch scratch(bins_);
+      bvh.depth = build_subtree(root, bvh.nodes, scratch);
+    } else {
+      build_parallel(root, bvh, *pool);
+    }
     bvh.prim_indices.resize(n);
     for (std::uint32_t s = 0; s < n; ++s) bvh.prim_indices[s] = refs_[s].index();
     return bvh;
   }
 
  private:
-  // Centroid → bin index on all three axes at once: clamp(⌊(c − lo)·scale⌋, 0, bins − 1).
-  struct BinMap {
-    __m128 lo, scale, last;
-    std::array<int, 4> bins(__m128 c) const {
-      const __m128 f = _mm_min_ps(_mm_max_ps(_mm_mul_ps(_mm_sub_ps(c, lo), scale), _mm_setzero_ps()), last);
-      alignas(16) std::array<int, 4> b;
-      _mm_store_si128(reinterpret_cast<__m128i*>(b.data()), _mm_cvttps_epi32(f));
-      return b;
-    }
-  };
   BinMap bin_map(const Box4& centroids) const {
     alignas(16) float lo[4], hi[4], scale[4];
     _mm_store_ps(lo, centroids.lo);
@@ -175,58 +162,285 @@ class Builder {
     return {centroids.lo, _mm_load_ps(scale), _mm_set1_ps(static_cast<float>(bins_ - 1))};
   }
 
+  static void bin_into(Bin* bins, int stride, const BinMap& map, const PrimRef& r) {
+    const std::array<int, 4> b = map.bins(r.center);
+    for (int a = 0; a < 3; ++a) {
+      Bin& bin = bins[a * stride + b[static_cast<std::size_t>(a)]];
+      bin.box.extend(r.box);
+      ++bin.count;
+    }
+  }
+
   // The plane between bins with the lowest Σ area·count (the SAH up to its constant factors).
-  Split best_split(const PrimRef* refs, std::uint32_t count, const Box4& centroids) {
-    // Scratch arrays of the builder, reset per node for the bins in use only (clearing kMaxBins
-    // per node would cost more than the binning itself for the many small nodes).
-    std::fill(bins_buf_.begin(), bins_buf_.end(), Bin{});
-    Bin* bins[3] = {bins_buf_.data(), bins_buf_.data() + bins_, bins_buf_.data() + 2 * bins_};
-    const BinMap map = bin_map(centroids);
+  // Planes are tried in increasing order and only a strictly cheaper one replaces the best, so of
+  // the planes within a run of empty bins (all of the same cost) the first one wins: the plane
+  // right after a non-empty bin, the only ones evaluated here.
+  Split best_split(const PrimRef* refs, std::uint32_t count, const BinMap& map, Scratch& s) const {
+    Bin* bins = s.bins.data();
+    if (count >= kTwoBinSets) {
+      Bin* other = s.bins2.data();
+      std::uint32_t i = 0;
+      for (; i + 1 < count; i += 2) {
+        bin_into(bins, bins_, map, refs[i]);
+        bin_into(other, bins_, map, refs[i + 1]);
+      }
+      if (i < count) bin_into(bins, bins_, map, refs[i]);
+      // Min/max and counts merge exactly, in any order.
+      for (int b = 0; b < 3 * bins_; ++b) {
+        bins[b].box.extend(other[b].box);
+        bins[b].count += other[b].count;
+        other[b] = Bin{};
+      }
+    } else {
+      for (std::uint32_t i = 0; i < count; ++i) bin_into(bins, bins_, map, refs[i]);
+    }
     alignas(16) float scale[4];
     _mm_store_ps(scale, map.scale);
-
-    // Sort the centroids into the bins of all three axes in one pass
-    for (std::uint32_t i = 0; i < count; ++i) {
-      const std::array<int, 4> b = map.bins(refs[i].center);
-      for (int a = 0; a < 3; ++a) {
-        Bin& bin = bins[a][b[static_cast<std::size_t>(a)]];
-        bin.box.extend(refs[i].box);
-        ++bin.count;
-      }
-    }
     Split best;
     for (int a = 0; a < 3; ++a) {
-      if (scale[a] == 0.0f) continue;
-      // Sweep from the right: cost and box of bins [b, bins)
-      Box4 acc;
-      std::uint32_t n = 0;
-      for (int b = bins_ - 1; b > 0; --b) {
-        acc.extend(bins[a][b].box);
-        n += bins[a][b].count;
-        right_box_[std::size_t(b)] = acc;
-        right_cost_[std::size_t(b)] = n ? acc.half_area() * static_cast<float>(n) : 0.0f;
+      Bin* ab = bins + a * bins_;
+      int used[kMaxBins];
+      int m = 0;
+      for (int b = 0; b < bins_; ++b)
+        if (ab[b].count != 0) used[m++] = b;
+      if (scale[a] != 0.0f) {
+        // Sweep from the right: cost and box of the non-empty bins [j, m)
+        Box4 acc;
+        std::uint32_t n = 0;
+        for (int j = m - 1; j > 0; --j) {
+          acc.extend(ab[used[j]].box);
+          n += ab[used[j]].count;
+          s.right_box[std::size_t(j)] = acc;
+          s.right_cost[std::size_t(j)] = acc.half_area() * static_cast<float>(n);
+        }
+        // Sweep from the left, combining with the right sweep at each plane
+        acc = Box4{};
+        n = 0;
+        for (int j = 0; j + 1 < m; ++j) {
+          acc.extend(ab[used[j]].box);
+          n += ab[used[j]].count;
+          const float cost = acc.half_area() * static_cast<float>(n) + s.right_cost[std::size_t(j + 1)];
+          if (cost < best.cost) best = {a, used[j] + 1, cost, acc, s.right_box[std::size_t(j + 1)]};
+        }
       }
-      // Sweep from the left, combining with the right sweep at each plane
-      acc = Box4{};
-      n = 0;
-      for (int b = 1; b < bins_; ++b) {
-        acc.extend(bins[a][b - 1].box);
-        n += bins[a][b - 1].count;
-        if (n == 0 || n == count) continue;  // a plane that leaves one side empty splits nothing
-        const float cost = acc.half_area() * static_cast<float>(n) + right_cost_[std::size_t(b)];
-        if (cost < best.cost) best = {a, b, cost, acc, right_box_[std::size_t(b)]};
-      }
+      for (int j = 0; j < m; ++j) ab[used[j]] = Bin{};
     }
     return best;
+  }
+
+  // Hoare's partition, exactly as std::partition does it on bidirectional iterators (so the slots
+  // come out in the earlier builder's order), bounding each side's centroids as it classifies each
+  // record once.  Returns the first record of the right side.
+  template <typename Pred>
+  static PrimRef* partition(PrimRef* first, PrimRef* last, Pred goes_left, Box4& cl, Box4& cr) {
+    for (;;) {
+      for (;;) {
+        if (first == last) return first;
+        if (!goes_left(*first)) break;
+        cl.extend(first->center);
+        ++first;
+      }
+      cr.extend(first->center);  // stays on the right: swapped to the back, or at the pivot
+      --last;
+      for (;;) {
+        if (first == last) return first;
+        if (goes_left(*last)) break;
+        cr.extend(last->center);
+        --last;
+      }
+      cl.extend(last->center);
+      std::swap(*first, *last);
+      ++first;
+    }
+  }
+
+  // Decides what `task` becomes and, for a split, partitions its records in place.
+  Step step(const Task& task, Scratch& scratch) {
+    PrimRef* refs = refs_.data();
+    const std::uint32_t count = task.end - task.begin;
+    const float leaf_cost = config_.intersection_cost * static_cast<float>(count);
+    const bool may_split = count > 1 && task.depth + 1 < Bvh::kMaxDepth;
+    const BinMap map = bin_map(task.centroids);
+    Split split;
+    if (may_split) split = best_split(refs + task.begin, count, map, scratch);
+    if (split.axis >= 0) {
+      split.cost = config_.traversal_cost +
+                   config_.intersection_cost * split.cost / std::max(task.box.half_area(), 1e-30f);
+    }
+    const bool too_big = count > static_cast<std::uint32_t>(config_.max_leaf_size);
+    Step out;
+    if (!may_split || (split.cost >= leaf_cost && !too_big)) return out;
+
+    out.leaf = false;
+    std::uint32_t mid;
+    if (split.axis >= 0) {
+      // bin < k ⟺ coordinate < k, the coordinate being ≥ 0
+      const __m128 k = _mm_set1_ps(static_cast<float>(split.bin));
+      const int axis = split.axis;
+      auto goes_left = [&](const PrimRef& r) { return (_mm_movemask_ps(_mm_cmplt_ps(map.coord(r.center), k)) >> axis) & 1; };
+      Box4 cl, cr;
+      const PrimRef* pivot = partition(refs + task.begin, refs + task.end, goes_left, cl, cr);
+      mid = static_cast<std::uint32_t>(pivot - refs);
+      out.left.box = split.left;
+      out.right.box = split.right;
+      out.left.centroids = cl;
+      out.right.centroids = cr;
+    } else {
+      // All centroids in one point (no plane separates them): split in the middle
+      mid = task.begin + count / 2;
+      for (std::uint32_t i = task.begin; i < mid; ++i) {
+        out.left.box.extend(refs[i].box);
+        out.left.centroids.extend(refs[i].center);
+      }
+      for (std::uint32_t i = mid; i < task.end; ++i) {
+        out.right.box.extend(refs[i].box);
+        out.right.centroids.extend(refs[i].center);
+      }
+    }
+    out.left.begin = task.begin;
+    out.left.end = mid;
+    out.right.begin = mid;
+    out.right.end = task.end;
+    out.left.depth = out.right.depth = task.depth + 1;
+    return out;
+  }
+
+  // The subtree of `root` into `out` (cleared): out[0] is root's node, its children from out[1],
+  // each node's children allocated when it is split and its left subtree laid out before its right
+  // one.  Returns the depth of its deepest node (root.depth counted).
+  int build_subtree(const Task& root, std::vector<BvhNode>& out, Scratch& scratch) {
+    out.clear();
+    out.push_back({});
+    struct Entry {
+      std::uint32_t node;
+      Task task;
+    };
+    std::vector<Entry> stack{{0, root}};
+    int depth = root.depth;
+    while (!stack.empty()) {
+      const Entry e = stack.back();
+      stack.pop_back();
+      depth = std::max(depth, e.task.depth);
+      const Step s = step(e.task, scratch);
+      if (s.leaf) {
+        out[e.node] = {e.task.box.aabb(), e.task.begin, e.task.end - e.task.begin};
+        continue;
+      }
+      const auto first_child = static_cast<std::uint32_t>(out.size());
+      out.push_back({});
+      out.push_back({});
+      out[e.node] = {e.task.box.aabb(), first_child, 0};
+      // The left child is processed first, so a subtree's nodes lie close together in memory.
+      stack.push_back({first_child + 1, s.right});
+      stack.push_back({first_child, s.left});
+    }
+    return depth;
+  }
+
+  // The top levels one level at a time (each level's nodes in parallel), down to subtrees of at
+  // most `cutoff` primitives, which are then built in parallel, largest first.  Every node is
+  // split by the same step() as in build_subtree, and emit() lays the nodes out in the one-thread
+  // build's order, so the tree does not depend on the thread count or on the cutoff.
+  void build_parallel(const Task& root, Bvh& bvh, ThreadPool& pool) {
+    struct Top {
+      Task task;
+      int kind = 0;                  // 0: leaf, 1: split into top nodes left, left + 1; 2: subtree
+      std::uint32_t left = 0, sub = 0;
+    };
+    const std::uint32_t cutoff =
+        std::max<std::uint32_t>(256, (root.end - root.begin) / (8 * static_cast<std::uint32_t>(pool.size())));
+    std::vector<Scratch> scratch(static_cast<std::size_t>(pool.size()), Scratch(bins_));
+    std::vector<Top> top{{root}};
+    std::vector<std::uint32_t> level{0}, subtrees;
+    int depth = 0;
+    while (!level.empty()) {
+      std::vector<std::uint32_t> work;
+      for (std::uint32_t t : level) {
+        depth = std::max(depth, top[t].task.depth);
+        if (top[t].task.end - top[t].task.begin <= cutoff) {
+          top[t].kind = 2;
+          top[t].sub = static_cast<std::uint32_t>(subtrees.size());
+          subtrees.push_back(t);
+        } else {
+          work.push_back(t);
+        }
+      }
+      std::vector<Step> steps(work.size());
+      pool.parallel_for(work.size(), [&](std::size_t i, int w) {
+        steps[i] = step(top[work[i]].task, scratch[static_cast<std::size_t>(w)]);
+      });
+      level.clear();
+      for (std::size_t i = 0; i < work.size(); ++i) {
+        if (steps[i].leaf) continue;
+        const auto left = static_cast<std::uint32_t>(top.size());
+        top[work[i]].kind = 1;
+        top[work[i]].left = left;
+        top.push_back({steps[i].left});
+        top.push_back({steps[i].right});
+        level.push_back(left);
+        level.push_back(left + 1);
+      }
+    }
+    // Subtrees, largest first (the dynamic hand-out then balances the threads)
+    std::vector<std::uint32_t> order(subtrees.size());
+    std::iota(order.begin(), order.end(), 0u);
+    auto size_of = [&](std::uint32_t k) { return top[subtrees[k]].task.end - top[subtrees[k]].task.begin; };
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return size_of(a) > size_of(b); });
+    std::vector<std::vector<BvhNode>> built(subtrees.size());
+    std::vector<int> depths(subtrees.size(), 0);
+    pool.parallel_for(order.size(), [&](std::size_t i, int w) {
+      const std::uint32_t k = order[i];
+      depths[k] = build_subtree(top[subtrees[k]].task, built[k], scratch[static_cast<std::size_t>(w)]);
+    });
+    for (int d : depths) depth = std::max(depth, d);
+    bvh.depth = depth;
+
+    // Layout: node `at` is top node t.  A split allocates its two children at the end of the
+    // array, then lays out the left subtree, then the right one; a subtree built separately has
+    // its descendants contiguous, its local child indices (from 1) shifted to the array's end.
+    std::vector<BvhNode>& nodes = bvh.nodes;
+    nodes.push_back({});
+    struct Pending {
+      std::uint32_t top, at;
+    };
+    std::vector<Pending> stack{{0, 0}};
+    while (!stack.empty()) {
+      const Pending p = stack.back();
+      stack.pop_back();
+      const Top& t = top[p.top];
+      if (t.kind == 0) {
+        nodes[p.at] = {t.task.box.aabb(), t.task.begin, t.task.end - t.task.begin};
+      } else if (t.kind == 1) {
+        const auto first_child = static_cast<std::uint32_t>(nodes.size());
+        nodes.push_back({});
+        nodes.push_back({});
+        nodes[p.at] = {t.task.box.aabb(), first_child, 0};
+        stack.push_back({t.left + 1, first_child + 1});
+        stack.push_back({t.left, first_child});
+      } else {
+        const std::vector<BvhNode>& local = built[t.sub];
+        const auto shift = static_cast<std::uint32_t>(nodes.size()) - 1;
+        auto placed = [&](BvhNode node) {
+          if (!node.is_leaf()) node.index += shift;
+          return node;
+        };
+        nodes[p.at] = placed(local[0]);
+        for (std::size_t k = 1; k < local.size(); ++k) nodes.push_back(placed(local[k]));
+      }
+    }
   }
 
   BvhConfig config_;
   int bins_;
   std::vector<PrimRef> refs_;
-  std::vector<Bin> bins_buf_;  // 3 axes × bins_
-  std::vector<float> right_cost_;
-  std::vector<Box4> right_box_;
 };
+
+Bvh build(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config, ThreadPool* pool) {
+  if (bounds.size() != centers.size()) fail("build_bvh: " + std::to_string(bounds.size()) + " boxes but " +
+                                            std::to_string(centers.size()) + " centres");
+  if (bounds.size() >= 0x7fffffffu) fail("build_bvh: too many primitives");
+  return Builder(bounds, centers, config).build(pool);
+}
 
 }  // namespace
 
@@ -235,10 +449,12 @@ std::size_t Bvh::leaf_count() const {
 }
 
 Bvh build_bvh(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config) {
-  if (bounds.size() != centers.size()) fail("build_bvh: " + std::to_string(bounds.size()) + " boxes but " +
-                                            std::to_string(centers.size()) + " centres");
-  if (bounds.size() >= 0x7fffffffu) fail("build_bvh: too many primitives");
-  return Builder(bounds, centers, config).build();
+  return build(bounds, centers, config, nullptr);
+}
+
+Bvh build_bvh(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config,
+              ThreadPool& pool) {
+  return build(bounds, centers, config, &pool);
 }
 
 }  // namespace softgfx::trace

@@ -15,6 +15,10 @@
 
 #include <softgfx/trace/aabb.h>
 
+namespace softgfx {
+class ThreadPool;
+}
+
 namespace softgfx::trace {
 
 /// Options of the binned SAH builder.  Costs are relative: C_t for visiting a node, C_i for one
@@ -62,6 +66,11 @@ class Bvh {
 // Builds the hierarchy of bounds.size() primitives (centers[i] is the point the SAH bins
 // primitive i by, normally its box centre).  Empty spans give an empty BVH.
 Bvh build_bvh(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config = {});
+// The same tree, node for node, built on the pool's threads: the top levels split one level at a
+// time (the nodes of a level in parallel), then the subtrees below them are built in parallel and
+// laid out where the one-thread build puts them.  Not reentrant on the pool (util/parallel.h).
+Bvh build_bvh(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config,
+              ThreadPool& pool);
 
 // ---------------------------------------------------------------------------------------------
 // Traversal (templates: the leaf callback is inlined into the loop).

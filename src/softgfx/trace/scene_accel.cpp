@@ -147,31 +147,67 @@ SceneGeometry scene_geometry(const Scene& scene) {
   return geo;
 }
 
-SceneAccel::SceneAccel(SceneGeometry geometry, const BvhConfig& config) {
+SceneAccel::SceneAccel(SceneGeometry geometry, const BvhConfig& config) { build(std::move(geometry), config, nullptr); }
+
+SceneAccel::SceneAccel(SceneGeometry geometry, const BvhConfig& config, ThreadPool& pool) {
+  build(std::move(geometry), config, &pool);
+}
+
+void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPool* pool) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<Vec3f> centers(geometry.bounds_.size());
   for (std::size_t i = 0; i < centers.size(); ++i) centers[i] = geometry.bounds_[i].center();
-  bvh_ = build_bvh(geometry.bounds_, centers, config);
+  bvh_ = pool ? build_bvh(geometry.bounds_, centers, config, *pool) : build_bvh(geometry.bounds_, centers, config);
 
   // Reorder every per-primitive array into slot order; triangles (and their normals) are stored
   // per slot so the hot loop reads them without an indirection.
   const std::size_t n = geometry.size();
-  geo_.kinds_.resize(n);
-  geo_.index_.resize(n);
-  geo_.tags_.resize(n);
-  geo_.triangles_.resize(n);
-  geo_.shading_.resize(n);
-  geo_.analytic_ = std::move(geometry.analytic_);
-  geo_.quads_ = std::move(geometry.quads_);
-  for (std::size_t s = 0; s < n; ++s) {
-    const std::uint32_t p = bvh_.prim_indices[s];
-    geo_.kinds_[s] = geometry.kinds_[p];
-    geo_.index_[s] = geometry.index_[p];
-    geo_.tags_[s] = geometry.tags_[p];
-    if (geometry.kinds_[p] == PrimKind::Triangle) {
-      const std::uint32_t t = geometry.index_[p];
-      geo_.triangles_[s] = geometry.triangles_[t];
-      geo_.shading_[s] = geometry.shading_[t];
+  if (geometry.triangles_.size() == n) {
+    // Only triangles (the meshes' case): primitive p is triangle p, and the arrays are permuted
+    // in place, cycle by cycle (new[s] = old[prim_indices[s]]), so no array of the size of the
+    // scene is allocated, zeroed and faulted in again.
+    geo_ = std::move(geometry);
+    geo_.bounds_ = {};  // the BVH holds them now
+    geo_.index_ = bvh_.prim_indices;
+    const std::vector<std::uint32_t>& from = bvh_.prim_indices;
+    std::vector<bool> done(n, false);
+    for (std::size_t start = 0; start < n; ++start) {
+      if (done[start] || from[start] == start) continue;
+      const PrimTag tag = geo_.tags_[start];
+      const SceneGeometry::Triangle tri = geo_.triangles_[start];
+      const TriangleShading shading = geo_.shading_[start];
+      std::size_t s = start;
+      for (;;) {
+        done[s] = true;
+        const std::size_t p = from[s];
+        if (p == start) break;
+        geo_.tags_[s] = geo_.tags_[p];
+        geo_.triangles_[s] = geo_.triangles_[p];
+        geo_.shading_[s] = geo_.shading_[p];
+        s = p;
+      }
+      geo_.tags_[s] = tag;
+      geo_.triangles_[s] = tri;
+      geo_.shading_[s] = shading;
+    }
+  } else {
+    geo_.kinds_.resize(n);
+    geo_.index_.resize(n);
+    geo_.tags_.resize(n);
+    geo_.triangles_.resize(n);
+    geo_.shading_.resize(n);
+    geo_.analytic_ = std::move(geometry.analytic_);
+    geo_.quads_ = std::move(geometry.quads_);
+    for (std::size_t s = 0; s < n; ++s) {
+      const std::uint32_t p = bvh_.prim_indices[s];
+      geo_.kinds_[s] = geometry.kinds_[p];
+      geo_.index_[s] = geometry.index_[p];
+      geo_.tags_[s] = geometry.tags_[p];
+      if (geometry.kinds_[p] == PrimKind::Triangle) {
+        const std::uint32_t t = geometry.index_[p];
+        geo_.triangles_[s] = geometry.triangles_[t];
+        geo_.shading_[s] = geometry.shading_[t];
+      }
     }
   }
   stats_.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

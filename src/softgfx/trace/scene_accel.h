@@ -131,6 +131,8 @@ class SceneAccel {
  public:
   SceneAccel() = default;
   explicit SceneAccel(SceneGeometry geometry, const BvhConfig& config = {});
+  // The same structure (the same tree, node for node), its BVH built on the pool's threads.
+  SceneAccel(SceneGeometry geometry, const BvhConfig& config, ThreadPool& pool);
 
   // The nearest hit in [ray.tmin, ray.tmax] (shrinks ray.tmax to it).  Back faces that `cull`
   // removes (shading/cull.h: Auto = of closed objects, On = all) are ignored: the back-face culling
@@ -146,6 +148,7 @@ class SceneAccel {
   std::size_t size() const { return geo_.size(); }
 
  private:
+  void build(SceneGeometry geometry, const BvhConfig& config, ThreadPool* pool);
   template <bool kAnyHit>
   bool test_leaf(std::uint32_t first, std::uint32_t count, Ray& ray, const TriangleRay& pre, Hit& hit,
                  CullMode cull) const;

@@ -1,0 +1,168 @@
+// BVH build times side by side, interleaved run by run so that changes in the machine's load
+// affect all alike: softgfx's SceneAccel (boxes, centroids, binned SAH, primitives reordered into
+// leaf order) on 1 and 2 threads, the earlier builder (trace/detail/bvh_reference.h, the BVH
+// alone, with its SceneAccel-equivalent share measured separately), and Embree 3's rtcCommitScene
+// on a device with threads=1.  Checks that 1 and 2 threads and the earlier builder give the same
+// tree, and prints the SAH cost of each.
+//   build_vs_embree SCENE.json [--runs N] [--json]
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "bench_scene.h"
+
+#include <softgfx/trace/bvh_build_cost.h>
+#include <softgfx/trace/detail/bvh_reference.h>
+#include <softgfx/trace/scene_accel.h>
+#include <softgfx/util/parallel.h>
+
+namespace {
+
+using namespace softgfx;
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+trace::SceneGeometry geometry(const bench::BenchScene& s) {
+  trace::SceneGeometry geo;
+  for (std::size_t k = 0; k < s.triangles(); ++k)
+    geo.add_triangle(s.vertices[3 * k], s.vertices[3 * k + 1], s.vertices[3 * k + 2], {});
+  return geo;
+}
+
+bool same_tree(const trace::Bvh& a, const trace::Bvh& b) {
+  if (a.nodes.size() != b.nodes.size() || a.prim_indices != b.prim_indices || a.depth != b.depth) return false;
+  for (std::size_t k = 0; k < a.nodes.size(); ++k) {
+    const trace::BvhNode &x = a.nodes[k], &y = b.nodes[k];
+    if (x.index != y.index || x.count != y.count || !(x.bounds.lo == y.bounds.lo) || !(x.bounds.hi == y.bounds.hi))
+      return false;
+  }
+  return true;
+}
+
+double embree_build(RTCDevice device, const bench::BenchScene& s) {
+  RTCScene scene = rtcNewScene(device);
+  RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                        3 * sizeof(float), s.vertices.size()));
+  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                             3 * sizeof(unsigned), s.triangles()));
+  for (std::size_t k = 0; k < s.vertices.size(); ++k) {
+    v[3 * k] = s.vertices[k].x;
+    v[3 * k + 1] = s.vertices[k].y;
+    v[3 * k + 2] = s.vertices[k].z;
+    idx[k] = static_cast<unsigned>(k);
+  }
+  rtcCommitGeometry(geom);
+  rtcAttachGeometry(scene, geom);
+  rtcReleaseGeometry(geom);
+  const auto t0 = Clock::now();
+  rtcCommitScene(scene);
+  const double ms = ms_since(t0);
+  rtcReleaseScene(scene);
+  return ms;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << "usage: build_vs_embree SCENE.json [--runs N] [--json]\n";
+    return 2;
+  }
+  const std::string path = argv[1];
+  int runs = 7;
+  bool json = false;
+  for (int a = 2; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--runs" && a + 1 < argc) runs = std::max(1, std::atoi(argv[++a]));
+    else if (arg == "--json") json = true;
+  }
+  try {
+    const bench::BenchScene s = bench::load_bench_scene(path);
+    ThreadPool pool2(2);
+    RTCDevice device = rtcNewDevice("threads=1");
+    // The earlier builder's inputs, as SceneAccel makes them (boxes, centroids)
+    const trace::SceneGeometry probe = geometry(s);
+    std::vector<trace::Aabb> boxes;
+    for (std::size_t k = 0; k < s.triangles(); ++k) {
+      trace::Aabb b = trace::Aabb::of_point(s.vertices[3 * k]);
+      b.extend(s.vertices[3 * k + 1]);
+      b.extend(s.vertices[3 * k + 2]);
+      boxes.push_back(b);
+    }
+    std::vector<double> t1, t2, tref, tnew, temb;
+    trace::Bvh ref, bvh1, bvh2;
+    for (int r = 0; r < runs; ++r) {
+      {
+        trace::SceneGeometry g = geometry(s);
+        const auto t0 = Clock::now();
+        trace::SceneAccel accel(std::move(g));
+        t1.push_back(ms_since(t0));
+        bvh1 = accel.bvh();
+      }
+      {
+        trace::SceneGeometry g = geometry(s);
+        const auto t0 = Clock::now();
+        trace::SceneAccel accel(std::move(g), {}, pool2);
+        t2.push_back(ms_since(t0));
+        bvh2 = accel.bvh();
+      }
+      temb.push_back(embree_build(device, s));
+      {
+        const auto t0 = Clock::now();
+        std::vector<Vec3f> centers(boxes.size());
+        for (std::size_t i = 0; i < boxes.size(); ++i) centers[i] = boxes[i].center();
+        ref = trace::testing::build_bvh_reference(boxes, centers);
+        tref.push_back(ms_since(t0));
+      }
+      {
+        const auto t0 = Clock::now();
+        std::vector<Vec3f> centers(boxes.size());
+        for (std::size_t i = 0; i < boxes.size(); ++i) centers[i] = boxes[i].center();
+        const trace::Bvh b = trace::build_bvh(boxes, centers);
+        tnew.push_back(ms_since(t0));
+      }
+    }
+    rtcReleaseDevice(device);
+    const bool same = same_tree(bvh1, bvh2) && same_tree(bvh1, ref);
+    const nlohmann::json j{{"scene", path},
+                           {"triangles", s.triangles()},
+                           {"runs", runs},
+                           {"softgfx_1t_ms", median(t1)},
+                           {"softgfx_2t_ms", median(t2)},
+                           {"embree_1t_ms", median(temb)},
+                           {"bvh_only_new_ms", median(tnew)},
+                           {"bvh_only_reference_ms", median(tref)},
+                           {"sah_cost", trace::sah_cost(bvh1)},
+                           {"sah_cost_reference", trace::sah_cost(ref)},
+                           {"nodes", bvh1.nodes.size()},
+                           {"depth", bvh1.depth},
+                           {"same_tree", same}};
+    if (json) {
+      std::cout << j.dump() << "\n";
+    } else {
+      std::printf("%s: %zu triangles, medians of %d interleaved runs\n", path.c_str(), s.triangles(), runs);
+      std::printf("  SceneAccel build  softgfx 1 thread %7.2f ms  2 threads %7.2f ms   embree 1 thread %7.2f ms"
+                  "   ratios %.2f / %.2f\n",
+                  median(t1), median(t2), median(temb), median(t1) / median(temb), median(t2) / median(temb));
+      std::printf("  BVH alone         this builder %7.2f ms   earlier builder %7.2f ms\n", median(tnew), median(tref));
+      std::printf("  SAH cost %.4f (earlier builder %.4f), %zu nodes, depth %d, same tree: %s\n", trace::sah_cost(bvh1),
+                  trace::sah_cost(ref), bvh1.nodes.size(), bvh1.depth, same ? "yes" : "NO");
+    }
+    return same ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "build_vs_embree: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,191 @@
+// The builder of bvh.cpp against the earlier builder (trace/detail/bvh_reference.h): the same tree
+// node for node (so the same SAH cost and the same images), on 1, 2 and 3 threads; the structure
+// (every primitive in exactly one leaf, boxes containing what lies below); the SAH cost by hand.
+#include <softgfx/trace/bvh_build_cost.h>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <softgfx/trace/detail/bvh_reference.h>
+#include <softgfx/trace/detail/testing.h>
+#include <softgfx/trace/scene_accel.h>
+#include <softgfx/util/parallel.h>
+
+namespace softgfx::trace {
+namespace {
+
+struct Input {
+  std::vector<Aabb> boxes;
+  std::vector<Vec3f> centers;
+};
+
+Input input_of(const testing::TriangleSoup& soup) {
+  Input in;
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+    Aabb b;
+    for (Vec3f v : soup.triangle(f)) b.extend(v);
+    in.boxes.push_back(b);
+    in.centers.push_back(b.center());
+  }
+  return in;
+}
+
+// Clustered triangles of very different sizes (empty bins, uneven splits), some of them sharing
+// one centroid (the halving fallback), some flat along an axis (a zero centroid extent).
+testing::TriangleSoup clustered(int n, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0, 1);
+  testing::TriangleSoup s;
+  for (int k = 0; k < n; ++k) {
+    Vec3f c{std::floor(u(rng) * 4) * 10, u(rng) * u(rng) * 30, u(rng)};
+    if (k % 97 < 12) c = {5, 5, 5};
+    if (k % 13 == 0) c.z = 2;
+    const float size = 0.01f + 3 * u(rng) * u(rng) * u(rng);
+    const auto base = static_cast<std::uint32_t>(s.vertices.size());
+    s.vertices.push_back(c + Vec3f{-size, -size, 0});
+    s.vertices.push_back(c + Vec3f{size, -size, 0});
+    s.vertices.push_back(c + Vec3f{0, size, 0});
+    s.faces.push_back({base, base + 1, base + 2});
+  }
+  return s;
+}
+
+void expect_same_tree(const Bvh& a, const Bvh& b) {
+  ASSERT_EQ(a.nodes.size(), b.nodes.size());
+  EXPECT_EQ(a.depth, b.depth);
+  EXPECT_EQ(a.prim_indices, b.prim_indices);
+  for (std::size_t k = 0; k < a.nodes.size(); ++k) {
+    const BvhNode &x = a.nodes[k], &y = b.nodes[k];
+    ASSERT_TRUE(x.index == y.index && x.count == y.count && x.bounds.lo == y.bounds.lo && x.bounds.hi == y.bounds.hi)
+        << "node " << k;
+  }
+}
+
+// Every primitive in exactly one leaf, a leaf's box contains its primitives' boxes, an inner
+// node's box its children's; the nodes form one tree (each but the root is a child exactly once).
+void check_structure(const Bvh& bvh, const Input& in) {
+  ASSERT_FALSE(bvh.nodes.empty());
+  ASSERT_EQ(bvh.prim_indices.size(), in.boxes.size());
+  std::vector<int> seen(in.boxes.size(), 0), parents(bvh.nodes.size(), 0);
+  auto inside = [](const Aabb& outer, const Aabb& inner) { return outer.contains(inner.lo) && outer.contains(inner.hi); };
+  for (std::size_t k = 0; k < bvh.nodes.size(); ++k) {
+    const BvhNode& n = bvh.nodes[k];
+    if (n.is_leaf()) {
+      ASSERT_LE(std::size_t{n.index} + n.count, bvh.prim_indices.size());
+      for (std::uint32_t s = n.index; s < n.index + n.count; ++s) {
+        const std::uint32_t p = bvh.prim_indices[s];
+        ASSERT_LT(p, in.boxes.size());
+        ++seen[p];
+        EXPECT_TRUE(inside(n.bounds, in.boxes[p])) << "primitive " << p << " sticks out of leaf " << k;
+      }
+      continue;
+    }
+    for (std::uint32_t c : {n.index, n.index + 1}) {
+      ASSERT_LT(c, bvh.nodes.size());
+      ASSERT_GT(c, k) << "children come after their parent";
+      ++parents[c];
+      EXPECT_TRUE(inside(n.bounds, bvh.nodes[c].bounds)) << "child " << c << " sticks out of node " << k;
+    }
+  }
+  for (std::size_t p = 0; p < seen.size(); ++p) EXPECT_EQ(seen[p], 1) << "primitive " << p;
+  EXPECT_EQ(parents[0], 0);
+  for (std::size_t k = 1; k < parents.size(); ++k) EXPECT_EQ(parents[k], 1) << "node " << k;
+}
+
+TEST(BvhBuild, SameTreeAsTheEarlierBuilderAndSoNoWorseSah) {
+  BvhConfig leafy;
+  leafy.max_leaf_size = 1;
+  leafy.bins = 4;
+  BvhConfig fine;
+  fine.bins = 64;
+  fine.traversal_cost = 0.3f;
+  const std::vector<testing::TriangleSoup> meshes = {
+      testing::make_sphere({1, 2, 3}, 2, 40, 80, 0.2f, 3), clustered(3000, 7), clustered(20000, 8),
+      clustered(1, 9), clustered(2, 10)};
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const Input in = input_of(meshes[m]);
+    for (const BvhConfig& config : {BvhConfig{}, leafy, fine}) {
+      SCOPED_TRACE(::testing::Message() << "mesh " << m << ", bins " << config.bins);
+      const Bvh reference = testing::build_bvh_reference(in.boxes, in.centers, config);
+      const Bvh bvh = build_bvh(in.boxes, in.centers, config);
+      check_structure(bvh, in);
+      expect_same_tree(bvh, reference);
+      EXPECT_LE(sah_cost(bvh, config), sah_cost(reference, config));
+    }
+  }
+}
+
+TEST(BvhBuild, SameTreeOnAnyNumberOfThreads) {
+  // 30000 primitives: on 2 threads the top levels (above 1875 primitives) are split level by
+  // level, the rest as separate subtrees.
+  const Input in = input_of(clustered(30000, 21));
+  const Bvh one = build_bvh(in.boxes, in.centers);
+  check_structure(one, in);
+  for (int threads : {1, 2, 3}) {
+    SCOPED_TRACE(threads);
+    ThreadPool pool(threads);
+    const Bvh bvh = build_bvh(in.boxes, in.centers, {}, pool);
+    check_structure(bvh, in);
+    expect_same_tree(bvh, one);
+  }
+  ThreadPool pool(2);
+  const Input small = input_of(clustered(5, 22));
+  expect_same_tree(build_bvh(small.boxes, small.centers, {}, pool), build_bvh(small.boxes, small.centers));
+  EXPECT_TRUE(build_bvh({}, {}, {}, pool).empty());
+}
+
+TEST(BvhBuild, SceneAccelOnTwoThreadsFindsTheSameHits) {
+  const testing::TriangleSoup soup = testing::make_sphere({0, 0, 0}, 2, 60, 120, 0.3f, 5);
+  auto geometry = [&] {
+    SceneGeometry g;
+    for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+      const auto t = soup.triangle(f);
+      g.add_triangle(t[0], t[1], t[2], {static_cast<std::uint32_t>(f), true});
+    }
+    return g;
+  };
+  ThreadPool pool(2);
+  const SceneAccel one(geometry()), two(geometry(), {}, pool);
+  expect_same_tree(one.bvh(), two.bvh());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-1, 1);
+  int hits = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Vec3f org = Vec3f{u(rng), u(rng), u(rng)} * 6.0f;
+    const Vec3f dir = Vec3f{u(rng), u(rng), u(rng)} * 1.5f - org;
+    Ray r1{org, dir}, r2{org, dir};
+    Hit h1, h2;
+    const bool a = one.intersect(r1, h1), b = two.intersect(r2, h2);
+    ASSERT_EQ(a, b);
+    const float expected = testing::brute_force_nearest(soup, {org, dir});
+    ASSERT_EQ(a, expected != kInfinity);
+    if (!a) continue;
+    ++hits;
+    EXPECT_EQ(h1.t, expected);
+    EXPECT_EQ(h1.t, h2.t);
+    EXPECT_EQ(one.surface(r1, h1).tag.object, two.surface(r2, h2).tag.object);
+  }
+  EXPECT_GT(hits, 500);
+}
+
+TEST(BvhBuild, SahCostOfTwoSeparatedBoxesByHand) {
+  // Unit cubes at x ∈ [0, 1] and [2, 3]: the root's half area is 3·1 + 1·1 + 1·3 = 7, each
+  // child's 3.  Splitting costs C_t + (3·1 + 3·1)/7 = 13/7 < 2 = C_i·N, so the root splits, and
+  // the tree's cost is (C_t·7 + 3·1 + 3·1)/7 = 13/7.
+  const std::vector<Aabb> boxes = {{{0, 0, 0}, {1, 1, 1}}, {{2, 0, 0}, {3, 1, 1}}};
+  const std::vector<Vec3f> centers = {boxes[0].center(), boxes[1].center()};
+  const Bvh bvh = build_bvh(boxes, centers);
+  ASSERT_EQ(bvh.nodes.size(), 3u);
+  EXPECT_NEAR(sah_cost(bvh), 13.0 / 7.0, 1e-12);
+  // With C_t = 2 the split would cost 2 + 6/7 > 2: one leaf of both, cost C_i·2 = 2.
+  BvhConfig costly;
+  costly.traversal_cost = 2;
+  const Bvh leaf = build_bvh(boxes, centers, costly);
+  ASSERT_EQ(leaf.nodes.size(), 1u);
+  EXPECT_NEAR(sah_cost(leaf, costly), 2.0, 1e-12);
+  EXPECT_EQ(sah_cost(Bvh{}), 0.0);
+}
+
+}  // namespace
+}  // namespace softgfx::trace
