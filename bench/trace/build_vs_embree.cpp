@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -26,6 +27,13 @@ using namespace softgfx;
 using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// CPU time of the process (all its threads), ms: less disturbed than wall time on a loaded machine.
+double cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -50,7 +58,7 @@ bool same_tree(const trace::Bvh& a, const trace::Bvh& b) {
   return true;
 }
 
-double embree_build(RTCDevice device, const bench::BenchScene& s) {
+double embree_build(RTCDevice device, const bench::BenchScene& s, double& cpu) {
   RTCScene scene = rtcNewScene(device);
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -67,7 +75,9 @@ double embree_build(RTCDevice device, const bench::BenchScene& s) {
   rtcAttachGeometry(scene, geom);
   rtcReleaseGeometry(geom);
   const auto t0 = Clock::now();
+  const double c0 = cpu_ms();
   rtcCommitScene(scene);
+  cpu = cpu_ms() - c0;
   const double ms = ms_since(t0);
   rtcReleaseScene(scene);
   return ms;
@@ -101,24 +111,30 @@ int main(int argc, char** argv) {
       b.extend(s.vertices[3 * k + 2]);
       boxes.push_back(b);
     }
-    std::vector<double> t1, t2, tref, tnew, temb;
+    std::vector<double> t1, t2, tref, tnew, temb, c1, c2, cemb;
     trace::Bvh ref, bvh1, bvh2;
     for (int r = 0; r < runs; ++r) {
       {
         trace::SceneGeometry g = geometry(s);
         const auto t0 = Clock::now();
+        const double cpu0 = cpu_ms();
         trace::SceneAccel accel(std::move(g));
+        c1.push_back(cpu_ms() - cpu0);
         t1.push_back(ms_since(t0));
         bvh1 = accel.bvh();
       }
       {
         trace::SceneGeometry g = geometry(s);
         const auto t0 = Clock::now();
+        const double cpu0 = cpu_ms();
         trace::SceneAccel accel(std::move(g), {}, pool2);
+        c2.push_back(cpu_ms() - cpu0);
         t2.push_back(ms_since(t0));
         bvh2 = accel.bvh();
       }
-      temb.push_back(embree_build(device, s));
+      double cpu = 0;
+      temb.push_back(embree_build(device, s, cpu));
+      cemb.push_back(cpu);
       {
         const auto t0 = Clock::now();
         std::vector<Vec3f> centers(boxes.size());
@@ -142,6 +158,9 @@ int main(int argc, char** argv) {
                            {"softgfx_1t_ms", median(t1)},
                            {"softgfx_2t_ms", median(t2)},
                            {"embree_1t_ms", median(temb)},
+                           {"softgfx_1t_cpu_ms", median(c1)},
+                           {"softgfx_2t_cpu_ms", median(c2)},
+                           {"embree_1t_cpu_ms", median(cemb)},
                            {"bvh_only_new_ms", median(tnew)},
                            {"bvh_only_reference_ms", median(tref)},
                            {"sah_cost", trace::sah_cost(bvh1)},
@@ -156,6 +175,9 @@ int main(int argc, char** argv) {
       std::printf("  SceneAccel build  softgfx 1 thread %7.2f ms  2 threads %7.2f ms   embree 1 thread %7.2f ms"
                   "   ratios %.2f / %.2f\n",
                   median(t1), median(t2), median(temb), median(t1) / median(temb), median(t2) / median(temb));
+      std::printf("  CPU time         softgfx 1 thread %7.2f ms  2 threads %7.2f ms   embree 1 thread %7.2f ms"
+                  "   ratio (1 thread) %.2f\n",
+                  median(c1), median(c2), median(cemb), median(c1) / median(cemb));
       std::printf("  BVH alone         this builder %7.2f ms   earlier builder %7.2f ms\n", median(tnew), median(tref));
       std::printf("  SAH cost %.4f (earlier builder %.4f), %zu nodes, depth %d, same tree: %s\n", trace::sah_cost(bvh1),
                   trace::sah_cost(ref), bvh1.nodes.size(), bvh1.depth, same ? "yes" : "NO");

@@ -114,27 +114,34 @@ constexpr std::uint32_t kTwoBinSets = 128;
 class Builder {
  public:
   Builder(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config)
-      : config_(config), bins_(std::clamp(config.bins, 2, kMaxBins)) {
-    refs_.resize(bounds.size());
-    for (std::size_t i = 0; i < bounds.size(); ++i) {
-      const Aabb& b = bounds[i];
-      // The primitive's index rides in the unused fourth lane of the box's upper corner (only
-      // min/max touch that lane, never arithmetic, so the tiny floats its bits make are harmless).
-      alignas(16) const float hi[4] = {b.hi.x, b.hi.y, b.hi.z, std::bit_cast<float>(static_cast<std::uint32_t>(i))};
-      refs_[i].box.lo = _mm_setr_ps(b.lo.x, b.lo.y, b.lo.z, 0.0f);
-      refs_[i].box.hi = _mm_load_ps(hi);
-      refs_[i].center = _mm_setr_ps(centers[i].x, centers[i].y, centers[i].z, 0.0f);
-    }
-  }
+      : config_(config), bins_(std::clamp(config.bins, 2, kMaxBins)), bounds_(bounds), centers_(centers) {}
 
   Bvh build(ThreadPool* pool) {
     Bvh bvh;
-    const auto n = static_cast<std::uint32_t>(refs_.size());
+    const auto n = static_cast<std::uint32_t>(bounds_.size());
     if (n == 0) return bvh;
+    refs_.resize(n);
+    // The records and the root's boxes in one pass, in chunks (in parallel on a pool); boxes merge
+    // exactly in any order.
+    constexpr std::uint32_t kChunk = 1u << 14;
+    const std::size_t chunks = (n + kChunk - 1) / kChunk;
+    std::vector<Task> parts(chunks);
+    auto fill = [&](std::size_t c, int) {
+      const auto end = static_cast<std::uint32_t>(std::min<std::size_t>(n, (c + 1) * kChunk));
+      for (auto i = static_cast<std::uint32_t>(c * kChunk); i < end; ++i) {
+        parts[c].box.extend(refs_[i].box = record_box(i));
+        parts[c].centroids.extend(refs_[i].center = _mm_setr_ps(centers_[i].x, centers_[i].y, centers_[i].z, 0.0f));
+      }
+    };
+    if (pool != nullptr) {
+      pool->parallel_for(chunks, fill);
+    } else {
+      for (std::size_t c = 0; c < chunks; ++c) fill(c, 0);
+    }
     Task root{0, n, 0, {}, {}};
-    for (const PrimRef& r : refs_) {
-      root.box.extend(r.box);
-      root.centroids.extend(r.center);
+    for (const Task& p : parts) {
+      root.box.extend(p.box);
+      root.centroids.extend(p.centroids);
     }
     // At most 2n − 1 nodes; the capacity beyond the nodes written is never touched, so it costs
     // address space only (shrinking would copy the whole array).
@@ -151,6 +158,16 @@ class Builder {
   }
 
  private:
+  // The primitive's index rides in the unused fourth lane of the box's upper corner (only min/max
+  // touch that lane, never arithmetic, so the tiny floats its bits make are harmless).
+  Box4 record_box(std::uint32_t i) const {
+    const Aabb& b = bounds_[i];
+    Box4 box;
+    box.lo = _mm_setr_ps(b.lo.x, b.lo.y, b.lo.z, 0.0f);
+    box.hi = _mm_setr_ps(b.hi.x, b.hi.y, b.hi.z, std::bit_cast<float>(i));
+    return box;
+  }
+
   BinMap bin_map(const Box4& centroids) const {
     alignas(16) float lo[4], hi[4], scale[4];
     _mm_store_ps(lo, centroids.lo);
@@ -201,8 +218,10 @@ class Builder {
       Bin* ab = bins + a * bins_;
       int used[kMaxBins];
       int m = 0;
-      for (int b = 0; b < bins_; ++b)
-        if (ab[b].count != 0) used[m++] = b;
+      for (int b = 0; b < bins_; ++b) {  // without a branch: which bins are empty is unpredictable
+        used[m] = b;
+        m += ab[b].count != 0;
+      }
       if (scale[a] != 0.0f) {
         // Sweep from the right: cost and box of the non-empty bins [j, m)
         Box4 acc;
@@ -432,6 +451,8 @@ class Builder {
 
   BvhConfig config_;
   int bins_;
+  std::span<const Aabb> bounds_;
+  std::span<const Vec3f> centers_;
   std::vector<PrimRef> refs_;
 };
 
