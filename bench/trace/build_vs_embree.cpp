@@ -103,7 +103,6 @@ int main(int argc, char** argv) {
     ThreadPool pool2(2);
     RTCDevice device = rtcNewDevice("threads=1");
     // The earlier builder's inputs, as SceneAccel makes them (boxes, centroids)
-    const trace::SceneGeometry probe = geometry(s);
     std::vector<trace::Aabb> boxes;
     for (std::size_t k = 0; k < s.triangles(); ++k) {
       trace::Aabb b = trace::Aabb::of_point(s.vertices[3 * k]);
@@ -113,28 +112,41 @@ int main(int argc, char** argv) {
     }
     std::vector<double> t1, t2, tref, tnew, temb, c1, c2, cemb;
     trace::Bvh ref, bvh1, bvh2;
-    for (int r = 0; r < runs; ++r) {
-      {
-        trace::SceneGeometry g = geometry(s);
-        const auto t0 = Clock::now();
-        const double cpu0 = cpu_ms();
-        trace::SceneAccel accel(std::move(g));
-        c1.push_back(cpu_ms() - cpu0);
-        t1.push_back(ms_since(t0));
-        bvh1 = accel.bvh();
-      }
-      {
-        trace::SceneGeometry g = geometry(s);
-        const auto t0 = Clock::now();
-        const double cpu0 = cpu_ms();
-        trace::SceneAccel accel(std::move(g), {}, pool2);
-        c2.push_back(cpu_ms() - cpu0);
-        t2.push_back(ms_since(t0));
-        bvh2 = accel.bvh();
-      }
+    auto softgfx1 = [&] {
+      trace::SceneGeometry g = geometry(s);
+      const auto t0 = Clock::now();
+      const double cpu0 = cpu_ms();
+      trace::SceneAccel accel(std::move(g));
+      c1.push_back(cpu_ms() - cpu0);
+      t1.push_back(ms_since(t0));
+      bvh1 = accel.bvh();
+    };
+    auto softgfx2 = [&] {
+      trace::SceneGeometry g = geometry(s);
+      const auto t0 = Clock::now();
+      const double cpu0 = cpu_ms();
+      trace::SceneAccel accel(std::move(g), {}, pool2);
+      c2.push_back(cpu_ms() - cpu0);
+      t2.push_back(ms_since(t0));
+      bvh2 = accel.bvh();
+    };
+    auto embree = [&] {
       double cpu = 0;
       temb.push_back(embree_build(device, s, cpu));
       cemb.push_back(cpu);
+    };
+    for (int r = 0; r < runs; ++r) {
+      // The order alternates: whichever runs first after the others' memory was freed meets
+      // different allocator states (fresh pages to fault in or reused ones).
+      if (r % 2 == 0) {
+        softgfx1();
+        softgfx2();
+        embree();
+      } else {
+        embree();
+        softgfx2();
+        softgfx1();
+      }
       {
         const auto t0 = Clock::now();
         std::vector<Vec3f> centers(boxes.size());
