@@ -95,19 +95,21 @@ std::span<const Vec3> face_positions(const Mesh& mesh, std::size_t f, std::vecto
 
 namespace {
 
-// The unnormalised Newell vector of every face (a triangle's is (b − a) × (c − a) directly).
+// The unnormalised Newell vector of face f (a triangle's is (b − a) × (c − a) directly).
+Vec3 face_vector(const Mesh& mesh, std::size_t f, std::vector<Vec3>& scratch) {
+  const auto face = mesh.face(f);
+  if (face.size() == 3) {
+    const Vec3 a = mesh.positions[face[0]], b = mesh.positions[face[1]], c = mesh.positions[face[2]];
+    return cross(b - a, c - a);
+  }
+  return newell_vector(face_positions(mesh, f, scratch));
+}
+
+// The unnormalised Newell vector of every face.
 std::vector<Vec3> face_vectors(const Mesh& mesh) {
   std::vector<Vec3> out(mesh.face_count());
   std::vector<Vec3> scratch;
-  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
-    const auto face = mesh.face(f);
-    if (face.size() == 3) {
-      const Vec3 a = mesh.positions[face[0]], b = mesh.positions[face[1]], c = mesh.positions[face[2]];
-      out[f] = cross(b - a, c - a);
-    } else {
-      out[f] = newell_vector(face_positions(mesh, f, scratch));
-    }
-  }
+  for (std::size_t f = 0; f < mesh.face_count(); ++f) out[f] = face_vector(mesh, f, scratch);
   return out;
 }
 
@@ -160,18 +162,81 @@ std::vector<Vec3> vertex_normals(const Mesh& mesh, NormalWeighting weighting) {
   return out;
 }
 
-void compute_vertex_normals(Mesh& mesh, const VertexNormalOptions& options) {
+namespace {
+
+// s += v·w as the general loop's `sum += other * w` compiles: one fused multiply-add a component
+// where the target has FMA (the build contracts a·b + c there), a product and a sum elsewhere.
+void add_product(Vec3& s, Vec3 v, double w) {
+#ifdef __FMA__
+  s = {std::fma(v.x, w, s.x), std::fma(v.y, w, s.y), std::fma(v.z, w, s.z)};
+#else
+  s += v * w;
+#endif
+}
+
+// corner_normals when every face of a vertex is within the crease angle of every other: each
+// corner of vertex v gets normalize(Σ weight·unit face normal) over the corners of v, summed in
+// corner order (the order of the general loop, so the same bits), and the vertices' normals are
+// numbered in vertex order.  Scattered face by face: no per-corner arrays but the result.
+// Returns false, leaving `out` to the general loop, when a used vertex's sum is zero (its corners
+// then keep their own faces' normals).
+bool smooth_corner_normals(const Mesh& mesh, NormalWeighting weighting, CornerNormals& out) {
+  const std::size_t nv = mesh.positions.size();
+  // The sums are accumulated in out.normals itself and then packed: used vertex v's normal
+  // moves to its rank among the used vertices (≤ v), so nothing is overwritten before it is read.
+  std::vector<Vec3>& sum = out.normals;
+  sum.assign(nv, Vec3{});
+  std::vector<std::uint32_t> index(nv, kNoIndex);  // per vertex: used (0) or not, then its normal
+  std::vector<Vec3> scratch;
+  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+    const auto face = mesh.face(f);
+    const Vec3 fv = face_vector(mesh, f, scratch);
+    const Vec3 n = length_squared(fv) > 0 ? normalize(fv) : Vec3{};
+    const double area = 0.5 * length(fv);
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      const double w = weighting == NormalWeighting::Area ? area : corner_angle(mesh, face, k);
+      add_product(sum[face[k]], n, w);
+      index[face[k]] = 0;
+    }
+  }
+  std::size_t used = 0;
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (index[v] == kNoIndex) continue;
+    if (!(length_squared(sum[v]) > 0)) return false;
+    index[v] = static_cast<std::uint32_t>(used);
+    sum[used++] = normalize(sum[v]);
+  }
+  sum.resize(used);
+  out.normal_indices.resize(mesh.corner_count());
+  for (std::size_t c = 0; c < mesh.corner_count(); ++c) out.normal_indices[c] = index[mesh.position_indices[c]];
+  return true;
+}
+
+}  // namespace
+
+CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& options) {
+  // Faces within the crease angle of each other are smoothed together: cos of the angle between
+  // their unit normals at least cos(crease).  A small slack keeps exactly-at-threshold pairs.
+  const double crease = std::clamp(options.crease_angle_deg, 0.0, 180.0);
+  const double cos_crease = std::cos(crease * std::numbers::pi / 180.0) - 1e-12;
+  // The dot of two unit (or zero) normals is at least −1 − 1e-15 after rounding: below that
+  // threshold every face of a vertex is within the crease angle of every other.
+  CornerNormals out;
+  if (cos_crease < -1.0 - 1e-14 && smooth_corner_normals(mesh, options.weighting, out)) return out;
+
   const std::size_t nv = mesh.positions.size(), nc = mesh.corner_count();
   const std::vector<Vec3> fvec = face_vectors(mesh);
   std::vector<Vec3> fn(fvec.size());
   for (std::size_t f = 0; f < fvec.size(); ++f) fn[f] = length_squared(fvec[f]) > 0 ? normalize(fvec[f]) : Vec3{};
   const std::vector<double> w = corner_weights(mesh, fvec, options.weighting);
 
-  // Per corner its face; per vertex its corners (counting sort, CSR).
+  // Per corner its face.
   std::vector<std::uint32_t> corner_face(nc);
   for (std::size_t f = 0; f < mesh.face_count(); ++f)
     std::fill(corner_face.begin() + mesh.face_offsets[f], corner_face.begin() + mesh.face_offsets[f + 1],
               static_cast<std::uint32_t>(f));
+
+  // Per vertex its corners (counting sort, CSR).
   std::vector<std::uint32_t> start(nv + 1, 0), around(nc);
   for (std::uint32_t v : mesh.position_indices) ++start[v + 1];
   for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
@@ -180,16 +245,11 @@ void compute_vertex_normals(Mesh& mesh, const VertexNormalOptions& options) {
     for (std::uint32_t c = 0; c < nc; ++c) around[fill[mesh.position_indices[c]]++] = c;
   }
 
-  // Faces within the crease angle of each other are smoothed together: cos of the angle between
-  // their unit normals at least cos(crease).  A small slack keeps exactly-at-threshold pairs.
-  const double crease = std::clamp(options.crease_angle_deg, 0.0, 180.0);
-  const double cos_crease = std::cos(crease * std::numbers::pi / 180.0) - 1e-12;
-
-  std::vector<Vec3> normals;
-  normals.reserve(nv);
-  std::vector<std::uint32_t> nidx(nc, kNoIndex);
+  out.normals.clear();
+  out.normals.reserve(nv);
+  out.normal_indices.assign(nc, kNoIndex);
   for (std::size_t v = 0; v < nv; ++v) {
-    const std::size_t first_normal = normals.size();
+    const std::size_t first_normal = out.normals.size();
     for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
       const std::uint32_t c = around[i];
       const Vec3 own = fn[corner_face[c]];
@@ -203,17 +263,22 @@ void compute_vertex_normals(Mesh& mesh, const VertexNormalOptions& options) {
       Vec3 result = length_squared(sum) > 0 ? normalize(sum) : own;
       // Corners of this vertex with the same normal share one entry.
       std::uint32_t idx = kNoIndex;
-      for (std::size_t k = first_normal; k < normals.size(); ++k)
-        if (normals[k] == result) { idx = static_cast<std::uint32_t>(k); break; }
+      for (std::size_t k = first_normal; k < out.normals.size(); ++k)
+        if (out.normals[k] == result) { idx = static_cast<std::uint32_t>(k); break; }
       if (idx == kNoIndex) {
-        idx = static_cast<std::uint32_t>(normals.size());
-        normals.push_back(result);
+        idx = static_cast<std::uint32_t>(out.normals.size());
+        out.normals.push_back(result);
       }
-      nidx[c] = idx;
+      out.normal_indices[c] = idx;
     }
   }
-  mesh.normals = std::move(normals);
-  mesh.normal_indices = std::move(nidx);
+  return out;
+}
+
+void compute_vertex_normals(Mesh& mesh, const VertexNormalOptions& options) {
+  CornerNormals n = corner_normals(mesh, options);
+  mesh.normals = std::move(n.normals);
+  mesh.normal_indices = std::move(n.normal_indices);
 }
 
 }  // namespace softgfx

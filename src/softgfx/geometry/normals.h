@@ -67,5 +67,12 @@ std::vector<Vec3> vertex_normals(const Mesh& mesh, NormalWeighting weighting = N
 // angle of f's normal.  Corners of a vertex that end up with the same normal share one entry,
 // so a smooth mesh gets one normal per vertex and a creased vertex one per smooth sheet.
 void compute_vertex_normals(Mesh& mesh, const VertexNormalOptions& options = {});
+// The same normals without touching the mesh: what compute_vertex_normals stores, for callers
+// that only read them (no copy of the mesh).
+struct CornerNormals {
+  std::vector<Vec3> normals;
+  std::vector<std::uint32_t> normal_indices;  // per corner
+};
+CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& options = {});
 
 }  // namespace softgfx

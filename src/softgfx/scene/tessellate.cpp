@@ -4,11 +4,13 @@
 #include <softgfx/scene/tessellate.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <optional>
 #include <span>
 #include <unordered_map>
+#include <utility>
 
 #include <softgfx/geometry/bezier_surface.h>
 #include <softgfx/geometry/mesh_primitives.h>
@@ -34,6 +36,12 @@ class Builder {
     const Vec3 wn = apply_normal(normal_m_, n);
     out_.normals.push_back(to_float(length_squared(wn) > 0 ? normalize(wn) : Vec3{}));
     return static_cast<std::uint32_t>(out_.positions.size() - 1);
+  }
+  void reserve(std::size_t vertices, bool uvs, bool colors) {
+    out_.positions.reserve(vertices);
+    out_.normals.reserve(vertices);
+    if (uvs) out_.uvs.reserve(vertices);
+    if (colors) out_.colors.reserve(vertices);
   }
   std::uint32_t vertex(Vec3 p, Vec3 n, Vec2 uv) {
     out_.uvs.push_back({float(uv.x), float(uv.y)});
@@ -130,10 +138,39 @@ const Mesh& with_normals(const Mesh& source, double crease_angle_deg, Mesh& stor
   return storage;
 }
 
-// Triangles [begin, end) of `tri` (a triangulation of m, which has a normal at every corner) that
-// the filter keeps.
-void emit_triangles(const Mesh& m, const Triangulation& tri, std::size_t begin, std::size_t end, bool uvs,
-                    const FaceFilter& filter, bool baked, Builder& b, TriangleMesh& out) {
+// The output vertex of each corner key (position, normal, texcoord), numbered in the order the
+// keys first occur.  Flat: per position the chain of the output vertices made from it (almost
+// always one), so a lookup is a few array reads, not a hash of the key.  O(positions) to set up:
+// for a range of triangles that uses few of the mesh's positions (a part of a split mesh) a hash
+// map sized by the range is used instead — the same numbering either way.
+class CornerVertexMap {
+ public:
+  CornerVertexMap(std::size_t positions, std::size_t corners)
+      : flat_(positions <= 8 * corners + 64) {
+    if (flat_) {
+      head_.assign(positions, kNoIndex);
+      entries_.reserve(std::min(positions + positions / 4, corners));
+    } else {
+      hashed_.reserve(corners);
+    }
+  }
+  bool flat() const { return flat_; }
+  // The vertex of key (p, n, t): found, or made by make() and remembered.
+  template <class Make> std::uint32_t get(std::uint32_t p, std::uint32_t n, std::uint32_t t, Make make) {
+    if (!flat_) {
+      auto [it, inserted] = hashed_.try_emplace(Key{p, n, t}, 0);
+      if (inserted) it->second = make();
+      return it->second;
+    }
+    for (std::uint32_t e = head_[p]; e != kNoIndex; e = entries_[e].next)
+      if (entries_[e].n == n && entries_[e].t == t) return entries_[e].vertex;
+    const std::uint32_t vertex = make();
+    entries_.push_back({n, t, vertex, head_[p]});
+    head_[p] = static_cast<std::uint32_t>(entries_.size() - 1);
+    return vertex;
+  }
+
+ private:
   struct Key {
     std::uint32_t p, n, t;
     bool operator==(const Key&) const = default;
@@ -143,35 +180,64 @@ void emit_triangles(const Mesh& m, const Triangulation& tri, std::size_t begin, 
       return (std::size_t(k.p) * 0x9E3779B97F4A7C15ull) ^ (std::size_t(k.n) * 0xC2B2AE3D27D4EB4Full) ^ k.t;
     }
   };
-  std::unordered_map<Key, std::uint32_t, KeyHash> vertex_of;
+  struct Entry {
+    std::uint32_t n, t, vertex, next;
+  };
+  bool flat_;
+  std::vector<std::uint32_t> head_;  // per position: its latest entry, or kNoIndex
+  std::vector<Entry> entries_;
+  std::unordered_map<Key, std::uint32_t, KeyHash> hashed_;
+};
+
+// The triangles of `tri` [begin, end) that the filter keeps, with the per-corner normals
+// `normals`[`normal_indices`[corner]] (one at every corner).  No `tri`: m is all triangles and
+// each face is its own (the triangulation would be face f = corners 3f, 3f+1, 3f+2).
+void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::vector<std::uint32_t>& normal_indices,
+                    const Triangulation* tri, std::size_t begin, std::size_t end, bool uvs, const FaceFilter& filter,
+                    bool baked, Builder& b, TriangleMesh& out) {
   // Sized by the triangles drawn, not the mesh: a part of a split mesh may be a single face.
-  vertex_of.reserve(std::min(m.positions.size() * 2, 3 * (end - begin)));
+  CornerVertexMap vertex_of(m.positions.size(), 3 * (end - begin));
+  if (vertex_of.flat()) b.reserve(std::min(m.positions.size(), 3 * (end - begin)), uvs, baked);
   out.triangles.reserve(end - begin);
   auto corner_vertex = [&](std::uint32_t c) {
-    const Key k{m.position_indices[c], m.normal_indices[c], uvs ? m.texcoord_indices[c] : kNoIndex};
-    auto [it, inserted] = vertex_of.try_emplace(k, 0);
-    if (inserted) {
-      it->second = uvs ? b.vertex(m.positions[k.p], m.normals[k.n], m.texcoords[k.t])
-                       : b.vertex(m.positions[k.p], m.normals[k.n]);
-      if (baked) out.colors.push_back(to_float(m.colors[k.p]));
-    }
-    return it->second;
+    const std::uint32_t p = m.position_indices[c], n = normal_indices[c], t = uvs ? m.texcoord_indices[c] : kNoIndex;
+    return vertex_of.get(p, n, t, [&] {
+      const std::uint32_t v = uvs ? b.vertex(m.positions[p], normals[n], m.texcoords[t]) : b.vertex(m.positions[p], normals[n]);
+      if (baked) out.colors.push_back(to_float(m.colors[p]));
+      return v;
+    });
   };
   for (std::size_t i = begin; i < end; ++i) {
-    if (!filter.keeps(m, tri.faces[i])) continue;
-    const auto& t = tri.corners[i];
-    const std::uint32_t a = corner_vertex(t[0]), bb = corner_vertex(t[1]), c = corner_vertex(t[2]);
+    const auto face = tri ? tri->faces[i] : static_cast<std::uint32_t>(i);
+    if (!filter.keeps(m, face)) continue;
+    const auto c0 = tri ? tri->corners[i][0] : static_cast<std::uint32_t>(3 * i);
+    const auto c1 = tri ? tri->corners[i][1] : c0 + 1, c2 = tri ? tri->corners[i][2] : c0 + 2;
+    const std::uint32_t a = corner_vertex(c0), bb = corner_vertex(c1), c = corner_vertex(c2);
     b.triangle(a, bb, c);
   }
 }
 
-void tessellate_mesh(const Mesh& source, double crease_angle_deg, const FaceFilter& filter, bool baked, Builder& b,
+// Every face a triangle (face f: corners 3f .. 3f+2).
+bool all_triangles(const Mesh& m) {
+  for (std::size_t f = 0; f < m.face_count(); ++f)
+    if (m.face_offsets[f + 1] != 3 * (f + 1)) return false;
+  return true;
+}
+
+void tessellate_mesh(const Mesh& m, double crease_angle_deg, const FaceFilter& filter, bool baked, Builder& b,
                      TriangleMesh& out) {
-  Mesh storage;
-  const Mesh& m = with_normals(source, crease_angle_deg, storage);
+  // The file's normals, or area-weighted ones within the crease angle, computed beside the mesh
+  // (not into a copy of it).
+  CornerNormals computed;
+  const bool own = m.has_normals() && every_corner(m.normal_indices);
+  if (!own) computed = corner_normals(m, {NormalWeighting::Area, crease_angle_deg});
+  const std::vector<Vec3>& normals = own ? m.normals : computed.normals;
+  const std::vector<std::uint32_t>& normal_indices = own ? m.normal_indices : computed.normal_indices;
+  const bool uvs = m.has_texcoords() && every_corner(m.texcoord_indices);
+  // A mesh of triangles is its own triangulation: the copy of its corners is not made.
+  if (all_triangles(m)) return emit_triangles(m, normals, normal_indices, nullptr, 0, m.face_count(), uvs, filter, baked, b, out);
   const Triangulation tri = triangulate(m);
-  emit_triangles(m, tri, 0, tri.corners.size(), m.has_texcoords() && every_corner(m.texcoord_indices), filter, baked,
-                 b, out);
+  emit_triangles(m, normals, normal_indices, &tri, 0, tri.corners.size(), uvs, filter, baked, b, out);
 }
 
 // The prepared parts of a split mesh, when `object` is one of them.
@@ -232,12 +298,71 @@ ObjectPolygons object_polygons(const SceneObject& object, const TessellationLeve
       object.shape);
 }
 
-struct PositionHash {
-  std::size_t operator()(const Vec3& p) const {
-    const std::hash<double> h;
-    return h(p.x) * 73856093u ^ h(p.y) * 19349663u ^ h(p.z) * 83492791u;
+// The welded index of every position: equal positions (operator==, so 0 and −0 weld; a NaN
+// welds with nothing) share one, numbered in the order they first occur; `first` gets, per
+// welded index, its first position.  An open-addressing table over the coordinates' bits, sized
+// to a power of two at least 1.5 times the positions (load at most 2/3): no allocation per entry.
+std::vector<std::uint32_t> weld_equal_positions(const std::vector<Vec3>& positions, std::vector<std::uint32_t>& first) {
+  auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x == 0 ? 0.0 : x); };  // −0 hashes as 0
+  auto hash = [&](const Vec3& p) {
+    std::uint64_t h = bits(p.x) * 0x9E3779B97F4A7C15ull;
+    h = (h ^ (h >> 29) ^ bits(p.y)) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 32) ^ bits(p.z)) * 0x94D049BB133111EBull;
+    return h ^ (h >> 31);
+  };
+  const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(16, positions.size() + positions.size() / 2));
+  std::vector<std::uint32_t> slot(capacity, kNoIndex);  // welded index, or kNoIndex when free
+  std::vector<std::uint32_t> remap(positions.size());
+  first.clear();
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const Vec3& p = positions[i];
+    std::size_t s = hash(p) & (capacity - 1);
+    while (slot[s] != kNoIndex && !(positions[first[slot[s]]] == p)) s = (s + 1) & (capacity - 1);
+    if (slot[s] == kNoIndex) {
+      slot[s] = static_cast<std::uint32_t>(first.size());
+      first.push_back(static_cast<std::uint32_t>(i));
+    }
+    remap[i] = slot[s];
   }
-};
+  return remap;
+}
+
+// Every directed edge a → b of the faces over the welded vertices (`remap`, `vertices` of them)
+// occurs exactly once and so does its reverse b → a.  The edges are bucketed by their start a
+// (a counting sort: the targets of a's edges are one run), each run sorted: a repeat is two equal
+// neighbours in a run, and b → a is a binary search in b's run.  O(E log valence), no hashing.
+bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, std::size_t vertices) {
+  auto for_each_edge = [&](auto visit) {
+    for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+      const auto face = mesh.face(f);
+      for (std::size_t k = 0; k < face.size(); ++k) {
+        const std::uint32_t a = remap[face[k]], b = remap[face[(k + 1) % face.size()]];
+        if (a != b) visit(a, b);  // a zero-length side is no edge
+      }
+    }
+  };
+  std::vector<std::uint32_t> run(vertices + 1, 0);  // edges leaving a: targets [run[a], run[a+1])
+  for_each_edge([&](std::uint32_t a, std::uint32_t) { ++run[a + 1]; });
+  for (std::size_t v = 0; v < vertices; ++v) run[v + 1] += run[v];
+  if (run[vertices] == 0) return false;
+  std::vector<std::uint32_t> target(run[vertices]);
+  {
+    std::vector<std::uint32_t> next(run.begin(), run.end() - 1);
+    for_each_edge([&](std::uint32_t a, std::uint32_t b) { target[next[a]++] = b; });
+  }
+  for (std::size_t v = 0; v < vertices; ++v) {
+    const auto first = target.begin() + run[v], last = target.begin() + run[v + 1];
+    std::sort(first, last);
+    if (std::adjacent_find(first, last) != last) return false;
+  }
+  for (std::size_t a = 0; a < vertices; ++a)
+    for (std::uint32_t i = run[a]; i < run[a + 1]; ++i) {
+      const std::uint32_t b = target[i];
+      if (!std::binary_search(target.begin() + run[b], target.begin() + run[b + 1], static_cast<std::uint32_t>(a)))
+        return false;
+    }
+  return true;
+}
 
 }  // namespace
 
@@ -283,41 +408,18 @@ std::shared_ptr<const MeshParts> make_mesh_parts(std::shared_ptr<const Mesh> mes
 
 bool is_closed_surface(const Mesh& mesh) {
   // Weld equal positions (files often split vertices along texture seams).
-  std::unordered_map<Vec3, std::uint32_t, PositionHash> index_of;
-  index_of.reserve(mesh.positions.size());
-  std::vector<std::uint32_t> remap(mesh.positions.size());
-  std::vector<Vec3> welded;
-  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    auto [it, inserted] = index_of.try_emplace(mesh.positions[i], static_cast<std::uint32_t>(welded.size()));
-    if (inserted) welded.push_back(mesh.positions[i]);
-    remap[i] = it->second;
-  }
+  std::vector<std::uint32_t> welded;  // per welded vertex: its first position
+  const std::vector<std::uint32_t> remap = weld_equal_positions(mesh.positions, welded);
   // Watertight and consistently oriented ⇔ every directed edge a → b occurs exactly once and so
   // does its reverse b → a (each edge has two faces that traverse it in opposite directions).
-  std::vector<std::uint64_t> edges;
-  edges.reserve(mesh.corner_count());
-  auto key = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; };
-  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
-    const auto face = mesh.face(f);
-    for (std::size_t k = 0; k < face.size(); ++k) {
-      const std::uint32_t a = remap[face[k]], b = remap[face[(k + 1) % face.size()]];
-      if (a != b) edges.push_back(key(a, b));  // a zero-length side is no edge
-    }
-  }
-  if (edges.empty()) return false;
-  std::sort(edges.begin(), edges.end());
-  if (std::adjacent_find(edges.begin(), edges.end()) != edges.end()) return false;
-  for (std::uint64_t e : edges) {
-    const std::uint64_t reverse = key(static_cast<std::uint32_t>(e), static_cast<std::uint32_t>(e >> 32));
-    if (!std::binary_search(edges.begin(), edges.end(), reverse)) return false;
-  }
+  if (!edges_pair_up(mesh, remap, welded.size())) return false;
   // Outward: the signed volume Σ a·(b × c)/6 over a fan of every face is positive.
   double volume = 0;
+  auto at = [&](std::uint32_t v) { return mesh.positions[welded[remap[v]]]; };
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
     const auto face = mesh.face(f);
-    const Vec3 a = welded[remap[face[0]]];
-    for (std::size_t k = 1; k + 1 < face.size(); ++k)
-      volume += dot(a, cross(welded[remap[face[k]]], welded[remap[face[k + 1]]]));
+    const Vec3 a = at(face[0]);
+    for (std::size_t k = 1; k + 1 < face.size(); ++k) volume += dot(a, cross(at(face[k]), at(face[k + 1])));
   }
   return volume > 0;
 }
@@ -333,8 +435,8 @@ TriangleMesh tessellate(const SceneObject& object, const TessellationLevels& lev
   std::uint32_t k = 0;
   if (const MeshParts* parts = parts_of(object, k)) {
     // One part of a split mesh: only its own triangles, from the work done once for the mesh.
-    emit_triangles(*parts->mesh, parts->triangles, parts->triangle_start[k], parts->triangle_start[k + 1], parts->uvs,
-                   {}, baked, b, out);
+    emit_triangles(*parts->mesh, parts->mesh->normals, parts->mesh->normal_indices, &parts->triangles,
+                   parts->triangle_start[k], parts->triangle_start[k + 1], parts->uvs, {}, baked, b, out);
     out.closed = parts->closed;
     return out;
   }
