@@ -224,17 +224,24 @@ CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& option
   CornerNormals out;
   if (cos_crease < -1.0 - 1e-14 && smooth_corner_normals(mesh, options.weighting, out)) return out;
 
-  const std::size_t nv = mesh.positions.size(), nc = mesh.corner_count();
-  const std::vector<Vec3> fvec = face_vectors(mesh);
-  std::vector<Vec3> fn(fvec.size());
-  for (std::size_t f = 0; f < fvec.size(); ++f) fn[f] = length_squared(fvec[f]) > 0 ? normalize(fvec[f]) : Vec3{};
-  const std::vector<double> w = corner_weights(mesh, fvec, options.weighting);
-
-  // Per corner its face.
+  const std::size_t nv = mesh.positions.size(), nc = mesh.corner_count(), nf = mesh.face_count();
+  // Per face its unit normal; per face (area) or per corner (angle) the weight; per corner its face.
+  const bool by_area = options.weighting == NormalWeighting::Area;
+  std::vector<Vec3> fn(nf), scratch;
+  std::vector<double> w(by_area ? nf : nc);
   std::vector<std::uint32_t> corner_face(nc);
-  for (std::size_t f = 0; f < mesh.face_count(); ++f)
-    std::fill(corner_face.begin() + mesh.face_offsets[f], corner_face.begin() + mesh.face_offsets[f + 1],
-              static_cast<std::uint32_t>(f));
+  for (std::size_t f = 0; f < nf; ++f) {
+    const Vec3 fv = face_vector(mesh, f, scratch);
+    fn[f] = length_squared(fv) > 0 ? normalize(fv) : Vec3{};
+    const auto face = mesh.face(f);
+    const std::uint32_t b = mesh.face_begin(f);
+    if (by_area) w[f] = 0.5 * length(fv);
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      if (!by_area) w[b + k] = corner_angle(mesh, face, k);
+      corner_face[b + k] = static_cast<std::uint32_t>(f);
+    }
+  }
+  auto weight = [&](std::uint32_t c) { return w[by_area ? corner_face[c] : c]; };
 
   // Per vertex its corners (counting sort, CSR).
   std::vector<std::uint32_t> start(nv + 1, 0), around(nc);
@@ -258,7 +265,7 @@ CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& option
       for (std::uint32_t j = start[v]; j < start[v + 1]; ++j) {
         const std::uint32_t c2 = around[j];
         const Vec3 other = fn[corner_face[c2]];
-        if (degenerate || c2 == c || dot(own, other) >= cos_crease) sum += other * w[c2];
+        if (degenerate || c2 == c || dot(own, other) >= cos_crease) sum += other * weight(c2);
       }
       Vec3 result = length_squared(sum) > 0 ? normalize(sum) : own;
       // Corners of this vertex with the same normal share one entry.
