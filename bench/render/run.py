@@ -9,6 +9,9 @@ excluded) per round, then the median over the rounds.  Shadows are off because l
 function pipeline has none (the images must match); the default (shadows on) is timed as well.
 Then both render the scene once more with their depths, and the images are compared: pixels
 covered by one only, colour differences (8-bit), relative depth differences.
+Last, the whole process of each (start, file loading, scene preparation, one frame, the PNG
+written, exit), wall clock, alternating round after round, with softgfx's own split
+(time_ms.load / build / render) beside it.
 
 Usage: bench/render/run.py [--build build-bench] [--rounds 5] [--scenes stanford-bunny ogre]
 Build first: cmake --preset bench && cmake --build --preset bench
@@ -20,6 +23,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
@@ -93,6 +97,28 @@ def main():
         d = run_json([llvmpipe, "diff", sp, sd, lp_, ld])
         print(f"| {scene} | {d['covered_b']} | {d['coverage_mismatch']} | {d['color_diff_gt1']} | {d['color_max_diff']} | "
               f"{d['depth_median_rel']:.1e} / {d['depth_p99_rel']:.1e} / {d['depth_max_rel']:.1e} |")
+
+    # The whole process, one frame each, the PNG written: wall clock of the subprocess.
+    print()
+    print("| scene | threads | softgfx process (ms) | load / build / render (ms) | llvmpipe process (ms) | ratio |")
+    print("|---|---:|---:|---|---:|---:|")
+    for scene in a.scenes:
+        path = os.path.join(scenes_dir, scene + ".json")
+        for t in a.threads:
+            sg, lp, split = [], [], []
+            for _ in range(a.rounds):
+                t0 = time.perf_counter()
+                r = run_json([softgfx, "render", path, "--method", "raster", "--shading", "gouraud", "--shadows", "off",
+                              "--threads", str(t), "--json", "-o", os.path.join(tmp, "whole-sg.png")])
+                sg.append(1000 * (time.perf_counter() - t0))
+                split.append(r["time_ms"])
+                t0 = time.perf_counter()
+                run_json([llvmpipe, path, "--threads", str(t), "--repeat", "1", "-o", os.path.join(tmp, "whole-lp.png")])
+                lp.append(1000 * (time.perf_counter() - t0))
+            med = {k: statistics.median(x[k] for x in split) for k in ("load", "build", "render")}
+            print(f"| {scene} | {t} | {statistics.median(sg):.1f} | {med['load']:.1f} / {med['build']:.1f} / "
+                  f"{med['render']:.1f} | {statistics.median(lp):.1f} | {statistics.median(sg) / statistics.median(lp):.2f} |")
+    print(f"\nload average {os.getloadavg()[0]:.1f} at the end")
     print(f"\n(images in {tmp})")
 
 

@@ -1,4 +1,4 @@
-// Scene-stage timings.  Run: build-bench/bench/scene/bench_scene --benchmark_repetitions=5
+// Scene-stage timings, and the ray tracer's BVH build beside them for scale.  Run: build-bench/bench/scene/bench_scene --benchmark_repetitions=5
 // --benchmark_report_aggregates_only=true (medians in the report).  The benchmark scenes are read
 // from ../shared/scenes (override with the SOFTGFX_SCENES environment variable).
 #include <cstdlib>
@@ -8,10 +8,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <softgfx/geometry/normals.h>
 #include <softgfx/scene/builtin_scenes.h>
 #include <softgfx/scene/scene_json.h>
 #include <softgfx/scene/tessellate.h>
 #include <softgfx/shading/reflection.h>
+#include <softgfx/trace/scene_accel.h>
 
 namespace {
 
@@ -52,6 +54,53 @@ void BM_ClosedSurface(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * mesh.face_count()));
 }
 BENCHMARK(BM_ClosedSurface)->Unit(benchmark::kMillisecond);
+
+// prepare_scene as the ray tracer calls it (analytic shapes kept; a mesh is tessellated):
+// time_ms.build of `softgfx render --method raytrace` less the BVH and the tracer's own copy into
+// its primitive arrays.  The steps beside it: the corner normals and the closed test.
+void BM_PrepareScene(benchmark::State& state, const char* name) {
+  const Scene scene = load_scene(scene_path(name)).scene;
+  std::size_t triangles = 0;
+  for (auto _ : state) {
+    const PreparedScene prepared = prepare_scene(scene, {}, AnalyticShapes::Keep);
+    triangles = prepared.triangle_count();
+    benchmark::DoNotOptimize(prepared.meshes.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * triangles));
+}
+BENCHMARK_CAPTURE(BM_PrepareScene, bunny, "stanford-bunny")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PrepareScene, ogre, "ogre")->Unit(benchmark::kMillisecond);
+
+// The ray tracer's build split the way `softgfx render --method raytrace` times it, in one
+// process: scene_geometry (prepare_scene's triangles copied into the tracer's primitive arrays)
+// and SceneAccel (the BVH over them; bvh.build_ms).  Preparation's share is the ratio of the two.
+void BM_TracerGeometry(benchmark::State& state) {
+  const Scene scene = load_scene(scene_path("stanford-bunny")).scene;
+  for (auto _ : state) benchmark::DoNotOptimize(trace::scene_geometry(scene).triangle_count());
+}
+BENCHMARK(BM_TracerGeometry)->Unit(benchmark::kMillisecond);
+
+void BM_TracerBvh(benchmark::State& state) {
+  const Scene scene = load_scene(scene_path("stanford-bunny")).scene;
+  for (auto _ : state) {
+    state.PauseTiming();
+    trace::SceneGeometry geo = trace::scene_geometry(scene);
+    state.ResumeTiming();
+    trace::SceneAccel accel(std::move(geo));
+    benchmark::DoNotOptimize(accel.stats().nodes);
+  }
+}
+BENCHMARK(BM_TracerBvh)->Unit(benchmark::kMillisecond);
+
+void BM_CornerNormals(benchmark::State& state, double crease_deg) {
+  const Scene scene = load_scene(scene_path("stanford-bunny")).scene;
+  const Mesh& mesh = *std::get<MeshShape>(scene.objects.at(0).shape).mesh;
+  for (auto _ : state) benchmark::DoNotOptimize(corner_normals(mesh, {NormalWeighting::Area, crease_deg}));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * mesh.face_count()));
+}
+// 180°: smooth everywhere, one sum per vertex; 60°: the per-corner loop with creases.
+BENCHMARK_CAPTURE(BM_CornerNormals, smooth, 180.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CornerNormals, crease60, 60.0)->Unit(benchmark::kMillisecond);
 
 void BM_TessellateBuiltin(benchmark::State& state, const char* name) {
   const Scene scene = builtin_scene(name);
