@@ -149,7 +149,7 @@ class CornerVertexMap {
       : flat_(positions <= 8 * corners + 64) {
     if (flat_) {
       head_.assign(positions, kNoIndex);
-      entries_.reserve(std::min(positions + positions / 4, corners));
+      entries_.reserve(std::min(positions, corners));  // one vertex per position is usual
     } else {
       hashed_.reserve(corners);
     }
@@ -298,11 +298,11 @@ ObjectPolygons object_polygons(const SceneObject& object, const TessellationLeve
       object.shape);
 }
 
-// The welded index of every position: equal positions (operator==, so 0 and −0 weld; a NaN
-// welds with nothing) share one, numbered in the order they first occur; `first` gets, per
-// welded index, its first position.  An open-addressing table over the coordinates' bits, sized
-// to a power of two at least 1.5 times the positions (load at most 2/3): no allocation per entry.
-std::vector<std::uint32_t> weld_equal_positions(const std::vector<Vec3>& positions, std::vector<std::uint32_t>& first) {
+// The welded index of every position: the index of the first position equal to it (operator==,
+// so 0 and −0 weld; a NaN welds with nothing).  An open-addressing table over the coordinates'
+// bits, sized to a power of two at least 1.5 times the positions (load at most 2/3): no
+// allocation per entry.
+std::vector<std::uint32_t> weld_equal_positions(const std::vector<Vec3>& positions) {
   auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x == 0 ? 0.0 : x); };  // −0 hashes as 0
   auto hash = [&](const Vec3& p) {
     std::uint64_t h = bits(p.x) * 0x9E3779B97F4A7C15ull;
@@ -311,23 +311,19 @@ std::vector<std::uint32_t> weld_equal_positions(const std::vector<Vec3>& positio
     return h ^ (h >> 31);
   };
   const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(16, positions.size() + positions.size() / 2));
-  std::vector<std::uint32_t> slot(capacity, kNoIndex);  // welded index, or kNoIndex when free
+  std::vector<std::uint32_t> slot(capacity, kNoIndex);  // a first position, or kNoIndex when free
   std::vector<std::uint32_t> remap(positions.size());
-  first.clear();
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const Vec3& p = positions[i];
     std::size_t s = hash(p) & (capacity - 1);
-    while (slot[s] != kNoIndex && !(positions[first[slot[s]]] == p)) s = (s + 1) & (capacity - 1);
-    if (slot[s] == kNoIndex) {
-      slot[s] = static_cast<std::uint32_t>(first.size());
-      first.push_back(static_cast<std::uint32_t>(i));
-    }
+    while (slot[s] != kNoIndex && !(positions[slot[s]] == p)) s = (s + 1) & (capacity - 1);
+    if (slot[s] == kNoIndex) slot[s] = static_cast<std::uint32_t>(i);
     remap[i] = slot[s];
   }
   return remap;
 }
 
-// Every directed edge a → b of the faces over the welded vertices (`remap`, `vertices` of them)
+// Every directed edge a → b of the faces over the welded vertices (`remap`, below `vertices`)
 // occurs exactly once and so does its reverse b → a.  The edges are bucketed by their start a
 // (a counting sort: the targets of a's edges are one run), each run sorted: a repeat is two equal
 // neighbours in a run, and b → a is a binary search in b's run.  O(E log valence), no hashing.
@@ -344,12 +340,14 @@ bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, st
   std::vector<std::uint32_t> run(vertices + 1, 0);  // edges leaving a: targets [run[a], run[a+1])
   for_each_edge([&](std::uint32_t a, std::uint32_t) { ++run[a + 1]; });
   for (std::size_t v = 0; v < vertices; ++v) run[v + 1] += run[v];
-  if (run[vertices] == 0) return false;
-  std::vector<std::uint32_t> target(run[vertices]);
-  {
-    std::vector<std::uint32_t> next(run.begin(), run.end() - 1);
-    for_each_edge([&](std::uint32_t a, std::uint32_t b) { target[next[a]++] = b; });
-  }
+  const std::uint32_t edges = run[vertices];
+  if (edges == 0) return false;
+  // Placed through run[a + 1] moved down one to a's start: once a's edges are in, it is a's end,
+  // which is a + 1's start, and run is as before.
+  std::copy_backward(run.begin(), run.end() - 1, run.end());
+  run[0] = 0;
+  std::vector<std::uint32_t> target(edges);
+  for_each_edge([&](std::uint32_t a, std::uint32_t b) { target[run[a + 1]++] = b; });
   for (std::size_t v = 0; v < vertices; ++v) {
     const auto first = target.begin() + run[v], last = target.begin() + run[v + 1];
     std::sort(first, last);
@@ -408,14 +406,13 @@ std::shared_ptr<const MeshParts> make_mesh_parts(std::shared_ptr<const Mesh> mes
 
 bool is_closed_surface(const Mesh& mesh) {
   // Weld equal positions (files often split vertices along texture seams).
-  std::vector<std::uint32_t> welded;  // per welded vertex: its first position
-  const std::vector<std::uint32_t> remap = weld_equal_positions(mesh.positions, welded);
+  const std::vector<std::uint32_t> remap = weld_equal_positions(mesh.positions);
   // Watertight and consistently oriented ⇔ every directed edge a → b occurs exactly once and so
   // does its reverse b → a (each edge has two faces that traverse it in opposite directions).
-  if (!edges_pair_up(mesh, remap, welded.size())) return false;
+  if (!edges_pair_up(mesh, remap, mesh.positions.size())) return false;
   // Outward: the signed volume Σ a·(b × c)/6 over a fan of every face is positive.
   double volume = 0;
-  auto at = [&](std::uint32_t v) { return mesh.positions[welded[remap[v]]]; };
+  auto at = [&](std::uint32_t v) { return mesh.positions[remap[v]]; };
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
     const auto face = mesh.face(f);
     const Vec3 a = at(face[0]);
