@@ -178,7 +178,8 @@ void add_product(Vec3& s, Vec3 v, double w) {
 // corner of vertex v gets normalize(Σ weight·unit face normal) over the corners of v, summed in
 // corner order (the order of the general loop, so the same bits), and the vertices' normals are
 // numbered in vertex order.  Scattered face by face: no per-corner arrays but the result.
-// Returns false, leaving `out` to the general loop, when a used vertex's sum is zero (its corners
+// The indices are per position (CornerNormals::position_normal).  Returns false, leaving `out`
+// to the general loop, when a used vertex's sum is zero (its corners
 // then keep their own faces' normals).
 bool smooth_corner_normals(const Mesh& mesh, NormalWeighting weighting, CornerNormals& out) {
   const std::size_t nv = mesh.positions.size();
@@ -207,8 +208,8 @@ bool smooth_corner_normals(const Mesh& mesh, NormalWeighting weighting, CornerNo
     sum[used++] = normalize(sum[v]);
   }
   sum.resize(used);
-  out.normal_indices.resize(mesh.corner_count());
-  for (std::size_t c = 0; c < mesh.corner_count(); ++c) out.normal_indices[c] = index[mesh.position_indices[c]];
+  out.normal_indices.clear();
+  out.position_normal = std::move(index);
   return true;
 }
 
@@ -254,6 +255,7 @@ CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& option
 
   out.normals.clear();
   out.normals.reserve(nv);
+  out.position_normal.clear();
   out.normal_indices.assign(nc, kNoIndex);
   for (std::size_t v = 0; v < nv; ++v) {
     const std::size_t first_normal = out.normals.size();
@@ -284,6 +286,10 @@ CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& option
 
 void compute_vertex_normals(Mesh& mesh, const VertexNormalOptions& options) {
   CornerNormals n = corner_normals(mesh, options);
+  if (n.normal_indices.empty()) {
+    n.normal_indices.resize(mesh.corner_count());
+    for (std::size_t c = 0; c < mesh.corner_count(); ++c) n.normal_indices[c] = n.position_normal[mesh.position_indices[c]];
+  }
   mesh.normals = std::move(n.normals);
   mesh.normal_indices = std::move(n.normal_indices);
 }

@@ -69,9 +69,16 @@ std::vector<Vec3> vertex_normals(const Mesh& mesh, NormalWeighting weighting = N
 void compute_vertex_normals(Mesh& mesh, const VertexNormalOptions& options = {});
 // The same normals without touching the mesh: what compute_vertex_normals stores, for callers
 // that only read them (no copy of the mesh).
+// Where no vertex has a crease (every corner of a vertex gets the same normal) the indices are
+// given per position, not per corner: a mesh's worth of corner indices less to write.
 struct CornerNormals {
   std::vector<Vec3> normals;
-  std::vector<std::uint32_t> normal_indices;  // per corner
+  std::vector<std::uint32_t> normal_indices;    // per corner, or empty when position_normal is used
+  std::vector<std::uint32_t> position_normal;   // per position (kNoIndex: used by no face), or empty
+  // The normal index of `corner` of `mesh` (the mesh these normals were computed for).
+  std::uint32_t index(const Mesh& mesh, std::size_t corner) const {
+    return normal_indices.empty() ? position_normal[mesh.position_indices[corner]] : normal_indices[corner];
+  }
 };
 CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& options = {});
 

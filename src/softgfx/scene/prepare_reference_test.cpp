@@ -218,13 +218,17 @@ TEST(PrepareReference, CornerNormalsEqualTheDefinitionBitForBit) {
       for (double crease : {180.0, 200.0, 60.0, 0.0}) {
         const CornerNormals expected = reference_normals(m, {w, crease});
         const CornerNormals got = corner_normals(m, {w, crease});
-        ASSERT_EQ(got.normal_indices, expected.normal_indices) << "trial " << trial << " crease " << crease;
+        std::vector<std::uint32_t> got_indices(m.corner_count());
+        for (std::size_t c = 0; c < m.corner_count(); ++c) got_indices[c] = got.index(m, c);
+        ASSERT_EQ(got_indices, expected.normal_indices) << "trial " << trial << " crease " << crease;
+        // Per position exactly where nothing is creased (every crease of 180° or more).
+        EXPECT_EQ(got.normal_indices.empty(), crease >= 180 && !got.position_normal.empty()) << "trial " << trial;
         ASSERT_EQ(got.normals.size(), expected.normals.size()) << "trial " << trial;
         for (std::size_t i = 0; i < got.normals.size(); ++i)
           ASSERT_TRUE(got.normals[i] == expected.normals[i]) << "trial " << trial << " normal " << i;
         Mesh stored = m;
         compute_vertex_normals(stored, {w, crease});
-        EXPECT_EQ(stored.normal_indices, got.normal_indices);
+        EXPECT_EQ(stored.normal_indices, got_indices);
         EXPECT_EQ(stored.normals.size(), got.normals.size());
       }
   }
@@ -257,7 +261,7 @@ TEST(PrepareReference, TessellatedVerticesAreNumberedInFirstUse) {
       std::array<std::uint32_t, 3> out{};
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t c = t[k];
-        const auto key = std::make_tuple(m.position_indices[c], normals.normal_indices[c],
+        const auto key = std::make_tuple(m.position_indices[c], normals.index(m, c),
                                          textured ? m.texcoord_indices[c] : kNoIndex);
         auto [it, inserted] = vertex_of.try_emplace(key, static_cast<std::uint32_t>(positions.size()));
         if (inserted) positions.push_back(to_float(m.positions[m.position_indices[c]]));

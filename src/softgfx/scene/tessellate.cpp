@@ -190,17 +190,20 @@ class CornerVertexMap {
 };
 
 // The triangles of `tri` [begin, end) that the filter keeps, with the per-corner normals
-// `normals`[`normal_indices`[corner]] (one at every corner).  No `tri`: m is all triangles and
-// each face is its own (the triangulation would be face f = corners 3f, 3f+1, 3f+2).
-void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::vector<std::uint32_t>& normal_indices,
-                    const Triangulation* tri, std::size_t begin, std::size_t end, bool uvs, const FaceFilter& filter,
-                    bool baked, Builder& b, TriangleMesh& out) {
+// `normals`[index of the corner]: `corner_normal`[corner], or without it
+// `position_normal`[position of the corner].  No `tri`: m is all triangles and each face is its
+// own (the triangulation would be face f = corners 3f, 3f+1, 3f+2).
+void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::vector<std::uint32_t>& corner_normal,
+                    const std::vector<std::uint32_t>& position_normal, const Triangulation* tri, std::size_t begin,
+                    std::size_t end, bool uvs, const FaceFilter& filter, bool baked, Builder& b, TriangleMesh& out) {
   // Sized by the triangles drawn, not the mesh: a part of a split mesh may be a single face.
   CornerVertexMap vertex_of(m.positions.size(), 3 * (end - begin));
   if (vertex_of.flat()) b.reserve(std::min(m.positions.size(), 3 * (end - begin)), uvs, baked);
   out.triangles.reserve(end - begin);
   auto corner_vertex = [&](std::uint32_t c) {
-    const std::uint32_t p = m.position_indices[c], n = normal_indices[c], t = uvs ? m.texcoord_indices[c] : kNoIndex;
+    const std::uint32_t p = m.position_indices[c];
+    const std::uint32_t n = corner_normal.empty() ? position_normal[p] : corner_normal[c];
+    const std::uint32_t t = uvs ? m.texcoord_indices[c] : kNoIndex;
     return vertex_of.get(p, n, t, [&] {
       const std::uint32_t v = uvs ? b.vertex(m.positions[p], normals[n], m.texcoords[t]) : b.vertex(m.positions[p], normals[n]);
       if (baked) out.colors.push_back(to_float(m.colors[p]));
@@ -232,12 +235,15 @@ void tessellate_mesh(const Mesh& m, double crease_angle_deg, const FaceFilter& f
   const bool own = m.has_normals() && every_corner(m.normal_indices);
   if (!own) computed = corner_normals(m, {NormalWeighting::Area, crease_angle_deg});
   const std::vector<Vec3>& normals = own ? m.normals : computed.normals;
-  const std::vector<std::uint32_t>& normal_indices = own ? m.normal_indices : computed.normal_indices;
+  const std::vector<std::uint32_t>& corner_normal = own ? m.normal_indices : computed.normal_indices;
   const bool uvs = m.has_texcoords() && every_corner(m.texcoord_indices);
   // A mesh of triangles is its own triangulation: the copy of its corners is not made.
-  if (all_triangles(m)) return emit_triangles(m, normals, normal_indices, nullptr, 0, m.face_count(), uvs, filter, baked, b, out);
+  if (all_triangles(m))
+    return emit_triangles(m, normals, corner_normal, computed.position_normal, nullptr, 0, m.face_count(), uvs, filter,
+                          baked, b, out);
   const Triangulation tri = triangulate(m);
-  emit_triangles(m, normals, normal_indices, &tri, 0, tri.corners.size(), uvs, filter, baked, b, out);
+  emit_triangles(m, normals, corner_normal, computed.position_normal, &tri, 0, tri.corners.size(), uvs, filter, baked,
+                 b, out);
 }
 
 // The prepared parts of a split mesh, when `object` is one of them.
@@ -432,7 +438,7 @@ TriangleMesh tessellate(const SceneObject& object, const TessellationLevels& lev
   std::uint32_t k = 0;
   if (const MeshParts* parts = parts_of(object, k)) {
     // One part of a split mesh: only its own triangles, from the work done once for the mesh.
-    emit_triangles(*parts->mesh, parts->mesh->normals, parts->mesh->normal_indices, &parts->triangles,
+    emit_triangles(*parts->mesh, parts->mesh->normals, parts->mesh->normal_indices, {}, &parts->triangles,
                    parts->triangle_start[k], parts->triangle_start[k + 1], parts->uvs, {}, baked, b, out);
     out.closed = parts->closed;
     return out;
