@@ -145,11 +145,13 @@ const Mesh& with_normals(const Mesh& source, double crease_angle_deg, Mesh& stor
 // map sized by the range is used instead — the same numbering either way.
 class CornerVertexMap {
  public:
-  CornerVertexMap(std::size_t positions, std::size_t corners)
-      : flat_(positions <= 8 * corners + 64) {
+  // `by_position`: the caller's n and t are functions of p (normals indexed per position, no
+  // texture coordinates), so head_ maps a position straight to its one vertex.
+  CornerVertexMap(std::size_t positions, std::size_t corners, bool by_position)
+      : flat_(positions <= 8 * corners + 64), by_position_(flat_ && by_position) {
     if (flat_) {
       head_.assign(positions, kNoIndex);
-      entries_.reserve(std::min(positions, corners));  // one vertex per position is usual
+      if (!by_position_) entries_.reserve(std::min(positions, corners));  // one vertex per position is usual
     } else {
       hashed_.reserve(corners);
     }
@@ -161,6 +163,10 @@ class CornerVertexMap {
       auto [it, inserted] = hashed_.try_emplace(Key{p, n, t}, 0);
       if (inserted) it->second = make();
       return it->second;
+    }
+    if (by_position_) {
+      if (head_[p] == kNoIndex) head_[p] = make();
+      return head_[p];
     }
     for (std::uint32_t e = head_[p]; e != kNoIndex; e = entries_[e].next)
       if (entries_[e].n == n && entries_[e].t == t) return entries_[e].vertex;
@@ -183,8 +189,8 @@ class CornerVertexMap {
   struct Entry {
     std::uint32_t n, t, vertex, next;
   };
-  bool flat_;
-  std::vector<std::uint32_t> head_;  // per position: its latest entry, or kNoIndex
+  bool flat_, by_position_;
+  std::vector<std::uint32_t> head_;  // per position: its latest entry (by_position_: its vertex), or kNoIndex
   std::vector<Entry> entries_;
   std::unordered_map<Key, std::uint32_t, KeyHash> hashed_;
 };
@@ -197,7 +203,7 @@ void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::
                     const std::vector<std::uint32_t>& position_normal, const Triangulation* tri, std::size_t begin,
                     std::size_t end, bool uvs, const FaceFilter& filter, bool baked, Builder& b, TriangleMesh& out) {
   // Sized by the triangles drawn, not the mesh: a part of a split mesh may be a single face.
-  CornerVertexMap vertex_of(m.positions.size(), 3 * (end - begin));
+  CornerVertexMap vertex_of(m.positions.size(), 3 * (end - begin), corner_normal.empty() && !uvs);
   if (vertex_of.flat()) b.reserve(std::min(m.positions.size(), 3 * (end - begin)), uvs, baked);
   out.triangles.reserve(end - begin);
   auto corner_vertex = [&](std::uint32_t c) {
