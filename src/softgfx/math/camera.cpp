@@ -207,6 +207,27 @@ Ray Camera::ray_through(double x, double y, int width, int height) const {
   return {apply_affine(view_inverse_, origin_view), normalize(apply_direction(view_inverse_, dir_))};
 }
 
+RasterRayBasis Camera::ray_basis(int width, int height) const {
+  // raster_to_window: x_w = xmin + x·(W/width), y_w = ymax − y·(H/height), affine in (x, y)
+  const double sx = window_.width() / width, sy = -window_.height() / height;
+  RasterRayBasis b;
+  if (kind_ == CameraProjection::Perspective) {
+    // direction = V⁻¹·(x_w, y_w, d): the window corner plus x, y times the images of the steps
+    b.origin = pose_.eye;
+    b.direction = apply_direction(view_inverse_, {window_.xmin, window_.ymax, d_});
+    b.direction_dx = apply_direction(view_inverse_, {sx, 0, 0});
+    b.direction_dy = apply_direction(view_inverse_, {0, sy, 0});
+    return b;
+  }
+  // origin = V⁻¹·(x_w + kx·t, y_w + ky·t, near) with t = near − d, the projector's start
+  const double t = near_ - d_;
+  b.origin = apply_affine(view_inverse_, {window_.xmin + dir_.x / dir_.z * t, window_.ymax + dir_.y / dir_.z * t, near_});
+  b.origin_dx = apply_direction(view_inverse_, {sx, 0, 0});
+  b.origin_dy = apply_direction(view_inverse_, {0, sy, 0});
+  b.direction = apply_direction(view_inverse_, dir_);
+  return b;
+}
+
 PrincipalVanishingPoints Camera::vanishing_points(int width, int height) const {
   PrincipalVanishingPoints p = principal_vanishing_points(view_plane_projection());
   for (auto& a : p.axis)

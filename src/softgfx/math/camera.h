@@ -40,6 +40,17 @@ struct ViewVolume {
   }
 };
 
+// The primary rays of a width × height raster as affine functions of the raster point (x, y):
+// ray_through(x, y) starts at origin + x·origin_dx + y·origin_dy and runs along
+// normalize(direction + x·direction_dx + y·direction_dy).  Exact in real arithmetic (the window
+// point is affine in (x, y) and the view → world map is linear); in floating point the two
+// differ by a few ulps.  Perspective: the origin is the eye (origin_dx = origin_dy = 0);
+// parallel: the direction is constant (direction_dx = direction_dy = 0).
+struct RasterRayBasis {
+  Vec3 origin, origin_dx, origin_dy;
+  Vec3 direction, direction_dx, direction_dy;  // not normalised
+};
+
 struct CameraPose {
   Vec3 eye{0, 0, 0};
   Vec3 target{0, 0, 1};
@@ -100,6 +111,9 @@ class Camera {
   Ray ray_through(double x, double y, int width, int height) const;
   // The contract's primary ray of pixel (i, j): through its centre (i + 0.5, j + 0.5).
   Ray primary_ray(int i, int j, int width, int height) const { return ray_through(i + 0.5, j + 0.5, width, height); }
+  // ray_through as an affine function of (x, y), for generating a raster's rays incrementally
+  // (no per-pixel matrix work).
+  RasterRayBasis ray_basis(int width, int height) const;
 
   // The principal vanishing points in raster coordinates and their number (1-, 2- or 3-point
   // perspective; 0 for a parallel camera).

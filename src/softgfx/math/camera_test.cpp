@@ -168,6 +168,56 @@ TEST(Camera, RaysProjectBackToTheirPixels) {
     }
 }
 
+TEST(Camera, RayBasisHandValues) {
+  // The camera of PrimaryRayGoesThroughThePixelCentre: window [−2, 2] × [−1, 1] at d = 1 on a
+  // 4 × 2 image, view → world (x, y, z) ↦ (x, y, −z).  The raster point (0, 0) is the window's
+  // top-left corner (−2, 1, 1), one pixel right adds (4/4, 0, 0), one pixel down (0, −2/2, 0).
+  const Camera c = Camera::perspective_fov(front_pose(), 90, 2, 0.5, 20);
+  const RasterRayBasis b = c.ray_basis(4, 2);
+  EXPECT_EQ(b.origin, Vec3(0, 0, 5));
+  EXPECT_EQ(b.origin_dx, Vec3(0, 0, 0));
+  EXPECT_EQ(b.origin_dy, Vec3(0, 0, 0));
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NEAR(b.direction[k], (Vec3{-2, 1, -1})[k], 1e-15) << k;
+    EXPECT_NEAR(b.direction_dx[k], (Vec3{1, 0, 0})[k], 1e-15) << k;
+    EXPECT_NEAR(b.direction_dy[k], (Vec3{0, -1, 0})[k], 1e-15) << k;
+  }
+  // Parallel along (1, 0, 1) onto the window [−2, 2]² at d = 5 (|F − C|), near 1: the projector
+  // of the corner starts at (−2 + 1·(1 − 5), 2, 1) in view space, (−6, 2, 4) in the world.
+  const Camera p = Camera::parallel(front_pose(), {-2, -2, 2, 2}, 1, 9, {1, 0, 1});
+  const RasterRayBasis q = p.ray_basis(4, 4);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NEAR(q.origin[k], (Vec3{-6, 2, 4})[k], 1e-14) << k;
+    EXPECT_NEAR(q.origin_dx[k], (Vec3{1, 0, 0})[k], 1e-15) << k;
+    EXPECT_NEAR(q.origin_dy[k], (Vec3{0, -1, 0})[k], 1e-15) << k;
+  }
+  EXPECT_EQ(q.direction_dx, Vec3(0, 0, 0));
+  EXPECT_EQ(q.direction_dy, Vec3(0, 0, 0));
+  EXPECT_NEAR(length(q.direction - Vec3{1, 0, -1} / std::sqrt(2.0)), 0, 1e-15);
+}
+
+TEST(Camera, RayBasisGivesRayThroughEverywhere) {
+  // The affine form against ray_through at random raster points (pixel centres and stratified
+  // samples alike), for the three kinds of camera: equal up to rounding.
+  std::mt19937 rng(5);
+  const CameraPose pose{{2, 3, 7}, {0, 0.5, 0}, {0, 1, 0}, 17};
+  const Camera cams[] = {Camera::perspective_fov(pose, 40, 16.0 / 9.0, 0.5, 50),
+                         Camera::orthographic(pose, 6, 16.0 / 9.0, 0.5, 50),
+                         Camera::parallel(pose, {-4, -3, 4, 3}, 0.5, 50, {0.5, 0.25, 1})};
+  std::uniform_real_distribution<double> ux(0, 1920), uy(0, 1080);
+  for (const Camera& c : cams) {
+    const RasterRayBasis b = c.ray_basis(1920, 1080);
+    for (int k = 0; k < 1000; ++k) {
+      const double x = ux(rng), y = uy(rng);
+      const Ray r = c.ray_through(x, y, 1920, 1080);
+      const Vec3 o = b.origin + b.origin_dx * x + b.origin_dy * y;
+      const Vec3 d = normalize(b.direction + b.direction_dx * x + b.direction_dy * y);
+      EXPECT_NEAR(length(o - r.origin), 0, 1e-13) << to_string(c.kind()) << " at " << x << "," << y;
+      EXPECT_NEAR(length(d - r.direction), 0, 1e-15) << to_string(c.kind()) << " at " << x << "," << y;
+    }
+  }
+}
+
 TEST(Camera, ParallelRaysStartOnTheNearPlane) {
   const Camera c = Camera::parallel(front_pose(), {-2, -2, 2, 2}, 1, 9, {1, 0, 1});
   const Ray r = c.primary_ray(0, 0, 4, 4);

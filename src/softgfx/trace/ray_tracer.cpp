@@ -10,6 +10,7 @@
 #include <softgfx/shading/reflection.h>
 #include <softgfx/shading/texture.h>
 #include <softgfx/trace/optics.h>
+#include <softgfx/trace/primary_rays.h>
 #include <softgfx/trace/sampling.h>
 #include <softgfx/trace/scene_accel.h>
 #include <softgfx/util/error.h>
@@ -38,9 +39,7 @@ struct alignas(64) Counters {
 struct RayTracer::Impl {
   RayTraceOptions options;
   int width = 0, height = 0;
-  Camera camera = Camera::perspective_fov({}, 45, 1, 0.1, 100);
-  Vec3 eye, z_axis;  // the camera's centre and viewing axis z_v (world space)
-  double near = 0, far = 0;
+  trace::PrimaryRays rays;  // the camera's rays, clipped to near ≤ z_v ≤ far
   Color background;
   std::vector<Light> lights;
   std::vector<LightParams<double>> prepared_lights;  // per light, for light_sample
@@ -60,11 +59,7 @@ struct RayTracer::Impl {
     Image::check_size(width, height);
     if (options.max_depth < 0) fail_field("max_depth", "must be at least 0");
     if (options.samples < 1) fail_field("samples", "must be at least 1");
-    camera = camera_for(scene, width, height);  // the rasterizer's camera, near/far fitted if left open
-    eye = camera.pose().eye;
-    z_axis = camera.frame().z_v;
-    near = camera.near();
-    far = camera.far();
+    rays = trace::PrimaryRays(camera_for(scene, width, height), width, height);  // the rasterizer's camera, near/far fitted if left open
     background = scene.image.background;
     lights = scene.lights;
     for (const Light& l : lights) prepared_lights.push_back(light_params<double>(l));
@@ -84,25 +79,6 @@ struct RayTracer::Impl {
     stats.bvh_depth = a.depth;
     stats.primitives = a.primitives;
     stats.threads = pool.size();
-  }
-
-  // The view depth z_v of the point at parameter t of a primary ray.
-  double view_depth(const trace::Ray& ray, float t) const {
-    return dot(to_double(ray.org) - eye, z_axis) + double(t) * dot(to_double(ray.dir), z_axis);
-  }
-
-  // The primary ray through the raster point (x, y), limited to near ≤ z_v ≤ far.
-  trace::Ray primary_ray(double x, double y) const {
-    const softgfx::Ray r = camera.ray_through(x, y, width, height);
-    trace::Ray ray{to_float(r.origin), to_float(r.direction), 0.0f, trace::kInfinity};
-    const double z0 = dot(r.origin - eye, z_axis), dz = dot(r.direction, z_axis);
-    if (dz > 0) {
-      ray.tmin = static_cast<float>(std::max(0.0, (near - z0) / dz));
-      ray.tmax = static_cast<float>((far - z0) / dz);
-    } else {
-      ray.tmax = -1.0f;  // never: a primary ray always runs along +z_v
-    }
-    return ray;
   }
 
   bool occluded(Vec3f from, Vec3 dir, double max_t, Counters& c) const {
@@ -221,7 +197,48 @@ struct RayTracer::Impl {
     const int tiles_x = (width + kTile - 1) / kTile;
     const int x0 = (tile % tiles_x) * kTile, y0 = row0 + (tile / tiles_x) * kTile;
     const int x1 = std::min(width, x0 + kTile), y1 = std::min(row1, y0 + kTile);
+    if (options.samples == 1 && !options.reference_primary_rays) render_centres(x0, x1, y0, y1, row0, frame, c);
+    else render_samples(x0, x1, y0, y1, row0, frame, c);
+  }
+
+  // One ray per pixel, through its centre: the rays of a tile's row made at once (PrimaryRays::row,
+  // incremental), shading only where they hit; a miss writes the background directly.  Every
+  // value is the one render_samples gives with one sample (the sum of one term, divided by 1).
+  void render_centres(int x0, int x1, int y0, int y1, int row0, RayTraceFrame& frame, Counters& c) const {
+    Color miss_sum;
+    miss_sum += background;
+    const Color miss_px = miss_sum / 1.0;
+    const Rgba miss{float(miss_px.r), float(miss_px.g), float(miss_px.b), 0.0f};
+    trace::Ray row_rays[kTile];
+    for (int j = y0; j < y1; ++j) {
+      Rgba* row = frame.color.row(j - row0);
+      float* depth_row = options.keep_depth ? frame.depth.data() + std::size_t(j - row0) * std::size_t(width) : nullptr;
+      rays.row(j, x0, x1 - x0, row_rays);
+      for (int i = x0; i < x1; ++i) {
+        trace::Ray& ray = row_rays[i - x0];
+        Hit hit;
+        if (!accel.intersect(ray, hit, options.cull)) {
+          row[i] = miss;
+          if (depth_row) depth_row[i] = trace::kInfinity;
+          continue;
+        }
+        const std::uint32_t pixel = static_cast<std::uint32_t>(j) * static_cast<std::uint32_t>(width) + static_cast<std::uint32_t>(i);
+        Color sum;
+        sum += shade(ray, hit, 0, trace::hash_combine(trace::hash32(pixel), 0u), c);
+        const Color px = sum / 1.0;
+        row[i] = {float(px.r), float(px.g), float(px.b), 1.0f};
+        if (depth_row) depth_row[i] = static_cast<float>(rays.view_depth(ray, hit.t));
+      }
+    }
+    c.primary += std::uint64_t(x1 - x0) * std::uint64_t(y1 - y0);
+  }
+
+  // `samples` rays per pixel: through the centre for one, else stratified over the pixel's square
+  // (and, for the depth, one more through the centre).  With reference_primary_rays, the rays of
+  // Camera::ray_through.
+  void render_samples(int x0, int x1, int y0, int y1, int row0, RayTraceFrame& frame, Counters& c) const {
     const auto n_samples = static_cast<std::uint32_t>(options.samples);
+    auto ray_at = [&](double x, double y) { return options.reference_primary_rays ? rays.reference(x, y) : rays.at(x, y); };
     for (int j = y0; j < y1; ++j) {
       Rgba* row = frame.color.row(j - row0);
       const std::size_t frame_row = std::size_t(j - row0) * std::size_t(width);
@@ -232,9 +249,8 @@ struct RayTracer::Impl {
         int hits = 0;
         float depth = trace::kInfinity;
         for (std::uint32_t s = 0; s < n_samples; ++s) {
-          // One sample: the pixel centre; more: stratified over the pixel's square
           const Vec2 o = n_samples == 1 ? Vec2{0.5, 0.5} : trace::cmj_sample(s, n_samples, pattern);
-          trace::Ray ray = primary_ray(i + o.x, j + o.y);
+          trace::Ray ray = ray_at(i + o.x, j + o.y);
           ++c.primary;
           Hit hit;
           if (!accel.intersect(ray, hit, options.cull)) {
@@ -242,15 +258,15 @@ struct RayTracer::Impl {
             continue;
           }
           ++hits;
-          if (n_samples == 1) depth = static_cast<float>(view_depth(ray, hit.t));
+          if (n_samples == 1) depth = static_cast<float>(rays.view_depth(ray, hit.t));
           sum += shade(ray, hit, 0, trace::hash_combine(pattern, s), c);
         }
         if (options.keep_depth && n_samples > 1) {
           // The depth of a pixel is that of the surface its centre sees
-          trace::Ray ray = primary_ray(i + 0.5, j + 0.5);
+          trace::Ray ray = ray_at(i + 0.5, j + 0.5);
           ++c.primary;
           Hit hit;
-          if (accel.intersect(ray, hit, options.cull)) depth = static_cast<float>(view_depth(ray, hit.t));
+          if (accel.intersect(ray, hit, options.cull)) depth = static_cast<float>(rays.view_depth(ray, hit.t));
         }
         const Color px = sum / double(n_samples);
         row[i] = {float(px.r), float(px.g), float(px.b), float(hits) / float(n_samples)};
@@ -267,7 +283,9 @@ struct RayTracer::Impl {
     const int rows_n = row1 - row0;
     if (frame.color.width() != width || frame.color.height() != rows_n) frame.color = Image(width, rows_n);
     frame.first_row = row0;
-    if (options.keep_depth) frame.depth.assign(std::size_t(width) * std::size_t(rows_n), trace::kInfinity);
+    // Every pixel (and depth) is written once by its tile: no clearing, and a frame of the same
+    // size is reused as it is.
+    if (options.keep_depth) frame.depth.resize(std::size_t(width) * std::size_t(rows_n));
     else frame.depth.clear();
     const int tiles_x = (width + kTile - 1) / kTile;
     const int tiles = tiles_x * ((rows_n + kTile - 1) / kTile);

@@ -48,6 +48,10 @@ struct RayTraceOptions {
   // row of the whole image (every ray is a function of the pixel's place in the whole image).
   RowRange rows;
   trace::BvhConfig bvh;
+  // Primary rays from Camera::ray_through per pixel and sample, in the general per-sample loop:
+  // the scalar twin of the default path (rays made incrementally a tile row at a time, shading
+  // only hits), which gives the identical image; tests compare the two.
+  bool reference_primary_rays = false;
   // Called as tiles finish with the number of pixels just done (width × height per frame in
   // all), concurrently from the worker threads: it must be thread-safe (ProgressBar::add is).
   std::function<void(std::size_t)> progress;

@@ -1,0 +1,175 @@
+#include <softgfx/trace/primary_rays.h>
+
+#include <algorithm>
+#include <cmath>
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
+namespace softgfx::trace {
+namespace {
+
+// 2^-40: the error bounds below are ~2^-46 of the magnitudes involved (a handful of double
+// roundings, 2^-53 each, in either computation); 2^-40 leaves a factor of 64 in hand, and costs
+// only the rays whose floats lie within 2^-40 relative of a rounding boundary (one in ~10^4 per
+// float).
+constexpr double kBound = 0x1p-40;
+
+// Whether every double within e of v rounds to the float that v rounds to.
+bool same_float(double v, double e) { return static_cast<float>(v - e) == static_cast<float>(v + e); }
+
+double abs_sum(Vec3 v) { return std::fabs(v.x) + std::fabs(v.y) + std::fabs(v.z); }
+
+}  // namespace
+
+PrimaryRays::PrimaryRays(const Camera& camera, int width, int height)
+    : camera_(camera),
+      width_(width),
+      height_(height),
+      perspective_(camera.kind() == CameraProjection::Perspective),
+      basis_(camera.ray_basis(width, height)),
+      eye_(camera.pose().eye),
+      z_axis_(camera.frame().z_v),
+      near_(camera.near()),
+      far_(camera.far()) {
+  const ViewWindow& w = camera.window();
+  const double sx = std::fabs(w.width() / width), sy = std::fabs(w.height() / height);
+  const double window = std::fabs(w.xmin) + std::fabs(w.xmax) + std::fabs(w.ymin) + std::fabs(w.ymax);
+  if (perspective_) {
+    // Both computations give u = V⁻¹·(x_w, y_w, d) within a few roundings of the sum of the
+    // magnitudes |x_w| + |y_w| + d; |u| ≥ d (its view-space z is d), and normalising moves a
+    // component by at most 2|δu|/|u| plus its own roundings (≤ 2^-50).
+    const double d = camera.d();
+    e0_ = kBound * ((window + d) / d + 1);
+    ex_ = kBound * sx / d;
+    ey_ = kBound * sy / d;
+  } else {
+    // The origin V⁻¹·(x_w + kx·t, y_w + ky·t, near) + C: the magnitudes of every term; the
+    // direction is ray_through's own (the same call, so the same double).
+    const Vec3 k = camera.direction();
+    const double t = camera.near() - camera.d();
+    e0_ = kBound * (abs_sum(eye_) + window + std::fabs(k.x / k.z * t) + std::fabs(k.y / k.z * t) + std::fabs(near_));
+    ex_ = kBound * sx;
+    ey_ = kBound * sy;
+    parallel_direction_ = camera.ray_through(0.5 * width, 0.5 * height, width, height).direction;
+  }
+}
+
+Ray PrimaryRays::clip(Vec3 origin, Vec3 direction) const {
+  Ray ray{to_float(origin), to_float(direction), 0.0f, kInfinity};
+  const double z0 = dot(origin - eye_, z_axis_), dz = dot(direction, z_axis_);
+  if (dz > 0) {
+    ray.tmin = static_cast<float>(std::max(0.0, (near_ - z0) / dz));
+    ray.tmax = static_cast<float>((far_ - z0) / dz);
+  } else {
+    ray.tmax = -1.0f;  // never: a primary ray always runs along +z_v
+  }
+  return ray;
+}
+
+Ray PrimaryRays::reference(double x, double y) const {
+  const softgfx::Ray r = camera_.ray_through(x, y, width_, height_);
+  return clip(r.origin, r.direction);
+}
+
+bool PrimaryRays::incremental(double x, double y, Ray& out) const {
+  const RasterRayBasis& b = basis_;
+  const double e = e0_ + std::fabs(x) * ex_ + std::fabs(y) * ey_;
+  if (perspective_) {
+    // The unit direction from the basis, then t at the near and far planes (z0 = 0: the origin
+    // is the eye in both computations).
+    const Vec3 u = b.direction + b.direction_dx * x + b.direction_dy * y;
+    const Vec3 n = u * (1.0 / std::sqrt(dot(u, u)));
+    const double dz = dot(n, z_axis_);
+    out.org = to_float(eye_);
+    out.dir = to_float(n);
+    if (!(dz > 4 * e)) return false;  // (never for a camera's rays: dz ≥ d/|u|)
+    const double inv_dz = 1.0 / dz;
+    const double t0 = near_ * inv_dz, t1 = far_ * inv_dz;
+    // t = near/dz: relative error |δdz|/dz (|δdz| ≤ √3·e + the dots' roundings) plus roundings
+    const double rel = (4 * e + 0x1p-44) * inv_dz;
+    out.tmin = static_cast<float>(std::max(0.0, t0));
+    out.tmax = static_cast<float>(t1);
+    // (near > 0 for a perspective camera, so max(0, t0) = t0)
+    return same_float(n.x, e) && same_float(n.y, e) && same_float(n.z, e) && same_float(t0, t0 * rel) &&
+           same_float(t1, t1 * rel);
+  }
+  // Parallel: the origin from the basis, the direction (and so dz) exactly ray_through's.
+  const Vec3 o = b.origin + b.origin_dx * x + b.origin_dy * y;
+  const Vec3 n = parallel_direction_;
+  const double z0 = dot(o - eye_, z_axis_), dz = dot(n, z_axis_);
+  out.org = to_float(o);
+  out.dir = to_float(n);
+  if (!(dz > 0)) return false;
+  const double t0 = (near_ - z0) / dz, t1 = (far_ - z0) / dz;
+  // z0 is off by at most √3·e plus the roundings of o − C and the dot; then one division
+  const double et = (4 * e + 0x1p-44 * (abs_sum(o) + abs_sum(eye_) + std::fabs(near_) + std::fabs(far_))) / dz;
+  out.tmin = static_cast<float>(std::max(0.0, t0));
+  out.tmax = static_cast<float>(t1);
+  const double e0 = et + 0x1p-44 * std::fabs(t0), e1 = et + 0x1p-44 * std::fabs(t1);
+  return same_float(o.x, e) && same_float(o.y, e) && same_float(o.z, e) &&
+         static_cast<float>(std::max(0.0, t0 - e0)) == static_cast<float>(std::max(0.0, t0 + e0)) &&
+         same_float(t1, e1);
+}
+
+Ray PrimaryRays::at(double x, double y) const {
+  Ray r;
+  return incremental(x, y, r) ? r : reference(x, y);
+}
+
+void PrimaryRays::row(int j, int x0, int count, Ray* out) const {
+  int k = 0;
+#if defined(__AVX2__)
+  if (perspective_) {
+    // Four pixels at a time, the same formulas as incremental() in each lane.
+    const RasterRayBasis& b = basis_;
+    const double y = j + 0.5;
+    const __m256d rx = _mm256_set1_pd(b.direction.x + b.direction_dy.x * y);
+    const __m256d ry = _mm256_set1_pd(b.direction.y + b.direction_dy.y * y);
+    const __m256d rz = _mm256_set1_pd(b.direction.z + b.direction_dy.z * y);
+    const __m256d sx = _mm256_set1_pd(b.direction_dx.x), sy = _mm256_set1_pd(b.direction_dx.y),
+                  sz = _mm256_set1_pd(b.direction_dx.z);
+    const __m256d zx = _mm256_set1_pd(z_axis_.x), zy = _mm256_set1_pd(z_axis_.y), zz = _mm256_set1_pd(z_axis_.z);
+    const __m256d e_row = _mm256_set1_pd(e0_ + std::fabs(y) * ey_), ex = _mm256_set1_pd(ex_);
+    const __m256d one = _mm256_set1_pd(1.0), four = _mm256_set1_pd(4.0), tiny = _mm256_set1_pd(0x1p-44);
+    const __m256d near = _mm256_set1_pd(near_), far = _mm256_set1_pd(far_), zero = _mm256_setzero_pd();
+    const Vec3f org = to_float(eye_);
+    auto same = [](__m256d v, __m256d e) {  // same_float, four lanes
+      return _mm_castps_si128(_mm_cmpeq_ps(_mm256_cvtpd_ps(_mm256_sub_pd(v, e)), _mm256_cvtpd_ps(_mm256_add_pd(v, e))));
+    };
+    for (; k + 4 <= count; k += 4) {
+      const double x = x0 + k + 0.5;
+      const __m256d xs = _mm256_add_pd(_mm256_set1_pd(x), _mm256_setr_pd(0, 1, 2, 3));
+      const __m256d ux = _mm256_fmadd_pd(sx, xs, rx), uy = _mm256_fmadd_pd(sy, xs, ry), uz = _mm256_fmadd_pd(sz, xs, rz);
+      const __m256d uu = _mm256_fmadd_pd(uz, uz, _mm256_fmadd_pd(uy, uy, _mm256_mul_pd(ux, ux)));
+      const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(uu));
+      const __m256d nx = _mm256_mul_pd(ux, inv), ny = _mm256_mul_pd(uy, inv), nz = _mm256_mul_pd(uz, inv);
+      const __m256d dz = _mm256_fmadd_pd(nz, zz, _mm256_fmadd_pd(ny, zy, _mm256_mul_pd(nx, zx)));
+      const __m256d inv_dz = _mm256_div_pd(one, dz);
+      const __m256d t0 = _mm256_mul_pd(near, inv_dz), t1 = _mm256_mul_pd(far, inv_dz);
+      const __m256d e = _mm256_fmadd_pd(xs, ex, e_row);
+      const __m256d rel = _mm256_mul_pd(_mm256_fmadd_pd(four, e, tiny), inv_dz);
+      __m128i ok = _mm_and_si128(same(nx, e), _mm_and_si128(same(ny, e), same(nz, e)));
+      ok = _mm_and_si128(ok, _mm_and_si128(same(t0, _mm256_mul_pd(t0, rel)), same(t1, _mm256_mul_pd(t1, rel))));
+      ok = _mm_and_si128(ok, _mm_castps_si128(_mm256_cvtpd_ps(_mm256_cmp_pd(dz, _mm256_mul_pd(four, e), _CMP_GT_OQ))));
+      alignas(16) float fx[4], fy[4], fz[4], f0[4], f1[4];
+      _mm_store_ps(fx, _mm256_cvtpd_ps(nx));
+      _mm_store_ps(fy, _mm256_cvtpd_ps(ny));
+      _mm_store_ps(fz, _mm256_cvtpd_ps(nz));
+      _mm_store_ps(f0, _mm256_cvtpd_ps(_mm256_max_pd(zero, t0)));
+      _mm_store_ps(f1, _mm256_cvtpd_ps(t1));
+      const int mask = _mm_movemask_ps(_mm_castsi128_ps(ok));
+      for (int l = 0; l < 4; ++l)
+        out[k + l] = (mask >> l) & 1 ? Ray{org, {fx[l], fy[l], fz[l]}, f0[l], f1[l]} : reference(x + l, y);
+    }
+  }
+#endif
+  for (; k < count; ++k) out[k] = at(x0 + k + 0.5, j + 0.5);
+}
+
+double PrimaryRays::view_depth(const Ray& ray, float t) const {
+  return dot(to_double(ray.org) - eye_, z_axis_) + double(t) * dot(to_double(ray.dir), z_axis_);
+}
+
+}  // namespace softgfx::trace

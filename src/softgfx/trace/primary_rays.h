@@ -1,0 +1,56 @@
+// The ray tracer's primary rays, generated incrementally: from the camera's affine ray basis
+// (Camera::ray_basis), the ray through the raster point (x, y) costs a multiply-add per component
+// and a normalisation instead of ray_through's window map and 4×4 product; a row of a tile is
+// made four rays at a time with AVX2 where the build has it.  The result is ray_through's ray
+// rounded to float and clipped to near ≤ z_v ≤ far (the reference below, the scalar twin) BIT FOR
+// BIT: every float of the fast ray (origin, direction, tmin, tmax) is computed in double with a
+// bound E on its distance from the reference's double; when v − E and v + E round to the same
+// float, the reference's value, which lies between them, rounds to it too (rounding is
+// monotonic).  Otherwise (about one ray in a thousand) the ray is the reference's.
+// Invariant: at(x, y) == reference(x, y) and row(...)[k] == reference(x0 + k + 0.5, j + 0.5), all
+// eight floats, for every camera and point.
+#pragma once
+
+#include <cstdint>
+
+#include <softgfx/math/camera.h>
+#include <softgfx/trace/ray.h>
+
+namespace softgfx::trace {
+
+class PrimaryRays {
+ public:
+  PrimaryRays() = default;
+  PrimaryRays(const Camera& camera, int width, int height);
+
+  // The scalar twin: Camera::ray_through(x, y), rounded to float, with [tmin, tmax] the part of
+  // the ray between the near and the far plane (tmax < tmin for a ray that never runs along +z_v).
+  Ray reference(double x, double y) const;
+  // The same ray from the affine basis (equal to reference(x, y) bit for bit).
+  Ray at(double x, double y) const;
+  // The rays of the pixel centres (x0 + k + 0.5, j + 0.5), k in [0, count), into out[0..count).
+  void row(int j, int x0, int count, Ray* out) const;
+
+  // The affine basis alone, without the comparison against the reference: returns whether every
+  // float of *out is then certainly the reference's (tests; at() falls back when it is not).
+  bool incremental(double x, double y, Ray& out) const;
+
+  // The view depth z_v of the point at parameter t of one of these rays.
+  double view_depth(const Ray& ray, float t) const;
+
+ private:
+  Ray clip(Vec3 origin, Vec3 direction) const;
+
+  Camera camera_ = Camera::perspective_fov({}, 45, 1, 0.1, 100);
+  int width_ = 1, height_ = 1;
+  bool perspective_ = true;
+  RasterRayBasis basis_;
+  Vec3 eye_, z_axis_;
+  double near_ = 0, far_ = 0;
+  Vec3 parallel_direction_;  // parallel: ray_through's (constant) direction, exactly
+  // Error bounds (see primary_rays.cpp): E = e0 + |x|·ex + |y|·ey for the unit direction
+  // (perspective) or the origin (parallel).
+  double e0_ = 0, ex_ = 0, ey_ = 0;
+};
+
+}  // namespace softgfx::trace
