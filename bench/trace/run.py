@@ -4,7 +4,9 @@
 For each scene it runs bench/trace's trace_vs_embree (build times and nearest-hit throughput of
 both, measured in one process, frame by frame in turn, medians over --runs) and `softgfx render
 --method raytrace --max-depth 0 --shadows off --repeat N --json` on 1 and 2 threads (the whole
-renderer: rays, shading and the image), then prints a Markdown table.
+renderer: rays, shading and the image), then prints a Markdown table.  The "frame vs traversal"
+columns come from trace_vs_embree too: RayTracer::render on 1 thread against the traversal alone
+of the same rays, interleaved, and the frame's time over Embree's rtcIntersect1 frame.
 
     cmake --preset bench && cmake --build --preset bench && cmake --preset release && cmake --build --preset release
     bench/trace/run.py [--runs 5] [SCENE.json ...]      (default: the bunny and the ogre)
@@ -50,8 +52,9 @@ def main():
 
     print("| scene | triangles | BVH build softgfx / Embree (ms) | build ratio | nodes / depth "
           "| threads | softgfx Mrays/s | Embree rtcIntersect1 Mrays/s | throughput ratio "
-          "| `softgfx render` frame (ms) | Embree 8-wide / 16-wide packets, 1 thread (ms) | max rel. t error |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| `softgfx render` frame (ms) | Embree 8-wide / 16-wide packets, 1 thread (ms) | max rel. t error "
+          "| frame vs traversal, 1 thread (ms) | frame / traversal | frame / Embree rtcIntersect1 |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for scene, c, cli in rows:
         s, e = c["softgfx"], c["embree"]
         name = os.path.splitext(os.path.basename(scene))[0]
@@ -62,7 +65,10 @@ def main():
                   f"| {s['build_ms']:.1f} / {e['build_ms']:.1f} | {s['build_ms'] / e['build_ms']:.2f} "
                   f"| {s['nodes']} / {s['depth']} | {t} | {ours:.1f} | {emb:.1f} | {ours / emb:.2f} "
                   f"| {cli[t][0]:.1f} | {e['packet8_frame_ms']:.1f} / {e['packet16_frame_ms']:.1f} "
-                  f"| {c['max_relative_t_error']:.2g} |")
+                  f"| {c['max_relative_t_error']:.2g} "
+                  + (f"| {s['render_frame_ms_1t']:.1f} / {s['render_traversal_ms_1t']:.1f} "
+                     f"| {s['render_frame_ms_1t'] / s['render_traversal_ms_1t']:.2f} "
+                     f"| {s['render_frame_ms_1t'] / e['frame_ms_1t']:.2f} |" if first else "| | | |"))
     print()
     for scene, c, _ in rows:
         print(f"{os.path.basename(scene)}: {c['hits']} of {c['width'] * c['height']} rays hit, "

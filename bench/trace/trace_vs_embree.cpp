@@ -2,7 +2,10 @@
 // through each pixel centre), nearest hit only.  Reports the build time of each (median over the
 // runs), the throughput of softgfx's single rays and of Embree's rtcIntersect1 on 1 and 2
 // threads, Embree's 8- and 16-wide packets (rtcIntersect8/16 on 4×2 and 4×4 pixel blocks, one
-// thread) for reference, and how far softgfx's hit distances are from Embree's.
+// thread) for reference, and how far softgfx's hit distances are from Embree's.  Also the split of
+// softgfx's own frame: RayTracer::render (max_depth 0, no shadows, 1 thread: rays, traversal,
+// shading of the hits, the image) against the traversal alone of the same rays (the renderer's
+// rays, clipped to near/far, back faces of closed objects culled, made beforehand), interleaved.
 //   trace_vs_embree SCENE.json [--runs N] [--json]
 #include <embree3/rtcore.h>
 
@@ -18,6 +21,8 @@
 
 #include "bench_scene.h"
 
+#include <softgfx/trace/primary_rays.h>
+#include <softgfx/trace/ray_tracer.h>
 #include <softgfx/trace/scene_accel.h>
 
 namespace {
@@ -212,6 +217,42 @@ Results run_both(const bench::BenchScene& s, const std::vector<trace::Ray>& rays
   return res;
 }
 
+// The renderer's frame against the traversal of its rays, a run of each in turn (medians).
+struct FrameSplit {
+  double frame_ms = 0, traversal_ms = 0;
+};
+
+FrameSplit frame_vs_traversal(const Scene& scene, int runs) {
+  RayTraceOptions o;
+  o.max_depth = 0;
+  o.shadows = false;
+  o.threads = 1;
+  RayTracer tracer(scene, o);
+  const int w = tracer.width(), h = tracer.height();
+  const trace::SceneAccel accel(trace::scene_geometry(scene), o.bvh);
+  const trace::PrimaryRays primary(camera_for(scene, w, h), w, h);
+  std::vector<trace::Ray> rays(std::size_t(w) * std::size_t(h));
+  for (int j = 0; j < h; ++j) primary.row(j, 0, w, rays.data() + std::size_t(j) * std::size_t(w));
+  RayTraceFrame frame;
+  tracer.render(frame);  // the image allocated once, as with --repeat
+  std::vector<double> f, t;
+  std::size_t hits = 0;
+  for (int r = 0; r < runs; ++r) {
+    auto t0 = Clock::now();
+    tracer.render(frame);
+    f.push_back(ms_since(t0));
+    t0 = Clock::now();
+    for (const trace::Ray& ray0 : rays) {
+      trace::Ray ray = ray0;
+      trace::Hit hit;
+      hits += accel.intersect(ray, hit, o.cull);
+    }
+    t.push_back(ms_since(t0));
+  }
+  if (hits == 0) std::cerr << "(no hits)\n";
+  return {median(f), median(t)};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -233,6 +274,7 @@ int main(int argc, char** argv) {
     std::vector<float> t_ours, t_embree;
     trace::AccelStats stats;
     const Results res = run_both(s, rays, runs, t_ours, t_embree, stats);
+    const FrameSplit split = frame_vs_traversal(load_scene(path).scene, runs);
 
     // Agreement of the hit distances
     std::size_t hits = 0, disagree = 0;
@@ -263,7 +305,9 @@ int main(int argc, char** argv) {
                        {"frame_ms_1t", res.single_ms[0][0]},
                        {"frame_ms_2t", res.single_ms[0][1]},
                        {"mrays_1t", mrays / res.single_ms[0][0]},
-                       {"mrays_2t", mrays / res.single_ms[0][1]}}},
+                       {"mrays_2t", mrays / res.single_ms[0][1]},
+                       {"render_frame_ms_1t", split.frame_ms},
+                       {"render_traversal_ms_1t", split.traversal_ms}}},
                      {"embree",
                       {{"build_ms", res.build_ms[1]},
                        {"frame_ms_1t", res.single_ms[1][0]},
@@ -283,6 +327,8 @@ int main(int argc, char** argv) {
         std::printf("  %d thread%s    softgfx %7.2f ms %6.2f Mrays/s   embree rtcIntersect1 %7.2f ms %6.2f Mrays/s   ratio %.2f\n",
                     t + 1, t ? "s" : " ", res.single_ms[0][t], mrays / res.single_ms[0][t], res.single_ms[1][t],
                     mrays / res.single_ms[1][t], res.single_ms[1][t] / res.single_ms[0][t]);
+      std::printf("  softgfx render frame (1 thread) %7.2f ms, traversal of its rays %7.2f ms: frame / traversal %.3f\n",
+                  split.frame_ms, split.traversal_ms, split.frame_ms / split.traversal_ms);
       std::printf("  embree packets (1 thread): 8-wide %.2f ms, 16-wide %.2f ms\n", res.packet8_ms, res.packet16_ms);
       std::printf("  hit distances: %zu hits, %zu hit/miss disagreements, max relative difference %.3g\n", hits,
                   disagree, max_rel);

@@ -79,13 +79,15 @@ bool PrimaryRays::incremental(double x, double y, Ray& out) const {
   if (perspective_) {
     // The unit direction from the basis, then t at the near and far planes (z0 = 0: the origin
     // is the eye in both computations).
+    // dz = n·z_v = (u·z_v)/|u|: the two divisions below are independent of each other.
     const Vec3 u = b.direction + b.direction_dx * x + b.direction_dy * y;
-    const Vec3 n = u * (1.0 / std::sqrt(dot(u, u)));
-    const double dz = dot(n, z_axis_);
+    const double l = std::sqrt(dot(u, u));
+    const Vec3 n = u * (1.0 / l);
+    const double uz = dot(u, z_axis_);
     out.org = to_float(eye_);
     out.dir = to_float(n);
-    if (!(dz > 4 * e)) return false;  // (never for a camera's rays: dz ≥ d/|u|)
-    const double inv_dz = 1.0 / dz;
+    if (!(uz > 4 * e * l)) return false;  // dz ≤ 4e (never for a camera's rays: dz ≥ d/|u|)
+    const double inv_dz = l / uz;
     const double t0 = near_ * inv_dz, t1 = far_ * inv_dz;
     // t = near/dz: relative error |δdz|/dz (|δdz| ≤ √3·e + the dots' roundings) plus roundings
     const double rel = (4 * e + 0x1p-44) * inv_dz;
@@ -143,16 +145,16 @@ void PrimaryRays::row(int j, int x0, int count, Ray* out) const {
       const __m256d xs = _mm256_add_pd(_mm256_set1_pd(x), _mm256_setr_pd(0, 1, 2, 3));
       const __m256d ux = _mm256_fmadd_pd(sx, xs, rx), uy = _mm256_fmadd_pd(sy, xs, ry), uz = _mm256_fmadd_pd(sz, xs, rz);
       const __m256d uu = _mm256_fmadd_pd(uz, uz, _mm256_fmadd_pd(uy, uy, _mm256_mul_pd(ux, ux)));
-      const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(uu));
+      const __m256d l = _mm256_sqrt_pd(uu);
+      const __m256d uz_v = _mm256_fmadd_pd(uz, zz, _mm256_fmadd_pd(uy, zy, _mm256_mul_pd(ux, zx)));
+      const __m256d inv = _mm256_div_pd(one, l), inv_dz = _mm256_div_pd(l, uz_v);  // in parallel
       const __m256d nx = _mm256_mul_pd(ux, inv), ny = _mm256_mul_pd(uy, inv), nz = _mm256_mul_pd(uz, inv);
-      const __m256d dz = _mm256_fmadd_pd(nz, zz, _mm256_fmadd_pd(ny, zy, _mm256_mul_pd(nx, zx)));
-      const __m256d inv_dz = _mm256_div_pd(one, dz);
       const __m256d t0 = _mm256_mul_pd(near, inv_dz), t1 = _mm256_mul_pd(far, inv_dz);
       const __m256d e = _mm256_fmadd_pd(xs, ex, e_row);
       const __m256d rel = _mm256_mul_pd(_mm256_fmadd_pd(four, e, tiny), inv_dz);
       __m128i ok = _mm_and_si128(same(nx, e), _mm_and_si128(same(ny, e), same(nz, e)));
       ok = _mm_and_si128(ok, _mm_and_si128(same(t0, _mm256_mul_pd(t0, rel)), same(t1, _mm256_mul_pd(t1, rel))));
-      ok = _mm_and_si128(ok, _mm_castps_si128(_mm256_cvtpd_ps(_mm256_cmp_pd(dz, _mm256_mul_pd(four, e), _CMP_GT_OQ))));
+      ok = _mm_and_si128(ok, _mm_castps_si128(_mm256_cvtpd_ps(_mm256_cmp_pd(uz_v, _mm256_mul_pd(_mm256_mul_pd(four, e), l), _CMP_GT_OQ))));
       alignas(16) float fx[4], fy[4], fz[4], f0[4], f1[4];
       _mm_store_ps(fx, _mm256_cvtpd_ps(nx));
       _mm_store_ps(fy, _mm256_cvtpd_ps(ny));
