@@ -79,15 +79,17 @@ bool PrimaryRays::incremental(double x, double y, Ray& out) const {
   if (perspective_) {
     // The unit direction from the basis, then t at the near and far planes (z0 = 0: the origin
     // is the eye in both computations).
-    // dz = n·z_v = (u·z_v)/|u|: the two divisions below are independent of each other.
+    // dz = n·z_v = (u·z_v)/|u|; 1/|u| and 1/dz = |u|/(u·z_v) from one division r = 1/(|u|·u·z_v):
+    // 1/|u| = (u·z_v)·r and 1/dz = |u|²·r, each a few roundings from the quotient.
     const Vec3 u = b.direction + b.direction_dx * x + b.direction_dy * y;
-    const double l = std::sqrt(dot(u, u));
-    const Vec3 n = u * (1.0 / l);
+    const double uu = dot(u, u), l = std::sqrt(uu);
     const double uz = dot(u, z_axis_);
+    const double r = 1.0 / (l * uz);
+    const Vec3 n = u * (uz * r);
     out.org = to_float(eye_);
     out.dir = to_float(n);
     if (!(uz > 4 * e * l)) return false;  // dz ≤ 4e (never for a camera's rays: dz ≥ d/|u|)
-    const double inv_dz = l / uz;
+    const double inv_dz = uu * r;
     const double t0 = near_ * inv_dz, t1 = far_ * inv_dz;
     // t = near/dz: relative error |δdz|/dz (|δdz| ≤ √3·e + the dots' roundings) plus roundings
     const double rel = (4 * e + 0x1p-44) * inv_dz;
@@ -147,7 +149,8 @@ void PrimaryRays::row(int j, int x0, int count, Ray* out) const {
       const __m256d uu = _mm256_fmadd_pd(uz, uz, _mm256_fmadd_pd(uy, uy, _mm256_mul_pd(ux, ux)));
       const __m256d l = _mm256_sqrt_pd(uu);
       const __m256d uz_v = _mm256_fmadd_pd(uz, zz, _mm256_fmadd_pd(uy, zy, _mm256_mul_pd(ux, zx)));
-      const __m256d inv = _mm256_div_pd(one, l), inv_dz = _mm256_div_pd(l, uz_v);  // in parallel
+      const __m256d r = _mm256_div_pd(one, _mm256_mul_pd(l, uz_v));  // as in incremental()
+      const __m256d inv = _mm256_mul_pd(uz_v, r), inv_dz = _mm256_mul_pd(uu, r);
       const __m256d nx = _mm256_mul_pd(ux, inv), ny = _mm256_mul_pd(uy, inv), nz = _mm256_mul_pd(uz, inv);
       const __m256d t0 = _mm256_mul_pd(near, inv_dz), t1 = _mm256_mul_pd(far, inv_dz);
       const __m256d e = _mm256_fmadd_pd(xs, ex, e_row);
@@ -162,8 +165,8 @@ void PrimaryRays::row(int j, int x0, int count, Ray* out) const {
       _mm_store_ps(f0, _mm256_cvtpd_ps(_mm256_max_pd(zero, t0)));
       _mm_store_ps(f1, _mm256_cvtpd_ps(t1));
       const int mask = _mm_movemask_ps(_mm_castsi128_ps(ok));
-      for (int l = 0; l < 4; ++l)
-        out[k + l] = (mask >> l) & 1 ? Ray{org, {fx[l], fy[l], fz[l]}, f0[l], f1[l]} : reference(x + l, y);
+      for (int n = 0; n < 4; ++n)
+        out[k + n] = (mask >> n) & 1 ? Ray{org, {fx[n], fy[n], fz[n]}, f0[n], f1[n]} : reference(x + n, y);
     }
   }
 #endif
