@@ -1,6 +1,7 @@
 #include <softgfx/trace/primary_rays.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #if defined(__AVX2__)
@@ -142,31 +143,42 @@ void PrimaryRays::row(int j, int x0, int count, Ray* out) const {
     auto same = [](__m256d v, __m256d e) {  // same_float, four lanes
       return _mm_castps_si128(_mm_cmpeq_ps(_mm256_cvtpd_ps(_mm256_sub_pd(v, e)), _mm256_cvtpd_ps(_mm256_add_pd(v, e))));
     };
-    for (; k + 4 <= count; k += 4) {
-      const double x = x0 + k + 0.5;
-      const __m256d xs = _mm256_add_pd(_mm256_set1_pd(x), _mm256_setr_pd(0, 1, 2, 3));
-      const __m256d ux = _mm256_fmadd_pd(sx, xs, rx), uy = _mm256_fmadd_pd(sy, xs, ry), uz = _mm256_fmadd_pd(sz, xs, rz);
-      const __m256d uu = _mm256_fmadd_pd(uz, uz, _mm256_fmadd_pd(uy, uy, _mm256_mul_pd(ux, ux)));
-      const __m256d l = _mm256_sqrt_pd(uu);
-      const __m256d uz_v = _mm256_fmadd_pd(uz, zz, _mm256_fmadd_pd(uy, zy, _mm256_mul_pd(ux, zx)));
-      const __m256d r = _mm256_div_pd(one, _mm256_mul_pd(l, uz_v));  // as in incremental()
-      const __m256d inv = _mm256_mul_pd(uz_v, r), inv_dz = _mm256_mul_pd(uu, r);
-      const __m256d nx = _mm256_mul_pd(ux, inv), ny = _mm256_mul_pd(uy, inv), nz = _mm256_mul_pd(uz, inv);
-      const __m256d t0 = _mm256_mul_pd(near, inv_dz), t1 = _mm256_mul_pd(far, inv_dz);
-      const __m256d e = _mm256_fmadd_pd(xs, ex, e_row);
-      const __m256d rel = _mm256_mul_pd(_mm256_fmadd_pd(four, e, tiny), inv_dz);
-      __m128i ok = _mm_and_si128(same(nx, e), _mm_and_si128(same(ny, e), same(nz, e)));
-      ok = _mm_and_si128(ok, _mm_and_si128(same(t0, _mm256_mul_pd(t0, rel)), same(t1, _mm256_mul_pd(t1, rel))));
-      ok = _mm_and_si128(ok, _mm_castps_si128(_mm256_cvtpd_ps(_mm256_cmp_pd(uz_v, _mm256_mul_pd(_mm256_mul_pd(four, e), l), _CMP_GT_OQ))));
-      alignas(16) float fx[4], fy[4], fz[4], f0[4], f1[4];
-      _mm_store_ps(fx, _mm256_cvtpd_ps(nx));
-      _mm_store_ps(fy, _mm256_cvtpd_ps(ny));
-      _mm_store_ps(fz, _mm256_cvtpd_ps(nz));
-      _mm_store_ps(f0, _mm256_cvtpd_ps(_mm256_max_pd(zero, t0)));
-      _mm_store_ps(f1, _mm256_cvtpd_ps(t1));
-      const int mask = _mm_movemask_ps(_mm_castsi128_ps(ok));
-      for (int n = 0; n < 4; ++n)
-        out[k + n] = (mask >> n) & 1 ? Ray{org, {fx[n], fy[n], fz[n]}, f0[n], f1[n]} : reference(x + n, y);
+    // Blocks of up to 64 rays: first every ray from the basis (no calls in this loop, so its
+    // constants stay in registers and the square roots and divisions of successive steps overlap),
+    // then the reference's ray where the check failed.
+    while (k + 4 <= count) {
+      const int k0 = k;
+      std::uint64_t bad = 0;
+      for (; k + 4 <= count && k - k0 < 64; k += 4) {
+        const double x = x0 + k + 0.5;
+        const __m256d xs = _mm256_add_pd(_mm256_set1_pd(x), _mm256_setr_pd(0, 1, 2, 3));
+        const __m256d ux = _mm256_fmadd_pd(sx, xs, rx), uy = _mm256_fmadd_pd(sy, xs, ry), uz = _mm256_fmadd_pd(sz, xs, rz);
+        const __m256d uu = _mm256_fmadd_pd(uz, uz, _mm256_fmadd_pd(uy, uy, _mm256_mul_pd(ux, ux)));
+        const __m256d l = _mm256_sqrt_pd(uu);
+        const __m256d uz_v = _mm256_fmadd_pd(uz, zz, _mm256_fmadd_pd(uy, zy, _mm256_mul_pd(ux, zx)));
+        const __m256d r = _mm256_div_pd(one, _mm256_mul_pd(l, uz_v));  // as in incremental()
+        const __m256d inv = _mm256_mul_pd(uz_v, r), inv_dz = _mm256_mul_pd(uu, r);
+        const __m256d nx = _mm256_mul_pd(ux, inv), ny = _mm256_mul_pd(uy, inv), nz = _mm256_mul_pd(uz, inv);
+        const __m256d t0 = _mm256_mul_pd(near, inv_dz), t1 = _mm256_mul_pd(far, inv_dz);
+        const __m256d e = _mm256_fmadd_pd(xs, ex, e_row);
+        const __m256d rel = _mm256_mul_pd(_mm256_fmadd_pd(four, e, tiny), inv_dz);
+        __m128i ok = _mm_and_si128(same(nx, e), _mm_and_si128(same(ny, e), same(nz, e)));
+        ok = _mm_and_si128(ok, _mm_and_si128(same(t0, _mm256_mul_pd(t0, rel)), same(t1, _mm256_mul_pd(t1, rel))));
+        ok = _mm_and_si128(ok, _mm_castps_si128(_mm256_cvtpd_ps(_mm256_cmp_pd(uz_v, _mm256_mul_pd(_mm256_mul_pd(four, e), l), _CMP_GT_OQ))));
+        alignas(16) float fx[4], fy[4], fz[4], f0[4], f1[4];
+        _mm_store_ps(fx, _mm256_cvtpd_ps(nx));
+        _mm_store_ps(fy, _mm256_cvtpd_ps(ny));
+        _mm_store_ps(fz, _mm256_cvtpd_ps(nz));
+        _mm_store_ps(f0, _mm256_cvtpd_ps(_mm256_max_pd(zero, t0)));
+        _mm_store_ps(f1, _mm256_cvtpd_ps(t1));
+        const int mask = _mm_movemask_ps(_mm_castsi128_ps(ok));
+        for (int n = 0; n < 4; ++n) out[k + n] = Ray{org, {fx[n], fy[n], fz[n]}, f0[n], f1[n]};
+        bad |= std::uint64_t(~mask & 0xf) << (k - k0);
+      }
+      for (; bad != 0; bad &= bad - 1) {
+        const int n = k0 + std::countr_zero(bad);
+        out[n] = reference(x0 + n + 0.5, y);
+      }
     }
   }
 #endif
