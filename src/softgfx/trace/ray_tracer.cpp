@@ -71,7 +71,7 @@ struct RayTracer::Impl {
 
     trace::SceneGeometry geo = trace::scene_geometry(scene);
     stats.triangles = geo.triangle_count();
-    accel = trace::SceneAccel(std::move(geo), options.bvh);
+    accel = trace::SceneAccel(std::move(geo), options.bvh, pool);  // (the same tree on any pool)
     const auto& a = accel.stats();
     stats.bvh_build_ms = a.build_ms;
     stats.bvh_nodes = a.nodes;

@@ -65,6 +65,19 @@ void SceneGeometry::add(PrimKind kind, std::uint32_t index, const Aabb& box, Pri
   bounds_.push_back(box);
 }
 
+void SceneGeometry::reserve_more_triangles(std::size_t count) {
+  auto grow = [count](auto& v) {
+    const std::size_t need = v.size() + count;
+    if (need > v.capacity()) v.reserve(std::max(need, 2 * v.capacity()));
+  };
+  grow(kinds_);
+  grow(index_);
+  grow(tags_);
+  grow(bounds_);
+  grow(triangles_);
+  grow(shading_);
+}
+
 void SceneGeometry::add_triangle(Vec3f v0, Vec3f v1, Vec3f v2, PrimTag tag, const TriangleShading& shading) {
   Aabb b = Aabb::of_point(v0);
   b.extend(v1);
@@ -127,6 +140,7 @@ SceneGeometry scene_geometry(const Scene& scene) {
         const bool normals = tm.normals.size() == tm.positions.size();
         const bool uvs = tm.uvs.size() == tm.positions.size();
         const bool radiance = tm.colors.size() == tm.positions.size();
+        geo.reserve_more_triangles(tm.triangles.size());
         for (const auto& t : tm.triangles) {
           TriangleShading sh;
           sh.has_normals = normals;
@@ -171,16 +185,16 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
     geo_.index_ = bvh_.prim_indices;
     const std::vector<std::uint32_t>& from = bvh_.prim_indices;
     std::vector<bool> done(n, false);
-    for (std::size_t start = 0; start < n; ++start) {
-      if (done[start] || from[start] == start) continue;
-      const PrimTag tag = geo_.tags_[start];
-      const SceneGeometry::Triangle tri = geo_.triangles_[start];
-      const TriangleShading shading = geo_.shading_[start];
-      std::size_t s = start;
+    for (std::size_t first = 0; first < n; ++first) {
+      if (done[first] || from[first] == first) continue;
+      const PrimTag tag = geo_.tags_[first];
+      const SceneGeometry::Triangle tri = geo_.triangles_[first];
+      const TriangleShading shading = geo_.shading_[first];
+      std::size_t s = first;
       for (;;) {
         done[s] = true;
         const std::size_t p = from[s];
-        if (p == start) break;
+        if (p == first) break;
         geo_.tags_[s] = geo_.tags_[p];
         geo_.triangles_[s] = geo_.triangles_[p];
         geo_.shading_[s] = geo_.shading_[p];

@@ -47,6 +47,9 @@ class SceneGeometry {
  public:
   // A triangle, counterclockwise seen from its front, with optional vertex normals and uvs.
   void add_triangle(Vec3f v0, Vec3f v1, Vec3f v2, PrimTag tag, const TriangleShading& shading = {});
+  // Room for `count` more triangles (growing at least geometrically), so that a mesh's triangles
+  // are added without reallocating and first-touching the arrays again and again.
+  void reserve_more_triangles(std::size_t count);
   // The sphere of `center` and `radius` mapped by the affine `transform` (identity: the sphere).
   void add_sphere(Vec3 center, double radius, const Mat4& transform, PrimTag tag);
   // The parallelogram corner + u·edge1 + v·edge2, its front facing edge1 × edge2; swap_uv reports
