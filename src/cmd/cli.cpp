@@ -1,3 +1,8 @@
+// GCC 12 reports std::function inside <regex> as maybe uninitialized when the sanitizer build
+// inlines it (a false positive in the library header); the pragma must precede every include.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include "cmd/cli.h"
 #include "cmd/flag_names.h"
 

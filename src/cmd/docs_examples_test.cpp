@@ -1,6 +1,11 @@
 // Every console example of docs/*.md, run in-process: the documentation shows exactly what the
 // commands print (cmd/console_examples.h says how examples are found and compared).  The files are
 // listed when the tests start, so a new page or a new example is tested without a change here.
+// GCC 12 reports std::function inside <regex> as maybe uninitialized when the sanitizer build
+// inlines it (a false positive in the library header); the pragma must precede every include.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <algorithm>
 #include <filesystem>
 
