@@ -112,7 +112,8 @@ TEST(PrimaryRays, IncrementalRaysAreRayThroughWithinFloatTolerance) {
     }
   }
   // Over a 1080p frame some float does lie that close to a rounding boundary.
-  const NamedCamera& hd = cameras()[0];
+  const std::vector<NamedCamera> all = cameras();  // (held: a reference into a temporary dangles)
+  const NamedCamera& hd = all[0];
   const PrimaryRays rays(hd.camera, hd.width, hd.height);
   std::size_t unsafe = 0;
   for (int j = 0; j < hd.height; ++j)
