@@ -272,8 +272,10 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 consumes from the back
     app.parse(reversed);
     // The library's errors about its fields are told in the command's flags (flag_names.h).
-    for (auto& [sub, action] : actions)
-      if (sub->parsed()) naming_flags(flag_names_of(sub->get_name()), [&] { action(io); });
+    // (a named pair, not a structured binding: clang before 16 cannot capture bindings)
+    for (auto& entry : actions)
+      if (entry.first->parsed())
+        naming_flags(flag_names_of(entry.first->get_name()), [&] { entry.second(io); });
   } catch (const UsageError& e) {
     err << "softgfx: error: " << e.message << "\n";
     return 2;
