@@ -81,10 +81,12 @@ if(SOFTGFX_BUILD_TESTS)
   include(GoogleTest)
   file(GLOB_RECURSE SOFTGFX_TEST_SOURCES CONFIGURE_DEPENDS src/*_test.cpp)
   add_executable(softgfx_tests ${SOFTGFX_TEST_SOURCES})
-  target_include_directories(softgfx_tests PRIVATE src)
-  target_compile_definitions(softgfx_tests PRIVATE
-    SOFTGFX_TEST_BINARY="$<TARGET_FILE:softgfx_cli>"
-    SOFTGFX_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  # The checkout's and the tool's paths reach the tests through a generated header, included by
+  # the few tests that read files, rather than as -D flags: a flag holding an absolute path would
+  # make every test's compile command differ between checkouts, so none could come from ccache.
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/softgfx_test_paths.h CONTENT
+       "#pragma once\n#define SOFTGFX_TEST_BINARY \"$<TARGET_FILE:softgfx_cli>\"\n#define SOFTGFX_SOURCE_DIR \"${CMAKE_CURRENT_SOURCE_DIR}\"\n")
+  target_include_directories(softgfx_tests PRIVATE src ${CMAKE_CURRENT_BINARY_DIR}/generated)
   # The subcommands are linked in so that they are tested in process.
   target_link_libraries(softgfx_tests PRIVATE softgfx_cmd softgfx_options GTest::gtest_main)
   # (The tests are compiled with the library's flags: an inline function of a header compiled at

@@ -11,6 +11,7 @@
 #include <softgfx/geometry/mesh_io.h>
 
 #include "cmd/cli.h"
+#include "softgfx_test_paths.h"  // SOFTGFX_SOURCE_DIR, SOFTGFX_TEST_BINARY
 
 namespace softgfx::cli {
 namespace {

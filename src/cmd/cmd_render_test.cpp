@@ -8,6 +8,7 @@
 
 #include "cmd/cli_test_util.h"
 #include <softgfx/image/image_io.h>
+#include "softgfx_test_paths.h"  // SOFTGFX_SOURCE_DIR, SOFTGFX_TEST_BINARY
 
 namespace softgfx::cli {
 namespace {

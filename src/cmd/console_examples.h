@@ -25,6 +25,7 @@
 
 #include "cmd/cli.h"
 #include "cmd/shell_words.h"
+#include "softgfx_test_paths.h"  // SOFTGFX_SOURCE_DIR, SOFTGFX_TEST_BINARY
 
 namespace softgfx::cli::testing {
 

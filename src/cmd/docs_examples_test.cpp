@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "cmd/console_examples.h"
+#include "softgfx_test_paths.h"  // SOFTGFX_SOURCE_DIR, SOFTGFX_TEST_BINARY
 
 namespace softgfx::cli {
 namespace {

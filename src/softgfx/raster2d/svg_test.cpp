@@ -14,6 +14,7 @@
 #include <softgfx/raster2d/svg_color.h>
 #include <softgfx/util/enum_names_test_util.h>
 #include <softgfx/util/error.h>
+#include "softgfx_test_paths.h"  // SOFTGFX_SOURCE_DIR, SOFTGFX_TEST_BINARY
 
 namespace softgfx {
 namespace {
