@@ -74,33 +74,36 @@ void BM_BuildBvhAlone(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildBvhAlone)->Unit(benchmark::kMillisecond);
 
+// Arg 0: the binary BVH's traversal (intersect_binary / occluded_binary), 1: the 4-wide one.
 void BM_PrimaryRays(benchmark::State& state) {
   const trace::SceneAccel accel(geometry());
   const std::vector<trace::Ray> rays = bench::primary_rays(scene());
+  const bool wide = state.range(0) != 0;
   for (auto _ : state) {
     std::size_t hits = 0;
     for (const trace::Ray& r : rays) {
       trace::Ray ray = r;
       trace::Hit hit;
-      hits += accel.intersect(ray, hit);
+      hits += wide ? accel.intersect(ray, hit) : accel.intersect_binary(ray, hit);
     }
     benchmark::DoNotOptimize(hits);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * rays.size()));
 }
-BENCHMARK(BM_PrimaryRays)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PrimaryRays)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_OcclusionRays(benchmark::State& state) {
   const trace::SceneAccel accel(geometry());
   const std::vector<trace::Ray> rays = bench::primary_rays(scene());
+  const bool wide = state.range(0) != 0;
   for (auto _ : state) {
     std::size_t hits = 0;
-    for (const trace::Ray& r : rays) hits += accel.occluded(r);
+    for (const trace::Ray& r : rays) hits += wide ? accel.occluded(r) : accel.occluded_binary(r);
     benchmark::DoNotOptimize(hits);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * rays.size()));
 }
-BENCHMARK(BM_OcclusionRays)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OcclusionRays)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -6,13 +6,17 @@
 // softgfx's own frame: RayTracer::render (max_depth 0, no shadows, 1 thread: rays, traversal,
 // shading of the hits, the image) against the traversal alone of the same rays (the renderer's
 // rays, clipped to near/far, back faces of closed objects culled, made beforehand), interleaved.
+// Also the binary BVH's traversal against the 4-wide one on the same rays, and shadow rays
+// (any hit) towards one light against Embree's rtcOccluded1.
 //   trace_vs_embree SCENE.json [--runs N] [--json]
+//   trace_vs_embree SCENE.json --count KIND     (one pass of one query kind, for callgrind)
 #include <embree3/rtcore.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <iostream>
 #include <thread>
@@ -170,9 +174,42 @@ RTCScene build_embree(RTCDevice device, const bench::BenchScene& s, int runs, do
 
 struct Results {
   double build_ms[2] = {0, 0};  // softgfx, Embree
-  double single_ms[2][2] = {};  // [softgfx, Embree][1 thread, 2 threads]
+  double single_ms[2][2] = {};  // [softgfx (4-wide BVH), Embree][1 thread, 2 threads]
+  double binary_ms[2] = {};     // softgfx's binary BVH traversal, [1 thread, 2 threads]
   double packet8_ms = 0, packet16_ms = 0;
+  // Shadow rays towards one point light from the hit points: [binary, 4-wide, Embree rtcOccluded1]
+  // [1 thread, 2 threads]
+  double shadow_ms[3][2] = {};
+  std::size_t shadow_rays = 0, shadow_disagreements = 0;
 };
+
+// One shadow ray from each hit point (the point along the primary ray at softgfx's t) towards a
+// point light above the scene (at a fixed place relative to the bounding box of the triangles),
+// over t in [1e-3, 1 − 1e-3] of the segment: the same rays for softgfx and Embree.
+std::vector<trace::Ray> shadow_rays(const bench::BenchScene& s, const std::vector<trace::Ray>& primary,
+                                    const std::vector<float>& t) {
+  trace::Aabb box;
+  for (Vec3f v : s.vertices) box.extend(v);
+  const Vec3f e = box.extent();
+  const Vec3f light = box.center() + Vec3f{0.3f, 1.0f, 0.5f} * std::max({e.x, e.y, e.z});
+  std::vector<trace::Ray> out;
+  for (std::size_t k = 0; k < primary.size(); ++k) {
+    if (!std::isfinite(t[k])) continue;
+    const Vec3f p = primary[k].at(t[k]);
+    out.push_back({p, light - p, 1e-3f, 1.0f - 1e-3f});
+  }
+  return out;
+}
+
+// A frame of shadow rays split into bands over `threads` threads; fills blocked.
+double shadow_frame(std::size_t n, int threads, std::vector<char>& blocked, const std::function<bool(std::size_t)>& test) {
+  const auto t0 = Clock::now();
+  constexpr int kBand = 4096;
+  parallel_rows(int((n + kBand - 1) / kBand), threads, [&](int b0, int b1) {
+    for (std::size_t k = std::size_t(b0) * kBand; k < std::min(n, std::size_t(b1) * kBand); ++k) blocked[k] = test(k);
+  });
+  return ms_since(t0);
+}
 
 // Both are measured in the same loop, a frame of each in turn, so a change in the machine's load
 // during the run affects both alike.
@@ -189,6 +226,11 @@ Results run_both(const bench::BenchScene& s, const std::vector<trace::Ray>& rays
     trace::Hit hit;
     return accel.intersect(ray, hit) ? hit.t : trace::kInfinity;
   };
+  auto binary = [&](std::size_t k) {
+    trace::Ray ray = rays[k];
+    trace::Hit hit;
+    return accel.intersect_binary(ray, hit) ? hit.t : trace::kInfinity;
+  };
   auto embree = [&](std::size_t k) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
@@ -199,9 +241,11 @@ Results run_both(const bench::BenchScene& s, const std::vector<trace::Ray>& rays
   };
   t_ours.assign(rays.size(), trace::kInfinity);
   t_embree.assign(rays.size(), trace::kInfinity);
-  std::vector<double> times[2][2], p8, p16;
+  std::vector<float> t_binary(rays.size(), trace::kInfinity);
+  std::vector<double> times[2][2], bin[2], p8, p16;
   for (int r = 0; r < runs; ++r) {
     for (int threads : {1, 2}) {
+      bin[threads - 1].push_back(frame(s, threads, t_binary, binary));
       times[0][threads - 1].push_back(frame(s, threads, t_ours, ours));
       times[1][threads - 1].push_back(frame(s, threads, t_embree, embree));
     }
@@ -212,6 +256,42 @@ Results run_both(const bench::BenchScene& s, const std::vector<trace::Ray>& rays
     for (int t = 0; t < 2; ++t) res.single_ms[w][t] = median(times[w][t]);
   res.packet8_ms = median(p8);
   res.packet16_ms = median(p16);
+  for (int t = 0; t < 2; ++t) res.binary_ms[t] = median(bin[t]);
+  for (std::size_t k = 0; k < rays.size(); ++k)
+    if (std::memcmp(&t_binary[k], &t_ours[k], sizeof(float)) != 0) {
+      std::cerr << "trace_vs_embree: the binary and the 4-wide traversal differ at ray " << k << "\n";
+      std::exit(1);
+    }
+
+  // Shadow rays (any hit), interleaved the same way
+  const std::vector<trace::Ray> shadow = shadow_rays(s, rays, t_ours);
+  res.shadow_rays = shadow.size();
+  auto occ_binary = [&](std::size_t k) { return accel.occluded_binary(shadow[k]); };
+  auto occ_wide = [&](std::size_t k) { return accel.occluded(shadow[k]); };
+  auto occ_embree = [&](std::size_t k) {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRayHit rh;
+    set_ray(rh, shadow[k]);
+    rtcOccluded1(scene, &ctx, &rh.ray);
+    return rh.ray.tfar < 0;  // Embree sets tfar to −inf for an occluded ray
+  };
+  std::vector<char> blocked[3];
+  for (auto& b : blocked) b.assign(shadow.size(), 0);
+  std::vector<double> st[3][2];
+  const std::function<bool(std::size_t)> occ[3] = {occ_binary, occ_wide, occ_embree};
+  for (int r = 0; r < runs; ++r)
+    for (int threads : {1, 2})
+      for (int v = 0; v < 3; ++v) st[v][threads - 1].push_back(shadow_frame(shadow.size(), threads, blocked[v], occ[v]));
+  for (int v = 0; v < 3; ++v)
+    for (int t = 0; t < 2; ++t) res.shadow_ms[v][t] = median(st[v][t]);
+  for (std::size_t k = 0; k < shadow.size(); ++k) {
+    if (blocked[0][k] != blocked[1][k]) {
+      std::cerr << "trace_vs_embree: binary and 4-wide occlusion differ at shadow ray " << k << "\n";
+      std::exit(1);
+    }
+    res.shadow_disagreements += blocked[1][k] != blocked[2][k];
+  }
   rtcReleaseScene(scene);
   rtcReleaseDevice(device);
   return res;
@@ -253,6 +333,60 @@ FrameSplit frame_vs_traversal(const Scene& scene, int runs) {
   return {median(f), median(t)};
 }
 
+// One pass of one kind of query over the rays of a quarter-size image (for instruction counts:
+// `valgrind --tool=callgrind trace_vs_embree SCENE --count KIND`, less the count of KIND none,
+// which builds, makes the rays and traces the shadow rays' primary hits just the same).
+int count_mode(const std::string& path, const std::string& kind) {
+  bench::BenchScene s = bench::load_bench_scene(path);
+  s.width /= 4;
+  s.height /= 4;
+  const std::vector<trace::Ray> rays = bench::primary_rays(s);
+  double unused_ms;
+  const trace::SceneAccel accel = build_softgfx(s, 1, unused_ms);
+  RTCDevice device = rtcNewDevice("threads=1");
+  RTCScene scene = build_embree(device, s, 1, unused_ms);
+  std::vector<float> t(rays.size());
+  for (std::size_t k = 0; k < rays.size(); ++k) {
+    trace::Ray ray = rays[k];
+    trace::Hit hit;
+    t[k] = accel.intersect(ray, hit) ? hit.t : trace::kInfinity;
+  }
+  const std::vector<trace::Ray> shadow = shadow_rays(s, rays, t);
+  std::size_t found = 0;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  if (kind == "binary" || kind == "wide") {
+    for (const trace::Ray& r : rays) {
+      trace::Ray ray = r;
+      trace::Hit hit;
+      found += kind == "binary" ? accel.intersect_binary(ray, hit) : accel.intersect(ray, hit);
+    }
+  } else if (kind == "embree") {
+    for (const trace::Ray& r : rays) {
+      RTCRayHit rh;
+      set_ray(rh, r);
+      rtcIntersect1(scene, &ctx, &rh);
+      found += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    }
+  } else if (kind == "shadow-binary" || kind == "shadow-wide") {
+    for (const trace::Ray& r : shadow) found += kind == "shadow-binary" ? accel.occluded_binary(r) : accel.occluded(r);
+  } else if (kind == "shadow-embree") {
+    for (const trace::Ray& r : shadow) {
+      RTCRayHit rh;
+      set_ray(rh, r);
+      rtcOccluded1(scene, &ctx, &rh.ray);
+      found += rh.ray.tfar < 0;
+    }
+  } else if (kind != "none") {
+    std::cerr << "trace_vs_embree: --count takes none, binary, wide, embree, shadow-binary, shadow-wide or shadow-embree\n";
+    return 2;
+  }
+  std::printf("%s: %zu primary rays, %zu shadow rays, %zu found\n", kind.c_str(), rays.size(), shadow.size(), found);
+  rtcReleaseScene(scene);
+  rtcReleaseDevice(device);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -267,6 +401,7 @@ int main(int argc, char** argv) {
     const std::string arg = argv[a];
     if (arg == "--runs" && a + 1 < argc) runs = std::max(1, std::atoi(argv[++a]));
     else if (arg == "--json") json = true;
+    else if (arg == "--count" && a + 1 < argc) return count_mode(path, argv[++a]);
   }
   try {
     const bench::BenchScene s = bench::load_bench_scene(path);
@@ -304,6 +439,12 @@ int main(int argc, char** argv) {
                        {"depth", stats.depth},
                        {"frame_ms_1t", res.single_ms[0][0]},
                        {"frame_ms_2t", res.single_ms[0][1]},
+                       {"binary_frame_ms_1t", res.binary_ms[0]},
+                       {"binary_frame_ms_2t", res.binary_ms[1]},
+                       {"shadow_binary_ms_1t", res.shadow_ms[0][0]},
+                       {"shadow_binary_ms_2t", res.shadow_ms[0][1]},
+                       {"shadow_ms_1t", res.shadow_ms[1][0]},
+                       {"shadow_ms_2t", res.shadow_ms[1][1]},
                        {"mrays_1t", mrays / res.single_ms[0][0]},
                        {"mrays_2t", mrays / res.single_ms[0][1]},
                        {"render_frame_ms_1t", split.frame_ms},
@@ -315,7 +456,11 @@ int main(int argc, char** argv) {
                        {"mrays_1t", mrays / res.single_ms[1][0]},
                        {"mrays_2t", mrays / res.single_ms[1][1]},
                        {"packet8_frame_ms", res.packet8_ms},
-                       {"packet16_frame_ms", res.packet16_ms}}}};
+                       {"packet16_frame_ms", res.packet16_ms},
+                       {"occluded1_ms_1t", res.shadow_ms[2][0]},
+                       {"occluded1_ms_2t", res.shadow_ms[2][1]}}},
+                     {"shadow_rays", res.shadow_rays},
+                     {"shadow_disagreements", res.shadow_disagreements}};
     if (json) {
       std::cout << j.dump() << "\n";
     } else {
@@ -327,6 +472,14 @@ int main(int argc, char** argv) {
         std::printf("  %d thread%s    softgfx %7.2f ms %6.2f Mrays/s   embree rtcIntersect1 %7.2f ms %6.2f Mrays/s   ratio %.2f\n",
                     t + 1, t ? "s" : " ", res.single_ms[0][t], mrays / res.single_ms[0][t], res.single_ms[1][t],
                     mrays / res.single_ms[1][t], res.single_ms[1][t] / res.single_ms[0][t]);
+      for (int t = 0; t < 2; ++t)
+        std::printf("  %d thread%s    softgfx binary BVH %7.2f ms: 4-wide / binary %.3f\n", t + 1, t ? "s" : " ",
+                    res.binary_ms[t], res.single_ms[0][t] / res.binary_ms[t]);
+      for (int t = 0; t < 2; ++t)
+        std::printf("  %d thread%s    %zu shadow rays: binary %7.2f ms, 4-wide %7.2f ms, embree rtcOccluded1 %7.2f ms"
+                    "   4-wide / embree %.2f   (%zu occlusion disagreements)\n",
+                    t + 1, t ? "s" : " ", res.shadow_rays, res.shadow_ms[0][t], res.shadow_ms[1][t], res.shadow_ms[2][t],
+                    res.shadow_ms[1][t] / res.shadow_ms[2][t], res.shadow_disagreements);
       std::printf("  softgfx render frame (1 thread) %7.2f ms, traversal of its rays %7.2f ms: frame / traversal %.3f\n",
                   split.frame_ms, split.traversal_ms, split.frame_ms / split.traversal_ms);
       std::printf("  embree packets (1 thread): 8-wide %.2f ms, 16-wide %.2f ms\n", res.packet8_ms, res.packet16_ms);

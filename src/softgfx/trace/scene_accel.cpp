@@ -17,6 +17,12 @@
 namespace softgfx::trace {
 namespace {
 
+// Near ties: two candidates within kTieMargin (relative) are traced in the binary order; the
+// search margin is wider, so that every candidate within kTieMargin of the nearest is met.
+// Both far exceed the few ULPs that separate a hit's t from its acceptance threshold.
+constexpr float kTieMargin = 1.0f + 4e-6f;
+constexpr float kTieSearch = 1.0f + 1.6e-5f;
+
 Vec3f geometric_normal_of(Vec3f v0, Vec3f v1, Vec3f v2) { return normalize(cross(v1 - v0, v2 - v0)); }
 
 // The ray carried into a primitive's own frame by an affine map (t is unchanged).
@@ -224,6 +230,7 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
       }
     }
   }
+  wide_ = WideBvh(bvh_);
   stats_.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   stats_.nodes = bvh_.nodes.size();
   stats_.leaves = bvh_.leaf_count();
@@ -231,9 +238,9 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
   stats_.depth = bvh_.depth;
 }
 
-template <bool kAnyHit>
+template <int kMode>
 bool SceneAccel::test_leaf(std::uint32_t first, std::uint32_t count, Ray& ray, const TriangleRay& pre, Hit& hit,
-                           CullMode cull) const {
+                           CullMode cull, NearTies* ties) const {
   bool found = false;
   for (std::uint32_t s = first; s < first + count; ++s) {
     bool ok = false;
@@ -288,19 +295,58 @@ bool SceneAccel::test_leaf(std::uint32_t first, std::uint32_t count, Ray& ray, c
     }
     if (!ok) continue;
     if (!h.front && cull != CullMode::Off && culls_back_faces(cull, geo_.tags_[s].closed)) continue;
-    if constexpr (kAnyHit) return true;
+    if constexpr (kMode == kAny) return true;
     h.slot = s;
-    hit = h;
-    ray.tmax = h.t;
-    found = true;
+    if constexpr (kMode == kCandidates) {
+      // Every hit within the ray's interval is a candidate; the nearest is kept, and the ray is
+      // shortened only to a margin beyond it, so that a second candidate that close is met too.
+      if (h.t < ties->best) {
+        ties->second = ties->best;
+        ties->best = h.t;
+        hit = h;
+        found = true;
+      } else {
+        ties->second = std::min(ties->second, h.t);
+      }
+      ray.tmax = std::min(ties->limit, ties->best * kTieSearch);
+    } else {
+      hit = h;
+      ray.tmax = h.t;
+      found = true;
+    }
   }
   return found;
 }
 
+// The binary traversal's nearest hit is the last primitive it accepts; when two candidates lie
+// within rounding of each other, which one that is depends on the order of the leaves.  Otherwise
+// (one candidate nearest by more than kTieMargin relative) every order ends with the same one:
+// it is accepted whenever it is met (the ray is then longer than its t by the margin, and its
+// boxes are entered: the slab test is conservative), and every other is rejected after it.  So the
+// wide tree's order is used, with the two nearest candidates tracked; a near tie (rare: coplanar
+// overlaps, a ray exactly through an edge) is traced again in the binary order.
 bool SceneAccel::intersect(Ray& ray, Hit& hit, CullMode cull) const {
   const TriangleRay pre(ray.dir);
-  return bvh_.intersect_nearest(ray, [&](std::uint32_t first, std::uint32_t count, Ray& r) {
-    return test_leaf<false>(first, count, r, pre, hit, cull);
+  NearTies ties;
+  ties.limit = ray.tmax;
+  Hit h;
+  Ray r = ray;
+  bool found = false;
+  wide_.intersect_sorted(r, [&](std::uint32_t first, std::uint32_t count, Ray& rr) {
+    found |= test_leaf<kCandidates>(first, count, rr, pre, h, cull, &ties);
+    return false;
+  });
+  if (!found) return false;
+  if (ties.second <= ties.best * kTieMargin) return intersect_exact_order(ray, hit, cull);
+  hit = h;
+  ray.tmax = h.t;
+  return true;
+}
+
+bool SceneAccel::intersect_exact_order(Ray& ray, Hit& hit, CullMode cull) const {
+  const TriangleRay pre(ray.dir);
+  return wide_.intersect_nearest(ray, [&](std::uint32_t first, std::uint32_t count, Ray& r) {
+    return test_leaf<kNearest>(first, count, r, pre, hit, cull);
   });
 }
 
@@ -308,8 +354,24 @@ bool SceneAccel::occluded(const Ray& ray) const {
   const TriangleRay pre(ray.dir);
   Hit unused;
   Ray copy = ray;
+  return wide_.intersect_any(ray, [&](std::uint32_t first, std::uint32_t count, const Ray&) {
+    return test_leaf<kAny>(first, count, copy, pre, unused, CullMode::Off);
+  });
+}
+
+bool SceneAccel::intersect_binary(Ray& ray, Hit& hit, CullMode cull) const {
+  const TriangleRay pre(ray.dir);
+  return bvh_.intersect_nearest(ray, [&](std::uint32_t first, std::uint32_t count, Ray& r) {
+    return test_leaf<kNearest>(first, count, r, pre, hit, cull);
+  });
+}
+
+bool SceneAccel::occluded_binary(const Ray& ray) const {
+  const TriangleRay pre(ray.dir);
+  Hit unused;
+  Ray copy = ray;
   return bvh_.intersect_any(ray, [&](std::uint32_t first, std::uint32_t count, const Ray&) {
-    return test_leaf<true>(first, count, copy, pre, unused, CullMode::Off);
+    return test_leaf<kAny>(first, count, copy, pre, unused, CullMode::Off);
   });
 }
 

@@ -15,6 +15,7 @@
 #include <softgfx/shading/cull.h>
 #include <softgfx/trace/bvh.h>
 #include <softgfx/trace/triangle.h>
+#include <softgfx/trace/wide_bvh.h>
 
 namespace softgfx {
 struct Scene;
@@ -143,21 +144,36 @@ class SceneAccel {
   bool intersect(Ray& ray, Hit& hit, CullMode cull = CullMode::Off) const;
   // Whether anything lies on the ray within [tmin, tmax] (shadow rays).
   bool occluded(const Ray& ray) const;
+  // intersect and occluded traverse the 4-wide BVH collapsed from the binary one and give the
+  // binary traversal's results exactly; these traverse the binary BVH itself (benchmarks and
+  // tests compare them).
+  bool intersect_binary(Ray& ray, Hit& hit, CullMode cull = CullMode::Off) const;
+  // The same through the wide tree in the binary traversal's exact order (intersect's fallback).
+  bool intersect_exact_order(Ray& ray, Hit& hit, CullMode cull = CullMode::Off) const;
+  bool occluded_binary(const Ray& ray) const;
 
   SurfacePoint surface(const Ray& ray, const Hit& hit) const;
 
   const Bvh& bvh() const { return bvh_; }
+  const WideBvh& wide_bvh() const { return wide_; }
   const AccelStats& stats() const { return stats_; }
   std::size_t size() const { return geo_.size(); }
 
  private:
   void build(SceneGeometry geometry, const BvhConfig& config, ThreadPool* pool);
-  template <bool kAnyHit>
+  // The two nearest candidate distances met by a traversal in the wide tree's order (see
+  // intersect), and the ray's own tmax.
+  struct NearTies {
+    float best = kInfinity, second = kInfinity, limit = kInfinity;
+  };
+  enum LeafMode { kNearest, kAny, kCandidates };
+  template <int kMode>
   bool test_leaf(std::uint32_t first, std::uint32_t count, Ray& ray, const TriangleRay& pre, Hit& hit,
-                 CullMode cull) const;
+                 CullMode cull, NearTies* ties = nullptr) const;
 
   SceneGeometry geo_;  // in slot order
   Bvh bvh_;
+  WideBvh wide_;
   AccelStats stats_;
 };
 
