@@ -59,8 +59,9 @@ class WideBvh {
   // The scalar twin (the same floats, bit for bit).
   static void slabs_scalar(const WideBvhNode& n, Vec3f org, Vec3f inv, float tmin, WideSlabs& out);
 
-  // Same contracts as Bvh::intersect_nearest / intersect_any, and the same leaf calls in the
-  // same order.
+  // Same contracts as Bvh::intersect_nearest / intersect_any.  intersect_nearest calls the leaves
+  // in the binary traversal's order; intersect_any visits the same leaves (until one reports a
+  // hit) nearest lane first.
   template <typename Leaf>
   bool intersect_nearest(Ray& ray, Leaf&& leaf) const;
   template <typename Leaf>
@@ -237,8 +238,9 @@ bool WideBvh::intersect_any(const Ray& ray, Leaf&& leaf) const {
   const Vec3f inv = safe_inverse(ray.dir);
   if (slab_entry(root_bounds, ray.org, inv, ray.tmin, ray.tmax) == kInfinity) return false;
   if (nodes.empty()) return leaf(root_leaf_first, root_leaf_count, ray);
-  // tmax is fixed, so a half's lanes are tested once, with the node; the order is the binary
-  // traversal's (first child first).
+  // tmax is fixed, so the leaves entered are the binary traversal's (a lane is entered only if
+  // its half is: the half's box contains the lane's), and whether one of them holds a hit does
+  // not depend on the order: nearest lane first, as a blocker near the origin ends the search soonest.
   struct Lane {
     std::uint32_t ref, count;
   };
@@ -254,20 +256,21 @@ bool WideBvh::intersect_any(const Ray& ray, Leaf&& leaf) const {
       slabs(n, ray.org, inv, ray.tmin, s);
       // Pushed in reverse of the binary visiting order: Y's lanes, then X's.
       Lane pending[4];
+      float near[4];
       int m = 0;
-      for (int half = 0; half < 2; ++half) {
-        if (!enters(s.half_near[half], s.half_far[half], ray.tmax)) continue;
-        if (!n.expanded(half)) {
-          pending[m++] = {n.ref[2 * half], n.count[2 * half]};
-          continue;
+      for (int l = 0; l < 4; ++l) {
+        if ((l & 1) && !n.expanded(l >> 1)) continue;
+        if (!enters(s.lane_near[l], s.lane_far[l], ray.tmax)) continue;
+        int k = m++;
+        for (; k > 0 && near[k - 1] > s.lane_near[l]; --k) {
+          pending[k] = pending[k - 1];
+          near[k] = near[k - 1];
         }
-        for (int k = 0; k < 2; ++k) {
-          const int l = 2 * half + k;
-          if (enters(s.lane_near[l], s.lane_far[l], ray.tmax)) pending[m++] = {n.ref[l], n.count[l]};
-        }
+        pending[k] = {n.ref[l], n.count[l]};
+        near[k] = s.lane_near[l];
       }
       if (m != 0) {
-        for (int k = m - 1; k > 0; --k) stack[top++] = pending[k];
+        for (int k = m - 1; k > 0; --k) stack[top++] = pending[k];  // the nearest on top
         cur = pending[0];
         continue;
       }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 
@@ -161,11 +162,15 @@ void expect_same_traversal(const Built& b, std::uint32_t seed, int rays, Vec3f f
     ASSERT_EQ(wide.b1, bin.b1) << "ray " << k;
     ASSERT_EQ(wide.b2, bin.b2) << "ray " << k;
     hits += bin.t != kInfinity;
-    // Any-hit, visiting every entered leaf (callback never stops) and stopping at the first hit
+    // Any-hit: the same leaves entered (the callback never stops it), in another order; and the
+    // same answer when it stops at the first hit.
     for (bool stop : {false, true}) {
-      const Trace ab = any(b, b.bvh, ray, stop), aw = any(b, b.wide, ray, stop);
-      ASSERT_EQ(aw.leaves, ab.leaves) << "any-hit, ray " << k;
+      Trace ab = any(b, b.bvh, ray, stop), aw = any(b, b.wide, ray, stop);
       ASSERT_EQ(aw.any, ab.any) << "any-hit, ray " << k;
+      if (stop) continue;
+      std::sort(ab.leaves.begin(), ab.leaves.end());
+      std::sort(aw.leaves.begin(), aw.leaves.end());
+      ASSERT_EQ(aw.leaves, ab.leaves) << "any-hit, ray " << k;
     }
     // The binary result is the brute-force nearest distance (so the comparison is not vacuous)
     const float brute = testing::brute_force_nearest(b.soup, ray);
