@@ -6,7 +6,8 @@ both, measured in one process, frame by frame in turn, medians over --runs) and 
 --method raytrace --max-depth 0 --shadows off --repeat N --json` on 1 and 2 threads (the whole
 renderer: rays, shading and the image), then prints a Markdown table.  The "frame vs traversal"
 columns come from trace_vs_embree too: RayTracer::render on 1 thread against the traversal alone
-of the same rays, interleaved, and the frame's time over Embree's rtcIntersect1 frame.
+of the same rays, interleaved, and the frame's time over Embree's rtcIntersect1 frame; the last two
+the 4-wide BVH's traversal time over the binary one's and shadow rays against rtcOccluded1.
 
     cmake --preset bench && cmake --build --preset bench && cmake --preset release && cmake --build --preset release
     bench/trace/run.py [--runs 5] [SCENE.json ...]      (default: the bunny and the ogre)
@@ -53,8 +54,9 @@ def main():
     print("| scene | triangles | BVH build softgfx / Embree (ms) | build ratio | nodes / depth "
           "| threads | softgfx Mrays/s | Embree rtcIntersect1 Mrays/s | throughput ratio "
           "| `softgfx render` frame (ms) | Embree 8-wide / 16-wide packets, 1 thread (ms) | max rel. t error "
-          "| frame vs traversal, 1 thread (ms) | frame / traversal | frame / Embree rtcIntersect1 |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| frame vs traversal, 1 thread (ms) | frame / traversal | frame / Embree rtcIntersect1 "
+          "| 4-wide / binary BVH time | shadow rays 4-wide / Embree rtcOccluded1 time |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for scene, c, cli in rows:
         s, e = c["softgfx"], c["embree"]
         name = os.path.splitext(os.path.basename(scene))[0]
@@ -68,7 +70,9 @@ def main():
                   f"| {c['max_relative_t_error']:.2g} "
                   + (f"| {s['render_frame_ms_1t']:.1f} / {s['render_traversal_ms_1t']:.1f} "
                      f"| {s['render_frame_ms_1t'] / s['render_traversal_ms_1t']:.2f} "
-                     f"| {s['render_frame_ms_1t'] / e['frame_ms_1t']:.2f} |" if first else "| | | |"))
+                     f"| {s['render_frame_ms_1t'] / e['frame_ms_1t']:.2f} " if first else "| | | ")
+                  + f"| {s[f'frame_ms_{t}t'] / s[f'binary_frame_ms_{t}t']:.2f} "
+                  f"| {s[f'shadow_ms_{t}t'] / e[f'occluded1_ms_{t}t']:.2f} |")
     print()
     for scene, c, _ in rows:
         print(f"{os.path.basename(scene)}: {c['hits']} of {c['width'] * c['height']} rays hit, "
