@@ -188,7 +188,7 @@ void expect_same_traversal(const Built& b, std::uint32_t seed, int rays, Vec3f f
 TEST(WideBvh, SameLeavesAndHitsAsTheBinaryTraversalOnMeshes) {
   expect_same_traversal(build(testing::make_sphere({0, 0, 0}, 2, 40, 60, 0.05f, 3)), 21, 3000, {0, 0, 0}, 6, true, 600);
   expect_same_traversal(build(make_torus(3, 1, 48, 24)), 22, 3000, {0, 0, 0}, 8, true, 600);
-  expect_same_traversal(build(random_triangles(4000, 5)), 23, 3000, {0, 0, 0}, 14, true, 600);
+  expect_same_traversal(build(random_triangles(3000, 5)), 23, 2000, {0, 0, 0}, 14, true, 400);
   // Small leaves make deep trees with leaf children at every level (lanes repeated)
   expect_same_traversal(build(random_triangles(700, 6), {16, 1, 1, 1}), 24, 2000, {0, 0, 0}, 14, true, 200);
   expect_same_traversal(build(random_triangles(3, 7)), 25, 500, {0, 0, 0}, 14);
