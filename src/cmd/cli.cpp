@@ -5,6 +5,7 @@
 #endif
 #include "cmd/cli.h"
 #include "cmd/flag_names.h"
+#include "cmd/render_capture.h"
 
 #include <algorithm>
 #include <iostream>
@@ -237,13 +238,12 @@ std::string parse_error_message(const CLI::App& app, const CLI::ParseError& e) {
 
 }  // namespace
 
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  CLI::App app{"softgfx: the classical computer-graphics pipeline in software", "softgfx"};
-  app.set_version_flag("--version", std::string("softgfx ") + SOFTGFX_VERSION);
-  app.require_subcommand(1);
-  app.fallthrough(false);
+namespace {
 
-  std::vector<std::pair<CLI::App*, Action>> actions;
+// The tool's commands, registered on `app`, each with its action.
+using Actions = std::vector<std::pair<CLI::App*, Action>>;
+Actions register_commands(CLI::App& app) {
+  Actions actions;
   auto add = [&](Action (*reg)(CLI::App&)) {
     const std::size_t before = app.get_subcommands({}).size();
     Action a = reg(app);
@@ -265,7 +265,40 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   add(register_formfactor);
   add(register_compare);
 
-  std::ostringstream buffered;
+  return actions;
+}
+
+}  // namespace
+
+std::vector<CommandOption> command_options(const std::vector<std::string>& words) {
+  CLI::App app;
+  register_commands(app);
+  const CLI::App* level = &app;
+  for (const std::string& w : words) {
+    level = find_subcommand(*level, w);
+    if (!level) return {};
+  }
+  std::vector<CommandOption> options;
+  for (const CLI::Option* o : level->get_options([](const CLI::Option*) { return true; })) {
+    if (o->get_positional() || o == level->get_help_ptr() || o == level->get_help_all_ptr()) continue;
+    for (const std::string& l : o->get_lnames())
+      options.push_back({"--" + l, o->get_expected_max() == 0, o->get_description()});
+  }
+  return options;
+}
+
+namespace {
+
+// The tool, with stdout buffered in `buffered` until the command succeeds.
+int run_buffered(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+                 std::ostringstream& buffered) {
+  CLI::App app{"softgfx: the classical computer-graphics pipeline in software", "softgfx"};
+  app.set_version_flag("--version", std::string("softgfx ") + SOFTGFX_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+
+  const Actions actions = register_commands(app);
+
   Io io{buffered, err};
   try {
     check_command_words(app, args);
@@ -308,6 +341,18 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   }
   out << buffered.str();
   return 0;
+}
+
+}  // namespace
+
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  std::ostringstream buffered;
+  return run_buffered(args, out, err, buffered);
+}
+
+int run_capturing(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, RenderCapture& capture) {
+  CapturingStream buffered(capture);
+  return run_buffered(args, out, err, buffered);
 }
 
 }  // namespace softgfx::cli

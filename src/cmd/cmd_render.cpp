@@ -8,6 +8,7 @@
 #include "cmd/cli.h"
 #include "cmd/flag_names.h"
 #include "cmd/output_files.h"
+#include "cmd/render_capture.h"
 #include "cmd/render_json.h"
 #include "cmd/trace_json.h"
 
@@ -215,12 +216,20 @@ struct RenderInputs {
 
 // SCENE (a file, or else a built-in name), --scene NAME, or the default built-in scene.
 SceneLoad load(Io& io, const RenderArgs& a) {
+  std::vector<std::string> warnings;  // shown also when the load fails: a typo is often the cause
+  if (const RenderCapture* capture = render_capture_of(io.out); capture && capture->scene_text) {
+    try {
+      return parse_scene(*capture->scene_text, capture->scene_name, capture->scene_base_dir, &warnings);
+    } catch (const Error&) {
+      for (const std::string& w : warnings) io.err << "softgfx: warning: " << w << "\n";
+      throw;
+    }
+  }
   if (a.o_scene->count() > 0) return {builtin_scene(a.scene_name), {}, {}};
   if (a.o_scene_file->count() == 0) return {builtin_scene(builtin_scenes().front().name), {}, {}};
   std::error_code ec;
   if (!std::filesystem::exists(a.scene_file, ec) && is_builtin_scene(a.scene_file))
     return {builtin_scene(a.scene_file), {}, {}};
-  std::vector<std::string> warnings;  // shown also when the load fails: a typo is often the cause
   try {
     return load_scene(a.scene_file, &warnings);
   } catch (const Error&) {
@@ -293,8 +302,13 @@ void check_svg_output(const std::string& path) {
 void run_render(Io& io, const RenderArgs& a) {
   RenderSettings s = check_settings(a);
   RenderOptions& options = s.options;
-  // Every output is known writable (and distinct) before anything is loaded or rendered.
-  if (s.stage_format == StageFormat::Svg)
+  // Every output is known writable (and distinct) before anything is loaded or rendered.  A
+  // binding's render writes none: it keeps the image, and its depths where the method has them.
+  RenderCapture* const capture = render_capture_of(io.out);
+  if (capture) {
+    capture->has_depth = !s.stage && (options.method == RenderMethod::Raster || options.method == RenderMethod::Raytrace);
+    s.want_depth = options.keep_depth = s.want_depth || capture->has_depth;
+  } else if (s.stage_format == StageFormat::Svg)
     check_svg_output(a.output);
   else
     check_output_files({{"-o", a.output}, {"--depth-out", a.depth_out}});
@@ -324,9 +338,10 @@ void run_render(Io& io, const RenderArgs& a) {
   WriteOptions wo;
   wo.srgb = a.srgb;
   std::vector<OutputWriter> writers;
-  RenderResult r;
+  RenderResult rendered;
+  RenderResult& r = capture ? capture->result : rendered;  // (a binding's render keeps it)
   std::optional<StageRenderResult> staged;
-  const bool streamed = !s.stage && render_method_supports_rows(options.method) && options.repeat == 1 && !s.want_depth &&
+  const bool streamed = !capture && !s.stage && render_method_supports_rows(options.method) && options.repeat == 1 && !s.want_depth &&
                         image_format_for(a.output) != ImageFormat::Pfm &&
                         static_cast<long long>(scene.image.width) * scene.image.height > kStreamPixels;
   if (s.stage) {
@@ -340,7 +355,9 @@ void run_render(Io& io, const RenderArgs& a) {
     progress.add(render_progress_units(scene, options));
     progress.finish();
     r = staged->result;
-    if (s.stage_format == StageFormat::Svg)
+    if (capture)
+      r.color = staged->stage.image;
+    else if (s.stage_format == StageFormat::Svg)
       writers.push_back({a.output, [&] {
                            AtomicFile f(a.output);
                            f.write(staged->stage.svg);
@@ -357,10 +374,12 @@ void run_render(Io& io, const RenderArgs& a) {
     progress.finish();
     // Only now, with the image in memory, are the files written (each all-or-nothing, and the
     // image removed again if the depths then fail).
-    writers.push_back({a.output, [&] { write_image(r.color, a.output, wo); }});
-    if (s.want_depth)
-      writers.push_back({a.depth_out, [&] { write_pfm_gray(r.depth, r.color.width(), r.color.height(), a.depth_out); }});
-    write_output_files(writers);
+    if (!capture) {
+      writers.push_back({a.output, [&] { write_image(r.color, a.output, wo); }});
+      if (s.want_depth)
+        writers.push_back({a.depth_out, [&] { write_pfm_gray(r.depth, r.color.width(), r.color.height(), a.depth_out); }});
+      write_output_files(writers);
+    }
   }
   const double render_ms = r.median_render_ms;
 
