@@ -155,3 +155,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/softgfxConfigVersio
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/softgfxConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/softgfxConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/softgfx)
+
+# The Python module (python/, docs/python.md), when Debian's python3-dev, pybind11-dev and
+# python3-numpy are present.
+add_subdirectory(python)
