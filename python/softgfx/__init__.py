@@ -266,9 +266,9 @@ def scenes():
 
 # ---- render ----------------------------------------------------------------------------------
 
-# Options of `softgfx render` that are about files or the terminal, which render() does not
-# take: Image.save writes files.
-_RENDER_NOT_OPTIONS = {"output", "depth_out", "json", "progress", "quiet", "help", "help_all"}
+# Options of `softgfx render` that render() does not take: the files and the terminal (Image.save
+# writes files, with its own srgb), and --scene (the parameter scene).
+_RENDER_NOT_OPTIONS = {"output", "depth_out", "srgb", "json", "progress", "quiet", "help", "help_all", "scene"}
 
 
 def _render_options():
@@ -337,7 +337,7 @@ def render(scene=None, **options):
         if value is None:
             continue
         if key in _RENDER_NOT_OPTIONS:
-            raise TypeError(f"render(): '{key}' is not taken here (Image.save writes files)")
+            raise TypeError(f"render(): '{key}' is not an option here (scene is the scene; Image.save writes files)")
         name, flag, _ = _RENDER_OPTIONS.get(key, ("--" + key.replace("_", "-"), False, ""))
         words = _render_word(key, value, flag)
         if words:

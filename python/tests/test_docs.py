@@ -25,7 +25,7 @@ def test_render_help_lists_every_option_of_the_cli():
         if word.startswith("--") and len(word) > 3:
             flag = word.split("=")[0].rstrip(",")
             key = flag[2:].replace("-", "_")
-            if key in ("output", "depth_out", "json", "progress", "quiet", "help", "help_all"):
+            if key in ("output", "depth_out", "srgb", "json", "progress", "quiet", "help", "help_all", "scene"):
                 continue
             assert f"        {key}" in text, key
     assert "max_depth: " in text

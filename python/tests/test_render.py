@@ -109,15 +109,22 @@ def test_threads_render_at_once_and_the_lock_is_released():
 
     counter = threading.Thread(target=count)
     counter.start()
-    time.sleep(0.01)
-    before = ticks[0]
-    t0 = time.perf_counter()
-    softgfx.render(TINY_SCENE, method="raytrace", width=320, height=240, samples=4, threads=1)
-    elapsed = time.perf_counter() - t0
-    during = ticks[0] - before
-    stop.set()
-    counter.join()
-    assert elapsed > 0.05  # long enough to see the counter
+    try:
+        repeat = 8
+        while True:  # one call long enough to see the counter (--repeat renders again in C++)
+            time.sleep(0.01)
+            before = ticks[0]
+            t0 = time.perf_counter()
+            softgfx.render(TINY_SCENE, method="raytrace", width=64, height=48, repeat=repeat, threads=1)
+            elapsed = time.perf_counter() - t0
+            during = ticks[0] - before
+            if elapsed > 0.1 or repeat > 10000:
+                break
+            repeat *= 4
+    finally:
+        stop.set()
+        counter.join()
+    assert elapsed > 0.1
     assert during >= 5, (during, elapsed)
 
 
