@@ -32,7 +32,9 @@ message(STATUS "softgfx: Python module for ${Python_EXECUTABLE} (${Python_VERSIO
 # is compiled twice: the module exports only its entry point (module.map) and -Bsymbolic binds
 # its references to its own definitions, and libstdc++ is linked in (its archive is position
 # independent), so that no reference of that code reaches another shared object's data (any that
-# did would fail to link, never silently).
+# did would fail to link, never silently); the one such datum, glibc's __libc_single_threaded, the
+# module defines itself (softgfx_module.cpp).  (With POSITION_INDEPENDENT_CODE on softgfx and
+# softgfx_cmd none of this would be needed, at the price of compiling them for a shared object.)
 set(SOFTGFX_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/softgfx)
 pybind11_add_module(softgfx_python MODULE NO_EXTRAS softgfx_module.cpp)  # (no LTO: the library is not)
 set_target_properties(softgfx_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${SOFTGFX_PYTHON_DIR})
@@ -41,7 +43,6 @@ target_link_options(softgfx_python PRIVATE -Wl,-Bsymbolic -Wl,--version-script=$
                     -static-libstdc++ -static-libgcc)
 set_target_properties(softgfx_python PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/module.map)
 # pybind11 itself is not -Wshadow / -Wold-style-cast clean: its headers are system headers here.
-
 target_include_directories(softgfx_python SYSTEM PRIVATE ${pybind11_INCLUDE_DIRS} ${Python_INCLUDE_DIRS})
 
 # The pure-Python half, copied beside the native one (configure_file reruns on changes).
@@ -70,5 +71,5 @@ if(SOFTGFX_BUILD_TESTS)
   add_test(NAME python_module
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_module PROPERTIES TIMEOUT 120
-                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SOFTGFX_BINARY=$<TARGET_FILE:softgfx_cli>;SOFTGFX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SOFTGFX_BINARY=$<TARGET_FILE:softgfx_cli>;SOFTGFX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
