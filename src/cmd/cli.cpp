@@ -237,6 +237,8 @@ std::string parse_error_message(const CLI::App& app, const CLI::ParseError& e) {
 
 }  // namespace
 
+Action register_spectrum(CLI::App& app);  // cmd_spectrum.cpp
+
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   CLI::App app{"softgfx: the classical computer-graphics pipeline in software", "softgfx"};
   app.set_version_flag("--version", std::string("softgfx ") + SOFTGFX_VERSION);
@@ -264,6 +266,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   add(register_render2d);
   add(register_formfactor);
   add(register_compare);
+  add(register_spectrum);
 
   std::ostringstream buffered;
   Io io{buffered, err};
