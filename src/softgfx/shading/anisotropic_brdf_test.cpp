@@ -69,7 +69,9 @@ TEST(AnisotropicBrdf, WhiteFurnaceWard) {
         const double a = albedo([&](Vec3 l, Vec3 vv) { return ward_brdf(n, t, l, vv, ax, ay); }, v);
         // kd + ks ≤ 1 with a diffuse albedo kd: kd + ks·a ≤ 1 iff a ≤ 1 (1e-3: the quadrature's error).
         EXPECT_LE(a, 1 + 1e-3) << ax << "," << ay << " at " << theta_deg << "°, φ " << phi_deg;
-        if (theta_deg == 0) EXPECT_GT(a, 0.5) << ax << "," << ay;  // and the lobe is not lost
+        if (theta_deg == 0) {
+          EXPECT_GT(a, 0.5) << ax << "," << ay;  // and the lobe is not lost
+        }
       }
     }
   }
@@ -85,7 +87,9 @@ TEST(AnisotropicBrdf, WhiteFurnaceAshikhminShirley) {
         // F = 1 everywhere (f0 = 1), the most energy the lobe can carry.
         const double a = albedo([&](Vec3 l, Vec3 vv) { return ashikhmin_shirley_brdf(n, t, l, vv, nu, nv, 1.0); }, v);
         EXPECT_LE(a, 1 + 1e-3) << nu << "," << nv << " at " << theta_deg << "°, φ " << phi_deg;
-        if (theta_deg == 0) EXPECT_GT(a, 0.4) << nu << "," << nv;
+        if (theta_deg == 0) {
+          EXPECT_GT(a, 0.4) << nu << "," << nv;
+        }
       }
     }
   }
