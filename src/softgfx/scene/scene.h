@@ -90,7 +90,7 @@ struct Light {
 // ---- Materials ---------------------------------------------------------------------------------
 
 // Which specular term a material uses (see shading/reflection.h).
-enum class ReflectionModel { Phong, Blinn, CookTorrance };
+enum class ReflectionModel { Phong, Blinn, CookTorrance, Ward, AshikhminShirley };
 enum class TextureWrap { Repeat, Clamp };
 
 struct Material {
@@ -102,6 +102,9 @@ struct Material {
   double shininess = 32;  // Phong/Blinn exponent n
   ReflectionModel model = ReflectionModel::Phong;
   double roughness = 0.3;  // Cook–Torrance: Beckmann slope m
+  double alpha_x = 0.1, alpha_y = 0.1;  // Ward: RMS slopes along the tangent and the bitangent
+  double nu = 100, nv = 100;            // Ashikhmin–Shirley: Phong exponents along them
+  Vec3 tangent{0, 0, 0};                // anisotropy's x axis (projected onto the surface); 0: ŷ × n
   double reflect = 0;      // ray tracer: weight of the mirror ray
   double transmit = 0;     // ray tracer: weight of the refracted ray; A-buffer opacity = 1 − transmit
   double ior = 1.5;        // index of refraction (also gives Cook–Torrance's Fresnel F0)

@@ -309,6 +309,22 @@ void read_lights(Reader& r, const json& root, Scene& scene) {
   }
 }
 
+// Ward's "alpha": [αx, αy] (positive slopes), Ashikhmin–Shirley's "exponents": [nu, nv]
+// (non-negative), the "tangent" direction they share.
+void read_anisotropy(Reader& r, const json& jo, const std::string& path, Material& m) {
+  auto pair = [&](const char* key, Range range, double& a, double& b) {
+    const json* j = r.find(jo, key);
+    if (!j) return;
+    const std::string p = join(path, key);
+    if (!j->is_array() || j->size() != 2) r.error(p, "must be an array of 2 numbers");
+    a = r.number((*j)[0], at_index(p, 0), range);
+    b = r.number((*j)[1], at_index(p, 1), range);
+  };
+  pair("alpha", Range::Positive, m.alpha_x, m.alpha_y);
+  pair("exponents", Range::NonNegative, m.nu, m.nv);
+  if (r.find(jo, "tangent")) m.tangent = r.direction(jo, path, "tangent", m.tangent);
+}
+
 void read_materials(Reader& r, const json& root, Scene& scene) {
   const json* jm = r.find(root, "materials");
   if (!jm) return;
@@ -319,7 +335,7 @@ void read_materials(Reader& r, const json& root, Scene& scene) {
     const json& jo = r.object(value, path);
     r.check_keys(jo, path, "materials",
                  {"color", "ka", "kd", "ks", "shininess", "model", "roughness", "reflect", "transmit", "ior",
-                  "emission", "texture", "wrap"});
+                  "emission", "texture", "wrap", "alpha", "exponents", "tangent"});
     Material m;
     m.name = name;
     m.color = r.color(jo, path, "color", m.color);
@@ -329,8 +345,10 @@ void read_materials(Reader& r, const json& root, Scene& scene) {
     m.shininess = r.number(jo, path, "shininess", m.shininess, Range::NonNegative);
     m.model = r.choice(jo, path, "model", m.model,
                        {{"phong", ReflectionModel::Phong}, {"blinn", ReflectionModel::Blinn},
-                        {"cook-torrance", ReflectionModel::CookTorrance}});
+                        {"cook-torrance", ReflectionModel::CookTorrance}, {"ward", ReflectionModel::Ward},
+                        {"ashikhmin-shirley", ReflectionModel::AshikhminShirley}});
     m.roughness = r.number(jo, path, "roughness", m.roughness, Range::Positive);
+    read_anisotropy(r, jo, path, m);
     m.reflect = r.number(jo, path, "reflect", m.reflect, Range::Unit);
     m.transmit = r.number(jo, path, "transmit", m.transmit, Range::Unit);
     m.ior = r.number(jo, path, "ior", m.ior, Range::Positive);

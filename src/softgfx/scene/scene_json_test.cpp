@@ -220,7 +220,7 @@ TEST(SceneJson, ErrorsNameTheJsonPath) {
       {R"j({"materials": {"w": {"transmit": 1.5}}})j", "scene.json: materials.w.transmit: must be a number from 0 to 1"},
       {R"j({"materials": {"w": {"roughness": 0}}})j", "scene.json: materials.w.roughness: must be a positive number"},
       {R"j({"materials": {"w": {"model": "lambert"}}})j",
-       "scene.json: materials.w.model: must be one of phong, blinn, cook-torrance"},
+       "scene.json: materials.w.model: must be one of phong, blinn, cook-torrance, ward, ashikhmin-shirley"},
       {R"j({"materials": {"my gold": {"wrap": "mirror"}}})j",
        "scene.json: materials.\"my gold\".wrap: must be one of repeat, clamp"},
       {R"j([1, 2, 3])j", "scene.json: a scene must be a JSON object ({...})"},

@@ -23,6 +23,7 @@
 #include <softgfx/color/color.h>
 #include <softgfx/math/vec.h>
 #include <softgfx/scene/scene.h>
+#include <softgfx/shading/anisotropic_brdf.h>
 
 namespace softgfx {
 
@@ -135,6 +136,9 @@ template <typename T> struct SurfaceParams {
   T shininess = 32;
   T roughness = T(0.3);
   T f0 = T(0.04);
+  T alpha_x = T(0.1), alpha_y = T(0.1);  // Ward
+  T nu = 100, nv = 100;                  // Ashikhmin–Shirley
+  Vec3T<T> tangent;                      // anisotropy's x axis hint (world; zero: ŷ × n)
   ReflectionModel model = ReflectionModel::Phong;
 
   // The same surface with its colour O_d multiplied by a texel (ambient and diffuse are linear in O_d).
@@ -155,16 +159,31 @@ template <typename T> SurfaceParams<T> surface_params(const Material& m, Color a
   s.shininess = T(m.shininess);
   s.roughness = T(m.roughness);
   s.f0 = fresnel_f0(T(m.ior));
+  s.alpha_x = T(m.alpha_x);
+  s.alpha_y = T(m.alpha_y);
+  s.nu = T(m.nu);
+  s.nv = T(m.nv);
+  s.tangent = Vec3T<T>(T(m.tangent.x), T(m.tangent.y), T(m.tangent.z));
   s.model = m.model;
   return s;
 }
 
-// The specular term of model M.
+// The specular term of model M.  The BRDF models (Ward, Ashikhmin–Shirley) enter the sum as
+// π·f(l, v)·(n·l), so that with the diffuse term kd·O_d·(n·l) (the Lambertian BRDF kd·O_d/π times π)
+// the light sum is π·E-weighted reflectance, the convention of the existing models.
 template <ReflectionModel M, typename T>
 inline T specular_term(const SurfaceParams<T>& s, Vec3T<T> n, Vec3T<T> v, Vec3T<T> l) {
   if constexpr (M == ReflectionModel::Phong) return phong_specular(n, v, l, s.shininess);
   else if constexpr (M == ReflectionModel::Blinn) return blinn_specular(n, v, l, s.shininess);
-  else return cook_torrance_specular(n, v, l, s.roughness, s.f0);
+  else if constexpr (M == ReflectionModel::Ward) {
+    const T nl = dot(n, l);
+    if (nl <= T(0)) return T(0);
+    return std::numbers::pi_v<T> * ward_brdf(n, surface_tangent(n, s.tangent), l, v, s.alpha_x, s.alpha_y) * nl;
+  } else if constexpr (M == ReflectionModel::AshikhminShirley) {
+    const T nl = dot(n, l);
+    if (nl <= T(0)) return T(0);
+    return std::numbers::pi_v<T> * ashikhmin_shirley_brdf(n, surface_tangent(n, s.tangent), l, v, s.nu, s.nv, s.f0) * nl;
+  } else return cook_torrance_specular(n, v, l, s.roughness, s.f0);
 }
 
 // Calls f(std::integral_constant<ReflectionModel, M>{}) for the runtime model: the one switch,
@@ -175,6 +194,10 @@ template <typename F> decltype(auto) with_reflection_model(ReflectionModel model
       return f(std::integral_constant<ReflectionModel, ReflectionModel::Blinn>{});
     case ReflectionModel::CookTorrance:
       return f(std::integral_constant<ReflectionModel, ReflectionModel::CookTorrance>{});
+    case ReflectionModel::Ward:
+      return f(std::integral_constant<ReflectionModel, ReflectionModel::Ward>{});
+    case ReflectionModel::AshikhminShirley:
+      return f(std::integral_constant<ReflectionModel, ReflectionModel::AshikhminShirley>{});
     case ReflectionModel::Phong:
     default:
       return f(std::integral_constant<ReflectionModel, ReflectionModel::Phong>{});
