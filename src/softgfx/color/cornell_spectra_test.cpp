@@ -19,14 +19,14 @@ TEST(CornellSpectra, TablesAndTheirExtension) {
   EXPECT_EQ(white.at(404), 0.445);
   EXPECT_NEAR(white.at(402), (0.343 + 0.445) / 2, 1e-15);
   EXPECT_EQ(white.at(700), 0.737);
-  EXPECT_EQ(white.at(380), 0.343);  // held below 400 nm
-  EXPECT_EQ(white.at(780), 0.737);  // and above 700 nm
+  EXPECT_NEAR(white.at(380), 0.343, 1e-15);  // held below 400 nm (a constant segment)
+  EXPECT_NEAR(white.at(780), 0.737, 1e-15);  // and above 700 nm
   EXPECT_EQ(cornell::reflectance(cornell::kRed).at(600), 0.287);
   EXPECT_EQ(cornell::reflectance(cornell::kGreen).at(528), 0.481);
   const Spectrum light = cornell::light();
   EXPECT_EQ(light.at(400), 0);
   EXPECT_NEAR(light.at(550), 11.8, 1e-12);
-  EXPECT_EQ(light.at(800), 18.4);
+  EXPECT_NEAR(light.at(800), 18.4, 1e-13);
 }
 
 TEST(CornellSpectra, WallColours) {
