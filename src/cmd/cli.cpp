@@ -264,6 +264,7 @@ Actions register_commands(CLI::App& app) {
   add(register_render2d);
   add(register_formfactor);
   add(register_compare);
+  add(register_spectrum);
 
   return actions;
 }

@@ -47,5 +47,6 @@ Action register_clip(CLI::App& app);
 Action register_render2d(CLI::App& app);
 Action register_formfactor(CLI::App& app);
 Action register_compare(CLI::App& app);
+Action register_spectrum(CLI::App& app);
 
 }  // namespace softgfx::cli
