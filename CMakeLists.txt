@@ -25,6 +25,14 @@ find_package(Threads REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(pugixml CONFIG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+# OpenEXR's headers only where they are used (the EXR writer and its tests), as system headers,
+# so that the other sources compile with the same flags as before (and hit the compiler cache).
+find_path(SOFTGFX_OPENEXR_INCLUDE ImfHeader.h PATH_SUFFIXES OpenEXR REQUIRED)
+find_path(SOFTGFX_IMATH_INCLUDE ImathBox.h PATH_SUFFIXES Imath REQUIRED)
+set(SOFTGFX_EXR_OPTIONS -isystem ${SOFTGFX_OPENEXR_INCLUDE} -isystem ${SOFTGFX_IMATH_INCLUDE})
+set_source_files_properties(src/softgfx/image/exr_io.cpp src/softgfx/image/exr_io_test.cpp src/cmd/cmd_formats_test.cpp
+                            PROPERTIES COMPILE_OPTIONS "${SOFTGFX_EXR_OPTIONS}")
 
 # Warnings and code generation shared by every target of the project.
 add_library(softgfx_options INTERFACE)
@@ -58,7 +66,7 @@ target_include_directories(softgfx PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:include>)
 target_compile_definitions(softgfx PUBLIC SOFTGFX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(softgfx PRIVATE $<BUILD_INTERFACE:softgfx_options> PNG::PNG pugixml::pugixml
+target_link_libraries(softgfx PRIVATE $<BUILD_INTERFACE:softgfx_options> PNG::PNG pugixml::pugixml $<LINK_ONLY:OpenEXR::OpenEXR>
                       $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                       PUBLIC Threads::Threads)
 
@@ -86,7 +94,7 @@ if(SOFTGFX_BUILD_TESTS)
     SOFTGFX_TEST_BINARY="$<TARGET_FILE:softgfx_cli>"
     SOFTGFX_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   # The subcommands are linked in so that they are tested in process.
-  target_link_libraries(softgfx_tests PRIVATE softgfx_cmd softgfx_options GTest::gtest_main)
+  target_link_libraries(softgfx_tests PRIVATE softgfx_cmd softgfx_options GTest::gtest_main $<LINK_ONLY:OpenEXR::OpenEXR>)
   # (The tests are compiled with the library's flags: an inline function of a header compiled at
   # two optimisation levels may round differently, FMAs contracted or not, and the linker keeps
   # one copy for both, so images that must be bit-identical would not be.)
@@ -122,6 +130,9 @@ if(SOFTGFX_BUILD_TESTS)
     add_test(NAME include_layers
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.py
                      ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    add_test(NAME gltf_reference_reader
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/src/softgfx/geometry/gltf_reference_test.py
+                     $<TARGET_FILE:softgfx_cli>)
     add_test(NAME installed_headers
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_installed_headers.py
                      ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})

@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-20}"
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(transform obj mtl ply scene svg png ppm pfm)
+((${#targets[@]})) || targets=(transform obj mtl ply scene svg png ppm pfm stl off gltf)
 bin=build-fuzz/fuzz
 work=build-fuzz/fuzz-run
 # Findings must stop the run at once and print a stack (UBSan's default is to continue).

@@ -112,7 +112,7 @@ TEST(MeshInfoCli, Errors) {
   EXPECT_NE(r.err.find("bad.obj:4: "), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   // Unknown format, and missing argument.
-  r = mesh_info(dir.write("x.stl", "solid\n"));
+  r = mesh_info(dir.write("x.3ds", "solid\n"));
   EXPECT_EQ(r.status, 2);
   std::ostringstream out, err;
   EXPECT_EQ(run({"mesh", "info"}, out, err), 2);

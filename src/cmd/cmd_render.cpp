@@ -21,6 +21,7 @@
 
 #include <unistd.h>
 
+#include <softgfx/image/exr_io.h>
 #include <softgfx/image/image_io.h>
 #include <softgfx/pipeline/render_scene.h>
 #include <softgfx/pipeline/render_stage.h>
@@ -106,6 +107,7 @@ struct RenderSettings {
   RenderOptions options;
   std::string method_name;
   bool want_depth = false;
+  bool exr_depth = false;  // -o FILE.exr: the depths go into its Z channel
   std::optional<RasterStage> stage;
   StageFormat stage_format = StageFormat::Image;
 };
@@ -158,10 +160,13 @@ RenderSettings check_settings(const RenderArgs& a) {
     fail("give the scene either as SCENE or with --scene, not both");
   check_stage(a, s);
   // The output formats are known before anything is rendered.
-  if (s.stage_format != StageFormat::Svg) image_format_for(a.output);
+  if (s.stage_format != StageFormat::Svg && !is_exr_path(a.output)) image_format_for(a.output);
   if (!a.depth_out.empty() && image_format_for(a.depth_out) != ImageFormat::Pfm)
     fail("--depth-out: '" + a.depth_out + "' must be a .pfm file (depths are floating point)");
   s.want_depth = o.keep_depth = !a.depth_out.empty();
+  // An EXR image carries the depths as its Z channel (a wireframe has none: RGB only).
+  s.exr_depth = !s.stage && is_exr_path(a.output) && o.method != RenderMethod::Wireframe;
+  o.keep_depth = o.keep_depth || s.exr_depth;
   if (s.want_depth && o.method == RenderMethod::Wireframe)
     fail("--depth-out: a wireframe has no depths (use --method raster or raytrace)");
   o.raster.depth_test = as_flag("depth_test", [&] { return parse_depth_test(a.text.at("depth_test")); });
@@ -327,7 +332,7 @@ void run_render(Io& io, const RenderArgs& a) {
   RenderResult r;
   std::optional<StageRenderResult> staged;
   const bool streamed = !s.stage && render_method_supports_rows(options.method) && options.repeat == 1 && !s.want_depth &&
-                        image_format_for(a.output) != ImageFormat::Pfm &&
+                        !is_exr_path(a.output) && image_format_for(a.output) != ImageFormat::Pfm &&
                         static_cast<long long>(scene.image.width) * scene.image.height > kStreamPixels;
   if (s.stage) {
     // A stage's picture instead of the image (pipeline/render_stage.h).
@@ -357,7 +362,8 @@ void run_render(Io& io, const RenderArgs& a) {
     progress.finish();
     // Only now, with the image in memory, are the files written (each all-or-nothing, and the
     // image removed again if the depths then fail).
-    writers.push_back({a.output, [&] { write_image(r.color, a.output, wo); }});
+    if (s.exr_depth) writers.push_back({a.output, [&] { write_exr(r.color, a.output, &r.depth); }});
+    else writers.push_back({a.output, [&] { write_image(r.color, a.output, wo); }});
     if (s.want_depth)
       writers.push_back({a.depth_out, [&] { write_pfm_gray(r.depth, r.color.width(), r.color.height(), a.depth_out); }});
     write_output_files(writers);

@@ -6,6 +6,7 @@
 
 #include <sys/stat.h>
 
+#include <softgfx/image/exr_io.h>
 #include <softgfx/image/image_io.h>
 #include <softgfx/util/atomic_file.h>
 #include <softgfx/util/error.h>
@@ -36,7 +37,7 @@ bool same_existing_file(const std::string& a, const std::string& b) {
 
 void check_output_files(const std::vector<OutputFile>& outputs) {
   for (const OutputFile& o : outputs)
-    if (!o.path.empty()) image_format_for(o.path);  // every output is an image: its format by extension
+    if (!o.path.empty() && !is_exr_path(o.path)) image_format_for(o.path);  // every output is an image: its format by extension
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     if (outputs[i].path.empty()) continue;
     for (std::size_t j = 0; j < i; ++j) {

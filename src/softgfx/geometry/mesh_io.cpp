@@ -7,7 +7,10 @@
 #include <filesystem>
 #include <memory>
 
+#include <softgfx/geometry/gltf_io.h>
 #include <softgfx/geometry/obj_io.h>
+#include <softgfx/geometry/off_io.h>
+#include <softgfx/geometry/stl_io.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/input_file.h>
 
@@ -59,7 +62,14 @@ Mesh load_mesh(const std::string& path, std::vector<std::string>* warnings) {
   const std::string ext = lower_extension(path);
   if (ext == ".obj") return read_obj(path, warnings);
   if (ext == ".ply") return read_ply(path, warnings);
-  fail(path + ": unknown mesh format '" + ext + "' (expected .obj or .ply)");
+  if (ext == ".stl") return read_stl(path, warnings);
+  if (ext == ".off") return read_off(path, warnings);
+  if (ext == ".gltf" || ext == ".glb") {
+    GltfScene g = read_gltf(path);
+    if (warnings) warnings->insert(warnings->end(), g.warnings.begin(), g.warnings.end());
+    return std::move(g.mesh);
+  }
+  fail(path + ": unknown mesh format '" + ext + "' (expected .obj, .ply, .stl, .off, .gltf or .glb)");
 }
 
 void save_mesh(const Mesh& mesh, const std::string& path, PlyFormat ply_format) {

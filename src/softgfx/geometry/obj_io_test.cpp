@@ -291,7 +291,7 @@ TEST(Obj, MissingFileIsAnIoError) {
   }
   EXPECT_EQ([] {
     try {
-      load_mesh("model.stl");
+      load_mesh("model.3ds");
     } catch (const Error& e) {
       return e.exit_status();
     }

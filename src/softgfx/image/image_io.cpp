@@ -5,12 +5,15 @@
 
 #include <cstring>
 
+#include <softgfx/image/exr_io.h>
 #include <softgfx/image/file_reader.h>
 #include <softgfx/image/image_rows.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
 
+// (.exr is written by write_exr, exr_io.h: the writers below hand such paths to it before asking
+// for the format, and image_format_for names it among the formats it expects.)
 ImageFormat image_format_for(const std::string& path) {
   const std::size_t dot = path.find_last_of('.');
   const std::size_t slash = path.find_last_of('/');
@@ -20,7 +23,7 @@ ImageFormat image_format_for(const std::string& path) {
   if (ext == "png") return ImageFormat::Png;
   if (ext == "ppm") return ImageFormat::Ppm;
   if (ext == "pfm") return ImageFormat::Pfm;
-  fail("'" + path + "': unknown image format (the file name must end in .png, .ppm or .pfm)");
+  fail("'" + path + "': unknown image format (the file name must end in .png, .ppm, .pfm or .exr)");
 }
 
 void read_image_rows(const std::string& path, const ImageRowSink& sink) {
@@ -46,6 +49,17 @@ Image read_image(const std::string& path) {
 
 void write_image_rgba8(int width, int height, const Rgba8RowSource& rgba, const std::string& path,
                        const WriteOptions& opt) {
+  if (is_exr_path(path)) {
+    // (EXR stores floats: the codes as code/255, as a PFM does.)
+    Image img(width, height);
+    std::vector<unsigned char> row(4 * static_cast<std::size_t>(width));
+    for (int j = 0; j < height; ++j) {
+      rgba(j, row.data());
+      for (int i = 0; i < width; ++i)
+        img.row(j)[i] = {row[4 * i] / 255.0f, row[4 * i + 1] / 255.0f, row[4 * i + 2] / 255.0f, row[4 * i + 3] / 255.0f};
+    }
+    return write_exr(img, path);
+  }
   switch (image_format_for(path)) {
     case ImageFormat::Png: return detail::write_png_rgba8(width, height, rgba, path, opt);
     case ImageFormat::Ppm: return detail::write_ppm_rgba8(width, height, rgba, path);
@@ -54,6 +68,7 @@ void write_image_rgba8(int width, int height, const Rgba8RowSource& rgba, const 
 }
 
 void write_image(const Image& img, const std::string& path, const WriteOptions& opt) {
+  if (is_exr_path(path)) return write_exr(img, path);  // linear floats: opt does not apply
   switch (image_format_for(path)) {
     case ImageFormat::Png: return write_png(img, path, opt);
     case ImageFormat::Ppm: return write_ppm(img, path, opt);

@@ -14,7 +14,7 @@ namespace softgfx {
 bool is_mesh_file(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext == ".obj" || ext == ".ply";
+  return ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".off";
 }
 
 SceneCamera camera_framing_bounds(const MeshBounds& bounds, double fov_y_deg, double aspect, Vec3 up) {

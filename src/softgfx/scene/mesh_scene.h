@@ -17,7 +17,7 @@ namespace softgfx {
 // faces meet at less than this.
 inline constexpr double kMeshSceneCreaseAngle = 60;
 
-// True for the files scene_from_mesh_file reads: .obj and .ply (case-insensitive).
+// True for the files scene_from_mesh_file reads: .obj, .ply, .stl and .off (case-insensitive).
 bool is_mesh_file(const std::string& path);
 
 // A perspective camera looking at the centre of `bounds` from the front, a little from the right

@@ -15,6 +15,7 @@
 #include <softgfx/image/image_io.h>
 #include <softgfx/math/transform3d.h>
 #include <softgfx/math/transform_expr.h>
+#include <softgfx/scene/gltf_scene.h>
 #include <softgfx/scene/mesh_scene.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
@@ -391,6 +392,22 @@ BezierPatch read_patch(Reader& r, const json& jo, std::string_view path) {
   return BezierPatch(m, n, std::move(points));
 }
 
+// A glTF mesh object's file, read whole (its warnings and errors named by the object's path); its
+// cameras and lights belong to the file as a scene of its own, not to a scene that includes it.
+std::shared_ptr<const GltfScene> load_gltf_object(Reader& r, const std::string& file, const std::string& path) {
+  std::shared_ptr<const GltfScene> g;
+  try {
+    g = std::make_shared<const GltfScene>(read_gltf(r.resolve(file)));
+  } catch (const Error& e) {
+    if (e.kind() == ErrorKind::Io) r.error_io(path, e.what());
+    r.error(path, e.what());
+  }
+  for (const std::string& n : g->warnings) r.warn(path + ": " + n);
+  if (g->camera || !g->lights.empty())
+    r.warn(path + ": the file's cameras and lights are not used in a scene (the scene file gives them)");
+  return g;
+}
+
 class MeshCache {
  public:
   std::shared_ptr<const Mesh> load(Reader& r, const std::string& file, const std::string& path) {
@@ -438,16 +455,25 @@ void read_objects(Reader& r, const json& root, Scene& scene) {
                                 {"box", Kind::Box}, {"teapot", Kind::Teapot}, {"bezier", Kind::Bezier}});
     SceneObject obj;
     obj.name = path;
+    std::shared_ptr<const GltfScene> gltf;  // a glTF mesh object's file
     switch (kind) {
       case Kind::Mesh: {
         keys(jo, path, "mesh", {"file", "crease_angle"});
         const json* jf = r.find(jo, "file");
-        if (!jf) r.error(join(path, "file"), "is required (an OBJ or PLY file)");
+        if (!jf) r.error(join(path, "file"), "is required (an OBJ, PLY, STL, OFF or glTF file)");
         MeshShape s;
         s.file = r.string(*jf, join(path, "file"));
         s.crease_angle_deg = r.number(jo, path, "crease_angle", s.crease_angle_deg, Range::NonNegative);
         if (s.crease_angle_deg > 180) r.error(join(path, "crease_angle"), "must be an angle from 0 to 180 degrees");
-        s.mesh = cache.load(r, s.file, join(path, "file"));
+        if (is_gltf_file(s.file)) {
+          // A glTF file: its default scene's triangles, flat where it gives no normals (the
+          // specification's rule) unless crease_angle says otherwise; its materials below.
+          if (!r.find(jo, "crease_angle")) s.crease_angle_deg = 0;
+          gltf = load_gltf_object(r, s.file, join(path, "file"));
+          s.mesh = std::make_shared<const Mesh>(gltf->mesh);
+        } else {
+          s.mesh = cache.load(r, s.file, join(path, "file"));
+        }
         obj.shape = std::move(s);
         break;
       }
@@ -535,6 +561,11 @@ void read_objects(Reader& r, const json& root, Scene& scene) {
         const std::string file = r.resolve(std::get<MeshShape>(obj.shape).file);
         std::vector<SceneObject> parts;
         try {
+          if (gltf) {
+            std::vector<std::string> notes;
+            add_gltf_materials(scene, std::get<MeshShape>(obj.shape).file, *gltf, notes);
+            for (const std::string& n : notes) r.warn(join(path, "file") + ": " + n);
+          }
           parts = split_by_mesh_materials(scene, obj, std::filesystem::path(file).parent_path().string());
         } catch (const Error& e) {
           if (e.kind() == ErrorKind::Io) r.error_io(join(path, "file"), e.what());
@@ -645,6 +676,7 @@ SceneLoad parse_scene(std::string_view text, const std::string& name, const std:
 SceneLoad load_scene(const std::string& path, std::vector<std::string>* warnings_on_error) {
   // A bare mesh is a scene of its own: fitted camera, default light (scene/mesh_scene.h).
   if (is_mesh_file(path)) return scene_from_mesh_file(path);
+  if (is_gltf_file(path)) return scene_from_gltf_file(path);
   // Regular files only (a directory, FIFO or device is an Io Error naming the path), at most
   // kMaxSceneFileBytes.
   const std::string text = read_input_file(path, kMaxSceneFileBytes, "a scene file");

@@ -182,7 +182,7 @@ TEST(SceneJson, ErrorsNameTheJsonPath) {
        "scene.json: objects[0].material: unknown material 'gold' (the scene defines none)"},
       {R"j({"materials": {"w": {}}, "objects": [{"type": "sphere", "material": "gold"}]})j",
        "scene.json: objects[0].material: unknown material 'gold' (defined: w)"},
-      {R"j({"objects": [{"type": "mesh"}]})j", "scene.json: objects[0].file: is required (an OBJ or PLY file)"},
+      {R"j({"objects": [{"type": "mesh"}]})j", "scene.json: objects[0].file: is required (an OBJ, PLY, STL, OFF or glTF file)"},
       {R"j({"objects": [{"type": "quad", "edge1": [1, 0, 0], "edge2": [2, 0, 0]}]})j",
        "scene.json: objects[0]: edge1 and edge2 must span a parallelogram (they are parallel or zero)"},
       {R"j({"objects": [{"type": "box", "min": [0, 0, 0], "max": [1, 0, 1]}]})j",
