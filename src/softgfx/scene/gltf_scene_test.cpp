@@ -10,6 +10,8 @@
 #include <fstream>
 
 #include <softgfx/geometry/detail/gltf_test_util.h>
+#include <softgfx/image/image_io.h>
+#include <softgfx/util/input_file.h>
 
 namespace softgfx {
 namespace {
@@ -102,6 +104,40 @@ TEST(GltfScene, WithoutLightsADefaultLightAndAFittedCamera) {
   EXPECT_NEAR(s.scene.camera.target.x, 0.5, 1e-12);
   EXPECT_NEAR(s.scene.camera.target.y, 0.5, 1e-12);
   EXPECT_EQ(s.scene.image.width, 640);
+}
+
+TEST(GltfScene, EmbeddedPngTextureIsDecodedAndJpegIsAWarning) {
+  // A 2×1 PNG written by the project's writer, embedded through a buffer view of a .glb.
+  Image tex(2, 1);
+  tex.row(0)[0] = {1, 0, 0, 1};
+  tex.row(0)[1] = {0, 0, 1, 1};
+  const std::string png_path = ::testing::TempDir() + "softgfx_gltf_tex.png";
+  write_image(tex, png_path);
+  const std::string png = read_input_file(png_path, 1 << 20, "a test image");
+  test::GltfBuilder b = triangle();
+  const int view = b.view(png);
+  b.doc["images"] = json::array({{{"bufferView", view}, {"mimeType", "image/png"}}, {{"uri", "photo.jpg"}}});
+  b.doc["textures"] = json::array({{{"source", 0}}, {{"source", 1}}});
+  b.doc["materials"] = json::array({{{"name", "png"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}},
+                                    {{"name", "jpg"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 1}}}}}}});
+  json second = b.doc["meshes"][0]["primitives"][0];
+  b.doc["meshes"][0]["primitives"][0]["material"] = 0;
+  second["material"] = 1;
+  b.doc["meshes"][0]["primitives"].push_back(second);
+  const std::string file = write_file("softgfx_gltf_tex.glb", b.glb());
+  const SceneLoad s = scene_from_gltf_file(file);
+  ASSERT_EQ(s.scene.textures.size(), 1u);
+  EXPECT_EQ(s.scene.textures[0].image.row(0)[0].r, 1.0f);
+  EXPECT_EQ(s.scene.textures[0].image.row(0)[1].b, 1.0f);
+  const std::optional<std::uint32_t> png_material = s.scene.find_material(file + ":png");
+  ASSERT_TRUE(png_material);
+  EXPECT_EQ(s.scene.materials[*png_material].texture, 0);
+  const std::optional<std::uint32_t> jpg_material = s.scene.find_material(file + ":jpg");
+  ASSERT_TRUE(jpg_material);
+  EXPECT_EQ(s.scene.materials[*jpg_material].texture, -1);
+  bool told = false;
+  for (const std::string& w : s.warnings) told = told || w.find("JPEG textures are not read") != std::string::npos;
+  EXPECT_TRUE(told);
 }
 
 }  // namespace
