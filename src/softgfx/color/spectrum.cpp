@@ -132,8 +132,8 @@ Xyz linear_srgb_to_xyz(Color c) {
   const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
                      m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
                      m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  auto cof = [&](int r, int c) {
-    const int r0 = (r + 1) % 3, r1 = (r + 2) % 3, c0 = (c + 1) % 3, c1 = (c + 2) % 3;
+  auto cof = [&](int row, int col) {
+    const int r0 = (row + 1) % 3, r1 = (row + 2) % 3, c0 = (col + 1) % 3, c1 = (col + 2) % 3;
     return m[r0][c0] * m[r1][c1] - m[r0][c1] * m[r1][c0];
   };
   // inverse[i][j] = cof(j, i) / det
