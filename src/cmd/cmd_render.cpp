@@ -24,6 +24,7 @@
 #include <softgfx/image/image_io.h>
 #include <softgfx/pipeline/render_scene.h>
 #include <softgfx/pipeline/render_stage.h>
+#include <softgfx/pipeline/render_vector.h>
 #include <softgfx/scene/builtin_scenes.h>
 #include <softgfx/scene/scene_json.h>
 #include <softgfx/util/atomic_file.h>
@@ -108,6 +109,7 @@ struct RenderSettings {
   bool want_depth = false;
   std::optional<RasterStage> stage;
   StageFormat stage_format = StageFormat::Image;
+  bool vector = false;  // -o FILE.svg: the render as a vector drawing
 };
 
 bool is_svg_path(const std::string& path) {
@@ -148,6 +150,7 @@ RenderSettings check_settings(const RenderArgs& a) {
   o.raster.shading = parse_shading_mode(a.text.at("shading"), "--shading");
   o.raster.cull = o.raytrace.cull = parse_cull_mode(a.text.at("cull"), "--cull");
   o.wireframe.projection = parse_projection_kind(choice(a, "projection"));
+  o.wireframe.hidden_lines = choice(a, "hidden_lines") == "remove";
   o.raytrace.max_depth = integer(a, "max_depth");
   o.raster.shadows = o.raytrace.shadows = choice(a, "shadows") == "on";
   o.raytrace.samples = integer(a, "samples");
@@ -157,8 +160,16 @@ RenderSettings check_settings(const RenderArgs& a) {
   if (a.o_scene_file->count() > 0 && a.o_scene->count() > 0)
     fail("give the scene either as SCENE or with --scene, not both");
   check_stage(a, s);
+  // -o FILE.svg without --stage: the vector drawing (pipeline/render_vector.h).
+  s.vector = !s.stage && is_svg_path(a.output);
+  if (s.vector) {
+    if (o.method != RenderMethod::Raster && o.method != RenderMethod::Wireframe)
+      fail("-o '" + a.output + "': an .svg drawing needs --method raster or wireframe");
+    if (!a.depth_out.empty()) fail("--depth-out: not with an .svg output");
+    if (o.repeat != 1) fail("--repeat: not with an .svg output (it is one frame)");
+  }
   // The output formats are known before anything is rendered.
-  if (s.stage_format != StageFormat::Svg) image_format_for(a.output);
+  if (s.stage_format != StageFormat::Svg && !s.vector) image_format_for(a.output);
   if (!a.depth_out.empty() && image_format_for(a.depth_out) != ImageFormat::Pfm)
     fail("--depth-out: '" + a.depth_out + "' must be a .pfm file (depths are floating point)");
   s.want_depth = o.keep_depth = !a.depth_out.empty();
@@ -294,7 +305,7 @@ void run_render(Io& io, const RenderArgs& a) {
   RenderSettings s = check_settings(a);
   RenderOptions& options = s.options;
   // Every output is known writable (and distinct) before anything is loaded or rendered.
-  if (s.stage_format == StageFormat::Svg)
+  if (s.stage_format == StageFormat::Svg || s.vector)
     check_svg_output(a.output);
   else
     check_output_files({{"-o", a.output}, {"--depth-out", a.depth_out}});
@@ -326,7 +337,7 @@ void run_render(Io& io, const RenderArgs& a) {
   std::vector<OutputWriter> writers;
   RenderResult r;
   std::optional<StageRenderResult> staged;
-  const bool streamed = !s.stage && render_method_supports_rows(options.method) && options.repeat == 1 && !s.want_depth &&
+  const bool streamed = !s.stage && !s.vector && render_method_supports_rows(options.method) && options.repeat == 1 && !s.want_depth &&
                         image_format_for(a.output) != ImageFormat::Pfm &&
                         static_cast<long long>(scene.image.width) * scene.image.height > kStreamPixels;
   if (s.stage) {
@@ -348,6 +359,17 @@ void run_render(Io& io, const RenderArgs& a) {
                          }});
     else
       writers.push_back({a.output, [&] { write_image(staged->stage.image, a.output, wo); }});
+    write_output_files(writers);
+  } else if (s.vector) {
+    VectorRenderResult v = render_scene_svg(scene, options, a.srgb);
+    progress.add(render_progress_units(scene, options));
+    progress.finish();
+    r = std::move(v.result);
+    writers.push_back({a.output, [&] {
+                         AtomicFile f(a.output);
+                         f.write(v.svg);
+                         f.commit();
+                       }});
     write_output_files(writers);
   } else if (streamed) {
     r = render_streamed(scene, options, on_progress, a.output, wo, writers);
@@ -411,9 +433,9 @@ Action register_render(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("render", "Render a scene (a JSON file or a built-in scene) to an image");
   a->o_scene_file = sub->add_option("SCENE", a->scene_file, "Scene file (JSON); default: the built-in cornell scene");
   a->o_scene = sub->add_option("--scene", a->scene_name, "Built-in scene to render (softgfx scenes lists them)");
-  sub->add_option("-o,--output", a->output, "Output image: .png, .ppm or .pfm [softgfx.png]");
-  for (const char* f : {"width", "height", "method", "visibility", "shading", "projection", "max_depth", "shadows", "samples",
-                        "threads"})
+  sub->add_option("-o,--output", a->output, "Output image: .png, .ppm or .pfm, or .svg (raster, wireframe: a vector drawing) [softgfx.png]");
+  for (const char* f : {"width", "height", "method", "visibility", "shading", "projection", "hidden_lines", "max_depth",
+                        "shadows", "samples", "threads"})
     bind(*sub, *a, f);
   a->o_stage = sub->add_option("--stage", a->stage,
                                "Write what one pipeline stage sees instead of the image: " +

@@ -59,7 +59,7 @@ TEST_F(RenderCli, BadOptionsAreExitTwoAndWriteNothing) {
       {{"--samples", "nan"}, "softgfx: error: --samples: 'nan' is not a whole number from 1 to 4096\n"},
       {{"--shadows", "maybe"}, "softgfx: error: --shadows: 'maybe' is not one of on, off\n"},
       {{"--visibility", "zbufer"},
-       "softgfx: error: --visibility: 'zbufer' is not one of zbuffer, abuffer, painter, bsp, scanline, warnock\n"},
+       "softgfx: error: --visibility: 'zbufer' is not one of zbuffer, abuffer, painter, bsp, scanline, warnock, weiler-atherton\n"},
       {{"--projection", "fisheye"},
        "softgfx: error: --projection: 'fisheye' is not one of perspective, parallel, front, top, side, isometric, "
        "cavalier, cabinet\n"},

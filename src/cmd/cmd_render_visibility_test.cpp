@@ -4,6 +4,8 @@
 // z-buffer-only options with exit 2.
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,7 +24,14 @@ using testing::run_json;
 
 using VisibilityCli = testing::ScratchDirTest;
 
-const char* const kMethods[] = {"abuffer", "painter", "bsp", "scanline", "warnock"};
+std::string read_text(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const char* const kMethods[] = {"abuffer", "painter", "bsp", "scanline", "warnock", "weiler-atherton"};
 
 TEST_F(VisibilityCli, EveryMethodRendersTheCornellBoxLikeTheZBuffer) {
   const std::vector<std::string> common = {"render", "--width", "96", "--height", "72", "--shadow-resolution", "256"};
@@ -89,6 +98,12 @@ TEST_F(VisibilityCli, MethodFiguresInTheJson) {
   const int decided = w["empty"].get<int>() + w["surrounded"].get<int>() + w["single"].get<int>() + w["pixels"].get<int>();
   EXPECT_LE(decided, w["windows"].get<int>());
   EXPECT_GE(4 * (w["windows"].get<int>() - decided) + 1, w["windows"].get<int>());
+  const auto wa = run("weiler-atherton");
+  // At least one piece per visible polygon; the front polygon of each round clips the others.
+  EXPECT_GE(wa["pieces"].get<int>(), 10);
+  EXPECT_GE(wa["clips"].get<int>(), 1);
+  EXPECT_GE(wa["depth"].get<int>(), 0);
+  EXPECT_LE(wa["edge_pixels"].get<int>(), 64 * 48 / 4) << "only centres on a piece's boundary are decided by depth";
 }
 
 TEST_F(VisibilityCli, ABufferCompositesATranslucentQuad) {
@@ -123,6 +138,36 @@ TEST_F(VisibilityCli, ZBufferOnlyOptionsAreExitTwo) {
   EXPECT_TRUE(is_contract_error(a)) << a.err;
   EXPECT_EQ(a.err, "softgfx: error: --visibility painter: --depth-test needs the z-buffer\n");
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST_F(VisibilityCli, SvgOutputsAreVectorDrawings) {
+  // The raster method: one <polygon> per visible piece (as many as the json's pieces).
+  const auto j = run_json({"render", "--width", "64", "--height", "48", "--visibility", "weiler-atherton", "-o", path("c.svg")});
+  const std::string svg = read_text(path("c.svg"));
+  EXPECT_NE(svg.find("viewBox=\"0 0 64 48\""), std::string::npos);
+  std::size_t polygons = 0;
+  for (std::size_t at = svg.find("<polygon"); at != std::string::npos; at = svg.find("<polygon", at + 1)) ++polygons;
+  EXPECT_EQ(polygons, j["visibility"]["pieces"].get<std::size_t>());
+  // The wireframe: <line>s, fewer with hidden lines removed.
+  ASSERT_EQ(run_cli({"render", "--method", "wireframe", "--projection", "isometric", "-o", path("w.svg")}).status, 0);
+  ASSERT_EQ(run_cli({"render", "--method", "wireframe", "--projection", "isometric", "--hidden-lines", "remove", "-o",
+                     path("h.svg")}).status, 0);
+  auto lines = [&](const std::string& file) {
+    const std::string t = read_text(path(file));
+    std::size_t n = 0;
+    for (std::size_t at = t.find("<line"); at != std::string::npos; at = t.find("<line", at + 1)) ++n;
+    return n;
+  };
+  EXPECT_GT(lines("w.svg"), 0u);
+  EXPECT_LT(lines("h.svg"), lines("w.svg"));
+  // No vector form of a ray-traced image: exit 2, nothing written.
+  const CliResult r = run_cli({"render", "--method", "raytrace", "-o", path("r.svg")});
+  EXPECT_TRUE(is_contract_error(r)) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("r.svg")));
+  // --hidden-lines is a wireframe option.
+  const CliResult hl = run_cli({"render", "--width", "16", "--height", "16", "--hidden-lines", "remove", "-o", path("x.png")});
+  EXPECT_EQ(hl.status, 0);
+  EXPECT_NE(hl.err.find("--hidden-lines applies to --method wireframe only"), std::string::npos) << hl.err;
 }
 
 }  // namespace

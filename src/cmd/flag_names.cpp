@@ -24,6 +24,7 @@ constexpr FieldFlag kRenderFlags[] = {
     {"hemicube_resolution", "--hemicube-resolution"}, {"exposure", "--exposure"},
     {"display", "--display"},       {"ambient", "--ambient"},
     {"keep_depth", "--depth-out"},  {"stage", "--stage"},
+    {"hidden_lines", "--hidden-lines"},
 };
 // draw and fill: the lattice picture (lattice_image.h); draw: the circle polygon (circles.h).
 constexpr FieldFlag kDrawFlags[] = {{"region", "--png"}, {"zoom", "--zoom"}, {"segments", "--segments"}};

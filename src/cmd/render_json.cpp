@@ -29,6 +29,10 @@ nlohmann::json visibility_json(const RasterStats& st, Visibility visibility) {
       vj.update({{"polygons", v.polygons}, {"windows", v.windows}, {"empty", v.empty}, {"surrounded", v.surrounded},
                  {"single", v.single}, {"pixels", v.pixels}});
       break;
+    case Visibility::WeilerAtherton:
+      vj.update({{"polygons", v.polygons}, {"pieces", v.pieces}, {"clips", v.clips}, {"depth", v.depth},
+                 {"edge_pixels", v.edge_pixels}});
+      break;
   }
   if (visibility != Visibility::ZBuffer && visibility != Visibility::ABuffer) vj["time_ms"] = st.visibility_ms;
   return vj;

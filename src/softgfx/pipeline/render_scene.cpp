@@ -10,6 +10,7 @@
 #include <utility>
 
 #include <softgfx/radiosity/display.h>
+#include <softgfx/render/vector_drawing.h>
 #include <softgfx/scene/tessellate.h>
 #include <softgfx/util/error.h>
 
@@ -117,7 +118,10 @@ RenderResult render_wireframe_method(const Scene& scene, const RenderOptions& o,
   out.build_ms = ms_since(t0);
   out.triangles = triangle_count(mesh);
   out.render_ms = timed_repeats(o.repeat, [&] {
-    out.color = render_wireframe(mesh, camera, w, h, o.wireframe);
+    out.color = o.wireframe.hidden_lines
+                    ? draw_segments(wireframe_segments(scene, mesh, camera, w, h, o.wireframe, raster_options(o)), camera, w,
+                                    h, o.wireframe.background)
+                    : render_wireframe(mesh, camera, w, h, o.wireframe);
     if (progress) progress(1);
   });
   out.image_width = w;

@@ -30,6 +30,7 @@
 #include <softgfx/visibility/painters.h>
 #include <softgfx/visibility/scanline_visibility.h>
 #include <softgfx/visibility/warnock.h>
+#include <softgfx/visibility/weiler_atherton_visibility.h>
 
 namespace softgfx {
 
@@ -47,7 +48,7 @@ RasterRenderer::Impl::Impl(const Scene& scene_in, const RasterOptions& opt) : op
 
   // (camera_for fits near, far and an orthographic window where the scene left them out.)
   const Scene* scene = &scene_in;
-  view = view_transform(camera_for(scene_in, width, height), width, height);
+  view = opt.camera ? view_transform(*opt.camera, width, height) : view_transform(camera_for(scene_in, width, height), width, height);
 
   meshes = raster_detail::prepare_meshes(*scene, options, pool);
   geometry.clear();
@@ -149,6 +150,10 @@ void RasterRenderer::Impl::run_visibility() {
     case Visibility::Warnock:
       gather_visibility_input(list, width, height, vis_input);
       warnock_visibility(vis_input, ids, v, capture.warnock ? &capture.windows : nullptr);
+      break;
+    case Visibility::WeilerAtherton:
+      gather_visibility_input(list, width, height, vis_input);
+      weiler_atherton_visibility(vis_input, ids, v, &pieces);
       break;
     case Visibility::Bsp: {
       // The polygon of each source triangle this frame (none where culled or outside the view).
@@ -381,6 +386,9 @@ RasterFrame RasterRenderer::render() {
   return f;
 }
 const RasterStats& RasterRenderer::stats() const { return impl_->stats; }
+const VisibilityInput& RasterRenderer::visibility_input() const { return impl_->vis_input; }
+const std::vector<VisiblePiece>& RasterRenderer::visible_pieces() const { return impl_->pieces; }
+bool RasterRenderer::perspective() const { return impl_->view.perspective; }
 std::size_t RasterRenderer::triangle_count() const { return impl_->triangle_total; }
 int RasterRenderer::width() const { return impl_->width; }
 int RasterRenderer::height() const { return impl_->height; }

@@ -38,6 +38,8 @@ namespace softgfx {
 
 struct Scene;
 struct StageImage;
+struct VisiblePiece;
+class Camera;
 enum class RasterStage;
 enum class StageFormat;
 
@@ -109,6 +111,19 @@ struct RasterOptions {
   // Not owned; must outlive render().
   const std::vector<float>* depth_in = nullptr;
   const Image* color_in = nullptr;
+  // Render through this camera instead of the scene's (a wireframe projection's, for hidden-line
+  // removal).  Not owned; must outlive the renderer's construction.
+  const Camera* camera = nullptr;
+};
+
+// A visible polygon of a frame as a vector drawing shows it (render/vector_drawing.h): its outline
+// in raster coordinates (pixels, x right, y down) and its face's flat-shaded colour (the
+// `--shading flat` colour: the model once at the source triangle's centroid with the face
+// normal; without textures and shadows, which vary over a face).
+struct VectorPolygon {
+  std::vector<Vec2> outline;
+  Rgba color;
+  std::uint32_t id = 0;  // the polygon's id in the frame (visibility.h)
 };
 
 // What a frame did (the same for any thread count).  With RasterOptions::rows, the pixel counts
@@ -162,6 +177,16 @@ class RasterRenderer {
   // Renders one frame of the whole image and returns what one stage of it saw instead of the shaded
   // image (stage_images.h, which defines the types); stats() are that frame's.
   StageImage render_stage(RasterStage stage, StageFormat format);
+
+  // The last frame's visible polygons back to front: under Weiler–Atherton its exact visible
+  // pieces; under the other methods every polygon of the screen-space list, whole, sorted by its
+  // farthest depth (farthest first; scene order on ties), which is exact only where that order
+  // is a painting order (no cyclic overlaps, no interpenetration).
+  std::vector<VectorPolygon> vector_polygons() const;
+  // Weiler–Atherton: the last frame's screen-space polygons and visible pieces (empty otherwise).
+  const VisibilityInput& visibility_input() const;
+  const std::vector<VisiblePiece>& visible_pieces() const;
+  bool perspective() const;  // the frame's projection
 
   const RasterStats& stats() const;      // of the last frame
   std::size_t triangle_count() const;    // after tessellation

@@ -21,7 +21,7 @@ namespace softgfx {
 namespace {
 
 constexpr Visibility kOthers[] = {Visibility::ABuffer, Visibility::Painter, Visibility::Bsp, Visibility::ScanLine,
-                                  Visibility::Warnock};
+                                  Visibility::Warnock, Visibility::WeilerAtherton};
 
 // ---- Scenes ----------------------------------------------------------------------------------------
 

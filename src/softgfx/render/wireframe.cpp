@@ -152,6 +152,13 @@ bool WireframeRenderer::draw_segment(Vec3 a, Vec3 b, Rgba color) {
   // Inside the volume the raster point lies on the image up to round-off: clamp the pixel.
   auto pixel = [](double x, int n) { return std::clamp(static_cast<int>(std::floor(x)), 0, n - 1); };
   const Vec2 ra = raster(ca), rb = raster(cb);
+  if (record_) {
+    // The geometry stage's depth key: 1/w (w = z_v) under perspective, 1 − z_ndc otherwise.
+    const bool persp = camera_.kind() == CameraProjection::Perspective;
+    auto key = [&](Vec3 q) { return persp ? 1.0 / q.z : 1.0 - apply_point(p, q).z; };
+    record_->push_back({ra, rb, key(ca), key(cb), color});
+    return true;
+  }
   plot_line(pixel(ra.x, w), pixel(ra.y, h), pixel(rb.x, w), pixel(rb.y, h), color);
   return true;
 }

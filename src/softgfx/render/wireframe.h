@@ -72,6 +72,15 @@ Camera wireframe_camera(ProjectionKind kind, std::span<const Vec3> points, int w
 // positive side): the parameters [t0, t1] ⊆ [0, 1] of the part inside, or nullopt.
 std::optional<std::pair<double, double>> clip_segment(const ViewVolume& volume, Vec3 a, Vec3 b);
 
+// A world segment after the wireframe's clip and projection: raster end points (continuous
+// coordinates, y down) and their depth keys ζ (zbuffer.h: 1/w under perspective, 1 − z_ndc
+// under a parallel projection; affine along the projected segment, as on the rasterizer's planes).
+struct ProjectedSegment {
+  Vec2 a, b;
+  double za = 0, zb = 0;
+  Rgba color;
+};
+
 class WireframeRenderer {
  public:
   WireframeRenderer(Image& image, const Camera& camera);
@@ -98,6 +107,9 @@ class WireframeRenderer {
     std::size_t clipped = 0;   // partly outside, shortened
   };
   const Stats& stats() const { return stats_; }
+  // From now on, world segments (draw_segment and what calls it) are appended to `out` instead
+  // of being drawn (nullptr: drawn again).
+  void record_segments(std::vector<ProjectedSegment>* out) { record_ = out; }
 
  private:
   void plot_line(int x0, int y0, int x1, int y1, Rgba color);
@@ -106,6 +118,7 @@ class WireframeRenderer {
   Mat4 projection_;    // view → clip
   ViewVolume volume_;  // view space
   Stats stats_;
+  std::vector<ProjectedSegment>* record_ = nullptr;
 };
 
 // The principal vanishing points of a perspective camera drawn as the notes draw them: the
@@ -117,6 +130,8 @@ void draw_vanishing_markers(WireframeRenderer& r, const Camera& camera, int widt
 
 struct WireframeOptions {
   ProjectionKind projection = ProjectionKind::Perspective;  // the camera's (wireframe_camera)
+  // --hidden-lines remove: only the parts of edges that no surface hides (render/vector_drawing.h).
+  bool hidden_lines = false;
   Rgba background{1, 1, 1, 1};
   Rgba color{0.08f, 0.1f, 0.35f, 1};
 };

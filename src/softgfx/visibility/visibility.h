@@ -1,5 +1,5 @@
 // Visible-surface determination ("eliminarea suprafețelor ascunse" in the notes): the interface
-// the six raster methods share.  Every method reads the same screen-space polygon list (the
+// the seven raster methods share.  Every method reads the same screen-space polygon list (the
 // geometry stage's) and decides *what* is seen at each pixel centre; shading is done afterwards by
 // one resolve pass, the z-buffer's own programs, so all methods render the same image of an
 // opaque scene.  The z-buffer and the A-buffer decide per tile while drawing; the others
@@ -23,11 +23,12 @@ namespace softgfx {
 
 struct ScreenPolygonList;
 
-// The contract's --visibility zbuffer|abuffer|painter|bsp|scanline|warnock.
-enum class Visibility { ZBuffer, ABuffer, Painter, Bsp, ScanLine, Warnock };
+// The contract's --visibility zbuffer|abuffer|painter|bsp|scanline|warnock|weiler-atherton.
+enum class Visibility { ZBuffer, ABuffer, Painter, Bsp, ScanLine, Warnock, WeilerAtherton };
 inline constexpr EnumName<Visibility> kVisibilityNames[] = {
     {Visibility::ZBuffer, "zbuffer"}, {Visibility::ABuffer, "abuffer"},   {Visibility::Painter, "painter"},
-    {Visibility::Bsp, "bsp"},         {Visibility::ScanLine, "scanline"}, {Visibility::Warnock, "warnock"}};
+    {Visibility::Bsp, "bsp"},         {Visibility::ScanLine, "scanline"}, {Visibility::Warnock, "warnock"},
+    {Visibility::WeilerAtherton, "weiler-atherton"}};
 // A name of kVisibilityNames; anything else is an Error about the field `what`.
 Visibility parse_visibility(const std::string& text, const std::string& what = "visibility");
 const char* to_string(Visibility v);
@@ -57,6 +58,9 @@ struct VisibilityStats {
   // Warnock
   std::size_t windows = 0;        // windows examined (the whole screen included)
   std::size_t empty = 0, surrounded = 0, single = 0, pixels = 0;  // windows decided by each case
+  // Weiler–Atherton (also `pieces`: the visible pieces, and `depth`: the deepest recursion)
+  std::size_t clips = 0;          // polygon pairs clipped with the Weiler–Atherton clipper
+  std::size_t edge_pixels = 0;    // covered pixels whose centre lies on a piece boundary (decided by depth)
 };
 
 // The screen-space polygons of one frame as the id-buffer methods read them.

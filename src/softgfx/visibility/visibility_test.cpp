@@ -19,13 +19,14 @@
 #include <softgfx/visibility/painters.h>
 #include <softgfx/visibility/scanline_visibility.h>
 #include <softgfx/visibility/warnock.h>
+#include <softgfx/visibility/weiler_atherton_visibility.h>
 
 namespace softgfx {
 namespace {
 
 TEST(Visibility, ParseAndNames) {
   for (Visibility v : {Visibility::ZBuffer, Visibility::ABuffer, Visibility::Painter, Visibility::Bsp, Visibility::ScanLine,
-                       Visibility::Warnock})
+                       Visibility::Warnock, Visibility::WeilerAtherton})
     EXPECT_EQ(parse_visibility(to_string(v)), v);
   EXPECT_THROW(parse_visibility("zbufer"), Error);
   EXPECT_THROW(parse_visibility(""), Error);
@@ -107,8 +108,13 @@ void brute_force(const VisibilityInput& in, std::vector<std::uint32_t>& ids, std
 
 using Method = void (*)(const VisibilityInput&, std::vector<std::uint32_t>&, VisibilityStats&);
 void painter_method(const VisibilityInput& in, std::vector<std::uint32_t>& ids, VisibilityStats& s) { painters_visibility(in, ids, s); }
-const std::pair<const char*, Method> kIdMethods[] = {
-    {"painter", painter_method}, {"scanline", scanline_visibility}, {"warnock", warnock_visibility}};
+void weiler_atherton_method(const VisibilityInput& in, std::vector<std::uint32_t>& ids, VisibilityStats& s) {
+  weiler_atherton_visibility(in, ids, s);
+}
+const std::pair<const char*, Method> kIdMethods[] = {{"painter", painter_method},
+                                                     {"scanline", scanline_visibility},
+                                                     {"warnock", warnock_visibility},
+                                                     {"weiler-atherton", weiler_atherton_method}};
 
 TEST(IdBufferMethods, MatchTheNearestPolygonOnRandomSoups) {
   std::mt19937 rng(20240611);
@@ -351,7 +357,7 @@ TEST(BspTree, FragmentLimitIsAnError) {
 TEST(Visibility, NameTableRoundTripsAndErrorsNameTheField) {
   testing::expect_name_table_round_trips(kVisibilityNames,
                                          {Visibility::ZBuffer, Visibility::ABuffer, Visibility::Painter, Visibility::Bsp,
-                                          Visibility::ScanLine, Visibility::Warnock},
+                                          Visibility::ScanLine, Visibility::Warnock, Visibility::WeilerAtherton},
                                          [](const std::string& t) { return parse_visibility(t); },
                                          [](Visibility v) { return to_string(v); });
   try {
@@ -360,7 +366,7 @@ TEST(Visibility, NameTableRoundTripsAndErrorsNameTheField) {
   } catch (const Error& e) {
     EXPECT_EQ(e.field(), "visibility");
     EXPECT_STREQ(e.what(), "visibility: unknown visibility method 'zbufer' (expected zbuffer, abuffer, painter, bsp, "
-                           "scanline or warnock)");
+                           "scanline, warnock or weiler-atherton)");
   }
 }
 

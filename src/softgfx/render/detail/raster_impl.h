@@ -13,6 +13,7 @@
 #include <softgfx/visibility/bsp_tree.h>
 #include <softgfx/visibility/painters.h>
 #include <softgfx/visibility/warnock.h>
+#include <softgfx/visibility/weiler_atherton_visibility.h>
 #include <softgfx/render/detail/raster_layout.h>
 #include <softgfx/raster/geometry_stage.h>
 #include <softgfx/render/raster_renderer.h>
@@ -124,6 +125,7 @@ struct RasterRenderer::Impl {
   std::vector<std::uint32_t> poly_base;        // per part: the id of its first polygon
   std::vector<std::uint32_t> ids;              // the id buffer (painter's, BSP, scan-line, Warnock)
   VisibilityInput vis_input;
+  std::vector<VisiblePiece> pieces;            // Weiler–Atherton: the visible pieces, back to front
   // BSP: the tree of the world-space triangles (built once) and the map from a source triangle
   // to its polygon in this frame's list.
   BspTree bsp;
