@@ -39,6 +39,7 @@ RasterOptions flat_wa() {
   o.shadows = false;
   o.threads = 2;
   o.keep_depth = true;
+  o.patch_steps = 6;  // the teapot in 2 304 triangles: the method is O(n²), and this runs under sanitizers too
   return o;
 }
 
@@ -91,12 +92,15 @@ TEST(VectorDrawing, SvgRasterisedByRender2dIsTheFlatImageExceptAlongEdges) {
     const std::string svg = polygons_svg(polys, 120, 90, background_of(s), false);
     const Canvas c = render_svg(parse_svg(svg));
     ASSERT_EQ(c.width(), 120);
-    // (The canvas has y up: image row y is canvas row H − 1 − y.)
-    const Mismatch m = compare(f, polys, 1.0, 0, [&](int x, int y, int* rgb) {
+    // (The canvas has y up: image row y is canvas row H − 1 − y.)  The pieces' half-pixel
+    // strokes are drawn as 1-pixel Bresenham lines between rounded end points, which may reach a
+    // pixel whose centre lies up to about 1.2 pixels from the edge: only pixels farther than 1.5
+    // must be equal.
+    const Mismatch m = compare(f, polys, 1.5, 0, [&](int x, int y, int* rgb) {
       const Rgba8 p = c.at(x, 89 - y);
       rgb[0] = red8(p), rgb[1] = green8(p), rgb[2] = blue8(p);
     });
-    EXPECT_EQ(m.interior, 0u) << name << ": pixels farther than 1 from every edge differ";
+    EXPECT_EQ(m.interior, 0u) << name << ": pixels farther than 1.5 from every edge differ";
     EXPECT_GT(m.compared_interior, 120u * 90u / 4) << name << ": most of the image lies inside flat regions";
   }
 }
