@@ -10,7 +10,7 @@ import re
 import sys
 
 ORDER = ["math", "color", "image", "raster2d", "geometry", "scene", "shading", "raster",
-         "visibility", "render", "trace", "radiosity", "pipeline"]
+         "visibility", "render", "trace", "radiosity", "pipeline", "distribute"]
 ANYWHERE = {"util"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]softgfx/([^/>"]+)/')
 

@@ -230,6 +230,7 @@ struct SceneRowRenderer::Impl {
   std::optional<RasterRenderer> raster;  // the methods with rows: prepared once, any rows
   std::optional<RayTracer> tracer;
   Image whole;                      // the others: the whole image
+  std::vector<float> whole_depth;   //   and its depths (keep_depth)
   int width = 0, height = 0;
 };
 
@@ -239,7 +240,6 @@ SceneRowRenderer::SceneRowRenderer(const Scene& scene, const RenderOptions& opti
   RenderOptions one = options;
   one.repeat = 1;
   one.rows = {};
-  one.keep_depth = false;
   Impl& m = *impl_;
   if (options.method == RenderMethod::Raster) {
     const Clock::time_point t0 = Clock::now();
@@ -265,7 +265,9 @@ SceneRowRenderer::SceneRowRenderer(const Scene& scene, const RenderOptions& opti
   } else {
     m.result = render_scene(scene, one, progress);
     m.whole = std::move(m.result.color);
+    m.whole_depth = std::move(m.result.depth);
     m.result.color = Image();
+    m.result.depth.clear();
     m.width = m.whole.width();
     m.height = m.whole.height();
   }
@@ -279,7 +281,13 @@ int SceneRowRenderer::height() const { return impl_->height; }
 const RenderResult& SceneRowRenderer::result() const { return impl_->result; }
 
 Image SceneRowRenderer::render(RowRange rows) {
+  std::vector<float> depth;
+  return render(rows, depth);
+}
+
+Image SceneRowRenderer::render(RowRange rows, std::vector<float>& depth) {
   Impl& m = *impl_;
+  depth.clear();
   if (m.raster) {
     const Clock::time_point t0 = Clock::now();
     RasterFrame frame;
@@ -290,6 +298,7 @@ Image SceneRowRenderer::render(RowRange rows) {
     const std::size_t fragments = m.result.raster.fragments + m.raster->stats().fragments;
     m.result.raster = m.raster->stats();
     m.result.raster.fragments = fragments;
+    depth = std::move(frame.depth);
     return std::move(frame.color);
   }
   if (m.tracer) {
@@ -304,9 +313,16 @@ Image SceneRowRenderer::render(RowRange rows) {
     m.result.raytrace.shadow_rays += st.shadow_rays;
     m.result.raytrace.secondary_rays += st.secondary_rays;
     m.result.raytrace.tiles += st.tiles;
+    depth = std::move(frame.depth);
     return std::move(frame.color);
   }
-  return copy_rows(m.whole, checked_rows(rows, m.height));
+  const RowRange r = checked_rows(rows, m.height);
+  if (!m.whole_depth.empty()) {
+    const std::size_t w = static_cast<std::size_t>(m.width);
+    depth.assign(m.whole_depth.begin() + static_cast<std::ptrdiff_t>(w * static_cast<std::size_t>(r.begin)),
+                 m.whole_depth.begin() + static_cast<std::ptrdiff_t>(w * static_cast<std::size_t>(r.end)));
+  }
+  return copy_rows(m.whole, r);
 }
 
 RenderResult render_scene_rows(const Scene& scene, const RenderOptions& options, int band_rows, const RenderRowSink& sink,

@@ -127,6 +127,8 @@ class SceneRowRenderer {
   int height() const;
   // The rows [begin, end) of the image (end 0: the bottom); its render time adds to result()'s.
   Image render(RowRange rows);
+  // The same rows and, with options.keep_depth, their view depths z_v into `depth` (else emptied).
+  Image render(RowRange rows, std::vector<float>& depth);
   // Timings (render_ms: one entry, the rows rendered so far), triangles and statistics; no image.
   const RenderResult& result() const;
 

@@ -16,6 +16,7 @@
 #include <softgfx/raster/rasterizer.h>
 #include <softgfx/raster/shadow_map.h>
 #include <softgfx/raster/detail/rasterize.h>
+#include <softgfx/render/detail/draw_share.h>
 #include <softgfx/render/detail/raster_impl.h>
 #include <softgfx/render/detail/tile_resolve.h>
 #include <softgfx/scene/scene.h>
@@ -93,6 +94,17 @@ RasterRenderer::Impl::Impl(const Scene& scene_in, const RasterOptions& opt) : op
   shading = std::make_unique<ShadingContext>(*scene, view, light_shadow_map);
   // Shadow maps depend on the scene and its lights only, not on the camera: rendered once, here.
   for (ShadowMap& sm : shadow_maps) sm.render(geometry, pool);
+  // Sort-last: only the share is drawn (and kept), once the shadow maps have seen every occluder.
+  if (opt.shares < 1 || opt.share < 0 || opt.share >= opt.shares)
+    fail_field("share", std::to_string(opt.share) + " of " + std::to_string(opt.shares) + " is not a share (0 … shares − 1)");
+  if (opt.shares > 1) {
+    if (opt.visibility != Visibility::ZBuffer)
+      fail_field_value("visibility", to_string(opt.visibility), "a share of the triangles needs the z-buffer");
+    const auto bound = [&](int s) { return triangle_total * static_cast<std::size_t>(s) / static_cast<std::size_t>(opt.shares); };
+    raster_detail::keep_triangle_share(meshes, bound(opt.share), bound(opt.share + 1));
+    for (std::size_t m = 0; m < meshes.size(); ++m)
+      geometry[m] = {meshes[m].positions, meshes[m].triangles, geometry[m].cull_back_faces};
+  }
 
   targets.resize(static_cast<std::size_t>(pool.size()));
   for (TileTarget& t : targets) {
@@ -252,6 +264,10 @@ void RasterRenderer::Impl::draw_tile(int tile, int worker, RasterFrame& frame) {
   raster_detail::resolve_tile_colors(tt, rect, tt.out_y0, tt.out_y1, frame.color, row_begin);
   if (options.keep_depth)
     raster_detail::resolve_tile_depths(tt.depth, tt.out_y0, tt.out_y1, frame.depth, width, row_begin, key);
+  if (options.keep_depth_keys)
+    for (int y = tt.out_y0; y < tt.out_y1; ++y)
+      std::copy_n(tt.depth.at(rect.x0, y), rect.width(),
+                  frame.depth_keys.data() + static_cast<std::size_t>(y - row_begin) * static_cast<std::size_t>(width) + rect.x0);
 }
 
 void RasterRenderer::Impl::render(RasterFrame& frame) {
@@ -266,6 +282,10 @@ void RasterRenderer::Impl::render(RasterFrame& frame) {
     frame.depth.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(rows));
   else
     frame.depth.clear();
+  if (options.keep_depth_keys)
+    frame.depth_keys.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(rows));
+  else
+    frame.depth_keys.clear();
 
   stats = {};
   for (const ShadowMap& sm : shadow_maps) stats.shadow_maps += sm.faces().size();
@@ -382,6 +402,7 @@ RasterFrame RasterRenderer::render() {
 }
 const RasterStats& RasterRenderer::stats() const { return impl_->stats; }
 std::size_t RasterRenderer::triangle_count() const { return impl_->triangle_total; }
+std::size_t RasterRenderer::geometry_bytes() const { return raster_detail::mesh_bytes(impl_->meshes); }
 int RasterRenderer::width() const { return impl_->width; }
 int RasterRenderer::height() const { return impl_->height; }
 

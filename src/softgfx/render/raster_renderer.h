@@ -109,6 +109,17 @@ struct RasterOptions {
   // Not owned; must outlive render().
   const std::vector<float>* depth_in = nullptr;
   const Image* color_in = nullptr;
+
+  // Sort-last rendering, one share of the scene per process: of the tessellated scene's T
+  // triangles in scene order only share s of `shares`, [⌊s·T/shares⌋, ⌊(s+1)·T/shares⌋), is drawn,
+  // and only it is kept after the preparation (render/detail/draw_share.h).  The camera's fit, the
+  // vertex normals and the shadow maps still come from the whole scene, so a pixel where the
+  // share's nearest triangle is the whole scene's nearest gets the whole frame's colour, bit for
+  // bit.  z-buffer only.
+  int share = 0, shares = 1;
+  // Keep the z-buffer's keys (RasterFrame::depth_keys): what the depth test compared, so that
+  // frames of shares composite exactly as one z-buffer would have decided.
+  bool keep_depth_keys = false;
 };
 
 // What a frame did (the same for any thread count).  With RasterOptions::rows, the pixel counts
@@ -139,6 +150,9 @@ struct RasterStats {
 struct RasterFrame {
   Image color;               // linear RGBA, alpha 1 where something was drawn (or color_in's)
   std::vector<float> depth;  // with keep_depth: view z_v per pixel, row 0 at the top, +∞ where empty
+  // With keep_depth_keys: the z-buffer's key per pixel (DepthKey, raster/zbuffer.h: larger is
+  // nearer, kEmptyDepth where empty), row 0 at the top.
+  std::vector<float> depth_keys;
   int width() const { return color.width(); }
   int height() const { return color.height(); }
 };
@@ -165,6 +179,9 @@ class RasterRenderer {
 
   const RasterStats& stats() const;      // of the last frame
   std::size_t triangle_count() const;    // after tessellation
+  // Bytes of the world-space geometry kept for drawing (positions, normals, uvs, colours, index
+  // triangles and per-triangle data): with shares > 1, only the share's.
+  std::size_t geometry_bytes() const;
   int width() const;
   int height() const;                    // of the whole image (a frame has options.rows' rows)
 
