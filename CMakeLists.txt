@@ -12,6 +12,7 @@ option(SOFTGFX_BUILD_BENCH "Build the Google Benchmark programs" OFF)
 option(SOFTGFX_WERROR "Treat warnings as errors" OFF)
 option(SOFTGFX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SOFTGFX_FUZZ "Build the libFuzzer targets of fuzz/ (clang; see docs/fuzzing.md)" OFF)
+option(SOFTGFX_MPI "render --distribute with MPI when FindMPI finds it (docs/distributed.md)" ON)
 set(SOFTGFX_ARCH "x86-64-v3" CACHE STRING
     "Value for -march (x86-64-v3 = AVX2/FMA, Haswell and later; 'native' or 'x86-64' also work)")
 
@@ -71,6 +72,23 @@ list(FILTER SOFTGFX_CMD_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(softgfx_cmd STATIC ${SOFTGFX_CMD_SOURCES})
 target_include_directories(softgfx_cmd PUBLIC src)
 target_link_libraries(softgfx_cmd PUBLIC softgfx CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE softgfx_options)
+# render --distribute's processes (src/mpi/): MPI_COMM_WORLD where CMake's FindMPI finds MPI (Open MPI:
+# libopenmpi-dev), else a build whose --distribute says it has no MPI.  The MPI communicator is its
+# own library, so that MPI's compile flags reach only its file.
+target_sources(softgfx_cmd PRIVATE src/mpi/without_mpi.cpp)
+if(SOFTGFX_MPI AND NOT EMSCRIPTEN)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  add_library(softgfx_mpi STATIC src/mpi/mpi_world.cpp)
+  target_include_directories(softgfx_mpi PRIVATE src)
+  target_link_libraries(softgfx_mpi PRIVATE softgfx softgfx_options MPI::MPI_CXX)
+  target_link_libraries(softgfx_cmd PRIVATE softgfx_mpi)
+  message(STATUS "softgfx: render --distribute with MPI (${MPIEXEC_EXECUTABLE})")
+else()
+  target_sources(softgfx_cmd PRIVATE src/mpi/no_mpi_world.cpp)
+  message(STATUS "softgfx: no MPI found; render --distribute reports that it is missing")
+endif()
 add_executable(softgfx_cli src/cmd/main.cpp)
 set_target_properties(softgfx_cli PROPERTIES OUTPUT_NAME softgfx RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(softgfx_cli PRIVATE softgfx_cmd softgfx_options)
@@ -122,6 +140,12 @@ if(SOFTGFX_BUILD_TESTS)
     add_test(NAME include_layers
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.py
                      ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    # render --distribute under mpirun, byte for byte against one process (docs/distributed.md);
+    # not in the sanitizer build, whose uninstrumented MPI libraries and oversubscribed ranks would
+    # only slow it down (the algorithms' tests run there with ranks as threads).
+    if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND NOT SOFTGFX_SANITIZE)
+      include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/distributed_tests.cmake)
+    endif()
     add_test(NAME installed_headers
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_installed_headers.py
                      ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})

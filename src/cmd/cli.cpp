@@ -4,6 +4,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 #include "cmd/cli.h"
+#include "cmd/silent_exit.h"
 #include "cmd/flag_names.h"
 
 #include <algorithm>
@@ -274,6 +275,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     // The library's errors about its fields are told in the command's flags (flag_names.h).
     for (auto& [sub, action] : actions)
       if (sub->parsed()) naming_flags(flag_names_of(sub->get_name()), [&] { action(io); });
+  } catch (const SilentExit& e) {
+    return e.status;
   } catch (const UsageError& e) {
     err << "softgfx: error: " << e.message << "\n";
     return 2;

@@ -8,6 +8,7 @@
 #include "cmd/cli.h"
 #include "cmd/flag_names.h"
 #include "cmd/output_files.h"
+#include "cmd/render_distribute.h"
 #include "cmd/render_json.h"
 #include "cmd/trace_json.h"
 
@@ -49,6 +50,8 @@ struct RenderArgs {
   bool progress = false, quiet = false, json = false, srgb = false;
   bool radiosity_trace = false;  // --radiosity-trace: the solution's iterations (radiosity/solver.h)
   CLI::Option *o_scene_file = nullptr, *o_scene = nullptr, *o_stage = nullptr;
+  // --distribute MODE, --frames N, --orbit DEGREES (render_distribute.h): "" where not given.
+  std::string distribute, frames, orbit;
 };
 
 // The flag of a library field (max_depth → --max-depth): the render command's one list of them,
@@ -290,7 +293,20 @@ void check_svg_output(const std::string& path) {
   }
 }
 
+RenderJob prepare_job(Io& io, const RenderArgs& a, bool writes);
+
 void run_render(Io& io, const RenderArgs& a) {
+  if (!a.distribute.empty() || !a.frames.empty() || !a.orbit.empty()) {
+    RenderJobPlan plan = parse_render_job_plan(a.distribute, a.frames, a.orbit);
+    // The same on every rank started with the same arguments (FNV-1a over them).
+    std::string all = a.scene_file + '\n' + a.scene_name + '\n' + a.output + '\n' + a.depth_out + '\n' + a.distribute +
+                      '\n' + a.frames + '\n' + a.orbit + '\n' + (a.srgb ? "srgb" : "") + (a.ambient ? "ambient" : "");
+    for (const auto& [field, text] : a.text) all += std::string(field) + '=' + text + '\n';
+    plan.fingerprint = 1469598103934665603ull;
+    for (const char c : all) plan.fingerprint = (plan.fingerprint ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    run_render_job(io, plan, [&](Io& rank_io, bool writes) { return prepare_job(rank_io, a, writes); });
+    return;
+  }
   RenderSettings s = check_settings(a);
   RenderOptions& options = s.options;
   // Every output is known writable (and distinct) before anything is loaded or rendered.
@@ -404,6 +420,44 @@ void run_render(Io& io, const RenderArgs& a) {
   }
 }
 
+// A distributed render's or an animation's job on one rank: the same checks and loading as one
+// render (only rank 0 checks the outputs it will write; an animation's are its frames' files).
+RenderJob prepare_job(Io& io, const RenderArgs& a, bool writes) {
+  RenderSettings s = check_settings(a);
+  if (s.stage) fail("--stage: not with --distribute, --frames or --orbit");
+  if (writes && a.frames.empty()) check_output_files({{"-o", a.output}, {"--depth-out", a.depth_out}});
+  if (writes && !a.frames.empty()) {
+    const int n = parse_render_job_plan("", a.frames, "").frames;
+    const std::vector<std::string> out = frame_paths(a.output, n, "-o");
+    const std::vector<std::string> depth = a.depth_out.empty() ? std::vector<std::string>() : frame_paths(a.depth_out, n, "--depth-out");
+    for (int i = 0; i < n; ++i)
+      check_output_files({{"-o", out[static_cast<std::size_t>(i)]}, {"--depth-out", depth.empty() ? "" : depth[static_cast<std::size_t>(i)]}});
+  }
+  warn_unused(io, a, s.options.method);
+  RenderJob job;
+  const Clock::time_point t_load = Clock::now();
+  SceneLoad loaded = load(io, a);
+  job.load_ms = ms_since(t_load);
+  if (!loaded.unlit_warning.empty() && s.options.method != RenderMethod::Wireframe) loaded.warnings.push_back(loaded.unlit_warning);
+  for (const std::string& w : loaded.warnings) io.err << "softgfx: warning: " << w << "\n";
+  job.scene = std::move(loaded.scene);
+  if (a.given.at("width")->count() > 0) job.scene.image.width = integer(a, "width");
+  if (a.given.at("height")->count() > 0) job.scene.image.height = integer(a, "height");
+  RenderInputs inputs = read_inputs(a, s.options.method, job.scene);
+  job.depth_in = std::move(inputs.depth);
+  job.color_in = std::move(inputs.color);
+  job.has_depth_in = inputs.has_depth;
+  job.has_color_in = inputs.has_color;
+  job.options = s.options;
+  job.method_name = s.method_name;
+  job.output = a.output;
+  job.depth_out = a.depth_out;
+  job.write.srgb = a.srgb;
+  job.json = a.json;
+  job.warnings = std::move(loaded.warnings);
+  return job;
+}
+
 }  // namespace
 
 Action register_render(CLI::App& app) {
@@ -427,6 +481,11 @@ Action register_render(CLI::App& app) {
     bind(*sub, *a, f);
   sub->add_flag("--radiosity-trace", a->radiosity_trace,
                 "radiosity: print each iteration (sweep: change, residual; shooting step: patch, power shot, unshot)");
+  sub->add_option("--distribute", a->distribute,
+                  "Render with the processes mpirun started: tiles (sort-first, every method), depth (sort-last "
+                  "depth compositing, raster z-buffer) or frames (with --frames); docs/distributed.md");
+  sub->add_option("--frames", a->frames, "Render an animation of N frames turning the camera (-o and --depth-out hold %04d)");
+  sub->add_option("--orbit", a->orbit, "With --frames: the turn about the vertical axis through the target, degrees [360]");
   sub->add_flag("--srgb", a->srgb, "Encode 8-bit outputs with the sRGB curve (default: linear, as OpenGL stores)");
   add_json_flag(*sub, a->json);
   sub->footer(

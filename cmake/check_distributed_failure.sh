@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# A rank that fails ends the whole mpirun with a message and a non-zero status, never a hang.
+# usage: check_distributed_failure.sh SOFTGFX MPIEXEC SCENE WORKDIR CASE
+#   missing-scene: rank 2 of 3 is given a scene file that does not exist (it fails while preparing);
+#   other-arguments: rank 2 is given another image width;
+#   rank-dies: rank 2 is a process that exits at once with status 3.
+set -uo pipefail
+exe=$1 mpiexec=$2 scene=$3 dir=$4 case=$5
+mkdir -p "$dir"
+cd "$dir"
+common=(render "$scene" --distribute depth -o fail.png --quiet)
+run=("$mpiexec" --oversubscribe --timeout 50 -n 2 "$exe" "${common[@]}" :)
+case $case in
+  missing-scene) "${run[@]}" -n 1 "$exe" render missing-scene.json --distribute depth -o fail.png --quiet >out.txt 2>err.txt
+    status=$? want="rank 2: " ;;
+  other-arguments) "${run[@]}" -n 1 "$exe" "${common[@]}" --width 20 >out.txt 2>err.txt
+    status=$? want="rank 2: started with other arguments than rank 0" ;;
+  rank-dies) "${run[@]}" -n 1 sh -c 'exit 3' >out.txt 2>err.txt
+    status=$? want="" ;;
+  *) echo "unknown case $case" >&2; exit 2 ;;
+esac
+cat err.txt
+[[ $status -ne 0 ]] || { echo "the run succeeded although a rank failed" >&2; exit 1; }
+[[ -z $want ]] || grep -qF "$want" err.txt || { echo "no message '$want' on stderr" >&2; exit 1; }
+[[ ! -e fail.png ]] || { echo "fail.png was written although the run failed" >&2; exit 1; }
+echo "case $case: exit status $status"
