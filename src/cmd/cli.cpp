@@ -4,6 +4,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 #include "cmd/cli.h"
+#include "cmd/silent_exit.h"
 #include "cmd/flag_names.h"
 #include "cmd/render_capture.h"
 
@@ -310,6 +311,8 @@ int run_buffered(const std::vector<std::string>& args, std::ostream& out, std::o
     for (auto& entry : actions)
       if (entry.first->parsed())
         naming_flags(flag_names_of(entry.first->get_name()), [&] { entry.second(io); });
+  } catch (const SilentExit& e) {
+    return e.status;
   } catch (const UsageError& e) {
     err << "softgfx: error: " << e.message << "\n";
     return 2;
