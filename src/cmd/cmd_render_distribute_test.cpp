@@ -12,6 +12,7 @@
 #include "mpi/process_world.h"
 
 #include <softgfx/image/image_io.h>
+#include "softgfx_test_paths.h"  // SOFTGFX_SOURCE_DIR, SOFTGFX_TEST_BINARY
 
 namespace softgfx::cli {
 namespace {

@@ -12,6 +12,7 @@
 #include <softgfx/distribute/thread_world.h>
 #include <softgfx/scene/scene_json.h>
 #include <softgfx/util/error.h>
+#include "softgfx_test_paths.h"  // SOFTGFX_SOURCE_DIR, SOFTGFX_TEST_BINARY
 
 namespace softgfx::distribute {
 namespace {
