@@ -272,8 +272,10 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 consumes from the back
     app.parse(reversed);
     // The library's errors about its fields are told in the command's flags (flag_names.h).
-    for (auto& [sub, action] : actions)
-      if (sub->parsed()) naming_flags(flag_names_of(sub->get_name()), [&] { action(io); });
+    // (no structured binding here: clang before 16, as in Emscripten 3.1, cannot capture one in a lambda)
+    for (auto& sub_action : actions)
+      if (Action& action = sub_action.second; sub_action.first->parsed())
+        naming_flags(flag_names_of(sub_action.first->get_name()), [&] { action(io); });
   } catch (const UsageError& e) {
     err << "softgfx: error: " << e.message << "\n";
     return 2;

@@ -463,10 +463,13 @@ class Writer {
   template <typename T>
   void ascii(T v, bool last) {
     char buf[32];
+    std::to_chars_result r;
     if constexpr (std::is_floating_point_v<T>) {
       if (v == 0) v = 0;
+      r = double_to_chars(buf, buf + sizeof buf, v);
+    } else {
+      r = std::to_chars(buf, buf + sizeof buf, v);
     }
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
     out.append(buf, r.ptr);
     out.push_back(last ? '\n' : ' ');
   }

@@ -7,6 +7,8 @@
 #include <cctype>
 #include <string_view>
 
+#include <softgfx/util/double_chars.h>
+
 namespace softgfx {
 namespace {
 
@@ -63,7 +65,7 @@ int hex_digit(char c) {
   return -1;
 }
 
-std::string_view trim(std::string_view t) {
+std::string_view trim_color(std::string_view t) {
   while (!t.empty() && (t.front() == ' ' || t.front() == '\t' || t.front() == '\n' || t.front() == '\r')) t.remove_prefix(1);
   while (!t.empty() && (t.back() == ' ' || t.back() == '\t' || t.back() == '\n' || t.back() == '\r')) t.remove_suffix(1);
   return t;
@@ -71,16 +73,16 @@ std::string_view trim(std::string_view t) {
 
 // One rgb() component: an integer (or number) 0..255, or a percentage; out-of-range values clamp.
 std::optional<std::uint8_t> component(std::string_view t) {
-  t = trim(t);
+  t = trim_color(t);
   bool percent = false;
   if (!t.empty() && t.back() == '%') {
     percent = true;
-    t = trim(t.substr(0, t.size() - 1));
+    t = trim_color(t.substr(0, t.size() - 1));
   }
   if (!t.empty() && t.front() == '+') t.remove_prefix(1);
   if (t.empty()) return std::nullopt;
   double v = 0;
-  auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  auto [end, ec] = double_from_chars(t.data(), t.data() + t.size(), v);
   if (ec != std::errc{} || end != t.data() + t.size() || !std::isfinite(v)) return std::nullopt;
   if (percent) v = v * 255.0 / 100.0;
   v = std::clamp(v, 0.0, 255.0);
@@ -90,7 +92,7 @@ std::optional<std::uint8_t> component(std::string_view t) {
 }  // namespace
 
 std::optional<Rgba8> parse_svg_color(std::string_view text) {
-  const std::string_view t = trim(text);
+  const std::string_view t = trim_color(text);
   if (t.empty()) return std::nullopt;
   if (t.front() == '#') {
     const std::string_view h = t.substr(1);

@@ -19,6 +19,7 @@
 
 #include <softgfx/math/transform2d.h>
 #include <softgfx/raster2d/svg_color.h>
+#include <softgfx/util/double_chars.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/input_file.h>
 
@@ -123,7 +124,7 @@ class Scanner {
     std::string_view num = t_.substr(start, j - start);
     if (!num.empty() && num.front() == '+') num.remove_prefix(1);
     double r = 0;
-    auto [end, ec] = std::from_chars(num.data(), num.data() + num.size(), r);
+    auto [end, ec] = double_from_chars(num.data(), num.data() + num.size(), r);
     if (end != num.data() + num.size()) return false;
     if (ec == std::errc::result_out_of_range) {
       // Overflow or underflow: strtod tells them apart (±HUGE_VAL or a value below 1); an

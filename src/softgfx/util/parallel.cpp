@@ -2,13 +2,22 @@
 
 namespace softgfx {
 
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+// WebAssembly without threads (the playground): one thread, the caller; a pool asked for more
+// runs every job inline, in the same order of results.
+constexpr bool kThreads = false;
+#else
+constexpr bool kThreads = true;
+#endif
+
 int hardware_threads() {
+  if (!kThreads) return 1;
   const unsigned n = std::thread::hardware_concurrency();
   return n == 0 ? 1 : static_cast<int>(n);
 }
 
 ThreadPool::ThreadPool(int threads) {
-  const int n = threads <= 0 ? hardware_threads() : threads;
+  const int n = !kThreads ? 1 : threads <= 0 ? hardware_threads() : threads;
   helpers_.reserve(static_cast<std::size_t>(n - 1));
   for (int w = 1; w < n; ++w) helpers_.emplace_back([this, w] { helper_loop(w); });
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include <softgfx/util/double_chars.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -16,7 +17,7 @@ std::optional<double> parse_double(std::string_view t) {
   const char c0 = t.front() == '-' && t.size() > 1 ? t[1] : t.front();
   if (!((c0 >= '0' && c0 <= '9') || c0 == '.')) return std::nullopt;
   double v = 0;
-  auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  auto [end, ec] = double_from_chars(t.data(), t.data() + t.size(), v);
   if (ec != std::errc{} || end != t.data() + t.size() || !std::isfinite(v)) return std::nullopt;
   return v;
 }

@@ -12,6 +12,7 @@
 #include <string>
 #include <string_view>
 
+#include <softgfx/util/double_chars.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -25,7 +26,7 @@ inline bool scan_double(const char*& p, const char* end, double& out) {
     ++s;
     if (s < end && *s == '-') return false;
   }
-  const auto [ptr, ec] = std::from_chars(s, end, out, std::chars_format::general);
+  const auto [ptr, ec] = double_from_chars(s, end, out);
   if (ec != std::errc{} || ptr == s || !std::isfinite(out)) return false;
   if (ptr < end && !is_blank(*ptr)) return false;
   p = ptr;
@@ -54,7 +55,7 @@ inline bool scan_integer(const char*& p, const char* end, long long& out) {
 inline void append_number(std::string& out, double v) {
   char buf[32];
   if (v == 0) v = 0;
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  const auto r = double_to_chars(buf, buf + sizeof buf, v);
   out.append(buf, r.ptr);
 }
 // "keyword a b c\n" with each value by append_number.
