@@ -20,11 +20,15 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
+if(EMSCRIPTEN)
+  include(cmake/wasm_dependencies.cmake)  # the `wasm` preset: the same targets, built from sources
+else()
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(pugixml CONFIG REQUIRED)
+endif()
 
 # Warnings and code generation shared by every target of the project.
 add_library(softgfx_options INTERFACE)
@@ -74,6 +78,12 @@ target_link_libraries(softgfx_cmd PUBLIC softgfx CLI11::CLI11 nlohmann_json::nlo
 add_executable(softgfx_cli src/cmd/main.cpp)
 set_target_properties(softgfx_cli PROPERTIES OUTPUT_NAME softgfx RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(softgfx_cli PRIVATE softgfx_cmd softgfx_options)
+
+if(EMSCRIPTEN)
+  # The `wasm` preset builds the playground site only (no tests, no installation).
+  add_subdirectory(playground)
+  return()
+endif()
 
 if(SOFTGFX_BUILD_TESTS)
   enable_testing()
@@ -125,6 +135,18 @@ if(SOFTGFX_BUILD_TESTS)
     add_test(NAME installed_headers
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_installed_headers.py
                      ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})
+  endif()
+  # The playground's browser tests (docs/playground.md): they need the `wasm` build, Node.js and
+  # Chromium, and the npm packages of playground/tests (npm ci); without them they are skipped.
+  find_program(SOFTGFX_NODE node)
+  if(SOFTGFX_NODE)
+    file(GLOB browser_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/playground/tests/*.test.mjs)
+    foreach(t IN LISTS browser_tests)
+      get_filename_component(name ${t} NAME_WE)
+      add_test(NAME playground_${name} COMMAND ${SOFTGFX_NODE} ${t})
+      set_tests_properties(playground_${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL ON
+                           ENVIRONMENT "SOFTGFX_NATIVE=$<TARGET_FILE:softgfx_cli>")
+    endforeach()
   endif()
 endif()
 

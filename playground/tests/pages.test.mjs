@@ -1,0 +1,152 @@
+// The pages: each loads with no console error (and leaves a screenshot in docs/images); on the
+// lines page, dragging an endpoint shows the CLI's pixels for the new coordinates, and stepping
+// highlights the CLI's trace rows.
+import fs from 'node:fs';
+import path from 'node:path';
+import { Tally, launch, openPage, requireBuilt, runNative, scratchFolder, serve, sourceDir } from './harness.mjs';
+
+// Each page with the state its screenshot shows (docs/images/playground-NAME.png).
+const pages = ['index.html?cmd=draw%20line%200%200%207%203%20--trace', 'lines.html?primitive=line&a=bresenham&b=dda&p=0,0,12,5&step=6&zoom=28',
+               'clipping.html?mode=line&algo=cohen-sutherland&w=0,0,6,5&s=-2,1%209,6&step=2'];
+
+async function settled(page) {
+  await page.waitForFunction(() => !document.body.dataset.busy, null, { timeout: 30000 });
+  await page.waitForTimeout(50);
+}
+
+// The lattice points painted as pixels on a lines-page canvas (cell centres in the pixel colours).
+async function paintedPixels(page, canvasId, box) {
+  return page.evaluate(([id, b]) => {
+    const canvas = document.getElementById(id);
+    const v = JSON.parse(canvas.dataset.view);
+    const g = canvas.getContext('2d');
+    const on = [];
+    for (let y = b.y0; y <= b.y1; ++y) {
+      for (let x = b.x0; x <= b.x1; ++x) {
+        // Four samples inside the cell, away from its outline, the handles and the ideal line.
+        let blue = false;
+        for (const [dx, dy] of [[1, 1], [1, -1], [-1, 1], [-1, -1]]) {
+          const sx = Math.round(v.ox + x * v.c + dx * v.c / 4), sy = Math.round(v.oy - y * v.c + dy * v.c / 4);
+          if (sx < 0 || sy < 0 || sx >= canvas.width || sy >= canvas.height) continue;
+          const [r, , bl] = g.getImageData(sx, sy, 1, 1).data;
+          blue = blue || (bl > 150 && r < 220 && bl - r > 20);
+        }
+        if (blue) on.push(x + ',' + y);
+      }
+    }
+    return on.sort();
+  }, [canvasId, box]);
+}
+
+requireBuilt();
+const tally = new Tally();
+const server = await serve();
+const base = `http://127.0.0.1:${server.address().port}/`;
+const browser = await launch();
+const scratch = scratchFolder();
+const shots = process.env.SOFTGFX_SCREENSHOTS || path.join(sourceDir, 'build-wasm/screenshots');
+fs.mkdirSync(shots, { recursive: true });
+try {
+  for (const name of pages) {
+    const { page, errors } = await openPage(browser, base, name);
+    if (name !== 'index.html') await settled(page);
+    if (name.startsWith('index')) { await page.click('#console button[type=submit]'); await page.waitForSelector('#stdout:not(:empty)'); }
+    await page.screenshot({ path: path.join(shots, 'playground-' + name.replace(/\.html.*$/, '.png')) });
+    tally.check(errors.length === 0, name.replace(/\?.*$/, '') + ' loads with no console error', errors.join('\n'));
+    await page.close();
+  }
+
+  // Dragging the second endpoint of a line from (12,5) to (9,-4).
+  {
+    const { page, errors } = await openPage(browser, base, 'lines.html?primitive=line&a=bresenham&b=dda&p=0,0,12,5&step=0&zoom=20');
+    await settled(page);
+    const canvas = await page.$('#canvasA');
+    const bb = await canvas.boundingBox();
+    const v = JSON.parse(await canvas.getAttribute('data-view'));
+    const scale = bb.width / 560;
+    const at = (x, y) => [bb.x + (v.ox + x * v.c) * scale, bb.y + (v.oy - y * v.c) * scale];
+    await page.mouse.move(...at(12, 5));
+    await page.mouse.down();
+    await page.mouse.move(...at(11, 1), { steps: 4 });
+    await page.mouse.move(...at(9, -4), { steps: 4 });
+    await page.mouse.up();
+    await settled(page);
+    const url = new URL(page.url());
+    tally.check(url.searchParams.get('p') === '0,0,9,-4', 'dragging the endpoint puts the new coordinates in the URL', page.url());
+    const box = { x0: -3, y0: -8, x1: 14, y1: 8 };
+    for (const [id, algo] of [['canvasA', 'bresenham'], ['canvasB', 'dda']]) {
+      const native = JSON.parse(runNative(['draw', 'line', '0', '0', '9', '-4', '--algo', algo, '--json'], scratch).stdout);
+      const want = native.pixels.map((p) => p.join(',')).sort();
+      const got = await paintedPixels(page, id, box);
+      tally.check(JSON.stringify(got) === JSON.stringify(want), `after the drag the ${algo} pane shows the CLI's pixels`,
+        'page ' + got.join(' ') + '\ncli  ' + want.join(' '));
+    }
+    // Undo brings back the first line.
+    await page.keyboard.press('Control+z');
+    await settled(page);
+    tally.check(new URL(page.url()).searchParams.get('p') === '0,0,12,5', 'undo restores the line before the drag', page.url());
+    await page.keyboard.press('Control+y');
+    await settled(page);
+    tally.check(new URL(page.url()).searchParams.get('p') === '0,0,9,-4', 'redo restores the drag', page.url());
+    tally.check(errors.length === 0, 'no console error while dragging', errors.join('\n'));
+    await page.close();
+  }
+
+  // Clipping: dragging the segment's end point shows the CLI's visible part for the new segment.
+  {
+    const { page, errors } = await openPage(browser, base, 'clipping.html?mode=line&algo=liang-barsky&w=0,0,6,5&s=-2,1%209,6&step=0');
+    await settled(page);
+    const bb = await (await page.$('#canvas')).boundingBox();
+    const scale = bb.width / 640;
+    const at = (x, y) => [bb.x + (160 + x * 40) * scale, bb.y + (360 - y * 40) * scale];
+    await page.mouse.move(...at(9, 6));
+    await page.mouse.down();
+    await page.mouse.move(...at(7, 2), { steps: 5 });
+    await page.mouse.up();
+    await settled(page);
+    const native = JSON.parse(runNative(['clip', 'line', '-2', '1', '7', '2', '--window', '0', '0', '6', '5', '--algo', 'liang-barsky', '--trace', '--json'], scratch).stdout);
+    await page.keyboard.press('End');
+    const shown = await page.textContent('#result');
+    const want = 'visible: (' + native.segment.slice(0, 2).join(', ') + ') → (' + native.segment.slice(2).join(', ') + ')';
+    tally.check(new URL(page.url()).searchParams.get('s') === '-2,1 7,2' && shown === want,
+      "dragging the segment's end point shows the CLI's visible part", `page ${shown} / ${page.url()}\ncli  ${want}`);
+    const rows = await page.$$eval('#table table tr', (trs) => trs.length - 1);
+    tally.check(rows === native.trace.length, 'the clipping trace has the CLI\'s rows', `${rows} vs ${native.trace.length}`);
+    tally.check(errors.length === 0, 'no console error while clipping', errors.join('\n'));
+    await page.close();
+  }
+
+  // Stepping: each step highlights the CLI's trace row, for a circle and an ellipse.
+  for (const [prim, p, algo] of [['circle', '0,0,7', 'midpoint'], ['ellipse', '1,-1,8,5', 'midpoint'], ['line', '2,1,-9,6', 'dda']]) {
+    const { page, errors } = await openPage(browser, base, `lines.html?primitive=${prim}&a=${algo}&b=(none)&p=${p}&step=0&zoom=16`);
+    await settled(page);
+    const native = JSON.parse(runNative(['draw', prim, ...p.split(','), '--algo', algo, '--trace', '--json'], scratch).stdout);
+    let ok = native.trace.length > 0;
+    let detail = '';
+    await page.focus('#canvasA');
+    for (let k = 1; k <= native.trace.length && ok; ++k) {
+      await page.keyboard.press('ArrowRight');
+      const row = await page.evaluate(() => {
+        const table = document.querySelector('#table table');
+        const head = [...table.rows[0].cells].map((c) => c.textContent);
+        const cur = table.querySelector('tr.current');
+        return cur ? Object.fromEntries([...cur.cells].map((c, i) => [head[i], c.textContent])) : null;
+      });
+      const want = native.trace[k - 1];
+      const same = row && Number(row['#']) === k && Object.entries(want).every(([key, val]) =>
+        val === null ? row[key] === '-' : typeof val === 'number' ? Number(row[key]) === val : row[key] === String(val));
+      if (!same) { ok = false; detail = `step ${k}: page ${JSON.stringify(row)} cli ${JSON.stringify(want)}`; }
+    }
+    tally.check(ok, `stepping the ${algo} ${prim} highlights each CLI trace row in turn`, detail);
+    await page.keyboard.press('ArrowLeft');
+    const step = new URL(page.url()).searchParams.get('step');
+    tally.check(step === String(native.trace.length - 1), `stepping back from the last ${prim} step goes one row up`, step);
+    tally.check(errors.length === 0, `no console error while stepping the ${prim}`, errors.join('\n'));
+    await page.close();
+  }
+} finally {
+  await browser.close();
+  server.close();
+  fs.rmSync(scratch, { recursive: true, force: true });
+}
+tally.close();
