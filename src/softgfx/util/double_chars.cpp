@@ -86,18 +86,26 @@ std::string layout(const Decimal& d, bool negative) {
   const int e = d.exponent;
   std::string sci = negative ? "-" : "";
   sci += d.digits[0];
-  if (p > 1) sci += "." + d.digits.substr(1);
+  if (p > 1) {
+    sci += '.';
+    sci.append(d.digits, 1);
+  }
   sci += e < 0 ? "e-" : "e+";
   const int ae = e < 0 ? -e : e;
   if (ae < 10) sci += '0';
   sci += std::to_string(ae);
   std::string fixed = negative ? "-" : "";
   if (e >= p - 1) {
-    fixed += d.digits + std::string(static_cast<std::size_t>(e - (p - 1)), '0');
+    fixed += d.digits;
+    fixed.append(static_cast<std::size_t>(e - (p - 1)), '0');
   } else if (e >= 0) {
-    fixed += d.digits.substr(0, static_cast<std::size_t>(e + 1)) + "." + d.digits.substr(static_cast<std::size_t>(e + 1));
+    fixed.append(d.digits, 0, static_cast<std::size_t>(e + 1));
+    fixed += '.';
+    fixed.append(d.digits, static_cast<std::size_t>(e + 1));
   } else {
-    fixed += "0." + std::string(static_cast<std::size_t>(-e - 1), '0') + d.digits;
+    fixed += "0.";
+    fixed.append(static_cast<std::size_t>(-e - 1), '0');
+    fixed += d.digits;
   }
   return fixed.size() <= sci.size() ? fixed : sci;
 }

@@ -90,7 +90,9 @@ TEST(DoubleChars, PortableFromCharsEqualsStdFromChars) {
     const auto rb = portable_double_from_chars(t.data(), t.data() + t.size(), b);
     EXPECT_EQ(ra.ec, rb.ec) << t;
     EXPECT_EQ(ra.ptr - t.data(), rb.ptr - t.data()) << t;
-    if (!std::isnan(a) || !std::isnan(b)) EXPECT_EQ(std::bit_cast<std::uint64_t>(a), std::bit_cast<std::uint64_t>(b)) << t;
+    if (!std::isnan(a) || !std::isnan(b)) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a), std::bit_cast<std::uint64_t>(b)) << t;
+    }
   }
   std::mt19937_64 rng(11);
   for (int i = 0; i < 5000; ++i) {
