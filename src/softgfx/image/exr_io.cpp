@@ -1,5 +1,7 @@
 // EXR writing: an Imf::OutputFile over an OStream that writes the AtomicFile's temporary file, so
-// the library's seeks (it goes back to fill in the line-offset table) land in that file.
+// the library's seeks (it goes back to fill in the line-offset table) land in that file.  A build
+// without the OpenEXR headers (the WebAssembly playground; the native build requires them) knows
+// .exr paths but says it cannot write them.
 #include <softgfx/image/exr_io.h>
 
 #include <cerrno>
@@ -8,17 +10,21 @@
 #include <cstring>
 #include <exception>
 
+#if __has_include(<OpenEXR/ImfOutputFile.h>)
+#define SOFTGFX_HAVE_OPENEXR 1
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfOutputFile.h>
+#endif
 
 #include <softgfx/util/atomic_file.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
 
+#ifdef SOFTGFX_HAVE_OPENEXR
 namespace {
 
 class FileStream : public Imf::OStream {
@@ -40,6 +46,7 @@ class FileStream : public Imf::OStream {
 };
 
 }  // namespace
+#endif
 
 bool is_exr_path(const std::string& path) {
   const std::size_t n = path.size();
@@ -47,6 +54,11 @@ bool is_exr_path(const std::string& path) {
          (path[n - 1] | 0x20) == 'r' && path[n - 5] != '/';
 }
 
+#ifndef SOFTGFX_HAVE_OPENEXR
+void write_exr(const Image&, const std::string& path, const std::vector<float>*) {
+  throw Error("cannot write '" + path + "': this build of softgfx has no OpenEXR writer (use .pfm for float images)");
+}
+#else
 void write_exr(const Image& img, const std::string& path, const std::vector<float>* depth) {
   const int w = img.width(), h = img.height();
   if (depth && depth->size() != static_cast<std::size_t>(w) * static_cast<std::size_t>(h))
@@ -80,5 +92,7 @@ void write_exr(const Image& img, const std::string& path, const std::vector<floa
   }
   file.commit();
 }
+
+#endif
 
 }  // namespace softgfx
