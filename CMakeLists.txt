@@ -87,7 +87,13 @@ target_link_libraries(softgfx_cmd PUBLIC softgfx CLI11::CLI11 nlohmann_json::nlo
 # render --distribute's processes (src/mpi/): MPI_COMM_WORLD where CMake's FindMPI finds MPI (Open MPI:
 # libopenmpi-dev), else a build whose --distribute says it has no MPI.  The MPI communicator is its
 # own library, so that MPI's compile flags reach only its file.
+# The world is linked into each program rather than into softgfx_cmd, so that a front end that is
+# not started by mpirun (the Python module, the playground) takes the world without MPI and keeps
+# MPI's shared libraries out of its own.
 target_sources(softgfx_cmd PRIVATE src/mpi/without_mpi.cpp)
+add_library(softgfx_no_mpi STATIC src/mpi/no_mpi_world.cpp)
+target_include_directories(softgfx_no_mpi PRIVATE src)
+target_link_libraries(softgfx_no_mpi PRIVATE softgfx_cmd softgfx softgfx_options)  # (fail_without_mpi)
 if(SOFTGFX_MPI AND NOT EMSCRIPTEN)
   find_package(MPI COMPONENTS CXX)
 endif()
@@ -95,15 +101,15 @@ if(MPI_CXX_FOUND)
   add_library(softgfx_mpi STATIC src/mpi/mpi_world.cpp)
   target_include_directories(softgfx_mpi PRIVATE src)
   target_link_libraries(softgfx_mpi PRIVATE softgfx softgfx_options MPI::MPI_CXX)
-  target_link_libraries(softgfx_cmd PRIVATE softgfx_mpi)
+  set(SOFTGFX_PROCESS_WORLD softgfx_mpi)
   message(STATUS "softgfx: render --distribute with MPI (${MPIEXEC_EXECUTABLE})")
 else()
-  target_sources(softgfx_cmd PRIVATE src/mpi/no_mpi_world.cpp)
+  set(SOFTGFX_PROCESS_WORLD softgfx_no_mpi)
   message(STATUS "softgfx: no MPI found; render --distribute reports that it is missing")
 endif()
 add_executable(softgfx_cli src/cmd/main.cpp)
 set_target_properties(softgfx_cli PROPERTIES OUTPUT_NAME softgfx RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(softgfx_cli PRIVATE softgfx_cmd softgfx_options)
+target_link_libraries(softgfx_cli PRIVATE softgfx_cmd ${SOFTGFX_PROCESS_WORLD} softgfx_options)
 
 if(EMSCRIPTEN)
   # The `wasm` preset builds the playground site only (no tests, no installation).
@@ -124,7 +130,7 @@ if(SOFTGFX_BUILD_TESTS)
        "#pragma once\n#define SOFTGFX_TEST_BINARY \"$<TARGET_FILE:softgfx_cli>\"\n#define SOFTGFX_SOURCE_DIR \"${CMAKE_CURRENT_SOURCE_DIR}\"\n")
   target_include_directories(softgfx_tests PRIVATE src ${CMAKE_CURRENT_BINARY_DIR}/generated)
   # The subcommands are linked in so that they are tested in process.
-  target_link_libraries(softgfx_tests PRIVATE softgfx_cmd softgfx_options GTest::gtest_main $<LINK_ONLY:OpenEXR::OpenEXR>)
+  target_link_libraries(softgfx_tests PRIVATE softgfx_cmd ${SOFTGFX_PROCESS_WORLD} softgfx_options GTest::gtest_main $<LINK_ONLY:OpenEXR::OpenEXR>)
   # (The tests are compiled with the library's flags: an inline function of a header compiled at
   # two optimisation levels may round differently, FMAs contracted or not, and the linker keeps
   # one copy for both, so images that must be bit-identical would not be.)

@@ -9,7 +9,7 @@ set_source_files_properties(
   ${PROJECT_SOURCE_DIR}/src/softgfx/scene/tessellate.cpp
   DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_executable(softgfx_wasm wasm_entry.cpp)
-target_link_libraries(softgfx_wasm PRIVATE softgfx_cmd softgfx_options)
+target_link_libraries(softgfx_wasm PRIVATE softgfx_cmd softgfx_no_mpi softgfx_options)
 set_target_properties(softgfx_wasm PROPERTIES OUTPUT_NAME softgfx RUNTIME_OUTPUT_DIRECTORY "${site}")
 # The in-memory file system at /work, the working folder of every run: the example scenes,
 # meshes and SVG files, at the paths the docs use (docs/scenes/..., examples/...).

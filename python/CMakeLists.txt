@@ -38,7 +38,7 @@ message(STATUS "softgfx: Python module for ${Python_EXECUTABLE} (${Python_VERSIO
 set(SOFTGFX_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/softgfx)
 pybind11_add_module(softgfx_python MODULE NO_EXTRAS softgfx_module.cpp)  # (no LTO: the library is not)
 set_target_properties(softgfx_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${SOFTGFX_PYTHON_DIR})
-target_link_libraries(softgfx_python PRIVATE softgfx_cmd softgfx_options)
+target_link_libraries(softgfx_python PRIVATE softgfx_cmd softgfx_no_mpi softgfx_options)  # (no --distribute from Python)
 target_link_options(softgfx_python PRIVATE -Wl,-Bsymbolic -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/module.map
                     -static-libstdc++ -static-libgcc)
 set_target_properties(softgfx_python PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/module.map)

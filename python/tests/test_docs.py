@@ -1,6 +1,7 @@
 """Docstrings: every public name documented; help(softgfx.render) lists the CLI's options."""
 import inspect
 import pydoc
+import re
 
 import softgfx
 from conftest import cli_run
@@ -20,14 +21,15 @@ def test_render_help_lists_every_option_of_the_cli():
     assert "render(scene=None, **options)" in text
     status, out, _ = cli_run("render", "--help")
     assert status == 0
-    # Each long option of `softgfx render --help` (but the file and terminal ones) as a keyword.
-    for word in out.split():
-        if word.startswith("--") and len(word) > 3:
-            flag = word.split("=")[0].rstrip(",")
-            key = flag[2:].replace("-", "_")
-            if key in ("output", "depth_out", "srgb", "json", "progress", "quiet", "help", "help_all", "scene"):
-                continue
-            assert f"        {key}" in text, key
+    # Each long option of `softgfx render --help` (but the file and terminal ones) as a keyword:
+    # the option column of each line (descriptions may name other flags).
+    keys = re.findall(r"^\s+(?:-\w,)?--([\w-]+)", out, flags=re.M)
+    assert "max-depth" in keys
+    for flag in keys:
+        key = flag.replace("-", "_")
+        if key in ("output", "depth_out", "srgb", "json", "progress", "quiet", "help", "help_all", "scene"):
+            continue
+        assert f"        {key}" in text, key
     assert "max_depth: " in text
 
 

@@ -1,5 +1,11 @@
 // The in-process render of a binding (render_capture.h): the image the command would write, kept
 // in memory, no file written, errors as the command's; the options list of a command.
+// GCC 12 warns that the std::optional<std::string> it assigns may be used uninitialized once it
+// inlines the string's assignment (a false positive in the library header); the pragma must
+// precede every include.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include "cmd/render_capture.h"
 
 #include <algorithm>
