@@ -7,6 +7,8 @@ set(site "${CMAKE_BINARY_DIR}/playground")
 set_source_files_properties(
   ${PROJECT_SOURCE_DIR}/src/softgfx/render/stage_svg.cpp
   ${PROJECT_SOURCE_DIR}/src/softgfx/scene/tessellate.cpp
+  ${PROJECT_SOURCE_DIR}/src/softgfx/pipeline/render_stage.cpp
+  ${PROJECT_SOURCE_DIR}/src/softgfx/pipeline/render_vector.cpp
   DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_executable(softgfx_wasm wasm_entry.cpp)
 target_link_libraries(softgfx_wasm PRIVATE softgfx_cmd softgfx_no_mpi softgfx_options)

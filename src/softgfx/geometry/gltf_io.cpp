@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -163,7 +164,7 @@ class Reader {
                                      : nullptr;
       if (bv && bv->byteStride) stride = bv->byteStride;
       if (stride < elem || stride > 252) error(self, "byteStride " + std::to_string(stride) + " is not from the element size to 252");
-      if (acc.count > (std::size_t{1} << 40)) error(self, "count " + std::to_string(acc.count) + " is too large");
+      if (static_cast<std::uint64_t>(acc.count) > (std::uint64_t{1} << 40)) error(self, "count " + std::to_string(acc.count) + " is too large");
       p = view_bytes(acc.bufferView, acc.byteOffset, stride * (acc.count - 1) + elem, self);
     } else if (acc.count > kMaxZeroElements) {
       error(self, "count " + std::to_string(acc.count) + " exceeds " + std::to_string(kMaxZeroElements) +
