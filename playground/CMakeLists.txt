@@ -9,6 +9,7 @@ set_source_files_properties(
   ${PROJECT_SOURCE_DIR}/src/softgfx/scene/tessellate.cpp
   ${PROJECT_SOURCE_DIR}/src/softgfx/pipeline/render_stage.cpp
   ${PROJECT_SOURCE_DIR}/src/softgfx/pipeline/render_vector.cpp
+  ${PROJECT_SOURCE_DIR}/src/softgfx/raster2d/clip_polygon_trace.cpp
   DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_executable(softgfx_wasm wasm_entry.cpp)
 target_link_libraries(softgfx_wasm PRIVATE softgfx_cmd softgfx_no_mpi softgfx_options)

@@ -108,6 +108,12 @@ try {
       roundingOnly.push(name);
       continue;
     }
+    // Known: the page has no OpenEXR writer; it says so instead of writing the file.
+    if (args.some((a) => /\.exr$/i.test(a))) {
+      tally.check(native.code === 0 && wasm.code === 2 && /no OpenEXR writer/.test(wasm.stderr),
+        'an EXR output says the playground cannot write it: ' + name, wasm.stderr);
+      continue;
+    }
     tally.check(sameResult(native, wasm), 'run equals the native CLI: ' + name,
       `native ${native.code}:\n${native.stdout.slice(0, 800)}${native.stderr.slice(0, 400)}\npage ${wasm.code}:\n${wasm.stdout.slice(0, 800)}${wasm.stderr.slice(0, 400)}`);
   }
