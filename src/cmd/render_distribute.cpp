@@ -148,7 +148,9 @@ void run_rank(Io& io, distribute::Communicator& comm, const RenderJobPlan& plan,
   }
   if (comm.size() > 1) {
     if (const std::optional<distribute::RankFailure> f = distribute::agree_ready(comm, mine, plan.fingerprint)) {
-      if (comm.rank() != 0) throw SilentExit{f->exit_status};
+      // Rank 0 reports the failure and exits with its status; the others leave quietly with 0, for
+      // a rank that exits non-zero first makes mpirun kill rank 0 before its message is written.
+      if (comm.rank() != 0) throw SilentExit{0};
       const std::string where = f->rank == 0 ? std::string() : "rank " + std::to_string(f->rank) + ": ";
       throw Error(where + f->message, f->exit_status == 1 ? ErrorKind::Io : ErrorKind::BadInput);
     }
