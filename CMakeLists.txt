@@ -45,7 +45,10 @@ target_compile_options(softgfx_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
   -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough
   $<$<BOOL:${SOFTGFX_WERROR}>:-Werror>
-  $<$<BOOL:${SOFTGFX_ARCH}>:-march=${SOFTGFX_ARCH}>)
+  $<$<BOOL:${SOFTGFX_ARCH}>:-march=${SOFTGFX_ARCH}>
+  # In a unity build every source is #included into a batch file, so g++ takes a file's anonymous
+  # namespace for a header's and warns about each lambda that captures one of its types.
+  $<$<AND:$<BOOL:${CMAKE_UNITY_BUILD}>,$<CXX_COMPILER_ID:GNU>>:-Wno-subobject-linkage>)
 if(SOFTGFX_SANITIZE)
   target_compile_options(softgfx_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)
@@ -64,6 +67,12 @@ endif()
 # The library: every stage of the pipeline, one folder each (see README "Architecture").
 file(GLOB_RECURSE SOFTGFX_SOURCES CONFIGURE_DEPENDS src/softgfx/*.cpp)
 list(FILTER SOFTGFX_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+if(SOFTGFX_FUZZ AND NOT SOFTGFX_BUILD_TESTS)
+  # A fuzzing build (the `fuzz` preset) makes the fuzz targets only: every parser they test is in
+  # the folders up to scene/, which by the include rule need no later folder, so the library is
+  # compiled from those folders alone.
+  list(FILTER SOFTGFX_SOURCES INCLUDE REGEX "/src/softgfx/(util|math|color|image|raster2d|geometry|scene)/")
+endif()
 file(GLOB_RECURSE SOFTGFX_HEADERS CONFIGURE_DEPENDS src/softgfx/*.h)
 add_library(softgfx STATIC ${SOFTGFX_SOURCES})
 add_library(softgfx::softgfx ALIAS softgfx)
@@ -74,6 +83,11 @@ target_compile_definitions(softgfx PUBLIC SOFTGFX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(softgfx PRIVATE $<BUILD_INTERFACE:softgfx_options> PNG::PNG pugixml::pugixml $<LINK_ONLY:OpenEXR::OpenEXR>
                       $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                       PUBLIC Threads::Threads)
+
+if(SOFTGFX_FUZZ AND NOT SOFTGFX_BUILD_TESTS)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 # The command-line tool: a thin layer over the library, one file per subcommand.  The subcommands
 # form a static library shared by the tool and the tests (which run them in process), so they are
@@ -123,6 +137,9 @@ if(SOFTGFX_BUILD_TESTS)
   include(GoogleTest)
   file(GLOB_RECURSE SOFTGFX_TEST_SOURCES CONFIGURE_DEPENDS src/*_test.cpp)
   add_executable(softgfx_tests ${SOFTGFX_TEST_SOURCES})
+  # Where a preset compiles the library as a unity build (debug, fuzz), the tests stay one file
+  # per unit: their file-local fixtures are free to share names.
+  set_target_properties(softgfx_tests PROPERTIES UNITY_BUILD OFF)
   # The checkout's and the tool's paths reach the tests through a generated header, included by
   # the few tests that read files, rather than as -D flags: a flag holding an absolute path would
   # make every test's compile command differ between checkouts, so none could come from ccache.
@@ -145,6 +162,7 @@ if(SOFTGFX_BUILD_TESTS)
   add_executable(softgfx_odr_probe cmake/odr_probe.cpp src/softgfx/raster/zbuffer.cpp
                  src/softgfx/raster2d/lines.cpp)
   target_compile_options(softgfx_odr_probe PRIVATE -O0)
+  set_target_properties(softgfx_odr_probe PROPERTIES UNITY_BUILD OFF)  # the link order is the point
   target_link_libraries(softgfx_odr_probe PRIVATE softgfx softgfx_options)
   add_test(NAME odr_probe COMMAND softgfx_odr_probe)
   # The general form of that check for types defined in headers: one translation unit that

@@ -25,6 +25,7 @@ if(SOFTGFX_BUILD_TESTS)
     list(APPEND replay_sources ${copy})
   endforeach()
   add_executable(softgfx_fuzz_replay ${replay_sources})
+  set_target_properties(softgfx_fuzz_replay PROPERTIES UNITY_BUILD OFF)  # each file renames the entry point
   target_include_directories(softgfx_fuzz_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(softgfx_fuzz_replay PRIVATE softgfx softgfx_options)
   foreach(name IN LISTS SOFTGFX_FUZZ_TARGETS)

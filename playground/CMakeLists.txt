@@ -2,15 +2,8 @@
 # pages around it, laid out in ${CMAKE_BINARY_DIR}/playground/ (served as it is, offline).
 set(site "${CMAKE_BINARY_DIR}/playground")
 # The preset compiles as a unity build (CMAKE_UNITY_BUILD), which is what makes the cold build
-# short; these files define helpers of the same name as a neighbour in their anonymous
-# namespaces, so they are compiled on their own.
-set_source_files_properties(
-  ${PROJECT_SOURCE_DIR}/src/softgfx/render/stage_svg.cpp
-  ${PROJECT_SOURCE_DIR}/src/softgfx/scene/tessellate.cpp
-  ${PROJECT_SOURCE_DIR}/src/softgfx/pipeline/render_stage.cpp
-  ${PROJECT_SOURCE_DIR}/src/softgfx/pipeline/render_vector.cpp
-  ${PROJECT_SOURCE_DIR}/src/softgfx/raster2d/clip_polygon_trace.cpp
-  DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# short (the debug and fuzz presets build the library that way too, so a clash of two files'
+# local helpers shows there first).
 add_executable(softgfx_wasm wasm_entry.cpp)
 target_link_libraries(softgfx_wasm PRIVATE softgfx_cmd softgfx_no_mpi softgfx_options)
 set_target_properties(softgfx_wasm PROPERTIES OUTPUT_NAME softgfx RUNTIME_OUTPUT_DIRECTORY "${site}")

@@ -91,10 +91,13 @@ export class Tally {
 export function requireBuilt() {
   const needed = [path.join(siteDir, 'softgfx.wasm'), nativeCli, chromiumPath,
                   path.join(sourceDir, 'playground/tests/node_modules/playwright-core')];
+  // CI sets SOFTGFX_PLAYGROUND_REQUIRED=1: there a missing build is a failure, not a skip.
+  const required = process.env.SOFTGFX_PLAYGROUND_REQUIRED === '1';
   for (const f of needed) {
     if (!fs.existsSync(f)) {
-      console.log('skipped: ' + f + ' is missing (scripts/bootstrap --wasm; cmake --build --preset wasm; npm ci in playground/tests)');
-      process.exit(77);
+      console.log((required ? 'failed: ' : 'skipped: ') + f +
+                  ' is missing (scripts/bootstrap --wasm; cmake --build --preset wasm; npm ci in playground/tests)');
+      process.exit(required ? 1 : 77);
     }
   }
 }

@@ -35,6 +35,7 @@
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
 #include <softgfx/util/progress.h>
+#include <softgfx/util/stopwatch.h>
 
 namespace softgfx::cli {
 namespace {
@@ -289,8 +290,7 @@ RenderInputs read_inputs(const RenderArgs& a, RenderMethod method, Scene& scene)
   return in;
 }
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+using Clock = SteadyClock;
 
 // Images larger than this are rendered in bands of kBandRows rows while the file is written, when
 // the method renders rows and the file stores 8-bit codes (PNG, PPM): the same bytes either way.

@@ -8,12 +8,12 @@
 #include <softgfx/distribute/depth_composite.h>
 #include <softgfx/distribute/work_farm.h>
 #include <softgfx/util/error.h>
+#include <softgfx/util/stopwatch.h>
 
 namespace softgfx::distribute {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+using Clock = SteadyClock;
 
 constexpr int kFiguresTag = 301;
 

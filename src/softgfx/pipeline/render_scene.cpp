@@ -13,12 +13,12 @@
 #include <softgfx/render/vector_drawing.h>
 #include <softgfx/scene/tessellate.h>
 #include <softgfx/util/error.h>
+#include <softgfx/util/stopwatch.h>
 
 namespace softgfx {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+using Clock = SteadyClock;
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());

@@ -7,11 +7,11 @@
 #include <softgfx/render/vector_drawing.h>
 #include <softgfx/scene/tessellate.h>
 #include <softgfx/util/error.h>
+#include <softgfx/util/stopwatch.h>
 
 namespace softgfx {
 namespace {
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+using Clock = SteadyClock;
 }  // namespace
 
 VectorRenderResult render_scene_svg(const Scene& scene, const RenderOptions& options, bool srgb) {

@@ -8,12 +8,12 @@
 
 #include <softgfx/util/error.h>
 #include <softgfx/util/parallel.h>
+#include <softgfx/util/stopwatch.h>
 
 namespace softgfx::radiosity {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+using Clock = SteadyClock;
 
 double channel(const Color& c, int k) { return k == 0 ? c.r : (k == 1 ? c.g : c.b); }
 double& channel(Color& c, int k) { return k == 0 ? c.r : (k == 1 ? c.g : c.b); }

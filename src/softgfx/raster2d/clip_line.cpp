@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <softgfx/raster2d/polygon2d.h>
+#include <softgfx/raster2d/trace_point.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -219,7 +220,6 @@ LineClip cyrus_beck(Segment2 s, std::span<const Vec2> polygon, CyrusBeckTrace* t
 
 namespace {
 
-TracePoint trace_point(Vec2 p) { return {p.x, p.y}; }
 TraceValue text_or_none(bool present, const std::string& s) { return present ? TraceValue(s) : TraceValue(TraceNone{}); }
 
 }  // namespace

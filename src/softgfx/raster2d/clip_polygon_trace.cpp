@@ -1,10 +1,11 @@
 // The polygon clippers' traces as tables (see clip_polygon_trace.h).
 #include <softgfx/raster2d/clip_polygon_trace.h>
 
+#include <softgfx/raster2d/trace_point.h>
+
 namespace softgfx {
 namespace {
 
-TracePoint trace_point(Vec2 p) { return {p.x, p.y}; }
 TraceValue none() { return TraceNone{}; }
 
 const char* case_name(bool s_in, bool p_in) {

@@ -23,7 +23,7 @@ std::string hex(Color c) {
   return buf;
 }
 
-struct Layout {
+struct BspDiagramLayout {
   std::span<const BspTree::Node> nodes;
   std::vector<std::size_t> level, size;
   std::size_t levels = 0;  // levels drawn
@@ -50,7 +50,7 @@ struct Layout {
 }  // namespace
 
 std::string bsp_tree_svg(const BspTree& tree, std::size_t& drawn) {
-  Layout L;
+  BspDiagramLayout L;
   L.nodes = tree.nodes();
   const std::size_t n = L.nodes.size();
   L.level.assign(n, 0);

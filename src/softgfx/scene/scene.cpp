@@ -14,12 +14,11 @@
 #include <softgfx/math/transform3d.h>
 #include <softgfx/scene/tessellate.h>
 #include <softgfx/util/error.h>
+#include <softgfx/util/overloaded.h>
 
 namespace softgfx {
 namespace {
 
-template <class... F> struct Overloaded : F... { using F::operator()...; };
-template <class... F> Overloaded(F...) -> Overloaded<F...>;
 
 void add_box_corners(MeshBounds& b, const Mat4& m, Vec3 lo, Vec3 hi) {
   for (int k = 0; k < 8; ++k)

@@ -17,12 +17,11 @@
 #include <softgfx/geometry/normals.h>
 #include <softgfx/geometry/teapot.h>
 #include <softgfx/util/error.h>
+#include <softgfx/util/overloaded.h>
 
 namespace softgfx {
 namespace {
 
-template <class... F> struct Overloaded : F... { using F::operator()...; };
-template <class... F> Overloaded(F...) -> Overloaded<F...>;
 
 // Appends vertices given in object space to a TriangleMesh, in world space.
 class Builder {
