@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <string>
@@ -68,6 +69,23 @@ void clip_pass(const Polygon2& in, Polygon2& out, Side side, Cross cross, Suther
 
 std::string num_text(double v) { return format_number(v); }
 
+// The parameter t ∈ [0, 1] where the segment s→p meets the line through e0→e1, for s and p on
+// different sides by the exact predicate (or one on it): t = d_s / (d_s − d_p) with the rounded
+// determinants d, each given its exact sign first.  Both may round to zero or to the wrong sign
+// when s and p lie within rounding of the line, where 0/0 would give no point at all; then the
+// whole segment is that close to the line and any t is a crossing to that accuracy.
+double line_crossing_parameter(Vec2 e0, Vec2 e1, Vec2 s, Vec2 p) {
+  auto signed_det = [&](Vec2 v) {
+    const int sign = orient2d_sign(e0, e1, v);
+    const double d = orient2d_approx(e0, e1, v);
+    constexpr double tiny = std::numeric_limits<double>::min();
+    return sign == 0 ? 0.0 : sign > 0 ? std::max(d, tiny) : std::min(d, -tiny);
+  };
+  const double ds = signed_det(s), dp = signed_det(p);
+  if (ds == dp) return 0.5;  // both on the line: not a crossing (no caller asks)
+  return std::clamp(ds / (ds - dp), 0.0, 1.0);
+}
+
 }  // namespace
 
 Polygon2 sutherland_hodgman(std::span<const Vec2> subject, const Rect2& w, const char* what,
@@ -103,11 +121,7 @@ Polygon2 sutherland_hodgman(std::span<const Vec2> subject, std::span<const Vec2>
     const Vec2 e0 = clip[k], e1 = clip[(k + 1) % m];
     // Inside = on or left of the counterclockwise edge e0→e1 (exact test).
     auto side = [&](Vec2 p) { return orient2d_sign(e0, e1, p) >= 0; };
-    auto cross = [&](Vec2 s, Vec2 p) {
-      const double ds = orient2d_approx(e0, e1, s), dp = orient2d_approx(e0, e1, p);
-      const double t = ds / (ds - dp);
-      return s + (p - s) * t;
-    };
+    auto cross = [&](Vec2 s, Vec2 p) { return s + (p - s) * line_crossing_parameter(e0, e1, s, p); };
     clip_pass(a, b, side, cross, trace,
               trace ? "edge " + std::to_string(k + 1) + " (" + num_text(e0.x) + ", " + num_text(e0.y) + ") -> (" +
                           num_text(e1.x) + ", " + num_text(e1.y) + ")"
@@ -178,36 +192,101 @@ struct Graph {
     if (inserted) pts.push_back(p);
     return it->second;
   }
+  // A proper crossing is a point of one edge of each polygon only, never a vertex: its own
+  // vertex even where its rounded coordinates equal another point's.
+  int fresh(Vec2 p) {
+    pts.push_back(p);
+    return static_cast<int>(pts.size()) - 1;
+  }
 };
 
-// Split points of one polygon's edges: for edge i, (distance key along the edge, vertex id).
-using Splits = std::vector<std::vector<std::pair<double, int>>>;
+// A split point of one edge a→b: a vertex of the other polygon lying on it (`other_edge` −1,
+// `point` exact), or its proper crossing with edge `other_edge` of the other polygon (`point`
+// rounded).
+struct Split {
+  int vertex = 0;
+  int other_edge = -1;
+  Vec2 point{};
+};
+using Splits = std::vector<std::vector<Split>>;
 
-double along(Vec2 a, Vec2 b, Vec2 p) {
-  // Monotone parameter along a→b: the dominant-axis coordinate (exact for collinear points).
-  return std::fabs(b.x - a.x) >= std::fabs(b.y - a.y) ? (p.x - a.x) * (b.x > a.x ? 1 : -1)
-                                                       : (p.y - a.y) * (b.y > a.y ? 1 : -1);
+// The sign of the side of the line c→d where s lies (s a point, or a segment not crossing that
+// line: a segment with an endpoint on it takes its other endpoint's side).
+int side_of_segment(Vec2 c, Vec2 d, Vec2 s0, Vec2 s1) {
+  const int o0 = orient2d_sign(c, d, s0), o1 = orient2d_sign(c, d, s1);
+  return o0 != 0 ? o0 : o1;
 }
 
+// Whether split u comes before split v along a→b, decided exactly (orientation predicates only)
+// rather than from the rounded crossing points, whose order may be wrong where two crossing
+// edges meet close to a→b (a vertex of the other polygon just off it).  Two crossing edges do
+// not cross each other (the other polygon is simple), so one of them lies wholly on one side of
+// the other's line, and v comes after u exactly when it lies on the side of u's line where b is.
+bool split_before(Vec2 a, Vec2 b, const Split& u, const Split& v, const Polygon2& other) {
+  const std::size_t m = other.size();
+  auto edge = [&](int j) {
+    const std::size_t k = static_cast<std::size_t>(j);
+    return std::pair<Vec2, Vec2>{other[k], other[(k + 1) % m]};
+  };
+  if (u.other_edge < 0 && v.other_edge < 0) {
+    // Both exactly on a→b: their dominant-axis coordinates order them.
+    if (std::fabs(b.x - a.x) >= std::fabs(b.y - a.y)) return b.x > a.x ? u.point.x < v.point.x : u.point.x > v.point.x;
+    return b.y > a.y ? u.point.y < v.point.y : u.point.y > v.point.y;
+  }
+  auto beyond = [&](const Split& c, Vec2 s0, Vec2 s1) {
+    const auto [c0, c1] = edge(c.other_edge);
+    const int ss = side_of_segment(c0, c1, s0, s1);
+    return ss != 0 && ss == orient2d_sign(c0, c1, b);
+  };
+  if (v.other_edge < 0) return beyond(u, v.point, v.point);
+  if (u.other_edge < 0) return u.point != v.point && !beyond(v, u.point, u.point);
+  if (u.other_edge == v.other_edge) return false;
+  const auto [u0, u1] = edge(u.other_edge);
+  const auto [v0, v1] = edge(v.other_edge);
+  const int o0 = orient2d_sign(u0, u1, v0), o1 = orient2d_sign(u0, u1, v1);
+  if (o0 * o1 >= 0 && (o0 != 0 || o1 != 0)) return beyond(u, v0, v1);
+  const int p0 = orient2d_sign(v0, v1, u0), p1 = orient2d_sign(v0, v1, u1);
+  if (p0 * p1 >= 0 && (p0 != 0 || p1 != 0)) return !beyond(v, u0, u1);
+  return false;  // collinear crossing edges cannot both cross a→b properly
+}
+
+// A piece of a boundary between split points: edge `edge` of its polygon, after `splits_before`
+// of that edge's split points (repeats of one point counted, so that the parity of the proper
+// crossings before it stays exact where a crossing rounded onto a neighbouring point).
 struct SubEdge {
   int from, to;
+  std::size_t edge = 0, splits_before = 0;
 };
 
-std::vector<SubEdge> sub_edges(const Polygon2& poly, const std::vector<int>& ids, Splits& splits) {
+std::vector<SubEdge> sub_edges(const Polygon2& poly, const std::vector<int>& ids, Splits& splits, const Polygon2& other) {
   std::vector<SubEdge> out;
   const std::size_t n = poly.size();
   for (std::size_t i = 0; i < n; ++i) {
     auto& s = splits[i];
-    std::sort(s.begin(), s.end());
+    const Vec2 a = poly[i], b = poly[(i + 1) % n];
+    std::sort(s.begin(), s.end(), [&](const Split& u, const Split& v) { return split_before(a, b, u, v, other); });
     int prev = ids[i];
-    for (const auto& [key, v] : s) {
-      if (v != prev) out.push_back({prev, v});
-      prev = v;
+    std::size_t k = 0;
+    for (const Split& sp : s) {
+      if (sp.vertex != prev) out.push_back({prev, sp.vertex, i, k});
+      prev = sp.vertex;
+      ++k;
     }
     const int last = ids[(i + 1) % n];
-    if (last != prev) out.push_back({prev, last});
+    if (last != prev) out.push_back({prev, last, i, k});
   }
   return out;
+}
+
+// Where a point lies with respect to a simple polygon, exactly (the orientation predicate).
+enum class PointPlace { Inside, Outside, Boundary };
+PointPlace place_of(const Polygon2& poly, Vec2 p) {
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = poly[i], b = poly[(i + 1) % n];
+    if (orient2d_sign(a, b, p) == 0 && on_closed_segment(a, b, p)) return PointPlace::Boundary;
+  }
+  return point_in_polygon(poly, p) ? PointPlace::Inside : PointPlace::Outside;
 }
 
 std::uint64_t edge_key(int a, int b) {
@@ -286,6 +365,9 @@ std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::spa
   // lists; a vertex of one polygon lying on an edge of the other splits that edge; collinear
   // overlaps split each edge at the other's endpoints.
   Splits ssplit(n), csplit(m);
+  // Edges with a contact that is not a proper crossing (a vertex of the other polygon on it, or
+  // an endpoint on the other's boundary): their pieces are classified by their midpoints.
+  std::vector<char> s_touch(n, 0), c_touch(m, 0);
   // Every boundary piece is later classified by a point-in-polygon test against the other
   // polygon; zig-zag polygons can meet in n·m points, so that work is bounded as the split points
   // are found.
@@ -300,36 +382,37 @@ std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::spa
       const Vec2 c = C[j], d = C[(j + 1) % m];
       const int oc = orient2d_sign(a, b, c), od = orient2d_sign(a, b, d);
       const int oa = orient2d_sign(c, d, a), ob = orient2d_sign(c, d, b);
+      if (oc == 0 && on_closed_segment(a, b, c)) s_touch[i] = c_touch[j] = c_touch[(j + m - 1) % m] = 1;
+      if (oa == 0 && on_closed_segment(c, d, a)) c_touch[j] = s_touch[i] = s_touch[(i + n - 1) % n] = 1;
       if (oc == 0 && strictly_between(a, b, c)) {
-        ssplit[i].push_back({along(a, b, c), cid[j]});
+        ssplit[i].push_back({cid[j], -1, c});
         ++splits;
       }
       if (od == 0 && strictly_between(a, b, d)) {
-        ssplit[i].push_back({along(a, b, d), cid[(j + 1) % m]});
+        ssplit[i].push_back({cid[(j + 1) % m], -1, d});
         ++splits;
       }
       if (oa == 0 && strictly_between(c, d, a)) {
-        csplit[j].push_back({along(c, d, a), sid[i]});
+        csplit[j].push_back({sid[i], -1, a});
         ++splits;
       }
       if (ob == 0 && strictly_between(c, d, b)) {
-        csplit[j].push_back({along(c, d, b), sid[(i + 1) % n]});
+        csplit[j].push_back({sid[(i + 1) % n], -1, b});
         ++splits;
       }
       if (oc * od < 0 && oa * ob < 0) {
         // Proper crossing: P = a + t(b − a) with t = orient(c,d,a) / (orient(c,d,a) − orient(c,d,b)).
-        const double da = orient2d_approx(c, d, a), db = orient2d_approx(c, d, b);
-        const double t = da / (da - db);
+        const double t = line_crossing_parameter(c, d, a, b);
         const Vec2 p = a + (b - a) * t;
-        const int v = g.id(p);
-        ssplit[i].push_back({along(a, b, p), v});
-        csplit[j].push_back({along(c, d, p), v});
+        const int v = g.fresh(p);
+        ssplit[i].push_back({v, static_cast<int>(j), p});
+        csplit[j].push_back({v, static_cast<int>(i), p});
         splits += 2;
       }
     }
   }
-  const std::vector<SubEdge> se = sub_edges(S, sid, ssplit);
-  const std::vector<SubEdge> ce = sub_edges(C, cid, csplit);
+  const std::vector<SubEdge> se = sub_edges(S, sid, ssplit, C);
+  const std::vector<SubEdge> ce = sub_edges(C, cid, csplit, S);
 
   // Classify every piece: a subject piece inside the clip (or on a clip piece running the same
   // way, both regions then lying on its left) belongs to the intersection's boundary, and so does
@@ -349,17 +432,33 @@ std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::spa
       sel_pos.push_back(static_cast<int>(pos));
     }
   };
+  // A piece of an edge whose only contacts are proper crossings is inside exactly when the
+  // edge's start vertex is (an exact test on input coordinates) after an even number of
+  // crossings: a rounded midpoint of a piece running close along the other boundary may fall on
+  // its wrong side.  Pieces of edges with other contacts take the midpoint's side.
   auto midpoint = [&](const SubEdge& e) { return (g.pts[static_cast<std::size_t>(e.from)] + g.pts[static_cast<std::size_t>(e.to)]) * 0.5; };
+  auto starts = [](const Polygon2& own, const Polygon2& other) {
+    std::vector<PointPlace> out;
+    for (Vec2 v : own) out.push_back(place_of(other, v));
+    return out;
+  };
+  const std::vector<PointPlace> s_start = starts(S, C), c_start = starts(C, S);
+  auto inside = [&](const SubEdge& e, const std::vector<PointPlace>& start, const std::vector<char>& touch,
+                    const Polygon2& other) {
+    if (!touch[e.edge] && start[e.edge] != PointPlace::Boundary)
+      return (start[e.edge] == PointPlace::Inside) != (e.splits_before % 2 == 1);
+    return point_in_polygon(other, midpoint(e));
+  };
   for (std::size_t i = 0; i < se.size(); ++i) {
     const SubEdge& e = se[i];
     if (clip_keys.count(edge_key(e.from, e.to))) select(e, 0, i);
     else if (clip_keys.count(edge_key(e.to, e.from))) continue;
-    else if (point_in_polygon(C, midpoint(e))) select(e, 0, i);
+    else if (inside(e, s_start, s_touch, C)) select(e, 0, i);
   }
   for (std::size_t j = 0; j < ce.size(); ++j) {
     const SubEdge& e = ce[j];
     if (subject_keys.count(edge_key(e.from, e.to)) || subject_keys.count(edge_key(e.to, e.from))) continue;
-    if (point_in_polygon(S, midpoint(e))) select(e, 1, j);
+    if (inside(e, c_start, c_touch, S)) select(e, 1, j);
   }
   if (trace) record_lists(g.pts, se, ce, sel_list, sel_pos, *trace);
 
@@ -403,7 +502,9 @@ std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::spa
       }
       k = next[uk];
     }
-    // Drop vertices that only split a straight edge (the intersection points on a through edge).
+    // Drop repeated points (a crossing rounded onto a vertex) and vertices that only split a
+    // straight edge (the intersection points on a through edge).
+    loop = without_repeats(loop);
     Polygon2 simple;
     const std::size_t L = loop.size();
     for (std::size_t i = 0; i < L; ++i) {

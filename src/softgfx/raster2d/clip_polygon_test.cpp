@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <softgfx/raster2d/orient2d.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -264,6 +265,101 @@ TEST(WeilerAtherton, RandomPolygonsAreaAndMembership) {
     }
   }
   EXPECT_GT(tested, 200);
+}
+
+// The convex hull of points (Andrew's monotone chain, exact orientations), counterclockwise.
+Polygon2 hull_of(std::vector<Vec2> p) {
+  std::sort(p.begin(), p.end(), [](Vec2 u, Vec2 v) { return u.x < v.x || (u.x == v.x && u.y < v.y); });
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return {};
+  Polygon2 h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && orient2d_sign(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && orient2d_sign(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h.size() >= 3 ? h : Polygon2{};
+}
+
+TEST(WeilerAtherton, ThinConvexPolygonsOverlappingAlongAnEdge) {
+  // Two slivers whose edges run within 1e-13 px of each other: the subject's edge from
+  // (400.87…, 137.14…) to (395.45…, 136.79…) lies just inside the clip's long edge, and its
+  // rounded midpoint falls just outside.  Both polygons are convex, so the intersection is one
+  // convex polygon, of the area that Sutherland–Hodgman and the integration give.
+  const Polygon2 s{{395.3515625, 136.55078125},
+                   {404.296875, 136.41796875},
+                   {400.87224350299527, 137.14116271196215},
+                   {395.45475198544779, 136.78962432867689}};
+  const Polygon2 c{{393.21875, 136.64453125}, {403.45703125, 136.75}, {404.35546875, 137.3671875}};
+  const auto r = weiler_atherton(s, c);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_NEAR(signed_area(r[0]), intersection_area(s, c), 1e-9);
+  EXPECT_NEAR(signed_area(r[0]), signed_area(sutherland_hodgman(s, c)), 1e-9);
+  EXPECT_GT(signed_area(r[0]), 1.8);
+}
+
+TEST(WeilerAtherton, VertexJustOffAnEdge) {
+  // The clip's first vertex is put on the subject's bottom edge by rounded arithmetic, so it lies
+  // an ulp or so to one side: both clip edges at it cross that edge (or neither does) within
+  // 1e-16 of each other, and their rounded crossing points may coincide with the vertex or come
+  // in the wrong order along the edge.  The intersection is still one polygon of the right area.
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int it = 0; it < 400; ++it) {
+    const Polygon2 a{{-8.84 + u(rng), 0.01 * u(rng)}, {-8.5 + u(rng), -0.1}, {-6.3, 0.24 + u(rng)}, {-8.9, 0.3}};
+    const Polygon2 sa = hull_of(a);
+    if (sa.size() < 3) continue;
+    const Vec2 on_edge = sa[0] + (sa[1] - sa[0]) * (0.2 + 0.6 * u(rng));
+    const Polygon2 b = hull_of({on_edge, {2.7, 0.003 * u(rng)}, {0.3, 0.33}, {-3.0, 0.55 * u(rng) + 0.2}});
+    if (b.size() < 3) continue;
+    const auto r = weiler_atherton(sa, b);
+    const Polygon2 sh = sutherland_hodgman(sa, b);
+    const double expected = sh.empty() ? 0.0 : signed_area(sh);
+    EXPECT_NEAR(total_area(r), expected, 1e-12) << "iteration " << it;
+    EXPECT_NEAR(total_area(r), intersection_area(sa, b), 1e-9) << "iteration " << it;
+    EXPECT_LE(r.size(), 1u) << "iteration " << it;
+  }
+}
+
+TEST(WeilerAtherton, RandomConvexPairsHaveSutherlandHodgmansArea) {
+  // For two convex polygons Sutherland–Hodgman is exact in topology (one half-plane at a time,
+  // each decided by the exact predicate), so Weiler–Atherton must give one convex polygon of the
+  // same area, or nothing where that is empty.  The pairs: free coordinates, the rasterizer's
+  // 1/256-px grid (shared vertices and vertices on edges), quarter-pixel grids, and slivers
+  // (edges nearly parallel, crossings ill-conditioned).
+  std::mt19937_64 rng(4242);
+  std::uniform_real_distribution<double> u(0, 1);
+  int overlapping = 0;
+  for (int it = 0; it < 20000; ++it) {
+    const int mode = it % 4;
+    const double grid = mode == 1 ? 256 : mode == 3 ? 4 : 0;
+    const double rx = mode == 2 ? 10 : 5, ry = mode == 2 ? 0.5 : 5;
+    auto point = [&](double cx, double cy) {
+      Vec2 v{cx + rx * (2 * u(rng) - 1), cy + ry * (2 * u(rng) - 1)};
+      if (grid > 0) v = {std::round(v.x * grid) / grid, std::round(v.y * grid) / grid};
+      return v;
+    };
+    std::vector<Vec2> pa, pb;
+    const int na = 3 + it % 5, nb = 3 + (it / 5) % 5;
+    for (int k = 0; k < na; ++k) pa.push_back(point(0, 0));
+    const double cx = 3 * u(rng), cy = 0.5 * u(rng);
+    for (int k = 0; k < nb; ++k) pb.push_back(point(cx, cy));
+    const Polygon2 a = hull_of(pa), b = hull_of(pb);
+    if (a.empty() || b.empty()) continue;
+    const auto r = weiler_atherton(a, b);
+    const Polygon2 sh = sutherland_hodgman(a, b);
+    const double expected = sh.empty() ? 0.0 : signed_area(sh);
+    overlapping += expected > 0;
+    EXPECT_NEAR(total_area(r), expected, 1e-9 * (1 + expected)) << "iteration " << it;
+    EXPECT_LE(r.size(), 1u) << "iteration " << it;
+    for (const auto& p : r) EXPECT_TRUE(is_convex(p)) << "iteration " << it;
+  }
+  EXPECT_GT(overlapping, 10000);
 }
 
 }  // namespace

@@ -23,19 +23,6 @@ namespace {
 constexpr Visibility kOthers[] = {Visibility::ABuffer, Visibility::Painter, Visibility::Bsp, Visibility::ScanLine,
                                   Visibility::Warnock, Visibility::WeilerAtherton};
 
-// Known defect: Weiler–Atherton's pieces disagree with the z-buffer on the teapot and under a
-// parallel projection when the arithmetic is not contracted to FMAs (the unoptimised sanitizer
-// build): far polygons kept in front at a few hundred pixels.  Until that is fixed it is compared
-// in the optimised build only.
-bool compared_in_this_build(Visibility v) {
-#ifdef NDEBUG
-  (void)v;
-  return true;
-#else
-  return v != Visibility::WeilerAtherton;
-#endif
-}
-
 // ---- Scenes ----------------------------------------------------------------------------------------
 
 Scene base_scene(int w, int h, Vec3 eye, Vec3 target) {
@@ -146,7 +133,6 @@ Differences compare(const RasterFrame& ref, const RasterFrame& f) {
 void expect_same_as_zbuffer(const Scene& s, const std::string& name, ShadingMode mode, std::size_t max_ties) {
   const RasterFrame ref = render(s, Visibility::ZBuffer, mode);
   for (Visibility v : kOthers) {
-    if (!compared_in_this_build(v)) continue;
     const RasterFrame f = render(s, v, mode);
     const Differences d = compare(ref, f);
     EXPECT_EQ(d.not_ties, 0u) << name << " " << to_string(v) << ": first " << d.first;

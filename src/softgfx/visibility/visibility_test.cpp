@@ -142,10 +142,6 @@ TEST(IdBufferMethods, MatchTheNearestPolygonOnRandomSoups) {
     std::vector<float> gap;
     brute_force(in, expected, gap);
     for (const auto& [name, method] : kIdMethods) {
-#ifndef NDEBUG
-      // Known defect (render/visibility_methods_test.cpp): not yet exact without FMA contraction.
-      if (std::string(name) == "weiler-atherton") continue;
-#endif
       std::vector<std::uint32_t> ids;
       VisibilityStats stats;
       method(in, ids, stats);
