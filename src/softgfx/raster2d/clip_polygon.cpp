@@ -207,6 +207,7 @@ struct Split {
   int vertex = 0;
   int other_edge = -1;
   Vec2 point{};
+  int other_vertex = -1;  // a vertex on the edge: its index in the other polygon
 };
 using Splits = std::vector<std::vector<Split>>;
 
@@ -250,34 +251,6 @@ bool split_before(Vec2 a, Vec2 b, const Split& u, const Split& v, const Polygon2
   return false;  // collinear crossing edges cannot both cross a→b properly
 }
 
-// A piece of a boundary between split points: edge `edge` of its polygon, after `splits_before`
-// of that edge's split points (repeats of one point counted, so that the parity of the proper
-// crossings before it stays exact where a crossing rounded onto a neighbouring point).
-struct SubEdge {
-  int from, to;
-  std::size_t edge = 0, splits_before = 0;
-};
-
-std::vector<SubEdge> sub_edges(const Polygon2& poly, const std::vector<int>& ids, Splits& splits, const Polygon2& other) {
-  std::vector<SubEdge> out;
-  const std::size_t n = poly.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    auto& s = splits[i];
-    const Vec2 a = poly[i], b = poly[(i + 1) % n];
-    std::sort(s.begin(), s.end(), [&](const Split& u, const Split& v) { return split_before(a, b, u, v, other); });
-    int prev = ids[i];
-    std::size_t k = 0;
-    for (const Split& sp : s) {
-      if (sp.vertex != prev) out.push_back({prev, sp.vertex, i, k});
-      prev = sp.vertex;
-      ++k;
-    }
-    const int last = ids[(i + 1) % n];
-    if (last != prev) out.push_back({prev, last, i, k});
-  }
-  return out;
-}
-
 // Where a point lies with respect to a simple polygon, exactly (the orientation predicate).
 enum class PointPlace { Inside, Outside, Boundary };
 PointPlace place_of(const Polygon2& poly, Vec2 p) {
@@ -288,6 +261,74 @@ PointPlace place_of(const Polygon2& poly, Vec2 p) {
   }
   return point_in_polygon(poly, p) ? PointPlace::Inside : PointPlace::Outside;
 }
+
+// A piece of a boundary between split points, of edge `edge` of its polygon; `inside` is 1 or
+// 0 when its side of the other polygon follows exactly from the edge's ends (below), −1 when
+// only its midpoint can tell.
+struct SubEdge {
+  int from, to;
+  std::size_t edge = 0;
+  int inside = -1;
+};
+
+// The pieces of every edge, in order.  A piece's side of the other polygon is decided without
+// rounded points where possible: from an end of the edge strictly inside or outside (an exact
+// test on input coordinates), the side changes at each proper crossing and at each vertex of the
+// other polygon where its boundary passes through the edge (its neighbours strictly on opposite
+// sides), and stays at a vertex it only touches; a neighbour on the edge's line (an overlap)
+// leaves the pieces beyond it to the midpoint test.  A rounded midpoint of a piece running
+// within rounding of the other boundary may fall on its wrong side.
+std::vector<SubEdge> sub_edges(const Polygon2& poly, const std::vector<int>& ids, Splits& splits, const Polygon2& other,
+                               const std::vector<PointPlace>& places) {
+  std::vector<SubEdge> out;
+  const std::size_t n = poly.size(), m = other.size();
+  std::vector<int> toggles;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& s = splits[i];
+    const Vec2 a = poly[i], b = poly[(i + 1) % n];
+    std::sort(s.begin(), s.end(), [&](const Split& u, const Split& v) { return split_before(a, b, u, v, other); });
+    // A vertex found from both of its edges is one split point.
+    s.erase(std::unique(s.begin(), s.end(), [](const Split& u, const Split& v) { return u.vertex == v.vertex; }), s.end());
+    toggles.clear();
+    for (const Split& sp : s) {
+      if (sp.other_edge >= 0) {
+        toggles.push_back(1);
+        continue;
+      }
+      const std::size_t k = static_cast<std::size_t>(sp.other_vertex);
+      const int op = orient2d_sign(a, b, other[(k + m - 1) % m]), on = orient2d_sign(a, b, other[(k + 1) % m]);
+      toggles.push_back(op * on < 0 ? 1 : op * on > 0 ? 0 : -1);
+    }
+    // Forward from the start, backward from the end: the side of piece k (between split k − 1
+    // and split k), or −1.
+    const std::size_t pieces = s.size() + 1;
+    std::vector<int> side(pieces, -1);
+    auto walk = [&](PointPlace from, bool forward) {
+      if (from == PointPlace::Boundary) return;
+      int state = from == PointPlace::Inside ? 1 : 0;
+      for (std::size_t step = 0; step < pieces; ++step) {
+        const std::size_t k = forward ? step : pieces - 1 - step;
+        if (side[k] < 0) side[k] = state;
+        const std::size_t at = forward ? k : k - 1;  // the split passed next
+        if (step + 1 == pieces) break;
+        const int t = toggles[at];
+        if (t < 0) return;
+        state ^= t;
+      }
+    };
+    walk(places[i], true);
+    walk(places[(i + 1) % n], false);
+    int prev = ids[i];
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      if (s[k].vertex != prev) out.push_back({prev, s[k].vertex, i, side[k]});
+      prev = s[k].vertex;
+    }
+    const int last = ids[(i + 1) % n];
+    if (last != prev) out.push_back({prev, last, i, side[s.size()]});
+  }
+  return out;
+}
+
 
 std::uint64_t edge_key(int a, int b) {
   return static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32 | static_cast<std::uint32_t>(b);
@@ -365,9 +406,6 @@ std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::spa
   // lists; a vertex of one polygon lying on an edge of the other splits that edge; collinear
   // overlaps split each edge at the other's endpoints.
   Splits ssplit(n), csplit(m);
-  // Edges with a contact that is not a proper crossing (a vertex of the other polygon on it, or
-  // an endpoint on the other's boundary): their pieces are classified by their midpoints.
-  std::vector<char> s_touch(n, 0), c_touch(m, 0);
   // Every boundary piece is later classified by a point-in-polygon test against the other
   // polygon; zig-zag polygons can meet in n·m points, so that work is bounded as the split points
   // are found.
@@ -382,22 +420,20 @@ std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::spa
       const Vec2 c = C[j], d = C[(j + 1) % m];
       const int oc = orient2d_sign(a, b, c), od = orient2d_sign(a, b, d);
       const int oa = orient2d_sign(c, d, a), ob = orient2d_sign(c, d, b);
-      if (oc == 0 && on_closed_segment(a, b, c)) s_touch[i] = c_touch[j] = c_touch[(j + m - 1) % m] = 1;
-      if (oa == 0 && on_closed_segment(c, d, a)) c_touch[j] = s_touch[i] = s_touch[(i + n - 1) % n] = 1;
       if (oc == 0 && strictly_between(a, b, c)) {
-        ssplit[i].push_back({cid[j], -1, c});
+        ssplit[i].push_back({cid[j], -1, c, static_cast<int>(j)});
         ++splits;
       }
       if (od == 0 && strictly_between(a, b, d)) {
-        ssplit[i].push_back({cid[(j + 1) % m], -1, d});
+        ssplit[i].push_back({cid[(j + 1) % m], -1, d, static_cast<int>((j + 1) % m)});
         ++splits;
       }
       if (oa == 0 && strictly_between(c, d, a)) {
-        csplit[j].push_back({sid[i], -1, a});
+        csplit[j].push_back({sid[i], -1, a, static_cast<int>(i)});
         ++splits;
       }
       if (ob == 0 && strictly_between(c, d, b)) {
-        csplit[j].push_back({sid[(i + 1) % n], -1, b});
+        csplit[j].push_back({sid[(i + 1) % n], -1, b, static_cast<int>((i + 1) % n)});
         ++splits;
       }
       if (oc * od < 0 && oa * ob < 0) {
@@ -411,8 +447,13 @@ std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::spa
       }
     }
   }
-  const std::vector<SubEdge> se = sub_edges(S, sid, ssplit, C);
-  const std::vector<SubEdge> ce = sub_edges(C, cid, csplit, S);
+  auto places = [](const Polygon2& own, const Polygon2& other) {
+    std::vector<PointPlace> out;
+    for (Vec2 v : own) out.push_back(place_of(other, v));
+    return out;
+  };
+  const std::vector<SubEdge> se = sub_edges(S, sid, ssplit, C, places(S, C));
+  const std::vector<SubEdge> ce = sub_edges(C, cid, csplit, S, places(C, S));
 
   // Classify every piece: a subject piece inside the clip (or on a clip piece running the same
   // way, both regions then lying on its left) belongs to the intersection's boundary, and so does
@@ -432,33 +473,21 @@ std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::spa
       sel_pos.push_back(static_cast<int>(pos));
     }
   };
-  // A piece of an edge whose only contacts are proper crossings is inside exactly when the
-  // edge's start vertex is (an exact test on input coordinates) after an even number of
-  // crossings: a rounded midpoint of a piece running close along the other boundary may fall on
-  // its wrong side.  Pieces of edges with other contacts take the midpoint's side.
+  // A piece's side as sub_edges found it, else its midpoint's.
   auto midpoint = [&](const SubEdge& e) { return (g.pts[static_cast<std::size_t>(e.from)] + g.pts[static_cast<std::size_t>(e.to)]) * 0.5; };
-  auto starts = [](const Polygon2& own, const Polygon2& other) {
-    std::vector<PointPlace> out;
-    for (Vec2 v : own) out.push_back(place_of(other, v));
-    return out;
-  };
-  const std::vector<PointPlace> s_start = starts(S, C), c_start = starts(C, S);
-  auto inside = [&](const SubEdge& e, const std::vector<PointPlace>& start, const std::vector<char>& touch,
-                    const Polygon2& other) {
-    if (!touch[e.edge] && start[e.edge] != PointPlace::Boundary)
-      return (start[e.edge] == PointPlace::Inside) != (e.splits_before % 2 == 1);
-    return point_in_polygon(other, midpoint(e));
+  auto inside = [&](const SubEdge& e, const Polygon2& other) {
+    return e.inside >= 0 ? e.inside == 1 : point_in_polygon(other, midpoint(e));
   };
   for (std::size_t i = 0; i < se.size(); ++i) {
     const SubEdge& e = se[i];
     if (clip_keys.count(edge_key(e.from, e.to))) select(e, 0, i);
     else if (clip_keys.count(edge_key(e.to, e.from))) continue;
-    else if (inside(e, s_start, s_touch, C)) select(e, 0, i);
+    else if (inside(e, C)) select(e, 0, i);
   }
   for (std::size_t j = 0; j < ce.size(); ++j) {
     const SubEdge& e = ce[j];
     if (subject_keys.count(edge_key(e.from, e.to)) || subject_keys.count(edge_key(e.to, e.from))) continue;
-    if (inside(e, c_start, c_touch, S)) select(e, 1, j);
+    if (inside(e, S)) select(e, 1, j);
   }
   if (trace) record_lists(g.pts, se, ce, sel_list, sel_pos, *trace);
 

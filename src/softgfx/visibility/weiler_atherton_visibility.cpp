@@ -184,18 +184,11 @@ class Resolver {
                                  " (the method's limit); use another --visibility");
   }
 
-  // Q ∩ C by the Weiler–Atherton clipper.  Both are convex, so the area of the intersection is
-  // also that of Sutherland–Hodgman's: where the two disagree (a contact the clipper's tracing
-  // resolved the other way, e.g. a vertex of one on the other's boundary), the latter is taken.
-  std::vector<Polygon2> intersect(const std::vector<Vec2>& q, const std::vector<Vec2>& c) {
-    std::vector<Polygon2> inside = weiler_atherton(q, c);
-    double wa = 0;
-    for (const Polygon2& p : inside) wa += std::fabs(signed_area(p));
-    const Polygon2 sh = sutherland_hodgman(q, c);
-    const double a = sh.size() >= 3 ? std::fabs(signed_area(sh)) : 0.0;
-    if (std::fabs(a - wa) <= 1e-9 + 1e-9 * a) return inside;
-    if (a <= 2 * kMinPieceArea) return {};
-    return {sh};
+  // Q ∩ C by the Weiler–Atherton clipper (for two convex pieces one convex polygon or none; its
+  // decisions are exact orientation tests, so it agrees with Sutherland–Hodgman on convex pairs,
+  // raster2d/clip_polygon_test.cpp).
+  static std::vector<Polygon2> intersect(const std::vector<Vec2>& q, const std::vector<Vec2>& c) {
+    return weiler_atherton(q, c);
   }
 
   // Q − C for convex Q and C (counterclockwise): the parts of Q outside each edge line of C in
