@@ -198,8 +198,20 @@ std::vector<ProjectedSegment> wireframe_segments(const Scene& scene, const Mesh&
   ro.shading = ShadingMode::Flat;
   ro.camera = &camera;
   RasterRenderer renderer(scene, ro);
-  renderer.render();
+  try {
+    renderer.render();
+  } catch (const Error& e) {
+    throw hidden_lines_limit_error(e);
+  }
   return visible_segment_parts(segments, renderer.visibility_input(), renderer.visible_pieces());
+}
+
+Error hidden_lines_limit_error(const Error& e) {
+  if (e.field() != "visibility") return e;
+  std::string detail = e.detail();
+  const std::string advice = kWeilerAthertonLimitAdvice;
+  if (detail.ends_with(advice)) detail.erase(detail.size() - advice.size());
+  return e.renamed("hidden_lines", "removing hidden lines, " + detail + "; draw with --hidden-lines show or fewer polygons");
 }
 
 Image draw_segments(std::span<const ProjectedSegment> segments, const Camera& camera, int width, int height, Rgba background) {

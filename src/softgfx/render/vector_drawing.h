@@ -15,6 +15,7 @@
 #include <softgfx/image/image.h>
 #include <softgfx/render/raster_renderer.h>
 #include <softgfx/render/wireframe.h>
+#include <softgfx/util/error.h>
 #include <softgfx/visibility/weiler_atherton_visibility.h>
 
 namespace softgfx {
@@ -38,6 +39,10 @@ std::vector<ProjectedSegment> visible_segment_parts(std::span<const ProjectedSeg
 // through the same camera by Weiler–Atherton (with `raster`'s culling and tessellation).
 std::vector<ProjectedSegment> wireframe_segments(const Scene& scene, const Mesh& mesh, const Camera& camera, int width,
                                                  int height, const WireframeOptions& options, const RasterOptions& raster);
+// The error of a Weiler–Atherton limit hit while removing hidden lines (`e`, about the field
+// "visibility"), about --hidden-lines instead: that drawing takes no --visibility.  Other errors
+// are returned as they are.
+Error hidden_lines_limit_error(const Error& e);
 // The segments drawn as the wireframe draws them (Bresenham lines of the pixels under their ends).
 Image draw_segments(std::span<const ProjectedSegment> segments, const Camera& camera, int width, int height, Rgba background);
 

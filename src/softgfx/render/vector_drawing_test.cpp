@@ -225,3 +225,40 @@ TEST(VectorDrawing, WireframeSvgHasOneLinePerEdgeInEveryProjection) {
 
 }  // namespace
 }  // namespace softgfx
+
+namespace softgfx {
+namespace {
+
+TEST(VectorDrawing, ALimitHitRemovingHiddenLinesNamesHiddenLines) {
+  // The method's own error (30 stacked squares, a limit of 10 clips), as hidden-line removal
+  // words it: about --hidden-lines, without the advice to pick another --visibility.
+  VisibilityInput in;
+  in.width = in.height = 64;
+  for (int k = 0; k < 30; ++k) {
+    const double a = k, b = k + 20, z = 0.1 + 0.02 * k;
+    for (Vec3 p : {Vec3{a, a, z}, Vec3{b, a, z}, Vec3{b, b, z}, Vec3{a, b, z}}) in.points.push_back(p);
+    in.first.push_back(static_cast<std::uint32_t>(in.points.size()));
+  }
+  WeilerAthertonLimits limits;
+  limits.max_clips = 10;
+  VisibilityStats stats;
+  try {
+    weiler_atherton_pieces(in, stats, limits);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--visibility"), std::string::npos) << e.what();
+    const Error h = hidden_lines_limit_error(e);
+    EXPECT_EQ(h.field(), "hidden_lines");
+    EXPECT_EQ(h.exit_status(), 2);
+    const std::string m = h.what();
+    EXPECT_EQ(m.find("--visibility"), std::string::npos) << m;
+    EXPECT_NE(m.find("more than 10 clips"), std::string::npos) << m;
+    EXPECT_NE(m.find("--hidden-lines show"), std::string::npos) << m;
+  }
+  // Any other error passes unchanged.
+  const Error other("width", "must be positive", ErrorKind::BadInput);
+  EXPECT_STREQ(hidden_lines_limit_error(other).what(), other.what());
+}
+
+}  // namespace
+}  // namespace softgfx

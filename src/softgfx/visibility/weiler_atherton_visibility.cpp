@@ -181,7 +181,7 @@ class Resolver {
  private:
   [[noreturn]] void over(const char* what, std::size_t limit) const {
     fail_field("visibility", "weiler-atherton: the scene needs more than " + std::to_string(limit) + " " + what +
-                                 " (the method's limit); use another --visibility");
+                                 " (the method's limit)" + kWeilerAthertonLimitAdvice);
   }
 
   // Q ∩ C by the Weiler–Atherton clipper (for two convex pieces one convex polygon or none; its

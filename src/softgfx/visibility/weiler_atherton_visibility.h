@@ -32,6 +32,10 @@ struct WeilerAthertonLimits {
   std::size_t max_depth = 256;                      // levels of recursive subdivision
 };
 
+// The advice ending the message of a limit hit under --visibility (a front end that calls the
+// method for another purpose words its own, render/vector_drawing.h).
+inline constexpr const char* kWeilerAthertonLimitAdvice = "; use another --visibility";
+
 // A pixel centre this close to a piece's boundary (pixels) is decided by depth, not by the piece.
 inline constexpr double kPieceEdgeMargin = 1e-4;
 
