@@ -105,6 +105,148 @@ std::vector<Vec2> keep_side(const std::vector<Vec2>& p, const std::vector<double
   return out;
 }
 
+// One level's list of pieces in its order, with a uniform grid over their bounding boxes, so
+// that a clip polygon's round visits only the pieces whose boxes may meet its own instead of the
+// whole list (a scan of the list per round made the pair tests O(n²)).  The list is a linked
+// chain in its order; a clipped piece is replaced in its place by its outside pieces, as when the
+// list was rebuilt each round, and every piece carries an order label increasing along the chain
+// (new labels are spaced between two neighbours' labels, all relabelled when a gap is used up),
+// so the pieces a round visits are put in list order by comparing labels.
+class OrderedPieceGrid {
+ public:
+  explicit OrderedPieceGrid(std::vector<Piece> list) {
+    Box all{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (const Piece& p : list) all = {std::min(all.x0, p.box.x0), std::min(all.y0, p.box.y0), std::max(all.x1, p.box.x1), std::max(all.y1, p.box.y1)};
+    origin_ = {all.x0, all.y0};
+    // About one cell per piece (at most 512 × 512), square cells.
+    const double w = std::max(all.x1 - all.x0, 1e-9), h = std::max(all.y1 - all.y0, 1e-9);
+    cell_ = std::max(std::sqrt(w * h / static_cast<double>(std::max<std::size_t>(list.size(), 1))), std::max(w, h) / 512);
+    nx_ = std::clamp(static_cast<int>(std::ceil(w / cell_)), 1, 512);
+    ny_ = std::clamp(static_cast<int>(std::ceil(h / cell_)), 1, 512);
+    cells_.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
+    std::uint32_t prev = kEnd;
+    for (std::size_t i = 0; i < list.size(); ++i) prev = insert_after(prev, std::move(list[i]), static_cast<std::uint64_t>(i + 1) << kLabelShift);
+  }
+
+  std::size_t size() const { return alive_; }
+
+  // Removes the first piece of the list and returns it.
+  Piece pop_front() {
+    while (!alive_flags_[head_]) head_ = entries_[head_].next;
+    Entry& e = entries_[head_];
+    alive_flags_[head_] = 0;
+    --alive_;
+    head_ = e.next;
+    return std::move(e.piece);
+  }
+
+  // The pieces whose boxes may meet `b` (a superset), in list order.
+  std::vector<std::uint32_t> near(const Box& b) {
+    found_.clear();
+    ++round_;
+    int x0, y0, x1, y1;
+    cell_range(b, x0, y0, x1, y1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        // Dead entries leave the cell as it is scanned.
+        std::vector<std::uint32_t>& cell = cells_[static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x)];
+        std::size_t kept = 0;
+        for (std::uint32_t i : cell) {
+          if (!alive_flags_[i]) continue;
+          cell[kept++] = i;
+          if (seen_[i] == round_) continue;
+          seen_[i] = round_;
+          found_.push_back({entries_[i].label, i});
+        }
+        cell.resize(kept);
+      }
+    std::sort(found_.begin(), found_.end());
+    std::vector<std::uint32_t> out(found_.size());
+    for (std::size_t k = 0; k < found_.size(); ++k) out[k] = found_[k].second;
+    return out;
+  }
+
+  const Piece& at(std::uint32_t i) const { return entries_[i].piece; }
+
+  // Puts `parts` in the place of piece i, in their order.
+  void replace(std::uint32_t i, std::vector<Piece>& parts) {
+    alive_flags_[i] = 0;
+    --alive_;
+    if (parts.empty()) return;
+    auto gap = [&] {
+      const std::uint64_t lo = entries_[i].label, next = entries_[i].next;
+      const std::uint64_t hi = next == kEnd ? lo + (std::uint64_t{1} << kLabelShift) : entries_[next].label;
+      return (hi - lo) / (parts.size() + 1);
+    };
+    if (gap() == 0) relabel();
+    const std::uint64_t step = gap();
+    std::uint32_t at_ = i;
+    for (std::size_t k = 0; k < parts.size(); ++k)
+      at_ = insert_after(at_, std::move(parts[k]), entries_[i].label + step * (k + 1));
+  }
+
+ private:
+  static constexpr std::uint32_t kEnd = 0xffffffffu;
+  static constexpr int kLabelShift = 32;
+  struct Entry {
+    Piece piece;
+    std::uint64_t label = 0;
+    std::uint32_t next = kEnd;
+  };
+
+  void cell_range(const Box& b, int& x0, int& y0, int& x1, int& y1) const {
+    auto cell = [&](double v, double o, int n) {
+      const double c = std::floor((v - o) / cell_);
+      return c < 0 ? 0 : c >= n - 1 ? n - 1 : static_cast<int>(c);
+    };
+    x0 = cell(b.x0, origin_.x, nx_), x1 = cell(b.x1, origin_.x, nx_);
+    y0 = cell(b.y0, origin_.y, ny_), y1 = cell(b.y1, origin_.y, ny_);
+  }
+
+  // Links a new entry after `prev` (kEnd: at the head) and enters it in the grid.
+  std::uint32_t insert_after(std::uint32_t prev, Piece p, std::uint64_t label) {
+    const auto i = static_cast<std::uint32_t>(entries_.size());
+    int x0, y0, x1, y1;
+    cell_range(p.box, x0, y0, x1, y1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        cells_[static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x)].push_back(i);
+    Entry e;
+    e.piece = std::move(p);
+    e.label = label;
+    if (prev == kEnd) {
+      e.next = head_;
+      head_ = i;
+    } else {
+      e.next = entries_[prev].next;
+      entries_[prev].next = i;
+    }
+    entries_.push_back(std::move(e));
+    alive_flags_.push_back(1);
+    seen_.push_back(0);
+    ++alive_;
+    return i;
+  }
+
+  // Spreads the labels evenly again along the chain (dead entries too: they stay linked).
+  void relabel() {
+    std::uint64_t label = 0;
+    for (std::uint32_t i = head_; i != kEnd; i = entries_[i].next) entries_[i].label = (label += std::uint64_t{1} << kLabelShift);
+  }
+
+  std::vector<Entry> entries_;
+  std::vector<char> alive_flags_;      // per entry, apart: the grid scan reads only these
+  std::vector<std::uint64_t> seen_;    // per entry: the last round that found it
+  std::uint32_t head_ = kEnd;
+  Vec2 origin_{};
+  double cell_ = 1;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<std::uint32_t>> cells_;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> found_;
+  std::uint64_t round_ = 0;
+  std::size_t alive_ = 0;
+};
+
 class Resolver {
  public:
   Resolver(std::vector<DepthPlane> planes, double depth_tolerance, const WeilerAthertonLimits& limits, VisibilityStats& stats)
@@ -130,27 +272,28 @@ class Resolver {
     if (stack.size() > limits_.max_depth) over("levels of recursive subdivision", limits_.max_depth);
     // Nearest first; the list order (the scene's) on ties.
     std::stable_sort(list.begin(), list.end(), [](const Piece& u, const Piece& v) { return u.nearest > v.nearest; });
-    std::vector<Piece> rest;
-    while (!list.empty()) {
-      const Piece clip = std::move(list.front());
+    OrderedPieceGrid grid(std::move(list));
+    std::vector<Piece> outside;
+    while (grid.size() > 0) {
+      const Piece clip = grid.pop_front();
       std::vector<Piece> front;
-      rest.clear();
-      for (std::size_t k = 1; k < list.size(); ++k) {
-        Piece& q = list[k];
+      // Every other piece whose box meets the clip polygon's, in list order; the others stay
+      // as they are (the outside list is the list with each clipped piece replaced, in its
+      // place, by its outside pieces).
+      const std::vector<std::uint32_t> candidates = grid.near(clip.box);
+      for (std::uint32_t k : candidates) {
+        const Piece& q = grid.at(k);
         if (++tests_ > limits_.max_tests) over("pair tests", limits_.max_tests);
-        if (!q.box.overlaps(clip.box) || q.id == clip.id) {
-          rest.push_back(std::move(q));
-          continue;
-        }
+        if (!q.box.overlaps(clip.box) || q.id == clip.id) continue;
         if (++stats_.clips > limits_.max_clips) over("clips", limits_.max_clips);
         const std::vector<Polygon2> inside = intersect(q.poly, clip.poly);
-        if (inside.empty()) {
-          rest.push_back(std::move(q));
-          continue;
-        }
-        subtract(q, clip.poly, rest);
-        for (const Polygon2& part : inside) classify(part, q.id, clip.id, stack, front);
-        if (output.size() + rest.size() + front.size() + list.size() > limits_.max_pieces) over("pieces", limits_.max_pieces);
+        if (inside.empty()) continue;
+        const std::uint32_t qid = q.id;
+        outside.clear();
+        subtract(q, clip.poly, outside);
+        for (const Polygon2& part : inside) classify(part, qid, clip.id, stack, front);
+        grid.replace(k, outside);
+        if (output.size() + grid.size() + front.size() > limits_.max_pieces) over("pieces", limits_.max_pieces);
       }
       if (front.empty()) {
         output.push_back(clip);
@@ -172,9 +315,6 @@ class Resolver {
         stack.pop_back();
         for (Piece& u : uncovered) output.push_back(std::move(u));
       }
-      // The outside list is the next round's list (its order kept: still nearest first, up to
-      // the cuts).
-      list.swap(rest);
     }
   }
 
