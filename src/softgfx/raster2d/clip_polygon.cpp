@@ -203,13 +203,13 @@ struct Graph {
 // A split point of one edge a→b: a vertex of the other polygon lying on it (`other_edge` −1,
 // `point` exact), or its proper crossing with edge `other_edge` of the other polygon (`point`
 // rounded).
-struct Split {
+struct BoundarySplit {
   int vertex = 0;
   int other_edge = -1;
   Vec2 point{};
   int other_vertex = -1;  // a vertex on the edge: its index in the other polygon
 };
-using Splits = std::vector<std::vector<Split>>;
+using BoundarySplits = std::vector<std::vector<BoundarySplit>>;
 
 // The sign of the side of the line c→d where s lies (s a point, or a segment not crossing that
 // line: a segment with an endpoint on it takes its other endpoint's side).
@@ -223,7 +223,7 @@ int side_of_segment(Vec2 c, Vec2 d, Vec2 s0, Vec2 s1) {
 // edges meet close to a→b (a vertex of the other polygon just off it).  Two crossing edges do
 // not cross each other (the other polygon is simple), so one of them lies wholly on one side of
 // the other's line, and v comes after u exactly when it lies on the side of u's line where b is.
-bool split_before(Vec2 a, Vec2 b, const Split& u, const Split& v, const Polygon2& other) {
+bool split_before(Vec2 a, Vec2 b, const BoundarySplit& u, const BoundarySplit& v, const Polygon2& other) {
   const std::size_t m = other.size();
   auto edge = [&](int j) {
     const std::size_t k = static_cast<std::size_t>(j);
@@ -234,7 +234,7 @@ bool split_before(Vec2 a, Vec2 b, const Split& u, const Split& v, const Polygon2
     if (std::fabs(b.x - a.x) >= std::fabs(b.y - a.y)) return b.x > a.x ? u.point.x < v.point.x : u.point.x > v.point.x;
     return b.y > a.y ? u.point.y < v.point.y : u.point.y > v.point.y;
   }
-  auto beyond = [&](const Split& c, Vec2 s0, Vec2 s1) {
+  auto beyond = [&](const BoundarySplit& c, Vec2 s0, Vec2 s1) {
     const auto [c0, c1] = edge(c.other_edge);
     const int ss = side_of_segment(c0, c1, s0, s1);
     return ss != 0 && ss == orient2d_sign(c0, c1, b);
@@ -278,7 +278,7 @@ struct SubEdge {
 // sides), and stays at a vertex it only touches; a neighbour on the edge's line (an overlap)
 // leaves the pieces beyond it to the midpoint test.  A rounded midpoint of a piece running
 // within rounding of the other boundary may fall on its wrong side.
-std::vector<SubEdge> sub_edges(const Polygon2& poly, const std::vector<int>& ids, Splits& splits, const Polygon2& other,
+std::vector<SubEdge> sub_edges(const Polygon2& poly, const std::vector<int>& ids, BoundarySplits& splits, const Polygon2& other,
                                const std::vector<PointPlace>& places) {
   std::vector<SubEdge> out;
   const std::size_t n = poly.size(), m = other.size();
@@ -286,11 +286,11 @@ std::vector<SubEdge> sub_edges(const Polygon2& poly, const std::vector<int>& ids
   for (std::size_t i = 0; i < n; ++i) {
     auto& s = splits[i];
     const Vec2 a = poly[i], b = poly[(i + 1) % n];
-    std::sort(s.begin(), s.end(), [&](const Split& u, const Split& v) { return split_before(a, b, u, v, other); });
+    std::sort(s.begin(), s.end(), [&](const BoundarySplit& u, const BoundarySplit& v) { return split_before(a, b, u, v, other); });
     // A vertex found from both of its edges is one split point.
-    s.erase(std::unique(s.begin(), s.end(), [](const Split& u, const Split& v) { return u.vertex == v.vertex; }), s.end());
+    s.erase(std::unique(s.begin(), s.end(), [](const BoundarySplit& u, const BoundarySplit& v) { return u.vertex == v.vertex; }), s.end());
     toggles.clear();
-    for (const Split& sp : s) {
+    for (const BoundarySplit& sp : s) {
       if (sp.other_edge >= 0) {
         toggles.push_back(1);
         continue;
@@ -405,7 +405,7 @@ std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::spa
   // Find where the boundaries meet: proper crossings become new vertices inserted in both
   // lists; a vertex of one polygon lying on an edge of the other splits that edge; collinear
   // overlaps split each edge at the other's endpoints.
-  Splits ssplit(n), csplit(m);
+  BoundarySplits ssplit(n), csplit(m);
   // Every boundary piece is later classified by a point-in-polygon test against the other
   // polygon; zig-zag polygons can meet in n·m points, so that work is bounded as the split points
   // are found.
