@@ -72,6 +72,7 @@ struct RayTracer::Impl {
     trace::SceneGeometry geo = trace::scene_geometry(scene);
     stats.triangles = geo.triangle_count();
     accel = trace::SceneAccel(std::move(geo), options.bvh, pool);  // (the same tree on any pool)
+    accel.use_four_wide_leaves(!options.reference_traversal);
     const auto& a = accel.stats();
     stats.bvh_build_ms = a.build_ms;
     stats.bvh_nodes = a.nodes;
@@ -84,7 +85,11 @@ struct RayTracer::Impl {
   bool occluded(Vec3f from, Vec3 dir, double max_t, Counters& c) const {
     ++c.shadow;
     const trace::Ray r{from, to_float(dir), 0.0f, static_cast<float>(max_t)};
-    return accel.occluded(r);
+    return options.reference_traversal ? accel.occluded_binary(r) : accel.occluded(r);
+  }
+
+  bool intersect(trace::Ray& ray, Hit& hit, CullMode cull) const {
+    return options.reference_traversal ? accel.intersect_binary(ray, hit, cull) : accel.intersect(ray, hit, cull);
   }
 
   // The light that reaches p from one point-like sample, unless something is in the way.
@@ -132,7 +137,7 @@ struct RayTracer::Impl {
     ++c.secondary;
     trace::Ray ray{from, to_float(dir), 0.0f, trace::kInfinity};
     Hit hit;
-    if (!accel.intersect(ray, hit)) return background;
+    if (!intersect(ray, hit, CullMode::Off)) return background;
     return shade(ray, hit, depth, trace::hash_combine(seed, 0x5eed0000u + static_cast<std::uint32_t>(depth)), c);
   }
 
@@ -217,7 +222,7 @@ struct RayTracer::Impl {
       for (int i = x0; i < x1; ++i) {
         trace::Ray& ray = row_rays[i - x0];
         Hit hit;
-        if (!accel.intersect(ray, hit, options.cull)) {
+        if (!intersect(ray, hit, options.cull)) {
           row[i] = miss;
           if (depth_row) depth_row[i] = trace::kInfinity;
           continue;
@@ -253,7 +258,7 @@ struct RayTracer::Impl {
           trace::Ray ray = ray_at(i + o.x, j + o.y);
           ++c.primary;
           Hit hit;
-          if (!accel.intersect(ray, hit, options.cull)) {
+          if (!intersect(ray, hit, options.cull)) {
             sum += background;
             continue;
           }
@@ -266,7 +271,7 @@ struct RayTracer::Impl {
           trace::Ray ray = ray_at(i + 0.5, j + 0.5);
           ++c.primary;
           Hit hit;
-          if (accel.intersect(ray, hit, options.cull)) depth = static_cast<float>(rays.view_depth(ray, hit.t));
+          if (intersect(ray, hit, options.cull)) depth = static_cast<float>(rays.view_depth(ray, hit.t));
         }
         const Color px = sum / double(n_samples);
         row[i] = {float(px.r), float(px.g), float(px.b), float(hits) / float(n_samples)};

@@ -52,6 +52,10 @@ struct RayTraceOptions {
   // the scalar twin of the default path (rays made incrementally a tile row at a time, shading
   // only hits), which gives the identical image; tests compare the two.
   bool reference_primary_rays = false;
+  // Every ray through the binary BVH, its leaves' triangles tested one at a time: the scalar twin
+  // of the default traversal (4-wide BVH, four triangles at a time), which gives the identical
+  // hits and image; tests compare the two.
+  bool reference_traversal = false;
   // Called as tiles finish with the number of pixels just done (width × height per frame in
   // all), concurrently from the worker threads: it must be thread-safe (ProgressBar::add is).
   std::function<void(std::size_t)> progress;

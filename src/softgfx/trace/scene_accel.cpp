@@ -1,6 +1,7 @@
 #include <softgfx/trace/scene_accel.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -231,6 +232,27 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
     }
   }
   wide_ = WideBvh(bvh_);
+  // The leaves of triangles in blocks of four for the 4-wide test.
+  tri4_.clear();
+  leaf_block_.assign(n, kNoBlock);
+  for (const BvhNode& node : bvh_.nodes) {
+    if (node.count == 0) continue;
+    bool triangles = true;
+    for (std::uint32_t s = node.index; s < node.index + node.count; ++s) triangles &= geo_.kinds_[s] == PrimKind::Triangle;
+    if (!triangles) continue;
+    leaf_block_[node.index] = static_cast<std::uint32_t>(tri4_.size());
+    for (std::uint32_t base = 0; base < node.count; base += 4) {
+      Triangle4& q = tri4_.emplace_back();
+      for (std::uint32_t l = 0; l < 4; ++l) {
+        const auto& t = geo_.triangles_[node.index + std::min(base + l, node.count - 1)];
+        for (std::size_t a = 0; a < 3; ++a) {
+          q.v[0][a][l] = t.v0[a];
+          q.v[1][a][l] = t.v1[a];
+          q.v[2][a][l] = t.v2[a];
+        }
+      }
+    }
+  }
   stats_.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   stats_.nodes = bvh_.nodes.size();
   stats_.leaves = bvh_.leaf_count();
@@ -239,8 +261,66 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
 }
 
 template <int kMode>
+bool SceneAccel::accept(std::uint32_t s, Hit& h, Ray& ray, Hit& hit, NearTies* ties) const {
+  h.slot = s;
+  if constexpr (kMode == kCandidates) {
+    // Every hit within the ray's interval is a candidate; the nearest is kept, and the ray is
+    // shortened only to a margin beyond it, so that a second candidate that close is met too.
+    if (h.t < ties->best) {
+      ties->second = ties->best;
+      ties->best = h.t;
+      hit = h;
+      ray.tmax = std::min(ties->limit, ties->best * kTieSearch);
+      return true;
+    }
+    ties->second = std::min(ties->second, h.t);
+    ray.tmax = std::min(ties->limit, ties->best * kTieSearch);
+    return false;
+  } else {
+    hit = h;
+    ray.tmax = h.t;
+    return true;
+  }
+}
+
+// The scalar loop below, four triangles at a time: a lane that the 4-wide test rejects against
+// the leaf's starting interval is rejected by the scalar test too (tmax only shrinks, and t·det
+// against tmax·det is monotonic in tmax), and the lanes it accepts are taken in slot order, each
+// tested again against the interval as the lanes before it left it.
+template <int kMode>
+bool SceneAccel::test_leaf4(std::uint32_t first, std::uint32_t count, std::uint32_t block, Ray& ray,
+                            const TriangleRay& pre, Hit& hit, CullMode cull, NearTies* ties) const {
+  bool found = false;
+  for (std::uint32_t base = 0; base < count; base += 4, ++block) {
+    const unsigned lanes = count - base >= 4 ? 0xfu : (1u << (count - base)) - 1u;
+    Triangle4Hits th;
+    unsigned mask = intersect4(ray, pre, tri4_[block], lanes, th);
+    while (mask != 0) {
+      const int k = std::countr_zero(mask);
+      mask &= mask - 1;
+      const TriangleEdges e = th.lane(k);
+      if (!triangle_in_interval(e.t_scaled, e.det, ray.tmin, ray.tmax)) continue;
+      const std::uint32_t s = first + base + static_cast<std::uint32_t>(k);
+      TriangleHit t;
+      triangle_hit(e, t);
+      if (!t.front && cull != CullMode::Off && culls_back_faces(cull, geo_.tags_[s].closed)) continue;
+      if constexpr (kMode == kAny) return true;
+      Hit h;
+      h.t = t.t;
+      h.u = t.b1;
+      h.v = t.b2;
+      h.front = t.front;
+      found |= accept<kMode>(s, h, ray, hit, ties);
+    }
+  }
+  return found;
+}
+
+template <int kMode>
 bool SceneAccel::test_leaf(std::uint32_t first, std::uint32_t count, Ray& ray, const TriangleRay& pre, Hit& hit,
                            CullMode cull, NearTies* ties) const {
+  if (const std::uint32_t block = leaf_block_[first]; block != kNoBlock && four_wide_leaves_)
+    return test_leaf4<kMode>(first, count, block, ray, pre, hit, cull, ties);
   bool found = false;
   for (std::uint32_t s = first; s < first + count; ++s) {
     bool ok = false;
@@ -296,24 +376,7 @@ bool SceneAccel::test_leaf(std::uint32_t first, std::uint32_t count, Ray& ray, c
     if (!ok) continue;
     if (!h.front && cull != CullMode::Off && culls_back_faces(cull, geo_.tags_[s].closed)) continue;
     if constexpr (kMode == kAny) return true;
-    h.slot = s;
-    if constexpr (kMode == kCandidates) {
-      // Every hit within the ray's interval is a candidate; the nearest is kept, and the ray is
-      // shortened only to a margin beyond it, so that a second candidate that close is met too.
-      if (h.t < ties->best) {
-        ties->second = ties->best;
-        ties->best = h.t;
-        hit = h;
-        found = true;
-      } else {
-        ties->second = std::min(ties->second, h.t);
-      }
-      ray.tmax = std::min(ties->limit, ties->best * kTieSearch);
-    } else {
-      hit = h;
-      ray.tmax = h.t;
-      found = true;
-    }
+    found |= accept<kMode>(s, h, ray, hit, ties);
   }
   return found;
 }

@@ -15,6 +15,7 @@
 #include <softgfx/shading/cull.h>
 #include <softgfx/trace/bvh.h>
 #include <softgfx/trace/triangle.h>
+#include <softgfx/trace/triangle4.h>
 #include <softgfx/trace/wide_bvh.h>
 
 namespace softgfx {
@@ -154,6 +155,10 @@ class SceneAccel {
 
   SurfacePoint surface(const Ray& ray, const Hit& hit) const;
 
+  // Leaves of triangles are tested four triangles at a time (trace/triangle4.h, the same hits);
+  // off, one at a time as before (the reference that tests and benchmarks compare against).
+  void use_four_wide_leaves(bool on) { four_wide_leaves_ = on; }
+
   const Bvh& bvh() const { return bvh_; }
   const WideBvh& wide_bvh() const { return wide_; }
   const AccelStats& stats() const { return stats_; }
@@ -170,8 +175,21 @@ class SceneAccel {
   template <int kMode>
   bool test_leaf(std::uint32_t first, std::uint32_t count, Ray& ray, const TriangleRay& pre, Hit& hit,
                  CullMode cull, NearTies* ties = nullptr) const;
+  // The same for a leaf of triangles only, four at a time (its blocks from leaf_block_[first]).
+  template <int kMode>
+  bool test_leaf4(std::uint32_t first, std::uint32_t count, std::uint32_t block, Ray& ray, const TriangleRay& pre,
+                  Hit& hit, CullMode cull, NearTies* ties) const;
+  // The candidate primitive `h` of slot s found by a leaf test: what the scalar loop does with it.
+  template <int kMode>
+  bool accept(std::uint32_t s, Hit& h, Ray& ray, Hit& hit, NearTies* ties) const;
 
   SceneGeometry geo_;  // in slot order
+  // The triangles of each leaf that holds triangles only, in blocks of four (SoA) in slot order;
+  // leaf_block_[first slot of such a leaf] is its first block, kNoBlock for every other slot.
+  static constexpr std::uint32_t kNoBlock = ~0u;
+  std::vector<Triangle4> tri4_;
+  std::vector<std::uint32_t> leaf_block_;
+  bool four_wide_leaves_ = true;
   Bvh bvh_;
   WideBvh wide_;
   AccelStats stats_;
