@@ -7,7 +7,9 @@ both, measured in one process, frame by frame in turn, medians over --runs) and 
 renderer: rays, shading and the image), then prints a Markdown table.  The "frame vs traversal"
 columns come from trace_vs_embree too: RayTracer::render on 1 thread against the traversal alone
 of the same rays, interleaved, and the frame's time over Embree's rtcIntersect1 frame; the last two
-the 4-wide BVH's traversal time over the binary one's and shadow rays against rtcOccluded1.
+the 4-wide BVH's traversal time over the binary one's and shadow rays against rtcOccluded1.  A
+second table splits the frame: its rays made alone, the traversal, writing the image alone, and
+shading as what is left.
 
     cmake --preset bench && cmake --build --preset bench && cmake --preset release && cmake --build --preset release
     bench/trace/run.py [--runs 5] [SCENE.json ...]      (default: the bunny and the ogre)
@@ -73,6 +75,15 @@ def main():
                      f"| {s['render_frame_ms_1t'] / e['frame_ms_1t']:.2f} " if first else "| | | ")
                   + f"| {s[f'frame_ms_{t}t'] / s[f'binary_frame_ms_{t}t']:.2f} "
                   f"| {s[f'shadow_ms_{t}t'] / e[f'occluded1_ms_{t}t']:.2f} |")
+    print()
+    print("| scene | frame, 1 thread (ms) | rays | traversal | shading (the rest) | write | frame / traversal |")
+    print("|---|---|---|---|---|---|---|")
+    for scene, c, _ in rows:
+        s = c["softgfx"]
+        name = os.path.splitext(os.path.basename(scene))[0]
+        print(f"| {name} | {s['render_frame_ms_1t']:.1f} | {s['render_rays_ms_1t']:.1f} "
+              f"| {s['render_traversal_ms_1t']:.1f} | {s['render_shading_ms_1t']:.1f} | {s['render_write_ms_1t']:.1f} "
+              f"| {s['render_frame_ms_1t'] / s['render_traversal_ms_1t']:.2f} |")
     print()
     for scene, c, _ in rows:
         print(f"{os.path.basename(scene)}: {c['hits']} of {c['width'] * c['height']} rays hit, "

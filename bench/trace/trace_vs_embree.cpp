@@ -10,6 +10,7 @@
 // (any hit) towards one light against Embree's rtcOccluded1.
 //   trace_vs_embree SCENE.json [--runs N] [--json]
 //   trace_vs_embree SCENE.json --count KIND     (one pass of one query kind, for callgrind)
+//   trace_vs_embree SCENE.json --count-frame [shadows]   (one RayTracer frame of that size, for callgrind)
 #include <embree3/rtcore.h>
 
 #include <algorithm>
@@ -297,9 +298,13 @@ Results run_both(const bench::BenchScene& s, const std::vector<trace::Ray>& rays
   return res;
 }
 
-// The renderer's frame against the traversal of its rays, a run of each in turn (medians).
+// The renderer's frame against the traversal of its rays, a run of each in turn (medians), and
+// the frame's other parts measured alone in the same loop: the rays made tile row by tile row as
+// the renderer makes them (PrimaryRays::row into a 16-ray buffer), and writing every pixel of the
+// image and the depth buffer once.  Shading is what is left: frame − rays − traversal − write.
 struct FrameSplit {
-  double frame_ms = 0, traversal_ms = 0;
+  double frame_ms = 0, traversal_ms = 0, rays_ms = 0, write_ms = 0;
+  double shading_ms() const { return frame_ms - traversal_ms - rays_ms - write_ms; }
 };
 
 FrameSplit frame_vs_traversal(const Scene& scene, int runs) {
@@ -315,8 +320,11 @@ FrameSplit frame_vs_traversal(const Scene& scene, int runs) {
   for (int j = 0; j < h; ++j) primary.row(j, 0, w, rays.data() + std::size_t(j) * std::size_t(w));
   RayTraceFrame frame;
   tracer.render(frame);  // the image allocated once, as with --repeat
-  std::vector<double> f, t;
+  std::vector<float> depth(std::size_t(w) * std::size_t(h));
+  std::vector<double> f, t, g, wr;
   std::size_t hits = 0;
+  double checksum = 0;
+  constexpr int kTileSide = 16;  // the renderer's tile
   for (int r = 0; r < runs; ++r) {
     auto t0 = Clock::now();
     tracer.render(frame);
@@ -328,9 +336,33 @@ FrameSplit frame_vs_traversal(const Scene& scene, int runs) {
       hits += accel.intersect(ray, hit, o.cull);
     }
     t.push_back(ms_since(t0));
+    t0 = Clock::now();
+    trace::Ray buf[kTileSide];
+    for (int y0 = 0; y0 < h; y0 += kTileSide)
+      for (int x0 = 0; x0 < w; x0 += kTileSide)
+        for (int j = y0; j < std::min(h, y0 + kTileSide); ++j) {
+          const int n = std::min(kTileSide, w - x0);
+          primary.row(j, x0, n, buf);
+          for (int k = 0; k < n; ++k) checksum += buf[k].tmax;  // (> 0: every ray ends at the far plane)
+        }
+    g.push_back(ms_since(t0));
+    t0 = Clock::now();
+    const Rgba px{float(r), 0.5f, 0.25f, 1.0f};
+    for (int y0 = 0; y0 < h; y0 += kTileSide)
+      for (int x0 = 0; x0 < w; x0 += kTileSide)
+        for (int j = y0; j < std::min(h, y0 + kTileSide); ++j) {
+          Rgba* row = frame.color.row(j);
+          float* drow = depth.data() + std::size_t(j) * std::size_t(w);
+          for (int i = x0; i < std::min(w, x0 + kTileSide); ++i) {
+            row[i] = px;
+            drow[i] = trace::kInfinity;
+          }
+        }
+    wr.push_back(ms_since(t0));
   }
-  if (hits == 0) std::cerr << "(no hits)\n";
-  return {median(f), median(t)};
+  if (hits == 0 || checksum == 0 || frame.color.row(0)[0].g != 0.5f || depth[0] != trace::kInfinity)
+    std::cerr << "(no hits)\n";
+  return {median(f), median(t), median(g), median(wr)};
 }
 
 // One pass of one kind of query over the rays of a quarter-size image (for instruction counts:
@@ -342,7 +374,7 @@ int count_mode(const std::string& path, const std::string& kind) {
   s.height /= 4;
   const std::vector<trace::Ray> rays = bench::primary_rays(s);
   double unused_ms;
-  const trace::SceneAccel accel = build_softgfx(s, 1, unused_ms);
+  trace::SceneAccel accel = build_softgfx(s, 1, unused_ms);
   RTCDevice device = rtcNewDevice("threads=1");
   RTCScene scene = build_embree(device, s, 1, unused_ms);
   std::vector<float> t(rays.size());
@@ -353,38 +385,63 @@ int count_mode(const std::string& path, const std::string& kind) {
   }
   const std::vector<trace::Ray> shadow = shadow_rays(s, rays, t);
   std::size_t found = 0;
+  // KIND-1: the same query with the leaves' triangles tested one at a time
+  std::string query = kind;
+  if (query.size() > 2 && query.ends_with("-1")) {
+    accel.use_four_wide_leaves(false);
+    query.resize(query.size() - 2);
+  }
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  if (kind == "binary" || kind == "wide") {
+  if (query == "binary" || query == "wide") {
     for (const trace::Ray& r : rays) {
       trace::Ray ray = r;
       trace::Hit hit;
-      found += kind == "binary" ? accel.intersect_binary(ray, hit) : accel.intersect(ray, hit);
+      found += query == "binary" ? accel.intersect_binary(ray, hit) : accel.intersect(ray, hit);
     }
-  } else if (kind == "embree") {
+  } else if (query == "embree") {
     for (const trace::Ray& r : rays) {
       RTCRayHit rh;
       set_ray(rh, r);
       rtcIntersect1(scene, &ctx, &rh);
       found += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
     }
-  } else if (kind == "shadow-binary" || kind == "shadow-wide") {
-    for (const trace::Ray& r : shadow) found += kind == "shadow-binary" ? accel.occluded_binary(r) : accel.occluded(r);
-  } else if (kind == "shadow-embree") {
+  } else if (query == "shadow-binary" || query == "shadow-wide") {
+    for (const trace::Ray& r : shadow) found += query == "shadow-binary" ? accel.occluded_binary(r) : accel.occluded(r);
+  } else if (query == "shadow-embree") {
     for (const trace::Ray& r : shadow) {
       RTCRayHit rh;
       set_ray(rh, r);
       rtcOccluded1(scene, &ctx, &rh.ray);
       found += rh.ray.tfar < 0;
     }
-  } else if (kind != "none") {
-    std::cerr << "trace_vs_embree: --count takes none, binary, wide, embree, shadow-binary, shadow-wide or shadow-embree\n";
+  } else if (query != "none") {
+    std::cerr << "trace_vs_embree: --count takes none, binary, wide, embree, shadow-binary, shadow-wide or shadow-embree"
+                 " (binary and wide also as KIND-1: one triangle at a time)\n";
     return 2;
   }
   std::printf("%s: %zu primary rays, %zu shadow rays, %zu found\n", kind.c_str(), rays.size(), shadow.size(), found);
   rtcReleaseScene(scene);
   rtcReleaseDevice(device);
   return 0;
+}
+
+// One RayTracer frame of a quarter-size image (1 thread, max depth 0, shadows as asked), for
+// callgrind's inclusive counts of its parts (PrimaryRays::row, SceneAccel::intersect, shade).
+int count_frame(const std::string& path, bool shadows) {
+  const Scene scene = load_scene(path).scene;
+  RayTraceOptions o;
+  o.width = scene.image.width / 4;
+  o.height = scene.image.height / 4;
+  o.max_depth = 0;
+  o.shadows = shadows;
+  o.threads = 1;
+  RayTracer tracer(scene, o);
+  const RayTraceFrame frame = tracer.render();
+  std::printf("frame: %dx%d, %llu primary rays, %llu shadow rays\n", o.width, o.height,
+              static_cast<unsigned long long>(tracer.stats().primary_rays),
+              static_cast<unsigned long long>(tracer.stats().shadow_rays));
+  return frame.color.width() == o.width ? 0 : 1;
 }
 
 }  // namespace
@@ -402,6 +459,7 @@ int main(int argc, char** argv) {
     if (arg == "--runs" && a + 1 < argc) runs = std::max(1, std::atoi(argv[++a]));
     else if (arg == "--json") json = true;
     else if (arg == "--count" && a + 1 < argc) return count_mode(path, argv[++a]);
+    else if (arg == "--count-frame") return count_frame(path, a + 1 < argc && std::string(argv[a + 1]) == "shadows");
   }
   try {
     const bench::BenchScene s = bench::load_bench_scene(path);
@@ -448,7 +506,10 @@ int main(int argc, char** argv) {
                        {"mrays_1t", mrays / res.single_ms[0][0]},
                        {"mrays_2t", mrays / res.single_ms[0][1]},
                        {"render_frame_ms_1t", split.frame_ms},
-                       {"render_traversal_ms_1t", split.traversal_ms}}},
+                       {"render_traversal_ms_1t", split.traversal_ms},
+                       {"render_rays_ms_1t", split.rays_ms},
+                       {"render_write_ms_1t", split.write_ms},
+                       {"render_shading_ms_1t", split.shading_ms()}}},
                      {"embree",
                       {{"build_ms", res.build_ms[1]},
                        {"frame_ms_1t", res.single_ms[1][0]},
@@ -482,6 +543,8 @@ int main(int argc, char** argv) {
                     res.shadow_ms[1][t] / res.shadow_ms[2][t], res.shadow_disagreements);
       std::printf("  softgfx render frame (1 thread) %7.2f ms, traversal of its rays %7.2f ms: frame / traversal %.3f\n",
                   split.frame_ms, split.traversal_ms, split.frame_ms / split.traversal_ms);
+      std::printf("  frame split: rays %.2f ms, traversal %.2f ms, shading %.2f ms (the rest), write %.2f ms\n",
+                  split.rays_ms, split.traversal_ms, split.shading_ms(), split.write_ms);
       std::printf("  embree packets (1 thread): 8-wide %.2f ms, 16-wide %.2f ms\n", res.packet8_ms, res.packet16_ms);
       std::printf("  hit distances: %zu hits, %zu hit/miss disagreements, max relative difference %.3g\n", hits,
                   disagree, max_rel);
