@@ -1,25 +1,35 @@
 // The native half of the Python module `softgfx` (python/softgfx/__init__.py is the other): the
 // tool's commands run in process (cli::run, the same parser, checks, messages and --json answers
 // as `softgfx ...`), `render` with its image handed back in memory (cmd/render_capture.h) and
-// shown to numpy without a copy, and the library's image writer.  No algorithm lives here.
-// Invariants: the interpreter lock is released while a command runs; an array of an Image's
-// pixels keeps the render alive (it holds the render's shared owner), so it outlives the Image.
+// shown to numpy without a copy, the 2D commands' pixel and span lists likewise (the library's
+// own vector, moved into a capsule that owns it), and the library's image writers.  No algorithm
+// lives here.  Invariants: the interpreter lock is released while a command runs; every array
+// keeps the memory it shows alive (an Image's arrays hold the render's shared owner, a pixel
+// array its vector's capsule), so it outlives the Image or the call it came from.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <tuple>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "cmd/cli.h"
 #include "cmd/render_capture.h"
 
+#include <softgfx/image/exr_io.h>
 #include <softgfx/image/image_io.h>
 #include <softgfx/pipeline/render_scene.h>
+#include <softgfx/raster2d/pixel.h>
+#include <softgfx/raster2d/polygon_fill.h>
 #include <softgfx/util/error.h>
 
 namespace py = pybind11;
@@ -37,20 +47,58 @@ namespace {
 // A command's exit status, stdout and stderr, as the tool gives them.
 using CommandOutput = std::tuple<int, std::string, std::string>;
 
-CommandOutput run_command(const std::vector<std::string>& args, softgfx::cli::RenderCapture* capture) {
+// The command run with the lock released: plain, or with one of the captures (render_capture.h).
+template <class Run>
+CommandOutput run_unlocked(Run run) {
   std::ostringstream out, err;
   int status = 0;
   {
     py::gil_scoped_release unlocked;
-    status = capture ? softgfx::cli::run_capturing(args, out, err, *capture) : softgfx::cli::run(args, out, err);
+    status = run(out, err);
   }
   return {status, out.str(), err.str()};
 }
 
+CommandOutput run_command(const std::vector<std::string>& args, softgfx::cli::RenderCapture* capture) {
+  return run_unlocked([&](std::ostream& out, std::ostream& err) {
+    return capture ? softgfx::cli::run_capturing(args, out, err, *capture) : softgfx::cli::run(args, out, err);
+  });
+}
+
+// A pixel or span list the library returned, owned by the capsule that is the base of the array
+// over it (freed when the last array over it goes).
+struct LibraryRows {
+  std::variant<softgfx::PixelList, std::vector<softgfx::Span>> rows;
+  const void* data() const {
+    return std::visit([](const auto& v) -> const void* { return v.data(); }, rows);
+  }
+};
+constexpr const char* kRowsCapsule = "softgfx.LibraryRows";
+
+// numpy's int64 (N, columns) over the rows' own memory: a Pixel is (x, y) and a Span
+// (y, x_first, x_last), each a row of 64-bit integers with nothing between them.
+template <class Row, py::ssize_t Columns>
+py::array rows_array(std::vector<Row>&& rows) {
+  static_assert(std::is_standard_layout_v<Row> && sizeof(Row) == Columns * sizeof(std::int64_t));
+  const py::ssize_t n = static_cast<py::ssize_t>(rows.size());
+  auto owned = std::make_unique<LibraryRows>(LibraryRows{std::move(rows)});
+  const auto* data = static_cast<const std::int64_t*>(owned->data());
+  py::capsule owner(owned.get(), kRowsCapsule, [](PyObject* capsule) {
+    delete static_cast<LibraryRows*>(PyCapsule_GetPointer(capsule, kRowsCapsule));
+  });
+  owned.release();  // (the capsule owns it now)
+  return py::array(py::dtype::of<std::int64_t>(), {n, Columns},
+                   {py::ssize_t{sizeof(Row)}, py::ssize_t{sizeof(std::int64_t)}}, data, owner);
+}
+static_assert(offsetof(softgfx::Pixel, x) == 0 && offsetof(softgfx::Pixel, y) == sizeof(std::int64_t));
+static_assert(offsetof(softgfx::Span, y) == 0 && offsetof(softgfx::Span, x_first) == sizeof(std::int64_t) &&
+              offsetof(softgfx::Span, x_last) == 2 * sizeof(std::int64_t));
+
 // One render, shared by the Image and every array of its pixels.
 struct Rendered {
   softgfx::RenderResult result;
-  bool has_depth = false;
+  bool has_depth = false;  // Image.depth (--depth-out's values)
+  bool exr_depth = false;  // the Z channel of Image.save("x.exr"), as the CLI's -o x.exr
 };
 using RenderedPtr = std::shared_ptr<const Rendered>;
 
@@ -107,6 +155,31 @@ PYBIND11_MODULE(_core, m) {
       "Runs `softgfx ARGS...` in process: (exit status, stdout, stderr).");
 
   m.def(
+      "run_rows",
+      [](const std::vector<std::string>& args) {
+        softgfx::cli::PixelCapture capture;
+        auto [status, out, err] = run_unlocked([&](std::ostream& o, std::ostream& e) {
+          return softgfx::cli::run_capturing(args, o, e, capture);
+        });
+        py::object rows = py::none();
+        if (status == 0 && capture.pixels) rows = rows_array<softgfx::Pixel, 2>(std::move(*capture.pixels));
+        if (status == 0 && capture.spans) rows = rows_array<softgfx::Span, 3>(std::move(*capture.spans));
+        return std::make_tuple(status, out, err, rows);
+      },
+      py::arg("args"),
+      "Runs a 2D command (draw ..., fill polygon) in process, keeping its result: (exit status, stdout, stderr, "
+      "int64 array of its pixels (N, 2) or spans (M, 3) over the library's own list, or None).");
+
+  m.def(
+      "_rows_address",
+      [](const py::capsule& owner) {
+        if (std::string_view(owner.name() ? owner.name() : "") != kRowsCapsule)
+          throw py::type_error("not the owner of a softgfx pixel array");
+        return reinterpret_cast<std::uintptr_t>(owner.get_pointer<LibraryRows>()->data());
+      },
+      py::arg("owner"), "The address of the list an array of run_rows shows (its base): for the tests.");
+
+  m.def(
       "command_options",
       [](const std::vector<std::string>& words) {
         std::vector<std::tuple<std::string, bool, std::string>> options;
@@ -123,7 +196,7 @@ rgb     float32 (H, W, 3), read-only, sharing the image's memory (numpy.asarray(
 depth   float32 (H, W): the view-space z_v of the nearest surface (inf: nothing), or None
         (radiosity, wireframe).
 width, height; time_ms {"load", "build", "render"}; info: the CLI's --json answer.
-save(path, srgb=False): PNG, PPM or PFM by the extension, with the CLI's writer.
+save(path, srgb=False): PNG, PPM, PFM or EXR (with Z) by the extension, with the CLI's writer.
 _repr_png_(): PNG bytes, so that Jupyter shows the image.)doc")
       .def_buffer([](PyImage& self) {
         const softgfx::Image& img = self.rendered->result.color;
@@ -150,8 +223,13 @@ _repr_png_(): PNG bytes, so that Jupyter shows the image.)doc")
           [](const PyImage& self, const std::string& path, bool srgb) {
             softgfx::WriteOptions wo;
             wo.srgb = srgb;
+            const Rendered& r = *self.rendered;
             py::gil_scoped_release unlocked;
-            softgfx::write_image(self.rendered->result.color, path, wo);
+            // As the CLI's -o: an EXR file takes the depths as its Z channel where there are any.
+            if (softgfx::is_exr_path(path))
+              softgfx::write_exr(r.result.color, path, r.exr_depth ? &r.result.depth : nullptr);
+            else
+              softgfx::write_image(r.result.color, path, wo);
           },
           py::arg("path"), py::arg("srgb") = false);
 
@@ -169,6 +247,7 @@ _repr_png_(): PNG bytes, so that Jupyter shows the image.)doc")
         if (status == 0) {
           rendered->result = std::move(capture.result);
           rendered->has_depth = capture.has_depth;
+          rendered->exr_depth = capture.exr_depth;
           image = py::cast(PyImage{std::move(rendered), py::dict()});
         }
         return std::make_tuple(status, out, err, image);

@@ -135,7 +135,7 @@ inline std::size_t count_pixels(Kind k, const Prims2d& p) {
       break;
     case kDiscs:
       for (const CirclePrim& c : p.circles) {
-        std::map<int, std::pair<int, int>> rows;
+        std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> rows;
         for (const Pixel& q : midpoint_circle({c.xc, c.yc}, c.r)) {
           auto [it, fresh] = rows.try_emplace(q.y, q.x, q.x);
           it->second.first = std::min(it->second.first, q.x);
@@ -143,7 +143,7 @@ inline std::size_t count_pixels(Kind k, const Prims2d& p) {
         }
         for (const auto& [y, e] : rows)
           if (y >= 0 && y < p.height) {
-            const int a = std::max(e.first, 0), b = std::min(e.second, p.width - 1);
+            const std::int64_t a = std::max<std::int64_t>(e.first, 0), b = std::min<std::int64_t>(e.second, p.width - 1);
             if (a <= b) n += static_cast<std::size_t>(b - a + 1);
           }
       }

@@ -10,7 +10,7 @@ messages), and ``render`` keeps its image in memory.  No OpenGL context, no disp
     >>> image = softgfx.render("cornell", width=160, height=120, method="raytrace")
     >>> image.rgb.shape                      # float32, linear, shared with the image
     (120, 160, 3)
-    >>> image.save("cornell.png")            # PNG/PPM/PFM by extension
+    >>> image.save("cornell.png")            # PNG/PPM/PFM/EXR by extension
 
 Errors: bad input raises softgfx.Error (a ValueError) with softgfx's message;
 unreadable or unwritable files raise OSError; arguments of the wrong Python type
@@ -105,17 +105,23 @@ def _points(function, name, points, dims=(2, 3)):
     return " ".join(words)
 
 
-def _pixels(rows, columns):
-    return _np.array(rows, dtype=_np.int64).reshape(-1, columns)
+def _rows(args, columns, want_json=False):
+    """A 2D command's pixels (N, 2) or spans (M, 3): int64 over the library's own list, no copy
+    (the array owns it); with want_json also the command's --json answer."""
+    status, out, err, rows = _core.run_rows([str(a) for a in args] + (["--json"] if want_json else []))
+    _check(status, err)
+    assert rows is not None and rows.shape[1] == columns  # (each of these commands hands its list over)
+    return (rows, _json.loads(out)) if want_json else rows
 
 
 def _drawn(function, args, trace):
     """The pixels of a draw command; with trace, also its per-step decision table (--trace)."""
     if not isinstance(trace, bool):
         raise _type_error(function, "trace", "a bool", trace)
-    answer = _run(args + (["--trace"] if trace else []))
-    pixels = _pixels(answer["pixels"], 2)
-    return (pixels, answer["trace"]) if trace else pixels
+    if not trace:
+        return _rows(args, 2)
+    pixels, answer = _rows(args + ["--trace"], 2, want_json=True)
+    return pixels, answer["trace"]
 
 
 # ---- the commands --------------------------------------------------------------------------
@@ -146,7 +152,8 @@ def draw_line(x0, y0, x1, y1, algo="bresenham", trace=False):
     """The pixels of the segment (x0, y0) → (x1, y1), both ends included (``softgfx draw line``).
 
     Integer lattice, y up.  algo: "bresenham" (the midpoint test; d = 0 stays on the major
-    axis) or "dda".  Returns int64 (N, 2) pixels in drawing order; with trace=True, also
+    axis) or "dda".  Returns int64 (N, 2) pixels in drawing order: the library's own list,
+    not a copy (the array owns it; so for every pixel and span array); with trace=True, also
     the decision table of --trace: a list of one dict per step ({"x", "y", "d", "step", ...}).
     """
     f = "draw_line"
@@ -189,7 +196,7 @@ def fill_polygon(points, rule="evenodd"):
     """
     f = "fill_polygon"
     args = ["fill", "polygon", _points(f, "points", points, (2,)), "--rule", _str(f, "rule", rule)]
-    return _pixels(_run(args)["spans"], 3)
+    return _rows(args, 3)
 
 
 def clip_line(p0, p1, window, algo="cohen-sutherland"):
@@ -382,9 +389,11 @@ def _repr(self):
 
 
 def _save(self, path, srgb=False):
-    """Write the image to path: PNG, PPM or PFM by the extension, with the CLI's writer (-o).
+    """Write the image to path: PNG, PPM, PFM or EXR by the extension, with the CLI's writer (-o).
 
-    8-bit files store round(255 * clamp(I, 0, 1)), no gamma curve unless srgb=True.
+    8-bit files store round(255 * clamp(I, 0, 1)), no gamma curve unless srgb=True.  An EXR
+    file holds linear float RGB and, but for a wireframe, the depths as its Z channel: the
+    file ``softgfx render ... -o FILE.exr`` writes.
     """
     if not isinstance(srgb, bool):
         raise _type_error("save", "srgb", "a bool", srgb)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import softgfx
-from conftest import TINY_SCENE, cli_json, read_pfm
+from conftest import TINY_SCENE, cli_json, read_exr, read_pfm
 
 
 @pytest.mark.parametrize("options,flags", [
@@ -61,6 +61,28 @@ def test_save_uses_the_clis_writer(tmp_path, tiny_scene_file):
     ppm = (tmp_path / "py.ppm").read_bytes()
     pixels = np.frombuffer(ppm[-16 * 12 * 3:], dtype=np.uint8).reshape(12, 16, 3)
     np.testing.assert_array_equal(pixels, np.round(255 * np.clip(image.rgb.astype(np.float64), 0, 1)))
+
+
+@pytest.mark.parametrize("method,has_z", [("raster", True), ("raytrace", True), ("radiosity", True),
+                                          ("wireframe", False)])
+def test_save_exr_is_the_clis_file_with_its_z_channel(tmp_path, tiny_scene_file, method, has_z):
+    image = softgfx.render(tiny_scene_file, method=method)
+    ours, theirs, depth = tmp_path / "py.exr", tmp_path / "cli.exr", tmp_path / "cli_depth.pfm"
+    image.save(ours)
+    cli_json("render", tiny_scene_file, "--method", method, "-o", theirs)
+    assert ours.read_bytes() == theirs.read_bytes()
+    # The file itself, read without OpenEXR: linear RGB as rgb, and Z = depth = --depth-out.
+    exr = read_exr(ours)
+    assert sorted(exr) == (["B", "G", "R", "Z"] if has_z else ["B", "G", "R"])
+    for k, c in enumerate("RGB"):
+        np.testing.assert_array_equal(exr[c], image.rgb[:, :, k])
+    if has_z and image.depth is None:  # radiosity: no --depth-out, but the file keeps the depths
+        assert method == "radiosity" and np.isfinite(exr["Z"]).any() and np.isinf(exr["Z"][0, 0])
+    elif has_z:
+        cli_json("render", tiny_scene_file, "--method", method, "-o", tmp_path / "x.pfm", "--depth-out", depth)
+        np.testing.assert_array_equal(exr["Z"], image.depth)
+        np.testing.assert_array_equal(exr["Z"], read_pfm(depth))
+        assert np.isinf(exr["Z"][0, 0]) and np.isfinite(exr["Z"]).any()
 
 
 def test_asarray_shares_memory_and_outlives_the_image():

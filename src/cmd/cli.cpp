@@ -361,4 +361,9 @@ int run_capturing(const std::vector<std::string>& args, std::ostream& out, std::
   return run_buffered(args, out, err, buffered);
 }
 
+int run_capturing(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, PixelCapture& capture) {
+  CapturingStream buffered(capture);
+  return run_buffered(args, out, err, buffered);
+}
+
 }  // namespace softgfx::cli

@@ -4,6 +4,7 @@
 #include "cmd/cli.h"
 #include "cmd/output_files.h"
 #include "cmd/image_files.h"
+#include "cmd/render_capture.h"
 #include "cmd/trace_json.h"
 
 #include <cmath>
@@ -323,8 +324,13 @@ void run_draw(Io& io, Shape shape, const DrawOptions& o) {
     }
     if (want_picture) io.out << ",\"width\":" << picture_w;
     io.out << "}\n";
+  }
+  // A binding's capture takes the list itself: moved, so the array it shows is this memory.
+  if (PixelCapture* capture = pixel_capture_of(io.out)) {
+    capture->pixels = std::move(d.pixels);
     return;
   }
+  if (o.json) return;
   print_text(io, d);
   for (const std::string& f : {o.png, o.svg})
     if (!f.empty()) io.out << "wrote " << f << " (" << picture_w << "x" << picture_h << ")\n";

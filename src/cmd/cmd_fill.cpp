@@ -8,6 +8,7 @@
 #include <ostream>
 
 #include "cmd/image_files.h"
+#include "cmd/render_capture.h"
 #include "cmd/trace_json.h"
 #include <softgfx/raster2d/flood_fill.h>
 #include <softgfx/raster2d/lattice_image.h>
@@ -105,7 +106,7 @@ void run_fill_polygon(Io& io, const FillOptions& o) {
     trace.emplace();
     trace->limit = limit;
   }
-  const std::vector<Span> spans =
+  std::vector<Span> spans =
       trace ? fill_polygon_spans_traced(pts, rule, *trace, kMaxResultPixels) : fill_polygon_spans(pts, rule, kMaxResultPixels);
   std::size_t count = 0;
   for (const Span& s : spans) count += static_cast<std::size_t>(s.x_last - s.x_first + 1);
@@ -153,8 +154,13 @@ void run_fill_polygon(Io& io, const FillOptions& o) {
       j["trace_edge_rows"] = trace->edge_count;
     }
     print_json(io, j);
+  }
+  // A binding's capture takes the spans themselves: moved, so the array it shows is this memory.
+  if (PixelCapture* capture = pixel_capture_of(io.out)) {
+    capture->spans = std::move(spans);
     return;
   }
+  if (o.json) return;
   io.out << count << (count == 1 ? " pixel" : " pixels") << " in " << spans.size() << (spans.size() == 1 ? " span" : " spans")
          << " (" << o.rule << ")\n";
   for (const Span& s : spans) io.out << "  y = " << s.y << ": x = " << s.x_first << " .. " << s.x_last << "\n";

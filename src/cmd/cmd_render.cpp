@@ -340,6 +340,9 @@ void run_render(Io& io, const RenderArgs& a) {
   if (capture) {
     capture->has_depth = !s.stage && (options.method == RenderMethod::Raster || options.method == RenderMethod::Raytrace);
     s.want_depth = options.keep_depth = s.want_depth || capture->has_depth;
+    // The depths an EXR file takes as its Z channel are kept as for -o FILE.exr (radiosity too).
+    capture->exr_depth = !s.stage && options.method != RenderMethod::Wireframe;
+    options.keep_depth = options.keep_depth || capture->exr_depth;
   } else if (s.stage_format == StageFormat::Svg || s.vector)
     check_svg_output(a.output);
   else

@@ -1,5 +1,6 @@
 // The in-process render of a binding (render_capture.h): the image the command would write, kept
-// in memory, no file written, errors as the command's; the options list of a command.
+// in memory, no file written, errors as the command's; the 2D commands' pixel and span lists handed
+// over; the options list of a command.
 // GCC 12 warns that the std::optional<std::string> it assigns may be used uninitialized once it
 // inlines the string's assignment (a false positive in the library header); the pragma must
 // precede every include.
@@ -17,6 +18,9 @@
 #include "cmd/cli_test_util.h"
 
 #include <softgfx/image/image_io.h>
+#include <softgfx/raster2d/circles.h>
+#include <softgfx/raster2d/lines.h>
+#include <softgfx/raster2d/polygon_fill.h>
 
 namespace softgfx::cli {
 namespace {
@@ -91,6 +95,50 @@ TEST_F(RenderCaptureTest, TakesTheSceneAsTextAndFailsAsTheCommand) {
   EXPECT_EQ(u.status, 2);
   EXPECT_EQ(u.err, testing::run_cli({"render", "--sampels", "2"}).err);
   EXPECT_NE(u.err.find("did you mean --samples?"), std::string::npos);
+}
+
+Captured pixel_run(const std::vector<std::string>& args, PixelCapture& capture) {
+  std::ostringstream out, err;
+  Captured c;
+  c.status = run_capturing(args, out, err, capture);
+  c.out = out.str();
+  c.err = err.str();
+  return c;
+}
+
+TEST(PixelCapture, HandsOverTheLibrarysListAndPrintsOnlyTheJsonAnswer) {
+  PixelCapture line;
+  const Captured l = pixel_run({"draw", "line", "-3", "1", "9", "5"}, line);
+  ASSERT_EQ(l.status, 0) << l.err;
+  EXPECT_EQ(l.out, "");  // (the text listing is not wanted: the binding has the list)
+  ASSERT_TRUE(line.pixels && !line.spans);
+  EXPECT_EQ(*line.pixels, bresenham_line({-3, 1}, {9, 5}));
+
+  PixelCapture circle;
+  const std::vector<std::string> words{"draw", "circle", "2", "-1", "6", "--algo", "polygon", "--segments", "9", "--json"};
+  const Captured c = pixel_run(words, circle);
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_EQ(c.out, testing::run_cli(words).out);  // --json: the command's answer, byte for byte
+  ASSERT_TRUE(circle.pixels);
+  EXPECT_EQ(*circle.pixels, polygon_circle({2, -1}, 6, 9));
+
+  PixelCapture fill;
+  ASSERT_EQ(pixel_run({"fill", "polygon", "0,0 7.5,0 3,4.25", "--rule", "nonzero"}, fill).status, 0);
+  ASSERT_TRUE(fill.spans && !fill.pixels);
+  const std::vector<Vec2> triangle{{0, 0}, {7.5, 0}, {3, 4.25}};
+  EXPECT_EQ(*fill.spans, fill_polygon_spans(triangle, FillRule::NonZero));
+  ASSERT_FALSE(fill.spans->empty());
+  EXPECT_EQ(fill.spans->front(), (Span{0, 0, 7}));  // row 0: centres 0..7 lie in [0, 7.5)
+}
+
+TEST(PixelCapture, FailsAsTheCommandAndCapturesNothing) {
+  PixelCapture bad;
+  const std::vector<std::string> words{"draw", "line", "0", "0", "2000000", "0"};
+  const Captured c = pixel_run(words, bad);
+  EXPECT_EQ(c.status, 2);
+  EXPECT_EQ(c.err, testing::run_cli(words).err);
+  EXPECT_EQ(c.out, "");
+  EXPECT_FALSE(bad.pixels || bad.spans);
 }
 
 TEST(CommandOptions, ListsTheLongOptionsOfACommandAndWhichAreFlags) {

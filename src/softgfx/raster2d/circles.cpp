@@ -164,7 +164,7 @@ PixelList polygon_circle(Pixel c, int r, int segments, DecisionTrace* trace) {
 void draw_midpoint_circle(Canvas& canvas, Pixel c, int r, Rgba8 color) {
   check_canvas_circle(c, r);
   const LatticeRect& clip = canvas.scissor();
-  const LatticeRect box{c.x - r, c.y - r, c.x + r, c.y + r};
+  const LatticeRect box = lattice_rect({c.x - r, c.y - r}, {c.x + r, c.y + r});
   if (clip.intersect(box).empty()) return;
   auto no_step = [](int, int, long long, bool) {};
   if (clip.contains(box.xmin, box.ymin) && clip.contains(box.xmax, box.ymax)) {
@@ -220,7 +220,7 @@ void draw_polygon_circle(Canvas& canvas, Pixel c, int r, int segments, Rgba8 col
 void fill_midpoint_circle(Canvas& canvas, Pixel c, int r, Rgba8 color) {
   check_canvas_circle(c, r);
   const LatticeRect& clip = canvas.scissor();
-  const LatticeRect box{c.x - r, c.y - r, c.x + r, c.y + r};
+  const LatticeRect box = lattice_rect({c.x - r, c.y - r}, {c.x + r, c.y + r});
   if (clip.intersect(box).empty()) return;
   const bool inside = clip.contains(box.xmin, box.ymin) && clip.contains(box.xmax, box.ymax);
   // Rows yc ± dy, columns xc − hw .. xc + hw (the row yc once).

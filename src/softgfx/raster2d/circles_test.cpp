@@ -160,8 +160,8 @@ TEST(Circles, BadInputIsAnError) {
 }
 
 // The per-row extent of a pixel set: row y → [min x, max x].
-std::map<int, std::pair<int, int>> row_extents(const PixelList& l) {
-  std::map<int, std::pair<int, int>> rows;
+std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> row_extents(const PixelList& l) {
+  std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> rows;
   for (const Pixel& p : l) {
     auto [it, fresh] = rows.try_emplace(p.y, p.x, p.x);
     if (!fresh) {

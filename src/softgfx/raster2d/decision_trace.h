@@ -3,6 +3,7 @@
 // coordinate for the DDA and the explicit circle) and the name of the move.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,7 +13,7 @@
 namespace softgfx {
 
 struct DecisionStep {
-  int x = 0, y = 0;          // the lattice point this step produced (absolute coordinates)
+  std::int64_t x = 0, y = 0;  // the lattice point this step produced (absolute coordinates, as Pixel)
   // The value computed to produce it: the decision variable tested (exact: integers or quarters);
   // DDA: the accumulated minor coordinate before rounding; explicit circle: √(R² − x²).
   double d = 0;

@@ -119,7 +119,7 @@ PixelList midpoint_ellipse(Pixel c, int a, int b, DecisionTrace* trace) {
 void draw_midpoint_ellipse(Canvas& canvas, Pixel c, int a, int b, Rgba8 color) {
   check_ellipse(c, a, b);
   const LatticeRect& clip = canvas.scissor();
-  const LatticeRect box{c.x - a, c.y - b, c.x + a, c.y + b};
+  const LatticeRect box = lattice_rect({c.x - a, c.y - b}, {c.x + a, c.y + b});
   if (clip.intersect(box).empty()) return;
   auto no_step = [](long long, long long, long long, int, Move) {};
   if (clip.contains(box.xmin, box.ymin) && clip.contains(box.xmax, box.ymax)) {
@@ -152,7 +152,7 @@ void draw_midpoint_ellipse(Canvas& canvas, Pixel c, int a, int b, Rgba8 color) {
 void fill_midpoint_ellipse(Canvas& canvas, Pixel c, int a, int b, Rgba8 color) {
   check_ellipse(c, a, b);
   const LatticeRect& clip = canvas.scissor();
-  const LatticeRect box{c.x - a, c.y - b, c.x + a, c.y + b};
+  const LatticeRect box = lattice_rect({c.x - a, c.y - b}, {c.x + a, c.y + b});
   if (clip.intersect(box).empty()) return;
   auto rows = [&](long long dy, long long hw) {
     const int y = static_cast<int>(dy), w = static_cast<int>(hw);

@@ -176,7 +176,7 @@ TEST(MidpointEllipse, CanvasOutlineAndFillMatchTheList) {
     draw_midpoint_ellipse(outline, centre, a, b, kWhite8);
     fill_midpoint_ellipse(disc, centre, a, b, kWhite8);
     const PixelList set = as_set(midpoint_ellipse(centre, a, b));
-    std::map<int, std::pair<int, int>> rows;
+    std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> rows;
     for (const Pixel& p : set) {
       auto [it, fresh] = rows.try_emplace(p.y, p.x, p.x);
       it->second.first = std::min(it->second.first, p.x);

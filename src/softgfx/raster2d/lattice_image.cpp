@@ -94,8 +94,10 @@ std::vector<LatticeRect> pixel_runs(const PixelList& pixels, const LatticeRect& 
   for (std::size_t i = 0; i < inside.size();) {
     std::size_t j = i;
     while (j + 1 < inside.size() && inside[j + 1].y == inside[i].y && inside[j + 1].x <= inside[j].x + 1) ++j;
-    const int i0 = ox + (inside[i].x - region.xmin) * k, j0 = oy + (inside[i].y - region.ymin) * k;
-    runs.push_back({i0, j0, ox + (inside[j].x - region.xmin + 1) * k - 1, j0 + k - 1});
+    const int i0 = static_cast<int>(ox + (inside[i].x - region.xmin) * k);
+    const int j0 = static_cast<int>(oy + (inside[i].y - region.ymin) * k);
+    const int i1 = static_cast<int>(ox + (inside[j].x - region.xmin + 1) * k - 1);
+    runs.push_back({i0, j0, i1, j0 + k - 1});
     i = j + 1;
   }
   return runs;

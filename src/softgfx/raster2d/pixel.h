@@ -6,13 +6,17 @@
 
 #include <algorithm>
 #include <compare>
+#include <cstdint>
 #include <cstddef>
 #include <vector>
 
 namespace softgfx {
 
+// The coordinates are 64-bit, as a binding's arrays of pixels are (numpy's int64 (N, 2), shared
+// with the list without a copy); their values stay within ±2·10^6 (limits.h), so every int view of
+// them (LatticeRect, canvas indices, trace rows) is exact.
 struct Pixel {
-  int x = 0, y = 0;
+  std::int64_t x = 0, y = 0;
   constexpr auto operator<=>(const Pixel&) const = default;
 };
 
@@ -34,17 +38,22 @@ struct LatticeRect {
   constexpr bool operator==(const LatticeRect&) const = default;
 };
 
+// The rectangle with lower-left corner lo and upper-right corner hi.
+constexpr LatticeRect lattice_rect(Pixel lo, Pixel hi) {
+  return {static_cast<int>(lo.x), static_cast<int>(lo.y), static_cast<int>(hi.x), static_cast<int>(hi.y)};
+}
+
 // Smallest rectangle holding every pixel of `pixels` (empty rectangle for an empty list).
 inline LatticeRect bounding_box(const PixelList& pixels) {
   if (pixels.empty()) return {};
-  LatticeRect r{pixels[0].x, pixels[0].y, pixels[0].x, pixels[0].y};
+  std::int64_t xmin = pixels[0].x, ymin = pixels[0].y, xmax = xmin, ymax = ymin;
   for (const Pixel& p : pixels) {
-    r.xmin = std::min(r.xmin, p.x);
-    r.xmax = std::max(r.xmax, p.x);
-    r.ymin = std::min(r.ymin, p.y);
-    r.ymax = std::max(r.ymax, p.y);
+    xmin = std::min(xmin, p.x);
+    xmax = std::max(xmax, p.x);
+    ymin = std::min(ymin, p.y);
+    ymax = std::max(ymax, p.y);
   }
-  return r;
+  return lattice_rect({xmin, ymin}, {xmax, ymax});
 }
 
 // The set view of a list: sorted by (x, y), duplicates removed.

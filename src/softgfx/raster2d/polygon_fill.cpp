@@ -216,7 +216,7 @@ const std::vector<Span>& PolygonFiller::spans(FillRule rule, const LatticeRect& 
         if (count > max_pixels) fail("the filled polygon has more than " + std::to_string(max_pixels) + " pixels");
         // Spans of one row arrive left to right; touching ones (a shared crossing) are merged.
         if (!spans_.empty() && spans_.back().y == y && spans_.back().x_last + 1 >= a) {
-          spans_.back().x_last = std::max(spans_.back().x_last, b);
+          spans_.back().x_last = std::max<std::int64_t>(spans_.back().x_last, b);
           return;
         }
         spans_.push_back({y, a, b});
@@ -265,7 +265,7 @@ const std::vector<Span>& PolygonFiller::spans(FillRule rule, const LatticeRect& 
         e.last = b;
         keep(e);
         if (!spans_.empty() && spans_.back().y == y && spans_.back().x_last + 1 >= a) {
-          spans_.back().x_last = std::max(spans_.back().x_last, b);
+          spans_.back().x_last = std::max<std::int64_t>(spans_.back().x_last, b);
           return;
         }
         spans_.push_back({y, a, b});

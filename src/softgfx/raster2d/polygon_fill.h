@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -24,9 +25,9 @@ namespace softgfx {
 enum class FillRule { EvenOdd, NonZero };
 inline constexpr EnumName<FillRule> kFillRuleNames[] = {{FillRule::EvenOdd, "evenodd"}, {FillRule::NonZero, "nonzero"}};
 
-// The pixels x_first..x_last (inclusive) of lattice row y.
+// The pixels x_first..x_last (inclusive) of lattice row y (64-bit, as Pixel: pixel.h).
 struct Span {
-  int y = 0, x_first = 0, x_last = 0;
+  std::int64_t y = 0, x_first = 0, x_last = 0;
   constexpr bool operator==(const Span&) const = default;
 };
 
