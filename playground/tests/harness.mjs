@@ -98,3 +98,54 @@ export function requireBuilt() {
     }
   }
 }
+
+// Waits until the page has no command in flight (body[data-busy] cleared).
+export async function settled(page) {
+  await page.waitForFunction(() => !document.body.dataset.busy, null, { timeout: 60000 });
+  await page.waitForTimeout(50);
+}
+
+// The highlighted row of the trace table in `selector`, as {column: text}.
+export async function currentRow(page, selector = '#table table') {
+  return page.evaluate((sel) => {
+    const table = document.querySelector(sel);
+    if (!table) return null;
+    const head = [...table.rows[0].cells].map((c) => c.textContent);
+    const cur = table.querySelector('tr.current');
+    return cur ? Object.fromEntries([...cur.cells].map((c, i) => [head[i], c.textContent])) : null;
+  }, selector);
+}
+
+// Whether a table row shown by a page (text cells) says what the CLI's JSON row says: numbers
+// equal as numbers, arrays as "(a, b)", strings as they are; nulls as `nullText`.
+export function sameRow(shown, want, nullText = '') {
+  if (!shown) return false;
+  const text = (v) => (Array.isArray(v) ? '(' + v.map(text).join(', ') + ')' : String(v));
+  return Object.entries(want).every(([key, val]) => {
+    if (val === null) return shown[key] === nullText;
+    if (typeof val === 'number') return Number(shown[key]) === val;
+    if (Array.isArray(val)) {
+      const nums = (shown[key] || '').replace(/[()]/g, '').split(',').map((x) => x.trim());
+      return JSON.stringify(val.flat(Infinity).map(String)) === JSON.stringify(nums.map((x, i) => (typeof val.flat(Infinity)[i] === 'number' ? String(Number(x)) : x)));
+    }
+    if (typeof val === 'object') return shown[key] === JSON.stringify(val);
+    return shown[key] === String(val);
+  });
+}
+
+// Screen position (page coordinates) of world point (x, y) on a canvas whose view is {c, ox, oy}.
+export async function screenAt(page, canvasSelector, view) {
+  const canvas = await page.$(canvasSelector);
+  const bb = await canvas.boundingBox();
+  const width = await canvas.evaluate((c) => c.width);
+  const scale = bb.width / width;
+  return (x, y) => [bb.x + (view.ox + x * view.c) * scale, bb.y + (view.oy - y * view.c) * scale];
+}
+
+// Drags from world point a to world point b on a canvas.
+export async function dragOn(page, at, a, b, steps = 6) {
+  await page.mouse.move(...at(...a));
+  await page.mouse.down();
+  await page.mouse.move(...at(...b), { steps });
+  await page.mouse.up();
+}

@@ -3,16 +3,11 @@
 // highlights the CLI's trace rows.
 import fs from 'node:fs';
 import path from 'node:path';
-import { Tally, launch, openPage, requireBuilt, runNative, scratchFolder, serve, sourceDir } from './harness.mjs';
+import { Tally, currentRow, dragOn, launch, openPage, requireBuilt, runNative, sameRow, scratchFolder, screenAt, serve, settled, sourceDir } from './harness.mjs';
 
 // Each page with the state its screenshot shows (docs/images/playground-NAME.png).
 const pages = ['index.html?cmd=draw%20line%200%200%207%203%20--trace', 'lines.html?primitive=line&a=bresenham&b=dda&p=0,0,12,5&step=6&zoom=28',
                'clipping.html?mode=line&algo=cohen-sutherland&w=0,0,6,5&s=-2,1%209,6&step=2'];
-
-async function settled(page) {
-  await page.waitForFunction(() => !document.body.dataset.busy, null, { timeout: 30000 });
-  await page.waitForTimeout(50);
-}
 
 // The lattice points painted as pixels on a lines-page canvas (cell centres in the pixel colours).
 async function paintedPixels(page, canvasId, box) {
@@ -108,11 +103,43 @@ try {
     await page.keyboard.press('End');
     const shown = await page.textContent('#result');
     const want = 'visible: (' + native.segment.slice(0, 2).join(', ') + ') → (' + native.segment.slice(2).join(', ') + ')';
-    tally.check(new URL(page.url()).searchParams.get('s') === '-2,1 7,2' && shown === want,
+    const shownNumbers = (shown.match(/-?[0-9][0-9.e+-]*/g) || []).map(Number);
+    tally.check(new URL(page.url()).searchParams.get('s') === '-2,1 7,2' && shown.startsWith('visible: (') &&
+                JSON.stringify(shownNumbers) === JSON.stringify(native.segment),
       "dragging the segment's end point shows the CLI's visible part", `page ${shown} / ${page.url()}\ncli  ${want}`);
     const rows = await page.$$eval('#table table tr', (trs) => trs.length - 1);
     tally.check(rows === native.trace.length, 'the clipping trace has the CLI\'s rows', `${rows} vs ${native.trace.length}`);
     tally.check(errors.length === 0, 'no console error while clipping', errors.join('\n'));
+    await page.close();
+  }
+
+  // Cyrus–Beck: dragging a vertex of the convex clip polygon gives the CLI's segment, and each
+  // step shows the CLI's row (edge, normal, numerator, denominator, PE/PL, t).
+  {
+    const { page, errors } = await openPage(browser, base, 'clipping.html?mode=line&algo=cyrus-beck&c=0,0%206,0%208,4%203,7%20-1,4&s=-2,1%209,6&step=0');
+    await settled(page);
+    const at = await screenAt(page, '#canvas', { c: 40, ox: 160, oy: 360 });
+    await dragOn(page, at, [8, 4], [7, 2]);
+    await settled(page);
+    const poly = '0,0 6,0 7,2 3,7 -1,4';
+    const native = JSON.parse(runNative(['clip', 'line', '-2', '1', '9', '6', '--polygon', poly, '--algo', 'cyrus-beck', '--trace', '--json'], scratch).stdout);
+    const url = new URL(page.url());
+    tally.check(url.searchParams.get('c') === poly, 'dragging a clip polygon vertex puts it in the URL', page.url());
+    await page.focus('#canvas');
+    let ok = native.trace.length === 5, detail = '';
+    for (let k = 1; k <= native.trace.length && ok; ++k) {
+      await page.keyboard.press('ArrowRight');
+      const row = await currentRow(page);
+      if (!sameRow(row, native.trace[k - 1])) { ok = false; detail = `step ${k}: page ${JSON.stringify(row)} cli ${JSON.stringify(native.trace[k - 1])}`; }
+    }
+    tally.check(ok, 'stepping Cyrus–Beck shows the CLI\'s rows (PE/PL, t)', detail);
+    const shown = (await page.textContent('#result')).match(/-?[0-9][0-9.e+-]*/g).map(Number);
+    const t = (await page.textContent('#tvalues')).match(/-?[0-9][0-9.e+-]*/g).map(Number);
+    // Within 1e-12: the native build contracts multiply-adds (docs/playground.md, known differences).
+    const near = (a, b) => a.length === b.length && a.every((x, i) => Math.abs(x - b[i]) <= 1e-12 * Math.max(1, Math.abs(b[i])));
+    tally.check(near(shown, native.segment) && near(t, [native.t_enter, native.t_leave]),
+      'the Cyrus–Beck result and t entering/leaving are the CLI\'s', JSON.stringify([shown, t, native]));
+    tally.check(errors.length === 0, 'no console error with Cyrus–Beck', errors.join('\n'));
     await page.close();
   }
 
