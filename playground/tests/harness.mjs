@@ -149,3 +149,28 @@ export async function dragOn(page, at, a, b, steps = 6) {
   await page.mouse.move(...at(...b), { steps });
   await page.mouse.up();
 }
+
+// The lattice points painted as pixels (blue cells) on a canvas whose data-view is {c, ox, oy},
+// within box {x0, y0, x1, y1}: four samples inside each cell, away from its outline, the handles
+// and any line drawn through it.
+export async function paintedPixels(page, canvasId, box) {
+  return page.evaluate(([id, b]) => {
+    const canvas = document.getElementById(id);
+    const v = JSON.parse(canvas.dataset.view);
+    const g = canvas.getContext('2d');
+    const on = [];
+    for (let y = b.y0; y <= b.y1; ++y) {
+      for (let x = b.x0; x <= b.x1; ++x) {
+        let blue = false;
+        for (const [dx, dy] of [[1, 1], [1, -1], [-1, 1], [-1, -1]]) {
+          const sx = Math.round(v.ox + x * v.c + dx * v.c / 4), sy = Math.round(v.oy - y * v.c + dy * v.c / 4);
+          if (sx < 0 || sy < 0 || sx >= canvas.width || sy >= canvas.height) continue;
+          const [r, , bl] = g.getImageData(sx, sy, 1, 1).data;
+          blue = blue || (bl > 150 && r < 220 && bl - r > 20);
+        }
+        if (blue) on.push(x + ',' + y);
+      }
+    }
+    return on.sort();
+  }, [canvasId, box]);
+}

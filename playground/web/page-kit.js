@@ -174,10 +174,10 @@
 
   // ---- the lattice -----------------------------------------------------------------------------
   // A view maps lattice (world) coordinates, y up, to canvas pixels: c pixels per unit, (ox, oy)
-  // the canvas position of the origin.
-  const view = (c, ox, oy) => ({ c, ox, oy });
-  const toScreen = (v, x, y) => [v.ox + x * v.c, v.oy - y * v.c];
-  const toWorld = (v, px, py) => [(px - v.ox) / v.c, (v.oy - py) / v.c];
+  // the canvas position of the origin; `down` views are image coordinates (row 0 at the top).
+  const view = (c, ox, oy, down = false) => ({ c, ox, oy, down });
+  const toScreen = (v, x, y) => [v.ox + x * v.c, v.down ? v.oy + y * v.c : v.oy - y * v.c];
+  const toWorld = (v, px, py) => [(px - v.ox) / v.c, v.down ? (py - v.oy) / v.c : (v.oy - py) / v.c];
   const toLattice = (v, px, py) => toWorld(v, px, py).map(Math.round);
 
   // The grid (lines between lattice points when `cells`, else through them) and the axes.
@@ -287,6 +287,14 @@
     });
     container.textContent = '';
     container.appendChild(t);
+    // A scrolling container keeps the current row in sight.
+    const cur = t.querySelector('tr.current');
+    if (cur && container.scrollHeight > container.clientHeight) {
+      const top = cur.offsetTop - container.offsetTop - t.offsetTop;
+      if (top < container.scrollTop || top + cur.offsetHeight > container.scrollTop + container.clientHeight) {
+        container.scrollTop = Math.max(0, top - container.clientHeight / 2);
+      }
+    }
     return t;
   }
   // A PNG the command wrote into the page's file system, as an image (decoded by the browser).
