@@ -254,7 +254,13 @@
       canvas.setPointerCapture(e.pointerId);
     });
     canvas.addEventListener('pointermove', (e) => { if (drag) move(drag.h, ...world(drag.v, e)); });
-    const stop = () => { if (drag) { drag = null; if (end) end(); } };
+    // The release point counts too (moves may be coalesced before it).
+    const stop = (e) => {
+      if (!drag) return;
+      if (e.type === 'pointerup') move(drag.h, ...world(drag.v, e));
+      drag = null;
+      if (end) end();
+    };
     canvas.addEventListener('pointerup', stop);
     canvas.addEventListener('pointercancel', stop);
     return { get dragging() { return drag !== null; }, get view() { return drag ? drag.v : null; } };
