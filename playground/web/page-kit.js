@@ -67,6 +67,12 @@
   }
   class Lane {
     constructor(onResult) { this.onResult = onResult; this.busy = false; this.next = null; lanes.add(this); }
+    // Ends the running command (softgfx.cancel restarts the worker) and drops the waiting one.
+    cancel() {
+      this.next = null;
+      markBusy();
+      return softgfx.cancel();
+    }
     request(job) {
       this.next = job;
       markBusy();

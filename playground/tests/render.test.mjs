@@ -1,0 +1,89 @@
+// The rendering page: its pictures are the native PNG bytes (a built-in scene, a pipeline stage, a
+// scene file after an orbit drag); an error in the edited JSON shows the CLI's message and selects
+// the place it names; a long render can be cancelled.
+import fs from 'node:fs';
+import path from 'node:path';
+import { Tally, launch, openPage, requireBuilt, runNative, scratchFolder, serve, settled } from './harness.mjs';
+
+requireBuilt();
+const tally = new Tally();
+const server = await serve();
+const base = `http://127.0.0.1:${server.address().port}/`;
+const browser = await launch();
+const scratch = scratchFolder();
+const pageFile = (page, name) => page.evaluate(async (n) => Array.from(await softgfx.readFile(n)), name);
+const samePng = (bytes, file) => Buffer.compare(Buffer.from(bytes), fs.readFileSync(file)) === 0;
+
+try {
+  const { page, errors } = await openPage(browser, base, 'render.html?scene=builtin:cornell&method=raster&vis=zbuffer&shade=gouraud&size=160x120');
+  await settled(page);
+  const opts = ['--width', '160', '--height', '120', '--method', 'raster', '--visibility', 'zbuffer', '--shading', 'gouraud'];
+  runNative(['render', '--scene', 'cornell', '-o', path.join(scratch, 'a.png'), ...opts], scratch);
+  tally.check(samePng(await pageFile(page, 'render-out.png'), path.join(scratch, 'a.png')), 'the built-in Cornell box is the native PNG');
+  await page.selectOption('#stage', 'depth');
+  await settled(page);
+  runNative(['render', '--scene', 'cornell', '-o', path.join(scratch, 'd.png'), ...opts, '--stage', 'depth'], scratch);
+  tally.check(samePng(await pageFile(page, 'render-out.png'), path.join(scratch, 'd.png')), 'the depth stage is the native PNG');
+  const frame = await page.textContent('#info');
+  tally.check(/frame time \(render\)[0-9.]+ ms/.test(frame), 'the frame time is shown', frame);
+
+  // Orbit: drag the picture of a scene file; the page's scene (the camera turned) renders natively
+  // to the same bytes.
+  await page.selectOption('#stage', '');
+  await settled(page);
+  await page.selectOption('#scene', 'file:spheres.json');
+  await settled(page);
+  const bb = await (await page.$('#picture')).boundingBox();
+  await page.mouse.move(bb.x + bb.width / 2, bb.y + bb.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(bb.x + bb.width / 2 - 60, bb.y + bb.height / 2 + 20, { steps: 5 });
+  await page.mouse.up();
+  await settled(page);
+  const q = new URL(page.url()).searchParams;
+  tally.check(Number(q.get('az')) > 0 && Number(q.get('el')) > 0, 'dragging the picture turns the camera (az, el in the URL)', page.url());
+  fs.writeFileSync(path.join(scratch, 'view.json'), Buffer.from(await pageFile(page, 'docs/scenes/playground-view.json')));
+  const view = JSON.parse(fs.readFileSync(path.join(scratch, 'view.json'), 'utf8'));
+  tally.check(view.camera.eye[0] !== 0, 'the orbit moved the JSON camera', JSON.stringify(view.camera));
+  runNative(['render', 'view.json', '-o', path.join(scratch, 'o.png'), ...opts], scratch);
+  // The turned camera has no round coordinates: the native build's contracted multiply-adds may
+  // move a few pixels by one level (docs/playground.md, known differences).
+  fs.writeFileSync(path.join(scratch, 'o-page.png'), Buffer.from(await pageFile(page, 'render-out.png')));
+  const cmp = JSON.parse(runNative(['compare', 'o-page.png', 'o.png', '--json'], scratch).stdout);
+  tally.check(cmp.differing_pixels <= 0.01 * 160 * 120 && cmp.max_difference <= 1 / 255 + 1e-9,
+    'after the orbit the picture is the native render of the turned scene (up to one level in under 1 % of the pixels)', JSON.stringify(cmp));
+  await page.keyboard.press('Control+z');
+  await settled(page);
+  tally.check(new URL(page.url()).searchParams.get('az') === '0', 'undo brings the camera back', page.url());
+
+  // An error in the edited JSON: the CLI's message, the place selected.
+  const broken = fs.readFileSync(path.join(scratch, 'view.json'), 'utf8').replace('"radius": 0.8', '"radius": -1');
+  await page.fill('#json', broken);
+  await page.click('#apply');
+  await settled(page);
+  fs.writeFileSync(path.join(scratch, 'broken.json'), broken);
+  const native = runNative(['render', 'broken.json', '-o', path.join(scratch, 'x.png')], scratch);
+  const shown = await page.textContent('#error');
+  const tail = (m) => m.slice(m.indexOf('.json:') + 6).trim();
+  const selected = await page.$eval('#json', (t) => t.value.slice(t.selectionStart, t.selectionEnd));
+  tally.check(native.code === 2 && tail(shown) === tail(native.stderr), 'an error in the edited scene is the CLI\'s message', shown + '\n' + native.stderr);
+  tally.check(selected === '"radius"', 'the key the error names is selected in the editor', selected);
+
+  // Cancel: a large ray-traced render stops, and the next one works.
+  await page.selectOption('#scene', 'builtin:glass');
+  await page.selectOption('#size', '640x480');
+  await page.selectOption('#method', 'raytrace');
+  await page.waitForTimeout(1500);
+  await page.click('#cancel');
+  await settled(page);
+  tally.check(/cancelled/.test(await page.textContent('#error')), 'Cancel stops a running render', await page.textContent('#error'));
+  await page.selectOption('#size', '160x120');
+  await settled(page);
+  tally.check((await page.textContent('#error')) === '', 'a render after the cancel works', await page.textContent('#error'));
+  tally.check(errors.length === 0, 'no console error on the rendering page', errors.join('\n'));
+  await page.close();
+} finally {
+  await browser.close();
+  server.close();
+  fs.rmSync(scratch, { recursive: true, force: true });
+}
+tally.close();
