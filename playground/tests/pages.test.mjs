@@ -12,7 +12,8 @@ const pages = ['index.html?cmd=draw%20line%200%200%207%203%20--trace', 'lines.ht
                'transforms.html?e=translate(4,1)%20rotate(30)%20scale(1.5,1)&f=0,0%202,0%202,2%201,3%200,2&step=2&proj=perspective&vp=1&fov=70&angle=45&from=1,1.1,1.3',
                'curves.html?kind=bspline&p=0,0%201,4%204,5%206,1%209,3%2010,0&t=0.4&degree=3&step=7',
                'color.html?sp=hsv&v=210,0.5,0.6',
-               'render.html?scene=file:spheres.json&method=raster&vis=zbuffer&shade=phong&size=320x240&az=20&el=10'];
+               'render.html?scene=file:spheres.json&method=raster&vis=zbuffer&shade=phong&size=320x240&az=20&el=10',
+               'meshes.html?mesh=examples/meshes/open_box.obj&proj=perspective&from=1.1,0.75,2'];
 
 // The lattice points painted as pixels on a lines-page canvas (cell centres in the pixel colours).
 async function paintedPixels(page, canvasId, box) {

@@ -60,7 +60,8 @@ onmessage = async (e) => {
     } else if (msg.op === 'run') {
       postMessage({ id: msg.id, ...run(m, msg.args) });
     } else if (msg.op === 'writeFile') {
-      const dir = dirname(msg.path);
+      // mkdirTree takes its path from the root: a relative path is one in the working folder.
+      const dir = dirname(msg.path.startsWith('/') ? msg.path : m.FS.cwd() + '/' + msg.path);
       if (dir !== '/') m.FS.mkdirTree(dir);
       m.FS.writeFile(msg.path, msg.bytes);
       postMessage({ id: msg.id });

@@ -1,0 +1,52 @@
+// The meshes page: mesh info as the CLI gives it, for an example and for a file opened from disk;
+// the edges picture is the native PNG, also after turning it by a drag.
+import fs from 'node:fs';
+import path from 'node:path';
+import { Tally, launch, openPage, requireBuilt, runNative, scratchFolder, serve, settled, sourceDir } from './harness.mjs';
+
+requireBuilt();
+const tally = new Tally();
+const server = await serve();
+const base = `http://127.0.0.1:${server.address().port}/`;
+const browser = await launch();
+const scratch = scratchFolder();
+const pageFile = (page, name) => page.evaluate(async (n) => Array.from(await softgfx.readFile(n)), name);
+const shownInfo = (page) => page.$$eval('#info table tr', (trs) => Object.fromEntries(trs.slice(1).map((tr) => [tr.cells[0].textContent, tr.cells[1].textContent])));
+const cell = (v) => (v === null ? '' : String(v));
+
+async function infoMatches(page, file, label) {
+  const native = JSON.parse(runNative(['mesh', 'info', file, '--json'], scratch).stdout);
+  const shown = await shownInfo(page);
+  const bad = Object.entries(native).filter(([k, v]) => {
+    if (Array.isArray(v)) return shown[k].replace(/[()\s]/g, '').split(',').map(Number).join() !== v.flat().join();
+    return typeof v === 'number' ? Number(shown[k]) !== v : shown[k] !== cell(v);
+  });
+  tally.check(bad.length === 0 && Object.keys(shown).length === Object.keys(native).length, `${label}: mesh info is the CLI's`, JSON.stringify(bad) + ' ' + JSON.stringify(shown));
+}
+
+try {
+  const { page, errors } = await openPage(browser, base, 'meshes.html?mesh=examples/meshes/bowtie.ply&proj=perspective&from=1.1,0.75,2');
+  await settled(page);
+  await infoMatches(page, 'examples/meshes/bowtie.ply', 'bowtie.ply');
+  const bb = await (await page.$('#wire')).boundingBox();
+  await page.mouse.move(bb.x + bb.width / 2, bb.y + bb.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(bb.x + bb.width / 2 + 80, bb.y + bb.height / 2 - 30, { steps: 5 });
+  await page.mouse.up();
+  await settled(page);
+  const from = new URL(page.url()).searchParams.get('from');
+  tally.check(from !== '1.1,0.75,2', 'dragging the picture turns the view', page.url());
+  runNative(['wireframe', 'examples/meshes/bowtie.ply', '-o', path.join(scratch, 'w.png'), '--projection', 'perspective', '--width', '480', '--height', '360', '--view-from', from], scratch);
+  tally.check(Buffer.compare(Buffer.from(await pageFile(page, 'mesh-wire.png')), fs.readFileSync(path.join(scratch, 'w.png'))) === 0, 'the turned edges picture is the native PNG');
+  await page.setInputFiles('#meshFile', path.join(sourceDir, 'examples/meshes/cube.off'));
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('mesh') === 'uploads/cube.off');
+  await settled(page);
+  await infoMatches(page, 'examples/meshes/cube.off', 'cube.off opened from disk');
+  tally.check(errors.length === 0, 'no console error on the meshes page', errors.join('\n'));
+  await page.close();
+} finally {
+  await browser.close();
+  server.close();
+  fs.rmSync(scratch, { recursive: true, force: true });
+}
+tally.close();

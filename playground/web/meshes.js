@@ -1,0 +1,107 @@
+// Meshes: `softgfx mesh info FILE --json` (counts, Euler characteristic, boundary loops,
+// non-manifold edges and vertices, orientation), `softgfx wireframe FILE` in a chosen projection
+// and direction, and the normals stage of `softgfx render` on a scene framing the mesh (its bounds
+// from mesh info).  A mesh from disk is written into the page's file system first.
+'use strict';
+(function () {
+  const K = Kit, $ = K.$;
+  const EXAMPLES = ['open_box.obj', 'bowtie.ply', 'cube.off', 'tetra.stl', 'boxes.gltf', '../../docs/scenes/house.obj'];
+  const page = new K.PageState({ mesh: 'examples/meshes/open_box.obj', proj: 'perspective', from: '1.1,0.75,2' }, render);
+  for (const e of EXAMPLES) {
+    const p = ('examples/meshes/' + e).replace('examples/meshes/../../', '');
+    $('mesh').add(new Option(p, p));
+  }
+  let result = null, wireUrl = null, normalsUrl = null;
+  const lane = new K.Lane((r) => { result = r; draw(); });
+  const wireArgs = (s) => ['wireframe', s.mesh, '-o', 'mesh-wire.png', '--projection', s.proj, '--width', '480', '--height', '360',
+    ...(s.proj === 'perspective' || s.proj === 'parallel' ? ['--view-from', s.from] : []), '--json'];
+  const infoArgs = (s) => ['mesh', 'info', s.mesh, '--json'];
+  const normalsArgs = () => ['render', 'mesh-view.json', '-o', 'mesh-normals.png', '--stage', 'normals', '--width', '320', '--height', '240', '--cull', 'off', '--json'];
+  // A scene that frames the mesh: the camera looks at the centre of its bounds from --view-from.
+  function framingScene(s, bounds) {
+    const c = bounds[0].map((v, i) => (v + bounds[1][i]) / 2);
+    const size = Math.hypot(...bounds[1].map((v, i) => v - bounds[0][i])) || 1;
+    const d = s.from.split(',').map(Number);
+    const n = Math.hypot(...d) || 1;
+    const eye = c.map((v, i) => v + d[i] / n * size * 1.6);
+    return JSON.stringify({
+      camera: { eye, target: c, fov_y: 40 },
+      image: { width: 320, height: 240 },
+      lights: [{ type: 'point', position: eye, color: [1, 1, 1] }],
+      materials: { m: { color: [0.8, 0.8, 0.8] } },
+      objects: [{ type: 'mesh', file: s.mesh, material: 'm' }],
+    }, null, 1);
+  }
+  async function job() {
+    const s = page.get();
+    const info = await K.runJson(infoArgs(s));
+    const wire = await K.runJson(wireArgs(s));
+    const wireBytes = await softgfx.readFile('mesh-wire.png');
+    let normals = null, normalsError = '';
+    try {
+      await softgfx.writeFile('mesh-view.json', framingScene(s, info.bounds));
+      await K.runJson(normalsArgs());
+      normals = await softgfx.readFile('mesh-normals.png');
+    } catch (x) { normalsError = x.message; }
+    return { info, wire, wireBytes, normals, normalsError };
+  }
+
+  function render(s) {
+    if (![...$('mesh').options].some((o) => o.value === s.mesh)) $('mesh').add(new Option(s.mesh, s.mesh));
+    $('mesh').value = s.mesh;
+    $('projection').value = s.proj;
+    K.field('from', s.from);
+    $('command').textContent = K.commandLine(infoArgs(s));
+    $('normalsCommand').textContent = K.commandLine(normalsArgs()) + '   (mesh-view.json: the mesh, the camera at its bounds)';
+    lane.request(job);
+  }
+
+  function draw() {
+    $('error').textContent = result && result.error ? result.error : '';
+    const r = result && result.value;
+    if (!r) return;
+    const rows = Object.entries(r.info).map(([k, v]) => ({ field: k, value: v }));
+    K.traceTable($('info'), rows, 0, { number: false });
+    wireUrl = K.pngUrl(r.wireBytes, wireUrl);
+    $('wire').src = wireUrl;
+    if (r.normals) { normalsUrl = K.pngUrl(r.normals, normalsUrl); $('normals').src = normalsUrl; }
+    else $('error').textContent = r.normalsError;
+  }
+
+  $('mesh').onchange = (e) => page.commit({ mesh: e.target.value });
+  $('projection').onchange = (e) => page.commit({ proj: e.target.value });
+  $('from').onchange = (e) => page.commit({ from: e.target.value.replace(/\s+/g, '') });
+  K.keyboard(page, null);
+  $('meshFile').onchange = async (e) => {
+    const file = e.target.files[0];
+    if (!file) return;
+    const name = 'uploads/' + file.name.replace(/[^\w.-]/g, '_');
+    await softgfx.writeFile(name, new Uint8Array(await file.arrayBuffer()));
+    page.commit({ mesh: name });
+  };
+
+  // Turning the view: dragging the picture changes the direction toward the eye.
+  (function orbit() {
+    const img = $('wire');
+    let start = null;
+    img.addEventListener('pointerdown', (e) => {
+      const [x, y, z] = page.get().from.split(',').map(Number);
+      start = { px: e.clientX, py: e.clientY, az: Math.atan2(x, z), el: Math.atan2(y, Math.hypot(x, z)), r: Math.hypot(x, y, z) || 1 };
+      img.setPointerCapture(e.pointerId);
+      e.preventDefault();
+    });
+    img.addEventListener('pointermove', (e) => {
+      if (!start) return;
+      const az = start.az - (e.clientX - start.px) * 0.01;
+      const el = Math.max(-1.5, Math.min(1.5, start.el + (e.clientY - start.py) * 0.01));
+      const round = (v) => Math.round(v * 1000) / 1000;
+      const from = [start.r * Math.cos(el) * Math.sin(az), start.r * Math.sin(el), start.r * Math.cos(el) * Math.cos(az)].map(round).join(',');
+      if (from !== page.get().from) page.replace({ from });
+    });
+    const stop = () => { if (start) { start = null; page.commit(); } };
+    img.addEventListener('pointerup', stop);
+    img.addEventListener('pointercancel', stop);
+  })();
+
+  softgfx.ready.then(() => render(page.get()));
+})();
