@@ -7,7 +7,7 @@ import { Tally, currentRow, dragOn, launch, openPage, requireBuilt, runNative, s
 
 // Each page with the state its screenshot shows (docs/images/playground-NAME.png).
 const pages = ['index.html?cmd=draw%20line%200%200%207%203%20--trace', 'lines.html?primitive=line&a=bresenham&b=dda&p=0,0,12,5&step=6&zoom=28',
-               'clipping.html?mode=line&algo=cohen-sutherland&w=0,0,6,5&s=-2,1%209,6&step=2',
+               'clipping.html?mode=line&algo=cyrus-beck&c=0,0%206,0%208,4%203,7%20-1,4&s=-2,1%209,6&step=3',
                'fill.html?mode=scan&rule=evenodd&p=2,1%208,14%2014,1%200,9%2016,9&step=24',
                'transforms.html?e=translate(4,1)%20rotate(30)%20scale(1.5,1)&f=0,0%202,0%202,2%201,3%200,2&step=2&proj=perspective&vp=1&fov=70&angle=45&from=1,1.1,1.3',
                'curves.html?kind=bspline&p=0,0%201,4%204,5%206,1%209,3%2010,0&t=0.4&degree=3&step=7',

@@ -52,6 +52,7 @@
     $('projection').value = s.proj;
     K.field('from', s.from);
     $('command').textContent = K.commandLine(infoArgs(s));
+    $('wireCommand').textContent = K.commandLine(wireArgs(s));
     $('normalsCommand').textContent = K.commandLine(normalsArgs()) + '   (mesh-view.json: the mesh, the camera at its bounds)';
     lane.request(job);
   }
