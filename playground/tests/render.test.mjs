@@ -3,7 +3,7 @@
 // the place it names; a long render can be cancelled.
 import fs from 'node:fs';
 import path from 'node:path';
-import { Tally, launch, openPage, requireBuilt, runNative, scratchFolder, serve, settled } from './harness.mjs';
+import { Tally, launch, nearlySame, openPage, requireBuilt, runNative, scratchFolder, serve, settled } from './harness.mjs';
 
 requireBuilt();
 const tally = new Tally();
@@ -67,6 +67,20 @@ try {
   const selected = await page.$eval('#json', (t) => t.value.slice(t.selectionStart, t.selectionEnd));
   tally.check(native.code === 2 && tail(shown) === tail(native.stderr), 'an error in the edited scene is the CLI\'s message', shown + '\n' + native.stderr);
   tally.check(selected === '"radius"', 'the key the error names is selected in the editor', selected);
+
+  // Radiosity: the iterations table is the CLI's radiosity_trace.
+  {
+    const rad = await openPage(browser, base, 'render.html?scene=builtin:cornell&method=radiosity&iter=3&hemi=32&patch=80&size=160x120');
+    await settled(rad.page);
+    const want = JSON.parse(runNative(['render', '--scene', 'cornell', '-o', path.join(scratch, 'r.png'), '--width', '160', '--height', '120', '--method', 'radiosity',
+      '--iterations', '3', '--hemicube-resolution', '32', '--patch-size', '80', '--radiosity-trace', '--json'], scratch).stdout).radiosity_trace;
+    const rows = await rad.page.$$eval('#table table tr', (trs) => trs.slice(1).map((tr) => [...tr.cells].slice(1).map((c) => c.textContent)));
+    const head = await rad.page.$$eval('#table table tr th', (ths) => ths.slice(1).map((th) => th.textContent));
+    const same = rows.length === want.length && rows.every((r, i) => head.every((h, j) => nearlySame(Number(r[j]), want[i][h])));
+    tally.check(same, 'the radiosity iterations are the CLI\'s rows', JSON.stringify([head, rows, want]));
+    tally.check(rad.errors.length === 0, 'no console error with radiosity', rad.errors.join('\n'));
+    await rad.page.close();
+  }
 
   // Cancel: a large ray-traced render stops, and the next one works.
   await page.selectOption('#scene', 'builtin:glass');

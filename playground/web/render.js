@@ -9,7 +9,7 @@
   const FILES = ['spheres.json', 'brushed-metal.json', 'teapot-lines.json', 'visibility-crossing.json', 'visibility-cycle.json',
                  'visibility-glass.json', 'depth-ties.json', 'stage-clip.json'];
   const page = new K.PageState({
-    scene: 'file:spheres.json', method: 'raster', vis: 'zbuffer', shade: 'phong', stage: '', iter: 0, size: '320x240',
+    scene: 'file:spheres.json', method: 'raster', vis: 'zbuffer', shade: 'phong', stage: '', iter: 0, hemi: 32, patch: '', size: '320x240',
     az: 0, el: 0, zoom: 1, px: 0, py: 0, json: '',
   }, render);
   for (const b of BUILTIN) $('scene').add(new Option('built-in: ' + b, 'builtin:' + b));
@@ -53,7 +53,11 @@
     const a = ['render', ...sceneArg, '-o', out, '--width', w, '--height', h, '--method', s.method];
     if (s.method === 'raster') a.push('--visibility', s.vis, '--shading', s.shade);
     if (stage) a.push('--stage', stage);
-    if (s.method === 'radiosity') a.push('--iterations', String(s.iter), '--radiosity-trace');
+    if (s.method === 'radiosity') {
+      a.push('--iterations', String(s.iter), '--hemicube-resolution', String(s.hemi));
+      if (s.patch) a.push('--patch-size', s.patch);
+      a.push('--radiosity-trace');
+    }
     a.push('--json');
     return a;
   }
@@ -85,7 +89,9 @@
     $('iterValue').textContent = s.iter === 0 ? ' until converged' : ' ' + s.iter;
     $('size').value = s.size;
     $('visLabel').hidden = $('shadeLabel').hidden = $('stageLabel').hidden = s.method !== 'raster';
-    $('iterLabel').hidden = s.method !== 'radiosity';
+    $('radiosityTools').hidden = s.method !== 'radiosity';
+    $('hemi').value = String(s.hemi);
+    K.field('patch', s.patch);
     const builtin = s.scene.startsWith('builtin:');
     $('editorNote').textContent = builtin ? 'A built-in scene has no JSON here and keeps its own camera: choose a scene file to edit it or to orbit.'
       : 'Edit and render (Ctrl+Enter); an error names the place in the JSON, which is selected.';
@@ -171,6 +177,8 @@
   $('stage').onchange = (e) => page.commit({ stage: e.target.value });
   $('iterations').onchange = (e) => page.commit({ iter: Number(e.target.value) });
   $('size').onchange = (e) => page.commit({ size: e.target.value });
+  $('hemi').onchange = (e) => page.commit({ hemi: Number(e.target.value) });
+  $('patch').onchange = (e) => page.commit({ patch: e.target.value.trim() });
   const applyEdit = () => page.commit({ scene: 'edited', json: $('json').value });
   $('apply').onclick = applyEdit;
   $('json').addEventListener('keydown', (e) => { if ((e.ctrlKey || e.metaKey) && e.key === 'Enter') { e.preventDefault(); applyEdit(); } });
