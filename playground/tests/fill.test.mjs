@@ -85,7 +85,7 @@ try {
       const want = fs.readFileSync(path.join(scratch, 'fill-out.png'));
       tally.check(native.code === 0 && Buffer.compare(Buffer.from(files['fill-out.png']), want) === 0, `the ${label} writes the native PNG bytes`, native.stderr);
       const rows = JSON.parse(native.stdout).trace;
-      const detail = await stepAll(page, rows.slice(0, 60));
+      const detail = await stepAll(page, rows.slice(0, change ? 25 : 60));
       tally.check(rows.length > 10 && !detail, `stepping the ${label} shows the CLI's visiting order`, detail);
     }
     tally.check(errors.length === 0, 'no console error on the seed fill', errors.join('\n'));

@@ -42,6 +42,11 @@ try {
   await page.waitForFunction(() => new URL(location.href).searchParams.get('mesh') === 'uploads/cube.off');
   await settled(page);
   await infoMatches(page, 'examples/meshes/cube.off', 'cube.off opened from disk');
+  await page.selectOption('#projection', 'isometric');
+  await settled(page);
+  await page.keyboard.press('Control+z');
+  await settled(page);
+  tally.check(new URL(page.url()).searchParams.get('proj') === 'perspective', 'undo works from the list just used', page.url());
   tally.check(errors.length === 0, 'no console error on the meshes page', errors.join('\n'));
   await page.close();
 } finally {

@@ -163,11 +163,11 @@
     if ($('redo')) $('redo').onclick = () => page.redo();
     document.addEventListener('keydown', (e) => {
       const t = e.target;
-      if ((t.tagName === 'INPUT' && t.type !== 'range' && t.type !== 'checkbox') || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT') return;
+      if ((t.tagName === 'INPUT' && t.type !== 'range' && t.type !== 'checkbox') || t.tagName === 'TEXTAREA') return;
       const ctrl = e.ctrlKey || e.metaKey;
       if (ctrl && e.key.toLowerCase() === 'z') { e.preventDefault(); if (e.shiftKey) page.redo(); else page.undo(); return; }
       if (ctrl && e.key.toLowerCase() === 'y') { e.preventDefault(); page.redo(); return; }
-      if (ctrl) return;
+      if (ctrl || t.tagName === 'SELECT') return;  // a list keeps its own arrow keys
       if (extra[e.key]) { e.preventDefault(); extra[e.key](e); return; }
       if (!steps) return;
       if (e.key === 'ArrowRight') { e.preventDefault(); steps.set(steps.step() + 1); }
