@@ -101,3 +101,84 @@ export function requireBuilt() {
     }
   }
 }
+
+// Waits until the page has no command in flight (body[data-busy] cleared).
+export async function settled(page) {
+  await page.waitForFunction(() => !document.body.dataset.busy, null, { timeout: 60000 });
+  await page.waitForTimeout(50);
+}
+
+// The highlighted row of the trace table in `selector`, as {column: text}.
+export async function currentRow(page, selector = '#table table') {
+  return page.evaluate((sel) => {
+    const table = document.querySelector(sel);
+    if (!table) return null;
+    const head = [...table.rows[0].cells].map((c) => c.textContent);
+    const cur = table.querySelector('tr.current');
+    return cur ? Object.fromEntries([...cur.cells].map((c, i) => [head[i], c.textContent])) : null;
+  }, selector);
+}
+
+// Two numbers printed by the page's build and the native one: equal up to the last digits that
+// the native build's contracted multiply-adds change (docs/playground.md, "Known differences").
+export const nearlySame = (a, b) => a === b || Math.abs(a - b) <= 1e-12 * Math.max(1, Math.abs(b));
+
+// Whether a table row shown by a page (text cells) says what the CLI's JSON row says: numbers
+// equal as numbers (nearlySame), arrays as "(a, b)", strings as they are; nulls as `nullText`.
+export function sameRow(shown, want, nullText = '') {
+  if (!shown) return false;
+  const text = (v) => (Array.isArray(v) ? '(' + v.map(text).join(', ') + ')' : String(v));
+  return Object.entries(want).every(([key, val]) => {
+    if (val === null) return shown[key] === nullText;
+    if (typeof val === 'number') return shown[key] !== '' && nearlySame(Number(shown[key]), val);
+    if (Array.isArray(val)) {
+      const flat = val.flat(Infinity);
+      const cells = (shown[key] || '').replace(/[()]/g, '').split(',').map((x) => x.trim());
+      return cells.length === flat.length && flat.every((v, i) => (typeof v === 'number' ? nearlySame(Number(cells[i]), v) : cells[i] === String(v)));
+    }
+    if (typeof val === 'object') return shown[key] === JSON.stringify(val);
+    return shown[key] === String(val);
+  });
+}
+
+// Screen position (page coordinates) of world point (x, y) on a canvas whose view is {c, ox, oy}.
+export async function screenAt(page, canvasSelector, view) {
+  const canvas = await page.$(canvasSelector);
+  const bb = await canvas.boundingBox();
+  const width = await canvas.evaluate((c) => c.width);
+  const scale = bb.width / width;
+  return (x, y) => [bb.x + (view.ox + x * view.c) * scale, bb.y + (view.oy - y * view.c) * scale];
+}
+
+// Drags from world point a to world point b on a canvas.
+export async function dragOn(page, at, a, b, steps = 6) {
+  await page.mouse.move(...at(...a));
+  await page.mouse.down();
+  await page.mouse.move(...at(...b), { steps });
+  await page.mouse.up();
+}
+
+// The lattice points painted as pixels (blue cells) on a canvas whose data-view is {c, ox, oy},
+// within box {x0, y0, x1, y1}: four samples inside each cell, away from its outline, the handles
+// and any line drawn through it.
+export async function paintedPixels(page, canvasId, box) {
+  return page.evaluate(([id, b]) => {
+    const canvas = document.getElementById(id);
+    const v = JSON.parse(canvas.dataset.view);
+    const g = canvas.getContext('2d');
+    const on = [];
+    for (let y = b.y0; y <= b.y1; ++y) {
+      for (let x = b.x0; x <= b.x1; ++x) {
+        let blue = false;
+        for (const [dx, dy] of [[1, 1], [1, -1], [-1, 1], [-1, -1]]) {
+          const sx = Math.round(v.ox + x * v.c + dx * v.c / 4), sy = Math.round(v.oy - y * v.c + dy * v.c / 4);
+          if (sx < 0 || sy < 0 || sx >= canvas.width || sy >= canvas.height) continue;
+          const [r, , bl] = g.getImageData(sx, sy, 1, 1).data;
+          blue = blue || (bl > 150 && r < 220 && bl - r > 20);
+        }
+        if (blue) on.push(x + ',' + y);
+      }
+    }
+    return on.sort();
+  }, [canvasId, box]);
+}
