@@ -28,8 +28,10 @@
 #include <softgfx/pipeline/render_scene.h>
 #include <softgfx/pipeline/render_stage.h>
 #include <softgfx/pipeline/render_vector.h>
+#include <softgfx/pipeline/spectral_render.h>
 #include <softgfx/scene/builtin_scenes.h>
 #include <softgfx/scene/scene_json.h>
+#include <softgfx/scene/scene_spectra.h>
 #include <softgfx/util/atomic_file.h>
 #include <softgfx/util/check.h>
 #include <softgfx/util/error.h>
@@ -116,6 +118,7 @@ struct RenderSettings {
   std::optional<RasterStage> stage;
   StageFormat stage_format = StageFormat::Image;
   bool vector = false;  // -o FILE.svg: the render as a vector drawing
+  int spectral = 0;     // --spectral N: wavelength samples (pipeline/spectral_render.h); 0 = RGB
 };
 
 bool is_svg_path(const std::string& path) {
@@ -162,12 +165,14 @@ RenderSettings check_settings(const RenderArgs& a) {
   o.raytrace.samples = integer(a, "samples");
   o.threads = integer(a, "threads");
   o.repeat = integer(a, "repeat");
+  if (a.given.at("spectral")->count() > 0 && o.method != RenderMethod::Wireframe) s.spectral = integer(a, "spectral");
   if (a.progress && a.quiet) fail("--progress and --quiet exclude each other");
   if (a.o_scene_file->count() > 0 && a.o_scene->count() > 0)
     fail("give the scene either as SCENE or with --scene, not both");
   check_stage(a, s);
   // -o FILE.svg without --stage: the vector drawing (pipeline/render_vector.h).
   s.vector = !s.stage && is_svg_path(a.output);
+  if (s.spectral > 0 && (s.stage || s.vector)) fail("--spectral: not with --stage or an .svg output");
   if (s.vector) {
     if (o.method != RenderMethod::Raster && o.method != RenderMethod::Wireframe)
       fail("-o '" + a.output + "': an .svg drawing needs --method raster or wireframe");
@@ -233,24 +238,33 @@ struct RenderInputs {
   bool has_color = false;
 };
 
-// SCENE (a file, or else a built-in name), --scene NAME, or the default built-in scene.
-SceneLoad load(Io& io, const RenderArgs& a) {
+// SCENE (a file, or else a built-in name), --scene NAME, or the default built-in scene; with
+// `spectra`, also the spectra it names (scene/scene_spectra.h).
+SceneLoad load(Io& io, const RenderArgs& a, SceneSpectra* spectra = nullptr) {
   std::vector<std::string> warnings;  // shown also when the load fails: a typo is often the cause
+  auto with_spectra = [&](SceneWithSpectra&& loaded) {
+    if (spectra) *spectra = std::move(loaded.spectra);
+    return std::move(loaded.load);
+  };
+  auto builtin = [&](const std::string& name) {
+    if (spectra) *spectra = builtin_scene_spectra(name);
+    return SceneLoad{builtin_scene(name), {}, {}};
+  };
   if (const RenderCapture* capture = render_capture_of(io.out); capture && capture->scene_text) {
     try {
-      return parse_scene(*capture->scene_text, capture->scene_name, capture->scene_base_dir, &warnings);
+      return with_spectra(
+          parse_scene_with_spectra(*capture->scene_text, capture->scene_name, capture->scene_base_dir, &warnings));
     } catch (const Error&) {
       for (const std::string& w : warnings) io.err << "softgfx: warning: " << w << "\n";
       throw;
     }
   }
-  if (a.o_scene->count() > 0) return {builtin_scene(a.scene_name), {}, {}};
-  if (a.o_scene_file->count() == 0) return {builtin_scene(builtin_scenes().front().name), {}, {}};
+  if (a.o_scene->count() > 0) return builtin(a.scene_name);
+  if (a.o_scene_file->count() == 0) return builtin(builtin_scenes().front().name);
   std::error_code ec;
-  if (!std::filesystem::exists(a.scene_file, ec) && is_builtin_scene(a.scene_file))
-    return {builtin_scene(a.scene_file), {}, {}};
+  if (!std::filesystem::exists(a.scene_file, ec) && is_builtin_scene(a.scene_file)) return builtin(a.scene_file);
   try {
-    return load_scene(a.scene_file, &warnings);
+    return with_spectra(load_scene_with_spectra(a.scene_file, &warnings));
   } catch (const Error&) {
     for (const std::string& w : warnings) io.err << "softgfx: warning: " << w << "\n";
     throw;
@@ -349,7 +363,8 @@ void run_render(Io& io, const RenderArgs& a) {
     io.err << "softgfx: warning: --radiosity-trace applies to --method radiosity only; ignored\n";
 
   const Clock::time_point t_load = Clock::now();
-  SceneLoad loaded = load(io, a);
+  SceneSpectra spectra;
+  SceneLoad loaded = load(io, a, &spectra);
   const double load_ms = ms_since(t_load);
   // The black-render warning concerns the shading methods only: a wireframe needs no light.
   if (!loaded.unlit_warning.empty() && options.method != RenderMethod::Wireframe)
@@ -373,7 +388,7 @@ void run_render(Io& io, const RenderArgs& a) {
   RenderResult rendered;
   RenderResult& r = capture ? capture->result : rendered;  // (a binding's render keeps it)
   std::optional<StageRenderResult> staged;
-  const bool streamed = !capture && !s.stage && !s.vector && render_method_supports_rows(options.method) && options.repeat == 1 && !s.want_depth &&
+  const bool streamed = !capture && !s.stage && !s.vector && s.spectral == 0 && render_method_supports_rows(options.method) && options.repeat == 1 && !s.want_depth &&
                         !is_exr_path(a.output) && image_format_for(a.output) != ImageFormat::Pfm &&
                         static_cast<long long>(scene.image.width) * scene.image.height > kStreamPixels;
   if (s.stage) {
@@ -413,7 +428,13 @@ void run_render(Io& io, const RenderArgs& a) {
     r = render_streamed(scene, options, on_progress, a.output, wo, writers);
     progress.finish();
   } else {
-    r = render_scene(scene, options, on_progress);
+    try {
+      r = s.spectral > 0 ? render_spectral(scene, spectra, options, s.spectral, on_progress)
+                         : render_scene(scene, options, on_progress);
+    } catch (const Error& e) {
+      if (e.field() != "spectral") throw;
+      throw e.renamed("--spectral");
+    }
     progress.finish();
     // Only now, with the image in memory, are the files written (each all-or-nothing, and the
     // image removed again if the depths then fail).
@@ -437,6 +458,7 @@ void run_render(Io& io, const RenderArgs& a) {
                         {"method", s.method_name},
                         {"repeat", options.repeat}};
     if (s.want_depth) j["depth_output"] = a.depth_out;
+    if (s.spectral > 0) j["spectral"] = s.spectral;
     if (!loaded.warnings.empty()) j["warnings"] = loaded.warnings;
     j.update(render_stats_json(r, options.radiosity.display));
     if (a.radiosity_trace && r.radiosity)
@@ -472,6 +494,7 @@ void run_render(Io& io, const RenderArgs& a) {
 RenderJob prepare_job(Io& io, const RenderArgs& a, bool writes) {
   RenderSettings s = check_settings(a);
   if (s.stage) fail("--stage: not with --distribute, --frames or --orbit");
+  if (s.spectral > 0) fail("--spectral: not with --distribute, --frames or --orbit");
   if (writes && a.frames.empty()) check_output_files({{"-o", a.output}, {"--depth-out", a.depth_out}});
   if (writes && !a.frames.empty()) {
     const int n = parse_render_job_plan("", a.frames, "").frames;
@@ -514,7 +537,7 @@ Action register_render(CLI::App& app) {
   a->o_scene = sub->add_option("--scene", a->scene_name, "Built-in scene to render (softgfx scenes lists them)");
   sub->add_option("-o,--output", a->output, "Output image: .png, .ppm or .pfm, or .svg (raster, wireframe: a vector drawing) [softgfx.png]");
   for (const char* f : {"width", "height", "method", "visibility", "shading", "projection", "hidden_lines", "max_depth",
-                        "shadows", "samples", "threads"})
+                        "shadows", "samples", "threads", "spectral"})
     bind(*sub, *a, f);
   a->o_stage = sub->add_option("--stage", a->stage,
                                "Write what one pipeline stage sees instead of the image: " +

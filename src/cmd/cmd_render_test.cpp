@@ -26,7 +26,7 @@ TEST(ScenesCli, ListsTheBuiltInScenes) {
   ASSERT_TRUE(j["scenes"].is_array());
   std::vector<std::string> names;
   for (const auto& s : j["scenes"]) names.push_back(s["name"]);
-  EXPECT_EQ(names, (std::vector<std::string>{"cornell", "teapot", "glass"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"cornell", "teapot", "glass", "cornell-spectral"}));
   EXPECT_EQ(j["scenes"][0]["default"], true);
   EXPECT_EQ(j["scenes"][1]["default"], false);
   const CliResult text = run_cli({"scenes"});
@@ -64,7 +64,7 @@ TEST_F(RenderCli, BadOptionsAreExitTwoAndWriteNothing) {
       {{"--projection", "fisheye"},
        "softgfx: error: --projection: 'fisheye' is not one of perspective, parallel, front, top, side, isometric, "
        "cavalier, cabinet\n"},
-      {{"--scene", "nope"}, "softgfx: error: unknown scene 'nope' (built-in scenes: cornell, teapot, glass)\n"},
+      {{"--scene", "nope"}, "softgfx: error: unknown scene 'nope' (built-in scenes: cornell, teapot, glass, cornell-spectral)\n"},
       {{"--progress", "--quiet"}, "softgfx: error: --progress and --quiet exclude each other\n"},
       {{"cornell", "--scene", "teapot"}, "softgfx: error: give the scene either as SCENE or with --scene, not both\n"},
       {{"--method", "radiosity", "--solver", "jacobi"}, "softgfx: error: --solver: 'jacobi' is not one of full, progressive\n"},

@@ -25,6 +25,7 @@ constexpr FieldFlag kRenderFlags[] = {
     {"display", "--display"},       {"ambient", "--ambient"},
     {"keep_depth", "--depth-out"},  {"stage", "--stage"},
     {"hidden_lines", "--hidden-lines"},
+    {"spectral", "--spectral"},
 };
 // draw and fill: the lattice picture (lattice_image.h); draw: the circle polygon (circles.h).
 constexpr FieldFlag kDrawFlags[] = {{"region", "--png"}, {"zoom", "--zoom"}, {"segments", "--segments"}};

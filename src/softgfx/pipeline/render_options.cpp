@@ -84,6 +84,8 @@ constexpr OptionDescriptor kOptions[] = {
      .zero_is_automatic = true},
     {.field = "display", .methods = kRadiosity, .type = T::Choice, .choices = "raster, raytrace", .default_value = "raster",
      .help = "radiosity: show the solution by raster (Gouraud) or raytrace (unlit, with mirror and refracted rays)"},
+    {.field = "spectral", .methods = kRasterRaytrace | kRadiosity, .min = 1, .max = 4096,
+     .help = "Render spectrally with N wavelength samples stratified over 380-780 nm (default: RGB)"},
     {.field = "ambient", .methods = kRadiosity, .type = T::Flag,
      .help = "radiosity, progressive: add the ambient term of the unshot light"},
 };

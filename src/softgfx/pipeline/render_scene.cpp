@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <numeric>
 #include <utility>
 
+#include <softgfx/pipeline/radiosity_render.h>
 #include <softgfx/radiosity/display.h>
 #include <softgfx/render/vector_drawing.h>
 #include <softgfx/scene/tessellate.h>
@@ -129,24 +131,19 @@ RenderResult render_wireframe_method(const Scene& scene, const RenderOptions& o,
   return out;
 }
 
-RenderResult render_radiosity_method(const Scene& scene, const RenderOptions& o, const RenderProgress& progress) {
-  radiosity::RadiosityOptions opt = o.radiosity.solve;
-  opt.threads = o.threads;
-  const Clock::time_point t0 = Clock::now();
-  const radiosity::RadiosityResult result = radiosity::solve_radiosity(scene, opt);
-  const double exposure =
-      o.radiosity.exposure > 0 ? o.radiosity.exposure : radiosity::automatic_exposure(result, scene.objects.size());
+}  // namespace
+
+RenderResult render_radiosity_display(const Scene& scene, const radiosity::RadiosityResult& result, double exposure,
+                                      const RenderOptions& o, const RenderProgress& progress) {
   const bool traced = o.radiosity.display == RadiosityDisplay::Raytrace;
   const Scene display = radiosity::display_scene(
       scene, result, exposure, traced ? radiosity::DisplayMaterials::Specular : radiosity::DisplayMaterials::Unlit);
-  const double solve_ms = ms_since(t0);
   if (traced) {
     // The ray tracer shows baked radiance unlit (trace/ray_tracer.h): its options as given.
     RayTraceOptions rt = with_shared_fields(o.raytrace, o);
     rt.rows = {};  // cut out of the whole display, as the raster display's
     RenderResult out = render_raytrace_frames(display, rt, o.repeat, progress);
-    out.build_ms += solve_ms;
-    out.radiosity = figures(result, opt.hemicube_resolution, exposure);
+    out.radiosity = figures(result, o.radiosity.solve.hemicube_resolution, exposure);
     return out;
   }
   // The display scene's vertex colours are radiance: interpolated (Gouraud), never lit or shadowed.
@@ -158,8 +155,24 @@ RenderResult render_radiosity_method(const Scene& scene, const RenderOptions& o,
   ro.color_in = nullptr;
   ro.rows = {};  // radiosity's rows are cut out of the whole display (render_method_supports_rows)
   RenderResult out = render_raster_method(display, ro, o.repeat, progress);
-  out.build_ms += solve_ms;
-  out.radiosity = figures(result, opt.hemicube_resolution, exposure);
+  out.radiosity = figures(result, o.radiosity.solve.hemicube_resolution, exposure);
+  return out;
+}
+
+namespace {
+
+RenderResult render_radiosity_method(const Scene& scene, const RenderOptions& o, const RenderProgress& progress) {
+  radiosity::RadiosityOptions opt = o.radiosity.solve;
+  opt.threads = o.threads;
+  const Clock::time_point t0 = Clock::now();
+  const radiosity::RadiosityResult result = radiosity::solve_radiosity(scene, opt);
+  const double exposure =
+      o.radiosity.exposure > 0 ? o.radiosity.exposure : radiosity::automatic_exposure(result, scene.objects.size());
+  const double solve_ms = ms_since(t0);
+  // (The display scene's preparation counts as the build, as it always has.)
+  const Clock::time_point t1 = Clock::now();
+  RenderResult out = render_radiosity_display(scene, result, exposure, o, progress);
+  out.build_ms = solve_ms + (ms_since(t1) - std::accumulate(out.render_ms.begin(), out.render_ms.end(), 0.0));
   return out;
 }
 

@@ -2,6 +2,8 @@
 // refinement by shooting.
 #include <softgfx/radiosity/solver.h>
 
+#include <softgfx/radiosity/form_factor_cache.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -148,6 +150,10 @@ std::vector<Color> vertex_radiosities(const PatchSet& set, const std::vector<Col
 }
 
 RadiosityResult solve_radiosity(const Scene& scene, const RadiosityOptions& options) {
+  return solve_radiosity(scene, options, nullptr);
+}
+
+RadiosityResult solve_radiosity(const Scene& scene, const RadiosityOptions& options, FormFactorCache* cache) {
   RadiosityResult result;
   result.solver = options.solver;
   result.patches = make_patches(scene, options.patches);
@@ -161,8 +167,19 @@ RadiosityResult solve_radiosity(const Scene& scene, const RadiosityOptions& opti
       fail("radiosity: " + std::to_string(n) + " patches are too many for the full solution's matrix (at most " +
            std::to_string(options.max_matrix_patches) + "; use a larger patch_size or the progressive solver)");
     Clock::time_point t0 = Clock::now();
-    std::vector<float> f = form_factor_matrix(set, options.hemicube_resolution, pool);
-    gathering_matrix(set, f);
+    std::vector<float> own;
+    const bool reuse = cache && cache->patches == n && cache->resolution == options.hemicube_resolution &&
+                       cache->gathering.size() == n * n;
+    if (!reuse) {
+      own = form_factor_matrix(set, options.hemicube_resolution, pool);
+      gathering_matrix(set, own);
+      if (cache) {
+        cache->gathering = std::move(own);
+        cache->patches = n;
+        cache->resolution = options.hemicube_resolution;
+      }
+    }
+    const std::vector<float>& f = cache ? cache->gathering : own;
     result.form_factor_ms = ms_since(t0);
     t0 = Clock::now();
     const int sweeps = options.iterations > 0 ? options.iterations : 1000;

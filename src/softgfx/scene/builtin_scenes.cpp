@@ -7,8 +7,11 @@
 #include <map>
 #include <memory>
 
+#include <softgfx/color/cornell_spectra.h>
+#include <softgfx/color/rgb_spectrum.h>
 #include <softgfx/math/angle.h>
 #include <softgfx/math/transform3d.h>
+#include <softgfx/scene/scene_spectra.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -97,7 +100,7 @@ std::shared_ptr<const Mesh> cornell_block(const std::vector<Vec3>& top, const st
   return polygon_mesh(faces);
 }
 
-Scene cornell() {
+Scene cornell_box() {
   // The published camera: 35 mm lens, 25 mm × 25 mm film → fov_y = 2·atan(12.5/35) ≈ 39.31°.
   Scene s = staged("cornell", {278, 273, -800}, {278, 273, 0}, degrees(2 * std::atan(12.5 / 35.0)),
                    {512, 512, Color{0, 0, 0}});
@@ -154,6 +157,33 @@ Scene cornell() {
   return s;
 }
 
+// The Cornell box with its measured spectra (color/cornell_spectra.h): the white, red and green
+// reflectances and the light's emission (the area light and the emitting quad alike, at the
+// luminance of the RGB box's light).  The scene's RGB colours are the spectra's under D65; the
+// spectra go to `spectra` when asked for.
+Scene cornell_spectral(SceneSpectra* spectra = nullptr) {
+  Scene s = cornell_box();
+  s.name = "cornell-spectral";
+  SceneSpectra own;
+  auto measured = [&](const char* name, const std::array<double, cornell::kRows>& table) {
+    Material& m = s.materials[*s.find_material(name)];
+    auto rho = std::make_shared<const Spectrum>(cornell::reflectance(table));
+    m.color = reflectance_to_rgb([&](double nm) { return rho->at(nm); });
+    own.materials[name].reflectance = std::move(rho);
+  };
+  measured("white", cornell::kWhite);
+  measured("red", cornell::kRed);
+  measured("green", cornell::kGreen);
+  own.materials["light"].emission = scaled_radiance_spectrum(cornell::light(), s.materials[*s.find_material("light")].emission);
+  for (std::size_t i = 0; i < s.lights.size(); ++i)
+    if (s.lights[i].type == LightType::Area) {
+      own.lights.resize(i + 1);
+      own.lights[i] = scaled_radiance_spectrum(cornell::light(), s.lights[i].color);
+    }
+  if (spectra) *spectra = std::move(own);
+  return s;
+}
+
 Scene teapot() {
   Scene s = staged("teapot", {6.5, 5.2, 8.5}, {0.2, 1.3, 0}, 36, {640, 480, Color{0.02, 0.02, 0.03}});
   s.ambient = {0.08, 0.08, 0.1};
@@ -204,6 +234,7 @@ const std::vector<BuiltinSceneInfo>& builtin_scenes() {
       {"cornell", "the Cornell box (published geometry in mm, area light, red and green walls, two blocks)"},
       {"teapot", "the Utah teapot on a floor, key and fill lights"},
       {"glass", "a mirror sphere and a glass sphere on a checkerboard floor (for the ray tracer)"},
+      {"cornell-spectral", "the Cornell box with its measured reflectance and light spectra (render --spectral N)"},
   };
   return list;
 }
@@ -215,12 +246,19 @@ bool is_builtin_scene(std::string_view name) {
 }
 
 Scene builtin_scene(std::string_view name) {
-  if (name == "cornell") return cornell();
+  if (name == "cornell") return cornell_box();
   if (name == "teapot") return teapot();
   if (name == "glass") return glass();
+  if (name == "cornell-spectral") return cornell_spectral();
   std::string known;
   for (const BuiltinSceneInfo& s : builtin_scenes()) known += (known.empty() ? "" : ", ") + s.name;
   fail("unknown scene '" + std::string(name) + "' (built-in scenes: " + known + ")");
+}
+
+SceneSpectra builtin_scene_spectra(std::string_view name) {
+  SceneSpectra spectra;
+  if (name == "cornell-spectral") cornell_spectral(&spectra);
+  return spectra;
 }
 
 }  // namespace softgfx

@@ -11,12 +11,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <softgfx/color/rgb_spectrum.h>
 #include <softgfx/geometry/mesh_io.h>
 #include <softgfx/image/image_io.h>
 #include <softgfx/math/transform3d.h>
 #include <softgfx/math/transform_expr.h>
 #include <softgfx/scene/gltf_scene.h>
 #include <softgfx/scene/mesh_scene.h>
+#include <softgfx/scene/scene_spectra.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
 #include <softgfx/util/input_file.h>
@@ -258,12 +260,24 @@ void read_image_section(Reader& r, const json& root, Scene& scene) {
   scene.image.background = r.color(im, "image", "background", scene.image.background);
 }
 
-void read_lights(Reader& r, const json& root, Scene& scene) {
+// A light's "spectrum": SPEC (as `softgfx spectrum` reads it), its luminance that of D65 times the
+// luminance of the light's colour (Y of its linear sRGB, 1 for white); `color` becomes the
+// spectrum's linear sRGB for RGB renders (scene_spectra.h).
+RadianceSpectrum read_light_spectrum(Reader& r, const json& js, const std::string& path, Light& light) {
+  const std::string text = r.string(js, path);
+  try {
+    return scaled_radiance_spectrum(parse_spectrum_spec(text, "spectrum"), light.color);
+  } catch (const Error& e) {
+    r.error(path, e.what());
+  }
+}
+
+void read_lights(Reader& r, const json& root, Scene& scene, SceneSpectra& spectra) {
   const json* jl = r.find(root, "lights");
   if (!jl) return;
   if (!jl->is_array()) r.error("lights", "must be an array");
   static const KeyList all = {"type", "color", "position", "direction", "attenuation", "exponent", "cutoff",
-                              "corner", "edge1", "edge2", "samples"};
+                              "corner", "edge1", "edge2", "samples", "spectrum"};
   for (std::size_t i = 0; i < jl->size(); ++i) {
     const std::string path = at_index("lights", i);
     const json& jo = r.object((*jl)[i], path);
@@ -276,15 +290,15 @@ void read_lights(Reader& r, const json& root, Scene& scene) {
     light.color = r.color(jo, path, "color", light.color);
     switch (light.type) {
       case LightType::Point:
-        r.check_keys(jo, path, "lights", {"type", "color", "position", "attenuation"}, all, "point light");
+        r.check_keys(jo, path, "lights", {"type", "color", "position", "attenuation", "spectrum"}, all, "point light");
         break;
       case LightType::Directional:
-        r.check_keys(jo, path, "lights", {"type", "color", "direction"}, all, "directional light");
+        r.check_keys(jo, path, "lights", {"type", "color", "direction", "spectrum"}, all, "directional light");
         light.direction = r.direction(jo, path, "direction", light.direction);
         break;
       case LightType::Spot:
         r.check_keys(jo, path, "lights",
-                     {"type", "color", "position", "direction", "attenuation", "exponent", "cutoff"}, all,
+                     {"type", "color", "position", "direction", "attenuation", "exponent", "cutoff", "spectrum"}, all,
                      "spot light");
         light.direction = r.direction(jo, path, "direction", light.direction);
         light.exponent = r.number(jo, path, "exponent", light.exponent, Range::NonNegative);
@@ -292,7 +306,7 @@ void read_lights(Reader& r, const json& root, Scene& scene) {
         if (light.cutoff_deg > 180) r.error(join(path, "cutoff"), "must be an angle from 0 to 180 degrees");
         break;
       case LightType::Area:
-        r.check_keys(jo, path, "lights", {"type", "color", "corner", "edge1", "edge2", "attenuation", "samples"},
+        r.check_keys(jo, path, "lights", {"type", "color", "corner", "edge1", "edge2", "attenuation", "samples", "spectrum"},
                      all, "area light");
         light.corner = r.vec3(jo, path, "corner", light.corner);
         light.edge1 = r.vec3(jo, path, "edge1", light.edge1);
@@ -306,6 +320,10 @@ void read_lights(Reader& r, const json& root, Scene& scene) {
       light.position = r.vec3(jo, path, "position", light.position);
     if (light.type != LightType::Directional)
       if (const json* ja = r.find(jo, "attenuation")) light.attenuation = r.vec3(*ja, join(path, "attenuation"), Range::NonNegative);
+    if (const json* js = r.find(jo, "spectrum")) {
+      spectra.lights.resize(scene.lights.size() + 1);
+      spectra.lights.back() = read_light_spectrum(r, *js, join(path, "spectrum"), light);
+    }
     scene.lights.push_back(light);
   }
 }
@@ -326,7 +344,51 @@ void read_anisotropy(Reader& r, const json& jo, const std::string& path, Materia
   if (r.find(jo, "tangent")) m.tangent = r.direction(jo, path, "tangent", m.tangent);
 }
 
-void read_materials(Reader& r, const json& root, Scene& scene) {
+// "ior": a number, or {"cauchy": [A, B]} (n(λ) = A + B/λ², λ in µm; A > 0, B ≥ 0): dispersive in
+// spectral ray tracing, n_d (587.56 nm) otherwise.
+void read_ior(Reader& r, const json& jo, const std::string& path, Material& m, MaterialSpectra& ms) {
+  const json* j = r.find(jo, "ior");
+  if (!j) return;
+  const std::string p = join(path, "ior");
+  if (!j->is_object()) {
+    m.ior = r.number(*j, p, Range::Positive);
+    return;
+  }
+  r.check_keys(*j, p, "ior", {"cauchy"});
+  const json* jc = r.find(*j, "cauchy");
+  const std::string pc = join(p, "cauchy");
+  if (!jc || !jc->is_array() || jc->size() != 2)
+    r.error(pc, "must be an array of 2 numbers [A, B] (n = A + B/λ², λ in µm)");
+  ms.cauchy = true;
+  ms.cauchy_a = r.number((*jc)[0], at_index(pc, 0), Range::Positive);
+  ms.cauchy_b = r.number((*jc)[1], at_index(pc, 1), Range::NonNegative);
+  m.ior = cauchy_ior_d(ms.cauchy_a, ms.cauchy_b);
+}
+
+// "reflectance": [[λ, ρ], ...] (λ in nm strictly increasing, 0 ≤ ρ ≤ 1), piecewise linear, its end
+// values held beyond the first and last points; `color` becomes its linear sRGB under D65.
+void read_reflectance(Reader& r, const json& j, const std::string& path, Material& m, MaterialSpectra& ms) {
+  constexpr std::size_t kMaxPoints = 10000;
+  if (!j.is_array() || j.empty()) r.error(path, "must be an array of [wavelength nm, reflectance] pairs");
+  if (j.size() > kMaxPoints) r.error(path, "has more than " + std::to_string(kMaxPoints) + " points");
+  std::vector<SpectralPoint> points;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string pi = at_index(path, i);
+    if (!j[i].is_array() || j[i].size() != 2) r.error(pi, "must be a pair [wavelength nm, reflectance]");
+    const double nm = r.number(j[i][0], at_index(pi, 0), Range::Positive);
+    const double rho = r.number(j[i][1], at_index(pi, 1), Range::Unit);
+    if (!points.empty() && nm <= points.back().nm) r.error(at_index(pi, 0), "wavelengths must increase strictly");
+    points.push_back({nm, rho});
+  }
+  // (The observer's tables run from 360 to 830 nm: points at 300 and 900 nm hold the end values.)
+  if (points.front().nm > 300) points.insert(points.begin(), {300, points.front().value});
+  if (points.back().nm < 900) points.push_back({900, points.back().value});
+  auto s = std::make_shared<const Spectrum>(Spectrum::table(std::move(points)));
+  m.color = reflectance_to_rgb([&](double nm) { return s->at(nm); });
+  ms.reflectance = std::move(s);
+}
+
+void read_materials(Reader& r, const json& root, Scene& scene, SceneSpectra& spectra) {
   const json* jm = r.find(root, "materials");
   if (!jm) return;
   if (!jm->is_object()) r.error("materials", "must be an object mapping names to materials");
@@ -336,7 +398,7 @@ void read_materials(Reader& r, const json& root, Scene& scene) {
     const json& jo = r.object(value, path);
     r.check_keys(jo, path, "materials",
                  {"color", "ka", "kd", "ks", "shininess", "model", "roughness", "reflect", "transmit", "ior",
-                  "emission", "texture", "wrap", "alpha", "exponents", "tangent"});
+                  "emission", "texture", "wrap", "alpha", "exponents", "tangent", "reflectance"});
     Material m;
     m.name = name;
     m.color = r.color(jo, path, "color", m.color);
@@ -352,7 +414,10 @@ void read_materials(Reader& r, const json& root, Scene& scene) {
     read_anisotropy(r, jo, path, m);
     m.reflect = r.number(jo, path, "reflect", m.reflect, Range::Unit);
     m.transmit = r.number(jo, path, "transmit", m.transmit, Range::Unit);
-    m.ior = r.number(jo, path, "ior", m.ior, Range::Positive);
+    MaterialSpectra ms;
+    read_ior(r, jo, path, m, ms);
+    if (const json* jr = r.find(jo, "reflectance")) read_reflectance(r, *jr, join(path, "reflectance"), m, ms);
+    if (ms.cauchy || ms.reflectance) spectra.materials[name] = ms;
     m.emission = r.color(jo, path, "emission", m.emission);
     m.wrap = r.choice(jo, path, "wrap", m.wrap, {{"repeat", TextureWrap::Repeat}, {"clamp", TextureWrap::Clamp}});
     if (const json* jt = r.find(jo, "texture")) {
@@ -647,7 +712,8 @@ void warn_if_unlit(const Scene& scene, const std::string& name, std::string& war
 }
 
 // Fills `out` as it reads, so the warnings found before an error are there when it is thrown.
-void parse_scene_into(SceneLoad& out, std::string_view text, const std::string& name, const std::string& base_dir) {
+void parse_scene_into(SceneLoad& out, SceneSpectra& spectra, std::string_view text, const std::string& name,
+                      const std::string& base_dir) {
   json root;
   try {
     root = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
@@ -664,8 +730,8 @@ void parse_scene_into(SceneLoad& out, std::string_view text, const std::string& 
   const CameraGiven given = read_camera(r, root, scene);
   read_image_section(r, root, scene);
   scene.ambient = r.color(root, "", "ambient", scene.ambient);
-  read_lights(r, root, scene);
-  read_materials(r, root, scene);
+  read_lights(r, root, scene, spectra);
+  read_materials(r, root, scene, spectra);
   read_objects(r, root, scene);
   fit_eye_and_target(scene, !given.eye, !given.target);
   check_camera_frame(r, scene);
@@ -679,27 +745,37 @@ void parse_scene_into(SceneLoad& out, std::string_view text, const std::string& 
 
 }  // namespace
 
-SceneLoad parse_scene(std::string_view text, const std::string& name, const std::string& base_dir,
-                      std::vector<std::string>* warnings_on_error) {
-  SceneLoad out;
+SceneWithSpectra parse_scene_with_spectra(std::string_view text, const std::string& name, const std::string& base_dir,
+                                          std::vector<std::string>* warnings_on_error) {
+  SceneWithSpectra out;
   try {
-    parse_scene_into(out, text, name, base_dir);
+    parse_scene_into(out.load, out.spectra, text, name, base_dir);
   } catch (const Error&) {
-    if (warnings_on_error) warnings_on_error->insert(warnings_on_error->end(), out.warnings.begin(), out.warnings.end());
+    if (warnings_on_error)
+      warnings_on_error->insert(warnings_on_error->end(), out.load.warnings.begin(), out.load.warnings.end());
     throw;
   }
   return out;
 }
 
-SceneLoad load_scene(const std::string& path, std::vector<std::string>* warnings_on_error) {
+SceneLoad parse_scene(std::string_view text, const std::string& name, const std::string& base_dir,
+                      std::vector<std::string>* warnings_on_error) {
+  return parse_scene_with_spectra(text, name, base_dir, warnings_on_error).load;
+}
+
+SceneWithSpectra load_scene_with_spectra(const std::string& path, std::vector<std::string>* warnings_on_error) {
   // A bare mesh is a scene of its own: fitted camera, default light (scene/mesh_scene.h).
-  if (is_mesh_file(path)) return scene_from_mesh_file(path);
-  if (is_gltf_file(path)) return scene_from_gltf_file(path);
+  if (is_mesh_file(path)) return {scene_from_mesh_file(path), {}};
+  if (is_gltf_file(path)) return {scene_from_gltf_file(path), {}};
   // Regular files only (a directory, FIFO or device is an Io Error naming the path), at most
   // kMaxSceneFileBytes.
   const std::string text = read_input_file(path, kMaxSceneFileBytes, "a scene file");
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scene(text, path, dir, warnings_on_error);
+  return parse_scene_with_spectra(text, path, dir, warnings_on_error);
+}
+
+SceneLoad load_scene(const std::string& path, std::vector<std::string>* warnings_on_error) {
+  return load_scene_with_spectra(path, warnings_on_error).load;
 }
 
 }  // namespace softgfx
