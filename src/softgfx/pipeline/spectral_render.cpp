@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <numeric>
 #include <string>
 
 #include <softgfx/color/spectral_sampling.h>
@@ -40,7 +39,7 @@ Color pass_rgb(const Rgba& px, const WavelengthSamples& w, const SpectralPass& p
 }
 
 // Adds a pass's image into the spectral sum (the first pass sets the size, alpha and figures).
-void accumulate(RenderResult& out, std::vector<Color>& sum, RenderResult&& pass, const WavelengthSamples& w,
+void add_spectral_pass(RenderResult& out, std::vector<Color>& sum, RenderResult&& pass, const WavelengthSamples& w,
                 const SpectralPass& p, bool first) {
   if (first) {
     out = std::move(pass);
@@ -58,7 +57,7 @@ void accumulate(RenderResult& out, std::vector<Color>& sum, RenderResult&& pass,
   for (std::size_t r = 0; r < out.render_ms.size() && r < pass.render_ms.size(); ++r) out.render_ms[r] += pass.render_ms[r];
 }
 
-double median_of(std::vector<double> v) {
+double spectral_median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
@@ -122,7 +121,7 @@ RenderResult render_spectral(const Scene& scene, const SceneSpectra& spectra, co
     }
     const double solve_ms = spectral_ms_since(t1);
     for (std::size_t k = 0; k < passes.size(); ++k) {
-      accumulate(out, sum, render_radiosity_display(scenes[k], results[k], exposure, one), w, passes[k], k == 0);
+      add_spectral_pass(out, sum, render_radiosity_display(scenes[k], results[k], exposure, one), w, passes[k], k == 0);
       report(k + 1);
     }
     out.build_ms += solve_ms;
@@ -146,7 +145,7 @@ RenderResult render_spectral(const Scene& scene, const SceneSpectra& spectra, co
     }
   } else {
     for (std::size_t k = 0; k < passes.size(); ++k) {
-      accumulate(out, sum, render_scene(scene_of(passes[k]), one), w, passes[k], k == 0);
+      add_spectral_pass(out, sum, render_scene(scene_of(passes[k]), one), w, passes[k], k == 0);
       report(k + 1);
     }
   }
@@ -155,7 +154,7 @@ RenderResult render_spectral(const Scene& scene, const SceneSpectra& spectra, co
     px[i] = {static_cast<float>(sum[i].r), static_cast<float>(sum[i].g), static_cast<float>(sum[i].b), px[i].a};
   out.build_ms += fit_ms;
   out.method = options.method;
-  out.median_render_ms = median_of(out.render_ms);
+  out.median_render_ms = spectral_median(out.render_ms);
   return out;
 }
 

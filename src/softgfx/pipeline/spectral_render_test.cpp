@@ -51,13 +51,14 @@ RenderResult render(const Scene& s, const RenderOptions& o, int spectral, const 
   return spectral > 0 ? render_spectral(s, spectra, o, spectral) : render_scene(s, o);
 }
 
-// Radiosity with coarse patches and hemicubes: the property tested does not need more.
+// Radiosity with coarse patches and hemicubes, small shadow maps: the properties tested do not need more.
 RenderOptions with_method(RenderMethod method) {
   RenderOptions o;
   o.method = method;
   o.threads = 2;
   o.radiosity.solve.patches.patch_size = 60;
   o.radiosity.solve.hemicube_resolution = 32;
+  o.raster.shadow_resolution = 256;
   return o;
 }
 

@@ -92,7 +92,7 @@ Color at_wavelengths(std::span<const double> nm, F&& value) {
   return {value(nm[0]), value(nm[1]), nm.size() > 2 ? value(nm[2]) : 0.0};
 }
 
-Color color_at(const SpectralColor& c, std::span<const double> nm) {
+Color color_at_wavelengths(const SpectralColor& c, std::span<const double> nm) {
   return at_wavelengths(nm, [&](double l) { return c.at(l); });
 }
 
@@ -100,13 +100,13 @@ Color color_at(const SpectralColor& c, std::span<const double> nm) {
 
 Scene SpectralScene::at(std::span<const double> nm) const {
   Scene out = *scene_;
-  out.ambient = color_at(ambient_, nm);
-  out.image.background = color_at(background_, nm);
-  for (std::size_t i = 0; i < out.lights.size(); ++i) out.lights[i].color = color_at(lights_[i], nm);
+  out.ambient = color_at_wavelengths(ambient_, nm);
+  out.image.background = color_at_wavelengths(background_, nm);
+  for (std::size_t i = 0; i < out.lights.size(); ++i) out.lights[i].color = color_at_wavelengths(lights_[i], nm);
   for (std::size_t i = 0; i < out.materials.size(); ++i) {
     Material& m = out.materials[i];
-    m.color = color_at(reflectance_[i], nm);
-    m.emission = color_at(emission_[i], nm);
+    m.color = color_at_wavelengths(reflectance_[i], nm);
+    m.emission = color_at_wavelengths(emission_[i], nm);
     m.ior = ior_at(m, material_spectra_[i], nm[0]);
   }
   // Textures filter the material's reflectance: each texel a combination of the primaries' smooth
