@@ -304,7 +304,6 @@ RenderInputs read_inputs(const RenderArgs& a, RenderMethod method, Scene& scene)
   return in;
 }
 
-using Clock = SteadyClock;
 
 // Images larger than this are rendered in bands of kBandRows rows while the file is written, when
 // the method renders rows and the file stores 8-bit codes (PNG, PPM): the same bytes either way.
@@ -365,7 +364,7 @@ void run_render(Io& io, const RenderArgs& a) {
   if (a.radiosity_trace && options.method != RenderMethod::Radiosity)
     io.err << "softgfx: warning: --radiosity-trace applies to --method radiosity only; ignored\n";
 
-  const Clock::time_point t_load = Clock::now();
+  const SteadyClock::time_point t_load = SteadyClock::now();
   SceneSpectra spectra;
   SceneLoad loaded = load(io, a, &spectra);
   const double load_ms = ms_since(t_load);
@@ -508,7 +507,7 @@ RenderJob prepare_job(Io& io, const RenderArgs& a, bool writes) {
   }
   warn_unused(io, a, s.options.method);
   RenderJob job;
-  const Clock::time_point t_load = Clock::now();
+  const SteadyClock::time_point t_load = SteadyClock::now();
   SceneLoad loaded = load(io, a);
   job.load_ms = ms_since(t_load);
   if (!loaded.unlit_warning.empty() && s.options.method != RenderMethod::Wireframe) loaded.warnings.push_back(loaded.unlit_warning);

@@ -20,8 +20,8 @@ double table_trapezoid_weight(std::size_t i) {
 
 WavelengthSamples stratified_wavelengths(int n) {
   if (n < 1 || n > kMaxSpectralSamples)
-    fail_field("spectral", "'" + std::to_string(n) + "' is not a whole number from 1 to " +
-                               std::to_string(kMaxSpectralSamples));
+    fail_field("spectral", std::string("'").append(std::to_string(n)).append("' is not a whole number from 1 to ")
+                               .append(std::to_string(kMaxSpectralSamples)));
   WavelengthSamples s;
   const double width = (kSpectralLastNm - kSpectralFirstNm) / n;
   // Each stratum's weight ∫ D65(λ) w(λ) dλ by the midpoint rule at ≤ 0.25 nm (the tables are

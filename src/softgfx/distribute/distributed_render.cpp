@@ -13,7 +13,6 @@
 namespace softgfx::distribute {
 namespace {
 
-using Clock = SteadyClock;
 
 constexpr int kFiguresTag = 301;
 
@@ -49,7 +48,7 @@ DistributedResult render_tiles(Communicator& comm, const Scene& scene, const Ren
     std::copy(px.begin(), px.end(), image.row(y0));
     if (options.keep_depth) std::copy(z.begin(), z.end(), depth.begin() + static_cast<std::ptrdiff_t>(w * static_cast<std::size_t>(y0)));
   };
-  const Clock::time_point t0 = Clock::now();
+  const SteadyClock::time_point t0 = SteadyClock::now();
   FarmStats fs;
   run_farm(comm, tiles, work, sink, &fs);
   me.items = fs.items;
@@ -72,13 +71,13 @@ DistributedResult render_depth(Communicator& comm, const Scene& scene, const Ren
   ro.share = comm.rank();
   ro.shares = comm.size();
   ro.keep_depth_keys = true;
-  const Clock::time_point t0 = Clock::now();
+  const SteadyClock::time_point t0 = SteadyClock::now();
   RasterRenderer renderer(scene, ro);
   me.build_ms = ms_since(t0);
   me.geometry_bytes = renderer.geometry_bytes();
   const std::size_t t = renderer.triangle_count(), k = static_cast<std::size_t>(comm.size()), r = static_cast<std::size_t>(comm.rank());
   me.triangles = t * (r + 1) / k - t * r / k;
-  const Clock::time_point t1 = Clock::now();
+  const SteadyClock::time_point t1 = SteadyClock::now();
   RasterFrame frame = renderer.render();
   me.render_ms = ms_since(t1);
   me.items = 1;

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include <softgfx/util/error.h>
+#include <softgfx/util/stopwatch.h>
 
 namespace softgfx::distribute {
 namespace {
@@ -22,12 +23,11 @@ Bytes item_message(std::int32_t item) {
 
 void run_farm(Communicator& comm, int count, const std::function<Bytes(int)>& work,
               const std::function<void(int, Bytes)>& sink, FarmStats* stats) {
-  using Clock = std::chrono::steady_clock;
   FarmStats st;
   auto timed_work = [&](int item) {
-    const Clock::time_point t0 = Clock::now();
+    const SteadyClock::time_point t0 = SteadyClock::now();
     Bytes result = work(item);
-    st.work_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    st.work_ms += std::chrono::duration<double, std::milli>(SteadyClock::now() - t0).count();
     ++st.items;
     return result;
   };

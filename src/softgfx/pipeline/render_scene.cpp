@@ -20,7 +20,6 @@
 namespace softgfx {
 namespace {
 
-using Clock = SteadyClock;
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -32,7 +31,7 @@ template <typename F>
 std::vector<double> timed_repeats(int repeat, F&& render_once) {
   std::vector<double> ms;
   for (int i = 0; i < repeat; ++i) {
-    const Clock::time_point t = Clock::now();
+    const SteadyClock::time_point t = SteadyClock::now();
     render_once();
     ms.push_back(ms_since(t));
   }
@@ -66,7 +65,7 @@ RadiosityFigures figures(const radiosity::RadiosityResult& r, int hemicube_resol
 
 RenderResult render_raster_method(const Scene& scene, const RasterOptions& ro, int repeat, const RenderProgress& progress) {
   RenderResult out;
-  const Clock::time_point t0 = Clock::now();
+  const SteadyClock::time_point t0 = SteadyClock::now();
   RasterRenderer renderer(scene, ro);
   out.build_ms = ms_since(t0);
   out.triangles = renderer.triangle_count();
@@ -89,7 +88,7 @@ RenderResult render_raster_method(const Scene& scene, const RasterOptions& ro, i
 RenderResult render_raytrace_frames(const Scene& scene, const RayTraceOptions& ro, int repeat,
                                     const RenderProgress& frame_progress) {
   RenderResult out;
-  const Clock::time_point t0 = Clock::now();
+  const SteadyClock::time_point t0 = SteadyClock::now();
   RayTracer tracer(scene, ro);
   out.build_ms = ms_since(t0);
   RayTraceFrame frame;
@@ -114,7 +113,7 @@ RenderResult render_raytrace_method(const Scene& scene, const RenderOptions& o, 
 RenderResult render_wireframe_method(const Scene& scene, const RenderOptions& o, const RenderProgress& progress) {
   const int w = o.width > 0 ? o.width : scene.image.width, h = o.height > 0 ? o.height : scene.image.height;
   RenderResult out;
-  const Clock::time_point t0 = Clock::now();
+  const SteadyClock::time_point t0 = SteadyClock::now();
   const Mesh mesh = world_mesh(scene);
   const Camera camera = scene_wireframe_camera(scene, mesh, o.wireframe.projection, w, h);
   out.build_ms = ms_since(t0);
@@ -164,13 +163,13 @@ namespace {
 RenderResult render_radiosity_method(const Scene& scene, const RenderOptions& o, const RenderProgress& progress) {
   radiosity::RadiosityOptions opt = o.radiosity.solve;
   opt.threads = o.threads;
-  const Clock::time_point t0 = Clock::now();
+  const SteadyClock::time_point t0 = SteadyClock::now();
   const radiosity::RadiosityResult result = radiosity::solve_radiosity(scene, opt);
   const double exposure =
       o.radiosity.exposure > 0 ? o.radiosity.exposure : radiosity::automatic_exposure(result, scene.objects.size());
   const double solve_ms = ms_since(t0);
   // (The display scene's preparation counts as the build, as it always has.)
-  const Clock::time_point t1 = Clock::now();
+  const SteadyClock::time_point t1 = SteadyClock::now();
   RenderResult out = render_radiosity_display(scene, result, exposure, o, progress);
   out.build_ms = solve_ms + (ms_since(t1) - std::accumulate(out.render_ms.begin(), out.render_ms.end(), 0.0));
   return out;
@@ -259,7 +258,7 @@ SceneRowRenderer::SceneRowRenderer(const Scene& scene, const RenderOptions& opti
   one.rows = {};
   Impl& m = *impl_;
   if (options.method == RenderMethod::Raster) {
-    const Clock::time_point t0 = Clock::now();
+    const SteadyClock::time_point t0 = SteadyClock::now();
     const RasterOptions ro = raster_options(one);
     m.raster.emplace(scene, ro);
     m.result.method = options.method;
@@ -270,7 +269,7 @@ SceneRowRenderer::SceneRowRenderer(const Scene& scene, const RenderOptions& opti
     m.width = m.result.image_width = m.raster->width();
     m.height = m.result.image_height = m.raster->height();
   } else if (options.method == RenderMethod::Raytrace) {
-    const Clock::time_point t0 = Clock::now();
+    const SteadyClock::time_point t0 = SteadyClock::now();
     m.tracer.emplace(scene, raytrace_options(one, progress));
     m.result.method = options.method;
     m.result.build_ms = ms_since(t0);
@@ -306,7 +305,7 @@ Image SceneRowRenderer::render(RowRange rows, std::vector<float>& depth) {
   Impl& m = *impl_;
   depth.clear();
   if (m.raster) {
-    const Clock::time_point t0 = Clock::now();
+    const SteadyClock::time_point t0 = SteadyClock::now();
     RasterFrame frame;
     m.raster->render_rows(frame, rows);
     m.result.render_ms[0] += ms_since(t0);
@@ -319,7 +318,7 @@ Image SceneRowRenderer::render(RowRange rows, std::vector<float>& depth) {
     return std::move(frame.color);
   }
   if (m.tracer) {
-    const Clock::time_point t0 = Clock::now();
+    const SteadyClock::time_point t0 = SteadyClock::now();
     RayTraceFrame frame;
     m.tracer->render_rows(frame, rows);
     m.result.render_ms[0] += ms_since(t0);

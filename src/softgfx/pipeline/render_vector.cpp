@@ -11,7 +11,6 @@
 
 namespace softgfx {
 namespace {
-using Clock = SteadyClock;
 }  // namespace
 
 VectorRenderResult render_scene_svg(const Scene& scene, const RenderOptions& options, bool srgb) {
@@ -19,13 +18,13 @@ VectorRenderResult render_scene_svg(const Scene& scene, const RenderOptions& opt
   VectorRenderResult out;
   RenderResult& r = out.result;
   r.method = options.method;
-  const Clock::time_point t0 = Clock::now();
+  const SteadyClock::time_point t0 = SteadyClock::now();
   if (options.method == RenderMethod::Raster) {
     const RasterOptions ro = render_raster_options(options);
     RasterRenderer renderer(scene, ro);
     r.build_ms = ms_since(t0);
     r.triangles = renderer.triangle_count();
-    const Clock::time_point t1 = Clock::now();
+    const SteadyClock::time_point t1 = SteadyClock::now();
     renderer.render();
     const std::vector<VectorPolygon> polygons = renderer.vector_polygons();
     r.render_ms = {ms_since(t1)};
@@ -43,7 +42,7 @@ VectorRenderResult render_scene_svg(const Scene& scene, const RenderOptions& opt
     const Camera camera = scene_wireframe_camera(scene, mesh, options.wireframe.projection, w, h);
     r.build_ms = ms_since(t0);
     r.triangles = triangle_count(mesh);
-    const Clock::time_point t1 = Clock::now();
+    const SteadyClock::time_point t1 = SteadyClock::now();
     const std::vector<ProjectedSegment> segments =
         wireframe_segments(scene, mesh, camera, w, h, options.wireframe, render_raster_options(options));
     r.render_ms = {ms_since(t1)};

@@ -15,7 +15,6 @@
 namespace softgfx::radiosity {
 namespace {
 
-using Clock = SteadyClock;
 
 double channel(const Color& c, int k) { return k == 0 ? c.r : (k == 1 ? c.g : c.b); }
 double& channel(Color& c, int k) { return k == 0 ? c.r : (k == 1 ? c.g : c.b); }
@@ -166,7 +165,7 @@ RadiosityResult solve_radiosity(const Scene& scene, const RadiosityOptions& opti
     if (n > options.max_matrix_patches)
       fail("radiosity: " + std::to_string(n) + " patches are too many for the full solution's matrix (at most " +
            std::to_string(options.max_matrix_patches) + "; use a larger patch_size or the progressive solver)");
-    Clock::time_point t0 = Clock::now();
+    SteadyClock::time_point t0 = SteadyClock::now();
     std::vector<float> own;
     const bool reuse = cache && cache->patches == n && cache->resolution == options.hemicube_resolution &&
                        cache->gathering.size() == n * n;
@@ -181,13 +180,13 @@ RadiosityResult solve_radiosity(const Scene& scene, const RadiosityOptions& opti
     }
     const std::vector<float>& f = cache ? cache->gathering : own;
     result.form_factor_ms = ms_since(t0);
-    t0 = Clock::now();
+    t0 = SteadyClock::now();
     const int sweeps = options.iterations > 0 ? options.iterations : 1000;
     result.iterations =
         gauss_seidel(set, f, b, sweeps, options.tolerance, result.converged, options.keep_log ? &result.log : nullptr);
     result.solve_ms = ms_since(t0);
   } else {
-    const Clock::time_point t0 = Clock::now();
+    const SteadyClock::time_point t0 = SteadyClock::now();
     b.resize(n);
     std::vector<Color> unshot(n);
     double emitted = 0;
