@@ -3,6 +3,7 @@
 // the points (x, y(x)) at N abscissae spread over the nodes.  --trace prints the construction at
 // --at (de Casteljau's, de Boor's levels: geometry/curve_trace.h), --png FILE draws the curve
 // (geometry/curve_picture.h; --svg FILE or --png FILE.svg as SVG), --digits N rounds what is shown.
+// bspline --joints adds the continuity at each interior knot (geometry/bspline_joints.h).
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -19,6 +20,7 @@
 
 #include <softgfx/geometry/bezier.h>
 #include <softgfx/geometry/bspline.h>
+#include <softgfx/geometry/bspline_joints.h>
 #include <softgfx/geometry/curve_picture.h>
 #include <softgfx/geometry/curve_trace.h>
 #include <softgfx/geometry/hermite.h>
@@ -41,6 +43,7 @@ struct CurveOptions {
   std::string points, tangents, knots, at, samples, degree, png;
   std::string svg;  // --svg: the picture as SVG (also --png FILE.svg)
   bool json = false, trace = false;
+  bool joints = false;  // bspline --joints
   DigitsOption digits;
 
   bool picture() const { return !png.empty() || !svg.empty(); }
@@ -128,10 +131,31 @@ nlohmann::json value_json(const TraceValue& v) {
   return as_real(v);
 }
 
+// --joints: per interior knot its value, multiplicity, point and the continuity of the two pieces.
+nlohmann::json bspline_joints_json(const std::vector<BSplineJoint>& joints, int dim) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const BSplineJoint& b : joints) {
+    const JointContinuity& c = b.continuity;
+    a.push_back({{"t", b.t}, {"multiplicity", b.multiplicity}, {"point", points_json({b.point}, dim)[0]},
+                 {"continuity", c.highest()}, {"c0", c.c0}, {"g1", c.g1}, {"c1", c.c1}, {"c2", c.c2},
+                 {"gap", c.gap}, {"tangent_angle", c.tangent_angle}});
+  }
+  return a;
+}
+
+void print_bspline_joints_text(std::ostream& out, const std::vector<BSplineJoint>& joints) {
+  for (const BSplineJoint& b : joints)
+    out << "joint at t = " << format_number(b.t) << " (multiplicity " << b.multiplicity << "): " << b.continuity.highest()
+        << ", gap " << format_number(b.continuity.gap) << ", tangent angle " << format_number(b.continuity.tangent_angle)
+        << " degrees\n";
+}
+
 void print_curve(Io& io, const CurveOptions& o, const std::vector<Vec3>& pts, int dim,
-                 const std::optional<CurveTrace>& trace = std::nullopt) {
+                 const std::optional<CurveTrace>& trace = std::nullopt,
+                 const std::optional<std::vector<BSplineJoint>>& joints = std::nullopt) {
   if (o.json) {
     nlohmann::json j{{"points", points_json(shown_points(pts, o.digits), dim)}};
+    if (joints) j["joints"] = bspline_joints_json(*joints, dim);
     if (trace) {
       j["trace"] = trace_rows_json(trace->table, [](const TraceColumn&, double v) { return nlohmann::json(v); });
       for (const TraceResult& r : trace->table.results) j[r.name] = value_json(r.value);
@@ -142,6 +166,7 @@ void print_curve(Io& io, const CurveOptions& o, const std::vector<Vec3>& pts, in
   }
   print_points_text(io.out, shown_points(pts, o.digits), dim);
   if (trace) io.out << trace->heading << "\n" << trace_table_text(trace->table);
+  if (joints) print_bspline_joints_text(io.out, *joints);
 }
 
 void run_bezier(Io& io, const CurveOptions& o) {
@@ -203,7 +228,9 @@ void run_bspline(Io& io, const CurveOptions& o) {
                            std::to_string(tr.span) + ", K = " + std::to_string(kk) +
                            "): d_i^r = (1 - alpha) d_(i-1)^(r-1) + alpha d_i^(r-1), alpha = (t - t_i)/(t_(i+K+1-r) - t_i)"};
   }
-  print_curve(io, o, evaluate_all(s, [&](double t) { return c.evaluate_normalized(t); }), dim, trace);
+  std::optional<std::vector<BSplineJoint>> joints;
+  if (o.joints) joints = bspline_joints(c);
+  print_curve(io, o, evaluate_all(s, [&](double t) { return c.evaluate_normalized(t); }), dim, trace, joints);
 }
 
 void run_hermite(Io& io, const CurveOptions& o) {
@@ -301,6 +328,7 @@ Action register_curve(CLI::App& app) {
   bsp->add_option("--at", o->at, "Parameter T in [0,1], mapped onto [t_K, t_n]");
   bsp->add_option("--samples", o->samples, "N points at T = i/(N-1)");
   bsp->add_flag("--trace", o->trace, "With --at: print the span and de Boor's alphas and points level by level");
+  bsp->add_flag("--joints", o->joints, "Also give the continuity (C0, G1, C1, C2) at each interior knot");
 
   CLI::App* her = add_curve_kind(*curve, "hermite", "Cubic Hermite segment", o);
   her->add_option("--tangents", o->tangents, "End tangents \"tx0,ty0 tx1,ty1\"")->required();

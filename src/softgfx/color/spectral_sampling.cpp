@@ -19,9 +19,14 @@ double table_trapezoid_weight(std::size_t i) {
 }  // namespace
 
 WavelengthSamples stratified_wavelengths(int n) {
-  if (n < 1 || n > kMaxSpectralSamples)
-    fail_field("spectral", "'" + std::to_string(n) + "' is not a whole number from 1 to " +
-                               std::to_string(kMaxSpectralSamples));
+  if (n < 1 || n > kMaxSpectralSamples) {
+    // Built by appending: GCC 12's -Wrestrict misfires on "'" + std::to_string(n) here.
+    std::string message(1, '\'');
+    message += std::to_string(n);
+    message += "' is not a whole number from 1 to ";
+    message += std::to_string(kMaxSpectralSamples);
+    fail_field("spectral", message);
+  }
   WavelengthSamples s;
   const double width = (kSpectralLastNm - kSpectralFirstNm) / n;
   // Each stratum's weight ∫ D65(λ) w(λ) dλ by the midpoint rule at ≤ 0.25 nm (the tables are
