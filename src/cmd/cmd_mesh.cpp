@@ -1,9 +1,11 @@
 // softgfx mesh info FILE [--json]: loads an OBJ or PLY mesh and reports its size and topology
-// (Euler characteristic, components, boundary, manifoldness, orientation, genus).
+// (Euler characteristic, components, boundary, manifoldness, orientation, genus); --elements also
+// lists the edges of each boundary loop and the non-manifold edges (as vertex index pairs).
 #include "cmd/cli.h"
 
 #include <ostream>
 
+#include <softgfx/geometry/boundary_loops.h>
 #include <softgfx/geometry/half_edge.h>
 #include <softgfx/geometry/mesh_io.h>
 
@@ -13,13 +15,26 @@ namespace {
 struct MeshInfoOptions {
   std::string file;
   bool json = false;
+  bool elements = false;  // --elements
 };
+
+// An edge as its two vertex indices (0-based positions of the file), smaller first.
+nlohmann::ordered_json mesh_edge_json(const HalfEdgeMesh& he, std::uint32_t e) {
+  return {he.edge_vertices(e)[0], he.edge_vertices(e)[1]};
+}
+
+std::string mesh_edge_text(const HalfEdgeMesh& he, std::uint32_t e) {
+  return std::to_string(he.edge_vertices(e)[0]) + "-" + std::to_string(he.edge_vertices(e)[1]);
+}
 
 void run_mesh_info(Io& io, const MeshInfoOptions& o) {
   std::vector<std::string> warnings;
   const Mesh mesh = load_mesh(o.file, &warnings);
   for (const std::string& w : warnings) io.err << "softgfx: warning: " << w << "\n";
-  const TopologyReport r = analyse_topology(mesh);
+  const HalfEdgeMesh he(mesh);
+  const TopologyReport r = analyse_topology(he);
+  const std::vector<std::vector<std::uint32_t>> loops =
+      o.elements ? boundary_loop_edges(he, r) : std::vector<std::vector<std::uint32_t>>{};
 
   if (o.json) {
     // The contract's fields in its order, then extensions.
@@ -46,6 +61,17 @@ void run_mesh_info(Io& io, const MeshInfoOptions& o) {
     j["materials"] = mesh.materials.size();
     const MeshBounds b = bounds(mesh);
     if (!b.empty()) j["bounds"] = {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}};
+    if (o.elements) {
+      nlohmann::ordered_json ls = nlohmann::ordered_json::array(), nm = nlohmann::ordered_json::array();
+      for (const auto& loop : loops) {
+        nlohmann::ordered_json l = nlohmann::ordered_json::array();
+        for (std::uint32_t e : loop) l.push_back(mesh_edge_json(he, e));
+        ls.push_back(l);
+      }
+      for (std::uint32_t e : r.non_manifold_edge_ids) nm.push_back(mesh_edge_json(he, e));
+      j["boundary_loop_edges"] = ls;
+      j["non_manifold_edge_list"] = nm;
+    }
     io.out << j.dump() << "\n";
     return;
   }
@@ -69,6 +95,17 @@ void run_mesh_info(Io& io, const MeshInfoOptions& o) {
   if (!mesh.texcoords.empty() || !mesh.normals.empty() || !mesh.materials.empty())
     io.out << "  attributes             " << mesh.texcoords.size() << " texcoords, " << mesh.normals.size()
            << " normals, " << mesh.materials.size() << " materials\n";
+  if (!o.elements) return;
+  for (std::size_t k = 0; k < loops.size(); ++k) {
+    io.out << "  boundary loop " << k + 1 << " (" << loops[k].size() << " edges):";
+    for (std::uint32_t e : loops[k]) io.out << " " << mesh_edge_text(he, e);
+    io.out << "\n";
+  }
+  if (!r.non_manifold_edge_ids.empty()) {
+    io.out << "  non-manifold edges:";
+    for (std::uint32_t e : r.non_manifold_edge_ids) io.out << " " << mesh_edge_text(he, e);
+    io.out << "\n";
+  }
 }
 
 }  // namespace
@@ -79,6 +116,7 @@ Action register_mesh(CLI::App& app) {
   auto* info = mesh->add_subcommand("info", "Counts and topology of a mesh file");
   auto o = std::make_shared<MeshInfoOptions>();
   info->add_option("FILE", o->file, "OBJ or PLY file")->required();
+  info->add_flag("--elements", o->elements, "Also list each boundary loop's edges and the non-manifold edges (vertex pairs)");
   add_json_flag(*info, o->json);
   return [o, info](Io& io) {
     if (info->parsed()) run_mesh_info(io, *o);

@@ -152,3 +152,52 @@ TEST(MeshInfoCli, DocumentedExamplesPrintWhatTheDocsShow) {
 
 }  // namespace
 }  // namespace softgfx::cli
+
+namespace softgfx::cli {
+namespace {
+
+nlohmann::json mesh_elements(const std::string& file) {
+  std::ostringstream out, err;
+  const int s = run({"mesh", "info", file, "--elements", "--json"}, out, err);
+  EXPECT_EQ(s, 0) << err.str();
+  return nlohmann::json::parse(out.str());
+}
+
+using EdgeList = std::vector<std::vector<int>>;
+EdgeList edge_list(const nlohmann::json& a) { return a.get<EdgeList>(); }
+
+TEST(MeshInfoCli, ElementsListTheOpenBoxRim) {
+  // open_box.obj lacks the face z = 1 (file vertices 5 6 8 7, 0-based 4 5 7 6): its four sides
+  // are the one boundary loop; no edge has three faces.
+  const auto j = mesh_elements(std::string(SOFTGFX_SOURCE_DIR) + "/examples/meshes/open_box.obj");
+  ASSERT_EQ(j["boundary_loop_edges"].size(), 1u);
+  EXPECT_EQ(edge_list(j["boundary_loop_edges"][0]), (EdgeList{{4, 5}, {4, 6}, {5, 7}, {6, 7}}));
+  EXPECT_TRUE(j["non_manifold_edge_list"].empty());
+  EXPECT_EQ(j["boundary_loops"], 1);  // the counts stay as they were
+}
+
+TEST(MeshInfoCli, ElementsListAnEdgeWithThreeTriangles) {
+  // Three triangles on the edge 0-1 (apexes 2, 3, 4): it is non-manifold; the six other edges
+  // have one face each and meet at 0 and 1, so they form one loop.
+  const MeshCliDir d;
+  const std::string f = d.write("fin.obj",
+                                "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\n"
+                                "f 1 2 3\nf 2 1 4\nf 1 2 5\n");
+  const auto j = mesh_elements(f);
+  EXPECT_EQ(edge_list(j["non_manifold_edge_list"]), (EdgeList{{0, 1}}));
+  ASSERT_EQ(j["boundary_loop_edges"].size(), 1u);
+  EXPECT_EQ(edge_list(j["boundary_loop_edges"][0]), (EdgeList{{0, 2}, {0, 3}, {0, 4}, {1, 2}, {1, 3}, {1, 4}}));
+  // Two separate triangles: two loops of three edges, each its own.
+  const auto two = mesh_elements(d.write("two.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 0 0\nv 6 0 0\nv 5 1 0\nf 1 2 3\nf 4 5 6\n"));
+  ASSERT_EQ(two["boundary_loop_edges"].size(), 2u);
+  EXPECT_EQ(edge_list(two["boundary_loop_edges"][0]), (EdgeList{{0, 1}, {0, 2}, {1, 2}}));
+  EXPECT_EQ(edge_list(two["boundary_loop_edges"][1]), (EdgeList{{3, 4}, {3, 5}, {4, 5}}));
+}
+
+TEST(MeshInfoCli, ElementsOnlyWhenAsked) {
+  const MeshRun r = mesh_info(std::string(SOFTGFX_SOURCE_DIR) + "/examples/meshes/open_box.obj");
+  EXPECT_EQ(r.out.find("boundary_loop_edges"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace softgfx::cli

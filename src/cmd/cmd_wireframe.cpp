@@ -17,6 +17,7 @@
 #include <softgfx/image/image_io.h>
 #include <softgfx/geometry/teapot.h>
 #include <softgfx/render/wireframe.h>
+#include <softgfx/render/wireframe_topology.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
 #include <softgfx/util/parse.h>
@@ -31,6 +32,7 @@ struct WireframeCliOptions {
   std::string segments = "8";
   std::string view_from, up, twist, fov, angle;
   bool control_polygon = false, vanishing_points = false, json = false;
+  bool topology = false;  // --topology
 };
 
 Vec3 parse_vec3(const std::string& text, const char* what) {
@@ -114,6 +116,8 @@ void run_wireframe(Io& io, const WireframeCliOptions& o) {
     io.err << "softgfx: warning: --vanishing-points: a parallel projection has no vanishing points\n";
   if (show_vp) draw_vanishing_lines(r, camera, width, height, b.lo, b.hi);
   r.draw_mesh(mesh, Rgba{0.08f, 0.1f, 0.35f, 1});
+  // --topology: the boundary edges orange, the non-manifold edges red, over the mesh.
+  if (o.topology) draw_mesh_topology(r, mesh, Rgba{1, 0.55f, 0, 1}, Rgba{0.9f, 0, 0, 1});
   if (o.control_polygon)
     for (const BezierPatch& p : patches) r.draw_control_net(p, Rgba{0.85f, 0.25f, 0.1f, 1});
   if (show_vp) draw_vanishing_markers(r, camera, width, height);
@@ -166,6 +170,7 @@ Action register_wireframe(CLI::App& app) {
                       std::string(enum_name(kProjectionKindNames, ProjectionKind::Perspective)) + "]");
   sub->add_option("--width", o->width, "Image width [640]");
   sub->add_option("--height", o->height, "Image height [480]");
+  sub->add_flag("--topology", o->topology, "Also draw the boundary edges (orange) and non-manifold edges (red)");
   sub->add_flag("--control-polygon", o->control_polygon, "Also draw the control nets (teapot)");
   sub->add_flag("--vanishing-points", o->vanishing_points,
                 "Perspective: frame and draw the principal vanishing points and the box edges meeting there\n"

@@ -1,4 +1,5 @@
 // softgfx wireframe in-process: files written, JSON fields, vanishing-point report, errors.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -7,6 +8,8 @@
 
 #include "cmd/cli.h"
 #include "cmd/cli_test_util.h"
+
+#include <softgfx/image/image_io.h>
 
 namespace softgfx::cli {
 namespace {
@@ -109,6 +112,44 @@ TEST_F(WireframeCli, ErrorsAndExitStatus) {
   expect({"wireframe", path("missing.obj"), "-o", path("x.png")}, 1);
   expect({"wireframe", "teapot", "-o", path("no/such/dir/x.png")}, 1);
   EXPECT_FALSE(fs::exists(path("x.png")));  // no partial output on any failure
+}
+
+}  // namespace
+}  // namespace softgfx::cli
+
+namespace softgfx::cli {
+namespace {
+
+// Pixels of the picture within 0.02 of a colour (PFM keeps the drawn values exactly).
+int count_colour(const Image& img, Rgba want) {
+  int n = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const Rgba p = img.at(x, y);
+      n += std::abs(p.r - want.r) < 0.02f && std::abs(p.g - want.g) < 0.02f && std::abs(p.b - want.b) < 0.02f ? 1 : 0;
+    }
+  return n;
+}
+
+TEST_F(WireframeCli, TopologyDrawsTheBoundaryAndTheNonManifoldEdges) {
+  const Rgba orange{1, 0.55f, 0, 1}, red{0.9f, 0, 0, 1};
+  // The closed cube: no boundary, nothing marked.
+  ASSERT_EQ(run_cli({"wireframe", path("cube.obj"), "-o", path("cube.pfm"), "--topology"}).status, 0);
+  const Image cube = read_image(path("cube.pfm"));
+  EXPECT_EQ(count_colour(cube, orange), 0);
+  EXPECT_EQ(count_colour(cube, red), 0);
+  // Three triangles on one edge: that edge red, the six others (one face each) orange.
+  {
+    std::ofstream fin(dir_ / "fin.obj");
+    fin << "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n";
+  }
+  ASSERT_EQ(run_cli({"wireframe", path("fin.obj"), "-o", path("fin.pfm"), "--topology"}).status, 0);
+  const Image fin = read_image(path("fin.pfm"));
+  EXPECT_GT(count_colour(fin, red), 50);
+  EXPECT_GT(count_colour(fin, orange), 6 * 50);
+  // Without the flag the same mesh has neither colour.
+  ASSERT_EQ(run_cli({"wireframe", path("fin.obj"), "-o", path("plain.pfm")}).status, 0);
+  EXPECT_EQ(count_colour(read_image(path("plain.pfm")), red), 0);
 }
 
 }  // namespace
