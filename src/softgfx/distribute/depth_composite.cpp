@@ -61,8 +61,8 @@ void merge_pixels(DepthLayer& into, std::size_t first, const DepthLayer& other, 
 }
 
 DepthLayer binary_swap_composite(Communicator& comm, DepthLayer layer, CompositeStats* stats) {
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point t0 = Clock::now();
+  using CompositeClock = std::chrono::steady_clock;
+  const CompositeClock::time_point t0 = CompositeClock::now();
   const std::uint64_t sent0 = comm.bytes_sent();
   const int k = comm.size(), rank = comm.rank();
   const std::size_t n = layer.pixels();
@@ -121,7 +121,7 @@ DepthLayer binary_swap_composite(Communicator& comm, DepthLayer layer, Composite
     }
   }
   st.bytes_sent = comm.bytes_sent() - sent0;
-  st.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  st.ms = std::chrono::duration<double, std::milli>(CompositeClock::now() - t0).count();
   if (stats) *stats = st;
   return layer;
 }

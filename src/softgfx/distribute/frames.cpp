@@ -60,7 +60,7 @@ std::string frame_path(const std::string& pattern, int frame, const std::string&
 
 FramesResult render_frames(Communicator& comm, const Scene& scene, const RenderOptions& options, int frames,
                            double orbit_deg, const std::function<void(int, RenderResult&)>& sink) {
-  using Clock = std::chrono::steady_clock;
+  using FrameClock = std::chrono::steady_clock;
   if (frames < 1) fail_field("frames", std::to_string(frames) + " is not a whole number from 1");
   const std::uint64_t sent0 = comm.bytes_sent();
   FramesResult out;
@@ -112,7 +112,7 @@ FramesResult render_frames(Communicator& comm, const Scene& scene, const RenderO
     out.triangles = res.triangles;
     sink(frame, res);
   };
-  const Clock::time_point t0 = Clock::now();
+  const FrameClock::time_point t0 = FrameClock::now();
   FarmStats fs;
   run_farm(comm, frames, work, receive, &fs);
   me.items = fs.items;
@@ -121,7 +121,7 @@ FramesResult render_frames(Communicator& comm, const Scene& scene, const RenderO
   me.bytes_sent = comm.bytes_sent() - sent0;
   out.ranks = gather_plain(comm, me, kFrameFiguresTag);
   if (comm.rank() == 0) {
-    out.render_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    out.render_ms = std::chrono::duration<double, std::milli>(FrameClock::now() - t0).count();
     out.build_ms = build_ms;
   }
   return out;

@@ -22,12 +22,12 @@ Bytes item_message(std::int32_t item) {
 
 void run_farm(Communicator& comm, int count, const std::function<Bytes(int)>& work,
               const std::function<void(int, Bytes)>& sink, FarmStats* stats) {
-  using Clock = std::chrono::steady_clock;
+  using FarmClock = std::chrono::steady_clock;
   FarmStats st;
   auto timed_work = [&](int item) {
-    const Clock::time_point t0 = Clock::now();
+    const FarmClock::time_point t0 = FarmClock::now();
     Bytes result = work(item);
-    st.work_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    st.work_ms += std::chrono::duration<double, std::milli>(FarmClock::now() - t0).count();
     ++st.items;
     return result;
   };

@@ -14,8 +14,8 @@ StageRenderResult render_stage(const Scene& scene, const RenderOptions& options,
   const std::string name = to_string(stage);
   if (options.method != RenderMethod::Raster) fail_field_value("stage", name, "needs method raster");
   if (!options.rows.whole()) fail_field("rows", "a stage picture shows the whole image");
-  using Clock = std::chrono::steady_clock;
-  auto ms = [](Clock::time_point a) { return std::chrono::duration<double, std::milli>(Clock::now() - a).count(); };
+  using StageClock = std::chrono::steady_clock;
+  auto ms = [](StageClock::time_point a) { return std::chrono::duration<double, std::milli>(StageClock::now() - a).count(); };
   const RasterOptions ro = stage_raster_options(render_raster_options(options), stage);
   // (Checked again by the renderer; here before anything is prepared.)
   const int w = ro.width > 0 ? ro.width : scene.image.width, h = ro.height > 0 ? ro.height : scene.image.height;
@@ -24,10 +24,10 @@ StageRenderResult render_stage(const Scene& scene, const RenderOptions& options,
                                         std::to_string(h) + ")");
   StageRenderResult out;
   RenderResult& r = out.result;
-  const Clock::time_point t0 = Clock::now();
+  const StageClock::time_point t0 = StageClock::now();
   RasterRenderer renderer(scene, ro);
   r.build_ms = ms(t0);
-  const Clock::time_point t1 = Clock::now();
+  const StageClock::time_point t1 = StageClock::now();
   out.stage = renderer.render_stage(stage, format);
   r.render_ms = {ms(t1)};
   r.median_render_ms = r.render_ms.front();

@@ -305,11 +305,11 @@ void RasterRenderer::Impl::render(RasterFrame& frame) {
       raster_detail::vertex_attributes(meshes[mesh], layout, layout.back > 0 && !geometry[mesh].cull_back_faces, *shading,
                                        first, count, out);
     };
-  using Clock = std::chrono::steady_clock;
-  auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-  const Clock::time_point t0 = Clock::now();
+  using RasterClock = std::chrono::steady_clock;
+  auto ms = [](RasterClock::time_point a, RasterClock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  const RasterClock::time_point t0 = RasterClock::now();
   run_geometry_stage(geometry, view, gopt, vp, pool, list);
-  stats.geometry_ms = ms(t0, Clock::now());
+  stats.geometry_ms = ms(t0, RasterClock::now());
 
   const std::size_t parts = list.parts.size();
   part_rasterized.assign(parts, 0);
@@ -320,9 +320,9 @@ void RasterRenderer::Impl::render(RasterFrame& frame) {
   for (std::size_t p = 0; p < parts; ++p)
     poly_base[p + 1] = poly_base[p] + static_cast<std::uint32_t>(list.parts[p].polygons.size());
   if (options.visibility != Visibility::ZBuffer && options.visibility != Visibility::ABuffer) {
-    const Clock::time_point tv = Clock::now();
+    const RasterClock::time_point tv = RasterClock::now();
     run_visibility();
-    stats.visibility_ms = ms(tv, Clock::now());
+    stats.visibility_ms = ms(tv, RasterClock::now());
   }
 
   // Bands of whole tile rows (the whole image when band_height is 0) over the tile rows that the
@@ -337,13 +337,13 @@ void RasterRenderer::Impl::render(RasterFrame& frame) {
     record_bins.reset(TileGrid(band_rect), parts);
     plane_bins.reset(TileGrid(band_rect), parts);
     if (options.visibility != Visibility::ZBuffer) id_bins.reset(TileGrid(band_rect), parts);
-    const Clock::time_point t1 = Clock::now();
+    const RasterClock::time_point t1 = RasterClock::now();
     pool.parallel_for(parts, [&](std::size_t p, int) { setup_part(p, band_rows); });
-    const Clock::time_point t2 = Clock::now();
+    const RasterClock::time_point t2 = RasterClock::now();
     pool.parallel_for(static_cast<std::size_t>(record_bins.grid().count()),
                       [&](std::size_t tile, int worker) { draw_tile(static_cast<int>(tile), worker, frame); });
     stats.binning_ms += ms(t1, t2);
-    stats.tiles_ms += ms(t2, Clock::now());
+    stats.tiles_ms += ms(t2, RasterClock::now());
     stats.tiles += record_bins.grid().count();
   }
 
