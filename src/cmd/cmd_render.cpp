@@ -14,6 +14,7 @@
 #include "cmd/trace_json.h"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -32,10 +33,12 @@
 #include <softgfx/scene/builtin_scenes.h>
 #include <softgfx/scene/scene_json.h>
 #include <softgfx/scene/scene_spectra.h>
+#include <softgfx/scene/view_turn.h>
 #include <softgfx/util/atomic_file.h>
 #include <softgfx/util/check.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
+#include <softgfx/util/parse.h>
 #include <softgfx/util/progress.h>
 #include <softgfx/util/stopwatch.h>
 
@@ -58,7 +61,18 @@ struct RenderArgs {
   CLI::Option *o_scene_file = nullptr, *o_scene = nullptr, *o_stage = nullptr;
   // --distribute MODE, --frames N, --orbit DEGREES (render_distribute.h): "" where not given.
   std::string distribute, frames, orbit;
+  std::string view_turn;  // --view-turn AZ,EL,ZOOM,PAN_X,PAN_Y (scene/view_turn.h); "" where not given
 };
+
+// --view-turn: the scene's camera orbited, zoomed and panned about its target.
+void apply_view_turn(const RenderArgs& a, Scene& scene) {
+  if (a.view_turn.empty()) return;
+  const std::vector<double> v = parse_number_tuple(a.view_turn, 5, "--view-turn");
+  for (double x : v)
+    if (!std::isfinite(x) || std::fabs(x) > 1e6) fail("--view-turn: every number must be finite and at most 10^6 in size");
+  if (!(v[2] > 0)) fail("--view-turn: the zoom (the third number) must be positive");
+  turn_scene_view(scene, ViewTurn{v[0], v[1], v[2], v[3], v[4]});
+}
 
 // The flag of a library field (max_depth → --max-depth): the render command's one list of them,
 // the one its errors are renamed with (flag_names.cpp).
@@ -374,6 +388,7 @@ void run_render(Io& io, const RenderArgs& a) {
     loaded.warnings.push_back(loaded.unlit_warning);
   for (const std::string& w : loaded.warnings) io.err << "softgfx: warning: " << w << "\n";
   Scene& scene = loaded.scene;
+  apply_view_turn(a, scene);
   if (a.given.at("width")->count() > 0) scene.image.width = integer(a, "width");
   if (a.given.at("height")->count() > 0) scene.image.height = integer(a, "height");
   const RenderInputs inputs = read_inputs(a, options.method, scene);
@@ -514,6 +529,7 @@ RenderJob prepare_job(Io& io, const RenderArgs& a, bool writes) {
   if (!loaded.unlit_warning.empty() && s.options.method != RenderMethod::Wireframe) loaded.warnings.push_back(loaded.unlit_warning);
   for (const std::string& w : loaded.warnings) io.err << "softgfx: warning: " << w << "\n";
   job.scene = std::move(loaded.scene);
+  apply_view_turn(a, job.scene);
   if (a.given.at("width")->count() > 0) job.scene.image.width = integer(a, "width");
   if (a.given.at("height")->count() > 0) job.scene.image.height = integer(a, "height");
   RenderInputs inputs = read_inputs(a, s.options.method, job.scene);
@@ -559,6 +575,9 @@ Action register_render(CLI::App& app) {
                   "depth compositing, raster z-buffer) or frames (with --frames); docs/distributed.md");
   sub->add_option("--frames", a->frames, "Render an animation of N frames turning the camera (-o and --depth-out hold %04d)");
   sub->add_option("--orbit", a->orbit, "With --frames: the turn about the vertical axis through the target, degrees [360]");
+  sub->add_option("--view-turn", a->view_turn,
+                  "Turn the scene's camera about its target: \"AZ,EL,ZOOM,PAN_X,PAN_Y\" (degrees about y, degrees up, "
+                  "distance factor, pans in tenths of the distance) [0,0,1,0,0]");
   sub->add_flag("--srgb", a->srgb, "Encode 8-bit outputs with the sRGB curve (default: linear, as OpenGL stores)");
   add_json_flag(*sub, a->json);
   sub->footer(
