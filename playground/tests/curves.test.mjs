@@ -39,6 +39,24 @@ try {
     tally.check(errors.length === 0, `${kind}: no console error`, errors.join('\n'));
     await page.close();
   }
+  // The joints of a cubic B-spline with the triple knot 1: C0 only, G1 and C1 by hand (the two
+  // Bézier halves' legs at P3); the page shows each as the CLI's --joints gives it.
+  const knots = '0,0,0,0,1,1,1,2,2,2,2';
+  for (const [pts, want] of [['0,0 1,1 2,1 3,0 4,1 5,1 6,0', 'C0'], ['0,0 1,1 2,0 3,0 5,0 6,1 7,0', 'G1'], ['0,0 1,1 2,0 3,0 4,0 5,0 6,1', 'C1']]) {
+    const { page, errors } = await openPage(browser, base, `curves.html?kind=bspline&p=${encodeURIComponent(pts)}&t=0.4&degree=3&knots=${knots}&step=0`);
+    await settled(page);
+    const out = runNative(['curve', 'bspline', '--points', pts, '--degree', '3', '--knots', knots, '--samples', '2', '--joints', '--json'], scratch).stdout;
+    const native = JSON.parse(out);
+    const j = native.joints[0];
+    // The numbers as the CLI wrote them (the page shows the CLI's text, e.g. 1.0).
+    const written = (key) => out.match(new RegExp(`"${key}":([^,}\\]]*)`))[1];
+    const text = await page.textContent('#joints');
+    tally.check(native.joints.length === 1 && j.continuity === want, `joints: the CLI finds ${want} at the triple knot`, JSON.stringify(native.joints));
+    tally.check(text === `Joints: t = ${written('t')} (multiplicity ${j.multiplicity}): ${j.continuity}, tangent angle ${written('tangent_angle')}°`,
+      `joints: the page shows the CLI's ${want} joint`, text);
+    tally.check(errors.length === 0, `joints ${want}: no console error`, errors.join('\n'));
+    await page.close();
+  }
 } finally {
   await browser.close();
   server.close();

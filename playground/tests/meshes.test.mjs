@@ -36,7 +36,7 @@ try {
   await settled(page);
   const from = new URL(page.url()).searchParams.get('from');
   tally.check(from !== '1.1,0.75,2', 'dragging the picture turns the view', page.url());
-  runNative(['wireframe', 'examples/meshes/bowtie.ply', '-o', path.join(scratch, 'w.png'), '--projection', 'perspective', '--width', '480', '--height', '360', '--view-from', from], scratch);
+  runNative(['wireframe', 'examples/meshes/bowtie.ply', '-o', path.join(scratch, 'w.png'), '--projection', 'perspective', '--width', '480', '--height', '360', '--topology', '--view-from', from], scratch);
   tally.check(Buffer.compare(Buffer.from(await pageFile(page, 'mesh-wire.png')), fs.readFileSync(path.join(scratch, 'w.png'))) === 0, 'the turned edges picture is the native PNG');
   await page.setInputFiles('#meshFile', path.join(sourceDir, 'examples/meshes/cube.off'));
   await page.waitForFunction(() => new URL(location.href).searchParams.get('mesh') === 'uploads/cube.off');
@@ -47,6 +47,32 @@ try {
   await page.keyboard.press('Control+z');
   await settled(page);
   tally.check(new URL(page.url()).searchParams.get('proj') === 'perspective', 'undo works from the list just used', page.url());
+  // The boundary loops and non-manifold edges listed as the CLI's --elements gives them, for the
+  // open box (one loop, its 4 rim edges) and a fin of three triangles on one edge (uploaded).
+  fs.writeFileSync(path.join(scratch, 'fin.obj'), 'v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n');
+  for (const [file, upload, loops, nonManifold] of [['examples/meshes/open_box.obj', false, 1, 0], [path.join(scratch, 'fin.obj'), true, 1, 1]]) {
+    if (upload) {
+      await page.setInputFiles('#meshFile', file);
+      await page.waitForFunction(() => new URL(location.href).searchParams.get('mesh') === 'uploads/fin.obj');
+    } else {
+      await page.selectOption('#mesh', file);
+    }
+    await settled(page);
+    const native = JSON.parse(runNative(['mesh', 'info', file, '--elements', '--json'], scratch).stdout);
+    const pairs = (es) => es.map((e) => e.join('-')).join(' ');
+    const wantLoops = native.boundary_loop_edges.map((l, k) => `boundary loop ${k + 1} (${l.length} edges): ${pairs(l)}`).join('\n');
+    const name = path.basename(file);
+    tally.check(native.boundary_loop_edges.length === loops && native.non_manifold_edge_list.length === nonManifold,
+      `${name}: the CLI lists ${loops} boundary loop(s) and ${nonManifold} non-manifold edge(s)`, JSON.stringify(native));
+    tally.check(await page.textContent('#loops') === wantLoops, `${name}: the page lists the CLI's boundary loops`, await page.textContent('#loops'));
+    tally.check(await page.textContent('#nonManifold') === (nonManifold ? 'non-manifold edges: ' + pairs(native.non_manifold_edge_list) : 'no non-manifold edge'),
+      `${name}: the page lists the CLI's non-manifold edges`, await page.textContent('#nonManifold'));
+    const wireFrom = new URL(page.url()).searchParams.get('from'), proj = new URL(page.url()).searchParams.get('proj');
+    runNative(['wireframe', file, '-o', path.join(scratch, 't.png'), '--projection', proj, '--width', '480', '--height', '360', '--topology',
+      ...(proj === 'perspective' || proj === 'parallel' ? ['--view-from', wireFrom] : [])], scratch);
+    tally.check(Buffer.compare(Buffer.from(await pageFile(page, 'mesh-wire.png')), fs.readFileSync(path.join(scratch, 't.png'))) === 0,
+      `${name}: the edges picture with the boundary and non-manifold edges marked is the native PNG`);
+  }
   tally.check(errors.length === 0, 'no console error on the meshes page', errors.join('\n'));
   await page.close();
 } finally {

@@ -55,6 +55,34 @@ try {
   await settled(page);
   tally.check(new URL(page.url()).searchParams.get('az') === '0', 'undo brings the camera back', page.url());
 
+  // Orbit of a built-in scene: the page passes the turn to the CLI (--view-turn), and the picture is
+  // the native render with the same options (up to one level in under 1 % of the pixels, as above).
+  {
+    const bt = await openPage(browser, base, 'render.html?scene=builtin:teapot&method=raster&vis=zbuffer&shade=gouraud&size=160x120');
+    await settled(bt.page);
+    const box = await (await bt.page.$('#picture')).boundingBox();
+    await bt.page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await bt.page.mouse.down();
+    await bt.page.mouse.move(box.x + box.width / 2 - 50, box.y + box.height / 2 + 16, { steps: 5 });
+    await bt.page.mouse.up();
+    await settled(bt.page);
+    await bt.page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await bt.page.mouse.wheel(0, 100);
+    await settled(bt.page);
+    const bq = new URL(bt.page.url()).searchParams;
+    const turn = ['az', 'el', 'zoom', 'px', 'py'].map((k) => bq.get(k));
+    tally.check(Number(turn[0]) > 0 && Number(turn[2]) !== 1, 'dragging and zooming a built-in scene turns its camera', bt.page.url());
+    runNative(['render', '--scene', 'teapot', '-o', path.join(scratch, 'bt.png'), ...opts, '--view-turn', turn.join(',')], scratch);
+    runNative(['render', '--scene', 'teapot', '-o', path.join(scratch, 'bt0.png'), ...opts], scratch);
+    fs.writeFileSync(path.join(scratch, 'bt-page.png'), Buffer.from(await pageFile(bt.page, 'render-out.png')));
+    const bcmp = JSON.parse(runNative(['compare', 'bt-page.png', 'bt.png', '--json'], scratch).stdout);
+    const moved = JSON.parse(runNative(['compare', 'bt-page.png', 'bt0.png', '--json'], scratch).stdout);
+    tally.check(bcmp.differing_pixels <= 0.01 * 160 * 120 && bcmp.max_difference <= 1 / 255 + 1e-9 && moved.differing_pixels > 0.05 * 160 * 120,
+      'an orbited built-in scene is the native render --view-turn with the same options', JSON.stringify(bcmp) + ' ' + JSON.stringify(moved));
+    tally.check(bt.errors.length === 0, 'no console error after orbiting a built-in scene', bt.errors.join('\n'));
+    await bt.page.close();
+  }
+
   // An error in the edited JSON: the CLI's message, the place selected.
   const broken = fs.readFileSync(path.join(scratch, 'view.json'), 'utf8').replace('"radius": 0.8', '"radius": -1');
   await page.fill('#json', broken);

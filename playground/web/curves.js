@@ -36,7 +36,8 @@
   async function job() {
     const s = page.get();
     const base = curveArgs(s);
-    const samples = await K.runJson([...base, '--samples', '121', '--json']);
+    // The B-spline's joints (interior knots) with their continuity come with the samples (--joints).
+    const samples = await K.runJson([...base, '--samples', '121', ...(s.kind === 'bspline' ? ['--joints'] : []), '--json']);
     const atArgs = [...base, '--at', atValue(s), ...(traced(s) ? ['--trace'] : []), '--json'];
     const at = await K.runJson(atArgs);
     const pic = [...base, '--at', atValue(s), '--png', 'curve.png', '--json'];
@@ -120,6 +121,15 @@
         K.dot(g, V, [Number(row.x), Number(row.y)], '#f0b400', 7);
         K.label(g, V, [Number(row.x), Number(row.y)], `P${row.i}^${row.r}`, '#805c00');
       }
+      // Each joint of the B-spline: its point and the continuity class the CLI found there.
+      const joints = r.samples.joints || [];
+      for (const j of joints) {
+        const q = j.point.map(Number);
+        K.dot(g, V, q, j.c1 ? '#1a9641' : j.g1 ? '#2a62c9' : '#d0201b', 5);
+        K.label(g, V, q, j.continuity, '#333');
+      }
+      $('joints').textContent = joints.length === 0 ? '' : 'Joints: ' + joints.map((j) =>
+        `t = ${j.t} (multiplicity ${j.multiplicity}): ${j.continuity}, tangent angle ${j.tangent_angle}°` + (j.c0 ? '' : `, gap ${j.gap}`)).join('; ');
       const at = r.at.points ? r.at.points[0] : r.at.y !== undefined ? [Number(atValue(s)), r.at.y] : null;
       if (at && (step >= rows.length)) K.dot(g, V, at.map(Number), '#000', 6);
       $('at').textContent = s.kind === 'lagrange' ? `y(${atValue(s)}) = ${r.at.y}`

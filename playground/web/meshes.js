@@ -13,9 +13,10 @@
   }
   let result = null, wireUrl = null, normalsUrl = null;
   const lane = new K.Lane((r) => { result = r; draw(); });
-  const wireArgs = (s) => ['wireframe', s.mesh, '-o', 'mesh-wire.png', '--projection', s.proj, '--width', '480', '--height', '360',
+  // --topology: the CLI draws the boundary edges (orange) and the non-manifold edges (red) over the wireframe.
+  const wireArgs = (s) => ['wireframe', s.mesh, '-o', 'mesh-wire.png', '--projection', s.proj, '--width', '480', '--height', '360', '--topology',
     ...(s.proj === 'perspective' || s.proj === 'parallel' ? ['--view-from', s.from] : []), '--json'];
-  const infoArgs = (s) => ['mesh', 'info', s.mesh, '--json'];
+  const infoArgs = (s) => ['mesh', 'info', s.mesh, '--elements', '--json'];
   const normalsArgs = () => ['render', 'mesh-view.json', '-o', 'mesh-normals.png', '--stage', 'normals', '--width', '320', '--height', '240', '--cull', 'off', '--json'];
   // A scene that frames the mesh: the camera looks at the centre of its bounds from --view-from.
   function framingScene(s, bounds) {
@@ -61,8 +62,13 @@
     $('error').textContent = result && result.error ? result.error : '';
     const r = result && result.value;
     if (!r) return;
-    const rows = Object.entries(r.info).map(([k, v]) => ({ field: k, value: v }));
+    const lists = new Set(['boundary_loop_edges', 'non_manifold_edge_list']);
+    const rows = Object.entries(r.info).filter(([k]) => !lists.has(k)).map(([k, v]) => ({ field: k, value: v }));
     K.traceTable($('info'), rows, 0, { number: false });
+    // The edges behind the counts, as vertex index pairs (0-based), from --elements.
+    const pairs = (es) => es.map((e) => e.join('-')).join(' ');
+    $('loops').textContent = r.info.boundary_loop_edges.map((l, k) => `boundary loop ${k + 1} (${l.length} edges): ${pairs(l)}`).join('\n');
+    $('nonManifold').textContent = r.info.non_manifold_edge_list.length ? 'non-manifold edges: ' + pairs(r.info.non_manifold_edge_list) : 'no non-manifold edge';
     wireUrl = K.pngUrl(r.wireBytes, wireUrl);
     $('wire').src = wireUrl;
     if (r.normals) { normalsUrl = K.pngUrl(r.normals, normalsUrl); $('normals').src = normalsUrl; }

@@ -65,7 +65,8 @@
     const s = page.get();
     const text = await sceneText(s);
     let sceneArg;
-    if (text === null) sceneArg = ['--scene', s.scene.slice(8)];
+    // A built-in scene has no JSON here: the CLI turns its camera (--view-turn, the same orbit, zoom and pan).
+    if (text === null) sceneArg = ['--scene', s.scene.slice(8), ...(s.az || s.el || s.zoom !== 1 || s.px || s.py ? ['--view-turn', [s.az, s.el, s.zoom, s.px, s.py].join(',')] : [])];
     else {
       // Beside the docs' scenes, so that the files a scene names are found as they are.
       await softgfx.writeFile('docs/scenes/playground-view.json', withView(text, s));
@@ -93,7 +94,7 @@
     $('hemi').value = String(s.hemi);
     K.field('patch', s.patch);
     const builtin = s.scene.startsWith('builtin:');
-    $('editorNote').textContent = builtin ? 'A built-in scene has no JSON here and keeps its own camera: choose a scene file to edit it or to orbit.'
+    $('editorNote').textContent = builtin ? 'A built-in scene has no JSON here (its camera is turned by render --view-turn): choose a scene file to edit it.'
       : 'Edit and render (Ctrl+Enter); an error names the place in the JSON, which is selected.';
     $('json').disabled = builtin;
     sceneText(s).then((t) => { if (document.activeElement !== $('json')) $('json').value = t === null ? '' : t; });
