@@ -125,8 +125,13 @@
       const joints = r.samples.joints || [];
       for (const j of joints) {
         const q = j.point.map(Number);
-        K.dot(g, V, q, j.c1 ? '#1a9641' : j.g1 ? '#2a62c9' : '#d0201b', 5);
-        K.label(g, V, q, j.continuity, '#333');
+        // A ring (a control point may lie there) and the class below it, clear of the point's name.
+        g.strokeStyle = j.c1 ? '#1a9641' : j.g1 ? '#2a62c9' : '#d0201b';
+        g.lineWidth = 2;
+        g.beginPath();
+        g.arc(...K.toScreen(V, q[0], q[1]), 10, 0, 2 * Math.PI);
+        g.stroke();
+        K.label(g, V, q, j.continuity, g.strokeStyle, 8, 22);
       }
       $('joints').textContent = joints.length === 0 ? '' : 'Joints: ' + joints.map((j) =>
         `t = ${j.t} (multiplicity ${j.multiplicity}): ${j.continuity}, tangent angle ${j.tangent_angle}°` + (j.c0 ? '' : `, gap ${j.gap}`)).join('; ');
