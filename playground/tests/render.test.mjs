@@ -110,14 +110,18 @@ try {
     await rad.page.close();
   }
 
-  // Cancel: a large ray-traced render stops, and the next one works.
-  await page.selectOption('#scene', 'builtin:glass');
+  // Cancel: a long render (radiosity with the automatic patch size, which takes minutes in the
+  // page; a ray-traced image now takes well under a second) stops, and the next one works.
+  await page.selectOption('#scene', 'builtin:cornell');
   await page.selectOption('#size', '640x480');
-  await page.selectOption('#method', 'raytrace');
+  await page.selectOption('#method', 'radiosity');
+  await page.fill('#patch', '');
+  await page.dispatchEvent('#patch', 'change');
   await page.waitForTimeout(1500);
   await page.click('#cancel');
   await settled(page);
   tally.check(/cancelled/.test(await page.textContent('#error')), 'Cancel stops a running render', await page.textContent('#error'));
+  await page.selectOption('#method', 'raster');
   await page.selectOption('#size', '160x120');
   await settled(page);
   tally.check((await page.textContent('#error')) === '', 'a render after the cancel works', await page.textContent('#error'));
