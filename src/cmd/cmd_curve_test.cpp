@@ -287,7 +287,7 @@ namespace {
 // A cubic B-spline with the triple interior knot 1 (knots 0,0,0,0,1,1,1,2,2,2,2) is two Bezier
 // segments P0..P3 and P3..P6, each on a parameter interval of length 1, so by hand at t = 1:
 // C'(1⁻) = 3(P3 − P2), C'(1⁺) = 3(P4 − P3), C''(1⁻) = 6(P3 − 2P2 + P1), C''(1⁺) = 6(P5 − 2P4 + P3).
-nlohmann::json joint_of(const std::string& points) {
+nlohmann::json bspline_joint_of(const std::string& points) {
   const auto j = run_json({"curve", "bspline", "--points", points, "--degree", "3", "--knots", "0,0,0,0,1,1,1,2,2,2,2",
                            "--samples", "2", "--joints"});
   EXPECT_EQ(j["joints"].size(), 1u);
@@ -296,7 +296,7 @@ nlohmann::json joint_of(const std::string& points) {
 
 TEST(CurveCli, BsplineJointsGiveTheContinuityWorkedOutByHand) {
   // C0 only: 3(P3 − P2) = (3, −3), 3(P4 − P3) = (3, 3): a 90 degree corner.
-  auto j = joint_of("0,0 1,1 2,1 3,0 4,1 5,1 6,0");
+  auto j = bspline_joint_of("0,0 1,1 2,1 3,0 4,1 5,1 6,0");
   EXPECT_EQ(j["continuity"], "C0");
   EXPECT_EQ(j["multiplicity"], 3);
   expect_point(j["point"], {3, 0}, "C0 joint");
@@ -305,18 +305,18 @@ TEST(CurveCli, BsplineJointsGiveTheContinuityWorkedOutByHand) {
   EXPECT_NEAR(j["tangent_angle"].get<double>(), 90, 1e-9);
   EXPECT_EQ(j["gap"], 0);
   // G1: (3, 0) and (6, 0), the same direction, lengths 3 and 6.
-  j = joint_of("0,0 1,1 2,0 3,0 5,0 6,1 7,0");
+  j = bspline_joint_of("0,0 1,1 2,0 3,0 5,0 6,1 7,0");
   EXPECT_EQ(j["continuity"], "G1");
   EXPECT_TRUE(j["g1"].get<bool>());
   EXPECT_FALSE(j["c1"].get<bool>());
   EXPECT_NEAR(j["tangent_angle"].get<double>(), 0, 1e-9);
   // C1 not C2: both (3, 0); C''(1⁻) = 6((3,0) − (4,0) + (1,1)) = (0, 6), C''(1⁺) = 6((5,0) − (8,0) + (3,0)) = 0.
-  j = joint_of("0,0 1,1 2,0 3,0 4,0 5,0 6,1");
+  j = bspline_joint_of("0,0 1,1 2,0 3,0 4,0 5,0 6,1");
   EXPECT_EQ(j["continuity"], "C1");
   EXPECT_TRUE(j["c1"].get<bool>());
   EXPECT_FALSE(j["c2"].get<bool>());
   // C2 where the second derivatives match too: P1 = (1, 0) gives C''(1⁻) = 0.
-  EXPECT_EQ(joint_of("0,0 1,0 2,0 3,0 4,0 5,0 6,1")["continuity"], "C2");
+  EXPECT_EQ(bspline_joint_of("0,0 1,0 2,0 3,0 4,0 5,0 6,1")["continuity"], "C2");
 }
 
 TEST(CurveCli, BsplineJointsAreOnlyAddedWhenAsked) {

@@ -163,15 +163,15 @@ nlohmann::json mesh_elements(const std::string& file) {
   return nlohmann::json::parse(out.str());
 }
 
-using EdgeList = std::vector<std::vector<int>>;
-EdgeList edge_list(const nlohmann::json& a) { return a.get<EdgeList>(); }
+using MeshEdgeList = std::vector<std::vector<int>>;
+MeshEdgeList mesh_edge_list(const nlohmann::json& a) { return a.get<MeshEdgeList>(); }
 
 TEST(MeshInfoCli, ElementsListTheOpenBoxRim) {
   // open_box.obj lacks the face z = 1 (file vertices 5 6 8 7, 0-based 4 5 7 6): its four sides
   // are the one boundary loop; no edge has three faces.
   const auto j = mesh_elements(std::string(SOFTGFX_SOURCE_DIR) + "/examples/meshes/open_box.obj");
   ASSERT_EQ(j["boundary_loop_edges"].size(), 1u);
-  EXPECT_EQ(edge_list(j["boundary_loop_edges"][0]), (EdgeList{{4, 5}, {4, 6}, {5, 7}, {6, 7}}));
+  EXPECT_EQ(mesh_edge_list(j["boundary_loop_edges"][0]), (MeshEdgeList{{4, 5}, {4, 6}, {5, 7}, {6, 7}}));
   EXPECT_TRUE(j["non_manifold_edge_list"].empty());
   EXPECT_EQ(j["boundary_loops"], 1);  // the counts stay as they were
 }
@@ -184,14 +184,14 @@ TEST(MeshInfoCli, ElementsListAnEdgeWithThreeTriangles) {
                                 "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\n"
                                 "f 1 2 3\nf 2 1 4\nf 1 2 5\n");
   const auto j = mesh_elements(f);
-  EXPECT_EQ(edge_list(j["non_manifold_edge_list"]), (EdgeList{{0, 1}}));
+  EXPECT_EQ(mesh_edge_list(j["non_manifold_edge_list"]), (MeshEdgeList{{0, 1}}));
   ASSERT_EQ(j["boundary_loop_edges"].size(), 1u);
-  EXPECT_EQ(edge_list(j["boundary_loop_edges"][0]), (EdgeList{{0, 2}, {0, 3}, {0, 4}, {1, 2}, {1, 3}, {1, 4}}));
+  EXPECT_EQ(mesh_edge_list(j["boundary_loop_edges"][0]), (MeshEdgeList{{0, 2}, {0, 3}, {0, 4}, {1, 2}, {1, 3}, {1, 4}}));
   // Two separate triangles: two loops of three edges, each its own.
   const auto two = mesh_elements(d.write("two.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 0 0\nv 6 0 0\nv 5 1 0\nf 1 2 3\nf 4 5 6\n"));
   ASSERT_EQ(two["boundary_loop_edges"].size(), 2u);
-  EXPECT_EQ(edge_list(two["boundary_loop_edges"][0]), (EdgeList{{0, 1}, {0, 2}, {1, 2}}));
-  EXPECT_EQ(edge_list(two["boundary_loop_edges"][1]), (EdgeList{{3, 4}, {3, 5}, {4, 5}}));
+  EXPECT_EQ(mesh_edge_list(two["boundary_loop_edges"][0]), (MeshEdgeList{{0, 1}, {0, 2}, {1, 2}}));
+  EXPECT_EQ(mesh_edge_list(two["boundary_loop_edges"][1]), (MeshEdgeList{{3, 4}, {3, 5}, {4, 5}}));
 }
 
 TEST(MeshInfoCli, ElementsOnlyWhenAsked) {

@@ -41,7 +41,7 @@ struct ViewTurnDir {
   std::string file(const std::string& name) const { return (path / name).string(); }
 };
 
-std::string bytes_of(const std::string& file) {
+std::string view_turn_file_bytes(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
   std::ostringstream bytes;
   bytes << in.rdbuf();
@@ -56,8 +56,8 @@ TEST(RenderViewTurn, ZoomAndPanEqualTheCameraWrittenByHand) {
   ASSERT_EQ(run_cli({"render", a, "-o", d.file("a.png"), "--view-turn", "0,0,2,1,0"}).status, 0);
   ASSERT_EQ(run_cli({"render", b, "-o", d.file("b.png")}).status, 0);
   ASSERT_EQ(run_cli({"render", a, "-o", d.file("plain.png")}).status, 0);
-  EXPECT_EQ(bytes_of(d.file("a.png")), bytes_of(d.file("b.png")));
-  EXPECT_NE(bytes_of(d.file("a.png")), bytes_of(d.file("plain.png")));
+  EXPECT_EQ(view_turn_file_bytes(d.file("a.png")), view_turn_file_bytes(d.file("b.png")));
+  EXPECT_NE(view_turn_file_bytes(d.file("a.png")), view_turn_file_bytes(d.file("plain.png")));
 }
 
 TEST(RenderViewTurn, BuiltInScenesTurnAndTheIdentityKeepsThem) {
@@ -67,8 +67,8 @@ TEST(RenderViewTurn, BuiltInScenesTurnAndTheIdentityKeepsThem) {
                      "0,0,1,0,0"}).status, 0);
   ASSERT_EQ(run_cli({"render", "--scene", "teapot", "-o", d.file("turned.png"), "--width", "48", "--height", "36", "--view-turn",
                      "40,10,1,0,0"}).status, 0);
-  EXPECT_EQ(bytes_of(d.file("plain.png")), bytes_of(d.file("same.png")));
-  EXPECT_NE(bytes_of(d.file("plain.png")), bytes_of(d.file("turned.png")));
+  EXPECT_EQ(view_turn_file_bytes(d.file("plain.png")), view_turn_file_bytes(d.file("same.png")));
+  EXPECT_NE(view_turn_file_bytes(d.file("plain.png")), view_turn_file_bytes(d.file("turned.png")));
 }
 
 TEST(RenderViewTurn, BadInputIsAContractError) {

@@ -121,7 +121,7 @@ namespace softgfx::cli {
 namespace {
 
 // Pixels of the picture within 0.02 of a colour (PFM keeps the drawn values exactly).
-int count_colour(const Image& img, Rgba want) {
+int wireframe_pixels_of_colour(const Image& img, Rgba want) {
   int n = 0;
   for (int y = 0; y < img.height(); ++y)
     for (int x = 0; x < img.width(); ++x) {
@@ -136,8 +136,8 @@ TEST_F(WireframeCli, TopologyDrawsTheBoundaryAndTheNonManifoldEdges) {
   // The closed cube: no boundary, nothing marked.
   ASSERT_EQ(run_cli({"wireframe", path("cube.obj"), "-o", path("cube.pfm"), "--topology"}).status, 0);
   const Image cube = read_image(path("cube.pfm"));
-  EXPECT_EQ(count_colour(cube, orange), 0);
-  EXPECT_EQ(count_colour(cube, red), 0);
+  EXPECT_EQ(wireframe_pixels_of_colour(cube, orange), 0);
+  EXPECT_EQ(wireframe_pixels_of_colour(cube, red), 0);
   // Three triangles on one edge: that edge red, the six others (one face each) orange.
   {
     std::ofstream fin(dir_ / "fin.obj");
@@ -145,11 +145,11 @@ TEST_F(WireframeCli, TopologyDrawsTheBoundaryAndTheNonManifoldEdges) {
   }
   ASSERT_EQ(run_cli({"wireframe", path("fin.obj"), "-o", path("fin.pfm"), "--topology"}).status, 0);
   const Image fin = read_image(path("fin.pfm"));
-  EXPECT_GT(count_colour(fin, red), 50);
-  EXPECT_GT(count_colour(fin, orange), 6 * 50);
+  EXPECT_GT(wireframe_pixels_of_colour(fin, red), 50);
+  EXPECT_GT(wireframe_pixels_of_colour(fin, orange), 6 * 50);
   // Without the flag the same mesh has neither colour.
   ASSERT_EQ(run_cli({"wireframe", path("fin.obj"), "-o", path("plain.pfm")}).status, 0);
-  EXPECT_EQ(count_colour(read_image(path("plain.pfm")), red), 0);
+  EXPECT_EQ(wireframe_pixels_of_colour(read_image(path("plain.pfm")), red), 0);
 }
 
 }  // namespace
