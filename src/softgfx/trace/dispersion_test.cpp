@@ -29,7 +29,8 @@ TEST(Dispersion, EachWavelengthRefractsByCauchysLaw) {
   const Vec3 d = normalize(Vec3{std::sin(radians(60.0)), -std::cos(radians(60.0)), 0});
   for (const auto& c : cases) {
     const double nm[1] = {c.nm};
-    const Material& g = spectral.at(nm).materials[0];
+    const Scene at = spectral.at(nm);  // (a scene by value: keep it while its material is used)
+    const Material& g = at.materials[0];
     EXPECT_NEAR(g.ior, c.n, 1e-6) << c.nm;
     EXPECT_NEAR(ior_at(g, loaded.spectra.material("g"), c.nm), c.n, 1e-6);
     // The ray tracer's refraction with that index (trace/optics.h), from air into the glass.
