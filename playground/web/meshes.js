@@ -88,27 +88,7 @@
   };
 
   // Turning the view: dragging the picture changes the direction toward the eye.
-  (function orbit() {
-    const img = $('wire');
-    let start = null;
-    img.addEventListener('pointerdown', (e) => {
-      const [x, y, z] = page.get().from.split(',').map(Number);
-      start = { px: e.clientX, py: e.clientY, az: Math.atan2(x, z), el: Math.atan2(y, Math.hypot(x, z)), r: Math.hypot(x, y, z) || 1 };
-      img.setPointerCapture(e.pointerId);
-      e.preventDefault();
-    });
-    img.addEventListener('pointermove', (e) => {
-      if (!start) return;
-      const az = start.az - (e.clientX - start.px) * 0.01;
-      const el = Math.max(-1.5, Math.min(1.5, start.el + (e.clientY - start.py) * 0.01));
-      const round = (v) => Math.round(v * 1000) / 1000;
-      const from = [start.r * Math.cos(el) * Math.sin(az), start.r * Math.sin(el), start.r * Math.cos(el) * Math.cos(az)].map(round).join(',');
-      if (from !== page.get().from) page.replace({ from });
-    });
-    const stop = () => { if (start) { start = null; page.commit(); } };
-    img.addEventListener('pointerup', stop);
-    img.addEventListener('pointercancel', stop);
-  })();
+  K.orbitFrom(page, $('wire'));
 
   softgfx.ready.then(() => render(page.get()));
 })();
