@@ -137,9 +137,10 @@ if(SOFTGFX_BUILD_TESTS)
   include(GoogleTest)
   file(GLOB_RECURSE SOFTGFX_TEST_SOURCES CONFIGURE_DEPENDS src/*_test.cpp)
   add_executable(softgfx_tests ${SOFTGFX_TEST_SOURCES})
-  # Where a preset compiles the library as a unity build (debug, fuzz), the tests stay one file
-  # per unit: their file-local fixtures are free to share names.
-  set_target_properties(softgfx_tests PROPERTIES UNITY_BUILD OFF)
+  # Where a preset compiles as a unity build (debug), the tests are batched too: most of a test
+  # file's compile time is the instantiation of the headers it shares with the others (GoogleTest,
+  # the JSON library, the CLI), done once per batch instead of once per file. So test files keep
+  # their file-local helpers and fixtures under names no other test file uses.
   # The checkout's and the tool's paths reach the tests through a generated header, included by
   # the few tests that read files, rather than as -D flags: a flag holding an absolute path would
   # make every test's compile command differ between checkouts, so none could come from ccache.

@@ -15,7 +15,7 @@ namespace {
 using testing::Result;
 using testing::run_cli;
 
-nlohmann::json run_json(std::vector<std::string> args) {
+nlohmann::json run_curve_json(std::vector<std::string> args) {
   args.push_back("--json");
   const Result r = run_cli(args);
   EXPECT_EQ(r.status, 0) << r.err;
@@ -40,16 +40,16 @@ void expect_point(const nlohmann::json& p, std::vector<double> want, const std::
 
 TEST(CurveCli, BezierAtAndSamples) {
   // The cubic (0,0) (0,1) (1,1) (1,0): at 1/2, (0.5, 0.75); at 1/4, (10/64, 36/64).
-  auto j = run_json({"curve", "bezier", "--points", "0,0 0,1 1,1 1,0", "--at", "0.5"});
+  auto j = run_curve_json({"curve", "bezier", "--points", "0,0 0,1 1,1 1,0", "--at", "0.5"});
   ASSERT_EQ(j["points"].size(), 1u);
   expect_point(j["points"][0], {0.5, 0.75}, "T = 0.5");
-  j = run_json({"curve", "bezier", "--points", "0,0 0,1 1,1 1,0", "--samples", "5"});
+  j = run_curve_json({"curve", "bezier", "--points", "0,0 0,1 1,1 1,0", "--samples", "5"});
   ASSERT_EQ(j["points"].size(), 5u);
   expect_point(j["points"][0], {0, 0}, "T = 0");
   expect_point(j["points"][1], {10.0 / 64, 36.0 / 64}, "T = 1/4");
   expect_point(j["points"][4], {1, 0}, "T = 1");
   // 3D, and negative coordinates as plain arguments.
-  j = run_json({"curve", "bezier", "--points", "-1,2,0 3,4,8", "--at", "0.25"});
+  j = run_curve_json({"curve", "bezier", "--points", "-1,2,0 3,4,8", "--at", "0.25"});
   expect_point(j["points"][0], {0, 2.5, 2}, "3D line");
 }
 
@@ -57,32 +57,32 @@ TEST(CurveCli, BsplineDefaultKnotsAreClampedUniform) {
   // Clamped quadratic over 0,0,0,1/3,2/3,1,1,1: the curve starts and ends at the end points.  At
   // T = 1/6 (t = 1/6, first span) de Boor's first level gives P0/2 + P1/2 (α = 1/2) and
   // 3P1/4 + P2/4 (α = 1/4), the second averages them (α = 1/2): P0/4 + 5P1/8 + P2/8.
-  auto j = run_json({"curve", "bspline", "--points", "0,0 8,8 16,0 24,8 32,0", "--degree", "2", "--samples", "7"});
+  auto j = run_curve_json({"curve", "bspline", "--points", "0,0 8,8 16,0 24,8 32,0", "--degree", "2", "--samples", "7"});
   ASSERT_EQ(j["points"].size(), 7u);
   expect_point(j["points"][0], {0, 0}, "start");
   expect_point(j["points"][6], {32, 0}, "end");
   expect_point(j["points"][1], {0.25 * 0 + 0.625 * 8 + 0.125 * 16, 0.625 * 8}, "T = 1/6");
   // Custom uniform knots 0..7, cubic: at T = 0 (t = 3) the 1-4-1 average of the first three points.
-  j = run_json({"curve", "bspline", "--points", "0,0 6,0 6,6 0,6", "--degree", "3", "--knots", "0,1,2,3,4,5,6,7", "--at", "0"});
+  j = run_curve_json({"curve", "bspline", "--points", "0,0 6,0 6,6 0,6", "--degree", "3", "--knots", "0,1,2,3,4,5,6,7", "--at", "0"});
   expect_point(j["points"][0], {(0 + 24 + 6) / 6.0, 1}, "uniform cubic at t_3");
 }
 
 TEST(CurveCli, HermiteAndLagrange) {
-  auto j = run_json({"curve", "hermite", "--points", "0,0 1,0", "--tangents", "0,1 0,-1", "--at", "0.5"});
+  auto j = run_curve_json({"curve", "hermite", "--points", "0,0 1,0", "--tangents", "0,1 0,-1", "--at", "0.5"});
   expect_point(j["points"][0], {0.5, 0.25}, "hermite at 1/2");
-  j = run_json({"curve", "hermite", "--points", "0,0,0 1,0,2", "--tangents", "0,1,0 0,-1,0", "--samples", "2"});
+  j = run_curve_json({"curve", "hermite", "--points", "0,0,0 1,0,2", "--tangents", "0,1,0 0,-1,0", "--samples", "2"});
   expect_point(j["points"][1], {1, 0, 2}, "hermite end");
-  j = run_json({"curve", "lagrange", "--points", "0,1 1,3 2,7", "--at", "3"});
+  j = run_curve_json({"curve", "lagrange", "--points", "0,1 1,3 2,7", "--at", "3"});
   EXPECT_NEAR(j["y"].get<double>(), 13, 1e-12);  // x² + x + 1
-  j = run_json({"curve", "lagrange", "--points", "0,1 1,3 2,7", "--at", "-0.5"});
+  j = run_curve_json({"curve", "lagrange", "--points", "0,1 1,3 2,7", "--at", "-0.5"});
   EXPECT_NEAR(j["y"].get<double>(), 0.75, 1e-12);
 }
 
 TEST(CurveCli, SurfaceBezierLayoutIsRowMajorWithIAlongU) {
   // Degree 1 in U, 2 in V: P[i*3 + j].  At (U, V) = (1, 0): P[3]; the bilinear centre is the average.
-  auto j = run_json({"surface", "bezier", "--size", "1,2", "--points", "0,0,0 1,0,0 2,0,0 0,1,0 1,1,0 2,1,5", "--at", "1,0"});
+  auto j = run_curve_json({"surface", "bezier", "--size", "1,2", "--points", "0,0,0 1,0,0 2,0,0 0,1,0 1,1,0 2,1,5", "--at", "1,0"});
   expect_point(j["points"][0], {0, 1, 0}, "P10");
-  j = run_json({"surface", "bezier", "--size", "1,1", "--points", "0,0,0 0,1,0 1,0,0 1,1,1", "--at", "0.5,0.5"});
+  j = run_curve_json({"surface", "bezier", "--size", "1,1", "--points", "0,0,0 0,1,0 1,0,0 1,1,1", "--at", "0.5,0.5"});
   expect_point(j["points"][0], {0.5, 0.5, 0.25}, "bilinear centre");
 }
 
@@ -120,7 +120,7 @@ TEST(CurveCli, BadInputIsExitTwoWithOneLine) {
 TEST(CurveCli, BezierTraceIsDeCasteljausTriangle) {
   // The quadratic (0,0) (2,4) (4,0) at t = 1/2: level 1 the legs' midpoints (1,2), (3,2), level 2
   // their midpoint (2,2) = P(1/2).
-  auto j = run_json({"curve", "bezier", "--points", "0,0 2,4 4,0", "--at", "0.5", "--trace"});
+  auto j = run_curve_json({"curve", "bezier", "--points", "0,0 2,4 4,0", "--at", "0.5", "--trace"});
   expect_point(j["points"][0], {2, 2}, "P(1/2)");
   const auto& rows = j["trace"];
   ASSERT_EQ(rows.size(), 6u);
@@ -134,7 +134,7 @@ TEST(CurveCli, BezierTraceIsDeCasteljausTriangle) {
   }
   EXPECT_EQ(j["t"], 0.5);
   // 3D: a z column.
-  j = run_json({"curve", "bezier", "--points", "0,0,0 1,2,0 3,2,1", "--at", "0.5", "--trace"});
+  j = run_curve_json({"curve", "bezier", "--points", "0,0,0 1,2,0 3,2,1", "--at", "0.5", "--trace"});
   EXPECT_EQ(j["trace"][5]["z"].get<double>(), 0.25);
   // Text: the heading, then the table.
   const Result r = run_cli({"curve", "bezier", "--points", "0,0 2,4 4,0", "--at", "0.5", "--trace"});
@@ -147,8 +147,8 @@ TEST(CurveCli, BezierTraceIsDeCasteljausTriangle) {
 TEST(CurveCli, BsplineTraceGivesTheSpanAndAlphas) {
   // Clamped knots with n = K + 1 are a Bezier curve: de Boor's α is t at every step and its points
   // are de Casteljau's.
-  const auto b = run_json({"curve", "bspline", "--points", "0,0 2,4 4,0", "--degree", "2", "--at", "0.25", "--trace"});
-  const auto z = run_json({"curve", "bezier", "--points", "0,0 2,4 4,0", "--at", "0.25", "--trace"});
+  const auto b = run_curve_json({"curve", "bspline", "--points", "0,0 2,4 4,0", "--degree", "2", "--at", "0.25", "--trace"});
+  const auto z = run_curve_json({"curve", "bezier", "--points", "0,0 2,4 4,0", "--at", "0.25", "--trace"});
   EXPECT_EQ(b["span"], 2);
   EXPECT_EQ(b["t"], 0.25);
   ASSERT_EQ(b["trace"].size(), 6u);
@@ -165,7 +165,7 @@ TEST(CurveCli, BsplineTraceGivesTheSpanAndAlphas) {
   }
   // Uniform knots 0..7, K = 3, T = 0.25: t = 3 + 0.25 · 1 = 3.25 in span 3; the last α is
   // (3.25 − 3)/(4 − 3) = 0.25, the first of level 1 (3.25 − 1)/(4 − 1) = 0.75.
-  const auto u = run_json({"curve", "bspline", "--points", "0,0 6,0 6,6 0,6", "--degree", "3", "--knots",
+  const auto u = run_curve_json({"curve", "bspline", "--points", "0,0 6,0 6,6 0,6", "--degree", "3", "--knots",
                            "0,1,2,3,4,5,6,7", "--at", "0.25", "--trace"});
   EXPECT_EQ(u["span"], 3);
   EXPECT_EQ(u["t"], 3.25);
@@ -189,12 +189,12 @@ TEST(CurveCli, TraceNeedsOneParameter) {
 
 TEST(CurveCli, LagrangeSamplesSpanTheNodes) {
   // y = x² + x + 1 through x = 0, 1, 2 sampled at x = -1, 0.5, 2 (nodes given out of order).
-  auto j = run_json({"curve", "lagrange", "--points", "2,7 -1,1 0,1", "--samples", "3"});
+  auto j = run_curve_json({"curve", "lagrange", "--points", "2,7 -1,1 0,1", "--samples", "3"});
   ASSERT_EQ(j["points"].size(), 3u);
   expect_point(j["points"][0], {-1, 1}, "x = min");
   expect_point(j["points"][1], {0.5, 1.75}, "x = middle");
   expect_point(j["points"][2], {2, 7}, "x = max");
-  j = run_json({"curve", "lagrange", "--points", "0,1 1,3", "--samples", "1"});
+  j = run_curve_json({"curve", "lagrange", "--points", "0,1 1,3", "--samples", "1"});
   expect_point(j["points"][0], {0, 1}, "N = 1: the smallest x");
   EXPECT_EQ(run_cli({"curve", "lagrange", "--points", "0,1 1,3", "--samples", "2"}).out, "(0, 1)\n(1, 3)\n");
   expect_error({"curve", "lagrange", "--points", "0,1 1,3", "--samples", "2", "--at", "1"});
@@ -205,13 +205,13 @@ TEST(CurveCli, LagrangeSamplesSpanTheNodes) {
 TEST(CurveCli, SurfaceSamplesAreAnNByNGrid) {
   // The bilinear patch z = u·v over the unit square (P00 (0,0,0), P01 (0,1,0), P10 (1,0,0), P11 (1,1,1)):
   // point i·N + j at (u_i, v_j) = (x, y), z = x·y.
-  auto j = run_json({"surface", "bezier", "--size", "1,1", "--points", "0,0,0 0,1,0 1,0,0 1,1,1", "--samples", "3"});
+  auto j = run_curve_json({"surface", "bezier", "--size", "1,1", "--points", "0,0,0 0,1,0 1,0,0 1,1,1", "--samples", "3"});
   ASSERT_EQ(j["points"].size(), 9u);
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 3; ++k)
       expect_point(j["points"][static_cast<std::size_t>(i * 3 + k)], {i / 2.0, k / 2.0, i * k / 4.0},
                    "u " + std::to_string(i) + " v " + std::to_string(k));
-  j = run_json({"surface", "bezier", "--size", "1,1", "--points", "0,0,0 0,1,0 1,0,0 1,1,1", "--samples", "2", "--normal"});
+  j = run_curve_json({"surface", "bezier", "--size", "1,1", "--points", "0,0,0 0,1,0 1,0,0 1,1,1", "--samples", "2", "--normal"});
   ASSERT_EQ(j["normals"].size(), 4u);
   // At (0,0): P_u = (1,0,v) = (1,0,0), P_v = (0,1,u) = (0,1,0): normal +z.
   expect_point(j["normals"][0], {0, 0, 1}, "normal at (0,0)");
@@ -245,7 +245,7 @@ TEST_F(CurvePng, EveryKindDrawsAndTheJsonNamesTheFile) {
     const std::string file = path("p" + std::to_string(k++) + ".png");
     const bool at = std::find(args.begin(), args.end(), "--at") != args.end();
     args.insert(args.end(), {"--png", file});
-    const auto j = run_json(args);
+    const auto j = run_curve_json(args);
     EXPECT_EQ(j["png"], file) << args[1];
     const Canvas c = load_canvas_file(file);
     EXPECT_GT(count_color(c, red), 40) << file << ": control points or nodes";
@@ -288,7 +288,7 @@ namespace {
 // segments P0..P3 and P3..P6, each on a parameter interval of length 1, so by hand at t = 1:
 // C'(1⁻) = 3(P3 − P2), C'(1⁺) = 3(P4 − P3), C''(1⁻) = 6(P3 − 2P2 + P1), C''(1⁺) = 6(P5 − 2P4 + P3).
 nlohmann::json bspline_joint_of(const std::string& points) {
-  const auto j = run_json({"curve", "bspline", "--points", points, "--degree", "3", "--knots", "0,0,0,0,1,1,1,2,2,2,2",
+  const auto j = run_curve_json({"curve", "bspline", "--points", points, "--degree", "3", "--knots", "0,0,0,0,1,1,1,2,2,2,2",
                            "--samples", "2", "--joints"});
   EXPECT_EQ(j["joints"].size(), 1u);
   return j["joints"][0];
@@ -320,7 +320,7 @@ TEST(CurveCli, BsplineJointsGiveTheContinuityWorkedOutByHand) {
 }
 
 TEST(CurveCli, BsplineJointsAreOnlyAddedWhenAsked) {
-  const auto j = run_json({"curve", "bspline", "--points", "0,0 1,1 2,0 3,1", "--degree", "2", "--at", "0.5"});
+  const auto j = run_curve_json({"curve", "bspline", "--points", "0,0 1,1 2,0 3,1", "--degree", "2", "--at", "0.5"});
   EXPECT_FALSE(j.contains("joints"));
   // Text: one line per interior knot (clamped uniform quadratic with 4 points: the knot 1/2).
   const Result r = run_cli({"curve", "bspline", "--points", "0,0 1,1 2,0 3,1", "--degree", "2", "--at", "0.5", "--joints"});

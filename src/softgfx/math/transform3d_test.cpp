@@ -12,7 +12,7 @@
 namespace softgfx {
 namespace {
 
-constexpr double kEps = 1e-12;
+constexpr double kEps3d = 1e-12;
 
 void expect_vec(Vec3 got, Vec3 want, double tol, const std::string& what) {
   EXPECT_NEAR(got.x, want.x, tol) << what;
@@ -22,19 +22,19 @@ void expect_vec(Vec3 got, Vec3 want, double tol, const std::string& what) {
 
 TEST(Transform3d, ElementaryRotationsFollowTheNotesAndTheRightHandRule) {
   // rotate_z(90) maps +x to +y; rotate_x(90) maps +y to +z; rotate_y(90) maps +z to +x.
-  expect_vec(apply_point(rotate_z(90), {1, 0, 0}), {0, 1, 0}, kEps, "Rz x");
-  expect_vec(apply_point(rotate_x(90), {0, 1, 0}), {0, 0, 1}, kEps, "Rx y");
-  expect_vec(apply_point(rotate_y(90), {0, 0, 1}), {1, 0, 0}, kEps, "Ry z");
+  expect_vec(apply_point(rotate_z(90), {1, 0, 0}), {0, 1, 0}, kEps3d, "Rz x");
+  expect_vec(apply_point(rotate_x(90), {0, 1, 0}), {0, 0, 1}, kEps3d, "Rx y");
+  expect_vec(apply_point(rotate_y(90), {0, 0, 1}), {1, 0, 0}, kEps3d, "Ry z");
   // R_y(θ) as written in the notes: [[c,0,s],[0,1,0],[−s,0,c]].
   const double c = std::cos(0.5), s = std::sin(0.5);
   Mat4 ry = rotate_y(0.5 * 180 / kPi);
-  EXPECT_NEAR(ry.m[0][2], s, kEps);
-  EXPECT_NEAR(ry.m[2][0], -s, kEps);
-  EXPECT_NEAR(ry.m[2][2], c, kEps);
+  EXPECT_NEAR(ry.m[0][2], s, kEps3d);
+  EXPECT_NEAR(ry.m[2][0], -s, kEps3d);
+  EXPECT_NEAR(ry.m[2][2], c, kEps3d);
   for (double a : {10.0, 95.0, -170.0})
     for (const Mat4& r : {rotate_x(a), rotate_y(a), rotate_z(a)}) {
-      EXPECT_NEAR(determinant(r), 1.0, kEps);
-      EXPECT_LT(max_abs_diff(transpose(r) * r, Mat4::identity()), kEps);
+      EXPECT_NEAR(determinant(r), 1.0, kEps3d);
+      EXPECT_LT(max_abs_diff(transpose(r) * r, Mat4::identity()), kEps3d);
     }
 }
 
@@ -135,9 +135,9 @@ TEST(Transform3d, ChangeOfFrameIsTheInverseOfTheAxesMatrix) {
   // Frame B: origin (1,2,3), axes rotated 90° about z: x_B = +y_A, y_B = −x_A, z_B = z_A.
   Mat4 m = change_of_frame({1, 2, 3}, {0, 1, 0}, {-1, 0, 0}, {0, 0, 1});
   // The A-point (1,3,3) is one unit along +y_A from B's origin: B-coordinates (1, 0, 0).
-  expect_vec(apply_point(m, {1, 3, 3}), {1, 0, 0}, kEps, "along x_B");
-  expect_vec(apply_point(m, {0, 2, 3}), {0, 1, 0}, kEps, "along y_B");
-  expect_vec(apply_point(m, {1, 2, 3}), {0, 0, 0}, kEps, "origin");
+  expect_vec(apply_point(m, {1, 3, 3}), {1, 0, 0}, kEps3d, "along x_B");
+  expect_vec(apply_point(m, {0, 2, 3}), {0, 1, 0}, kEps3d, "along y_B");
+  expect_vec(apply_point(m, {1, 2, 3}), {0, 0, 0}, kEps3d, "origin");
   EXPECT_THROW((void)change_of_frame({0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 0, 1}), Error);
 }
 

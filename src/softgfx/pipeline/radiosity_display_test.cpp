@@ -15,7 +15,7 @@
 namespace softgfx {
 namespace {
 
-Scene small(const char* name, int w, int h) {
+Scene small_radiosity_scene(const char* name, int w, int h) {
   Scene s = builtin_scene(name);
   s.image.width = w;
   s.image.height = h;
@@ -31,7 +31,7 @@ int level(float v) { return static_cast<int>(std::lround(255.0 * std::clamp(doub
 // rounding of a silhouette edge may see different surfaces (the rasterizer's top-left rule, the
 // ray tracer's watertight test), so a few can differ by more: at most 1% of them.
 TEST(RadiosityDisplay, RaytracedAgreesWithRasterWithinOneLevel) {
-  const Scene scene = small("cornell", 64, 64);
+  const Scene scene = small_radiosity_scene("cornell", 64, 64);
   RenderOptions o;
   o.method = RenderMethod::Radiosity;
   o.radiosity.solve.patches.patch_size = 80;
@@ -140,7 +140,7 @@ TEST(RadiosityDisplay, AMirrorAddsItsReflectedRay) {
 // The specular display scene has the same patches and vertex radiance as the unlit one, one
 // object per source object with patches (and one for the light patches).
 TEST(RadiosityDisplay, TheSpecularDisplaySceneSplitsThePatchMeshByObject) {
-  const Scene scene = small("glass", 8, 8);
+  const Scene scene = small_radiosity_scene("glass", 8, 8);
   radiosity::RadiosityOptions ro;
   ro.patches.patch_size = 1.5;
   ro.solver = radiosity::Solver::Progressive;

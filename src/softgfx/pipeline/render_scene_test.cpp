@@ -30,7 +30,7 @@ float brightest(const Image& img) {
   return m;
 }
 
-Scene small(const char* name, int w, int h) {
+Scene small_scene(const char* name, int w, int h) {
   Scene s = builtin_scene(name);
   s.image.width = w;
   s.image.height = h;
@@ -38,7 +38,7 @@ Scene small(const char* name, int w, int h) {
 }
 
 TEST(RenderScene, RasterIsTheRasterRenderersImage) {
-  const Scene scene = small("cornell", 48, 40);
+  const Scene scene = small_scene("cornell", 48, 40);
   RenderOptions o;
   o.raster.shading = ShadingMode::Gouraud;
   o.raster.visibility = Visibility::Bsp;
@@ -59,7 +59,7 @@ TEST(RenderScene, RasterIsTheRasterRenderersImage) {
 }
 
 TEST(RenderScene, RaytraceIsTheRayTracersImageAndDepth) {
-  const Scene scene = small("glass", 40, 30);
+  const Scene scene = small_scene("glass", 40, 30);
   RenderOptions o;
   o.method = RenderMethod::Raytrace;
   o.raytrace.max_depth = 3;
@@ -77,7 +77,7 @@ TEST(RenderScene, RaytraceIsTheRayTracersImageAndDepth) {
 }
 
 TEST(RenderScene, WireframeUsesTheScenesCameraForPerspectiveAndTheFramingOtherwise) {
-  const Scene scene = small("teapot", 64, 48);
+  const Scene scene = small_scene("teapot", 64, 48);
   const Mesh mesh = world_mesh(scene);
   RenderOptions o;
   o.method = RenderMethod::Wireframe;
@@ -89,7 +89,7 @@ TEST(RenderScene, WireframeUsesTheScenesCameraForPerspectiveAndTheFramingOtherwi
 }
 
 TEST(RenderScene, RadiosityWithDefaultOptionsIsTheGouraudDisplayOfTheSolution) {
-  const Scene scene = small("cornell", 32, 32);
+  const Scene scene = small_scene("cornell", 32, 32);
   RenderOptions o;
   o.method = RenderMethod::Radiosity;
   o.radiosity.solve.patches.patch_size = 100;
@@ -116,7 +116,7 @@ TEST(RenderScene, RadiosityWithDefaultOptionsIsTheGouraudDisplayOfTheSolution) {
 // The one material rule (shading/materials.h): an object naming no material is the same Error
 // from every method that shades, radiosity's patches included.
 TEST(RenderScene, AMaterialIndexNamingNoMaterialIsOneErrorForEveryMethod) {
-  Scene s = small("cornell", 16, 16);
+  Scene s = small_scene("cornell", 16, 16);
   ASSERT_FALSE(s.objects.empty());
   s.objects.back().material = static_cast<std::uint32_t>(s.materials.size());
   for (const RenderMethod method : {RenderMethod::Raster, RenderMethod::Raytrace, RenderMethod::Radiosity}) {
@@ -134,7 +134,7 @@ TEST(RenderScene, AMaterialIndexNamingNoMaterialIsOneErrorForEveryMethod) {
 }
 
 TEST(RenderScene, OptionErrorsNameTheirField) {
-  const Scene scene = small("cornell", 16, 16);
+  const Scene scene = small_scene("cornell", 16, 16);
   RenderOptions o;
   o.method = RenderMethod::Raytrace;
   o.raytrace.samples = 0;
@@ -229,7 +229,7 @@ TEST(RenderScene, TheTablesChoicesAreTheEnumsNames) {
 }
 
 TEST(RenderScene, RaytracedRowsAreThoseRowsOfTheWholeImage) {
-  const Scene scene = small("glass", 37, 29);
+  const Scene scene = small_scene("glass", 37, 29);
   RayTraceOptions ro;
   ro.keep_depth = true;
   ro.samples = 4;
@@ -267,7 +267,7 @@ TEST(RenderScene, RaytracedRowsAreThoseRowsOfTheWholeImage) {
 
 TEST(RenderScene, BandsAreTheWholeImage) {
   for (const RenderMethod method : {RenderMethod::Raytrace, RenderMethod::Raster}) {
-    const Scene scene = small("cornell", 30, 23);
+    const Scene scene = small_scene("cornell", 30, 23);
     RenderOptions o;
     o.method = method;
     const RenderResult whole_result = render_scene(scene, o);
@@ -293,7 +293,7 @@ TEST(RenderScene, BandsAreTheWholeImage) {
 }
 
 TEST(RenderScene, RowsOfEveryMethodAreThoseRowsOfTheWholeImage) {
-  const Scene scene = small("cornell", 24, 20);
+  const Scene scene = small_scene("cornell", 24, 20);
   for (const RenderMethod method :
        {RenderMethod::Raster, RenderMethod::Raytrace, RenderMethod::Radiosity, RenderMethod::Wireframe}) {
     RenderOptions o;
@@ -323,7 +323,7 @@ std::string file_bytes(const std::filesystem::path& p) {
 }
 
 TEST(RenderScene, AnImageWrittenInBandsHasTheBytesOfTheWholeImage) {
-  const Scene scene = small("glass", 33, 21);
+  const Scene scene = small_scene("glass", 33, 21);
   const auto dir = std::filesystem::temp_directory_path() / "softgfx_render_rows_test";
   std::filesystem::create_directories(dir);
   for (const RenderMethod method : {RenderMethod::Raytrace, RenderMethod::Raster}) {

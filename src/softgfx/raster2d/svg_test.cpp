@@ -22,7 +22,7 @@ namespace {
 const Rgba8 kRed = rgba8(255, 0, 0);
 
 // Renders with a white background; pixel (i, j) in image orientation (row 0 at the top).
-struct Picture {
+struct SvgRaster {
   Canvas c;
   Rgba8 at(int i, int j) const { return c.at(i, c.height() - 1 - j); }
   std::set<std::pair<int, int>> cells(Rgba8 colour) const {
@@ -34,7 +34,7 @@ struct Picture {
   }
 };
 
-Picture render(const std::string& svg, int w = 0, int h = 0) {
+SvgRaster render(const std::string& svg, int w = 0, int h = 0) {
   SvgRenderOptions o;
   o.background = kWhite8;
   o.width = w;
@@ -62,7 +62,7 @@ std::string expect_error(const std::string& svg) {
 
 TEST(Svg, RectCoversExactlyItsPixels) {
   // A rect with integer edges covers the pixels whose centres lie inside: columns 2..5, rows 3..7.
-  const Picture p = render(R"svg(<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10">
+  const SvgRaster p = render(R"svg(<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10">
     <rect x="2" y="3" width="4" height="5" fill="red"/></svg>)svg");
   EXPECT_EQ(p.cells(kRed), box(2, 3, 5, 7));
 }
@@ -70,12 +70,12 @@ TEST(Svg, RectCoversExactlyItsPixels) {
 TEST(Svg, HalfPixelEdgesFollowTheFillRule) {
   // Edges through pixel centres: x = 2.5 (left: inside) and 6.5 (right: outside), y = 2.5 (top:
   // inside) and y = 6.5 (bottom: outside), the top-left rule of the picture.
-  const Picture p = render(R"svg(<svg width="10" height="10"><rect x="2.5" y="2.5" width="4" height="4" fill="red"/></svg>)svg");
+  const SvgRaster p = render(R"svg(<svg width="10" height="10"><rect x="2.5" y="2.5" width="4" height="4" fill="red"/></svg>)svg");
   EXPECT_EQ(p.cells(kRed), box(2, 2, 5, 5));
 }
 
 TEST(Svg, AdjacentRectsShareNoPixelAndLeaveNoGap) {
-  const Picture p = render(R"svg(<svg width="20" height="10">
+  const SvgRaster p = render(R"svg(<svg width="20" height="10">
     <rect x="1.5" y="1.25" width="7.3" height="6.5" fill="red"/>
     <rect x="8.8" y="1.25" width="6" height="6.5" fill="blue"/></svg>)svg");
   const auto red = p.cells(kRed), blue = p.cells(rgba8(0, 0, 255));
@@ -93,7 +93,7 @@ TEST(Svg, AdjacentRectsShareNoPixelAndLeaveNoGap) {
 }
 
 TEST(Svg, CircleMatchesTheDisk) {
-  const Picture p = render(R"svg(<svg width="64" height="64"><circle cx="31.3" cy="30.8" r="20" fill="red"/></svg>)svg");
+  const SvgRaster p = render(R"svg(<svg width="64" height="64"><circle cx="31.3" cy="30.8" r="20" fill="red"/></svg>)svg");
   for (int j = 0; j < 64; ++j)
     for (int i = 0; i < 64; ++i) {
       const double d = std::hypot(i + 0.5 - 31.3, j + 0.5 - 30.8);
@@ -121,7 +121,7 @@ std::set<std::pair<int, int>> canvas_cells(int w, int h, Draw draw) {
 TEST(Svg, LatticeCirclesAndEllipsesAreTheMidpointAlgorithms) {
   // Centre (20.5, 15.5) in user units is lattice point (20, 15): pixel centres sit at half units.
   // The 4- and 8-way symmetric pixel sets do not care that the lattice's rows run downward.
-  Picture p = render(R"svg(<svg width="40" height="32"><circle cx="20.5" cy="15.5" r="9" fill="none" stroke="red"/></svg>)svg");
+  SvgRaster p = render(R"svg(<svg width="40" height="32"><circle cx="20.5" cy="15.5" r="9" fill="none" stroke="red"/></svg>)svg");
   EXPECT_EQ(p.cells(kRed), canvas_cells(40, 32, [](Canvas& c) { draw_midpoint_circle(c, {20, 15}, 9, kRed); }));
   p = render(R"svg(<svg width="40" height="32"><circle cx="20.5" cy="15.5" r="9" fill="red"/></svg>)svg");
   EXPECT_EQ(p.cells(kRed), canvas_cells(40, 32, [](Canvas& c) { fill_midpoint_circle(c, {20, 15}, 9, kRed); }));
@@ -136,7 +136,7 @@ TEST(Svg, LatticeCirclesAndEllipsesAreTheMidpointAlgorithms) {
 TEST(Svg, RotatedOrTranslucentCirclesArePaths) {
   // A rotated circle is the same circle, but the matrix rotates: it is filled as a flattened
   // path, so no pixel centre beyond the radius is painted (the midpoint disc reaches ~½ px out).
-  auto check_disk = [](const Picture& p, double cx, double cy, double r) {
+  auto check_disk = [](const SvgRaster& p, double cx, double cy, double r) {
     int outside = 0, inside = 0;
     for (int j = 0; j < p.c.height(); ++j)
       for (int i = 0; i < p.c.width(); ++i) {
@@ -152,7 +152,7 @@ TEST(Svg, RotatedOrTranslucentCirclesArePaths) {
   check_disk(render(R"svg(<svg width="40" height="40"><circle cx="20.5" cy="20.5" r="12" fill="red" fill-opacity="0.5"/></svg>)svg"),
              20.5, 20.5, 12);
   // The lattice circle's disc is the midpoint disc, which does reach past the radius.
-  const Picture m = render(R"svg(<svg width="40" height="40"><circle cx="20.5" cy="20.5" r="12" fill="red"/></svg>)svg");
+  const SvgRaster m = render(R"svg(<svg width="40" height="40"><circle cx="20.5" cy="20.5" r="12" fill="red"/></svg>)svg");
   // Octant point (5, 11) of r = 12: F(5, 10.5) = 25 + 110.25 − 144 < 0 keeps y = 11, yet
   // |(5, 11)| = 12.08 > 12.
   EXPECT_EQ(m.at(20 + 5, 20 + 11), kRed);
@@ -162,7 +162,7 @@ TEST(Svg, RotatedOrTranslucentCirclesArePaths) {
 TEST(Svg, ViewBoxAndPreserveAspectRatio) {
   const std::string body = R"svg(<rect x="0" y="0" width="10" height="10" fill="red"/>)svg";
   // viewBox 10×10 onto 200×100: meet scales by 10 and centres (columns 50..149).
-  Picture p = render(R"svg(<svg viewBox="0 0 10 10" width="200" height="100">)svg" + body + "</svg>");
+  SvgRaster p = render(R"svg(<svg viewBox="0 0 10 10" width="200" height="100">)svg" + body + "</svg>");
   EXPECT_EQ(p.cells(kRed), box(50, 0, 149, 99));
   p = render(R"svg(<svg viewBox="0 0 10 10" width="200" height="100" preserveAspectRatio="xMinYMin meet">)svg" + body + "</svg>");
   EXPECT_EQ(p.cells(kRed), box(0, 0, 99, 99));
@@ -184,7 +184,7 @@ TEST(Svg, ViewBoxAndPreserveAspectRatio) {
 TEST(Svg, TransformsCompose) {
   // rotate(90, 5, 5) maps the rect [2,4]×[1,3] to x ∈ [2,4] → y, y ∈ [1,3] → x ∈ [7,9]:
   // (x, y) → (5 − (y − 5), 5 + (x − 5)) = (10 − y, x).
-  Picture p = render(R"svg(<svg width="12" height="12"><rect x="2" y="1" width="2" height="2" fill="red" transform="rotate(90 5 5)"/></svg>)svg");
+  SvgRaster p = render(R"svg(<svg width="12" height="12"><rect x="2" y="1" width="2" height="2" fill="red" transform="rotate(90 5 5)"/></svg>)svg");
   EXPECT_EQ(p.cells(kRed), box(7, 2, 8, 3));
   // Nested groups: translate(3,1) · scale(2) · translate(1,1) on the unit square at the origin
   // gives [5,7]×[3,5].
@@ -202,7 +202,7 @@ TEST(Svg, TransformsCompose) {
 TEST(Svg, OnePixelStrokeIsBresenham) {
   // Ends on pixel centres: (0.5, 0.5) is pixel (0, 0), (9.5, 3.5) pixel (9, 3); the line is
   // walked in image rows.
-  const Picture p = render(R"svg(<svg width="10" height="10"><line x1="0.5" y1="0.5" x2="9.5" y2="3.5" stroke="red"/></svg>)svg");
+  const SvgRaster p = render(R"svg(<svg width="10" height="10"><line x1="0.5" y1="0.5" x2="9.5" y2="3.5" stroke="red"/></svg>)svg");
   std::set<std::pair<int, int>> expected;
   for (const Pixel& q : bresenham_line({0, 0}, {9, 3})) expected.insert({q.x, q.y});
   EXPECT_EQ(p.cells(kRed), expected);
@@ -211,7 +211,7 @@ TEST(Svg, OnePixelStrokeIsBresenham) {
 TEST(Svg, WideStrokeOutline) {
   // A horizontal line of width 4 along y = 5: the outline spans y ∈ [3, 7], whose pixel centres
   // 3.5 .. 6.5 are rows 3..6; butt caps at x = 2 and 8 → columns 2..7.
-  Picture p = render(R"svg(<svg width="10" height="10"><line x1="2" y1="5" x2="8" y2="5" stroke="red" stroke-width="4"/></svg>)svg");
+  SvgRaster p = render(R"svg(<svg width="10" height="10"><line x1="2" y1="5" x2="8" y2="5" stroke="red" stroke-width="4"/></svg>)svg");
   EXPECT_EQ(p.cells(kRed), box(2, 3, 7, 6));
   // Square caps add half the width at each end.
   p = render(R"svg(<svg width="12" height="10"><line x1="2" y1="5" x2="8" y2="5" stroke="red" stroke-width="4" stroke-linecap="square"/></svg>)svg");
@@ -225,7 +225,7 @@ TEST(Svg, WideStrokeOutline) {
 
 TEST(Svg, FillRulesAndOpacity) {
   const std::string star = R"svg(d="M 10,0 L 16,19 L 0,7 L 20,7 L 4,19 Z")svg";
-  Picture p = render(R"svg(<svg width="20" height="20"><path )svg" + star + R"svg( fill="red" fill-rule="evenodd"/></svg>)svg");
+  SvgRaster p = render(R"svg(<svg width="20" height="20"><path )svg" + star + R"svg( fill="red" fill-rule="evenodd"/></svg>)svg");
   EXPECT_EQ(p.at(10, 11), kWhite8);
   p = render(R"svg(<svg width="20" height="20"><path )svg" + star + R"svg( fill="red"/></svg>)svg");
   EXPECT_EQ(p.at(10, 11), kRed);
@@ -237,7 +237,7 @@ TEST(Svg, FillRulesAndOpacity) {
 }
 
 TEST(Svg, StyleInheritanceAndCurrentColor) {
-  const Picture p = render(R"svg(<svg width="10" height="10"><g fill="blue" color="#0f0">
+  const SvgRaster p = render(R"svg(<svg width="10" height="10"><g fill="blue" color="#0f0">
     <rect width="5" height="5"/><rect x="5" width="5" height="5" fill="currentColor"/>
     <rect y="5" width="5" height="5" style="fill:red"/><rect x="5" y="5" width="5" height="5" fill="none" display="none"/>
     </g></svg>)svg");
@@ -271,7 +271,7 @@ TEST(Svg, PathDataGrammar) {
 
 TEST(Svg, ArcAreaIsHalfDisk) {
   // Upper half of the disk of radius 20 centred at (32, 40): area 200π ≈ 628.3.
-  const Picture p = render(R"svg(<svg width="64" height="64"><path d="M12,40 A20,20 0 0,1 52,40 Z" fill="red"/></svg>)svg");
+  const SvgRaster p = render(R"svg(<svg width="64" height="64"><path d="M12,40 A20,20 0 0,1 52,40 Z" fill="red"/></svg>)svg");
   const double n = static_cast<double>(p.cells(kRed).size());
   EXPECT_NEAR(n, 200 * M_PI, 0.05 * 200 * M_PI);
   EXPECT_EQ(p.at(32, 30), kRed);
@@ -368,7 +368,7 @@ TEST(Svg, LimitsBoundDepthAndSize) {
   EXPECT_THROW(render_svg(parse_svg(curvy), ro, small), Error);
   EXPECT_NO_THROW(render_svg(parse_svg(curvy), ro));
   // Huge coordinates are clipped, not overflowed (beyond 1e15 they are refused: svg_range_test).
-  const Picture p = render(R"svg(<svg width="10" height="10"><path d="M -1e15,-1e15 L 1e15,-1e15 L 0,1e15 Z" fill="red"/>
+  const SvgRaster p = render(R"svg(<svg width="10" height="10"><path d="M -1e15,-1e15 L 1e15,-1e15 L 0,1e15 Z" fill="red"/>
     <line x1="-1e15" y1="5" x2="1e15" y2="5" stroke="red"/></svg>)svg");
   EXPECT_EQ(p.cells(kRed).size(), 100u);
 }

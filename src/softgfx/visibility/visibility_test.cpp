@@ -11,6 +11,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <softgfx/visibility/visibility_test_polygons.h>
 #include <softgfx/util/enum_names_test_util.h>
 
 #include <softgfx/util/error.h>
@@ -65,21 +66,7 @@ TEST(ABuffer, ListsSortFrontToBackAndDropTheFarthestBeyondTheCap) {
 
 // ---- The id-buffer methods on hand-made screen-space input ---------------------------------------
 
-void add_polygon(VisibilityInput& in, const std::vector<Vec3>& v) {
-  const auto id = static_cast<std::uint32_t>(in.polygon_count());
-  for (const Vec3& p : v) in.points.push_back(p);
-  in.first.push_back(static_cast<std::uint32_t>(in.points.size()));
-  for (std::size_t k = 1; k + 1 < v.size(); ++k) {
-    const Vec2f xy[3] = {{static_cast<float>(v[0].x), static_cast<float>(v[0].y)},
-                         {static_cast<float>(v[k].x), static_cast<float>(v[k].y)},
-                         {static_cast<float>(v[k + 1].x), static_cast<float>(v[k + 1].y)}};
-    const float z[3] = {static_cast<float>(v[0].z), static_cast<float>(v[k].z), static_cast<float>(v[k + 1].z)};
-    RasterTriangle t;
-    if (!setup_triangle(xy, z, {0, 0, in.width, in.height}, t)) continue;
-    in.triangles.push_back(t);
-    in.owner.push_back(id);
-  }
-}
+using testing::add_polygon;
 
 // The definition: at each pixel centre the nearest polygon covering it (larger key), ties to the
 // lower id; also the gap to the second nearest, to tell near ties.

@@ -11,6 +11,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <softgfx/visibility/visibility_test_polygons.h>
 
 #include <softgfx/raster2d/polygon2d.h>
 #include <softgfx/util/error.h>
@@ -18,21 +19,7 @@
 namespace softgfx {
 namespace {
 
-void add_polygon(VisibilityInput& in, const std::vector<Vec3>& v) {
-  const auto id = static_cast<std::uint32_t>(in.polygon_count());
-  for (const Vec3& p : v) in.points.push_back(p);
-  in.first.push_back(static_cast<std::uint32_t>(in.points.size()));
-  for (std::size_t k = 1; k + 1 < v.size(); ++k) {
-    const Vec2f xy[3] = {{static_cast<float>(v[0].x), static_cast<float>(v[0].y)},
-                         {static_cast<float>(v[k].x), static_cast<float>(v[k].y)},
-                         {static_cast<float>(v[k + 1].x), static_cast<float>(v[k + 1].y)}};
-    const float z[3] = {static_cast<float>(v[0].z), static_cast<float>(v[k].z), static_cast<float>(v[k + 1].z)};
-    RasterTriangle t;
-    if (!setup_triangle(xy, z, {0, 0, in.width, in.height}, t)) continue;
-    in.triangles.push_back(t);
-    in.owner.push_back(id);
-  }
-}
+using testing::add_polygon;
 
 void add_rect(VisibilityInput& in, double x0, double y0, double x1, double y1, double z) {
   add_polygon(in, {{x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}});
