@@ -151,12 +151,12 @@ bool write_all(PngWriter& wr, std::FILE* file, int width, int height, const Writ
   // Linear values carry no colour chunk (a viewer shows the codes as they are, like OpenGL's
   // fixed-function output); sRGB-encoded ones say so.
   if (opt.srgb) png_set_sRGB_gAMA_and_cHRM(wr.png, wr.info, PNG_sRGB_INTENT_PERCEPTUAL);
-  // Large pictures (beyond 4 Mpx) trade some file size for speed: one filter (Sub) instead of
-  // trying all five on every row, and zlib's fastest level; compressing dominates writing them.
-  if (static_cast<long long>(width) * height > (1LL << 22)) {
-    png_set_filter(wr.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-    png_set_compression_level(wr.png, 1);
-  }
+  // One row filter (Up) instead of libpng's choice among all five on every row: on rendered
+  // scenes and line drawings the files come out within a few per cent of the adaptive choice's
+  // size (often smaller) in half its time, and compressing dominates writing a picture.  Large
+  // pictures (beyond 4 Mpx) also take zlib's fastest level, for ~3x less time again.
+  png_set_filter(wr.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  if (static_cast<long long>(width) * height > (1LL << 22)) png_set_compression_level(wr.png, 1);
   png_write_info(wr.png, wr.info);
   for (int y = 0; y < height; ++y) {
     fill(y, row);
