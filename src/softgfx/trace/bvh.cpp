@@ -18,6 +18,7 @@
 #include <numeric>
 
 #include <softgfx/util/error.h>
+#include <softgfx/util/huge_pages.h>
 #include <softgfx/util/parallel.h>
 
 namespace softgfx::trace {
@@ -120,6 +121,7 @@ class Builder {
     Bvh bvh;
     const auto n = static_cast<std::uint32_t>(bounds_.size());
     if (n == 0) return bvh;
+    reserve_huge_pages(refs_, n);  // faulted in 2 MiB at a time (util/huge_pages.h)
     refs_.resize(n);
     // The records and the root's boxes in one pass, in chunks (in parallel on a pool); boxes merge
     // exactly in any order.
@@ -145,7 +147,7 @@ class Builder {
     }
     // At most 2n − 1 nodes; the capacity beyond the nodes written is never touched, so it costs
     // address space only (shrinking would copy the whole array).
-    bvh.nodes.reserve(2 * std::size_t{n});
+    reserve_huge_pages(bvh.nodes, 2 * std::size_t{n});
     if (pool == nullptr || pool->size() == 1) {
       Scratch scratch(bins_);
       bvh.depth = build_subtree(root, bvh.nodes, scratch);

@@ -14,6 +14,7 @@
 #include <softgfx/trace/sphere.h>
 #include <softgfx/trace/triangle.h>
 #include <softgfx/util/error.h>
+#include <softgfx/util/huge_pages.h>
 
 namespace softgfx::trace {
 namespace {
@@ -75,7 +76,7 @@ void SceneGeometry::add(PrimKind kind, std::uint32_t index, const Aabb& box, Pri
 void SceneGeometry::reserve_more_triangles(std::size_t count) {
   auto grow = [count](auto& v) {
     const std::size_t need = v.size() + count;
-    if (need > v.capacity()) v.reserve(std::max(need, 2 * v.capacity()));
+    if (need > v.capacity()) reserve_huge_pages(v, std::max(need, 2 * v.capacity()));
   };
   grow(kinds_);
   grow(index_);
@@ -176,12 +177,16 @@ SceneAccel::SceneAccel(SceneGeometry geometry, const BvhConfig& config, ThreadPo
 
 void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPool* pool) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<Vec3f> centers(geometry.bounds_.size());
+  std::vector<Vec3f> centers;
+  reserve_huge_pages(centers, geometry.bounds_.size());
+  centers.resize(geometry.bounds_.size());
   for (std::size_t i = 0; i < centers.size(); ++i) centers[i] = geometry.bounds_[i].center();
   bvh_ = pool ? build_bvh(geometry.bounds_, centers, config, *pool) : build_bvh(geometry.bounds_, centers, config);
 
-  // Reorder every per-primitive array into slot order; triangles (and their normals) are stored
-  // per slot so the hot loop reads them without an indirection.
+  // Reorder the per-primitive arrays that traversal reads into slot order; triangles are stored
+  // per slot so the hot loop reads them without an indirection.  The shading attributes (read
+  // once per hit, ~100 bytes a triangle) stay in the order they were added: a slot's triangle is
+  // shading_[index_[slot]].
   const std::size_t n = geometry.size();
   if (geometry.triangles_.size() == n) {
     // Only triangles (the meshes' case): primitive p is triangle p, and the arrays are permuted
@@ -196,7 +201,6 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
       if (done[first] || from[first] == first) continue;
       const PrimTag tag = geo_.tags_[first];
       const SceneGeometry::Triangle tri = geo_.triangles_[first];
-      const TriangleShading shading = geo_.shading_[first];
       std::size_t s = first;
       for (;;) {
         done[s] = true;
@@ -204,19 +208,17 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
         if (p == first) break;
         geo_.tags_[s] = geo_.tags_[p];
         geo_.triangles_[s] = geo_.triangles_[p];
-        geo_.shading_[s] = geo_.shading_[p];
         s = p;
       }
       geo_.tags_[s] = tag;
       geo_.triangles_[s] = tri;
-      geo_.shading_[s] = shading;
     }
   } else {
     geo_.kinds_.resize(n);
     geo_.index_.resize(n);
     geo_.tags_.resize(n);
     geo_.triangles_.resize(n);
-    geo_.shading_.resize(n);
+    geo_.shading_ = std::move(geometry.shading_);
     geo_.analytic_ = std::move(geometry.analytic_);
     geo_.quads_ = std::move(geometry.quads_);
     for (std::size_t s = 0; s < n; ++s) {
@@ -224,16 +226,15 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
       geo_.kinds_[s] = geometry.kinds_[p];
       geo_.index_[s] = geometry.index_[p];
       geo_.tags_[s] = geometry.tags_[p];
-      if (geometry.kinds_[p] == PrimKind::Triangle) {
-        const std::uint32_t t = geometry.index_[p];
-        geo_.triangles_[s] = geometry.triangles_[t];
-        geo_.shading_[s] = geometry.shading_[t];
-      }
+      if (geometry.kinds_[p] == PrimKind::Triangle) geo_.triangles_[s] = geometry.triangles_[geometry.index_[p]];
     }
   }
   wide_ = WideBvh(bvh_);
   // The leaves of triangles in blocks of four for the 4-wide test.
   tri4_.clear();
+  std::size_t blocks = 0;
+  for (const BvhNode& node : bvh_.nodes) blocks += (node.count + 3) / 4;
+  reserve_huge_pages(tri4_, blocks);  // an upper bound (leaves with other primitives get none): no regrowth
   leaf_block_.assign(n, kNoBlock);
   for (const BvhNode& node : bvh_.nodes) {
     if (node.count == 0) continue;
@@ -451,7 +452,7 @@ SurfacePoint SceneAccel::surface(const Ray& ray, const Hit& hit) const {
       const float b0 = 1.0f - hit.u - hit.v;
       sp.position = tri.v0 * b0 + tri.v1 * hit.u + tri.v2 * hit.v;
       sp.geometric_normal = geometric_normal_of(tri.v0, tri.v1, tri.v2);
-      const TriangleShading& sh = geo_.shading_[s];
+      const TriangleShading& sh = geo_.shading_[geo_.index_[s]];
       sp.shading_normal = sp.geometric_normal;
       if (sh.has_normals) {
         const Vec3f n = sh.normals[0] * b0 + sh.normals[1] * hit.u + sh.normals[2] * hit.v;

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 
+#include <softgfx/util/huge_pages.h>
+
 namespace softgfx::trace {
 
 WideBvh::WideBvh(const Bvh& binary) {
@@ -23,7 +25,7 @@ WideBvh::WideBvh(const Bvh& binary) {
   struct Work {
     std::uint32_t binary, wide;
   };
-  nodes.reserve(binary.nodes.size() / 3 + 1);
+  reserve_huge_pages(nodes, binary.nodes.size() / 3 + 1);
   nodes.push_back({});
   std::vector<Work> stack{{0, 0}};
   while (!stack.empty()) {
@@ -39,7 +41,8 @@ WideBvh::WideBvh(const Bvh& binary) {
       lanes[2 * half + 1] = child.is_leaf() ? c : child.index + 1;
     }
     WideBvhNode out{};
-    std::vector<Work> inner;
+    Work inner[4];  // the lanes that are inner nodes (no allocation per node)
+    int inner_count = 0;
     for (int l = 0; l < 4; ++l) {
       const BvhNode& b = binary.nodes[lanes[l]];
       for (int a = 0; a < 3; ++a) {
@@ -53,11 +56,11 @@ WideBvh::WideBvh(const Bvh& binary) {
         out.ref[l] = static_cast<std::uint32_t>(nodes.size());
         out.count[l] = 0;
         nodes.push_back({});
-        inner.push_back({lanes[l], out.ref[l]});
+        inner[inner_count++] = {lanes[l], out.ref[l]};
       }
     }
     nodes[w.wide] = out;
-    for (auto it = inner.rbegin(); it != inner.rend(); ++it) stack.push_back(*it);
+    for (int k = inner_count - 1; k >= 0; --k) stack.push_back(inner[k]);
   }
 }
 

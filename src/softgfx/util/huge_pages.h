@@ -1,0 +1,27 @@
+// Transparent huge pages for the large arrays that a scene's preparation fills once (the BVH
+// builder's records and nodes, the tracer's primitive arrays): the first touch of every 4 KiB page
+// is a page fault, a few microseconds each on a virtual machine — for the 20–30 MB that a mesh of
+// 10⁵ triangles prepares, as long as the BVH build itself.  A 2 MiB page faults once for 512 of
+// them.  Advice only: the contents, and so every result, are the same with or without it.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace softgfx {
+
+// Asks the kernel to back the whole 2 MiB pages inside [data, data + bytes) with huge pages when
+// they are first touched (Linux: madvise(MADV_HUGEPAGE), which the default "madvise" mode of
+// transparent huge pages honours; elsewhere, and for ranges too small to hold one, nothing).  Call
+// it before the memory is touched.
+void advise_huge_pages(const void* data, std::size_t bytes);
+
+// v.reserve(count) with that advice on the new buffer (when the reservation allocates one).
+template <typename T>
+void reserve_huge_pages(std::vector<T>& v, std::size_t count) {
+  if (count <= v.capacity()) return;
+  v.reserve(count);
+  advise_huge_pages(v.data() + v.size(), (v.capacity() - v.size()) * sizeof(T));
+}
+
+}  // namespace softgfx
