@@ -86,13 +86,74 @@ void SceneGeometry::reserve_more_triangles(std::size_t count) {
   grow(shading_);
 }
 
+namespace {
+
+// Keeps `a` empty or of one entry per shading vertex: `count` entries from `src`, or zeros (where
+// another triangle has the attribute and these vertices do not).
+template <typename T>
+void append_vertex_attribute(std::vector<T>& a, std::size_t before, std::size_t count, const T* src) {
+  if (src != nullptr) {
+    if (a.size() < before) a.resize(before);
+    a.insert(a.end(), src, src + count);
+  } else if (!a.empty()) {
+    a.resize(before + count);
+  }
+}
+
+}  // namespace
+
+std::uint32_t SceneGeometry::add_shading_vertices(std::size_t count, const Vec3f* normals, const Vec2f* uvs,
+                                                  const Vec3f* radiance) {
+  const std::size_t before = shading_vertices_;
+  if (before + count >= (1u << 31)) fail("ray tracer: too many vertices");
+  append_vertex_attribute(vertex_normals_, before, count, normals);
+  append_vertex_attribute(vertex_uvs_, before, count, uvs);
+  append_vertex_attribute(vertex_radiance_, before, count, radiance);
+  shading_vertices_ = before + count;
+  return static_cast<std::uint32_t>(before);
+}
+
 void SceneGeometry::add_triangle(Vec3f v0, Vec3f v1, Vec3f v2, PrimTag tag, const TriangleShading& shading) {
   Aabb b = Aabb::of_point(v0);
   b.extend(v1);
   b.extend(v2);
   add(PrimKind::Triangle, static_cast<std::uint32_t>(triangles_.size()), b, tag);
   triangles_.push_back({v0, v1, v2});
-  shading_.push_back(shading);
+  ShadingRef ref;
+  ref.has_normals = shading.has_normals;
+  ref.has_uvs = shading.has_uvs;
+  ref.has_radiance = shading.has_radiance;
+  if (ref.has_normals || ref.has_uvs || ref.has_radiance) {
+    const std::uint32_t first =
+        add_shading_vertices(3, ref.has_normals ? shading.normals.data() : nullptr, ref.has_uvs ? shading.uvs.data() : nullptr,
+                             ref.has_radiance ? shading.radiance.data() : nullptr);
+    ref.vertex = {first, first + 1, first + 2};
+  }
+  shading_.push_back(ref);
+}
+
+void SceneGeometry::add_mesh(const TriangleMesh& tm, PrimTag tag) {
+  const std::size_t nv = tm.positions.size();
+  const bool normals = tm.normals.size() == nv, uvs = tm.uvs.size() == nv, radiance = tm.colors.size() == nv;
+  std::uint32_t first = 0;
+  if (normals || uvs || radiance)
+    first = add_shading_vertices(nv, normals ? tm.normals.data() : nullptr, uvs ? tm.uvs.data() : nullptr,
+                                 radiance ? tm.colors.data() : nullptr);
+  reserve_more_triangles(tm.triangles.size());
+  for (const auto& t : tm.triangles) {
+    const Vec3f v0 = tm.positions[t[0]], v1 = tm.positions[t[1]], v2 = tm.positions[t[2]];
+    Aabb b = Aabb::of_point(v0);
+    b.extend(v1);
+    b.extend(v2);
+    add(PrimKind::Triangle, static_cast<std::uint32_t>(triangles_.size()), b, tag);
+    triangles_.push_back({v0, v1, v2});
+    ShadingRef ref;
+    ref.has_normals = normals;
+    ref.has_uvs = uvs;
+    ref.has_radiance = radiance;
+    if (normals || uvs || radiance) ref.vertex = {first + t[0], first + t[1], first + t[2]};
+    shading_.push_back(ref);
+  }
 }
 
 void SceneGeometry::add_sphere(Vec3 center, double radius, const Mat4& transform, PrimTag tag) {
@@ -145,22 +206,7 @@ SceneGeometry scene_geometry(const Scene& scene) {
       } else if (const auto* b = std::get_if<BoxShape>(&obj.shape)) {
         geo.add_box(b->min, b->max, m, tag);
       } else {
-        const bool normals = tm.normals.size() == tm.positions.size();
-        const bool uvs = tm.uvs.size() == tm.positions.size();
-        const bool radiance = tm.colors.size() == tm.positions.size();
-        geo.reserve_more_triangles(tm.triangles.size());
-        for (const auto& t : tm.triangles) {
-          TriangleShading sh;
-          sh.has_normals = normals;
-          sh.has_uvs = uvs;
-          sh.has_radiance = radiance;
-          for (std::size_t k = 0; k < 3; ++k) {
-            if (normals) sh.normals[k] = tm.normals[t[k]];
-            if (uvs) sh.uvs[k] = tm.uvs[t[k]];
-            if (radiance) sh.radiance[k] = tm.colors[t[k]];
-          }
-          geo.add_triangle(tm.positions[t[0]], tm.positions[t[1]], tm.positions[t[2]], tag, sh);
-        }
+        geo.add_mesh(tm, tag);
       }
     } catch (const Error& e) {
       fail(obj.name + ": " + e.what());
@@ -219,6 +265,10 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
     geo_.tags_.resize(n);
     geo_.triangles_.resize(n);
     geo_.shading_ = std::move(geometry.shading_);
+    geo_.shading_vertices_ = geometry.shading_vertices_;
+    geo_.vertex_normals_ = std::move(geometry.vertex_normals_);
+    geo_.vertex_uvs_ = std::move(geometry.vertex_uvs_);
+    geo_.vertex_radiance_ = std::move(geometry.vertex_radiance_);
     geo_.analytic_ = std::move(geometry.analytic_);
     geo_.quads_ = std::move(geometry.quads_);
     for (std::size_t s = 0; s < n; ++s) {
@@ -452,18 +502,22 @@ SurfacePoint SceneAccel::surface(const Ray& ray, const Hit& hit) const {
       const float b0 = 1.0f - hit.u - hit.v;
       sp.position = tri.v0 * b0 + tri.v1 * hit.u + tri.v2 * hit.v;
       sp.geometric_normal = geometric_normal_of(tri.v0, tri.v1, tri.v2);
-      const TriangleShading& sh = geo_.shading_[geo_.index_[s]];
+      const SceneGeometry::ShadingRef& sh = geo_.shading_[geo_.index_[s]];
+      const auto& [i0, i1, i2] = sh.vertex;
       sp.shading_normal = sp.geometric_normal;
       if (sh.has_normals) {
-        const Vec3f n = sh.normals[0] * b0 + sh.normals[1] * hit.u + sh.normals[2] * hit.v;
+        const Vec3f* nv = geo_.vertex_normals_.data();
+        const Vec3f n = nv[i0] * b0 + nv[i1] * hit.u + nv[i2] * hit.v;
         if (length_squared(n) > 0) sp.shading_normal = normalize(n);
       }
       if (sh.has_uvs) {
-        sp.uv = sh.uvs[0] * b0 + sh.uvs[1] * hit.u + sh.uvs[2] * hit.v;
+        const Vec2f* uv = geo_.vertex_uvs_.data();
+        sp.uv = uv[i0] * b0 + uv[i1] * hit.u + uv[i2] * hit.v;
         sp.has_uv = true;
       }
       if (sh.has_radiance) {
-        sp.radiance = sh.radiance[0] * b0 + sh.radiance[1] * hit.u + sh.radiance[2] * hit.v;
+        const Vec3f* rv = geo_.vertex_radiance_.data();
+        sp.radiance = rv[i0] * b0 + rv[i1] * hit.u + rv[i2] * hit.v;
         sp.has_radiance = true;
       }
       break;

@@ -20,6 +20,7 @@
 
 namespace softgfx {
 struct Scene;
+struct TriangleMesh;
 }
 
 namespace softgfx::trace {
@@ -62,6 +63,10 @@ class SceneGeometry {
 
   std::size_t size() const { return kinds_.size(); }
   std::size_t triangle_count() const { return triangles_.size(); }
+  // The triangles of a tessellated mesh (positions, triangles, and the per-vertex normals, uvs
+  // and baked radiance it has), each as add_triangle would add it: its vertex attributes are
+  // shared by index, not copied per triangle.
+  void add_mesh(const TriangleMesh& mesh, PrimTag tag);
 
  private:
   friend class SceneAccel;
@@ -80,13 +85,26 @@ class SceneGeometry {
     bool swap_uv;
   };
   void add(PrimKind kind, std::uint32_t index, const Aabb& box, PrimTag tag);
+  // A triangle's shading attributes: which it has, and its corners' indices into the vertex
+  // attribute arrays below.  Each of those arrays is empty or holds one entry per shading vertex
+  // (zeros where a vertex lacks the attribute), so one index serves all three.
+  struct ShadingRef {
+    std::array<std::uint32_t, 3> vertex{};
+    bool has_normals = false, has_uvs = false, has_radiance = false;
+  };
+  // Appends `count` shading vertices (the attributes given, null for none) and returns the first.
+  std::uint32_t add_shading_vertices(std::size_t count, const Vec3f* normals, const Vec2f* uvs, const Vec3f* radiance);
 
   std::vector<PrimKind> kinds_;
   std::vector<std::uint32_t> index_;  // into the array of its kind
   std::vector<PrimTag> tags_;
   std::vector<Aabb> bounds_;
   std::vector<Triangle> triangles_;
-  std::vector<TriangleShading> shading_;  // one per triangle
+  std::vector<ShadingRef> shading_;  // one per triangle, in the order added
+  std::size_t shading_vertices_ = 0;
+  std::vector<Vec3f> vertex_normals_;
+  std::vector<Vec2f> vertex_uvs_;
+  std::vector<Vec3f> vertex_radiance_;
   std::vector<Analytic> analytic_;
   std::vector<Quad> quads_;
 };
