@@ -26,7 +26,28 @@ namespace {
 
 constexpr int kMaxBins = 64;
 
-// A box in SSE registers (lane 3 unused).
+// A primitive's (or a node's) box in one AVX register: the lower corner in lanes 0–2 and the
+// NEGATED upper corner in lanes 4–6, so that extending a box by another is one minimum (max(a, b)
+// = −min(−a, −b), and negation is exact: the same floats as a min and a max).  Lanes 3 and 7 are
+// unused by the arithmetic (a record keeps its primitive's index in lane 7).
+struct Box8 {
+  __m256 v = _mm256_setr_ps(kInfinity, kInfinity, kInfinity, kInfinity, kInfinity, kInfinity, kInfinity, kInfinity);
+  void extend(const Box8& b) { v = _mm256_min_ps(v, b.v); }
+  void extend(const float* record) { v = _mm256_min_ps(v, _mm256_loadu_ps(record)); }
+  float half_area() const {
+    alignas(32) float f[8];
+    _mm256_store_ps(f, v);
+    const float ex = -f[4] - f[0], ey = -f[5] - f[1], ez = -f[6] - f[2];
+    return ex * ey + ey * ez + ez * ex;
+  }
+  Aabb aabb() const {
+    alignas(32) float f[8];
+    _mm256_store_ps(f, v);
+    return {{f[0], f[1], f[2]}, {-f[4], -f[5], -f[6]}};
+  }
+};
+
+// A box of points (the centroids) in SSE registers (lane 3 unused).
 struct Box4 {
   __m128 lo = _mm_set1_ps(kInfinity);
   __m128 hi = _mm_set1_ps(-kInfinity);
@@ -53,29 +74,28 @@ struct Box4 {
   }
 };
 
+// 48 bytes: the box as Box8 lays it out (unaligned, so that a record is not padded to 64), the
+// centroid.
 struct alignas(16) PrimRef {
-  Box4 box;
+  float box[8];
   __m128 center;
-  std::uint32_t index() const { return std::bit_cast<std::uint32_t>(_mm_cvtss_f32(_mm_shuffle_ps(box.hi, box.hi, 3))); }
-};
-
-struct Bin {
-  Box4 box;
-  std::uint32_t count = 0;
+  std::uint32_t index() const { return std::bit_cast<std::uint32_t>(box[7]) ^ kIndexMark; }
+  static constexpr std::uint32_t kIndexMark = 0x80000000u;
 };
 
 struct Split {
   int axis = -1;
   int bin = 0;  // primitives in bins [0, bin) go left
   float cost = kInfinity;
-  Box4 left, right;
+  Box8 left, right;
 };
 
 // A node still to be split: its range of records, its box and the box of its centroids.
 struct Task {
   std::uint32_t begin = 0, end = 0;
   int depth = 0;
-  Box4 box, centroids;
+  Box8 box;
+  Box4 centroids;
 };
 
 // What one node becomes: a leaf, or two child tasks (left = [begin, mid)).
@@ -84,15 +104,38 @@ struct Step {
   Task left, right;
 };
 
-// Per-thread scratch of the split search.  The bins are all empty between calls (each call
-// empties the bins it filled), so no node pays for clearing bins it does not use.
-struct Scratch {
-  std::vector<Bin> bins, bins2;  // 3 axes × bins; bins2: second set for large nodes
-  std::vector<float> right_cost;
-  std::vector<Box4> right_box;
-  explicit Scratch(int b)
-      : bins(std::size_t(3 * b)), bins2(std::size_t(3 * b)), right_cost(std::size_t(b)), right_box(std::size_t(b)) {}
+// Per-thread scratch of the split search: per axis and bin its box and, apart (so that eight
+// bins' counts are one AVX load), its count; the counts are padded by 8 for the last axis' load.
+// The bins are all empty between calls (each call empties the bins it filled), so no node pays
+// for clearing bins it does not use.
+struct BinSet {
+  std::vector<Box8> box;
+  std::vector<std::uint32_t> count;
+  explicit BinSet(int b) : box(std::size_t(3 * b)), count(std::size_t(3 * b + 8), 0) {}
 };
+
+struct Scratch {
+  BinSet bins, bins2;  // 3 axes × bins; bins2: second set for large nodes
+  std::vector<float> right_cost;
+  std::vector<Box8> right_box;
+  explicit Scratch(int b) : bins(b), bins2(b), right_cost(std::size_t(b)), right_box(std::size_t(b)) {}
+};
+
+// The indices of the non-zero counts among count[0, n), in increasing order, into used; returns
+// how many.  Eight counts at a time: a compare, a mask, its set bits.
+int bvh_nonzero_bins(const std::uint32_t* count, int n, int* used) {
+  int m = 0;
+  for (int b0 = 0; b0 < n; b0 += 8) {
+    const __m256i c = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(count + b0));
+    const auto zero = static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(c, _mm256_setzero_si256()))));
+    unsigned mask = ~zero & (n - b0 >= 8 ? 0xffu : (1u << (n - b0)) - 1u);
+    while (mask != 0) {
+      used[m++] = b0 + std::countr_zero(mask);
+      mask &= mask - 1;
+    }
+  }
+  return m;
+}
 
 // Centroid → bin coordinate on all three axes at once: clamp((c − lo)·scale, 0, bins − 1); its
 // integer part is the bin.
@@ -131,8 +174,9 @@ class Builder {
     auto fill = [&](std::size_t c, int) {
       const auto end = static_cast<std::uint32_t>(std::min<std::size_t>(n, (c + 1) * kChunk));
       for (auto i = static_cast<std::uint32_t>(c * kChunk); i < end; ++i) {
-        parts[c].box.extend(refs_[i].box = record_box(i));
-        parts[c].centroids.extend(refs_[i].center = _mm_setr_ps(centers_[i].x, centers_[i].y, centers_[i].z, 0.0f));
+        record(i, refs_[i]);
+        parts[c].box.extend(refs_[i].box);
+        parts[c].centroids.extend(refs_[i].center);
       }
     };
     if (pool != nullptr) {
@@ -160,14 +204,14 @@ class Builder {
   }
 
  private:
-  // The primitive's index rides in the unused fourth lane of the box's upper corner (only min/max
-  // touch that lane, never arithmetic, so the tiny floats its bits make are harmless).
-  Box4 record_box(std::uint32_t i) const {
+  // The primitive's index rides in the unused lane 7 (only min touches that lane, never
+  // arithmetic, and only in the copies that bins and nodes make, so the floats its bits make are
+  // harmless; its top bit is set, as in the negated corner beside it).
+  void record(std::uint32_t i, PrimRef& r) const {
     const Aabb& b = bounds_[i];
-    Box4 box;
-    box.lo = _mm_setr_ps(b.lo.x, b.lo.y, b.lo.z, 0.0f);
-    box.hi = _mm_setr_ps(b.hi.x, b.hi.y, b.hi.z, std::bit_cast<float>(i));
-    return box;
+    _mm256_storeu_ps(r.box, _mm256_setr_ps(b.lo.x, b.lo.y, b.lo.z, 0.0f, -b.hi.x, -b.hi.y, -b.hi.z,
+                                           std::bit_cast<float>(i ^ PrimRef::kIndexMark)));
+    r.center = _mm_setr_ps(centers_[i].x, centers_[i].y, centers_[i].z, 0.0f);
   }
 
   BinMap bin_map(const Box4& centroids) const {
@@ -181,12 +225,12 @@ class Builder {
     return {centroids.lo, _mm_load_ps(scale), _mm_set1_ps(static_cast<float>(bins_ - 1))};
   }
 
-  static void bin_into(Bin* bins, int stride, const BinMap& map, const PrimRef& r) {
+  static void bin_into(BinSet& bins, int stride, const BinMap& map, const PrimRef& r) {
     const std::array<int, 4> b = map.bins(r.center);
     for (int a = 0; a < 3; ++a) {
-      Bin& bin = bins[a * stride + b[static_cast<std::size_t>(a)]];
-      bin.box.extend(r.box);
-      ++bin.count;
+      const auto k = static_cast<std::size_t>(a * stride + b[static_cast<std::size_t>(a)]);
+      bins.box[k].extend(r.box);
+      ++bins.count[k];
     }
   }
 
@@ -195,9 +239,9 @@ class Builder {
   // the planes within a run of empty bins (all of the same cost) the first one wins: the plane
   // right after a non-empty bin, the only ones evaluated here.
   Split best_split(const PrimRef* refs, std::uint32_t count, const BinMap& map, Scratch& s) const {
-    Bin* bins = s.bins.data();
+    BinSet& bins = s.bins;
     if (count >= kTwoBinSets) {
-      Bin* other = s.bins2.data();
+      BinSet& other = s.bins2;
       std::uint32_t i = 0;
       for (; i + 1 < count; i += 2) {
         bin_into(bins, bins_, map, refs[i]);
@@ -205,10 +249,11 @@ class Builder {
       }
       if (i < count) bin_into(bins, bins_, map, refs[i]);
       // Min/max and counts merge exactly, in any order.
-      for (int b = 0; b < 3 * bins_; ++b) {
-        bins[b].box.extend(other[b].box);
-        bins[b].count += other[b].count;
-        other[b] = Bin{};
+      for (std::size_t b = 0; b < std::size_t(3 * bins_); ++b) {
+        bins.box[b].extend(other.box[b]);
+        bins.count[b] += other.count[b];
+        other.box[b] = Box8{};
+        other.count[b] = 0;
       }
     } else {
       for (std::uint32_t i = 0; i < count; ++i) bin_into(bins, bins_, map, refs[i]);
@@ -217,34 +262,34 @@ class Builder {
     _mm_store_ps(scale, map.scale);
     Split best;
     for (int a = 0; a < 3; ++a) {
-      Bin* ab = bins + a * bins_;
+      Box8* ab = bins.box.data() + a * bins_;
+      std::uint32_t* ac = bins.count.data() + a * bins_;
       int used[kMaxBins];
-      int m = 0;
-      for (int b = 0; b < bins_; ++b) {  // without a branch: which bins are empty is unpredictable
-        used[m] = b;
-        m += ab[b].count != 0;
-      }
+      const int m = bvh_nonzero_bins(ac, bins_, used);
       if (scale[a] != 0.0f) {
         // Sweep from the right: cost and box of the non-empty bins [j, m)
-        Box4 acc;
+        Box8 acc;
         std::uint32_t n = 0;
         for (int j = m - 1; j > 0; --j) {
-          acc.extend(ab[used[j]].box);
-          n += ab[used[j]].count;
+          acc.extend(ab[used[j]]);
+          n += ac[used[j]];
           s.right_box[std::size_t(j)] = acc;
           s.right_cost[std::size_t(j)] = acc.half_area() * static_cast<float>(n);
         }
         // Sweep from the left, combining with the right sweep at each plane
-        acc = Box4{};
+        acc = Box8{};
         n = 0;
         for (int j = 0; j + 1 < m; ++j) {
-          acc.extend(ab[used[j]].box);
-          n += ab[used[j]].count;
+          acc.extend(ab[used[j]]);
+          n += ac[used[j]];
           const float cost = acc.half_area() * static_cast<float>(n) + s.right_cost[std::size_t(j + 1)];
           if (cost < best.cost) best = {a, used[j] + 1, cost, acc, s.right_box[std::size_t(j + 1)]};
         }
       }
-      for (int j = 0; j < m; ++j) ab[used[j]] = Bin{};
+      for (int j = 0; j < m; ++j) {
+        ab[used[j]] = Box8{};
+        ac[used[j]] = 0;
+      }
     }
     return best;
   }
