@@ -235,30 +235,24 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
   // shading_[index_[slot]].
   const std::size_t n = geometry.size();
   if (geometry.triangles_.size() == n) {
-    // Only triangles (the meshes' case): primitive p is triangle p, and the arrays are permuted
-    // in place, cycle by cycle (new[s] = old[prim_indices[s]]), so no array of the size of the
-    // scene is allocated, zeroed and faulted in again.
+    // Only triangles (the meshes' case): primitive p is triangle p, and the arrays are gathered
+    // into slot order (new[s] = old[prim_indices[s]]): independent loads that the processor
+    // overlaps, where permuting in place along the cycles is a chain of dependent ones.  The new
+    // arrays are written once, in order, without zeroing them first (huge pages: few faults).
     geo_ = std::move(geometry);
     geo_.bounds_ = {};  // the BVH holds them now
     geo_.index_ = bvh_.prim_indices;
     const std::vector<std::uint32_t>& from = bvh_.prim_indices;
-    std::vector<bool> done(n, false);
-    for (std::size_t first = 0; first < n; ++first) {
-      if (done[first] || from[first] == first) continue;
-      const PrimTag tag = geo_.tags_[first];
-      const SceneGeometry::Triangle tri = geo_.triangles_[first];
-      std::size_t s = first;
-      for (;;) {
-        done[s] = true;
-        const std::size_t p = from[s];
-        if (p == first) break;
-        geo_.tags_[s] = geo_.tags_[p];
-        geo_.triangles_[s] = geo_.triangles_[p];
-        s = p;
-      }
-      geo_.tags_[s] = tag;
-      geo_.triangles_[s] = tri;
+    std::vector<SceneGeometry::Triangle> triangles;
+    std::vector<PrimTag> tags;
+    reserve_huge_pages(triangles, n);
+    reserve_huge_pages(tags, n);
+    for (std::size_t s = 0; s < n; ++s) {
+      triangles.push_back(geo_.triangles_[from[s]]);
+      tags.push_back(geo_.tags_[from[s]]);
     }
+    geo_.triangles_ = std::move(triangles);
+    geo_.tags_ = std::move(tags);
   } else {
     geo_.kinds_.resize(n);
     geo_.index_.resize(n);
