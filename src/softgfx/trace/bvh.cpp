@@ -3,9 +3,10 @@
 // one sweep from each side, and the cheapest plane over the three axes splits the node's range in
 // place.  O(N log N) for N primitives, no sorting.
 // The primitives are copied once into contiguous 48-byte records (box, centroid, index) that the
-// partition moves, so every pass over a node reads memory sequentially; boxes are extended four
-// lanes at a time with SSE min/max.  One pass bins a node, one partitions it (and bounds the
-// children's centroids on the way); the sweep visits only the planes after non-empty bins.
+// partition moves, so every pass over a node reads memory sequentially; a box is one AVX register
+// (lower corner, negated upper corner), extended by one min.  One pass bins a node, one
+// partitions it (and bounds the children's centroids on the way); the sweep visits only the
+// planes after non-empty bins, found eight counts at a time.
 // Invariant: the tree is the same for any thread count, and the same as the earlier builder's
 // (trace/detail/bvh_reference.h; bvh_test checks it node for node).
 #include <softgfx/trace/bvh.h>

@@ -116,6 +116,24 @@ TEST(BvhBuild, SameTreeAsTheEarlierBuilderAndSoNoWorseSah) {
   }
 }
 
+// The non-empty bins are found eight counts at a time: bin counts that are not a multiple of 8
+// (a partial last group of lanes, the next axis' counts beside it) and the extremes 2 and 64.
+TEST(BvhBuild, SameTreeAsTheEarlierBuilderForBinCountsOffTheVectorWidth) {
+  const std::vector<testing::TriangleSoup> meshes = {clustered(5000, 11), testing::make_sphere({0, 0, 0}, 1, 24, 48, 0.1f, 5)};
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const Input in = input_of(meshes[m]);
+    for (int bins : {2, 3, 7, 9, 13, 31, 33, 63, 64}) {
+      SCOPED_TRACE(::testing::Message() << "mesh " << m << ", bins " << bins);
+      BvhConfig config;
+      config.bins = bins;
+      const Bvh reference = testing::build_bvh_reference(in.boxes, in.centers, config);
+      const Bvh bvh = build_bvh(in.boxes, in.centers, config);
+      check_structure(bvh, in);
+      expect_same_tree(bvh, reference);
+    }
+  }
+}
+
 TEST(BvhBuild, SameTreeOnAnyNumberOfThreads) {
   // 30000 primitives: on 2 threads the top levels (above 1875 primitives) are split level by
   // level, the rest as separate subtrees.

@@ -1,0 +1,40 @@
+// The huge-page advice changes nothing but the paging: contents kept, capacities as reserved, and
+// ranges without a whole 2 MiB page (or no memory at all) are accepted.
+#include <softgfx/util/huge_pages.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+
+namespace softgfx {
+namespace {
+
+TEST(HugePages, ReservationKeepsTheContentsAndGivesTheCapacity) {
+  std::vector<std::uint32_t> v{7, 8, 9};
+  reserve_huge_pages(v, std::size_t{3} << 20);  // 12 MiB: several whole huge pages inside
+  ASSERT_GE(v.capacity(), std::size_t{3} << 20);
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0], 7u);
+  EXPECT_EQ(v[2], 9u);
+  for (std::uint32_t i = 0; i < (3u << 20); ++i) v.push_back(i * 2654435761u);
+  std::uint64_t sum = 0;
+  for (std::size_t i = 3; i < v.size(); ++i) sum += v[i] == static_cast<std::uint32_t>((i - 3) * 2654435761u);
+  EXPECT_EQ(sum, std::uint64_t{3} << 20);
+  const std::size_t capacity = v.capacity();
+  reserve_huge_pages(v, 10);  // smaller than the capacity: nothing happens
+  EXPECT_EQ(v.capacity(), capacity);
+}
+
+TEST(HugePages, SmallOrEmptyRangesAreAccepted) {
+  advise_huge_pages(nullptr, 0);
+  advise_huge_pages(nullptr, std::size_t{4} << 20);
+  std::vector<char> small(100, 'x');
+  advise_huge_pages(small.data(), small.size());
+  EXPECT_EQ(small[99], 'x');
+  std::vector<double> empty;
+  reserve_huge_pages(empty, 0);
+  EXPECT_TRUE(empty.empty());
+}
+
+}  // namespace
+}  // namespace softgfx
