@@ -241,10 +241,10 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
     // arrays are written once, in order, without zeroing them first (huge pages: few faults).
     geo_ = std::move(geometry);
     geo_.bounds_ = {};  // the BVH holds them now
-    geo_.index_ = bvh_.prim_indices;
+    geo_.index_.assign(bvh_.prim_indices.begin(), bvh_.prim_indices.end());
     const std::vector<std::uint32_t>& from = bvh_.prim_indices;
-    std::vector<SceneGeometry::Triangle> triangles;
-    std::vector<PrimTag> tags;
+    SceneGeometry::PrimArray<SceneGeometry::Triangle> triangles;
+    SceneGeometry::PrimArray<PrimTag> tags;
     reserve_huge_pages(triangles, n);
     reserve_huge_pages(tags, n);
     for (std::size_t s = 0; s < n; ++s) {

@@ -17,6 +17,7 @@
 #include <softgfx/trace/triangle.h>
 #include <softgfx/trace/triangle4.h>
 #include <softgfx/trace/wide_bvh.h>
+#include <softgfx/util/huge_pages.h>
 
 namespace softgfx {
 struct Scene;
@@ -95,12 +96,16 @@ class SceneGeometry {
   // Appends `count` shading vertices (the attributes given, null for none) and returns the first.
   std::uint32_t add_shading_vertices(std::size_t count, const Vec3f* normals, const Vec2f* uvs, const Vec3f* radiance);
 
-  std::vector<PrimKind> kinds_;
-  std::vector<std::uint32_t> index_;  // into the array of its kind
-  std::vector<PrimTag> tags_;
-  std::vector<Aabb> bounds_;
-  std::vector<Triangle> triangles_;
-  std::vector<ShadingRef> shading_;  // one per triangle, in the order added
+  // The per-primitive arrays, in whole huge pages once they are large (util/huge_pages.h): they
+  // are filled once, and their first touch is most of their cost.
+  template <typename T>
+  using PrimArray = std::vector<T, HugePageAllocator<T>>;
+  PrimArray<PrimKind> kinds_;
+  PrimArray<std::uint32_t> index_;  // into the array of its kind
+  PrimArray<PrimTag> tags_;
+  PrimArray<Aabb> bounds_;
+  PrimArray<Triangle> triangles_;
+  PrimArray<ShadingRef> shading_;  // one per triangle, in the order added
   std::size_t shading_vertices_ = 0;
   std::vector<Vec3f> vertex_normals_;
   std::vector<Vec2f> vertex_uvs_;
@@ -205,8 +210,8 @@ class SceneAccel {
   // The triangles of each leaf that holds triangles only, in blocks of four (SoA) in slot order;
   // leaf_block_[first slot of such a leaf] is its first block, kNoBlock for every other slot.
   static constexpr std::uint32_t kNoBlock = ~0u;
-  std::vector<Triangle4> tri4_;
-  std::vector<std::uint32_t> leaf_block_;
+  SceneGeometry::PrimArray<Triangle4> tri4_;
+  SceneGeometry::PrimArray<std::uint32_t> leaf_block_;
   bool four_wide_leaves_ = true;
   Bvh bvh_;
   WideBvh wide_;

@@ -2,6 +2,8 @@
 #include <softgfx/util/huge_pages.h>
 
 #include <cstdint>
+#include <cstdlib>
+#include <new>
 
 #if defined(__linux__) && !defined(__EMSCRIPTEN__)
 #include <sys/mman.h>
@@ -21,6 +23,25 @@ void advise_huge_pages(const void* data, std::size_t bytes) {
   (void)data;
   (void)bytes;
 #endif
+}
+
+void* allocate_huge_pages(std::size_t bytes) {
+  if (bytes < kHugePageMin) return ::operator new(bytes);
+  // Whole 2 MiB pages (aligned_alloc wants a multiple of the alignment); the tail beyond `bytes`
+  // is never touched unless the huge page that holds it is.
+  const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+  void* p = std::aligned_alloc(kHugePage, rounded);
+  if (p == nullptr) throw std::bad_alloc();
+  advise_huge_pages(p, rounded);
+  return p;
+}
+
+void free_huge_pages(void* p, std::size_t bytes) {
+  if (bytes < kHugePageMin) {
+    ::operator delete(p);
+  } else {
+    std::free(p);
+  }
 }
 
 }  // namespace softgfx

@@ -17,11 +17,32 @@ namespace softgfx {
 void advise_huge_pages(const void* data, std::size_t bytes);
 
 // v.reserve(count) with that advice on the new buffer (when the reservation allocates one).
-template <typename T>
-void reserve_huge_pages(std::vector<T>& v, std::size_t count) {
+template <typename T, typename A>
+void reserve_huge_pages(std::vector<T, A>& v, std::size_t count) {
   if (count <= v.capacity()) return;
   v.reserve(count);
   advise_huge_pages(v.data() + v.size(), (v.capacity() - v.size()) * sizeof(T));
 }
+
+// Memory of at least kHugePageMin bytes, 2 MiB-aligned and rounded up to whole 2 MiB pages, with
+// the advice; smaller blocks from operator new.  (A buffer that is not aligned has its first and
+// last partial 2 MiB in small pages: most of an array of a few MiB.)
+inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
+inline constexpr std::size_t kHugePageMin = std::size_t{1} << 20;
+void* allocate_huge_pages(std::size_t bytes);
+void free_huge_pages(void* p, std::size_t bytes);
+
+// A std::vector allocator for arrays that may grow large (the tracer's per-primitive arrays).
+template <typename T>
+struct HugePageAllocator {
+  using value_type = T;
+  HugePageAllocator() = default;
+  template <typename U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}  // NOLINT: allocators convert implicitly
+  T* allocate(std::size_t n) { return static_cast<T*>(allocate_huge_pages(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) { free_huge_pages(p, n * sizeof(T)); }
+  template <typename U>
+  bool operator==(const HugePageAllocator<U>&) const { return true; }
+};
 
 }  // namespace softgfx

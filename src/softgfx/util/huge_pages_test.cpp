@@ -36,5 +36,20 @@ TEST(HugePages, SmallOrEmptyRangesAreAccepted) {
   EXPECT_TRUE(empty.empty());
 }
 
+TEST(HugePages, AllocatorAlignsLargeArraysToWholeHugePages) {
+  std::vector<std::uint64_t, HugePageAllocator<std::uint64_t>> big;
+  big.reserve(kHugePageMin / sizeof(std::uint64_t) + 1);  // just above the threshold
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(big.data()) % kHugePage, 0u);
+  for (std::uint64_t i = 0; i < 3'000'000; ++i) big.push_back(i * i);  // regrows through new blocks
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(big.data()) % kHugePage, 0u);
+  EXPECT_EQ(big[1234567], 1234567ull * 1234567ull);
+  EXPECT_EQ(big.back(), 2999999ull * 2999999ull);
+  std::vector<int, HugePageAllocator<int>> small{1, 2, 3};  // below the threshold: operator new
+  small.push_back(4);
+  EXPECT_EQ(small[3], 4);
+  const std::vector<int, HugePageAllocator<int>> copy = small;
+  EXPECT_EQ(copy, small);
+}
+
 }  // namespace
 }  // namespace softgfx
