@@ -14,6 +14,7 @@
 #include <softgfx/trace/sphere.h>
 #include <softgfx/trace/triangle.h>
 #include <softgfx/util/error.h>
+#include <softgfx/util/huge_pages.h>
 
 namespace softgfx::trace {
 namespace {
@@ -75,7 +76,7 @@ void SceneGeometry::add(PrimKind kind, std::uint32_t index, const Aabb& box, Pri
 void SceneGeometry::reserve_more_triangles(std::size_t count) {
   auto grow = [count](auto& v) {
     const std::size_t need = v.size() + count;
-    if (need > v.capacity()) v.reserve(std::max(need, 2 * v.capacity()));
+    if (need > v.capacity()) reserve_huge_pages(v, std::max(need, 2 * v.capacity()));
   };
   grow(kinds_);
   grow(index_);
@@ -85,13 +86,74 @@ void SceneGeometry::reserve_more_triangles(std::size_t count) {
   grow(shading_);
 }
 
+namespace {
+
+// Keeps `a` empty or of one entry per shading vertex: `count` entries from `src`, or zeros (where
+// another triangle has the attribute and these vertices do not).
+template <typename T>
+void append_vertex_attribute(std::vector<T>& a, std::size_t before, std::size_t count, const T* src) {
+  if (src != nullptr) {
+    if (a.size() < before) a.resize(before);
+    a.insert(a.end(), src, src + count);
+  } else if (!a.empty()) {
+    a.resize(before + count);
+  }
+}
+
+}  // namespace
+
+std::uint32_t SceneGeometry::add_shading_vertices(std::size_t count, const Vec3f* normals, const Vec2f* uvs,
+                                                  const Vec3f* radiance) {
+  const std::size_t before = shading_vertices_;
+  if (before + count >= (1u << 31)) fail("ray tracer: too many vertices");
+  append_vertex_attribute(vertex_normals_, before, count, normals);
+  append_vertex_attribute(vertex_uvs_, before, count, uvs);
+  append_vertex_attribute(vertex_radiance_, before, count, radiance);
+  shading_vertices_ = before + count;
+  return static_cast<std::uint32_t>(before);
+}
+
 void SceneGeometry::add_triangle(Vec3f v0, Vec3f v1, Vec3f v2, PrimTag tag, const TriangleShading& shading) {
   Aabb b = Aabb::of_point(v0);
   b.extend(v1);
   b.extend(v2);
   add(PrimKind::Triangle, static_cast<std::uint32_t>(triangles_.size()), b, tag);
   triangles_.push_back({v0, v1, v2});
-  shading_.push_back(shading);
+  ShadingRef ref;
+  ref.has_normals = shading.has_normals;
+  ref.has_uvs = shading.has_uvs;
+  ref.has_radiance = shading.has_radiance;
+  if (ref.has_normals || ref.has_uvs || ref.has_radiance) {
+    const std::uint32_t first =
+        add_shading_vertices(3, ref.has_normals ? shading.normals.data() : nullptr, ref.has_uvs ? shading.uvs.data() : nullptr,
+                             ref.has_radiance ? shading.radiance.data() : nullptr);
+    ref.vertex = {first, first + 1, first + 2};
+  }
+  shading_.push_back(ref);
+}
+
+void SceneGeometry::add_mesh(const TriangleMesh& tm, PrimTag tag) {
+  const std::size_t nv = tm.positions.size();
+  const bool normals = tm.normals.size() == nv, uvs = tm.uvs.size() == nv, radiance = tm.colors.size() == nv;
+  std::uint32_t first = 0;
+  if (normals || uvs || radiance)
+    first = add_shading_vertices(nv, normals ? tm.normals.data() : nullptr, uvs ? tm.uvs.data() : nullptr,
+                                 radiance ? tm.colors.data() : nullptr);
+  reserve_more_triangles(tm.triangles.size());
+  for (const auto& t : tm.triangles) {
+    const Vec3f v0 = tm.positions[t[0]], v1 = tm.positions[t[1]], v2 = tm.positions[t[2]];
+    Aabb b = Aabb::of_point(v0);
+    b.extend(v1);
+    b.extend(v2);
+    add(PrimKind::Triangle, static_cast<std::uint32_t>(triangles_.size()), b, tag);
+    triangles_.push_back({v0, v1, v2});
+    ShadingRef ref;
+    ref.has_normals = normals;
+    ref.has_uvs = uvs;
+    ref.has_radiance = radiance;
+    if (normals || uvs || radiance) ref.vertex = {first + t[0], first + t[1], first + t[2]};
+    shading_.push_back(ref);
+  }
 }
 
 void SceneGeometry::add_sphere(Vec3 center, double radius, const Mat4& transform, PrimTag tag) {
@@ -144,22 +206,7 @@ SceneGeometry scene_geometry(const Scene& scene) {
       } else if (const auto* b = std::get_if<BoxShape>(&obj.shape)) {
         geo.add_box(b->min, b->max, m, tag);
       } else {
-        const bool normals = tm.normals.size() == tm.positions.size();
-        const bool uvs = tm.uvs.size() == tm.positions.size();
-        const bool radiance = tm.colors.size() == tm.positions.size();
-        geo.reserve_more_triangles(tm.triangles.size());
-        for (const auto& t : tm.triangles) {
-          TriangleShading sh;
-          sh.has_normals = normals;
-          sh.has_uvs = uvs;
-          sh.has_radiance = radiance;
-          for (std::size_t k = 0; k < 3; ++k) {
-            if (normals) sh.normals[k] = tm.normals[t[k]];
-            if (uvs) sh.uvs[k] = tm.uvs[t[k]];
-            if (radiance) sh.radiance[k] = tm.colors[t[k]];
-          }
-          geo.add_triangle(tm.positions[t[0]], tm.positions[t[1]], tm.positions[t[2]], tag, sh);
-        }
+        geo.add_mesh(tm, tag);
       }
     } catch (const Error& e) {
       fail(obj.name + ": " + e.what());
@@ -176,47 +223,46 @@ SceneAccel::SceneAccel(SceneGeometry geometry, const BvhConfig& config, ThreadPo
 
 void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPool* pool) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<Vec3f> centers(geometry.bounds_.size());
+  std::vector<Vec3f> centers;
+  reserve_huge_pages(centers, geometry.bounds_.size());
+  centers.resize(geometry.bounds_.size());
   for (std::size_t i = 0; i < centers.size(); ++i) centers[i] = geometry.bounds_[i].center();
   bvh_ = pool ? build_bvh(geometry.bounds_, centers, config, *pool) : build_bvh(geometry.bounds_, centers, config);
 
-  // Reorder every per-primitive array into slot order; triangles (and their normals) are stored
-  // per slot so the hot loop reads them without an indirection.
+  // Reorder the per-primitive arrays that traversal reads into slot order; triangles are stored
+  // per slot so the hot loop reads them without an indirection.  The shading attributes (read
+  // once per hit, ~100 bytes a triangle) stay in the order they were added: a slot's triangle is
+  // shading_[index_[slot]].
   const std::size_t n = geometry.size();
   if (geometry.triangles_.size() == n) {
-    // Only triangles (the meshes' case): primitive p is triangle p, and the arrays are permuted
-    // in place, cycle by cycle (new[s] = old[prim_indices[s]]), so no array of the size of the
-    // scene is allocated, zeroed and faulted in again.
+    // Only triangles (the meshes' case): primitive p is triangle p, and the arrays are gathered
+    // into slot order (new[s] = old[prim_indices[s]]): independent loads that the processor
+    // overlaps, where permuting in place along the cycles is a chain of dependent ones.  The new
+    // arrays are written once, in order, without zeroing them first (huge pages: few faults).
     geo_ = std::move(geometry);
     geo_.bounds_ = {};  // the BVH holds them now
-    geo_.index_ = bvh_.prim_indices;
+    geo_.index_.assign(bvh_.prim_indices.begin(), bvh_.prim_indices.end());
     const std::vector<std::uint32_t>& from = bvh_.prim_indices;
-    std::vector<bool> done(n, false);
-    for (std::size_t first = 0; first < n; ++first) {
-      if (done[first] || from[first] == first) continue;
-      const PrimTag tag = geo_.tags_[first];
-      const SceneGeometry::Triangle tri = geo_.triangles_[first];
-      const TriangleShading shading = geo_.shading_[first];
-      std::size_t s = first;
-      for (;;) {
-        done[s] = true;
-        const std::size_t p = from[s];
-        if (p == first) break;
-        geo_.tags_[s] = geo_.tags_[p];
-        geo_.triangles_[s] = geo_.triangles_[p];
-        geo_.shading_[s] = geo_.shading_[p];
-        s = p;
-      }
-      geo_.tags_[s] = tag;
-      geo_.triangles_[s] = tri;
-      geo_.shading_[s] = shading;
+    SceneGeometry::PrimArray<SceneGeometry::Triangle> triangles;
+    SceneGeometry::PrimArray<PrimTag> tags;
+    reserve_huge_pages(triangles, n);
+    reserve_huge_pages(tags, n);
+    for (std::size_t s = 0; s < n; ++s) {
+      triangles.push_back(geo_.triangles_[from[s]]);
+      tags.push_back(geo_.tags_[from[s]]);
     }
+    geo_.triangles_ = std::move(triangles);
+    geo_.tags_ = std::move(tags);
   } else {
     geo_.kinds_.resize(n);
     geo_.index_.resize(n);
     geo_.tags_.resize(n);
     geo_.triangles_.resize(n);
-    geo_.shading_.resize(n);
+    geo_.shading_ = std::move(geometry.shading_);
+    geo_.shading_vertices_ = geometry.shading_vertices_;
+    geo_.vertex_normals_ = std::move(geometry.vertex_normals_);
+    geo_.vertex_uvs_ = std::move(geometry.vertex_uvs_);
+    geo_.vertex_radiance_ = std::move(geometry.vertex_radiance_);
     geo_.analytic_ = std::move(geometry.analytic_);
     geo_.quads_ = std::move(geometry.quads_);
     for (std::size_t s = 0; s < n; ++s) {
@@ -224,16 +270,15 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
       geo_.kinds_[s] = geometry.kinds_[p];
       geo_.index_[s] = geometry.index_[p];
       geo_.tags_[s] = geometry.tags_[p];
-      if (geometry.kinds_[p] == PrimKind::Triangle) {
-        const std::uint32_t t = geometry.index_[p];
-        geo_.triangles_[s] = geometry.triangles_[t];
-        geo_.shading_[s] = geometry.shading_[t];
-      }
+      if (geometry.kinds_[p] == PrimKind::Triangle) geo_.triangles_[s] = geometry.triangles_[geometry.index_[p]];
     }
   }
   wide_ = WideBvh(bvh_);
   // The leaves of triangles in blocks of four for the 4-wide test.
   tri4_.clear();
+  std::size_t blocks = 0;
+  for (const BvhNode& node : bvh_.nodes) blocks += (node.count + 3) / 4;
+  reserve_huge_pages(tri4_, blocks);  // an upper bound (leaves with other primitives get none): no regrowth
   leaf_block_.assign(n, kNoBlock);
   for (const BvhNode& node : bvh_.nodes) {
     if (node.count == 0) continue;
@@ -451,18 +496,22 @@ SurfacePoint SceneAccel::surface(const Ray& ray, const Hit& hit) const {
       const float b0 = 1.0f - hit.u - hit.v;
       sp.position = tri.v0 * b0 + tri.v1 * hit.u + tri.v2 * hit.v;
       sp.geometric_normal = geometric_normal_of(tri.v0, tri.v1, tri.v2);
-      const TriangleShading& sh = geo_.shading_[s];
+      const SceneGeometry::ShadingRef& sh = geo_.shading_[geo_.index_[s]];
+      const auto& [i0, i1, i2] = sh.vertex;
       sp.shading_normal = sp.geometric_normal;
       if (sh.has_normals) {
-        const Vec3f n = sh.normals[0] * b0 + sh.normals[1] * hit.u + sh.normals[2] * hit.v;
+        const Vec3f* nv = geo_.vertex_normals_.data();
+        const Vec3f n = nv[i0] * b0 + nv[i1] * hit.u + nv[i2] * hit.v;
         if (length_squared(n) > 0) sp.shading_normal = normalize(n);
       }
       if (sh.has_uvs) {
-        sp.uv = sh.uvs[0] * b0 + sh.uvs[1] * hit.u + sh.uvs[2] * hit.v;
+        const Vec2f* uv = geo_.vertex_uvs_.data();
+        sp.uv = uv[i0] * b0 + uv[i1] * hit.u + uv[i2] * hit.v;
         sp.has_uv = true;
       }
       if (sh.has_radiance) {
-        sp.radiance = sh.radiance[0] * b0 + sh.radiance[1] * hit.u + sh.radiance[2] * hit.v;
+        const Vec3f* rv = geo_.vertex_radiance_.data();
+        sp.radiance = rv[i0] * b0 + rv[i1] * hit.u + rv[i2] * hit.v;
         sp.has_radiance = true;
       }
       break;
