@@ -4,11 +4,13 @@ wall-clock time of the whole mpirun (medians of --runs interleaved runs: every K
 so that changes in the machine's load affect all alike), rank 0's render and composite times, and
 for depth compositing the pixels and bytes each rank sends against the textbook binary-swap cost
 A·(1 − 1/p) pixels per rank (p = the largest power of two ≤ K; a rank above p sends its whole
-frame A in the fold), plus the geometry each rank keeps.  Prints Markdown tables
-(docs/distributed.md).
+frame A in the fold), plus the geometry each rank prepares and its process's peak resident memory.
+The machine's load average (os.getloadavg) before and after is printed with the tables, since
+other work on the machine changes the times.  Prints Markdown tables (docs/distributed.md).
 
 usage: bench/distribute/run.py [--runs 5] [--scene ../shared/scenes/stanford-bunny.json]
-                               [--size 1024x768] [--ranks 1,2,3,4,5] [--softgfx build/softgfx]"""
+                               [--size 1024x768] [--ranks 1,2,3,4,5] [--modes tiles,depth,frames]
+                               [--softgfx build/softgfx]"""
 import argparse
 import json
 import os
@@ -43,11 +45,13 @@ def main():
     ap.add_argument("--scene", default=os.path.join(root, "..", "shared", "scenes", "stanford-bunny.json"))
     ap.add_argument("--size", default="1024x768")
     ap.add_argument("--ranks", default="1,2,3,4,5")
+    ap.add_argument("--modes", default="tiles,depth,frames")
     ap.add_argument("--softgfx", default=os.path.join(root, "build", "softgfx"))
     a = ap.parse_args()
     w, h = (int(v) for v in a.size.split("x"))
     ranks = [int(v) for v in a.ranks.split(",")]
-    modes = ["tiles", "depth", "frames"]
+    modes = a.modes.split(",")
+    load_before = os.getloadavg()
     walls = {(m, k): [] for m in modes for k in ranks}
     last = {}
     with tempfile.TemporaryDirectory() as out:
@@ -57,8 +61,10 @@ def main():
                     wall, j = run(a.softgfx, a.scene, m, k, w, h, out)
                     walls[(m, k)].append(wall)
                     last[(m, k)] = j
+    load_after = os.getloadavg()
     print(f"scene {os.path.basename(a.scene)}, {w}x{h}, --threads 1 per rank, medians of {a.runs} runs "
-          f"(frames: 8 frames of a 360° orbit)\n")
+          f"(frames: 8 frames of a 360° orbit); {os.cpu_count()} CPUs, load average (1, 5, 15 min) "
+          f"{' '.join(f'{v:.2f}' for v in load_before)} before, {' '.join(f'{v:.2f}' for v in load_after)} after\n")
     print("| mode | ranks | mpirun wall (ms) | speed-up | rank 0 render (ms) | composite (ms) |")
     print("|---|---|---|---|---|---|")
     for m in modes:
@@ -67,17 +73,21 @@ def main():
             med = statistics.median(walls[(m, k)])
             t = last[(m, k)]["time_ms"]
             print(f"| {m} | {k} | {med:.0f} | {base / med:.2f} | {t['render']:.1f} | {t.get('composite', 0):.1f} |")
+    if "depth" not in modes:
+        return 0
     area = w * h
     print("\ndepth compositing, per rank (A = %d pixels):\n" % area)
-    print("| ranks | rank | triangles | geometry (KiB) | pixels sent (swap + fold) | textbook A·(1−1/p) | bytes sent (with the gather) |")
-    print("|---|---|---|---|---|---|---|")
+    print("| ranks | rank | triangles | geometry (KiB) | peak RSS (MiB) | pixels sent (swap + fold) | textbook A·(1−1/p) "
+          "| bytes sent (with the gather) |")
+    print("|---|---|---|---|---|---|---|---|")
     for k in ranks:
         p = 1
         while p * 2 <= k:
             p *= 2
         for f in last[("depth", k)]["per_rank"]:
             textbook = area if f["rank"] >= p else area - area // p
-            print(f"| {k} | {f['rank']} | {f['triangles']} | {f['geometry_bytes'] / 1024:.0f} | {f['pixels_sent']} "
+            print(f"| {k} | {f['rank']} | {f['triangles']} | {f['geometry_bytes'] / 1024:.0f} "
+                  f"| {f.get('peak_rss_bytes', 0) / 2**20:.1f} | {f['pixels_sent']} "
                   f"| {textbook} | {f['bytes_sent']} |")
     return 0
 

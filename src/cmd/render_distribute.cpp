@@ -34,6 +34,7 @@ nlohmann::json ranks_json(const std::vector<distribute::RankFigures>& ranks, Dis
       j["pixels_sent"] = f.pixels_sent;
       j["triangles"] = f.triangles;
       j["geometry_bytes"] = f.geometry_bytes;
+      j["peak_rss_bytes"] = f.peak_rss_bytes;
     }
     out.push_back(j);
   }

@@ -6,8 +6,10 @@
 #include <chrono>
 
 #include <softgfx/distribute/depth_composite.h>
+#include <softgfx/distribute/max_allreduce.h>
 #include <softgfx/distribute/work_farm.h>
 #include <softgfx/util/error.h>
+#include <softgfx/util/peak_memory.h>
 #include <softgfx/util/stopwatch.h>
 
 namespace softgfx::distribute {
@@ -71,6 +73,8 @@ DistributedResult render_depth(Communicator& comm, const Scene& scene, const Ren
   ro.share = comm.rank();
   ro.shares = comm.size();
   ro.keep_depth_keys = true;
+  // Each rank prepares only its share; the shadow maps of the shares merge into the scene's.
+  ro.merge_shadow_keys = [&comm](std::span<float> keys) { max_allreduce(comm, keys); };
   const SteadyClock::time_point t0 = SteadyClock::now();
   RasterRenderer renderer(scene, ro);
   me.build_ms = ms_since(t0);
@@ -81,6 +85,7 @@ DistributedResult render_depth(Communicator& comm, const Scene& scene, const Ren
   RasterFrame frame = renderer.render();
   me.render_ms = ms_since(t1);
   me.items = 1;
+  me.peak_rss_bytes = peak_resident_bytes();
 
   DepthLayer layer;
   layer.width = frame.width();

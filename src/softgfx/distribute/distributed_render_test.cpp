@@ -79,6 +79,56 @@ TEST(DistributedRender, TilesAndDepthSharesEqualOneProcessForOneToFiveRanks) {
   }
 }
 
+// Shares cut through meshes whose vertex normals are computed from the faces around each vertex
+// (a smooth one and one with a crease angle), and two lights cast shadows (a cube map and a
+// directional map), so a share's pixels depend on other shares' faces and occluders.
+TEST(DistributedRender, DepthSharesWithSmoothNormalsAndShadowsEqualOneProcess) {
+  const Scene scene = load_scene(std::string(SOFTGFX_SOURCE_DIR) + "/docs/scenes/depth-shares.json").scene;
+  for (const ShadingMode shading : {ShadingMode::Phong, ShadingMode::Gouraud, ShadingMode::Hybrid}) {
+    RenderOptions o;
+    o.keep_depth = true;
+    o.threads = 1;
+    o.raster.shading = shading;
+    const RenderResult one = render_scene(scene, o);
+    ASSERT_EQ(one.raster.shadow_maps, 7u) << "a cube and a directional map";
+    for (int k = 2; k <= 5; ++k) {
+      const DistributedResult d = on_ranks(k, scene, o, DistributeMode::Depth);
+      EXPECT_TRUE(same_image(d.result.color, one.color)) << to_string(shading) << ", " << k << " ranks";
+      EXPECT_TRUE(same_floats(d.result.depth, one.depth)) << to_string(shading) << ", " << k << " ranks";
+    }
+  }
+}
+
+// Without its shadow maps' merge, a share alone misses the other shares' shadows: the merge is
+// what makes the shares' colours right (a check that the test above can fail).
+TEST(DistributedRender, AShareAloneCastsOnlyItsOwnShadows) {
+  const Scene scene = load_scene(std::string(SOFTGFX_SOURCE_DIR) + "/docs/scenes/depth-shares.json").scene;
+  RasterOptions whole;
+  whole.threads = 1;
+  // Share 0 of 4 holds the floor and the first hill; the sphere, whose shadow falls on the floor,
+  // is in the last share.
+  RasterOptions last = whole;
+  last.share = 0;
+  last.shares = 4;
+  last.merge_shadow_keys = [](std::span<float>) {};  // no other shares: its own occluders only
+  RasterOptions merged = last;
+  merged.merge_shadow_keys = nullptr;  // the maps from the whole scene
+  const RasterFrame alone = render_raster(scene, last), right = render_raster(scene, merged);
+  EXPECT_FALSE(same_image(alone.color, right.color));
+  // Where the first share drew, with the whole scene's maps, its colours are the whole frame's.
+  const RasterFrame one = render_raster(scene, whole);
+  int drawn = 0, equal = 0;
+  for (int y = 0; y < one.height(); ++y)
+    for (int x = 0; x < one.width(); ++x)
+      if (right.color.at(x, y).a > 0) {
+        ++drawn;
+        const Rgba a = right.color.at(x, y), b = one.color.at(x, y);
+        equal += a.r == b.r && a.g == b.g && a.b == b.b;
+      }
+  EXPECT_GT(drawn, 0);
+  EXPECT_GT(equal, 0);
+}
+
 TEST(DistributedRender, TilesServeTheOtherMethods) {
   const Scene scene = ties_scene();
   for (const RenderMethod m : {RenderMethod::Raytrace, RenderMethod::Wireframe}) {

@@ -6,6 +6,11 @@
 #include <cstdint>
 #include <limits>
 
+#include <softgfx/scene/scene.h>
+#include <softgfx/util/error.h>
+#include <softgfx/scene/tessellate.h>
+#include <softgfx/util/parallel.h>
+
 namespace softgfx::raster_detail {
 namespace {
 
@@ -51,6 +56,30 @@ void keep_triangle_share(std::vector<MeshData>& meshes, std::size_t first, std::
     keep_indexed(md.uvs, kept);
     keep_indexed(md.colors, kept);
   }
+}
+
+std::vector<MeshData> prepare_mesh_share(const Scene& scene, const RasterOptions& options, ThreadPool& pool, int share,
+                                         int shares, std::size_t& total) {
+  const TessellationLevels levels = tessellation_levels(options);
+  const std::size_t n = scene.objects.size();
+  std::vector<std::size_t> count(n);
+  pool.parallel_for(n, [&](std::size_t i, int) { count[i] = tessellated_triangle_count(scene.objects[i], levels); });
+  std::vector<std::size_t> base(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) base[i + 1] = base[i] + count[i];
+  total = base[n];
+  const auto bound = [&](int s) { return total * static_cast<std::size_t>(s) / static_cast<std::size_t>(shares); };
+  const std::size_t first = bound(share), end = bound(share + 1);
+  const float cos_crease = crease_cosine(options);
+  std::vector<MeshData> meshes(n);
+  pool.parallel_for(n, [&](std::size_t i, int) {
+    // The object's part of the share (empty for the objects outside it, which keep their material
+    // and closedness: the attribute layout depends on every mesh's).
+    const TriangleWindow window{std::clamp(first, base[i], base[i + 1]) - base[i], std::clamp(end, base[i], base[i + 1]) - base[i]};
+    std::size_t made = 0;
+    meshes[i] = mesh_data(tessellate_window(scene.objects[i], levels, window, &made), cos_crease);
+    if (made != count[i]) fail("an object's triangles were counted twice differently");
+  });
+  return meshes;
 }
 
 std::size_t mesh_bytes(const std::vector<MeshData>& meshes) {

@@ -39,38 +39,47 @@ bool layout_fits(const LayoutNeeds& needs, int groups) {
          (needs.mode != ShadingMode::Flat || flat_planes <= kMaxClipStride - 4);
 }
 
-std::vector<MeshData> prepare_meshes(const Scene& scene, const RasterOptions& options, ThreadPool& pool) {
+MeshData mesh_data(TriangleMesh&& tess, float cos_crease) {
+  MeshData md;
+  md.material = tess.material;
+  md.closed = tess.closed;
+  md.positions = std::move(tess.positions);
+  md.normals = std::move(tess.normals);
+  md.uvs = std::move(tess.uvs);
+  md.colors = std::move(tess.colors);
+  md.triangles = std::move(tess.triangles);
+  const std::size_t nv = md.positions.size();
+  md.normals.resize(nv);  // (the tessellation gives one per position; be safe)
+  if (!md.uvs.empty()) md.uvs.resize(nv);
+  if (!md.colors.empty()) md.colors.resize(nv);
+  md.face_normals.reserve(md.triangles.size());
+  md.curved.reserve(md.triangles.size());
+  for (const auto& tri : md.triangles) {
+    if (tri[0] >= nv || tri[1] >= nv || tri[2] >= nv) fail("tessellation produced a vertex index out of range");
+    // The face normal in double: thin triangles lose it in float.
+    const Vec3 n = normalize(outward_normal(to_double(md.positions[tri[0]]), to_double(md.positions[tri[1]]),
+                                            to_double(md.positions[tri[2]])));
+    const Vec3f nf = to_float(n);
+    md.face_normals.push_back(nf);
+    md.curved.push_back(is_curved(nf, md.normals[tri[0]], md.normals[tri[1]], md.normals[tri[2]], cos_crease) ? 1 : 0);
+  }
+  return md;
+}
+
+TessellationLevels tessellation_levels(const RasterOptions& options) {
   TessellationLevels levels;
   if (options.sphere_segments > 0) levels.sphere_segments = options.sphere_segments;
   if (options.patch_steps > 0) levels.patch_steps = options.patch_steps;
-  std::vector<TriangleMesh> tess = tessellate(scene, levels);
-  const float cos_crease = static_cast<float>(std::cos(radians(options.hybrid_crease_deg)));
+  return levels;
+}
+
+float crease_cosine(const RasterOptions& options) { return static_cast<float>(std::cos(radians(options.hybrid_crease_deg))); }
+
+std::vector<MeshData> prepare_meshes(const Scene& scene, const RasterOptions& options, ThreadPool& pool) {
+  std::vector<TriangleMesh> tess = tessellate(scene, tessellation_levels(options));
+  const float cos_crease = crease_cosine(options);
   std::vector<MeshData> meshes(tess.size());
-  pool.parallel_for(tess.size(), [&](std::size_t i, int) {
-    MeshData& md = meshes[i];
-    md.material = tess[i].material;
-    md.closed = tess[i].closed;
-    md.positions = std::move(tess[i].positions);
-    md.normals = std::move(tess[i].normals);
-    md.uvs = std::move(tess[i].uvs);
-    md.colors = std::move(tess[i].colors);
-    md.triangles = std::move(tess[i].triangles);
-    const std::size_t nv = md.positions.size();
-    md.normals.resize(nv);  // (the tessellation gives one per position; be safe)
-    if (!md.uvs.empty()) md.uvs.resize(nv);
-    if (!md.colors.empty()) md.colors.resize(nv);
-    md.face_normals.reserve(md.triangles.size());
-    md.curved.reserve(md.triangles.size());
-    for (const auto& tri : md.triangles) {
-      if (tri[0] >= nv || tri[1] >= nv || tri[2] >= nv) fail("tessellation produced a vertex index out of range");
-      // The face normal in double: thin triangles lose it in float.
-      const Vec3 n = normalize(outward_normal(to_double(md.positions[tri[0]]), to_double(md.positions[tri[1]]),
-                                              to_double(md.positions[tri[2]])));
-      const Vec3f nf = to_float(n);
-      md.face_normals.push_back(nf);
-      md.curved.push_back(is_curved(nf, md.normals[tri[0]], md.normals[tri[1]], md.normals[tri[2]], cos_crease) ? 1 : 0);
-    }
-  });
+  pool.parallel_for(tess.size(), [&](std::size_t i, int) { meshes[i] = mesh_data(std::move(tess[i]), cos_crease); });
   return meshes;
 }
 

@@ -52,11 +52,20 @@ RasterRenderer::Impl::Impl(const Scene& scene_in, const RasterOptions& opt) : op
   const Scene* scene = &scene_in;
   view = opt.camera ? view_transform(*opt.camera, width, height) : view_transform(camera_for(scene_in, width, height), width, height);
 
-  meshes = raster_detail::prepare_meshes(*scene, options, pool);
+  if (opt.shares < 1 || opt.share < 0 || opt.share >= opt.shares)
+    fail_field("share", std::to_string(opt.share) + " of " + std::to_string(opt.shares) + " is not a share (0 … shares − 1)");
+  if (opt.shares > 1 && opt.visibility != Visibility::ZBuffer)
+    fail_field_value("visibility", to_string(opt.visibility), "a share of the triangles needs the z-buffer");
+  // Sort-last: only the share is prepared, unless its shadow maps can only come from the whole scene.
+  const bool share_only = opt.shares > 1 && (!opt.shadows || scene->lights.empty() || opt.merge_shadow_keys);
+  if (share_only)
+    meshes = raster_detail::prepare_mesh_share(*scene, options, pool, opt.share, opt.shares, triangle_total);
+  else
+    meshes = raster_detail::prepare_meshes(*scene, options, pool);
   geometry.clear();
   for (const MeshData& md : meshes) {
     geometry.push_back({md.positions, md.triangles, culls_back_faces(options.cull, md.closed)});
-    triangle_total += md.triangles.size();
+    if (!share_only) triangle_total += md.triangles.size();
   }
 
   // The materials by the one rule every renderer follows (shading/materials.h); a mesh's material
@@ -95,13 +104,17 @@ RasterRenderer::Impl::Impl(const Scene& scene_in, const RasterOptions& opt) : op
   }
   shading = std::make_unique<ShadingContext>(*scene, view, light_shadow_map);
   // Shadow maps depend on the scene and its lights only, not on the camera: rendered once, here.
-  for (ShadowMap& sm : shadow_maps) sm.render(geometry, pool);
-  // Sort-last: only the share is drawn (and kept), once the shadow maps have seen every occluder.
-  if (opt.shares < 1 || opt.share < 0 || opt.share >= opt.shares)
-    fail_field("share", std::to_string(opt.share) + " of " + std::to_string(opt.shares) + " is not a share (0 … shares − 1)");
-  if (opt.shares > 1) {
-    if (opt.visibility != Visibility::ZBuffer)
-      fail_field_value("visibility", to_string(opt.visibility), "a share of the triangles needs the z-buffer");
+  for (ShadowMap& sm : shadow_maps) {
+    sm.render(geometry, pool);
+    // A share's maps hold its own occluders: merged with the other shares' into the whole scene's.
+    if (share_only)
+      for (ShadowFace& f : sm.faces())
+        opt.merge_shadow_keys(std::span<float>(f.depth.at(0, 0), static_cast<std::size_t>(f.depth.rect().width()) *
+                                                                     static_cast<std::size_t>(f.depth.rect().height())));
+  }
+  // Sort-last from the whole scene: only the share is drawn (and kept), once the shadow maps have
+  // seen every occluder.
+  if (opt.shares > 1 && !share_only) {
     const auto bound = [&](int s) { return triangle_total * static_cast<std::size_t>(s) / static_cast<std::size_t>(opt.shares); };
     raster_detail::keep_triangle_share(meshes, bound(opt.share), bound(opt.share + 1));
     for (std::size_t m = 0; m < meshes.size(); ++m)

@@ -24,7 +24,9 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -117,11 +119,17 @@ struct RasterOptions {
 
   // Sort-last rendering, one share of the scene per process: of the tessellated scene's T
   // triangles in scene order only share s of `shares`, [⌊s·T/shares⌋, ⌊(s+1)·T/shares⌋), is drawn,
-  // and only it is kept after the preparation (render/detail/draw_share.h).  The camera's fit, the
-  // vertex normals and the shadow maps still come from the whole scene, so a pixel where the
-  // share's nearest triangle is the whole scene's nearest gets the whole frame's colour, bit for
-  // bit.  z-buffer only.
+  // and only it is prepared (render/detail/draw_share.h).  The camera's fit (from the scene's
+  // bounds), the vertex normals (a mesh's, from every face around a vertex) and the shadow maps
+  // are still the whole scene's, so a pixel where the share's nearest triangle is the whole
+  // scene's nearest gets the whole frame's colour, bit for bit.  z-buffer only.
   int share = 0, shares = 1;
+  // With shares > 1 and shadows: each share renders its shadow maps from its own triangles and
+  // this turns each map face's depth keys (resolution² floats, nearer = larger) into the
+  // per-texel maximum over every share's — a shadow map is a z-buffer from the light, so the
+  // maximum is the whole scene's map, exactly.  Every share calls it for the same faces in the
+  // same order.  Without it, the whole scene is prepared for the shadow maps, then cut to the share.
+  std::function<void(std::span<float>)> merge_shadow_keys;
   // Keep the z-buffer's keys (RasterFrame::depth_keys): what the depth test compared, so that
   // frames of shares composite exactly as one z-buffer would have decided.
   bool keep_depth_keys = false;

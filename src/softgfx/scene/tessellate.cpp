@@ -198,13 +198,30 @@ class CornerVertexMap {
 // `normals`[index of the corner]: `corner_normal`[corner], or without it
 // `position_normal`[position of the corner].  No `tri`: m is all triangles and each face is its
 // own (the triangulation would be face f = corners 3f, 3f+1, 3f+2).
+// With a window, only the output triangles [window.begin, window.end) are made (the vertices they
+// use numbered in first-use order, as in the whole list) and `counted` gets the whole list's
+// count.  An output triangle is one whose three corners are three vertices: a corner's vertex is
+// its key (position, normal, texture coordinate), and within one face two corners at one position
+// get one computed normal (each corner's sum then takes the same faces: its own face is within
+// the crease angle of itself), so comparing positions, texture coordinates and `key_normal` (the
+// file's corner normals, or empty for computed ones) decides it without computing the normals.
 void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::vector<std::uint32_t>& corner_normal,
                     const std::vector<std::uint32_t>& position_normal, const Triangulation* tri, std::size_t begin,
-                    std::size_t end, bool uvs, const FaceFilter& filter, bool baked, Builder& b, TriangleMesh& out) {
+                    std::size_t end, bool uvs, const FaceFilter& filter, bool baked, Builder& b, TriangleMesh& out,
+                    const TriangleWindow& window = {}, const std::vector<std::uint32_t>& key_normal = {},
+                    std::size_t* counted = nullptr) {
   // Sized by the triangles drawn, not the mesh: a part of a split mesh may be a single face.
-  CornerVertexMap vertex_of(m.positions.size(), 3 * (end - begin), corner_normal.empty() && !uvs);
-  if (vertex_of.flat()) b.reserve(std::min(m.positions.size(), 3 * (end - begin)), uvs, baked);
-  out.triangles.reserve(end - begin);
+  const std::size_t drawn = std::min(end - begin, window.end - std::min(window.begin, window.end));
+  CornerVertexMap vertex_of(m.positions.size(), 3 * drawn, corner_normal.empty() && !uvs);
+  if (vertex_of.flat() && drawn > 0) b.reserve(std::min(m.positions.size(), 3 * drawn), uvs, baked);
+  out.triangles.reserve(drawn);
+  const bool whole = window.begin == 0 && window.end == TriangleWindow{}.end && !counted;
+  auto same_vertex = [&](std::uint32_t ca, std::uint32_t cb) {
+    return m.position_indices[ca] == m.position_indices[cb] &&
+           (!uvs || m.texcoord_indices[ca] == m.texcoord_indices[cb]) &&
+           (key_normal.empty() || key_normal[ca] == key_normal[cb]);
+  };
+  std::size_t output = 0;  // output triangles so far
   auto corner_vertex = [&](std::uint32_t c) {
     const std::uint32_t p = m.position_indices[c];
     const std::uint32_t n = corner_normal.empty() ? position_normal[p] : corner_normal[c];
@@ -220,9 +237,15 @@ void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::
     if (!filter.keeps(m, face)) continue;
     const auto c0 = tri ? tri->corners[i][0] : static_cast<std::uint32_t>(3 * i);
     const auto c1 = tri ? tri->corners[i][1] : c0 + 1, c2 = tri ? tri->corners[i][2] : c0 + 2;
+    if (!whole) {
+      if (same_vertex(c0, c1) || same_vertex(c1, c2) || same_vertex(c0, c2)) continue;  // not output
+      const std::size_t at = output++;
+      if (at < window.begin || at >= window.end) continue;
+    }
     const std::uint32_t a = corner_vertex(c0), bb = corner_vertex(c1), c = corner_vertex(c2);
     b.triangle(a, bb, c);
   }
+  if (counted) *counted = output;
 }
 
 // Every face a triangle (face f: corners 3f .. 3f+2).
@@ -233,22 +256,25 @@ bool all_triangles(const Mesh& m) {
 }
 
 void tessellate_mesh(const Mesh& m, double crease_angle_deg, const FaceFilter& filter, bool baked, Builder& b,
-                     TriangleMesh& out) {
+                     TriangleMesh& out, const TriangleWindow& window = {}, std::size_t* counted = nullptr) {
   // The file's normals, or area-weighted ones within the crease angle, computed beside the mesh
-  // (not into a copy of it).
+  // (not into a copy of it) — not at all when the window is empty (counting only).
   CornerNormals computed;
   const bool own = m.has_normals() && every_corner(m.normal_indices);
-  if (!own) computed = corner_normals(m, {NormalWeighting::Area, crease_angle_deg});
+  const bool counting = counted && window.begin >= window.end;
+  if (!own && !counting) computed = corner_normals(m, {NormalWeighting::Area, crease_angle_deg});
   const std::vector<Vec3>& normals = own ? m.normals : computed.normals;
   const std::vector<std::uint32_t>& corner_normal = own ? m.normal_indices : computed.normal_indices;
+  const std::vector<std::uint32_t> none;
+  const std::vector<std::uint32_t>& key_normal = own ? m.normal_indices : none;
   const bool uvs = m.has_texcoords() && every_corner(m.texcoord_indices);
   // A mesh of triangles is its own triangulation: the copy of its corners is not made.
   if (all_triangles(m))
     return emit_triangles(m, normals, corner_normal, computed.position_normal, nullptr, 0, m.face_count(), uvs, filter,
-                          baked, b, out);
+                          baked, b, out, window, key_normal, counted);
   const Triangulation tri = triangulate(m);
   emit_triangles(m, normals, corner_normal, computed.position_normal, &tri, 0, tri.corners.size(), uvs, filter, baked,
-                 b, out);
+                 b, out, window, key_normal, counted);
 }
 
 // The prepared parts of a split mesh, when `object` is one of them.
@@ -433,6 +459,11 @@ bool is_closed_surface(const Mesh& mesh) {
 }
 
 TriangleMesh tessellate(const SceneObject& object, const TessellationLevels& levels) {
+  return tessellate_window(object, levels, {}, nullptr);
+}
+
+TriangleMesh tessellate_window(const SceneObject& object, const TessellationLevels& levels, const TriangleWindow& window,
+                               std::size_t* total) {
   Mesh storage;
   const ObjectPolygons p = object_polygons(object, levels, storage);
   TriangleMesh out;
@@ -444,11 +475,12 @@ TriangleMesh tessellate(const SceneObject& object, const TessellationLevels& lev
   if (const MeshParts* parts = parts_of(object, k)) {
     // One part of a split mesh: only its own triangles, from the work done once for the mesh.
     emit_triangles(*parts->mesh, parts->mesh->normals, parts->mesh->normal_indices, {}, &parts->triangles,
-                   parts->triangle_start[k], parts->triangle_start[k + 1], parts->uvs, {}, baked, b, out);
+                   parts->triangle_start[k], parts->triangle_start[k + 1], parts->uvs, {}, baked, b, out, window,
+                   parts->mesh->normal_indices, total);
     out.closed = parts->closed;
     return out;
   }
-  tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, baked, b, out);
+  tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, baked, b, out, window, total);
   out.closed = p.closed == ObjectPolygons::Solid || (p.closed == ObjectPolygons::FromTopology && is_closed_surface(*p.mesh));
   return out;
 }
@@ -535,6 +567,12 @@ PreparedScene prepare_scene(const Scene& scene, const TessellationLevels& levels
 
 std::vector<TriangleMesh> tessellate(const Scene& scene, const TessellationLevels& options) {
   return prepare_scene(scene, options).meshes;
+}
+
+std::size_t tessellated_triangle_count(const SceneObject& object, const TessellationLevels& levels) {
+  std::size_t n = 0;
+  tessellate_window(object, levels, {0, 0}, &n);
+  return n;
 }
 
 std::size_t triangle_count(const std::vector<TriangleMesh>& meshes) {

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +43,22 @@ TriangleMesh tessellate(const SceneObject& object, const TessellationLevels& opt
 std::vector<TriangleMesh> tessellate(const Scene& scene, const TessellationLevels& options = {});
 
 std::size_t triangle_count(const std::vector<TriangleMesh>& meshes);
+
+// A window on an object's triangle list: triangles [begin, end) of tessellate(object), in order.
+struct TriangleWindow {
+  std::size_t begin = 0, end = SIZE_MAX;
+};
+// tessellate(object, levels) restricted to the triangles of `window` — sort-last rendering's
+// share of an object — made without making the others: only the vertices those triangles use
+// (numbered in first-use order), and each kept triangle and vertex bit for bit as in the whole
+// tessellation.  `total` (if given) gets the whole list's count.  A mesh's computed vertex normals
+// still read every face around a vertex (they are the whole mesh's); with an empty window they
+// are not computed at all.
+TriangleMesh tessellate_window(const SceneObject& object, const TessellationLevels& levels, const TriangleWindow& window,
+                               std::size_t* total);
+// The number of triangles tessellate(object, levels) makes, without making them (a generated
+// shape's polygons are made; a mesh's normals are not computed).
+std::size_t tessellated_triangle_count(const SceneObject& object, const TessellationLevels& levels = {});
 
 // ---- The one scene preparation of every renderer ----------------------------------------------
 // The rasterizer and the ray tracer draw an object's world-space triangles (prepare_object); the

@@ -225,6 +225,62 @@ namespace {
 // for the whole mesh: the triangles, normals, texture coordinates and closed flag must be exactly
 // those of filtering the whole mesh per part (the former way, kept for parts without it), and
 // the prepared data must be shared by every part and hold each face once.
+
+// tessellate_window against the whole tessellation: for K = 1 … 5 windows of ⌊kT/K⌋ … ⌊(k+1)T/K⌋
+// the triangles, in order, have the whole list's corner values bit for bit, and the count is T.
+void expect_windows_cut_the_whole(const SceneObject& o, const std::string& what) {
+  const TriangleMesh whole = tessellate(o);
+  const std::size_t t = whole.triangles.size();
+  EXPECT_EQ(tessellated_triangle_count(o), t) << what;
+  for (std::size_t k = 1; k <= 5; ++k) {
+    std::size_t next = 0;
+    for (std::size_t s = 0; s < k; ++s) {
+      std::size_t total = 0;
+      const TriangleMesh part = tessellate_window(o, {}, {t * s / k, t * (s + 1) / k}, &total);
+      EXPECT_EQ(total, t) << what;
+      ASSERT_EQ(part.triangles.size(), t * (s + 1) / k - t * s / k) << what << ", share " << s << " of " << k;
+      EXPECT_LE(part.positions.size(), 3 * part.triangles.size()) << what << ": only the share's vertices";
+      EXPECT_EQ(part.closed, whole.closed) << what;
+      for (const auto& tri : part.triangles) {
+        const auto& w = whole.triangles[next++];
+        for (std::size_t c = 0; c < 3; ++c) {
+          EXPECT_EQ(part.positions[tri[c]], whole.positions[w[c]]) << what;
+          EXPECT_EQ(part.normals[tri[c]], whole.normals[w[c]]) << what;
+          if (!whole.uvs.empty()) {
+            EXPECT_EQ(part.uvs[tri[c]], whole.uvs[w[c]]) << what;
+          }
+        }
+      }
+    }
+    EXPECT_EQ(next, t) << what;
+  }
+}
+
+TEST(Tessellate, WindowsCutTheWholeTessellationBitForBit) {
+  auto tetra = std::make_shared<const Mesh>(tetrahedron());
+  expect_windows_cut_the_whole(object_of(MeshShape{"", tetra}), "smooth tetrahedron");
+  expect_windows_cut_the_whole(object_of(MeshShape{"", tetra, 0.0}, scale3d(1, -1, 1)), "creased, mirrored tetrahedron");
+  // Quads (triangulated), a face repeating a position (its degenerate triangle is dropped) and a
+  // crease angle between 0 and 180: computed normals in the general path.
+  Mesh grid;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) grid.positions.push_back({double(i), 0.3 * double((i * j) % 3), double(j)});
+  for (std::uint32_t j = 0; j < 3; ++j)
+    for (std::uint32_t i = 0; i < 3; ++i) {
+      const std::uint32_t a = 4 * j + i;
+      grid.add_face({a, a + 4, a + 5, a + 1});
+    }
+  grid.add_face({0, 0, 5});
+  expect_windows_cut_the_whole(object_of(MeshShape{"", std::make_shared<const Mesh>(grid), 25.0}), "grid, crease 25");
+  expect_windows_cut_the_whole(object_of(MeshShape{"", std::make_shared<const Mesh>(grid)}), "grid, smooth");
+  Mesh box = make_box({0, 0, 0}, {1, 2, 3});  // the file's normals, one per face
+  expect_windows_cut_the_whole(object_of(MeshShape{"", std::make_shared<const Mesh>(box)}), "box with normals");
+  expect_windows_cut_the_whole(object_of(SphereShape{{0, 0, 0}, 1}), "sphere");
+  SceneObject teapot = object_of(TeapotShape{});
+  teapot.tessellation = 4;
+  expect_windows_cut_the_whole(teapot, "teapot");
+}
+
 TEST(Tessellate, SplitMeshPartsMatchFilteringTheWholeMesh) {
   // A closed cube of quads, no normals in the file (so they are computed), one material per face
   // except face 4, which has none, and face 5 which shares material 0.
@@ -256,6 +312,8 @@ TEST(Tessellate, SplitMeshPartsMatchFilteringTheWholeMesh) {
     SceneObject filtered = p;
     std::get<MeshShape>(filtered.shape).parts = nullptr;
     const TriangleMesh fast = tessellate(p), slow = tessellate(filtered);
+    expect_windows_cut_the_whole(p, p.name + " (a part)");
+    expect_windows_cut_the_whole(filtered, p.name + " (filtered)");
     EXPECT_EQ(fast.positions, slow.positions) << p.name;
     EXPECT_EQ(fast.normals, slow.normals) << p.name;
     EXPECT_EQ(fast.uvs, slow.uvs) << p.name;

@@ -17,6 +17,8 @@ namespace softgfx {
 class ShadingContext;
 class ThreadPool;
 struct Scene;
+struct TessellationLevels;
+struct TriangleMesh;
 
 namespace raster_detail {
 
@@ -67,6 +69,11 @@ struct MeshData {
 // The scene tessellated (at the options' levels) into float meshes with face normals and, for
 // hybrid shading, the curved flags (options.hybrid_crease_deg).
 std::vector<MeshData> prepare_meshes(const Scene& scene, const RasterOptions& options, ThreadPool& pool);
+// One tessellated mesh as MeshData (face normals in double, curved flags for cos_crease).
+MeshData mesh_data(TriangleMesh&& tess, float cos_crease);
+// The options' tessellation levels and the cosine of their hybrid crease angle.
+TessellationLevels tessellation_levels(const RasterOptions& options);
+float crease_cosine(const RasterOptions& options);
 
 // The attributes of vertices first .. first + count − 1 of `md` into out (layout.count floats
 // each): the side-dependent ones for the front and, when `both_sides`, for the back (normal −n).

@@ -1,0 +1,28 @@
+// peak_resident_bytes against a second source: the high-water mark is at least the resident size
+// the kernel reports now (/proc/self/statm, in pages), in the same unit (bytes), and
+// never falls.
+#include <softgfx/util/peak_memory.h>
+
+#include <fstream>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+namespace softgfx {
+namespace {
+
+TEST(PeakMemory, IsAtLeastTheResidentSizeNowAndNeverFalls) {
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t size_pages = 0, resident_pages = 0;
+  if (!(statm >> size_pages >> resident_pages)) GTEST_SKIP() << "no /proc/self/statm";
+  const std::uint64_t resident = resident_pages * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+  const std::uint64_t peak = peak_resident_bytes();
+  EXPECT_GE(peak, resident);
+  // (Kilobytes taken for bytes would be 1024 times too small.)
+  EXPECT_GT(size_pages, 0u);
+  EXPECT_GE(peak_resident_bytes(), peak);
+}
+
+}  // namespace
+}  // namespace softgfx
