@@ -85,7 +85,6 @@ DistributedResult render_depth(Communicator& comm, const Scene& scene, const Ren
   RasterFrame frame = renderer.render();
   me.render_ms = ms_since(t1);
   me.items = 1;
-  me.peak_rss_bytes = peak_resident_bytes();
 
   DepthLayer layer;
   layer.width = frame.width();
@@ -99,6 +98,7 @@ DistributedResult render_depth(Communicator& comm, const Scene& scene, const Ren
   layer = binary_swap_composite(comm, std::move(layer), &cs);
   me.composite_ms = cs.ms;
   me.pixels_sent = cs.pixels_sent;
+  me.peak_rss_bytes = peak_resident_bytes();
 
   DistributedResult out;
   if (comm.rank() == 0) {

@@ -32,7 +32,7 @@ struct RankFigures {
   std::uint64_t pixels_sent = 0;  // depth: in the swap rounds and the fold
   std::uint64_t triangles = 0;    // depth: of its share
   std::uint64_t geometry_bytes = 0;  // depth: the world-space geometry it keeps for drawing
-  std::uint64_t peak_rss_bytes = 0;  // depth: its process's peak resident memory after drawing
+  std::uint64_t peak_rss_bytes = 0;  // depth: its process's peak resident memory, compositing included
 };
 
 struct DistributedResult {
