@@ -23,8 +23,9 @@ add_distributed_test(tiles_wireframe_2 tiles 2 --method wireframe)
 add_distributed_test(tiles_radiosity_2 tiles 2 --method radiosity --patch-size 0.5 --iterations 4)
 add_distributed_test(depth_gouraud_noshadows_4 depth 4 --shading gouraud --shadows off)
 # Shares that cut through meshes with computed vertex normals, under two shadowing lights
-# (docs/scenes/depth-shares.json): each rank prepares only its share and the shadow maps merge.
-foreach(ranks 1 2 3 4 5)
+# (docs/scenes/depth-shares.json): each rank prepares only its share and the shadow maps merge
+# (K = 1 prepares the whole scene, as depth_1 does already).
+foreach(ranks 2 3 4 5)
   add_test(NAME distributed_depth_shares_${ranks}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_distributed.sh $<TARGET_FILE:softgfx_cli> ${MPIEXEC_EXECUTABLE}
                    depth ${ranks} ${CMAKE_CURRENT_SOURCE_DIR}/docs/scenes/depth-shares.json

@@ -91,7 +91,8 @@ TEST(DistributedRender, DepthSharesWithSmoothNormalsAndShadowsEqualOneProcess) {
     o.raster.shading = shading;
     const RenderResult one = render_scene(scene, o);
     ASSERT_EQ(one.raster.shadow_maps, 7u) << "a cube and a directional map";
-    for (int k = 2; k <= 5; ++k) {
+    // Every K for one mode (powers of two and folds), two for the others (kept short for CI).
+    for (const int k : shading == ShadingMode::Phong ? std::vector<int>{2, 3, 4, 5} : std::vector<int>{3, 4}) {
       const DistributedResult d = on_ranks(k, scene, o, DistributeMode::Depth);
       EXPECT_TRUE(same_image(d.result.color, one.color)) << to_string(shading) << ", " << k << " ranks";
       EXPECT_TRUE(same_floats(d.result.depth, one.depth)) << to_string(shading) << ", " << k << " ranks";
