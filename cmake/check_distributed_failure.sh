@@ -3,7 +3,9 @@
 # usage: check_distributed_failure.sh SOFTGFX MPIEXEC SCENE WORKDIR CASE
 #   missing-scene: rank 2 of 3 is given a scene file that does not exist (it fails while preparing);
 #   other-arguments: rank 2 is given another image width;
-#   rank-dies: rank 2 is a process that exits at once with status 3.
+#   rank-dies: rank 2 is a process that exits at once with status 3;
+#   killed-mid-run: rank 2 is killed (SIGKILL) a second into a larger render, while the ranks
+#   prepare and draw their shares or wait for one another: mpirun ends the others and says which.
 set -uo pipefail
 exe=$1 mpiexec=$2 scene=$3 dir=$4 case=$5
 mkdir -p "$dir"
@@ -17,6 +19,11 @@ case $case in
     status=$? want="rank 2: started with other arguments than rank 0" ;;
   rank-dies) "${run[@]}" -n 1 sh -c 'exit 3' >out.txt 2>err.txt
     status=$? want="" ;;
+  killed-mid-run)
+    big=(render "$scene" --distribute depth --width 1600 --height 1200 --threads 1 -o fail.png --quiet)
+    "$mpiexec" --oversubscribe --timeout 50 -n 2 "$exe" "${big[@]}" : -n 1 \
+      sh -c '"$0" "$@" & pid=$!; sleep 1; kill -9 $pid; wait $pid' "$exe" "${big[@]}" >out.txt 2>err.txt
+    status=$? want="exited with non-zero status" ;;
   *) echo "unknown case $case" >&2; exit 2 ;;
 esac
 cat err.txt

@@ -32,7 +32,7 @@ foreach(ranks 2 3 4 5)
                    ${distributed_dir}/depth_shares_${ranks} --shading hybrid)
   set_tests_properties(distributed_depth_shares_${ranks} PROPERTIES TIMEOUT 90 ENVIRONMENT "${distributed_env}")
 endforeach()
-foreach(case missing-scene other-arguments rank-dies)
+foreach(case missing-scene other-arguments rank-dies killed-mid-run)
   add_test(NAME distributed_fails_${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_distributed_failure.sh $<TARGET_FILE:softgfx_cli>
                    ${MPIEXEC_EXECUTABLE} ${distributed_scene} ${distributed_dir}/fails_${case} ${case})
