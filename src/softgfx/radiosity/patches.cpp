@@ -147,7 +147,7 @@ PatchSet make_patches(const Scene& scene, const PatchOptions& options) {
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
     const SceneObject& object = scene.objects[o];
     const Material& m = scene.materials.at(object.material);
-    const Color rho = clamp(m.color * m.kd, 0.0, 0.999);
+    const Color rho = clamp(diffuse_albedo(m), 0.0, 0.999);  // the BRDF's diffuse lobe (shading/brdf.h)
     const Mesh mesh = world_polygons(object);  // every renderer's polygons (scene/tessellate.h)
     std::vector<Vec3> poly;
     for (std::size_t f = 0; f < mesh.face_count(); ++f) {

@@ -214,7 +214,7 @@ __attribute__((flatten)) void RasterRenderer::Impl::draw_triangles(const ScreenR
               LaneMask lanes;
               const unsigned pass = test_lanes(x, y, mask, z, lanes);
               if (!pass) return;
-              float a[8][8];
+              float a[11][8];  // normal, position, uv (textured), u direction (anisotropic UV meshes)
               eval_planes(t, pl, n_planes, x, y, z, persp, a);
               const std::size_t o = offset(x, y);
               for (unsigned m = pass; m; m &= m - 1) {
@@ -228,7 +228,12 @@ __attribute__((flatten)) void RasterRenderer::Impl::draw_triangles(const ScreenR
                 for (int g = 1; g < groups; ++g)
                   vis[g - 1] = shadow_maps[static_cast<std::size_t>(shading->group_shadow_map(g))].visibility(pos, face_normal);
                 const Vec3f texel = tex.empty() ? Vec3f{1, 1, 1} : tex.sample(a[6][lane], a[7][lane]);
-                const Vec3f c = shading->pixel<M>(rec.material, pos, n, texel, vis);
+                Vec3f tangent{};
+                if constexpr (is_anisotropic(M)) {
+                  const int at = tex.empty() ? 6 : 8;
+                  if (n_planes >= at + 3) tangent = {a[at][lane], a[at + 1][lane], a[at + 2][lane]};
+                }
+                const Vec3f c = shading->pixel<M>(rec.material, pos, n, texel, vis, tangent);
                 put<D>(R[o + static_cast<std::size_t>(lane)], c.x, weight[lane]);
                 put<D>(G[o + static_cast<std::size_t>(lane)], c.y, weight[lane]);
                 put<D>(B[o + static_cast<std::size_t>(lane)], c.z, weight[lane]);

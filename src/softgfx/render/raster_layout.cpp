@@ -30,6 +30,7 @@ Layout attribute_layout(const LayoutNeeds& needs, int groups) {
   if (needs.two_sided && l.count > 0) l.back = l.add(l.count);
   if (phong || shadows) l.position = l.add(3);
   if (needs.any_texture) l.uv = l.add(2);
+  if (phong && needs.uv_tangents) l.tangent = l.add(3);
   return l;
 }
 
@@ -54,6 +55,9 @@ std::vector<MeshData> prepare_meshes(const Scene& scene, const RasterOptions& op
     md.normals = std::move(tess[i].normals);
     md.uvs = std::move(tess[i].uvs);
     md.colors = std::move(tess[i].colors);
+    const Material& mat = scene.materials[md.material < scene.materials.size() ? md.material : 0];
+    if (is_anisotropic(mat.model) && mat.tangent == Vec3{}) md.tangents = std::move(tess[i].tangents);
+    if (!md.tangents.empty()) md.tangents.resize(md.positions.size());
     md.triangles = std::move(tess[i].triangles);
     const std::size_t nv = md.positions.size();
     md.normals.resize(nv);  // (the tessellation gives one per position; be safe)
@@ -79,6 +83,7 @@ void vertex_attributes(const MeshData& md, const Layout& layout, bool both_sides
   const std::size_t k = static_cast<std::size_t>(layout.count);
   const Vec3f* pos = md.positions.data() + first;
   const Vec3f* nrm = md.normals.data() + first;
+  auto tangent_of = [&](std::size_t i) { return md.tangents.empty() ? Vec3f{} : md.tangents[first + i]; };
   auto put3 = [&](int at, auto value_of) {
     if (at < 0) return;
     for (std::size_t i = 0; i < count; ++i) {
@@ -98,10 +103,12 @@ void vertex_attributes(const MeshData& md, const Layout& layout, bool both_sides
       if (layout.color >= 0 && !md.colors.empty())
         put3(layout.color + shift, [&](std::size_t i) { return md.colors[first + i]; });
       else if (layout.color >= 0)
-        put3(layout.color + shift, [&](std::size_t i) { return shading.color<M>(md.material, pos[i], nrm[i] * sign); });
+        put3(layout.color + shift,
+             [&](std::size_t i) { return shading.color<M>(md.material, pos[i], nrm[i] * sign, tangent_of(i)); });
       if (layout.terms >= 0)
         for (std::size_t i = 0; i < count; ++i)
-          shading.terms<M>(md.material, pos[i], nrm[i] * sign, out + i * k + static_cast<std::size_t>(layout.terms + shift));
+          shading.terms<M>(md.material, pos[i], nrm[i] * sign, out + i * k + static_cast<std::size_t>(layout.terms + shift),
+                           tangent_of(i));
     });
     if (layout.normal >= 0) put3(layout.normal + shift, [&](std::size_t i) { return nrm[i] * sign; });
   }
@@ -112,6 +119,7 @@ void vertex_attributes(const MeshData& md, const Layout& layout, bool both_sides
       out[i * k + static_cast<std::size_t>(layout.uv)] = uv.x;
       out[i * k + static_cast<std::size_t>(layout.uv) + 1] = uv.y;
     }
+  put3(layout.tangent, tangent_of);
 }
 
 }  // namespace softgfx::raster_detail

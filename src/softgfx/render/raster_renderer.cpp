@@ -71,7 +71,9 @@ RasterRenderer::Impl::Impl(const Scene& scene_in, const RasterOptions& opt) : op
   for (const TextureSampler& s : samplers) any_texture |= !s.empty();
   bool two_sided = false;
   for (const GeometryMesh& g : geometry) two_sided |= !g.cull_back_faces;
-  const raster_detail::LayoutNeeds needs{opt.shading, any_texture, two_sided};
+  bool uv_tangents = false;
+  for (const MeshData& md : meshes) uv_tangents |= !md.tangents.empty();
+  const raster_detail::LayoutNeeds needs{opt.shading, any_texture, two_sided, uv_tangents};
   // Every light casts shadows, as far as the interpolated attributes allow (Gouraud carries two
   // colours per shadowed light): beyond that the remaining lights light without shadows.
   int shadowed = opt.shadows && !meshes.empty() ? static_cast<int>(scene->lights.size()) : 0;

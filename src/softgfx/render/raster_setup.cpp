@@ -88,12 +88,13 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
       const auto& t = md.triangles[poly.triangle];
       const Vec3f centroid = (md.positions[t[0]] + md.positions[t[1]] + md.positions[t[2]]) * (1.0f / 3.0f);
       const Vec3f n = extra;
+      const Vec3f tangent = md.tangents.empty() ? Vec3f{} : md.tangents[t[0]] + md.tangents[t[1]] + md.tangents[t[2]];
       with_reflection_model(rec.model, [&](auto model) {
         constexpr ReflectionModel M = decltype(model)::value;
         if (program == Program::Constant)
-          extra = shading->color<M>(material, centroid, n);
+          extra = shading->color<M>(material, centroid, n, tangent);
         else
-          shading->terms<M>(material, centroid, n, face_terms);
+          shading->terms<M>(material, centroid, n, face_terms, tangent);
       });
     }
     // Which attributes become planes.
@@ -114,6 +115,8 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
       case Program::Phong: index = phong_index[side], n_attr = phong_count; break;
     }
     const int uv_planes = (program == Program::Terms || program == Program::Phong) && textured ? 2 : 0;
+    // Phong on an anisotropic UV mesh: its u direction too, after the uvs (fragment_programs.cpp).
+    const int tangent_planes = program == Program::Phong && layout.tangent >= 0 && !md.tangents.empty() ? 3 : 0;
 
     // Set up against the whole viewport, so that a triangle's planes do not depend on the bands.
     for_each_fan_triangle(list, part, poly, viewport, [&](const RasterTriangle& tri, const std::uint32_t* corner) {
@@ -132,6 +135,8 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
       for (int c = 0; c < n_attr; ++c, ++n) va[n] = a0[index[c]] * z0, vb[n] = a1[index[c]] * z1, vc[n] = a2[index[c]] * z2;
       for (int c = 0; c < uv_planes; ++c, ++n)
         va[n] = a0[layout.uv + c] * z0, vb[n] = a1[layout.uv + c] * z1, vc[n] = a2[layout.uv + c] * z2;
+      for (int c = 0; c < tangent_planes; ++c, ++n)
+        va[n] = a0[layout.tangent + c] * z0, vb[n] = a1[layout.tangent + c] * z1, vc[n] = a2[layout.tangent + c] * z2;
       tri.planes(va, vb, vc, n, pl);
       if (program != Program::Gouraud) pl[n++] = {extra.x, extra.y, extra.z};
       rec.edges = tri;

@@ -30,7 +30,8 @@ std::vector<VectorPolygon> RasterRenderer::vector_polygons() const {
     Vec3f c{};
     with_reflection_model(m.shading->model(md.material), [&](auto model) {
       constexpr ReflectionModel M = decltype(model)::value;
-      c = m.shading->color<M>(md.material, centroid, n);
+      const Vec3f tangent = md.tangents.empty() ? Vec3f{} : md.tangents[t[0]] + md.tangents[t[1]] + md.tangents[t[2]];
+      c = m.shading->color<M>(md.material, centroid, n, tangent);
     });
     return Rgba{c.x, c.y, c.z, 1};
   };

@@ -14,6 +14,7 @@
 
 #include <softgfx/geometry/bezier_surface.h>
 #include <softgfx/geometry/mesh_primitives.h>
+#include <softgfx/geometry/mesh_tangents.h>
 #include <softgfx/geometry/normals.h>
 #include <softgfx/geometry/teapot.h>
 #include <softgfx/util/error.h>
@@ -446,10 +447,13 @@ TriangleMesh tessellate(const SceneObject& object, const TessellationLevels& lev
     emit_triangles(*parts->mesh, parts->mesh->normals, parts->mesh->normal_indices, {}, &parts->triangles,
                    parts->triangle_start[k], parts->triangle_start[k + 1], parts->uvs, {}, baked, b, out);
     out.closed = parts->closed;
-    return out;
+  } else {
+    tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, baked, b, out);
+    out.closed = p.closed == ObjectPolygons::Solid || (p.closed == ObjectPolygons::FromTopology && is_closed_surface(*p.mesh));
   }
-  tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, baked, b, out);
-  out.closed = p.closed == ObjectPolygons::Solid || (p.closed == ObjectPolygons::FromTopology && is_closed_surface(*p.mesh));
+  // A mesh's u direction is its anisotropy's default x axis (world space: after the transform).
+  if (shape && out.uvs.size() == out.positions.size() && !out.uvs.empty())
+    out.tangents = uv_tangents(out.positions, out.normals, out.uvs, out.triangles);
   return out;
 }
 

@@ -24,6 +24,9 @@ struct TriangleMesh {
   std::vector<Vec3f> positions;  // world space
   std::vector<Vec3f> normals;    // world space, unit, one per position
   std::vector<Vec2f> uvs;        // one per position, or empty (no texture coordinates)
+  // A mesh object's u directions (∂p/∂u, geometry/mesh_tangents.h), one per position (zero where
+  // the uvs give none), or empty: no uvs, or a shape whose default frame is its own (shading/brdf.h).
+  std::vector<Vec3f> tangents;
   std::vector<Vec3f> colors;     // baked radiance per position (MeshShape::baked_radiance), or empty
   std::vector<std::array<std::uint32_t, 3>> triangles;  // indices into positions
   std::uint32_t material = 0;   // index into Scene::materials

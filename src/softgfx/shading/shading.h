@@ -37,9 +37,9 @@ inline void light_terms(const SurfaceParams<float>& s, const LightSampleT<float>
     diffuse = specular = {};
     return;
   }
-  diffuse = light.color * s.diffuse * nl;
-  const float spec = s.ks > 0.0f ? s.ks * specular_term<M>(s, n, v, light.l) : 0.0f;
-  specular = light.color * spec;
+  const Brdf<M, float> brdf(s);
+  diffuse = light.color * brdf.diffuse_albedo() * nl;
+  specular = light.color * brdf.weighted_specular(brdf.frame(n), light.l, v);
 }
 
 // The materials and lights of a scene, ready for evaluation in float, and the eye.
@@ -62,16 +62,32 @@ class ShadingContext {
     return perspective_ ? normalize(eye_ - p) : toward_eye_;
   }
 
+  // The material's surface at a point whose mesh gives the u direction `tangent` (zero: none):
+  // for an anisotropic model without a "tangent" of its own, a copy in `scratch` with that axis.
+  template <ReflectionModel M>
+  const SurfaceParams<float>& surface_at(std::uint32_t material, Vec3f tangent, SurfaceParams<float>& scratch) const {
+    const SurfaceParams<float>& s = surfaces_[material];
+    if constexpr (is_anisotropic(M)) {
+      if (tangent != Vec3f{} && s.tangent == Vec3f{}) {
+        scratch = s.with_point_tangent(tangent);
+        return scratch;
+      }
+    }
+    return s;
+  }
+
   // The whole model at p with unit normal n, no shadows, untextured.
   template <ReflectionModel M>
-  Vec3f color(std::uint32_t material, Vec3f p, Vec3f n) const {
-    return shade<M, float>(surfaces_[material], lights_, p, n, view_vector(p));
+  Vec3f color(std::uint32_t material, Vec3f p, Vec3f n, Vec3f tangent = {}) const {
+    SurfaceParams<float> scratch;
+    return shade<M, float>(surface_at<M>(material, tangent, scratch), lights_, p, n, view_vector(p));
   }
 
   // (D_g, S_g) for every group g into out[6g .. 6g + 5]; D_0 includes ka·I_a·O_d and S_0 the emission.
   template <ReflectionModel M>
-  void terms(std::uint32_t material, Vec3f p, Vec3f n, float* out) const {
-    const SurfaceParams<float>& s = surfaces_[material];
+  void terms(std::uint32_t material, Vec3f p, Vec3f n, float* out, Vec3f tangent = {}) const {
+    SurfaceParams<float> scratch;
+    const SurfaceParams<float>& s = surface_at<M>(material, tangent, scratch);
     const Vec3f v = view_vector(p);
     for (int g = 0; g < groups_; ++g) std::fill(out + 6 * g, out + 6 * g + 6, 0.0f);
     add(out, 0, s.ambient);
@@ -99,8 +115,10 @@ class ShadingContext {
 
   // The whole model at one pixel: texture colour and shadow-map visibilities (per group ≥ 1) applied.
   template <ReflectionModel M>
-  Vec3f pixel(std::uint32_t material, Vec3f p, Vec3f n, Vec3f texel, const float* visibility) const {
-    const SurfaceParams<float>& s = surfaces_[material];
+  Vec3f pixel(std::uint32_t material, Vec3f p, Vec3f n, Vec3f texel, const float* visibility,
+              Vec3f tangent = {}) const {
+    SurfaceParams<float> scratch;
+    const SurfaceParams<float>& s = surface_at<M>(material, tangent, scratch);
     const Vec3f v = view_vector(p);
     Vec3f d = s.ambient, sp = s.emission;
     for (std::size_t l = 0; l < lights_.size(); ++l) {

@@ -149,6 +149,8 @@ struct RayTracer::Impl {
     SurfaceParams<double> s = surface[mi];
     // A texture multiplies the colour O_d (ambient and diffuse parts) by the texel at (u, v)
     if (!textures[mi].empty() && sp.has_uv) s = s.textured(to_color(textures[mi].sample(sp.uv.x, sp.uv.y)));
+    // An anisotropic surface without a "tangent" of its own takes the mesh's u direction here.
+    if (is_anisotropic(s.model) && sp.tangent != Vec3f{}) s = s.with_point_tangent(to_double(sp.tangent));
 
     const Vec3 p = to_double(sp.position);
     const Vec3 d = normalize(to_double(ray.dir));

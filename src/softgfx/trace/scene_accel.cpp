@@ -147,6 +147,7 @@ SceneGeometry scene_geometry(const Scene& scene) {
         const bool normals = tm.normals.size() == tm.positions.size();
         const bool uvs = tm.uvs.size() == tm.positions.size();
         const bool radiance = tm.colors.size() == tm.positions.size();
+        const bool tangents = tm.tangents.size() == tm.positions.size();
         geo.reserve_more_triangles(tm.triangles.size());
         for (const auto& t : tm.triangles) {
           TriangleShading sh;
@@ -157,6 +158,7 @@ SceneGeometry scene_geometry(const Scene& scene) {
             if (normals) sh.normals[k] = tm.normals[t[k]];
             if (uvs) sh.uvs[k] = tm.uvs[t[k]];
             if (radiance) sh.radiance[k] = tm.colors[t[k]];
+            if (tangents) sh.tangents[k] = tm.tangents[t[k]];
           }
           geo.add_triangle(tm.positions[t[0]], tm.positions[t[1]], tm.positions[t[2]], tag, sh);
         }
@@ -461,6 +463,7 @@ SurfacePoint SceneAccel::surface(const Ray& ray, const Hit& hit) const {
         sp.uv = sh.uvs[0] * b0 + sh.uvs[1] * hit.u + sh.uvs[2] * hit.v;
         sp.has_uv = true;
       }
+      sp.tangent = sh.tangents[0] * b0 + sh.tangents[1] * hit.u + sh.tangents[2] * hit.v;  // (a hint: unnormalised)
       if (sh.has_radiance) {
         sp.radiance = sh.radiance[0] * b0 + sh.radiance[1] * hit.u + sh.radiance[2] * hit.v;
         sp.has_radiance = true;

@@ -39,6 +39,7 @@ struct TriangleShading {
   std::array<Vec3f, 3> normals{};  // unit
   std::array<Vec2f, 3> uvs{};
   std::array<Vec3f, 3> radiance{};
+  std::array<Vec3f, 3> tangents{};  // the mesh's u directions (zero: none)
   bool has_normals = false;
   bool has_uvs = false;
   bool has_radiance = false;
@@ -120,6 +121,7 @@ struct SurfacePoint {
   Vec3f shading_normal;
   Vec2f uv;
   Vec3f radiance;
+  Vec3f tangent;  // the interpolated u direction of a UV-mapped mesh, or zero (brdf.h's default)
   bool has_uv = false;
   bool has_radiance = false;
   PrimTag tag;

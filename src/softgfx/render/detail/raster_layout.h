@@ -32,6 +32,7 @@ struct Layout {
   int back = 0;       // offset of the back side's copy (0: one side only)
   int position = -1;  // 3: world position (Phong, shadows)
   int uv = -1;        // 2: texture coordinates
+  int tangent = -1;   // 3: a mesh's u direction (Phong: the anisotropy's axis, MeshData::tangents)
   int add(int n) {
     const int at = count;
     count += n;
@@ -44,6 +45,7 @@ struct LayoutNeeds {
   ShadingMode mode = ShadingMode::Phong;
   bool any_texture = false;  // some material is textured
   bool two_sided = false;    // some mesh is seen from both sides (not back-face culled)
+  bool uv_tangents = false;  // some mesh has MeshData::tangents
 };
 
 // The vertex attributes `needs.mode` interpolates for `groups` light groups (1 + the shadowed lights).
@@ -57,6 +59,9 @@ struct MeshData {
   std::vector<Vec3f> positions, normals;
   std::vector<Vec2f> uvs;
   std::vector<Vec3f> colors;  // baked radiance (MeshShape::baked_radiance): Gouraud draws it unshaded
+  // The u directions (TriangleMesh::tangents) where the material is anisotropic and names no
+  // "tangent" of its own, else empty.
+  std::vector<Vec3f> tangents;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<Vec3f> face_normals;  // unit outward (zero for degenerate triangles)
   std::vector<std::uint8_t> curved; // hybrid: Phong for this triangle
