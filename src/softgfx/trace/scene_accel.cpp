@@ -154,6 +154,7 @@ SceneGeometry scene_geometry(const Scene& scene) {
           sh.has_normals = normals;
           sh.has_uvs = uvs;
           sh.has_radiance = radiance;
+          sh.has_tangents = tangents;
           for (std::size_t k = 0; k < 3; ++k) {
             if (normals) sh.normals[k] = tm.normals[t[k]];
             if (uvs) sh.uvs[k] = tm.uvs[t[k]];
@@ -463,7 +464,7 @@ SurfacePoint SceneAccel::surface(const Ray& ray, const Hit& hit) const {
         sp.uv = sh.uvs[0] * b0 + sh.uvs[1] * hit.u + sh.uvs[2] * hit.v;
         sp.has_uv = true;
       }
-      sp.tangent = sh.tangents[0] * b0 + sh.tangents[1] * hit.u + sh.tangents[2] * hit.v;  // (a hint: unnormalised)
+      if (sh.has_tangents) sp.tangent = sh.tangents[0] * b0 + sh.tangents[1] * hit.u + sh.tangents[2] * hit.v;  // (a hint)
       if (sh.has_radiance) {
         sp.radiance = sh.radiance[0] * b0 + sh.radiance[1] * hit.u + sh.radiance[2] * hit.v;
         sp.has_radiance = true;

@@ -43,6 +43,7 @@ struct TriangleShading {
   bool has_normals = false;
   bool has_uvs = false;
   bool has_radiance = false;
+  bool has_tangents = false;
 };
 
 // The primitives of a scene in world space, as the caller adds them.
