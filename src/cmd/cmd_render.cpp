@@ -253,22 +253,14 @@ struct RenderInputs {
   bool has_color = false;
 };
 
-// SCENE (a file, or else a built-in name), --scene NAME, or the default built-in scene; with
-// `spectra`, also the spectra it names (scene/scene_spectra.h).
-SceneLoad load(Io& io, const RenderArgs& a, SceneSpectra* spectra = nullptr) {
+// SCENE (a file, or else a built-in name), --scene NAME, or the default built-in scene, with the
+// spectra it names (Scene::spectra).
+SceneLoad load(Io& io, const RenderArgs& a) {
   std::vector<std::string> warnings;  // shown also when the load fails: a typo is often the cause
-  auto with_spectra = [&](SceneWithSpectra&& loaded) {
-    if (spectra) *spectra = std::move(loaded.spectra);
-    return std::move(loaded.load);
-  };
-  auto builtin = [&](const std::string& name) {
-    if (spectra) *spectra = builtin_scene_spectra(name);
-    return SceneLoad{builtin_scene(name), {}, {}};
-  };
+  auto builtin = [&](const std::string& name) { return SceneLoad{builtin_scene(name), {}, {}}; };
   if (const RenderCapture* capture = render_capture_of(io.out); capture && capture->scene_text) {
     try {
-      return with_spectra(
-          parse_scene_with_spectra(*capture->scene_text, capture->scene_name, capture->scene_base_dir, &warnings));
+      return parse_scene(*capture->scene_text, capture->scene_name, capture->scene_base_dir, &warnings);
     } catch (const Error&) {
       for (const std::string& w : warnings) io.err << "softgfx: warning: " << w << "\n";
       throw;
@@ -279,7 +271,7 @@ SceneLoad load(Io& io, const RenderArgs& a, SceneSpectra* spectra = nullptr) {
   std::error_code ec;
   if (!std::filesystem::exists(a.scene_file, ec) && is_builtin_scene(a.scene_file)) return builtin(a.scene_file);
   try {
-    return with_spectra(load_scene_with_spectra(a.scene_file, &warnings));
+    return load_scene(a.scene_file, &warnings);
   } catch (const Error&) {
     for (const std::string& w : warnings) io.err << "softgfx: warning: " << w << "\n";
     throw;
@@ -379,8 +371,7 @@ void run_render(Io& io, const RenderArgs& a) {
     io.err << "softgfx: warning: --radiosity-trace applies to --method radiosity only; ignored\n";
 
   const SteadyClock::time_point t_load = SteadyClock::now();
-  SceneSpectra spectra;
-  SceneLoad loaded = load(io, a, &spectra);
+  SceneLoad loaded = load(io, a);
   const double load_ms = ms_since(t_load);
   // The black-render warning concerns the shading methods only: a wireframe needs no light.
   if (!loaded.unlit_warning.empty() && options.method != RenderMethod::Wireframe)
@@ -446,7 +437,7 @@ void run_render(Io& io, const RenderArgs& a) {
     progress.finish();
   } else {
     try {
-      r = s.spectral > 0 ? render_spectral(scene, spectra, options, s.spectral, on_progress)
+      r = s.spectral > 0 ? render_spectral(scene, scene.spectra, options, s.spectral, on_progress)
                          : render_scene(scene, options, on_progress);
     } catch (const Error& e) {
       if (e.field() != "spectral") throw;

@@ -160,7 +160,7 @@ Scene cornell_box() {
 // The Cornell box with its measured spectra (color/cornell_spectra.h): the white, red and green
 // reflectances and the light's emission (the area light and the emitting quad alike, at the
 // luminance of the RGB box's light).  The scene's RGB colours are the spectra's under D65; the
-// spectra go to `spectra` when asked for.
+// spectra are the scene's (Scene::spectra), and go to `spectra` too when asked for.
 Scene cornell_spectral(SceneSpectra* spectra = nullptr) {
   Scene s = cornell_box();
   s.name = "cornell-spectral";
@@ -180,7 +180,8 @@ Scene cornell_spectral(SceneSpectra* spectra = nullptr) {
       own.lights.resize(i + 1);
       own.lights[i] = scaled_radiance_spectrum(cornell::light(), s.lights[i].color);
     }
-  if (spectra) *spectra = std::move(own);
+  if (spectra) *spectra = own;
+  s.spectra = std::move(own);
   return s;
 }
 

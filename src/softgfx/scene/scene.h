@@ -22,6 +22,7 @@
 #include <softgfx/math/camera.h>
 #include <softgfx/math/mat.h>
 #include <softgfx/math/vec.h>
+#include <softgfx/scene/named_spectra.h>
 
 namespace softgfx {
 
@@ -104,7 +105,7 @@ struct Material {
   double roughness = 0.3;  // Cook–Torrance: Beckmann slope m
   double alpha_x = 0.1, alpha_y = 0.1;  // Ward: RMS slopes along the tangent and the bitangent
   double nu = 100, nv = 100;            // Ashikhmin–Shirley: Phong exponents along them
-  Vec3 tangent{0, 0, 0};                // anisotropy's x axis (projected onto the surface); 0: ŷ × n
+  Vec3 tangent{0, 0, 0};                // anisotropy's x axis (projected onto the surface); 0: the object's u direction
   double reflect = 0;      // ray tracer: weight of the mirror ray
   double transmit = 0;     // ray tracer: weight of the refracted ray; A-buffer opacity = 1 − transmit
   double ior = 1.5;        // index of refraction (also gives Cook–Torrance's Fresnel F0)
@@ -189,6 +190,9 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<SceneObject> objects;
   std::vector<Texture> textures;
+  // The spectra the scene names (spectrum, reflectance, Cauchy's ior: named_spectra.h), which
+  // spectral renders read; its colours above are their RGB values.
+  SceneSpectra spectra;
 
   // The index of the material called `name`, or nullopt.
   std::optional<std::uint32_t> find_material(std::string_view material_name) const;

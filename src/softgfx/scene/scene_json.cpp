@@ -749,12 +749,13 @@ SceneWithSpectra parse_scene_with_spectra(std::string_view text, const std::stri
                                           std::vector<std::string>* warnings_on_error) {
   SceneWithSpectra out;
   try {
-    parse_scene_into(out.load, out.spectra, text, name, base_dir);
+    parse_scene_into(out.load, out.load.scene.spectra, text, name, base_dir);
   } catch (const Error&) {
     if (warnings_on_error)
       warnings_on_error->insert(warnings_on_error->end(), out.load.warnings.begin(), out.load.warnings.end());
     throw;
   }
+  out.spectra = out.load.scene.spectra;
   return out;
 }
 
