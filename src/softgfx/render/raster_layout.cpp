@@ -30,6 +30,7 @@ Layout attribute_layout(const LayoutNeeds& needs, int groups) {
   if (needs.two_sided && l.count > 0) l.back = l.add(l.count);
   if (phong || shadows) l.position = l.add(3);
   if (needs.any_texture) l.uv = l.add(2);
+  if (phong && needs.uv_tangents) l.tangent = l.add(3);
   return l;
 }
 
@@ -39,7 +40,12 @@ bool layout_fits(const LayoutNeeds& needs, int groups) {
          (needs.mode != ShadingMode::Flat || flat_planes <= kMaxClipStride - 4);
 }
 
-MeshData mesh_data(TriangleMesh&& tess, float cos_crease) {
+bool wants_uv_tangents(const Scene& scene, std::uint32_t material) {
+  const Material& mat = scene.materials[material < scene.materials.size() ? material : 0];
+  return is_anisotropic(mat.model) && mat.tangent == Vec3{};
+}
+
+MeshData mesh_data(TriangleMesh&& tess, float cos_crease, bool uv_tangents) {
   MeshData md;
   md.material = tess.material;
   md.closed = tess.closed;
@@ -47,8 +53,10 @@ MeshData mesh_data(TriangleMesh&& tess, float cos_crease) {
   md.normals = std::move(tess.normals);
   md.uvs = std::move(tess.uvs);
   md.colors = std::move(tess.colors);
+  if (uv_tangents) md.tangents = std::move(tess.tangents);
   md.triangles = std::move(tess.triangles);
   const std::size_t nv = md.positions.size();
+  if (!md.tangents.empty()) md.tangents.resize(nv);
   md.normals.resize(nv);  // (the tessellation gives one per position; be safe)
   if (!md.uvs.empty()) md.uvs.resize(nv);
   if (!md.colors.empty()) md.colors.resize(nv);
@@ -79,7 +87,10 @@ std::vector<MeshData> prepare_meshes(const Scene& scene, const RasterOptions& op
   std::vector<TriangleMesh> tess = tessellate(scene, tessellation_levels(options));
   const float cos_crease = crease_cosine(options);
   std::vector<MeshData> meshes(tess.size());
-  pool.parallel_for(tess.size(), [&](std::size_t i, int) { meshes[i] = mesh_data(std::move(tess[i]), cos_crease); });
+  pool.parallel_for(tess.size(), [&](std::size_t i, int) {
+    const bool uv_tangents = wants_uv_tangents(scene, tess[i].material);
+    meshes[i] = mesh_data(std::move(tess[i]), cos_crease, uv_tangents);
+  });
   return meshes;
 }
 
@@ -88,6 +99,7 @@ void vertex_attributes(const MeshData& md, const Layout& layout, bool both_sides
   const std::size_t k = static_cast<std::size_t>(layout.count);
   const Vec3f* pos = md.positions.data() + first;
   const Vec3f* nrm = md.normals.data() + first;
+  auto tangent_of = [&](std::size_t i) { return md.tangents.empty() ? Vec3f{} : md.tangents[first + i]; };
   auto put3 = [&](int at, auto value_of) {
     if (at < 0) return;
     for (std::size_t i = 0; i < count; ++i) {
@@ -107,10 +119,12 @@ void vertex_attributes(const MeshData& md, const Layout& layout, bool both_sides
       if (layout.color >= 0 && !md.colors.empty())
         put3(layout.color + shift, [&](std::size_t i) { return md.colors[first + i]; });
       else if (layout.color >= 0)
-        put3(layout.color + shift, [&](std::size_t i) { return shading.color<M>(md.material, pos[i], nrm[i] * sign); });
+        put3(layout.color + shift,
+             [&](std::size_t i) { return shading.color<M>(md.material, pos[i], nrm[i] * sign, tangent_of(i)); });
       if (layout.terms >= 0)
         for (std::size_t i = 0; i < count; ++i)
-          shading.terms<M>(md.material, pos[i], nrm[i] * sign, out + i * k + static_cast<std::size_t>(layout.terms + shift));
+          shading.terms<M>(md.material, pos[i], nrm[i] * sign, out + i * k + static_cast<std::size_t>(layout.terms + shift),
+                           tangent_of(i));
     });
     if (layout.normal >= 0) put3(layout.normal + shift, [&](std::size_t i) { return nrm[i] * sign; });
   }
@@ -121,6 +135,7 @@ void vertex_attributes(const MeshData& md, const Layout& layout, bool both_sides
       out[i * k + static_cast<std::size_t>(layout.uv)] = uv.x;
       out[i * k + static_cast<std::size_t>(layout.uv) + 1] = uv.y;
     }
+  put3(layout.tangent, tangent_of);
 }
 
 }  // namespace softgfx::raster_detail

@@ -14,6 +14,7 @@
 
 #include <softgfx/geometry/bezier_surface.h>
 #include <softgfx/geometry/mesh_primitives.h>
+#include <softgfx/geometry/mesh_tangents.h>
 #include <softgfx/geometry/normals.h>
 #include <softgfx/geometry/teapot.h>
 #include <softgfx/util/error.h>
@@ -478,10 +479,26 @@ TriangleMesh tessellate_window(const SceneObject& object, const TessellationLeve
                    parts->triangle_start[k], parts->triangle_start[k + 1], parts->uvs, {}, baked, b, out, window,
                    parts->mesh->normal_indices, total);
     out.closed = parts->closed;
-    return out;
+  } else {
+    tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, baked, b, out, window, total);
+    out.closed = p.closed == ObjectPolygons::Solid || (p.closed == ObjectPolygons::FromTopology && is_closed_surface(*p.mesh));
   }
-  tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, baked, b, out, window, total);
-  out.closed = p.closed == ObjectPolygons::Solid || (p.closed == ObjectPolygons::FromTopology && is_closed_surface(*p.mesh));
+  // A mesh's u direction is its anisotropy's default x axis (world space: after the transform).
+  // A vertex's tangent sums the triangles around it, so a window takes its vertices' tangents from
+  // the whole tessellation's (only meshes with texture coordinates pay for that).
+  if (shape && out.uvs.size() == out.positions.size() && !out.uvs.empty()) {
+    if (window.begin == 0 && (window.end == SIZE_MAX || (total != nullptr && window.end >= *total))) {
+      out.tangents = uv_tangents(out.positions, out.normals, out.uvs, out.triangles);
+    } else {
+      const TriangleMesh whole = tessellate_window(object, levels, {}, nullptr);
+      if (!whole.tangents.empty()) {
+        out.tangents.assign(out.positions.size(), Vec3f{});
+        for (std::size_t i = 0; i < out.triangles.size(); ++i)
+          for (std::size_t c = 0; c < 3; ++c)
+            out.tangents[out.triangles[i][c]] = whole.tangents[whole.triangles[window.begin + i][c]];
+      }
+    }
+  }
   return out;
 }
 

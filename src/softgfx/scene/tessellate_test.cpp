@@ -249,6 +249,9 @@ void expect_windows_cut_the_whole(const SceneObject& o, const std::string& what)
           if (!whole.uvs.empty()) {
             EXPECT_EQ(part.uvs[tri[c]], whole.uvs[w[c]]) << what;
           }
+          if (!whole.tangents.empty()) {
+            EXPECT_EQ(part.tangents[tri[c]], whole.tangents[w[c]]) << what;
+          }
         }
       }
     }
@@ -273,6 +276,14 @@ TEST(Tessellate, WindowsCutTheWholeTessellationBitForBit) {
   grid.add_face({0, 0, 5});
   expect_windows_cut_the_whole(object_of(MeshShape{"", std::make_shared<const Mesh>(grid), 25.0}), "grid, crease 25");
   expect_windows_cut_the_whole(object_of(MeshShape{"", std::make_shared<const Mesh>(grid)}), "grid, smooth");
+  // Texture coordinates: the tangents (u directions) of a window's vertices are the whole mesh's,
+  // although the window lacks some of the triangles around them.
+  Mesh mapped = grid;
+  for (const Vec3& q : grid.positions) mapped.texcoords.push_back({q.x * 0.5 + q.z * 0.25, q.z});
+  mapped.texcoord_indices = mapped.position_indices;
+  const SceneObject uv_grid = object_of(MeshShape{"", std::make_shared<const Mesh>(mapped)});
+  ASSERT_FALSE(tessellate(uv_grid).tangents.empty());
+  expect_windows_cut_the_whole(uv_grid, "grid with uvs");
   Mesh box = make_box({0, 0, 0}, {1, 2, 3});  // the file's normals, one per face
   expect_windows_cut_the_whole(object_of(MeshShape{"", std::make_shared<const Mesh>(box)}), "box with normals");
   expect_windows_cut_the_whole(object_of(SphereShape{{0, 0, 0}, 1}), "sphere");

@@ -103,12 +103,13 @@ void append_vertex_attribute(std::vector<T>& a, std::size_t before, std::size_t 
 }  // namespace
 
 std::uint32_t SceneGeometry::add_shading_vertices(std::size_t count, const Vec3f* normals, const Vec2f* uvs,
-                                                  const Vec3f* radiance) {
+                                                  const Vec3f* radiance, const Vec3f* tangents) {
   const std::size_t before = shading_vertices_;
   if (before + count >= (1u << 31)) fail("ray tracer: too many vertices");
   append_vertex_attribute(vertex_normals_, before, count, normals);
   append_vertex_attribute(vertex_uvs_, before, count, uvs);
   append_vertex_attribute(vertex_radiance_, before, count, radiance);
+  append_vertex_attribute(vertex_tangents_, before, count, tangents);
   shading_vertices_ = before + count;
   return static_cast<std::uint32_t>(before);
 }
@@ -123,10 +124,12 @@ void SceneGeometry::add_triangle(Vec3f v0, Vec3f v1, Vec3f v2, PrimTag tag, cons
   ref.has_normals = shading.has_normals;
   ref.has_uvs = shading.has_uvs;
   ref.has_radiance = shading.has_radiance;
-  if (ref.has_normals || ref.has_uvs || ref.has_radiance) {
+  ref.has_tangents = shading.has_tangents;
+  if (ref.has_normals || ref.has_uvs || ref.has_radiance || ref.has_tangents) {
     const std::uint32_t first =
         add_shading_vertices(3, ref.has_normals ? shading.normals.data() : nullptr, ref.has_uvs ? shading.uvs.data() : nullptr,
-                             ref.has_radiance ? shading.radiance.data() : nullptr);
+                             ref.has_radiance ? shading.radiance.data() : nullptr,
+                             ref.has_tangents ? shading.tangents.data() : nullptr);
     ref.vertex = {first, first + 1, first + 2};
   }
   shading_.push_back(ref);
@@ -135,10 +138,12 @@ void SceneGeometry::add_triangle(Vec3f v0, Vec3f v1, Vec3f v2, PrimTag tag, cons
 void SceneGeometry::add_mesh(const TriangleMesh& tm, PrimTag tag) {
   const std::size_t nv = tm.positions.size();
   const bool normals = tm.normals.size() == nv, uvs = tm.uvs.size() == nv, radiance = tm.colors.size() == nv;
+  const bool tangents = tm.tangents.size() == nv;
+  const bool any = normals || uvs || radiance || tangents;
   std::uint32_t first = 0;
-  if (normals || uvs || radiance)
+  if (any)
     first = add_shading_vertices(nv, normals ? tm.normals.data() : nullptr, uvs ? tm.uvs.data() : nullptr,
-                                 radiance ? tm.colors.data() : nullptr);
+                                 radiance ? tm.colors.data() : nullptr, tangents ? tm.tangents.data() : nullptr);
   reserve_more_triangles(tm.triangles.size());
   for (const auto& t : tm.triangles) {
     const Vec3f v0 = tm.positions[t[0]], v1 = tm.positions[t[1]], v2 = tm.positions[t[2]];
@@ -151,7 +156,8 @@ void SceneGeometry::add_mesh(const TriangleMesh& tm, PrimTag tag) {
     ref.has_normals = normals;
     ref.has_uvs = uvs;
     ref.has_radiance = radiance;
-    if (normals || uvs || radiance) ref.vertex = {first + t[0], first + t[1], first + t[2]};
+    ref.has_tangents = tangents;
+    if (any) ref.vertex = {first + t[0], first + t[1], first + t[2]};
     shading_.push_back(ref);
   }
 }
@@ -263,6 +269,7 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
     geo_.vertex_normals_ = std::move(geometry.vertex_normals_);
     geo_.vertex_uvs_ = std::move(geometry.vertex_uvs_);
     geo_.vertex_radiance_ = std::move(geometry.vertex_radiance_);
+    geo_.vertex_tangents_ = std::move(geometry.vertex_tangents_);
     geo_.analytic_ = std::move(geometry.analytic_);
     geo_.quads_ = std::move(geometry.quads_);
     for (std::size_t s = 0; s < n; ++s) {
@@ -508,6 +515,10 @@ SurfacePoint SceneAccel::surface(const Ray& ray, const Hit& hit) const {
         const Vec2f* uv = geo_.vertex_uvs_.data();
         sp.uv = uv[i0] * b0 + uv[i1] * hit.u + uv[i2] * hit.v;
         sp.has_uv = true;
+      }
+      if (sh.has_tangents) {  // (a hint)
+        const Vec3f* tv = geo_.vertex_tangents_.data();
+        sp.tangent = tv[i0] * b0 + tv[i1] * hit.u + tv[i2] * hit.v;
       }
       if (sh.has_radiance) {
         const Vec3f* rv = geo_.vertex_radiance_.data();

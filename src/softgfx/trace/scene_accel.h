@@ -41,9 +41,11 @@ struct TriangleShading {
   std::array<Vec3f, 3> normals{};  // unit
   std::array<Vec2f, 3> uvs{};
   std::array<Vec3f, 3> radiance{};
+  std::array<Vec3f, 3> tangents{};  // the mesh's u directions (zero: none)
   bool has_normals = false;
   bool has_uvs = false;
   bool has_radiance = false;
+  bool has_tangents = false;
 };
 
 // The primitives of a scene in world space, as the caller adds them.
@@ -91,10 +93,11 @@ class SceneGeometry {
   // (zeros where a vertex lacks the attribute), so one index serves all three.
   struct ShadingRef {
     std::array<std::uint32_t, 3> vertex{};
-    bool has_normals = false, has_uvs = false, has_radiance = false;
+    bool has_normals = false, has_uvs = false, has_radiance = false, has_tangents = false;
   };
   // Appends `count` shading vertices (the attributes given, null for none) and returns the first.
-  std::uint32_t add_shading_vertices(std::size_t count, const Vec3f* normals, const Vec2f* uvs, const Vec3f* radiance);
+  std::uint32_t add_shading_vertices(std::size_t count, const Vec3f* normals, const Vec2f* uvs, const Vec3f* radiance,
+                                     const Vec3f* tangents);
 
   // The per-primitive arrays, in whole huge pages once they are large (util/huge_pages.h): they
   // are filled once, and their first touch is most of their cost.
@@ -110,6 +113,7 @@ class SceneGeometry {
   std::vector<Vec3f> vertex_normals_;
   std::vector<Vec2f> vertex_uvs_;
   std::vector<Vec3f> vertex_radiance_;
+  std::vector<Vec3f> vertex_tangents_;  // the meshes' u directions (mesh_tangents.h), when given
   std::vector<Analytic> analytic_;
   std::vector<Quad> quads_;
 };
@@ -143,6 +147,7 @@ struct SurfacePoint {
   Vec3f shading_normal;
   Vec2f uv;
   Vec3f radiance;
+  Vec3f tangent;  // the interpolated u direction of a UV-mapped mesh, or zero (brdf.h's default)
   bool has_uv = false;
   bool has_radiance = false;
   PrimTag tag;

@@ -34,6 +34,7 @@ struct Layout {
   int back = 0;       // offset of the back side's copy (0: one side only)
   int position = -1;  // 3: world position (Phong, shadows)
   int uv = -1;        // 2: texture coordinates
+  int tangent = -1;   // 3: a mesh's u direction (Phong: the anisotropy's axis, MeshData::tangents)
   int add(int n) {
     const int at = count;
     count += n;
@@ -46,6 +47,7 @@ struct LayoutNeeds {
   ShadingMode mode = ShadingMode::Phong;
   bool any_texture = false;  // some material is textured
   bool two_sided = false;    // some mesh is seen from both sides (not back-face culled)
+  bool uv_tangents = false;  // some mesh has MeshData::tangents
 };
 
 // The vertex attributes `needs.mode` interpolates for `groups` light groups (1 + the shadowed lights).
@@ -59,6 +61,9 @@ struct MeshData {
   std::vector<Vec3f> positions, normals;
   std::vector<Vec2f> uvs;
   std::vector<Vec3f> colors;  // baked radiance (MeshShape::baked_radiance): Gouraud draws it unshaded
+  // The u directions (TriangleMesh::tangents) where the material is anisotropic and names no
+  // "tangent" of its own, else empty.
+  std::vector<Vec3f> tangents;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<Vec3f> face_normals;  // unit outward (zero for degenerate triangles)
   std::vector<std::uint8_t> curved; // hybrid: Phong for this triangle
@@ -69,8 +74,11 @@ struct MeshData {
 // The scene tessellated (at the options' levels) into float meshes with face normals and, for
 // hybrid shading, the curved flags (options.hybrid_crease_deg).
 std::vector<MeshData> prepare_meshes(const Scene& scene, const RasterOptions& options, ThreadPool& pool);
-// One tessellated mesh as MeshData (face normals in double, curved flags for cos_crease).
-MeshData mesh_data(TriangleMesh&& tess, float cos_crease);
+// One tessellated mesh as MeshData (face normals in double, curved flags for cos_crease), with
+// its uv tangents when `uv_tangents` (wants_uv_tangents: an anisotropic material without a
+// "tangent" of its own takes the mesh's u direction).
+MeshData mesh_data(TriangleMesh&& tess, float cos_crease, bool uv_tangents);
+bool wants_uv_tangents(const Scene& scene, std::uint32_t material);
 // The options' tessellation levels and the cosine of their hybrid crease angle.
 TessellationLevels tessellation_levels(const RasterOptions& options);
 float crease_cosine(const RasterOptions& options);
