@@ -215,6 +215,23 @@ void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::
       return v;
     });
   };
+  if (!tri && !filter.material && corner_normal.empty() && !uvs) {
+    // The common case (a mesh of triangles, normals per position, nothing else per corner): the
+    // same vertices in the same order as the general loop below, without its per-corner tests.
+    const std::uint32_t* pi = m.position_indices.data();
+    auto at = [&](std::uint32_t p) {
+      return vertex_of.get(p, position_normal[p], kNoIndex, [&] {
+        const std::uint32_t v = b.vertex(m.positions[p], normals[position_normal[p]]);
+        if (baked) out.colors.push_back(to_float(m.colors[p]));
+        return v;
+      });
+    };
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::uint32_t a = at(pi[3 * i]), bb = at(pi[3 * i + 1]), c = at(pi[3 * i + 2]);
+      b.triangle(a, bb, c);
+    }
+    return;
+  }
   for (std::size_t i = begin; i < end; ++i) {
     const auto face = tri ? tri->faces[i] : static_cast<std::uint32_t>(i);
     if (!filter.keeps(m, face)) continue;
@@ -339,7 +356,18 @@ std::vector<std::uint32_t> weld_equal_positions(const std::vector<Vec3>& positio
 // (a counting sort: the targets of a's edges are one run), each run sorted: a repeat is two equal
 // neighbours in a run, and b → a is a binary search in b's run.  O(E log valence), no hashing.
 bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, std::size_t vertices) {
+  const bool triangles = all_triangles(mesh);
   auto for_each_edge = [&](auto visit) {
+    if (triangles) {  // corners 3f, 3f+1, 3f+2: no face spans, no modulo
+      const std::uint32_t* pi = mesh.position_indices.data();
+      for (std::size_t c = 0; c + 2 < mesh.corner_count(); c += 3) {
+        const std::uint32_t a = remap[pi[c]], b = remap[pi[c + 1]], d = remap[pi[c + 2]];
+        if (a != b) visit(a, b);
+        if (b != d) visit(b, d);
+        if (d != a) visit(d, a);
+      }
+      return;
+    }
     for (std::size_t f = 0; f < mesh.face_count(); ++f) {
       const auto face = mesh.face(f);
       for (std::size_t k = 0; k < face.size(); ++k) {
