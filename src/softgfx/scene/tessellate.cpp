@@ -452,6 +452,11 @@ bool is_closed_surface(const Mesh& mesh) {
   // Outward: the signed volume Σ a·(b × c)/6 over a fan of every face is positive.
   double volume = 0;
   auto at = [&](std::uint32_t v) { return mesh.positions[remap[v]]; };
+  if (all_triangles(mesh)) {  // the same sum, term by term, without the face spans
+    const std::uint32_t* pi = mesh.position_indices.data();
+    for (std::size_t c = 0; c + 2 < mesh.corner_count(); c += 3) volume += dot(at(pi[c]), cross(at(pi[c + 1]), at(pi[c + 2])));
+    return volume > 0;
+  }
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
     const auto face = mesh.face(f);
     const Vec3 a = at(face[0]);
