@@ -387,16 +387,26 @@ bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, st
   run[0] = 0;
   std::vector<std::uint32_t> target(edges);
   for_each_edge([&](std::uint32_t a, std::uint32_t b) { target[run[a + 1]++] = b; });
+  // A short run (the usual valence) is scanned as it stands; a long one is sorted so that its
+  // repeats are neighbours and a reverse edge is a binary search (no quadratic cost at a hub).
+  constexpr std::uint32_t kShortRun = 12;
+  auto is_short = [&](std::size_t v) { return run[v + 1] - run[v] <= kShortRun; };
   for (std::size_t v = 0; v < vertices; ++v) {
     const auto first = target.begin() + run[v], last = target.begin() + run[v + 1];
+    if (is_short(v)) {
+      for (auto i = first; i != last; ++i)
+        if (std::find(i + 1, last, *i) != last) return false;
+      continue;
+    }
     std::sort(first, last);
     if (std::adjacent_find(first, last) != last) return false;
   }
   for (std::size_t a = 0; a < vertices; ++a)
     for (std::uint32_t i = run[a]; i < run[a + 1]; ++i) {
       const std::uint32_t b = target[i];
-      if (!std::binary_search(target.begin() + run[b], target.begin() + run[b + 1], static_cast<std::uint32_t>(a)))
-        return false;
+      const auto first = target.begin() + run[b], last = target.begin() + run[b + 1];
+      const auto from = static_cast<std::uint32_t>(a);
+      if (is_short(b) ? std::find(first, last, from) == last : !std::binary_search(first, last, from)) return false;
     }
   return true;
 }
