@@ -194,6 +194,43 @@ TEST(PrepareReference, ClosedTestAgreesWithTheHashMapVersion) {
   EXPECT_GT(open, 50);
 }
 
+// Two fans of n triangles around apices above and below an n-gon ring: the apices' edge runs are
+// long (n), the ring's short (4), so both ways of searching a run are taken.
+Mesh bicone(int n) {
+  Mesh m;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * std::numbers::pi * i / n;
+    m.add_vertex({std::cos(a), 0, -std::sin(a)});
+  }
+  const auto top = m.add_vertex({0, 1, 0}), bottom = m.add_vertex({0, -1, 0});
+  for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(n); ++i) {
+    const std::uint32_t j = (i + 1) % static_cast<std::uint32_t>(n);
+    m.add_face({i, j, top});
+    m.add_face({j, i, bottom});
+  }
+  return m;
+}
+
+TEST(PrepareReference, ClosedTestAgreesAtHighValenceVertices) {
+  std::mt19937 rng(20261225);
+  int closed = 0, open = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    Mesh m = bicone(3 + trial);
+    if (trial % 3 != 0) {  // flip one face, or repeat one
+      const std::size_t f = std::uniform_int_distribution<std::size_t>(0, m.face_count() - 1)(rng);
+      const std::uint32_t b = m.face_begin(f);
+      if (trial % 3 == 1) std::swap(m.position_indices[b], m.position_indices[b + 1]);
+      else m.add_face(std::vector<std::uint32_t>(m.face(f).begin(), m.face(f).end()));
+    }
+    const bool expected = reference_closed(m);
+    EXPECT_EQ(is_closed_surface(m), expected) << "trial " << trial;
+    EXPECT_EQ(expected, trial % 3 == 0) << "trial " << trial;  // outward and watertight only when undamaged
+    (expected ? closed : open)++;
+  }
+  EXPECT_EQ(closed, 20);
+  EXPECT_EQ(open, 40);
+}
+
 TEST(PrepareReference, ClosedTestWeldsZerosAndNeverNaNs) {
   Mesh box = make_box({-1, -1, -1}, {1, 1, 1});
   ASSERT_TRUE(is_closed_surface(box));
