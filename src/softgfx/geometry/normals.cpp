@@ -96,7 +96,7 @@ std::span<const Vec3> face_positions(const Mesh& mesh, std::size_t f, std::vecto
 namespace {
 
 // The unnormalised Newell vector of face f (a triangle's is (b − a) × (c − a) directly).
-Vec3 face_vector(const Mesh& mesh, std::size_t f, std::vector<Vec3>& scratch) {
+inline Vec3 face_vector(const Mesh& mesh, std::size_t f, std::vector<Vec3>& scratch) {
   const auto face = mesh.face(f);
   if (face.size() == 3) {
     const Vec3 a = mesh.positions[face[0]], b = mesh.positions[face[1]], c = mesh.positions[face[2]];
@@ -192,11 +192,19 @@ bool smooth_corner_normals(const Mesh& mesh, NormalWeighting weighting, CornerNo
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
     const auto face = mesh.face(f);
     const Vec3 fv = face_vector(mesh, f, scratch);
-    const Vec3 n = length_squared(fv) > 0 ? normalize(fv) : Vec3{};
-    const double area = 0.5 * length(fv);
+    // normalize(fv) and 0.5·length(fv) from one square root (l² > 0 ⇔ l > 0).
+    const double l2 = length_squared(fv), len = std::sqrt(l2);
+    const Vec3 n = l2 > 0 ? fv / len : Vec3{};
+    if (weighting == NormalWeighting::Area) {
+      const double area = 0.5 * len;
+      for (const std::uint32_t v : face) {
+        add_product(sum[v], n, area);
+        index[v] = 0;
+      }
+      continue;
+    }
     for (std::size_t k = 0; k < face.size(); ++k) {
-      const double w = weighting == NormalWeighting::Area ? area : corner_angle(mesh, face, k);
-      add_product(sum[face[k]], n, w);
+      add_product(sum[face[k]], n, corner_angle(mesh, face, k));
       index[face[k]] = 0;
     }
   }
