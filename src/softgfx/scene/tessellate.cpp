@@ -233,6 +233,23 @@ void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::
       return v;
     });
   };
+  if (!tri && !filter.material && corner_normal.empty() && !uvs) {
+    // The common case (a mesh of triangles, normals per position, nothing else per corner): the
+    // same vertices in the same order as the general loop below, without its per-corner tests.
+    const std::uint32_t* pi = m.position_indices.data();
+    auto at = [&](std::uint32_t p) {
+      return vertex_of.get(p, position_normal[p], kNoIndex, [&] {
+        const std::uint32_t v = b.vertex(m.positions[p], normals[position_normal[p]]);
+        if (baked) out.colors.push_back(to_float(m.colors[p]));
+        return v;
+      });
+    };
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::uint32_t a = at(pi[3 * i]), bb = at(pi[3 * i + 1]), c = at(pi[3 * i + 2]);
+      b.triangle(a, bb, c);
+    }
+    return;
+  }
   for (std::size_t i = begin; i < end; ++i) {
     const auto face = tri ? tri->faces[i] : static_cast<std::uint32_t>(i);
     if (!filter.keeps(m, face)) continue;
@@ -366,7 +383,18 @@ std::vector<std::uint32_t> weld_equal_positions(const std::vector<Vec3>& positio
 // (a counting sort: the targets of a's edges are one run), each run sorted: a repeat is two equal
 // neighbours in a run, and b → a is a binary search in b's run.  O(E log valence), no hashing.
 bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, std::size_t vertices) {
+  const bool triangles = all_triangles(mesh);
   auto for_each_edge = [&](auto visit) {
+    if (triangles) {  // corners 3f, 3f+1, 3f+2: no face spans, no modulo
+      const std::uint32_t* pi = mesh.position_indices.data();
+      for (std::size_t c = 0; c + 2 < mesh.corner_count(); c += 3) {
+        const std::uint32_t a = remap[pi[c]], b = remap[pi[c + 1]], d = remap[pi[c + 2]];
+        if (a != b) visit(a, b);
+        if (b != d) visit(b, d);
+        if (d != a) visit(d, a);
+      }
+      return;
+    }
     for (std::size_t f = 0; f < mesh.face_count(); ++f) {
       const auto face = mesh.face(f);
       for (std::size_t k = 0; k < face.size(); ++k) {
@@ -386,16 +414,26 @@ bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, st
   run[0] = 0;
   std::vector<std::uint32_t> target(edges);
   for_each_edge([&](std::uint32_t a, std::uint32_t b) { target[run[a + 1]++] = b; });
+  // A short run (the usual valence) is scanned as it stands; a long one is sorted so that its
+  // repeats are neighbours and a reverse edge is a binary search (no quadratic cost at a hub).
+  constexpr std::uint32_t kShortRun = 12;
+  auto is_short = [&](std::size_t v) { return run[v + 1] - run[v] <= kShortRun; };
   for (std::size_t v = 0; v < vertices; ++v) {
     const auto first = target.begin() + run[v], last = target.begin() + run[v + 1];
+    if (is_short(v)) {
+      for (auto i = first; i != last; ++i)
+        if (std::find(i + 1, last, *i) != last) return false;
+      continue;
+    }
     std::sort(first, last);
     if (std::adjacent_find(first, last) != last) return false;
   }
   for (std::size_t a = 0; a < vertices; ++a)
     for (std::uint32_t i = run[a]; i < run[a + 1]; ++i) {
       const std::uint32_t b = target[i];
-      if (!std::binary_search(target.begin() + run[b], target.begin() + run[b + 1], static_cast<std::uint32_t>(a)))
-        return false;
+      const auto first = target.begin() + run[b], last = target.begin() + run[b + 1];
+      const auto from = static_cast<std::uint32_t>(a);
+      if (is_short(b) ? std::find(first, last, from) == last : !std::binary_search(first, last, from)) return false;
     }
   return true;
 }
@@ -451,6 +489,11 @@ bool is_closed_surface(const Mesh& mesh) {
   // Outward: the signed volume Σ a·(b × c)/6 over a fan of every face is positive.
   double volume = 0;
   auto at = [&](std::uint32_t v) { return mesh.positions[remap[v]]; };
+  if (all_triangles(mesh)) {  // the same sum, term by term, without the face spans
+    const std::uint32_t* pi = mesh.position_indices.data();
+    for (std::size_t c = 0; c + 2 < mesh.corner_count(); c += 3) volume += dot(at(pi[c]), cross(at(pi[c + 1]), at(pi[c + 2])));
+    return volume > 0;
+  }
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
     const auto face = mesh.face(f);
     const Vec3 a = at(face[0]);
