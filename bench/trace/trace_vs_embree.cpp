@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -66,6 +67,30 @@ double frame(const bench::BenchScene& s, int threads, std::vector<float>& t_out,
   const auto t0 = Clock::now();
   parallel_rows(s.height, threads, [&](int j0, int j1) {
     for (std::size_t k = std::size_t(j0) * s.width; k < std::size_t(j1) * s.width; ++k) t_out[k] = trace_one(k);
+  });
+  return ms_since(t0);
+}
+
+// One frame of softgfx's packets (SceneAccel::intersect8 on 4 × 2 pixel blocks, as the renderer
+// traces them) on `threads` threads; fills t_out.
+double packet_frame(const trace::SceneAccel& accel, const bench::BenchScene& s, const std::vector<trace::Ray>& rays,
+                    int threads, std::vector<float>& t_out, CullMode cull = CullMode::Off) {
+  const auto t0 = Clock::now();
+  parallel_rows((s.height + 1) / 2, threads, [&](int b0, int b1) {
+    for (int j = 2 * b0; j < std::min(s.height, 2 * b1); j += 2) {
+      const int rows_n = std::min(2, s.height - j);
+      for (int i = 0; i < s.width; i += 4) {
+        const int cols = std::min(4, s.width - i);
+        trace::Ray p[8];
+        trace::Hit h[8];
+        for (int r = 0; r < rows_n; ++r)
+          for (int k = 0; k < cols; ++k) p[r * cols + k] = rays[std::size_t(j + r) * s.width + std::size_t(i + k)];
+        const unsigned found = accel.intersect8(p, h, rows_n * cols, cull);
+        for (int r = 0; r < rows_n; ++r)
+          for (int k = 0; k < cols; ++k)
+            t_out[std::size_t(j + r) * s.width + std::size_t(i + k)] = found >> (r * cols + k) & 1u ? h[r * cols + k].t : trace::kInfinity;
+      }
+    }
   });
   return ms_since(t0);
 }
@@ -177,10 +202,11 @@ struct Results {
   double build_ms[2] = {0, 0};  // softgfx, Embree
   double single_ms[2][2] = {};  // [softgfx (4-wide BVH), Embree][1 thread, 2 threads]
   double binary_ms[2] = {};     // softgfx's binary BVH traversal, [1 thread, 2 threads]
+  double packets_ms[2] = {};    // softgfx's 8-ray packets (intersect8 on 4×2 blocks), [1 thread, 2 threads]
   double packet8_ms = 0, packet16_ms = 0;
-  // Shadow rays towards one point light from the hit points: [binary, 4-wide, Embree rtcOccluded1]
-  // [1 thread, 2 threads]
-  double shadow_ms[3][2] = {};
+  // Shadow rays towards one point light from the hit points: [binary, 4-wide, Embree rtcOccluded1,
+  // softgfx's packets of 8 consecutive rays (occluded8)][1 thread, 2 threads]
+  double shadow_ms[4][2] = {};
   std::size_t shadow_rays = 0, shadow_disagreements = 0;
 };
 
@@ -242,11 +268,12 @@ Results run_both(const bench::BenchScene& s, const std::vector<trace::Ray>& rays
   };
   t_ours.assign(rays.size(), trace::kInfinity);
   t_embree.assign(rays.size(), trace::kInfinity);
-  std::vector<float> t_binary(rays.size(), trace::kInfinity);
-  std::vector<double> times[2][2], bin[2], p8, p16;
+  std::vector<float> t_binary(rays.size(), trace::kInfinity), t_packets(rays.size(), trace::kInfinity);
+  std::vector<double> times[2][2], bin[2], pk[2], p8, p16;
   for (int r = 0; r < runs; ++r) {
     for (int threads : {1, 2}) {
       bin[threads - 1].push_back(frame(s, threads, t_binary, binary));
+      pk[threads - 1].push_back(packet_frame(accel, s, rays, threads, t_packets));
       times[0][threads - 1].push_back(frame(s, threads, t_ours, ours));
       times[1][threads - 1].push_back(frame(s, threads, t_embree, embree));
     }
@@ -258,9 +285,10 @@ Results run_both(const bench::BenchScene& s, const std::vector<trace::Ray>& rays
   res.packet8_ms = median(p8);
   res.packet16_ms = median(p16);
   for (int t = 0; t < 2; ++t) res.binary_ms[t] = median(bin[t]);
+  for (int t = 0; t < 2; ++t) res.packets_ms[t] = median(pk[t]);
   for (std::size_t k = 0; k < rays.size(); ++k)
-    if (std::memcmp(&t_binary[k], &t_ours[k], sizeof(float)) != 0) {
-      std::cerr << "trace_vs_embree: the binary and the 4-wide traversal differ at ray " << k << "\n";
+    if (std::memcmp(&t_binary[k], &t_ours[k], sizeof(float)) != 0 || std::memcmp(&t_packets[k], &t_ours[k], sizeof(float)) != 0) {
+      std::cerr << "trace_vs_embree: the binary, 4-wide and packet traversals differ at ray " << k << "\n";
       std::exit(1);
     }
 
@@ -277,18 +305,34 @@ Results run_both(const bench::BenchScene& s, const std::vector<trace::Ray>& rays
     rtcOccluded1(scene, &ctx, &rh.ray);
     return rh.ray.tfar < 0;  // Embree sets tfar to −inf for an occluded ray
   };
-  std::vector<char> blocked[3];
+  std::vector<char> blocked[4];
   for (auto& b : blocked) b.assign(shadow.size(), 0);
-  std::vector<double> st[3][2];
+  std::vector<double> st[4][2];
   const std::function<bool(std::size_t)> occ[3] = {occ_binary, occ_wide, occ_embree};
+  // Packets of 8 consecutive shadow rays (neighbouring pixels' hits towards the one light)
+  auto occ_packets = [&](int threads) {
+    constexpr std::size_t kBand = 4096;
+    const std::size_t n = shadow.size();
+    const auto t0 = Clock::now();
+    parallel_rows(int((n + kBand - 1) / kBand), threads, [&](int b0, int b1) {
+      for (std::size_t k = std::size_t(b0) * kBand; k < std::min(n, std::size_t(b1) * kBand); k += 8) {
+        const int m = int(std::min<std::size_t>(8, std::min(n, std::size_t(b1) * kBand) - k));
+        const unsigned b = accel.occluded8(&shadow[k], m);
+        for (int q = 0; q < m; ++q) blocked[3][k + std::size_t(q)] = char(b >> q & 1u);
+      }
+    });
+    return ms_since(t0);
+  };
   for (int r = 0; r < runs; ++r)
-    for (int threads : {1, 2})
+    for (int threads : {1, 2}) {
       for (int v = 0; v < 3; ++v) st[v][threads - 1].push_back(shadow_frame(shadow.size(), threads, blocked[v], occ[v]));
-  for (int v = 0; v < 3; ++v)
+      st[3][threads - 1].push_back(occ_packets(threads));
+    }
+  for (int v = 0; v < 4; ++v)
     for (int t = 0; t < 2; ++t) res.shadow_ms[v][t] = median(st[v][t]);
   for (std::size_t k = 0; k < shadow.size(); ++k) {
-    if (blocked[0][k] != blocked[1][k]) {
-      std::cerr << "trace_vs_embree: binary and 4-wide occlusion differ at shadow ray " << k << "\n";
+    if (blocked[0][k] != blocked[1][k] || blocked[3][k] != blocked[1][k]) {
+      std::cerr << "trace_vs_embree: binary, 4-wide and packet occlusion differ at shadow ray " << k << "\n";
       std::exit(1);
     }
     res.shadow_disagreements += blocked[1][k] != blocked[2][k];
@@ -303,7 +347,9 @@ Results run_both(const bench::BenchScene& s, const std::vector<trace::Ray>& rays
 // the renderer makes them (PrimaryRays::row into a 16-ray buffer), and writing every pixel of the
 // image and the depth buffer once.  Shading is what is left: frame − rays − traversal − write.
 struct FrameSplit {
-  double frame_ms = 0, traversal_ms = 0, rays_ms = 0, write_ms = 0;
+  // traversal: the renderer's packets (4 × 2 blocks of each 16 × 16 tile); single_ms: the same rays one by one
+  double frame_ms = 0, traversal_ms = 0, rays_ms = 0, write_ms = 0, single_ms = 0;
+  double frame_2t_ms = 0;  // RayTracer::render on 2 threads
   double shading_ms() const { return frame_ms - traversal_ms - rays_ms - write_ms; }
 };
 
@@ -318,10 +364,14 @@ FrameSplit frame_vs_traversal(const Scene& scene, int runs) {
   const trace::PrimaryRays primary(camera_for(scene, w, h), w, h);
   std::vector<trace::Ray> rays(std::size_t(w) * std::size_t(h));
   for (int j = 0; j < h; ++j) primary.row(j, 0, w, rays.data() + std::size_t(j) * std::size_t(w));
-  RayTraceFrame frame;
+  RayTraceOptions o2 = o;
+  o2.threads = 2;
+  RayTracer tracer2(scene, o2);
+  RayTraceFrame frame, frame2;
   tracer.render(frame);  // the image allocated once, as with --repeat
+  tracer2.render(frame2);
   std::vector<float> depth(std::size_t(w) * std::size_t(h));
-  std::vector<double> f, t, g, wr;
+  std::vector<double> f, t, g, wr, t1, f2;
   std::size_t hits = 0;
   double checksum = 0;
   constexpr int kTileSide = 16;  // the renderer's tile
@@ -330,11 +380,29 @@ FrameSplit frame_vs_traversal(const Scene& scene, int runs) {
     tracer.render(frame);
     f.push_back(ms_since(t0));
     t0 = Clock::now();
+    tracer2.render(frame2);
+    f2.push_back(ms_since(t0));
+    t0 = Clock::now();
     for (const trace::Ray& ray0 : rays) {
       trace::Ray ray = ray0;
       trace::Hit hit;
       hits += accel.intersect(ray, hit, o.cull);
     }
+    t1.push_back(ms_since(t0));
+    t0 = Clock::now();
+    for (int y0 = 0; y0 < h; y0 += kTileSide)
+      for (int x0 = 0; x0 < w; x0 += kTileSide)
+        for (int j = y0; j < std::min(h, y0 + kTileSide); j += 2) {
+          const int rows_n = std::min(2, std::min(h, y0 + kTileSide) - j), n = std::min(kTileSide, w - x0);
+          for (int b = 0; b < n; b += 4) {
+            const int cols = std::min(4, n - b);
+            trace::Ray p[8];
+            trace::Hit ph[8];
+            for (int r2 = 0; r2 < rows_n; ++r2)
+              for (int k = 0; k < cols; ++k) p[r2 * cols + k] = rays[std::size_t(j + r2) * std::size_t(w) + std::size_t(x0 + b + k)];
+            hits += std::popcount(accel.intersect8(p, ph, rows_n * cols, o.cull));
+          }
+        }
     t.push_back(ms_since(t0));
     t0 = Clock::now();
     trace::Ray buf[kTileSide];
@@ -362,7 +430,9 @@ FrameSplit frame_vs_traversal(const Scene& scene, int runs) {
   }
   if (hits == 0 || checksum == 0 || frame.color.row(0)[0].g != 0.5f || depth[0] != trace::kInfinity)
     std::cerr << "(no hits)\n";
-  return {median(f), median(t), median(g), median(wr)};
+  FrameSplit split{median(f), median(t), median(g), median(wr), median(t1)};
+  split.frame_2t_ms = median(f2);
+  return split;
 }
 
 // One pass of one kind of query over the rays of a quarter-size image (for instruction counts:
@@ -399,6 +469,19 @@ int count_mode(const std::string& path, const std::string& kind) {
       trace::Hit hit;
       found += query == "binary" ? accel.intersect_binary(ray, hit) : accel.intersect(ray, hit);
     }
+  } else if (query == "packets") {
+    for (int j = 0; j < s.height; j += 2)
+      for (int i = 0; i < s.width; i += 4) {
+        const int rows_n = std::min(2, s.height - j), cols = std::min(4, s.width - i);
+        trace::Ray p[8];
+        trace::Hit h[8];
+        for (int r2 = 0; r2 < rows_n; ++r2)
+          for (int k = 0; k < cols; ++k) p[r2 * cols + k] = rays[std::size_t(j + r2) * s.width + std::size_t(i + k)];
+        found += std::size_t(std::popcount(accel.intersect8(p, h, rows_n * cols)));
+      }
+  } else if (query == "shadow-packets") {
+    for (std::size_t k = 0; k < shadow.size(); k += 8)
+      found += std::size_t(std::popcount(accel.occluded8(&shadow[k], int(std::min<std::size_t>(8, shadow.size() - k)))));
   } else if (query == "embree") {
     for (const trace::Ray& r : rays) {
       RTCRayHit rh;
@@ -416,7 +499,8 @@ int count_mode(const std::string& path, const std::string& kind) {
       found += rh.ray.tfar < 0;
     }
   } else if (query != "none") {
-    std::cerr << "trace_vs_embree: --count takes none, binary, wide, embree, shadow-binary, shadow-wide or shadow-embree"
+    std::cerr << "trace_vs_embree: --count takes none, binary, wide, packets, embree, shadow-binary, shadow-wide,"
+                 " shadow-packets or shadow-embree"
                  " (binary and wide also as KIND-1: one triangle at a time)\n";
     return 2;
   }
@@ -503,6 +587,12 @@ int main(int argc, char** argv) {
                        {"shadow_binary_ms_2t", res.shadow_ms[0][1]},
                        {"shadow_ms_1t", res.shadow_ms[1][0]},
                        {"shadow_ms_2t", res.shadow_ms[1][1]},
+                       {"packets_frame_ms_1t", res.packets_ms[0]},
+                       {"packets_frame_ms_2t", res.packets_ms[1]},
+                       {"shadow_packets_ms_1t", res.shadow_ms[3][0]},
+                       {"shadow_packets_ms_2t", res.shadow_ms[3][1]},
+                       {"render_single_traversal_ms_1t", split.single_ms},
+                       {"render_frame_ms_2t", split.frame_2t_ms},
                        {"mrays_1t", mrays / res.single_ms[0][0]},
                        {"mrays_2t", mrays / res.single_ms[0][1]},
                        {"render_frame_ms_1t", split.frame_ms},
@@ -541,8 +631,19 @@ int main(int argc, char** argv) {
                     "   4-wide / embree %.2f   (%zu occlusion disagreements)\n",
                     t + 1, t ? "s" : " ", res.shadow_rays, res.shadow_ms[0][t], res.shadow_ms[1][t], res.shadow_ms[2][t],
                     res.shadow_ms[1][t] / res.shadow_ms[2][t], res.shadow_disagreements);
-      std::printf("  softgfx render frame (1 thread) %7.2f ms, traversal of its rays %7.2f ms: frame / traversal %.3f\n",
-                  split.frame_ms, split.traversal_ms, split.frame_ms / split.traversal_ms);
+      for (int t = 0; t < 2; ++t)
+        std::printf("  %d thread%s    softgfx packets (intersect8, 4x2) %7.2f ms %6.2f Mrays/s: / embree rtcIntersect1 %.2f"
+                    "   shadow packets (occluded8) %7.2f ms: / embree rtcOccluded1 %.2f\n",
+                    t + 1, t ? "s" : " ", res.packets_ms[t], mrays / res.packets_ms[t], res.single_ms[1][t] / res.packets_ms[t],
+                    res.shadow_ms[3][t], res.shadow_ms[3][t] / res.shadow_ms[2][t]);
+      std::printf("  softgfx render frame (1 thread) %7.2f ms, traversal of its rays %7.2f ms (packets; single rays %7.2f ms):"
+                  " frame / traversal %.3f\n",
+                  split.frame_ms, split.traversal_ms, split.single_ms, split.frame_ms / split.traversal_ms);
+      for (int t = 0; t < 2; ++t) {
+        const double fr = t ? split.frame_2t_ms : split.frame_ms;
+        std::printf("  %d thread%s    softgfx render frame %7.2f ms: throughput / embree rtcIntersect1 %.2f\n", t + 1,
+                    t ? "s" : " ", fr, res.single_ms[1][t] / fr);
+      }
       std::printf("  frame split: rays %.2f ms, traversal %.2f ms, shading %.2f ms (the rest), write %.2f ms\n",
                   split.rays_ms, split.traversal_ms, split.shading_ms(), split.write_ms);
       std::printf("  embree packets (1 thread): 8-wide %.2f ms, 16-wide %.2f ms\n", res.packet8_ms, res.packet16_ms);

@@ -209,11 +209,18 @@ struct RayTracer::Impl {
   // One ray per pixel, through its centre: the rays of a tile's row made at once (PrimaryRays::row,
   // incremental), shading only where they hit; a miss writes the background directly.  Every
   // value is the one render_samples gives with one sample (the sum of one term, divided by 1).
+  // The default traversal takes the rays in packets (render_centre_packets); the reference
+  // traversal one by one.
   void render_centres(int x0, int x1, int y0, int y1, int row0, RayTraceFrame& frame, Counters& c) const {
     Color miss_sum;
     miss_sum += background;
     const Color miss_px = miss_sum / 1.0;
     const Rgba miss{float(miss_px.r), float(miss_px.g), float(miss_px.b), 0.0f};
+    if (!options.reference_traversal) {
+      render_centre_packets(x0, x1, y0, y1, row0, miss, frame, c);
+      c.primary += std::uint64_t(x1 - x0) * std::uint64_t(y1 - y0);
+      return;
+    }
     trace::Ray row_rays[kTile];
     for (int j = y0; j < y1; ++j) {
       Rgba* row = frame.color.row(j - row0);
@@ -227,15 +234,57 @@ struct RayTracer::Impl {
           if (depth_row) depth_row[i] = trace::kInfinity;
           continue;
         }
-        const std::uint32_t pixel = static_cast<std::uint32_t>(j) * static_cast<std::uint32_t>(width) + static_cast<std::uint32_t>(i);
-        Color sum;
-        sum += shade(ray, hit, 0, trace::hash_combine(trace::hash32(pixel), 0u), c);
-        const Color px = sum / 1.0;
-        row[i] = {float(px.r), float(px.g), float(px.b), 1.0f};
-        if (depth_row) depth_row[i] = static_cast<float>(rays.view_depth(ray, hit.t));
+        shade_centre(i, j, ray, hit, row, depth_row, c);
       }
     }
     c.primary += std::uint64_t(x1 - x0) * std::uint64_t(y1 - y0);
+  }
+
+  // The colour of a pixel whose centre's ray hits (`ray` shortened to the hit), as render_centres
+  // and render_samples give it with one sample, and its depth.
+  void shade_centre(int i, int j, const trace::Ray& ray, const Hit& hit, Rgba* row, float* depth_row,
+                    Counters& c) const {
+    const std::uint32_t pixel = static_cast<std::uint32_t>(j) * static_cast<std::uint32_t>(width) + static_cast<std::uint32_t>(i);
+    Color sum;
+    sum += shade(ray, hit, 0, trace::hash_combine(trace::hash32(pixel), 0u), c);
+    const Color px = sum / 1.0;
+    row[i] = {float(px.r), float(px.g), float(px.b), 1.0f};
+    if (depth_row) depth_row[i] = static_cast<float>(rays.view_depth(ray, hit.t));
+  }
+
+  // render_centres's rays traced in packets of 4 × 2 pixels (SceneAccel::intersect8: each ray's
+  // hit is intersect's, bit for bit), the tile's rays made two rows at a time.
+  void render_centre_packets(int x0, int x1, int y0, int y1, int row0, Rgba miss, RayTraceFrame& frame,
+                             Counters& c) const {
+    trace::Ray row_rays[2][kTile];
+    const int n = x1 - x0;
+    for (int j = y0; j < y1; j += 2) {
+      const int rows_n = std::min(2, y1 - j);
+      Rgba* row[2] = {frame.color.row(j - row0), rows_n > 1 ? frame.color.row(j + 1 - row0) : nullptr};
+      float* depth_row[2] = {nullptr, nullptr};
+      for (int r = 0; r < rows_n; ++r) {
+        rays.row(j + r, x0, n, row_rays[r]);
+        if (options.keep_depth) depth_row[r] = frame.depth.data() + std::size_t(j + r - row0) * std::size_t(width);
+      }
+      for (int b = 0; b < n; b += 4) {
+        const int cols = std::min(4, n - b);
+        trace::Ray packet[8];
+        Hit hits[8];
+        for (int r = 0; r < rows_n; ++r)
+          for (int k = 0; k < cols; ++k) packet[r * cols + k] = row_rays[r][b + k];
+        const unsigned found = accel.intersect8(packet, hits, rows_n * cols, options.cull);
+        for (int r = 0; r < rows_n; ++r)
+          for (int k = 0; k < cols; ++k) {
+            const int q = r * cols + k, i = x0 + b + k;
+            if (found >> q & 1u) {
+              shade_centre(i, j + r, packet[q], hits[q], row[r], depth_row[r], c);
+            } else {
+              row[r][i] = miss;
+              if (depth_row[r]) depth_row[r][i] = trace::kInfinity;
+            }
+          }
+      }
+    }
   }
 
   // `samples` rays per pixel: through the centre for one, else stratified over the pixel's square

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <variant>
 
 #include <softgfx/scene/scene.h>
@@ -13,6 +14,7 @@
 #include <softgfx/trace/quad.h>
 #include <softgfx/trace/sphere.h>
 #include <softgfx/trace/triangle.h>
+#include <softgfx/trace/wide_bvh_packet.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx::trace {
@@ -437,6 +439,82 @@ bool SceneAccel::occluded_binary(const Ray& ray) const {
     return test_leaf<kAny>(first, count, copy, pre, unused, CullMode::Off);
   });
 }
+
+// A packet is intersect's search for each of its rays, run side by side: each ray keeps its own
+// candidates (NearTies) and its tmax (min(limit, best·kTieSearch)), and meets at least every leaf
+// its single traversal would enter (the same conservative box test, leaves in another order).  As
+// intersect's comment shows, the outcome — the nearest candidate when no other lies within
+// kTieMargin of it, else a near tie — does not depend on the order, so each ray's hit is intersect's;
+// a near tie goes to intersect_exact_order on the ray alone, as there.
+template <bool kScalarBoxes>
+unsigned SceneAccel::intersect_packet(Ray* rays, Hit* hits, int n, CullMode cull) const {
+  if (n < 0 || n > 8) fail("ray tracer: a packet holds at most 8 rays");
+  RayPacket8 p;
+  Ray r[8];
+  Hit h[8];
+  NearTies ties[8];
+  std::optional<TriangleRay> pre[8];
+  for (int k = 0; k < n; ++k) {
+    r[k] = rays[k];
+    pre[k].emplace(r[k].dir);
+    ties[k].limit = r[k].tmax;
+    p.set(k, r[k]);
+  }
+  unsigned found = 0;
+  traverse_packet<false, kScalarBoxes>(wide_, p, (1u << n) - 1u, [&](std::uint32_t first, std::uint32_t count, unsigned mask) {
+    for (; mask != 0; mask &= mask - 1) {
+      const int k = std::countr_zero(mask);
+      if (test_leaf<kCandidates>(first, count, r[k], *pre[k], h[k], cull, &ties[k])) found |= 1u << k;
+      p.tmax[k] = r[k].tmax;
+    }
+    return 0u;
+  });
+  unsigned result = 0;
+  for (int k = 0; k < n; ++k) {
+    if (!(found >> k & 1u)) continue;
+    if (ties[k].second <= ties[k].best * kTieMargin) {
+      if (intersect_exact_order(rays[k], hits[k], cull)) result |= 1u << k;
+      continue;
+    }
+    hits[k] = h[k];
+    rays[k].tmax = h[k].t;
+    result |= 1u << k;
+  }
+  return result;
+}
+
+// Any hit does not depend on the order of the leaves, and every leaf that a ray's single
+// traversal enters is entered by the packet for it (until the ray is found blocked).
+template <bool kScalarBoxes>
+unsigned SceneAccel::occluded_packet(const Ray* rays, int n) const {
+  if (n < 0 || n > 8) fail("ray tracer: a packet holds at most 8 rays");
+  RayPacket8 p;
+  Ray r[8];
+  std::optional<TriangleRay> pre[8];
+  for (int k = 0; k < n; ++k) {
+    r[k] = rays[k];
+    pre[k].emplace(r[k].dir);
+    p.set(k, r[k]);
+  }
+  Hit unused;
+  return traverse_packet<true, kScalarBoxes>(wide_, p, (1u << n) - 1u, [&](std::uint32_t first, std::uint32_t count, unsigned mask) {
+    unsigned blocked = 0;
+    for (; mask != 0; mask &= mask - 1) {
+      const int k = std::countr_zero(mask);
+      if (test_leaf<kAny>(first, count, r[k], *pre[k], unused, CullMode::Off)) blocked |= 1u << k;
+    }
+    return blocked;
+  });
+}
+
+unsigned SceneAccel::intersect8(Ray* rays, Hit* hits, int n, CullMode cull) const {
+  return intersect_packet<false>(rays, hits, n, cull);
+}
+unsigned SceneAccel::intersect8_scalar(Ray* rays, Hit* hits, int n, CullMode cull) const {
+  return intersect_packet<true>(rays, hits, n, cull);
+}
+unsigned SceneAccel::occluded8(const Ray* rays, int n) const { return occluded_packet<false>(rays, n); }
+unsigned SceneAccel::occluded8_scalar(const Ray* rays, int n) const { return occluded_packet<true>(rays, n); }
 
 SurfacePoint SceneAccel::surface(const Ray& ray, const Hit& hit) const {
   const std::uint32_t s = hit.slot;

@@ -152,6 +152,14 @@ class SceneAccel {
   // The same through the wide tree in the binary traversal's exact order (intersect's fallback).
   bool intersect_exact_order(Ray& ray, Hit& hit, CullMode cull = CullMode::Off) const;
   bool occluded_binary(const Ray& ray) const;
+  // Packets of n ≤ 8 coherent rays (a tile's primary rays, shadow rays towards one light) traced
+  // together through the wide BVH (trace/wide_bvh_packet.h): bit k of the result, rays[k].tmax
+  // and hits[k] are exactly what intersect / occluded give for rays[k] alone (see there).
+  unsigned intersect8(Ray* rays, Hit* hits, int n, CullMode cull = CullMode::Off) const;
+  unsigned occluded8(const Ray* rays, int n) const;
+  // The same with the scalar twin of the packets' box test (packet_slabs_scalar).
+  unsigned intersect8_scalar(Ray* rays, Hit* hits, int n, CullMode cull = CullMode::Off) const;
+  unsigned occluded8_scalar(const Ray* rays, int n) const;
 
   SurfacePoint surface(const Ray& ray, const Hit& hit) const;
 
@@ -179,6 +187,10 @@ class SceneAccel {
   template <int kMode>
   bool test_leaf4(std::uint32_t first, std::uint32_t count, std::uint32_t block, Ray& ray, const TriangleRay& pre,
                   Hit& hit, CullMode cull, NearTies* ties) const;
+  template <bool kScalarBoxes>
+  unsigned intersect_packet(Ray* rays, Hit* hits, int n, CullMode cull) const;
+  template <bool kScalarBoxes>
+  unsigned occluded_packet(const Ray* rays, int n) const;
   // The candidate primitive `h` of slot s found by a leaf test: what the scalar loop does with it.
   template <int kMode>
   bool accept(std::uint32_t s, Hit& h, Ray& ray, Hit& hit, NearTies* ties) const;
