@@ -4,10 +4,12 @@
 For each scene it runs bench/trace's trace_vs_embree (build times and nearest-hit throughput of
 both, measured in one process, frame by frame in turn, medians over --runs) and `softgfx render
 --method raytrace --max-depth 0 --shadows off --repeat N --json` on 1 and 2 threads (the whole
-renderer: rays, shading and the image), then prints a Markdown table.  The "frame vs traversal"
-columns come from trace_vs_embree too: RayTracer::render on 1 thread against the traversal alone
-of the same rays, interleaved, and the frame's time over Embree's rtcIntersect1 frame; the last two
-the 4-wide BVH's traversal time over the binary one's and shadow rays against rtcOccluded1.  A
+renderer: rays, shading and the image), then prints a Markdown table.  The frame columns
+come from trace_vs_embree too: RayTracer::render on 1 and 2 threads against Embree's rtcIntersect1
+frame, and on 1 thread against the traversal alone of the same rays in the renderer's packets,
+interleaved; softgfx's single rays and 8-ray packets (intersect8 on 4 x 2 pixel blocks) against
+rtcIntersect1, the 4-wide BVH's traversal time over the binary one's, and shadow rays (one by one
+and in packets of 8) against rtcOccluded1.  A
 second table splits the frame: its rays made alone, the traversal, writing the image alone, and
 shading as what is left.
 
@@ -54,36 +56,41 @@ def main():
         rows.append((scene, c, cli))
 
     print("| scene | triangles | BVH build softgfx / Embree (ms) | build ratio | nodes / depth "
-          "| threads | softgfx Mrays/s | Embree rtcIntersect1 Mrays/s | throughput ratio "
+          "| threads | softgfx single rays Mrays/s | softgfx 8-ray packets Mrays/s | Embree rtcIntersect1 Mrays/s "
+          "| packets / Embree throughput | `RayTracer::render` frame (ms) | frame / Embree rtcIntersect1 throughput "
           "| `softgfx render` frame (ms) | Embree 8-wide / 16-wide packets, 1 thread (ms) | max rel. t error "
-          "| frame vs traversal, 1 thread (ms) | frame / traversal | frame / Embree rtcIntersect1 "
-          "| 4-wide / binary BVH time | shadow rays 4-wide / Embree rtcOccluded1 time |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| frame / traversal (packets), 1 thread | 4-wide / binary BVH time "
+          "| shadow rays single / packets / Embree rtcOccluded1 (ms) | shadow packets / Embree time |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for scene, c, cli in rows:
         s, e = c["softgfx"], c["embree"]
         name = os.path.splitext(os.path.basename(scene))[0]
+        mrays = c["width"] * c["height"] / 1e3
         for t in (1, 2):
             ours, emb = s[f"mrays_{t}t"], e[f"mrays_{t}t"]
+            pk = mrays / s[f"packets_frame_ms_{t}t"]
+            fr = s[f"render_frame_ms_{t}t"]
             first = t == 1
             print(f"| {name if first else ''} | {c['triangles'] if first else ''} "
                   f"| {s['build_ms']:.1f} / {e['build_ms']:.1f} | {s['build_ms'] / e['build_ms']:.2f} "
-                  f"| {s['nodes']} / {s['depth']} | {t} | {ours:.1f} | {emb:.1f} | {ours / emb:.2f} "
+                  f"| {s['nodes']} / {s['depth']} | {t} | {ours:.1f} | {pk:.1f} | {emb:.1f} | {pk / emb:.2f} "
+                  f"| {fr:.1f} | {e[f'frame_ms_{t}t'] / fr:.2f} "
                   f"| {cli[t][0]:.1f} | {e['packet8_frame_ms']:.1f} / {e['packet16_frame_ms']:.1f} "
                   f"| {c['max_relative_t_error']:.2g} "
-                  + (f"| {s['render_frame_ms_1t']:.1f} / {s['render_traversal_ms_1t']:.1f} "
-                     f"| {s['render_frame_ms_1t'] / s['render_traversal_ms_1t']:.2f} "
-                     f"| {s['render_frame_ms_1t'] / e['frame_ms_1t']:.2f} " if first else "| | | ")
+                  + (f"| {s['render_frame_ms_1t'] / s['render_traversal_ms_1t']:.2f} " if first else "| ")
                   + f"| {s[f'frame_ms_{t}t'] / s[f'binary_frame_ms_{t}t']:.2f} "
-                  f"| {s[f'shadow_ms_{t}t'] / e[f'occluded1_ms_{t}t']:.2f} |")
+                  f"| {s[f'shadow_ms_{t}t']:.1f} / {s[f'shadow_packets_ms_{t}t']:.1f} / {e[f'occluded1_ms_{t}t']:.1f} "
+                  f"| {s[f'shadow_packets_ms_{t}t'] / e[f'occluded1_ms_{t}t']:.2f} |")
     print()
-    print("| scene | frame, 1 thread (ms) | rays | traversal | shading (the rest) | write | frame / traversal |")
-    print("|---|---|---|---|---|---|---|")
+    print("| scene | frame, 1 thread (ms) | rays | traversal (packets) | shading (the rest) | write | frame / traversal "
+          "| traversal of the same rays one by one |")
+    print("|---|---|---|---|---|---|---|---|")
     for scene, c, _ in rows:
         s = c["softgfx"]
         name = os.path.splitext(os.path.basename(scene))[0]
         print(f"| {name} | {s['render_frame_ms_1t']:.1f} | {s['render_rays_ms_1t']:.1f} "
               f"| {s['render_traversal_ms_1t']:.1f} | {s['render_shading_ms_1t']:.1f} | {s['render_write_ms_1t']:.1f} "
-              f"| {s['render_frame_ms_1t'] / s['render_traversal_ms_1t']:.2f} |")
+              f"| {s['render_frame_ms_1t'] / s['render_traversal_ms_1t']:.2f} | {s['render_single_traversal_ms_1t']:.1f} |")
     print()
     for scene, c, _ in rows:
         print(f"{os.path.basename(scene)}: {c['hits']} of {c['width'] * c['height']} rays hit, "

@@ -449,21 +449,23 @@ bool SceneAccel::occluded_binary(const Ray& ray) const {
 template <bool kScalarBoxes>
 unsigned SceneAccel::intersect_packet(Ray* rays, Hit* hits, int n, CullMode cull) const {
   if (n < 0 || n > 8) fail("ray tracer: a packet holds at most 8 rays");
+  if (n == 0) return 0;
   RayPacket8 p;
+  p.set_all(rays, n);
   Ray r[8];
   Hit h[8];
   NearTies ties[8];
+  // A ray's TriangleRay is made when it first reaches a leaf (most rays of a frame reach none).
   std::optional<TriangleRay> pre[8];
   for (int k = 0; k < n; ++k) {
     r[k] = rays[k];
-    pre[k].emplace(r[k].dir);
     ties[k].limit = r[k].tmax;
-    p.set(k, r[k]);
   }
   unsigned found = 0;
   traverse_packet<false, kScalarBoxes>(wide_, p, (1u << n) - 1u, [&](std::uint32_t first, std::uint32_t count, unsigned mask) {
     for (; mask != 0; mask &= mask - 1) {
       const int k = std::countr_zero(mask);
+      if (!pre[k]) pre[k].emplace(r[k].dir);
       if (test_leaf<kCandidates>(first, count, r[k], *pre[k], h[k], cull, &ties[k])) found |= 1u << k;
       p.tmax[k] = r[k].tmax;
     }
@@ -488,19 +490,18 @@ unsigned SceneAccel::intersect_packet(Ray* rays, Hit* hits, int n, CullMode cull
 template <bool kScalarBoxes>
 unsigned SceneAccel::occluded_packet(const Ray* rays, int n) const {
   if (n < 0 || n > 8) fail("ray tracer: a packet holds at most 8 rays");
+  if (n == 0) return 0;
   RayPacket8 p;
+  p.set_all(rays, n);
   Ray r[8];
   std::optional<TriangleRay> pre[8];
-  for (int k = 0; k < n; ++k) {
-    r[k] = rays[k];
-    pre[k].emplace(r[k].dir);
-    p.set(k, r[k]);
-  }
+  for (int k = 0; k < n; ++k) r[k] = rays[k];
   Hit unused;
   return traverse_packet<true, kScalarBoxes>(wide_, p, (1u << n) - 1u, [&](std::uint32_t first, std::uint32_t count, unsigned mask) {
     unsigned blocked = 0;
     for (; mask != 0; mask &= mask - 1) {
       const int k = std::countr_zero(mask);
+      if (!pre[k]) pre[k].emplace(r[k].dir);
       if (test_leaf<kAny>(first, count, r[k], *pre[k], unused, CullMode::Off)) blocked |= 1u << k;
     }
     return blocked;

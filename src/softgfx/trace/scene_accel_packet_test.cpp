@@ -116,7 +116,19 @@ TEST(ScenePackets, BoxTestAgreesWithItsScalarTwinAndTheSingleRayTest) {
   for (int trial = 0; trial < 200; ++trial) {
     Ray rays[8];
     make_packet(rng, trial % 2 == 0, rays);
-    RayPacket8 p;
+    // set_all (a transpose and eight divisions at once) against set, lane by lane
+    RayPacket8 p, each;
+    const int filled = 1 + trial % 8;
+    p.set_all(rays, filled);
+    for (int k = 0; k < 8; ++k) each.set(k, rays[k < filled ? k : 0]);
+    for (int k = 0; k < 8; ++k) {
+      for (int a = 0; a < 3; ++a) {
+        ASSERT_EQ(bits_of(p.org[a][k]), bits_of(each.org[a][k]));
+        ASSERT_EQ(bits_of(p.inv[a][k]), bits_of(each.inv[a][k]));
+      }
+      ASSERT_EQ(bits_of(p.tmin[k]), bits_of(each.tmin[k]));
+      ASSERT_EQ(bits_of(p.tmax[k]), bits_of(each.tmax[k]));
+    }
     for (int k = 0; k < 8; ++k) p.set(k, rays[k]);
     const unsigned active = trial % 3 == 0 ? 0xffu : unsigned(rng() & 0xffu);
     for (const WideBvhNode& n : wide.nodes) {

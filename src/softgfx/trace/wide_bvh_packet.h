@@ -12,6 +12,7 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 #include <softgfx/trace/wide_bvh.h>
 
@@ -37,7 +38,51 @@ struct alignas(32) RayPacket8 {
     tmin[k] = r.tmin;
     tmax[k] = r.tmax;
   }
+  // rays[0..n) into lanes 0..n (n in [1, 8]; the other lanes repeat ray 0): set(k, rays[k]) for
+  // each, with AVX2 an 8 × 8 transpose of the rays (a Ray is eight floats) and the eight 1/d at
+  // once (a division is correctly rounded in either form, so the floats are set()'s).
+  void set_all(const Ray* rays, int n);
 };
+static_assert(sizeof(Ray) == 8 * sizeof(float), "a ray is eight floats: org, dir, tmin, tmax");
+
+#if defined(__AVX2__)
+inline void RayPacket8::set_all(const Ray* rays, int n) {
+  __m256 r[8];
+  for (int k = 0; k < 8; ++k) r[k] = _mm256_loadu_ps(&rays[k < n ? k : 0].org.x);
+  __m256 t[8], u[8];
+  for (int k = 0; k < 4; ++k) {
+    t[2 * k] = _mm256_unpacklo_ps(r[2 * k], r[2 * k + 1]);
+    t[2 * k + 1] = _mm256_unpackhi_ps(r[2 * k], r[2 * k + 1]);
+  }
+  for (int h = 0; h < 2; ++h) {  // rays 0–3 (h = 0), 4–7 (h = 1)
+    u[4 * h + 0] = _mm256_shuffle_ps(t[4 * h], t[4 * h + 2], 0x44);
+    u[4 * h + 1] = _mm256_shuffle_ps(t[4 * h], t[4 * h + 2], 0xee);
+    u[4 * h + 2] = _mm256_shuffle_ps(t[4 * h + 1], t[4 * h + 3], 0x44);
+    u[4 * h + 3] = _mm256_shuffle_ps(t[4 * h + 1], t[4 * h + 3], 0xee);
+  }
+  // Component c of the eight rays: c < 4 from the low halves, c ≥ 4 from the high ones.
+  __m256 col[8];
+  for (int c = 0; c < 4; ++c) {
+    col[c] = _mm256_permute2f128_ps(u[c], u[4 + c], 0x20);
+    col[4 + c] = _mm256_permute2f128_ps(u[c], u[4 + c], 0x31);
+  }
+  const __m256 sign = _mm256_set1_ps(-0.0f), big = _mm256_set1_ps(std::numeric_limits<float>::max());
+  const __m256 inf = _mm256_set1_ps(kInfinity), one = _mm256_set1_ps(1.0f);
+  for (int a = 0; a < 3; ++a) {
+    _mm256_store_ps(org[a], col[a]);
+    // safe_inverse: 1/d, an infinite one replaced by ±FLT_MAX
+    const __m256 q = _mm256_div_ps(one, col[3 + a]);
+    const __m256 is_inf = _mm256_cmp_ps(_mm256_andnot_ps(sign, q), inf, _CMP_EQ_OQ);
+    _mm256_store_ps(inv[a], _mm256_blendv_ps(q, _mm256_or_ps(_mm256_and_ps(q, sign), big), is_inf));
+  }
+  _mm256_store_ps(tmin, col[6]);
+  _mm256_store_ps(tmax, col[7]);
+}
+#else
+inline void RayPacket8::set_all(const Ray* rays, int n) {
+  for (int k = 0; k < 8; ++k) set(k, rays[k < n ? k : 0]);
+}
+#endif
 
 // The box test of one wide node for a packet: near[l][k] is ray k's entry distance into lane l
 // (max'ed with its tmin, as in WideBvh::slabs), bit k of mask[l] whether ray k (of `active`)
