@@ -452,34 +452,34 @@ unsigned SceneAccel::intersect_packet(Ray* rays, Hit* hits, int n, CullMode cull
   if (n == 0) return 0;
   RayPacket8 p;
   p.set_all(rays, n);
-  Ray r[8];
-  Hit h[8];
+  // The search runs on rays[k] and hits[k] themselves: a ray's tmax changes only once it has a
+  // candidate, and is put back (ties.limit) where intersect would use the ray as it came.
   NearTies ties[8];
   // A ray's TriangleRay is made when it first reaches a leaf (most rays of a frame reach none).
   std::optional<TriangleRay> pre[8];
-  for (int k = 0; k < n; ++k) {
-    r[k] = rays[k];
-    ties[k].limit = r[k].tmax;
-  }
+  for (int k = 0; k < n; ++k) ties[k].limit = rays[k].tmax;
   unsigned found = 0;
   traverse_packet<false, kScalarBoxes>(wide_, p, (1u << n) - 1u, [&](std::uint32_t first, std::uint32_t count, unsigned mask) {
     for (; mask != 0; mask &= mask - 1) {
       const int k = std::countr_zero(mask);
-      if (!pre[k]) pre[k].emplace(r[k].dir);
-      if (test_leaf<kCandidates>(first, count, r[k], *pre[k], h[k], cull, &ties[k])) found |= 1u << k;
-      p.tmax[k] = r[k].tmax;
+      if (!pre[k]) pre[k].emplace(rays[k].dir);
+      if (test_leaf<kCandidates>(first, count, rays[k], *pre[k], hits[k], cull, &ties[k])) found |= 1u << k;
+      p.tmax[k] = rays[k].tmax;
     }
     return 0u;
   });
   unsigned result = 0;
   for (int k = 0; k < n; ++k) {
-    if (!(found >> k & 1u)) continue;
+    if (!(found >> k & 1u)) {
+      rays[k].tmax = ties[k].limit;
+      continue;
+    }
     if (ties[k].second <= ties[k].best * kTieMargin) {
+      rays[k].tmax = ties[k].limit;
       if (intersect_exact_order(rays[k], hits[k], cull)) result |= 1u << k;
       continue;
     }
-    hits[k] = h[k];
-    rays[k].tmax = h[k].t;
+    rays[k].tmax = hits[k].t;
     result |= 1u << k;
   }
   return result;
