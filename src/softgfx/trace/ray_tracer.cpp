@@ -257,6 +257,8 @@ struct RayTracer::Impl {
   void render_centre_packets(int x0, int x1, int y0, int y1, int row0, Rgba miss, RayTraceFrame& frame,
                              Counters& c) const {
     trace::Ray row_rays[2][kTile];
+    trace::Ray packet[8];  // (made once: their default values cost as much as a packet's rays)
+    Hit hits[8];
     const int n = x1 - x0;
     for (int j = y0; j < y1; j += 2) {
       const int rows_n = std::min(2, y1 - j);
@@ -268,8 +270,6 @@ struct RayTracer::Impl {
       }
       for (int b = 0; b < n; b += 4) {
         const int cols = std::min(4, n - b);
-        trace::Ray packet[8];
-        Hit hits[8];
         for (int r = 0; r < rows_n; ++r)
           for (int k = 0; k < cols; ++k) packet[r * cols + k] = row_rays[r][b + k];
         const unsigned found = accel.intersect8(packet, hits, rows_n * cols, options.cull);
