@@ -5,7 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
-#include <optional>
+#include <memory>
+#include <type_traits>
 #include <variant>
 
 #include <softgfx/scene/scene.h>
@@ -61,6 +62,29 @@ Aabb widened(Aabb b) {
   b.hi += Vec3f{pad, pad, pad};
   return b;
 }
+
+// The TriangleRays of a packet's rays, each made when first asked for (no storage is initialised
+// before: a packet of rays that reach no leaf makes none).
+class PacketShears {
+ public:
+  PacketShears() {}
+  const TriangleRay& of(int k, const Ray& ray) {
+    if (!(made_ >> k & 1u)) {
+      std::construct_at(&slot_[k].ray, ray.dir);
+      made_ |= 1u << k;
+    }
+    return slot_[k].ray;
+  }
+
+ private:
+  union Slot {
+    Slot() {}
+    TriangleRay ray;
+  };
+  static_assert(std::is_trivially_destructible_v<TriangleRay>);
+  Slot slot_[8];
+  unsigned made_ = 0;
+};
 
 bool is_affine(const Mat4& m) { return m.m[3][0] == 0 && m.m[3][1] == 0 && m.m[3][2] == 0 && m.m[3][3] == 1; }
 
@@ -456,14 +480,13 @@ unsigned SceneAccel::intersect_packet(Ray* rays, Hit* hits, int n, CullMode cull
   // candidate, and is put back (ties.limit) where intersect would use the ray as it came.
   NearTies ties[8];
   // A ray's TriangleRay is made when it first reaches a leaf (most rays of a frame reach none).
-  std::optional<TriangleRay> pre[8];
+  PacketShears pre;
   for (int k = 0; k < n; ++k) ties[k].limit = rays[k].tmax;
   unsigned found = 0;
   traverse_packet<false, kScalarBoxes>(wide_, p, (1u << n) - 1u, [&](std::uint32_t first, std::uint32_t count, unsigned mask) {
     for (; mask != 0; mask &= mask - 1) {
       const int k = std::countr_zero(mask);
-      if (!pre[k]) pre[k].emplace(rays[k].dir);
-      if (test_leaf<kCandidates>(first, count, rays[k], *pre[k], hits[k], cull, &ties[k])) found |= 1u << k;
+      if (test_leaf<kCandidates>(first, count, rays[k], pre.of(k, rays[k]), hits[k], cull, &ties[k])) found |= 1u << k;
       p.tmax[k] = rays[k].tmax;
     }
     return 0u;
@@ -494,15 +517,14 @@ unsigned SceneAccel::occluded_packet(const Ray* rays, int n) const {
   RayPacket8 p;
   p.set_all(rays, n);
   Ray r[8];
-  std::optional<TriangleRay> pre[8];
+  PacketShears pre;
   for (int k = 0; k < n; ++k) r[k] = rays[k];
   Hit unused;
   return traverse_packet<true, kScalarBoxes>(wide_, p, (1u << n) - 1u, [&](std::uint32_t first, std::uint32_t count, unsigned mask) {
     unsigned blocked = 0;
     for (; mask != 0; mask &= mask - 1) {
       const int k = std::countr_zero(mask);
-      if (!pre[k]) pre[k].emplace(r[k].dir);
-      if (test_leaf<kAny>(first, count, r[k], *pre[k], unused, CullMode::Off)) blocked |= 1u << k;
+      if (test_leaf<kAny>(first, count, r[k], pre.of(k, r[k]), unused, CullMode::Off)) blocked |= 1u << k;
     }
     return blocked;
   });

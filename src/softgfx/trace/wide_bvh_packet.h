@@ -23,12 +23,13 @@
 namespace softgfx::trace {
 
 // Up to eight rays, axis by axis: origin, 1/d (safe_inverse), [tmin, tmax].  Lanes not in use
-// hold anything (the traversal's masks leave them out).
+// hold anything (the traversal's masks leave them out).  Not initialised (set_all fills every
+// lane; zeroing it first cost a twentieth of a packet's traversal).
 struct alignas(32) RayPacket8 {
-  float org[3][8] = {};
-  float inv[3][8] = {};
-  float tmin[8] = {};
-  float tmax[8] = {};
+  float org[3][8];
+  float inv[3][8];
+  float tmin[8];
+  float tmax[8];
   void set(int k, const Ray& r) {
     const Vec3f inverse = safe_inverse(r.dir);
     for (std::size_t a = 0; a < 3; ++a) {
