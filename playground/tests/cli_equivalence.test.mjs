@@ -4,7 +4,7 @@
 // the native PNG's bytes; the index page loads with no console error.
 import fs from 'node:fs';
 import path from 'node:path';
-import { Tally, launch, openPage, requireBuilt, runNative, scratchFolder, serve, sourceDir, withoutTimings } from './harness.mjs';
+import { openPage, runNative, sourceDir, withoutTimings, withSession } from './harness.mjs';
 
 // The "$ softgfx ..." lines of a markdown file (a trailing '\' continues a line; " #" comments).
 function consoleCommands(file) {
@@ -57,6 +57,14 @@ const extra = [
   ['color', 'convert', '0.2,0.4,0.6', '--from', 'rgb', '--to', 'hsv'],
 ];
 
+// The first real number that two outputs print differently, as "native X, page Y" (for the notes).
+function firstDifference(a, b) {
+  const num = /-?[0-9]+(?:\.[0-9]+)?(?:e[-+]?[0-9]+)?/g;
+  const nx = withoutTimings(a.stdout + a.stderr).match(num) || [], ny = withoutTimings(b.stdout + b.stderr).match(num) || [];
+  const i = nx.findIndex((x, k) => x !== ny[k]);
+  return i < 0 ? '' : `native ${nx[i]}, page ${ny[i]}`;
+}
+
 function sameResult(a, b) {
   return a.code === b.code && withoutTimings(a.stdout) === withoutTimings(b.stdout) && withoutTimings(a.stderr) === withoutTimings(b.stderr);
 }
@@ -80,12 +88,7 @@ function sameUpToRounding(a, b) {
   return true;
 }
 
-requireBuilt();
-const tally = new Tally();
-const server = await serve();
-const base = `http://127.0.0.1:${server.address().port}/`;
-const browser = await launch();
-try {
+await withSession(async ({ tally, base, browser, scratch }) => {
   const { page, errors } = await openPage(browser, base, 'index.html');
   tally.check(errors.length === 0, 'index.html loads with no console error', errors.join('\n'));
 
@@ -96,7 +99,6 @@ try {
   for (const args of extra) battery.push({ name: 'extra: ' + args.join(' '), args });
   const subcommands = new Set();
   const roundingOnly = [];
-  const scratch = scratchFolder();
   for (const { name, args } of battery) {
     const native = runNative(args, scratch);
     // (the native CLI runs in a scratch folder where the page has /work)
@@ -105,7 +107,7 @@ try {
     const wasm = await page.evaluate((a) => window.softgfx.run(a).then((r) => ({ code: r.code, stdout: r.stdout, stderr: r.stderr })), args);
     if (native.code === 0 && args.length) subcommands.add(args[0]);
     if (!sameResult(native, wasm) && sameUpToRounding(native, wasm)) {
-      roundingOnly.push(name);
+      roundingOnly.push(name + ' (' + firstDifference(native, wasm) + ')');
       continue;
     }
     // Known: the page has no OpenEXR writer; it says so instead of writing the file.
@@ -168,9 +170,4 @@ try {
   });
   tally.check(cancelled.message === 'cancelled' && cancelled.code === 0, 'a cancelled render stops and the worker restarts', JSON.stringify(cancelled));
   tally.check(errors.length === 0, 'no console error during the battery', errors.join('\n'));
-  fs.rmSync(scratch, { recursive: true, force: true });
-} finally {
-  await browser.close();
-  server.close();
-}
-tally.close();
+});

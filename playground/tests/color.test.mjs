@@ -1,18 +1,12 @@
 // The colour page: a typed value and a dragged slider make their model the source, and every other
 // model shows the CLI's conversion of it.
 import fs from 'node:fs';
-import { Tally, launch, nearlySame, openPage, requireBuilt, runNative, scratchFolder, serve, settled } from './harness.mjs';
+import { nearlySame, openPage, runNative, settled, withSession } from './harness.mjs';
 
-requireBuilt();
-const tally = new Tally();
-const server = await serve();
-const base = `http://127.0.0.1:${server.address().port}/`;
-const browser = await launch();
-const scratch = scratchFolder();
 const MODELS = ['rgb', 'cmy', 'cmyk', 'yiq', 'hsv', 'hls'];
 
 // Every model's line on the page against the CLI's conversion of the page's source colour.
-async function allModelsMatch(page) {
+async function allModelsMatch(page, scratch) {
   const q = new URL(page.url()).searchParams;
   const src = q.get('sp') + ':' + q.get('v');
   for (const to of MODELS) {
@@ -25,17 +19,17 @@ async function allModelsMatch(page) {
   return '';
 }
 
-try {
+await withSession(async ({ tally, base, browser, scratch }) => {
   const { page, errors } = await openPage(browser, base, 'color.html?sp=hsv&v=210,0.5,0.6');
   await settled(page);
-  let d = await allModelsMatch(page);
+  let d = await allModelsMatch(page, scratch);
   tally.check(!d, 'every model shows the CLI\'s conversion of hsv:210,0.5,0.6', d);
   await page.fill('#cmyk-3-n', '0.1');
   await page.press('#cmyk-3-n', 'Enter');
   await settled(page);
   const q = new URL(page.url()).searchParams;
   tally.check(q.get('sp') === 'cmyk' && q.get('v').endsWith(',0.1'), 'a typed CMYK value makes CMYK the source', page.url());
-  d = await allModelsMatch(page);
+  d = await allModelsMatch(page, scratch);
   tally.check(!d, 'after typing K, every model shows the CLI\'s conversion', d);
   // Dragging the HSV hue slider's thumb to the right.
   const bb = await (await page.$('#hsv-0')).boundingBox();
@@ -46,16 +40,11 @@ try {
   await page.mouse.up();
   await settled(page);
   tally.check(new URL(page.url()).searchParams.get('sp') === 'hsv', 'dragging the hue slider makes HSV the source', page.url());
-  d = await allModelsMatch(page);
+  d = await allModelsMatch(page, scratch);
   tally.check(!d, 'after the drag, every model shows the CLI\'s conversion', d);
   await page.keyboard.press('Control+z');
   await settled(page);
   tally.check(new URL(page.url()).searchParams.get('sp') === 'cmyk', 'undo brings back the typed CMYK colour', page.url());
   tally.check(errors.length === 0, 'no console error on the colour page', errors.join('\n'));
   await page.close();
-} finally {
-  await browser.close();
-  server.close();
-  fs.rmSync(scratch, { recursive: true, force: true });
-}
-tally.close();
+});

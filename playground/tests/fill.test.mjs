@@ -3,14 +3,8 @@
 // the native output image byte for byte, and their visiting order row by row.
 import fs from 'node:fs';
 import path from 'node:path';
-import { Tally, currentRow, dragOn, launch, openPage, paintedPixels, requireBuilt, runNative, sameRow, scratchFolder, screenAt, serve, settled } from './harness.mjs';
+import { currentRow, dragOn, openPage, paintedPixels, runNative, sameRow, screenAt, settled, withSession } from './harness.mjs';
 
-requireBuilt();
-const tally = new Tally();
-const server = await serve();
-const base = `http://127.0.0.1:${server.address().port}/`;
-const browser = await launch();
-const scratch = scratchFolder();
 
 // Presses → through every row and compares each highlighted row with the CLI's.
 async function stepAll(page, rows, nullText = '') {
@@ -24,7 +18,7 @@ async function stepAll(page, rows, nullText = '') {
   return '';
 }
 
-try {
+await withSession(async ({ tally, base, browser, scratch }) => {
   {
     const { page, errors } = await openPage(browser, base, 'fill.html?mode=scan&rule=evenodd&p=2,1%208,14%2014,1%200,9%2016,9&step=0');
     await settled(page);
@@ -91,9 +85,4 @@ try {
     tally.check(errors.length === 0, 'no console error on the seed fill', errors.join('\n'));
     await page.close();
   }
-} finally {
-  await browser.close();
-  server.close();
-  fs.rmSync(scratch, { recursive: true, force: true });
-}
-tally.close();
+});

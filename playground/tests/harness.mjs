@@ -36,9 +36,10 @@ export async function launch() {
   return chromium.launch({ executablePath: chromiumPath, args: ['--no-sandbox', '--disable-gpu'] });
 }
 
-// A page of the site with every console error and uncaught exception collected.
-export async function openPage(browser, base, name) {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+// A page of the site with every console error and uncaught exception collected (`options`:
+// more of the page's context options, e.g. hasTouch).
+export async function openPage(browser, base, name, options = {}) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 900 }, ...options });
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
@@ -102,6 +103,26 @@ export function requireBuilt() {
   }
 }
 
+// One test's session: the built pieces checked (requireBuilt), a Tally, the static server (`base`
+// is its address), Chromium and a scratch folder for the native CLI, all torn down after `body`
+// however it ends; the tally's closing line and exit status last.
+export async function withSession(body) {
+  requireBuilt();
+  const tally = new Tally();
+  const server = await serve();
+  const base = `http://127.0.0.1:${server.address().port}/`;
+  const browser = await launch();
+  const scratch = scratchFolder();
+  try {
+    await body({ tally, base, browser, scratch });
+  } finally {
+    await browser.close();
+    server.close();
+    fs.rmSync(scratch, { recursive: true, force: true });
+  }
+  tally.close();
+}
+
 // Waits until the page has no command in flight (body[data-busy] cleared).
 export async function settled(page) {
   await page.waitForFunction(() => !document.body.dataset.busy, null, { timeout: 60000 });
@@ -156,6 +177,20 @@ export async function dragOn(page, at, a, b, steps = 6) {
   await page.mouse.down();
   await page.mouse.move(...at(...b), { steps });
   await page.mouse.up();
+}
+
+// The same drag with one finger: touch events through Chromium's DevTools protocol, which the
+// page receives as pointer events of type "touch" (the page must be opened with hasTouch).
+export async function touchDragOn(page, at, a, b, steps = 6) {
+  const cdp = await page.context().newCDPSession(page);
+  const [x0, y0] = at(...a), [x1, y1] = at(...b);
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: x0, y: y0 }] });
+  for (let k = 1; k <= steps; ++k) {
+    const f = k / steps;
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: x0 + (x1 - x0) * f, y: y0 + (y1 - y0) * f }] });
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await cdp.detach();
 }
 
 // The lattice points painted as pixels (blue cells) on a canvas whose data-view is {c, ox, oy},

@@ -2,19 +2,13 @@
 // the edges picture is the native PNG, also after turning it by a drag.
 import fs from 'node:fs';
 import path from 'node:path';
-import { Tally, launch, openPage, requireBuilt, runNative, scratchFolder, serve, settled, sourceDir } from './harness.mjs';
+import { openPage, runNative, settled, sourceDir, withSession } from './harness.mjs';
 
-requireBuilt();
-const tally = new Tally();
-const server = await serve();
-const base = `http://127.0.0.1:${server.address().port}/`;
-const browser = await launch();
-const scratch = scratchFolder();
 const pageFile = (page, name) => page.evaluate(async (n) => Array.from(await softgfx.readFile(n)), name);
 const shownInfo = (page) => page.$$eval('#info table tr', (trs) => Object.fromEntries(trs.slice(1).map((tr) => [tr.cells[0].textContent, tr.cells[1].textContent])));
 const cell = (v) => (v === null ? '' : String(v));
 
-async function infoMatches(page, file, label) {
+async function infoMatches({ tally, scratch }, page, file, label) {
   const native = JSON.parse(runNative(['mesh', 'info', file, '--json'], scratch).stdout);
   const shown = await shownInfo(page);
   const bad = Object.entries(native).filter(([k, v]) => {
@@ -24,10 +18,10 @@ async function infoMatches(page, file, label) {
   tally.check(bad.length === 0 && Object.keys(shown).length === Object.keys(native).length, `${label}: mesh info is the CLI's`, JSON.stringify(bad) + ' ' + JSON.stringify(shown));
 }
 
-try {
+await withSession(async ({ tally, base, browser, scratch }) => {
   const { page, errors } = await openPage(browser, base, 'meshes.html?mesh=examples/meshes/bowtie.ply&proj=perspective&from=1.1,0.75,2');
   await settled(page);
-  await infoMatches(page, 'examples/meshes/bowtie.ply', 'bowtie.ply');
+  await infoMatches({ tally, scratch }, page, 'examples/meshes/bowtie.ply', 'bowtie.ply');
   const bb = await (await page.$('#wire')).boundingBox();
   await page.mouse.move(bb.x + bb.width / 2, bb.y + bb.height / 2);
   await page.mouse.down();
@@ -41,7 +35,7 @@ try {
   await page.setInputFiles('#meshFile', path.join(sourceDir, 'examples/meshes/cube.off'));
   await page.waitForFunction(() => new URL(location.href).searchParams.get('mesh') === 'uploads/cube.off');
   await settled(page);
-  await infoMatches(page, 'examples/meshes/cube.off', 'cube.off opened from disk');
+  await infoMatches({ tally, scratch }, page, 'examples/meshes/cube.off', 'cube.off opened from disk');
   await page.selectOption('#projection', 'isometric');
   await settled(page);
   await page.keyboard.press('Control+z');
@@ -73,11 +67,29 @@ try {
     tally.check(Buffer.compare(Buffer.from(await pageFile(page, 'mesh-wire.png')), fs.readFileSync(path.join(scratch, 't.png'))) === 0,
       `${name}: the edges picture with the boundary and non-manifold edges marked is the native PNG`);
   }
+  // The face normals: a length typed in the field draws them (the native PNG with --normals) and
+  // lists each segment as the CLI's --json gives it (the numbers as the CLI wrote them).
+  await page.selectOption('#mesh', 'examples/meshes/cube.off');
+  await settled(page);
+  await page.fill('#normalsLength', '0.5');
+  await page.press('#normalsLength', 'Enter');
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('normals') === '0.5');
+  await settled(page);
+  {
+    const q = new URL(page.url()).searchParams;
+    const args = ['wireframe', 'examples/meshes/cube.off', '-o', path.join(scratch, 'n.png'), '--projection', q.get('proj'), '--width', '480', '--height', '360', '--topology',
+      ...(q.get('proj') === 'perspective' || q.get('proj') === 'parallel' ? ['--view-from', q.get('from')] : []), '--normals', '0.5', '--json'];
+    const out = runNative(args, scratch).stdout;
+    const native = JSON.parse(out);
+    // Each {"face":F,"from":[..],"to":[..]} of the CLI's text, as the page lists it.
+    const written = [...out.matchAll(/\{"face":([0-9]+),"from":\[([^\]]*)\],"to":\[([^\]]*)\]\}/g)]
+      .map((m) => `face ${m[1]}: (${m[2].split(',').join(', ')}) → (${m[3].split(',').join(', ')})`);
+    const want = `${native.normals.length} face normals (green)\n` + written.join('\n');
+    tally.check(native.normals.length === 6 && written.length === 6, 'the CLI gives the cube\'s 6 face normals', out);
+    tally.check(await page.textContent('#normalList') === want, "the page lists the CLI's normals (centroid → tip)", await page.textContent('#normalList') + '\n/\n' + want);
+    tally.check(Buffer.compare(Buffer.from(await pageFile(page, 'mesh-wire.png')), fs.readFileSync(path.join(scratch, 'n.png'))) === 0,
+      'the edges picture with the normals drawn is the native PNG');
+  }
   tally.check(errors.length === 0, 'no console error on the meshes page', errors.join('\n'));
   await page.close();
-} finally {
-  await browser.close();
-  server.close();
-  fs.rmSync(scratch, { recursive: true, force: true });
-}
-tally.close();
+});

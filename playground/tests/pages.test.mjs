@@ -3,7 +3,7 @@
 // highlights the CLI's trace rows.
 import fs from 'node:fs';
 import path from 'node:path';
-import { Tally, currentRow, dragOn, launch, openPage, requireBuilt, runNative, sameRow, scratchFolder, screenAt, serve, settled, sourceDir } from './harness.mjs';
+import { currentRow, dragOn, openPage, paintedPixels, runNative, sameRow, screenAt, settled, sourceDir, withSession } from './harness.mjs';
 
 // Each page with the state its screenshot shows (docs/images/playground-NAME.png).
 const pages = ['index.html?cmd=draw%20line%200%200%207%203%20--trace', 'lines.html?primitive=line&a=bresenham&b=dda&p=0,0,12,5&step=6&zoom=28',
@@ -15,39 +15,9 @@ const pages = ['index.html?cmd=draw%20line%200%200%207%203%20--trace', 'lines.ht
                'render.html?scene=file:spheres.json&method=raster&vis=zbuffer&shade=phong&size=320x240&az=20&el=10',
                'meshes.html?mesh=examples/meshes/open_box.obj&proj=perspective&from=1.1,0.75,2'];
 
-// The lattice points painted as pixels on a lines-page canvas (cell centres in the pixel colours).
-async function paintedPixels(page, canvasId, box) {
-  return page.evaluate(([id, b]) => {
-    const canvas = document.getElementById(id);
-    const v = JSON.parse(canvas.dataset.view);
-    const g = canvas.getContext('2d');
-    const on = [];
-    for (let y = b.y0; y <= b.y1; ++y) {
-      for (let x = b.x0; x <= b.x1; ++x) {
-        // Four samples inside the cell, away from its outline, the handles and the ideal line.
-        let blue = false;
-        for (const [dx, dy] of [[1, 1], [1, -1], [-1, 1], [-1, -1]]) {
-          const sx = Math.round(v.ox + x * v.c + dx * v.c / 4), sy = Math.round(v.oy - y * v.c + dy * v.c / 4);
-          if (sx < 0 || sy < 0 || sx >= canvas.width || sy >= canvas.height) continue;
-          const [r, , bl] = g.getImageData(sx, sy, 1, 1).data;
-          blue = blue || (bl > 150 && r < 220 && bl - r > 20);
-        }
-        if (blue) on.push(x + ',' + y);
-      }
-    }
-    return on.sort();
-  }, [canvasId, box]);
-}
-
-requireBuilt();
-const tally = new Tally();
-const server = await serve();
-const base = `http://127.0.0.1:${server.address().port}/`;
-const browser = await launch();
-const scratch = scratchFolder();
 const shots = process.env.SOFTGFX_SCREENSHOTS || path.join(sourceDir, 'build-wasm/screenshots');
 fs.mkdirSync(shots, { recursive: true });
-try {
+await withSession(async ({ tally, base, browser, scratch }) => {
   for (const name of pages) {
     const { page, errors } = await openPage(browser, base, name);
     if (name !== 'index.html') await settled(page);
@@ -177,9 +147,4 @@ try {
     tally.check(errors.length === 0, `no console error while stepping the ${prim}`, errors.join('\n'));
     await page.close();
   }
-} finally {
-  await browser.close();
-  server.close();
-  fs.rmSync(scratch, { recursive: true, force: true });
-}
-tally.close();
+});

@@ -3,18 +3,12 @@
 // the place it names; a long render can be cancelled.
 import fs from 'node:fs';
 import path from 'node:path';
-import { Tally, launch, nearlySame, openPage, requireBuilt, runNative, scratchFolder, serve, settled } from './harness.mjs';
+import { nearlySame, openPage, runNative, settled, withSession } from './harness.mjs';
 
-requireBuilt();
-const tally = new Tally();
-const server = await serve();
-const base = `http://127.0.0.1:${server.address().port}/`;
-const browser = await launch();
-const scratch = scratchFolder();
 const pageFile = (page, name) => page.evaluate(async (n) => Array.from(await softgfx.readFile(n)), name);
 const samePng = (bytes, file) => Buffer.compare(Buffer.from(bytes), fs.readFileSync(file)) === 0;
 
-try {
+await withSession(async ({ tally, base, browser, scratch }) => {
   const { page, errors } = await openPage(browser, base, 'render.html?scene=builtin:cornell&method=raster&vis=zbuffer&shade=gouraud&size=160x120');
   await settled(page);
   const opts = ['--width', '160', '--height', '120', '--method', 'raster', '--visibility', 'zbuffer', '--shading', 'gouraud'];
@@ -127,9 +121,4 @@ try {
   tally.check((await page.textContent('#error')) === '', 'a render after the cancel works', await page.textContent('#error'));
   tally.check(errors.length === 0, 'no console error on the rendering page', errors.join('\n'));
   await page.close();
-} finally {
-  await browser.close();
-  server.close();
-  fs.rmSync(scratch, { recursive: true, force: true });
-}
-tally.close();
+});

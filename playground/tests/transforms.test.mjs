@@ -3,19 +3,13 @@
 // projection picture is the native PNG.
 import fs from 'node:fs';
 import path from 'node:path';
-import { Tally, dragOn, launch, openPage, requireBuilt, runNative, scratchFolder, screenAt, serve, settled } from './harness.mjs';
+import { dragOn, openPage, runNative, screenAt, settled, withSession } from './harness.mjs';
 
-requireBuilt();
-const tally = new Tally();
-const server = await serve();
-const base = `http://127.0.0.1:${server.address().port}/`;
-const browser = await launch();
-const scratch = scratchFolder();
 const tableOf = (page, sel) => page.$$eval(sel + ' tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
 // The CLI's JSON text keeps "1.0"; a cell shows the CLI's digits: compare as numbers.
 const sameNumbers = (a, b) => JSON.stringify(a.map(Number)) === JSON.stringify(b.map(Number));
 
-try {
+await withSession(async ({ tally, base, browser, scratch }) => {
   const expr = 'translate(4,1) rotate(30) scale(1.5,1)';
   const { page, errors } = await openPage(browser, base, 'transforms.html?e=' + encodeURIComponent(expr) + '&f=0,0%202,0%202,2%201,3%200,2&step=3&proj=isometric');
   await settled(page);
@@ -47,9 +41,4 @@ try {
   tally.check(r.code === 0 && Buffer.compare(Buffer.from(png), fs.readFileSync(path.join(scratch, 'p.png'))) === 0, 'the isometric teapot is the native PNG', r.stderr);
   tally.check(errors.length === 0, 'no console error on the transforms page', errors.join('\n'));
   await page.close();
-} finally {
-  await browser.close();
-  server.close();
-  fs.rmSync(scratch, { recursive: true, force: true });
-}
-tally.close();
+});

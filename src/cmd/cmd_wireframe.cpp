@@ -17,6 +17,7 @@
 #include <softgfx/image/image_io.h>
 #include <softgfx/geometry/teapot.h>
 #include <softgfx/render/wireframe.h>
+#include <softgfx/render/wireframe_normals.h>
 #include <softgfx/render/wireframe_topology.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
@@ -33,6 +34,7 @@ struct WireframeCliOptions {
   std::string view_from, up, twist, fov, angle;
   bool control_polygon = false, vanishing_points = false, json = false;
   bool topology = false;  // --topology
+  std::string normals;    // --normals LENGTH
 };
 
 Vec3 parse_vec3(const std::string& text, const char* what) {
@@ -95,12 +97,21 @@ void run_wireframe(Io& io, const WireframeCliOptions& o) {
   }
   if (o.control_polygon && !teapot)
     io.err << "softgfx: warning: --control-polygon: " << o.model << " is a mesh and has no control points\n";
+  // --normals LENGTH: each face's normal from its centroid, framed with the mesh.
+  std::vector<NormalSegment> normal_segments;
+  double normal_length = 0;
+  if (!o.normals.empty()) {
+    normal_length = parse_double_or_fail(o.normals, "--normals");
+    if (!(normal_length > 0 && normal_length <= kMaxCoordinate)) fail("--normals: the length must lie in (0, 10^6]");
+    normal_segments = face_normal_segments(mesh, normal_length);
+  }
   const auto t_loaded = clock::now();
 
   // Frame what will be drawn: the mesh, and the control nets when they are shown.
   std::vector<Vec3> frame_pts = mesh.positions;
   if (o.control_polygon)
     for (const BezierPatch& p : patches) frame_pts.insert(frame_pts.end(), p.control_points().begin(), p.control_points().end());
+  for (const NormalSegment& n : normal_segments) frame_pts.push_back(n.to);
   const MeshBounds b = bounds(mesh);
   if (o.vanishing_points && kind == ProjectionKind::Perspective && !b.empty()) {
     // The bounding box whose edges are extended to the vanishing points, and the points themselves.
@@ -118,6 +129,7 @@ void run_wireframe(Io& io, const WireframeCliOptions& o) {
   r.draw_mesh(mesh, Rgba{0.08f, 0.1f, 0.35f, 1});
   // --topology: the boundary edges orange, the non-manifold edges red, over the mesh.
   if (o.topology) draw_mesh_topology(r, mesh, Rgba{1, 0.55f, 0, 1}, Rgba{0.9f, 0, 0, 1});
+  draw_normal_segments(r, normal_segments, Rgba{0, 0.6f, 0.2f, 1});
   if (o.control_polygon)
     for (const BezierPatch& p : patches) r.draw_control_net(p, Rgba{0.85f, 0.25f, 0.1f, 1});
   if (show_vp) draw_vanishing_markers(r, camera, width, height);
@@ -137,6 +149,12 @@ void run_wireframe(Io& io, const WireframeCliOptions& o) {
     j["segments"] = r.stats().segments;
     j["segments_clipped"] = r.stats().clipped;
     j["segments_rejected"] = r.stats().rejected;
+    if (!o.normals.empty()) {
+      nlohmann::ordered_json list = nlohmann::ordered_json::array();
+      for (const NormalSegment& n : normal_segments)
+        list.push_back({{"face", n.face}, {"from", {n.from.x, n.from.y, n.from.z}}, {"to", {n.to.x, n.to.y, n.to.z}}});
+      j["normals"] = list;
+    }
     if (camera.kind() == CameraProjection::Perspective) {
       j["perspective_points"] = vp.count();
       j["vanishing_points"] = vanishing_json(vp);
@@ -147,6 +165,7 @@ void run_wireframe(Io& io, const WireframeCliOptions& o) {
   }
   io.out << "wrote " << o.output << " (" << width << "x" << height << ", " << to_string(kind) << ", "
          << r.stats().segments << " edges, " << r.stats().clipped << " clipped, " << r.stats().rejected << " outside)\n";
+  if (!o.normals.empty()) io.out << normal_segments.size() << " face normals drawn (green, length " << format_number(normal_length) << ")\n";
   if (camera.kind() == CameraProjection::Perspective) {
     io.out << vp.count() << "-point perspective; principal vanishing points (pixels, x right, y down):\n";
     const char* names[3] = {"x", "y", "z"};
@@ -171,6 +190,7 @@ Action register_wireframe(CLI::App& app) {
   sub->add_option("--width", o->width, "Image width [640]");
   sub->add_option("--height", o->height, "Image height [480]");
   sub->add_flag("--topology", o->topology, "Also draw the boundary edges (orange) and non-manifold edges (red)");
+  sub->add_option("--normals", o->normals, "Also draw each face's normal from its centroid, LENGTH long (green)");
   sub->add_flag("--control-polygon", o->control_polygon, "Also draw the control nets (teapot)");
   sub->add_flag("--vanishing-points", o->vanishing_points,
                 "Perspective: frame and draw the principal vanishing points and the box edges meeting there\n"

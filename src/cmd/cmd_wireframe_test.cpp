@@ -152,5 +152,44 @@ TEST_F(WireframeCli, TopologyDrawsTheBoundaryAndTheNonManifoldEdges) {
   EXPECT_EQ(wireframe_pixels_of_colour(read_image(path("plain.pfm")), red), 0);
 }
 
+TEST_F(WireframeCli, NormalsFromTheFaceCentroids) {
+  // A unit square in z = 0, counterclockwise from +z, and a triangle in x = 2 whose winding makes
+  // (b − a) × (c − a) = (0, 0, 3) × (0, 3, 0) = (−9, 0, 0): normals +z and −x by hand, from the
+  // centroids (0.5, 0.5, 0) and (2, 1, 1); the degenerate third face (collinear) has none.
+  {
+    std::ofstream obj(dir_ / "two.obj");
+    obj << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 0 3\nv 2 3 0\nv 3 0 0\nv 4 0 0\n"
+           "f 1 2 3 4\nf 5 6 7\nf 5 8 9\n";
+  }
+  const Result r = run_cli({"wireframe", path("two.obj"), "-o", path("n.pfm"), "--normals", "0.25", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["normals"].size(), 2u);
+  const double want[2][2][3] = {{{0.5, 0.5, 0}, {0.5, 0.5, 0.25}}, {{2, 1, 1}, {1.75, 1, 1}}};
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(j["normals"][k]["face"], k);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(j["normals"][k]["from"][c].get<double>(), want[k][0][c], 1e-15) << k << " " << c;
+      EXPECT_NEAR(j["normals"][k]["to"][c].get<double>(), want[k][1][c], 1e-15) << k << " " << c;
+    }
+  }
+  // Two world segments more than the plain picture's edges, drawn in green, which it lacks.
+  const Result plain = run_cli({"wireframe", path("two.obj"), "-o", path("p.pfm"), "--json"});
+  const auto jp = nlohmann::json::parse(plain.out);
+  EXPECT_FALSE(jp.contains("normals"));
+  EXPECT_EQ(j["segments"], jp["segments"].get<int>() + 2);
+  const Rgba green{0, 0.6f, 0.2f, 1};
+  EXPECT_GT(wireframe_pixels_of_colour(read_image(path("n.pfm")), green), 10);
+  EXPECT_EQ(wireframe_pixels_of_colour(read_image(path("p.pfm")), green), 0);
+  const Result text = run_cli({"wireframe", path("two.obj"), "-o", path("t.pfm"), "--normals", "0.25"});
+  EXPECT_NE(text.out.find("\n2 face normals drawn (green, length 0.25)\n"), std::string::npos) << text.out;
+  for (const char* bad : {"0", "-1", "nan", "2e6", "x"}) {
+    const Result e = run_cli({"wireframe", path("two.obj"), "-o", path("e.png"), "--normals", bad});
+    EXPECT_EQ(e.status, 2) << bad;
+    EXPECT_EQ(e.err.rfind("softgfx: error: --normals", 0), 0u) << e.err;
+  }
+  EXPECT_FALSE(fs::exists(path("e.png")));
+}
+
 }  // namespace
 }  // namespace softgfx::cli
