@@ -65,6 +65,13 @@ function firstDifference(a, b) {
   return i < 0 ? '' : `native ${nx[i]}, page ${ny[i]}`;
 }
 
+// The commands allowed to differ in the last digits (docs/playground.md, "Known differences"); every
+// other command must give the native bytes.  Contracted FMAs: the rotation about an axis, the
+// spectra's chromaticity sums; glibc's atan2 (every form factor, so the radiosity trace too) and
+// sinh, cosh, exp (the tanh-sinh nodes of the polygon-to-polygon form factor).
+const knownRounding = (args) => args[0] === 'formfactor' || args[0] === 'spectrum' || args.includes('--radiosity-trace') ||
+  (args[0] === 'transform' && args.some((a) => a.includes('rotate_axis')));
+
 function sameResult(a, b) {
   return a.code === b.code && withoutTimings(a.stdout) === withoutTimings(b.stdout) && withoutTimings(a.stderr) === withoutTimings(b.stderr);
 }
@@ -106,7 +113,7 @@ await withSession(async ({ tally, base, browser, scratch }) => {
     native.stderr = native.stderr.split(scratch).join('/work');
     const wasm = await page.evaluate((a) => window.softgfx.run(a).then((r) => ({ code: r.code, stdout: r.stdout, stderr: r.stderr })), args);
     if (native.code === 0 && args.length) subcommands.add(args[0]);
-    if (!sameResult(native, wasm) && sameUpToRounding(native, wasm)) {
+    if (!sameResult(native, wasm) && knownRounding(args) && sameUpToRounding(native, wasm)) {
       roundingOnly.push(name + ' (' + firstDifference(native, wasm) + ')');
       continue;
     }
@@ -121,7 +128,6 @@ await withSession(async ({ tally, base, browser, scratch }) => {
   }
   // Known: these differ from the native CLI in the last digits of some real numbers only.
   for (const name of roundingOnly) console.log('note: equal up to floating-point rounding only: ' + name);
-  tally.check(roundingOnly.length <= 12, 'at most 12 commands differ in rounding only (' + roundingOnly.length + ')');
   const help = runNative(['--help'], scratch).stdout;
   const listed = [...help.matchAll(/^ {2}([a-z0-9]+)\s/gm)].map((m) => m[1]);
   const missing = listed.filter((s) => !subcommands.has(s));

@@ -13,7 +13,7 @@ const pages = ['index.html?cmd=draw%20line%200%200%207%203%20--trace', 'lines.ht
                'curves.html?kind=bspline&p=0,0%201,4%204,5%206,1%209,3%2010,0&t=0.4&degree=3&step=7',
                'color.html?sp=hsv&v=210,0.5,0.6',
                'render.html?scene=file:spheres.json&method=raster&vis=zbuffer&shade=phong&size=320x240&az=20&el=10',
-               'meshes.html?mesh=examples/meshes/open_box.obj&proj=perspective&from=1.1,0.75,2'];
+               'meshes.html?mesh=examples/meshes/open_box.obj&proj=perspective&from=1.1,0.75,2&normals=0.4'];
 
 const shots = process.env.SOFTGFX_SCREENSHOTS || path.join(sourceDir, 'build-wasm/screenshots');
 fs.mkdirSync(shots, { recursive: true });

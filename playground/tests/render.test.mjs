@@ -39,10 +39,11 @@ await withSession(async ({ tally, base, browser, scratch }) => {
   const view = JSON.parse(fs.readFileSync(path.join(scratch, 'view.json'), 'utf8'));
   tally.check(view.camera.eye[0] !== 0, 'the orbit moved the JSON camera', JSON.stringify(view.camera));
   runNative(['render', 'view.json', '-o', path.join(scratch, 'o.png'), ...opts], scratch);
-  // The turned camera has no round coordinates: the native build's contracted multiply-adds may
-  // move a few pixels by one level (docs/playground.md, known differences).
   fs.writeFileSync(path.join(scratch, 'o-page.png'), Buffer.from(await pageFile(page, 'render-out.png')));
   const cmp = JSON.parse(runNative(['compare', 'o-page.png', 'o.png', '--json'], scratch).stdout);
+  // The turned camera has no round coordinates: the native build's contracted multiply-adds (and,
+  // built without them, still the C libraries' pow, presumably in the specular term) move a few
+  // pixels by one level (docs/playground.md, known differences).
   tally.check(cmp.differing_pixels <= 0.01 * 160 * 120 && cmp.max_difference <= 1 / 255 + 1e-9,
     'after the orbit the picture is the native render of the turned scene (up to one level in under 1 % of the pixels)', JSON.stringify(cmp));
   await page.keyboard.press('Control+z');
@@ -50,7 +51,7 @@ await withSession(async ({ tally, base, browser, scratch }) => {
   tally.check(new URL(page.url()).searchParams.get('az') === '0', 'undo brings the camera back', page.url());
 
   // Orbit of a built-in scene: the page passes the turn to the CLI (--view-turn), and the picture is
-  // the native render with the same options (up to one level in under 1 % of the pixels, as above).
+  // the native render with the same options (the same PNG bytes).
   {
     const bt = await openPage(browser, base, 'render.html?scene=builtin:teapot&method=raster&vis=zbuffer&shade=gouraud&size=160x120');
     await settled(bt.page);
@@ -71,7 +72,7 @@ await withSession(async ({ tally, base, browser, scratch }) => {
     fs.writeFileSync(path.join(scratch, 'bt-page.png'), Buffer.from(await pageFile(bt.page, 'render-out.png')));
     const bcmp = JSON.parse(runNative(['compare', 'bt-page.png', 'bt.png', '--json'], scratch).stdout);
     const moved = JSON.parse(runNative(['compare', 'bt-page.png', 'bt0.png', '--json'], scratch).stdout);
-    tally.check(bcmp.differing_pixels <= 0.01 * 160 * 120 && bcmp.max_difference <= 1 / 255 + 1e-9 && moved.differing_pixels > 0.05 * 160 * 120,
+    tally.check(Buffer.compare(fs.readFileSync(path.join(scratch, 'bt-page.png')), fs.readFileSync(path.join(scratch, 'bt.png'))) === 0 && moved.differing_pixels > 0.05 * 160 * 120,
       'an orbited built-in scene is the native render --view-turn with the same options', JSON.stringify(bcmp) + ' ' + JSON.stringify(moved));
     tally.check(bt.errors.length === 0, 'no console error after orbiting a built-in scene', bt.errors.join('\n'));
     await bt.page.close();
