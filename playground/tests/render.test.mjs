@@ -3,18 +3,12 @@
 // the place it names; a long render can be cancelled.
 import fs from 'node:fs';
 import path from 'node:path';
-import { Tally, launch, nearlySame, openPage, requireBuilt, runNative, scratchFolder, serve, settled } from './harness.mjs';
+import { nearlySame, openPage, runNative, settled, withSession } from './harness.mjs';
 
-requireBuilt();
-const tally = new Tally();
-const server = await serve();
-const base = `http://127.0.0.1:${server.address().port}/`;
-const browser = await launch();
-const scratch = scratchFolder();
 const pageFile = (page, name) => page.evaluate(async (n) => Array.from(await softgfx.readFile(n)), name);
 const samePng = (bytes, file) => Buffer.compare(Buffer.from(bytes), fs.readFileSync(file)) === 0;
 
-try {
+await withSession(async ({ tally, base, browser, scratch }) => {
   const { page, errors } = await openPage(browser, base, 'render.html?scene=builtin:cornell&method=raster&vis=zbuffer&shade=gouraud&size=160x120');
   await settled(page);
   const opts = ['--width', '160', '--height', '120', '--method', 'raster', '--visibility', 'zbuffer', '--shading', 'gouraud'];
@@ -45,10 +39,11 @@ try {
   const view = JSON.parse(fs.readFileSync(path.join(scratch, 'view.json'), 'utf8'));
   tally.check(view.camera.eye[0] !== 0, 'the orbit moved the JSON camera', JSON.stringify(view.camera));
   runNative(['render', 'view.json', '-o', path.join(scratch, 'o.png'), ...opts], scratch);
-  // The turned camera has no round coordinates: the native build's contracted multiply-adds may
-  // move a few pixels by one level (docs/playground.md, known differences).
   fs.writeFileSync(path.join(scratch, 'o-page.png'), Buffer.from(await pageFile(page, 'render-out.png')));
   const cmp = JSON.parse(runNative(['compare', 'o-page.png', 'o.png', '--json'], scratch).stdout);
+  // The turned camera has no round coordinates: the native build's contracted multiply-adds (and,
+  // built without them, still the C libraries' pow, presumably in the specular term) move a few
+  // pixels by one level (docs/playground.md, known differences).
   tally.check(cmp.differing_pixels <= 0.01 * 160 * 120 && cmp.max_difference <= 1 / 255 + 1e-9,
     'after the orbit the picture is the native render of the turned scene (up to one level in under 1 % of the pixels)', JSON.stringify(cmp));
   await page.keyboard.press('Control+z');
@@ -56,7 +51,7 @@ try {
   tally.check(new URL(page.url()).searchParams.get('az') === '0', 'undo brings the camera back', page.url());
 
   // Orbit of a built-in scene: the page passes the turn to the CLI (--view-turn), and the picture is
-  // the native render with the same options (up to one level in under 1 % of the pixels, as above).
+  // the native render with the same options (the same PNG bytes).
   {
     const bt = await openPage(browser, base, 'render.html?scene=builtin:teapot&method=raster&vis=zbuffer&shade=gouraud&size=160x120');
     await settled(bt.page);
@@ -77,7 +72,7 @@ try {
     fs.writeFileSync(path.join(scratch, 'bt-page.png'), Buffer.from(await pageFile(bt.page, 'render-out.png')));
     const bcmp = JSON.parse(runNative(['compare', 'bt-page.png', 'bt.png', '--json'], scratch).stdout);
     const moved = JSON.parse(runNative(['compare', 'bt-page.png', 'bt0.png', '--json'], scratch).stdout);
-    tally.check(bcmp.differing_pixels <= 0.01 * 160 * 120 && bcmp.max_difference <= 1 / 255 + 1e-9 && moved.differing_pixels > 0.05 * 160 * 120,
+    tally.check(Buffer.compare(fs.readFileSync(path.join(scratch, 'bt-page.png')), fs.readFileSync(path.join(scratch, 'bt.png'))) === 0 && moved.differing_pixels > 0.05 * 160 * 120,
       'an orbited built-in scene is the native render --view-turn with the same options', JSON.stringify(bcmp) + ' ' + JSON.stringify(moved));
     tally.check(bt.errors.length === 0, 'no console error after orbiting a built-in scene', bt.errors.join('\n'));
     await bt.page.close();
@@ -127,9 +122,4 @@ try {
   tally.check((await page.textContent('#error')) === '', 'a render after the cancel works', await page.textContent('#error'));
   tally.check(errors.length === 0, 'no console error on the rendering page', errors.join('\n'));
   await page.close();
-} finally {
-  await browser.close();
-  server.close();
-  fs.rmSync(scratch, { recursive: true, force: true });
-}
-tally.close();
+});
