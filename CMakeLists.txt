@@ -46,6 +46,9 @@ target_compile_options(softgfx_options INTERFACE
   -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough
   $<$<BOOL:${SOFTGFX_WERROR}>:-Werror>
   $<$<BOOL:${SOFTGFX_ARCH}>:-march=${SOFTGFX_ARCH}>
+  # No multiply-add contraction: each product and sum rounded as written, as WebAssembly (the
+  # playground) rounds them, so both builds print the same digits (docs/playground.md).
+  $<$<NOT:$<BOOL:${EMSCRIPTEN}>>:-ffp-contract=off>
   # In a unity build every source is #included into a batch file, so g++ takes a file's anonymous
   # namespace for a header's and warns about each lambda that captures one of its types.
   $<$<AND:$<BOOL:${CMAKE_UNITY_BUILD}>,$<CXX_COMPILER_ID:GNU>>:-Wno-subobject-linkage>)

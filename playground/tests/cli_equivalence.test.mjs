@@ -65,12 +65,10 @@ function firstDifference(a, b) {
   return i < 0 ? '' : `native ${nx[i]}, page ${ny[i]}`;
 }
 
-// The commands allowed to differ in the last digits (docs/playground.md, "Known differences"); every
-// other command must give the native bytes.  Contracted FMAs: the rotation about an axis, the
-// spectra's chromaticity sums; glibc's atan2 (every form factor, so the radiosity trace too) and
-// sinh, cosh, exp (the tanh-sinh nodes of the polygon-to-polygon form factor).
-const knownRounding = (args) => args[0] === 'formfactor' || args[0] === 'spectrum' || args.includes('--radiosity-trace') ||
-  (args[0] === 'transform' && args.some((a) => a.includes('rotate_axis')));
+// The commands allowed to differ in the last digits (docs/playground.md, "Known differences"): the
+// form factor between two polygons, whose tanh-sinh nodes call sinh, cosh and exp.  Every other
+// command must give the native bytes.
+const knownRounding = (args) => args[0] === 'formfactor' && !args.includes('--point') && !args.includes('hemicube');
 
 function sameResult(a, b) {
   return a.code === b.code && withoutTimings(a.stdout) === withoutTimings(b.stdout) && withoutTimings(a.stderr) === withoutTimings(b.stderr);

@@ -1,7 +1,7 @@
 // The colour page: a typed value and a dragged slider make their model the source, and every other
 // model shows the CLI's conversion of it.
 import fs from 'node:fs';
-import { nearlySame, openPage, runNative, settled, withSession } from './harness.mjs';
+import { openPage, runNative, settled, withSession } from './harness.mjs';
 
 const MODELS = ['rgb', 'cmy', 'cmyk', 'yiq', 'hsv', 'hls'];
 
@@ -12,7 +12,7 @@ async function allModelsMatch(page, scratch) {
   for (const to of MODELS) {
     const want = JSON.parse(runNative(['color', src, '--to', to, '--json'], scratch).stdout).values;
     const shown = (await page.textContent(`#${to}-cli`)).replace(/^[a-z]+:/, '').split(',').map(Number);
-    if (shown.length !== want.length || !shown.every((v, i) => nearlySame(v, want[i]))) return `${to}: page ${shown} cli ${want} (from ${src})`;
+    if (shown.length !== want.length || !shown.every((v, i) => v === want[i])) return `${to}: page ${shown} cli ${want} (from ${src})`;
   }
   const hex = JSON.parse(runNative(['color', src, '--to', 'hex', '--json'], scratch).stdout).values[0];
   if ((await page.textContent('#hex')) !== hex) return 'hex ' + (await page.textContent('#hex')) + ' / ' + hex;

@@ -2,7 +2,7 @@
 // shows de Casteljau's (Bézier) and de Boor's (B-spline) rows as the CLI prints them.
 import fs from 'node:fs';
 import path from 'node:path';
-import { currentRow, dragOn, touchDragOn, nearlySame, openPage, runNative, sameRow, screenAt, settled, withSession } from './harness.mjs';
+import { currentRow, dragOn, openPage, runNative, sameRow, screenAt, settled, touchDragOn, withSession } from './harness.mjs';
 
 await withSession(async ({ tally, base, browser, scratch }) => {
   for (const [kind, pts, extra] of [['bezier', '0,0 2,5 6,5 8,1', []], ['bspline', '0,0 1,4 4,5 6,1 9,3 10,0', ['--degree', '3']]]) {
@@ -18,7 +18,7 @@ await withSession(async ({ tally, base, browser, scratch }) => {
     const native = JSON.parse(runNative(['curve', kind, '--points', moved, ...extra, '--at', '0.4', '--trace', '--json'], scratch).stdout);
     const shown = (await page.textContent('#at')).match(/\(([^)]*)\)$|\(([^)]*)\);/);
     const nums = (shown[1] || shown[2]).split(', ').map(Number);
-    tally.check(nums.length === 2 && nums.every((v, i) => nearlySame(v, native.points[0][i])), `${kind}: the point at t is the CLI's after the drag`, nums + ' / ' + native.points[0]);
+    tally.check(nums.length === 2 && nums.every((v, i) => v === native.points[0][i]), `${kind}: the point at t is the CLI's after the drag`, nums + ' / ' + native.points[0]);
     await page.focus('#canvas');
     let detail = '';
     for (let k = 1; k <= native.trace.length && !detail; ++k) {
@@ -98,7 +98,7 @@ await withSession(async ({ tally, base, browser, scratch }) => {
     tally.check(types[0] === 'touch' && new URL(page.url()).searchParams.get('p') === moved, 'a touch drag moves a control point', `${types} ${page.url()}`);
     const native = JSON.parse(runNative(['curve', 'bezier', '--points', moved, '--at', '0.4', '--json'], scratch).stdout);
     const nums = (await page.textContent('#at')).match(/\(([^)]*)\)$/)[1].split(', ').map(Number);
-    tally.check(nums.every((v, i) => nearlySame(v, native.points[0][i])), 'after the touch drag the point at t is the CLI\'s', nums + ' / ' + native.points[0]);
+    tally.check(nums.every((v, i) => v === native.points[0][i]), 'after the touch drag the point at t is the CLI\'s', nums + ' / ' + native.points[0]);
     tally.check(errors.length === 0, 'touch: no console error', errors.join('\n'));
     await page.close();
   }

@@ -140,22 +140,24 @@ export async function currentRow(page, selector = '#table table') {
   }, selector);
 }
 
-// Two numbers printed by the page's build and the native one: equal up to the last digits that
-// the native build's contracted multiply-adds change (docs/playground.md, "Known differences").
+// Two numbers printed by the page's build and the native one, equal up to the last digits where
+// glibc's libm and musl's round differently (docs/playground.md, "Known differences"): only for
+// the radiosity numbers, whose form factors call exp, sinh, cosh and atan2.
 export const nearlySame = (a, b) => a === b || Math.abs(a - b) <= 1e-12 * Math.max(1, Math.abs(b));
 
 // Whether a table row shown by a page (text cells) says what the CLI's JSON row says: numbers
-// equal as numbers (nearlySame), arrays as "(a, b)", strings as they are; nulls as `nullText`.
-export function sameRow(shown, want, nullText = '') {
+// equal as numbers (`same`: exactly, unless told), arrays as "(a, b)", strings as they are;
+// nulls as `nullText`.
+export function sameRow(shown, want, nullText = '', same = (a, b) => a === b) {
   if (!shown) return false;
   const text = (v) => (Array.isArray(v) ? '(' + v.map(text).join(', ') + ')' : String(v));
   return Object.entries(want).every(([key, val]) => {
     if (val === null) return shown[key] === nullText;
-    if (typeof val === 'number') return shown[key] !== '' && nearlySame(Number(shown[key]), val);
+    if (typeof val === 'number') return shown[key] !== '' && same(Number(shown[key]), val);
     if (Array.isArray(val)) {
       const flat = val.flat(Infinity);
       const cells = (shown[key] || '').replace(/[()]/g, '').split(',').map((x) => x.trim());
-      return cells.length === flat.length && flat.every((v, i) => (typeof v === 'number' ? nearlySame(Number(cells[i]), v) : cells[i] === String(v)));
+      return cells.length === flat.length && flat.every((v, i) => (typeof v === 'number' ? same(Number(cells[i]), v) : cells[i] === String(v)));
     }
     if (typeof val === 'object') return shown[key] === JSON.stringify(val);
     return shown[key] === String(val);

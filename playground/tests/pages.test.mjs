@@ -111,9 +111,8 @@ await withSession(async ({ tally, base, browser, scratch }) => {
     tally.check(ok, 'stepping Cyrus–Beck shows the CLI\'s rows (PE/PL, t)', detail);
     const shown = (await page.textContent('#result')).match(/-?[0-9][0-9.e+-]*/g).map(Number);
     const t = (await page.textContent('#tvalues')).match(/-?[0-9][0-9.e+-]*/g).map(Number);
-    // Within 1e-12: the native build contracts multiply-adds (docs/playground.md, known differences).
-    const near = (a, b) => a.length === b.length && a.every((x, i) => Math.abs(x - b[i]) <= 1e-12 * Math.max(1, Math.abs(b[i])));
-    tally.check(near(shown, native.segment) && near(t, [native.t_enter, native.t_leave]),
+    const same = (a, b) => a.length === b.length && a.every((x, i) => x === b[i]);
+    tally.check(same(shown, native.segment) && same(t, [native.t_enter, native.t_leave]),
       'the Cyrus–Beck result and t entering/leaving are the CLI\'s', JSON.stringify([shown, t, native]));
     tally.check(errors.length === 0, 'no console error with Cyrus–Beck', errors.join('\n'));
     await page.close();

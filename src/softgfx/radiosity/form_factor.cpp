@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include <softgfx/math/portable_atan2.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
 
@@ -107,7 +108,9 @@ double contour_sum(Vec3 x, Vec3 n, std::span<const Vec3> poly) {
     const Vec3 g = cross(r0, r1);
     const double gl = length(g);
     if (gl == 0) continue;  // x on the edge's line: the edge subtends no solid angle
-    const double beta = std::atan2(gl, dot(r0, r1));
+    // (portable_atan2: the same bits natively and in the playground, whose C library's atan2
+    // rounds differently; every hemicube cell's delta factor comes through here.)
+    const double beta = portable_atan2(gl, dot(r0, r1));
     s += beta * dot(n, g) / gl;
   }
   return s;
