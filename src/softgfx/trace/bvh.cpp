@@ -11,7 +11,13 @@
 // (trace/detail/bvh_reference.h; bvh_test checks it node for node).
 #include <softgfx/trace/bvh.h>
 
+#if defined(__AVX2__)
 #include <immintrin.h>
+#else
+// Without AVX2 (WebAssembly, a build for generic x86-64) the earlier SSE builder, which gives the
+// same tree (bvh_test), builds it on one thread.
+#include <softgfx/trace/detail/bvh_reference.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -25,6 +31,7 @@
 namespace softgfx::trace {
 namespace {
 
+#if defined(__AVX2__)
 constexpr int kMaxBins = 64;
 
 // A primitive's (or a node's) box in one AVX register: the lower corner in lanes 0–2 and the
@@ -504,11 +511,18 @@ class Builder {
   std::vector<PrimRef> refs_;
 };
 
+#endif  // __AVX2__
+
 Bvh build(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config, ThreadPool* pool) {
   if (bounds.size() != centers.size()) fail("build_bvh: " + std::to_string(bounds.size()) + " boxes but " +
                                             std::to_string(centers.size()) + " centres");
   if (bounds.size() >= 0x7fffffffu) fail("build_bvh: too many primitives");
+#if defined(__AVX2__)
   return Builder(bounds, centers, config).build(pool);
+#else
+  (void)pool;
+  return testing::build_bvh_reference(bounds, centers, config);
+#endif
 }
 
 }  // namespace

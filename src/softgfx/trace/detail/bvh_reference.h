@@ -1,6 +1,7 @@
 // The binned SAH builder as it was before the single-pass builder of bvh.cpp (kept verbatim, for
-// the tests only): the tests check that the builder of bvh.cpp produces exactly this tree, node
-// for node and slot for slot, so the ray tracer's images cannot change, and compare SAH costs.
+// the tests, and as the builder of a build without AVX2): the tests check that the builder of
+// bvh.cpp produces exactly this tree, node for node and slot for slot, so the ray tracer's images
+// cannot change, and compare SAH costs.
 #pragma once
 
 #include <immintrin.h>
