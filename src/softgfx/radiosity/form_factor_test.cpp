@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <softgfx/math/angle.h>  // kPi
+
 #include <softgfx/radiosity/hemicube.h>
 #include <softgfx/radiosity/ray_form_factor.h>
 #include <softgfx/util/error.h>
@@ -13,7 +15,6 @@
 namespace softgfx::radiosity {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 // Hottel's crossed closed forms, as catalogued by Howell ("A Catalog of Radiation Heat Transfer
 // Configuration Factors", configurations C-11 and C-14; Siegel & Howell, Thermal Radiation Heat

@@ -11,10 +11,11 @@
 
 #include <gtest/gtest.h>
 
+#include <softgfx/math/angle.h>  // kPi
+
 namespace softgfx {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 Vec3 random_unit_upper(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0, 1);

@@ -16,10 +16,11 @@
 
 #include <gtest/gtest.h>
 
+#include <softgfx/math/angle.h>  // kPi
+
 namespace softgfx {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr int kThetaBins = 20, kPhiBins = 40, kSubdiv = 12;  // Simpson: kSubdiv (even) steps per bin side
 constexpr int kSamples = 300000;
 constexpr int kTests = 12;  // the chi-square tests of this file (Šidák's correction)

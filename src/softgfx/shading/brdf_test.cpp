@@ -9,10 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include <softgfx/math/angle.h>  // kPi
+
 namespace softgfx {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 double brdf_channel(Color c, int k) { return k == 0 ? c.r : k == 1 ? c.g : c.b; }
 
