@@ -233,9 +233,10 @@ void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::
       return v;
     });
   };
-  if (!tri && !filter.material && corner_normal.empty() && !uvs) {
-    // The common case (a mesh of triangles, normals per position, nothing else per corner): the
-    // same vertices in the same order as the general loop below, without its per-corner tests.
+  if (whole && !tri && !filter.material && corner_normal.empty() && !uvs) {
+    // The common case (the whole of a mesh of triangles, normals per position, nothing else per
+    // corner): the same vertices in the same order as the general loop below, without its
+    // per-corner tests.  (A window needs the loop's count of output triangles.)
     const std::uint32_t* pi = m.position_indices.data();
     auto at = [&](std::uint32_t p) {
       return vertex_of.get(p, position_normal[p], kNoIndex, [&] {
