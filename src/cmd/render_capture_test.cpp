@@ -31,7 +31,9 @@ struct Captured {
   int status = -1;
   std::string out, err;
 };
-Captured capture_run(const std::vector<std::string>& args, RenderCapture& capture) {
+// One CLI run under a capture (RenderCapture or PixelCapture).
+template <typename Capture>
+Captured capture_run(const std::vector<std::string>& args, Capture& capture) {
   std::ostringstream out, err;
   Captured c;
   c.status = run_capturing(args, out, err, capture);
@@ -97,18 +99,10 @@ TEST_F(RenderCaptureTest, TakesTheSceneAsTextAndFailsAsTheCommand) {
   EXPECT_NE(u.err.find("did you mean --samples?"), std::string::npos);
 }
 
-Captured pixel_run(const std::vector<std::string>& args, PixelCapture& capture) {
-  std::ostringstream out, err;
-  Captured c;
-  c.status = run_capturing(args, out, err, capture);
-  c.out = out.str();
-  c.err = err.str();
-  return c;
-}
 
 TEST(PixelCapture, HandsOverTheLibrarysListAndPrintsOnlyTheJsonAnswer) {
   PixelCapture line;
-  const Captured l = pixel_run({"draw", "line", "-3", "1", "9", "5"}, line);
+  const Captured l = capture_run({"draw", "line", "-3", "1", "9", "5"}, line);
   ASSERT_EQ(l.status, 0) << l.err;
   EXPECT_EQ(l.out, "");  // (the text listing is not wanted: the binding has the list)
   ASSERT_TRUE(line.pixels && !line.spans);
@@ -116,14 +110,14 @@ TEST(PixelCapture, HandsOverTheLibrarysListAndPrintsOnlyTheJsonAnswer) {
 
   PixelCapture circle;
   const std::vector<std::string> words{"draw", "circle", "2", "-1", "6", "--algo", "polygon", "--segments", "9", "--json"};
-  const Captured c = pixel_run(words, circle);
+  const Captured c = capture_run(words, circle);
   ASSERT_EQ(c.status, 0) << c.err;
   EXPECT_EQ(c.out, testing::run_cli(words).out);  // --json: the command's answer, byte for byte
   ASSERT_TRUE(circle.pixels);
   EXPECT_EQ(*circle.pixels, polygon_circle({2, -1}, 6, 9));
 
   PixelCapture fill;
-  ASSERT_EQ(pixel_run({"fill", "polygon", "0,0 7.5,0 3,4.25", "--rule", "nonzero"}, fill).status, 0);
+  ASSERT_EQ(capture_run({"fill", "polygon", "0,0 7.5,0 3,4.25", "--rule", "nonzero"}, fill).status, 0);
   ASSERT_TRUE(fill.spans && !fill.pixels);
   const std::vector<Vec2> triangle{{0, 0}, {7.5, 0}, {3, 4.25}};
   EXPECT_EQ(*fill.spans, fill_polygon_spans(triangle, FillRule::NonZero));
@@ -134,7 +128,7 @@ TEST(PixelCapture, HandsOverTheLibrarysListAndPrintsOnlyTheJsonAnswer) {
 TEST(PixelCapture, FailsAsTheCommandAndCapturesNothing) {
   PixelCapture bad;
   const std::vector<std::string> words{"draw", "line", "0", "0", "2000000", "0"};
-  const Captured c = pixel_run(words, bad);
+  const Captured c = capture_run(words, bad);
   EXPECT_EQ(c.status, 2);
   EXPECT_EQ(c.err, testing::run_cli(words).err);
   EXPECT_EQ(c.out, "");

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <softgfx/raster2d/convex_hull.h>
 #include <softgfx/raster2d/orient2d.h>
 #include <softgfx/util/error.h>
 
@@ -267,25 +268,6 @@ TEST(WeilerAtherton, RandomPolygonsAreaAndMembership) {
   EXPECT_GT(tested, 200);
 }
 
-// The convex hull of points (Andrew's monotone chain, exact orientations), counterclockwise.
-Polygon2 hull_of(std::vector<Vec2> p) {
-  std::sort(p.begin(), p.end(), [](Vec2 u, Vec2 v) { return u.x < v.x || (u.x == v.x && u.y < v.y); });
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  if (p.size() < 3) return {};
-  Polygon2 h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && orient2d_sign(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && orient2d_sign(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  return h.size() >= 3 ? h : Polygon2{};
-}
-
 TEST(WeilerAtherton, ThinConvexPolygonsOverlappingAlongAnEdge) {
   // Two slivers whose edges run within 1e-13 px of each other: the subject's edge from
   // (400.87…, 137.14…) to (395.45…, 136.79…) lies just inside the clip's long edge, and its
@@ -312,10 +294,10 @@ TEST(WeilerAtherton, VertexJustOffAnEdge) {
   std::uniform_real_distribution<double> u(0, 1);
   for (int it = 0; it < 400; ++it) {
     const Polygon2 a{{-8.84 + u(rng), 0.01 * u(rng)}, {-8.5 + u(rng), -0.1}, {-6.3, 0.24 + u(rng)}, {-8.9, 0.3}};
-    const Polygon2 sa = hull_of(a);
+    const Polygon2 sa = convex_hull(a);
     if (sa.size() < 3) continue;
     const Vec2 on_edge = sa[0] + (sa[1] - sa[0]) * (0.2 + 0.6 * u(rng));
-    const Polygon2 b = hull_of({on_edge, {2.7, 0.003 * u(rng)}, {0.3, 0.33}, {-3.0, 0.55 * u(rng) + 0.2}});
+    const Polygon2 b = convex_hull({on_edge, {2.7, 0.003 * u(rng)}, {0.3, 0.33}, {-3.0, 0.55 * u(rng) + 0.2}});
     if (b.size() < 3) continue;
     const auto r = weiler_atherton(sa, b);
     const Polygon2 sh = sutherland_hodgman(sa, b);
@@ -349,11 +331,11 @@ TEST(WeilerAtherton, RandomConvexPairsHaveSutherlandHodgmansArea) {
     for (int k = 0; k < na; ++k) pa.push_back(point(0, 0));
     const double cx = 3 * u(rng), cy = 0.5 * u(rng);
     for (int k = 0; k < nb; ++k) pb.push_back(point(cx, cy));
-    const Polygon2 a = hull_of(pa);
+    const Polygon2 a = convex_hull(pa);
     if (a.empty()) continue;
     // Mode 4: a vertex of b on an edge of a by rounded arithmetic (an ulp or so off it).
     if (mode == 4) pb[0] = a[0] + (a[1] - a[0]) * u(rng);
-    const Polygon2 b = hull_of(pb);
+    const Polygon2 b = convex_hull(pb);
     if (b.empty()) continue;
     const auto r = weiler_atherton(a, b);
     const Polygon2 sh = sutherland_hodgman(a, b);

@@ -11,6 +11,7 @@
 
 #include <softgfx/raster/detail/rasterize.h>
 #include <softgfx/raster2d/clip_polygon.h>
+#include <softgfx/raster2d/convex_hull.h>
 #include <softgfx/raster2d/orient2d.h>
 #include <softgfx/raster2d/polygon2d.h>
 #include <softgfx/util/error.h>
@@ -66,28 +67,6 @@ struct Piece {
   Box box{};
   double nearest = 0;      // the largest ζ over the piece
 };
-
-// The convex hull (Andrew's monotone chain with the exact orientation predicate): a convex piece
-// whose cuts rounded a vertex slightly out of line becomes strictly convex and simple again, as
-// the clipper requires.  Empty when fewer than three points are not collinear.
-std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
-  std::sort(p.begin(), p.end(), [](Vec2 u, Vec2 v) { return u.x < v.x || (u.x == v.x && u.y < v.y); });
-  p.erase(std::unique(p.begin(), p.end(), [](Vec2 u, Vec2 v) { return u.x == v.x && u.y == v.y; }), p.end());
-  if (p.size() < 3) return {};
-  std::vector<Vec2> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && orient2d_sign(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && orient2d_sign(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  if (h.size() < 3) return {};
-  return h;
-}
 
 // The part of a convex polygon where f(v) = s0 + s·v ≥ 0 (Sutherland–Hodgman against one line),
 // f given at the vertices.
@@ -255,7 +234,7 @@ class Resolver {
   std::vector<Piece> output;  // front to back
 
   bool make(std::uint32_t id, std::vector<Vec2> poly, Piece& out) const {
-    poly = convex_hull(std::move(poly));
+    poly = convex_hull(std::move(poly));  // strictly convex and simple again, as the clipper requires
     if (poly.size() < 3 || 0.5 * signed_area(poly) < kMinPieceArea) return false;
     out.id = id;
     out.box = box_of(poly);
