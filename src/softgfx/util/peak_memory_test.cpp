@@ -16,9 +16,13 @@ TEST(PeakMemory, IsAtLeastTheResidentSizeNowAndNeverFalls) {
   std::ifstream statm("/proc/self/statm");
   std::uint64_t size_pages = 0, resident_pages = 0;
   if (!(statm >> size_pages >> resident_pages)) GTEST_SKIP() << "no /proc/self/statm";
-  const std::uint64_t resident = resident_pages * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+  const auto page = static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+  const std::uint64_t resident = resident_pages * page;
   const std::uint64_t peak = peak_resident_bytes();
-  EXPECT_GE(peak, resident);
+  // The kernel keeps its resident-page counters in per-thread and per-CPU batches (synced every
+  // few dozen faults), so two reads of them may disagree by a few pages: up to 256 allowed here,
+  // far below the factor 1024 that kilobytes taken for bytes would give.
+  EXPECT_GE(peak + 256 * page, resident);
   // (Kilobytes taken for bytes would be 1024 times too small.)
   EXPECT_GT(size_pages, 0u);
   EXPECT_GE(peak_resident_bytes(), peak);
