@@ -12,31 +12,17 @@
 #include <softgfx/scene/scene.h>
 #include <softgfx/scene/tessellate.h>
 #include <softgfx/trace/box.h>
+#include <softgfx/trace/scene_accel_leaf.h>
 #include <softgfx/trace/quad.h>
 #include <softgfx/trace/sphere.h>
 #include <softgfx/trace/triangle.h>
-#include <softgfx/trace/wide_bvh_packet.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/huge_pages.h>
 
 namespace softgfx::trace {
 namespace {
 
-// Near ties: two candidates within kTieMargin (relative) are traced in the binary order; the
-// search margin is wider, so that every candidate within kTieMargin of the nearest is met.
-// Both far exceed the few ULPs that separate a hit's t from its acceptance threshold.
-constexpr float kTieMargin = 1.0f + 4e-6f;
-constexpr float kTieSearch = 1.0f + 1.6e-5f;
-
 Vec3f geometric_normal_of(Vec3f v0, Vec3f v1, Vec3f v2) { return normalize(cross(v1 - v0, v2 - v0)); }
-
-// The ray carried into a primitive's own frame by an affine map (t is unchanged).
-Ray to_object(const Mat4& m, const Ray& ray) {
-  Ray r = ray;
-  r.org = to_float(apply_affine(m, to_double(ray.org)));
-  r.dir = to_float(apply_direction(m, to_double(ray.dir)));
-  return r;
-}
 
 Mat4 linear_transpose(const Mat4& m) {
   Mat4 r = Mat4::identity();
@@ -63,29 +49,6 @@ Aabb widened(Aabb b) {
   b.hi += Vec3f{pad, pad, pad};
   return b;
 }
-
-// The TriangleRays of a packet's rays, each made when first asked for (no storage is initialised
-// before: a packet of rays that reach no leaf makes none).
-class PacketShears {
- public:
-  PacketShears() {}
-  const TriangleRay& of(int k, const Ray& ray) {
-    if (!(made_ >> k & 1u)) {
-      std::construct_at(&slot_[k].ray, ray.dir);
-      made_ |= 1u << k;
-    }
-    return slot_[k].ray;
-  }
-
- private:
-  union Slot {
-    Slot() {}
-    TriangleRay ray;
-  };
-  static_assert(std::is_trivially_destructible_v<TriangleRay>);
-  Slot slot_[8];
-  unsigned made_ = 0;
-};
 
 bool is_affine(const Mat4& m) { return m.m[3][0] == 0 && m.m[3][1] == 0 && m.m[3][2] == 0 && m.m[3][3] == 1; }
 
@@ -338,127 +301,6 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
   stats_.depth = bvh_.depth;
 }
 
-template <int kMode>
-bool SceneAccel::accept(std::uint32_t s, Hit& h, Ray& ray, Hit& hit, NearTies* ties) const {
-  h.slot = s;
-  if constexpr (kMode == kCandidates) {
-    // Every hit within the ray's interval is a candidate; the nearest is kept, and the ray is
-    // shortened only to a margin beyond it, so that a second candidate that close is met too.
-    if (h.t < ties->best) {
-      ties->second = ties->best;
-      ties->best = h.t;
-      hit = h;
-      ray.tmax = std::min(ties->limit, ties->best * kTieSearch);
-      return true;
-    }
-    ties->second = std::min(ties->second, h.t);
-    ray.tmax = std::min(ties->limit, ties->best * kTieSearch);
-    return false;
-  } else {
-    hit = h;
-    ray.tmax = h.t;
-    return true;
-  }
-}
-
-// The scalar loop below, four triangles at a time: a lane that the 4-wide test rejects against
-// the leaf's starting interval is rejected by the scalar test too (tmax only shrinks, and t·det
-// against tmax·det is monotonic in tmax), and the lanes it accepts are taken in slot order, each
-// tested again against the interval as the lanes before it left it.
-template <int kMode>
-bool SceneAccel::test_leaf4(std::uint32_t first, std::uint32_t count, std::uint32_t block, Ray& ray,
-                            const TriangleRay& pre, Hit& hit, CullMode cull, NearTies* ties) const {
-  bool found = false;
-  for (std::uint32_t base = 0; base < count; base += 4, ++block) {
-    const unsigned lanes = count - base >= 4 ? 0xfu : (1u << (count - base)) - 1u;
-    Triangle4Hits th;
-    unsigned mask = intersect4(ray, pre, tri4_[block], lanes, th);
-    while (mask != 0) {
-      const int k = std::countr_zero(mask);
-      mask &= mask - 1;
-      const TriangleEdges e = th.lane(k);
-      if (!triangle_in_interval(e.t_scaled, e.det, ray.tmin, ray.tmax)) continue;
-      const std::uint32_t s = first + base + static_cast<std::uint32_t>(k);
-      TriangleHit t;
-      triangle_hit(e, t);
-      if (!t.front && cull != CullMode::Off && culls_back_faces(cull, geo_.tags_[s].closed)) continue;
-      if constexpr (kMode == kAny) return true;
-      Hit h;
-      h.t = t.t;
-      h.u = t.b1;
-      h.v = t.b2;
-      h.front = t.front;
-      found |= accept<kMode>(s, h, ray, hit, ties);
-    }
-  }
-  return found;
-}
-
-template <int kMode>
-bool SceneAccel::test_leaf(std::uint32_t first, std::uint32_t count, Ray& ray, const TriangleRay& pre, Hit& hit,
-                           CullMode cull, NearTies* ties) const {
-  if (const std::uint32_t block = leaf_block_[first]; block != kNoBlock && four_wide_leaves_)
-    return test_leaf4<kMode>(first, count, block, ray, pre, hit, cull, ties);
-  bool found = false;
-  for (std::uint32_t s = first; s < first + count; ++s) {
-    bool ok = false;
-    Hit h;
-    switch (geo_.kinds_[s]) {
-      case PrimKind::Triangle: {
-        const auto& tri = geo_.triangles_[s];
-        TriangleHit th;
-        ok = intersect_triangle(ray, pre, tri.v0, tri.v1, tri.v2, th);
-        if (ok) {
-          h.t = th.t;
-          h.u = th.b1;
-          h.v = th.b2;
-          h.front = th.front;
-        }
-        break;
-      }
-      case PrimKind::Sphere: {
-        const auto& a = geo_.analytic_[geo_.index_[s]];
-        SphereHit sh;
-        ok = intersect_sphere(to_object(a.world_to_object, ray), {0, 0, 0}, 1.0, sh);
-        if (ok) {
-          h.t = sh.t;
-          h.front = sh.front;
-        }
-        break;
-      }
-      case PrimKind::Quad: {
-        const auto& q = geo_.quads_[geo_.index_[s]];
-        QuadHit qh;
-        ok = intersect_quad(ray, q.corner, q.edge1, q.edge2, qh);
-        if (ok) {
-          h.t = qh.t;
-          h.u = qh.u;
-          h.v = qh.v;
-          h.front = qh.front;
-        }
-        break;
-      }
-      case PrimKind::Box: {
-        const auto& a = geo_.analytic_[geo_.index_[s]];
-        BoxHit bh;
-        ok = intersect_box(to_object(a.world_to_object, ray), a.lo, a.hi, bh);
-        if (ok) {
-          h.t = bh.t;
-          h.front = bh.front;
-          h.box_axis = bh.axis;
-          h.box_sign = bh.sign;
-        }
-        break;
-      }
-    }
-    if (!ok) continue;
-    if (!h.front && cull != CullMode::Off && culls_back_faces(cull, geo_.tags_[s].closed)) continue;
-    if constexpr (kMode == kAny) return true;
-    found |= accept<kMode>(s, h, ray, hit, ties);
-  }
-  return found;
-}
-
 // The binary traversal's nearest hit is the last primitive it accepts; when two candidates lie
 // within rounding of each other, which one that is depends on the order of the leaves.  Otherwise
 // (one candidate nearest by more than kTieMargin relative) every order ends with the same one:
@@ -478,7 +320,7 @@ bool SceneAccel::intersect(Ray& ray, Hit& hit, CullMode cull) const {
     return false;
   });
   if (!found) return false;
-  if (ties.second <= ties.best * kTieMargin) return intersect_exact_order(ray, hit, cull);
+  if (ties.second <= ties.best * accel_leaf::kTieMargin) return intersect_exact_order(ray, hit, cull);
   hit = h;
   ray.tmax = h.t;
   return true;
@@ -515,81 +357,6 @@ bool SceneAccel::occluded_binary(const Ray& ray) const {
     return test_leaf<kAny>(first, count, copy, pre, unused, CullMode::Off);
   });
 }
-
-// A packet is intersect's search for each of its rays, run side by side: each ray keeps its own
-// candidates (NearTies) and its tmax (min(limit, best·kTieSearch)), and meets at least every leaf
-// its single traversal would enter (the same conservative box test, leaves in another order).  As
-// intersect's comment shows, the outcome — the nearest candidate when no other lies within
-// kTieMargin of it, else a near tie — does not depend on the order, so each ray's hit is intersect's;
-// a near tie goes to intersect_exact_order on the ray alone, as there.
-template <bool kScalarBoxes>
-unsigned SceneAccel::intersect_packet(Ray* rays, Hit* hits, int n, CullMode cull) const {
-  if (n < 0 || n > 8) fail("ray tracer: a packet holds at most 8 rays");
-  if (n == 0) return 0;
-  RayPacket8 p;
-  p.set_all(rays, n);
-  // The search runs on rays[k] and hits[k] themselves: a ray's tmax changes only once it has a
-  // candidate, and is put back (ties.limit) where intersect would use the ray as it came.
-  NearTies ties[8];
-  // A ray's TriangleRay is made when it first reaches a leaf (most rays of a frame reach none).
-  PacketShears pre;
-  for (int k = 0; k < n; ++k) ties[k].limit = rays[k].tmax;
-  unsigned found = 0;
-  traverse_packet<false, kScalarBoxes>(wide_, p, (1u << n) - 1u, [&](std::uint32_t first, std::uint32_t count, unsigned mask) {
-    for (; mask != 0; mask &= mask - 1) {
-      const int k = std::countr_zero(mask);
-      if (test_leaf<kCandidates>(first, count, rays[k], pre.of(k, rays[k]), hits[k], cull, &ties[k])) found |= 1u << k;
-      p.tmax[k] = rays[k].tmax;
-    }
-    return 0u;
-  });
-  unsigned result = 0;
-  for (int k = 0; k < n; ++k) {
-    if (!(found >> k & 1u)) {
-      rays[k].tmax = ties[k].limit;
-      continue;
-    }
-    if (ties[k].second <= ties[k].best * kTieMargin) {
-      rays[k].tmax = ties[k].limit;
-      if (intersect_exact_order(rays[k], hits[k], cull)) result |= 1u << k;
-      continue;
-    }
-    rays[k].tmax = hits[k].t;
-    result |= 1u << k;
-  }
-  return result;
-}
-
-// Any hit does not depend on the order of the leaves, and every leaf that a ray's single
-// traversal enters is entered by the packet for it (until the ray is found blocked).
-template <bool kScalarBoxes>
-unsigned SceneAccel::occluded_packet(const Ray* rays, int n) const {
-  if (n < 0 || n > 8) fail("ray tracer: a packet holds at most 8 rays");
-  if (n == 0) return 0;
-  RayPacket8 p;
-  p.set_all(rays, n);
-  Ray r[8];
-  PacketShears pre;
-  for (int k = 0; k < n; ++k) r[k] = rays[k];
-  Hit unused;
-  return traverse_packet<true, kScalarBoxes>(wide_, p, (1u << n) - 1u, [&](std::uint32_t first, std::uint32_t count, unsigned mask) {
-    unsigned blocked = 0;
-    for (; mask != 0; mask &= mask - 1) {
-      const int k = std::countr_zero(mask);
-      if (test_leaf<kAny>(first, count, r[k], pre.of(k, r[k]), unused, CullMode::Off)) blocked |= 1u << k;
-    }
-    return blocked;
-  });
-}
-
-unsigned SceneAccel::intersect8(Ray* rays, Hit* hits, int n, CullMode cull) const {
-  return intersect_packet<false>(rays, hits, n, cull);
-}
-unsigned SceneAccel::intersect8_scalar(Ray* rays, Hit* hits, int n, CullMode cull) const {
-  return intersect_packet<true>(rays, hits, n, cull);
-}
-unsigned SceneAccel::occluded8(const Ray* rays, int n) const { return occluded_packet<false>(rays, n); }
-unsigned SceneAccel::occluded8_scalar(const Ray* rays, int n) const { return occluded_packet<true>(rays, n); }
 
 SurfacePoint SceneAccel::surface(const Ray& ray, const Hit& hit) const {
   const std::uint32_t s = hit.slot;
@@ -640,7 +407,7 @@ SurfacePoint SceneAccel::surface(const Ray& ray, const Hit& hit) const {
     case PrimKind::Sphere:
     case PrimKind::Box: {
       const auto& a = geo_.analytic_[geo_.index_[s]];
-      const Ray obj = to_object(a.world_to_object, ray);
+      const Ray obj = accel_leaf::to_object(a.world_to_object, ray);
       Vec3 p = to_double(obj.at(hit.t));
       Vec3 n;
       if (geo_.kinds_[s] == PrimKind::Sphere) {
