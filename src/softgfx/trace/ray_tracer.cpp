@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 
 #include <softgfx/math/camera.h>
@@ -43,6 +44,7 @@ struct RayTracer::Impl {
   Color background;
   std::vector<Light> lights;
   std::vector<LightParams<double>> prepared_lights;  // per light, for light_sample
+  std::vector<std::uint32_t> light_samples;          // per light: 1, or an area light's k samples
   std::vector<Material> materials;
   std::vector<SurfaceParams<double>> surface;       // per material
   std::vector<TextureSampler> textures;             // per material (empty: untextured)
@@ -62,7 +64,14 @@ struct RayTracer::Impl {
     rays = trace::PrimaryRays(camera_for(scene, width, height), width, height);  // the rasterizer's camera, near/far fitted if left open
     background = scene.image.background;
     lights = scene.lights;
-    for (const Light& l : lights) prepared_lights.push_back(light_params<double>(l));
+    for (const Light& l : lights) {
+      prepared_lights.push_back(light_params<double>(l));
+      // An area light: k point lights of colour / k, stratified over the rectangle
+      const int per_edge = std::max(1, l.samples);
+      light_samples.push_back(l.type != LightType::Area ? 1u
+                              : static_cast<std::uint32_t>(options.area_samples > 0 ? options.area_samples
+                                                                                    : per_edge * per_edge));
+    }
     MaterialTable<double> table = prepare_materials<double>(scene);  // the rasterizer's rule and Error
     materials = scene.materials;
     surface = std::move(table.surfaces);
@@ -82,9 +91,8 @@ struct RayTracer::Impl {
     stats.threads = pool.size();
   }
 
-  bool occluded(Vec3f from, Vec3 dir, double max_t, Counters& c) const {
+  bool occluded(const trace::Ray& r, Counters& c) const {
     ++c.shadow;
-    const trace::Ray r{from, to_float(dir), 0.0f, static_cast<float>(max_t)};
     return options.reference_traversal ? accel.occluded_binary(r) : accel.occluded(r);
   }
 
@@ -92,18 +100,38 @@ struct RayTracer::Impl {
     return options.reference_traversal ? accel.intersect_binary(ray, hit, cull) : accel.intersect(ray, hit, cull);
   }
 
+  // Whether a light sample reaches the side of the surface that n faces at all (else its term is 0
+  // and no shadow ray is traced).
+  static bool faces(const LightSample& ls, Vec3 n) { return !(ls.color == Color{} || dot(n, ls.l) <= 0); }
+
+  // The shadow ray from p towards a light sample: it leaves the surface on the side the light is on.
+  static trace::Ray shadow_ray(Vec3 p, Vec3 ng, const LightSample& ls) {
+    const Vec3f from = trace::offset_ray_origin(to_float(p), to_float(dot(ng, ls.l) >= 0 ? ng : -ng));
+    const bool finite = std::isfinite(ls.distance);
+    const Vec3 dir = finite ? ls.l * ls.distance : ls.l;
+    const double max_t = finite ? 1.0 - kShadowShortening : double(trace::kInfinity);
+    return trace::Ray{from, to_float(dir), 0.0f, static_cast<float>(max_t)};
+  }
+
+  // Sample j of light li seen from p: the light itself, or point j of an area light's
+  // light_samples[li] over its rectangle (colour / k each, the pattern from the pixel's seed).
+  LightSample light_sample_at(std::size_t li, std::uint32_t j, Vec3 p, std::uint32_t seed) const {
+    const Light& light = lights[li];
+    if (light.type != LightType::Area) return light_sample(prepared_lights[li], p);
+    const std::uint32_t k = light_samples[li];
+    const Color color = light.color / double(k);
+    const std::uint32_t pattern = trace::hash_combine(seed, static_cast<std::uint32_t>(li));
+    const Vec2 uv = trace::cmj_sample(j, k, pattern);
+    const Vec3 point = light.corner + light.edge1 * uv.x + light.edge2 * uv.y;
+    return point_light_sample<double>(point, color, light.attenuation, p, light.area_normal());
+  }
+
   // The light that reaches p from one point-like sample, unless something is in the way.
   template <ReflectionModel M>
   Color direct(const SurfaceParams<double>& s, const LightSample& ls, Vec3 p, Vec3 n, Vec3 ng, Vec3 v,
                Counters& c) const {
-    if (ls.color == Color{} || dot(n, ls.l) <= 0) return {};
-    if (options.shadows) {
-      // Leave the surface on the side the light is on.
-      const Vec3f from = trace::offset_ray_origin(to_float(p), to_float(dot(ng, ls.l) >= 0 ? ng : -ng));
-      const bool finite = std::isfinite(ls.distance);
-      const Vec3 dir = finite ? ls.l * ls.distance : ls.l;
-      if (occluded(from, dir, finite ? 1.0 - kShadowShortening : double(trace::kInfinity), c)) return {};
-    }
+    if (!faces(ls, n)) return {};
+    if (options.shadows && occluded(shadow_ray(p, ng, ls), c)) return {};
     return reflect_light<M>(s, ls, n, v);
   }
 
@@ -112,24 +140,9 @@ struct RayTracer::Impl {
   Color direct_all(const SurfaceParams<double>& s, Vec3 p, Vec3 n, Vec3 ng, Vec3 v, std::uint32_t seed,
                    Counters& c) const {
     Color sum;
-    for (std::size_t li = 0; li < lights.size(); ++li) {
-      const Light& light = lights[li];
-      if (light.type != LightType::Area) {
-        sum += direct<M>(s, light_sample(prepared_lights[li], p), p, n, ng, v, c);
-        continue;
-      }
-      // An area light: k point lights of colour / k, stratified over the rectangle
-      const int per_edge = std::max(1, light.samples);
-      const auto k = static_cast<std::uint32_t>(options.area_samples > 0 ? options.area_samples : per_edge * per_edge);
-      const Color color = light.color / double(k);
-      const std::uint32_t pattern = trace::hash_combine(seed, static_cast<std::uint32_t>(li));
-      for (std::uint32_t j = 0; j < k; ++j) {
-        const Vec2 uv = trace::cmj_sample(j, k, pattern);
-        const Vec3 point = light.corner + light.edge1 * uv.x + light.edge2 * uv.y;
-        sum += direct<M>(s, point_light_sample<double>(point, color, light.attenuation, p, light.area_normal()), p,
-                         n, ng, v, c);
-      }
-    }
+    for (std::size_t li = 0; li < lights.size(); ++li)
+      for (std::uint32_t j = 0; j < light_samples[li]; ++j)
+        sum += direct<M>(s, light_sample_at(li, j, p, seed), p, n, ng, v, c);
     return sum;
   }
 
@@ -141,38 +154,58 @@ struct RayTracer::Impl {
     return shade(ray, hit, depth, trace::hash_combine(seed, 0x5eed0000u + static_cast<std::uint32_t>(depth)), c);
   }
 
-  // The colour seen along `ray` at its hit: the local model plus the Whitted terms.
-  Color shade(const trace::Ray& ray, const Hit& hit, int depth, std::uint32_t seed, Counters& c) const {
-    const SurfacePoint sp = accel.surface(ray, hit);
-    const std::uint32_t mi = object_material[sp.tag.object];
-    const Material& m = materials[mi];
-    SurfaceParams<double> s = surface[mi];
-    // A texture multiplies the colour O_d (ambient and diffuse parts) by the texel at (u, v)
-    if (!textures[mi].empty() && sp.has_uv) s = s.textured(to_color(textures[mi].sample(sp.uv.x, sp.uv.y)));
-    // An anisotropic surface without a "tangent" of its own takes the mesh's u direction here.
-    if (is_anisotropic(s.model) && sp.tangent != Vec3f{}) s = s.with_point_tangent(to_double(sp.tangent));
+  // A hit as shade sees it before its lights: the surface point, its material (textured, with the
+  // mesh's tangent) and both normals turned toward the side the ray comes from.
+  struct ShadingPoint {
+    SurfacePoint sp;
+    std::uint32_t material = 0;
+    SurfaceParams<double> s;
+    Vec3 p, d, v, ng, n;
+  };
 
-    const Vec3 p = to_double(sp.position);
-    const Vec3 d = normalize(to_double(ray.dir));
-    const Vec3 v = -d;
+  void shading_point(const trace::Ray& ray, const Hit& hit, ShadingPoint& q) const {
+    q.sp = accel.surface(ray, hit);
+    const SurfacePoint& sp = q.sp;
+    const std::uint32_t mi = q.material = object_material[sp.tag.object];
+    q.s = surface[mi];
+    // A texture multiplies the colour O_d (ambient and diffuse parts) by the texel at (u, v)
+    if (!textures[mi].empty() && sp.has_uv) q.s = q.s.textured(to_color(textures[mi].sample(sp.uv.x, sp.uv.y)));
+    // An anisotropic surface without a "tangent" of its own takes the mesh's u direction here.
+    if (is_anisotropic(q.s.model) && sp.tangent != Vec3f{}) q.s = q.s.with_point_tangent(to_double(sp.tangent));
+
+    q.p = to_double(sp.position);
+    q.d = normalize(to_double(ray.dir));
+    q.v = -q.d;
     // Both normals turned toward the side the ray comes from: an open surface is lit on the side
     // that faces the eye, and inside a closed one (glass) the inner side faces the ray.
-    Vec3 ng = to_double(sp.geometric_normal), n = to_double(sp.shading_normal);
-    if (dot(ng, v) < 0) {
-      ng = -ng;
-      n = -n;
+    q.ng = to_double(sp.geometric_normal);
+    q.n = to_double(sp.shading_normal);
+    if (dot(q.ng, q.v) < 0) {
+      q.ng = -q.ng;
+      q.n = -q.n;
     }
-    if (dot(n, ng) <= 0) n = ng;  // an interpolated normal pointing into the surface
+    if (dot(q.n, q.ng) <= 0) q.n = q.ng;  // an interpolated normal pointing into the surface
+  }
 
+  // The colour seen along `ray` at its hit: the local model plus the Whitted terms.
+  Color shade(const trace::Ray& ray, const Hit& hit, int depth, std::uint32_t seed, Counters& c) const {
+    ShadingPoint q;
+    shading_point(ray, hit, q);
     // Baked radiance (a radiosity solution) is the light leaving the surface already: shown as it
     // is, unlit — no ambient, emission or shadow rays; the Whitted terms below still apply.
-    Color result = sp.has_radiance ? to_color(sp.radiance) : with_reflection_model(s.model, [&](auto model) {
-      return s.ambient + s.emission + direct_all<decltype(model)::value>(s, p, n, ng, v, seed, c);
+    const Color result = q.sp.has_radiance ? to_color(q.sp.radiance) : with_reflection_model(q.s.model, [&](auto model) {
+      return q.s.ambient + q.s.emission + direct_all<decltype(model)::value>(q.s, q.p, q.n, q.ng, q.v, seed, c);
     });
-    if (depth >= options.max_depth) return result;
+    return whitted(q, hit, result, depth, seed, c);
+  }
 
-    const Vec3f above = trace::offset_ray_origin(sp.position, to_float(ng));
-    const Vec3f below = trace::offset_ray_origin(sp.position, to_float(-ng));
+  // `result` (the local model at q) plus the mirror and transmitted rays' colours, below max_depth.
+  Color whitted(const ShadingPoint& q, const Hit& hit, Color result, int depth, std::uint32_t seed, Counters& c) const {
+    if (depth >= options.max_depth) return result;
+    const Material& m = materials[q.material];
+    const Vec3 d = q.d, v = q.v, n = q.n, ng = q.ng;
+    const Vec3f above = trace::offset_ray_origin(q.sp.position, to_float(ng));
+    const Vec3f below = trace::offset_ray_origin(q.sp.position, to_float(-ng));
     // The mirror direction about n, or about the geometric normal where n would send it below.
     auto mirror = [&] {
       const Vec3 r = trace::reflect(d, n);
@@ -247,11 +280,72 @@ struct RayTracer::Impl {
   void shade_centre(int i, int j, const trace::Ray& ray, const Hit& hit, Rgba* row, float* depth_row,
                     Counters& c) const {
     const std::uint32_t pixel = static_cast<std::uint32_t>(j) * static_cast<std::uint32_t>(width) + static_cast<std::uint32_t>(i);
+    write_centre(i, ray, hit, shade(ray, hit, 0, centre_seed(pixel), c), row, depth_row);
+  }
+
+  // The seed of a pixel's one sample (render_samples's hash_combine(pattern, s) with s = 0).
+  static std::uint32_t centre_seed(std::uint32_t pixel) { return trace::hash_combine(trace::hash32(pixel), 0u); }
+
+  // A hit pixel's colour from its one sample's colour (the sum of one term, divided by 1), and its depth.
+  void write_centre(int i, const trace::Ray& ray, const Hit& hit, Color shaded, Rgba* row, float* depth_row) const {
     Color sum;
-    sum += shade(ray, hit, 0, trace::hash_combine(trace::hash32(pixel), 0u), c);
+    sum += shaded;
     const Color px = sum / 1.0;
     row[i] = {float(px.r), float(px.g), float(px.b), 1.0f};
     if (depth_row) depth_row[i] = static_cast<float>(rays.view_depth(ray, hit.t));
+  }
+
+  // shade at depth 0 for the hits `found` of a packet, each colour shade's bit for bit, with the
+  // shadow rays traced in packets: for each light sample in turn a gather pass makes the shadow
+  // rays of the hits it reaches (those facing it), SceneAccel::occluded8 traces them together
+  // (each result occluded's), and a use pass adds each hit's term in shade's order (Σ over the
+  // lights and samples, a blocked or facing-away sample adding 0, as direct returns).
+  void shade_packet(const trace::Ray* ray, const Hit* hit, unsigned found, const std::uint32_t* seed,
+                    ShadingPoint* q, Color* out, Counters& c) const {
+    unsigned lit = 0;  // the hits that the lights shade (no baked radiance)
+    for (unsigned m = found; m != 0; m &= m - 1) {
+      const int k = std::countr_zero(m);
+      shading_point(ray[k], hit[k], q[k]);
+      if (!q[k].sp.has_radiance) lit |= 1u << k;
+    }
+    Color sum[8];
+    LightSample ls[8];
+    trace::Ray shadow[8];
+    int lane[8];
+    for (std::size_t li = 0; li < lights.size() && lit != 0; ++li)
+      for (std::uint32_t j = 0; j < light_samples[li]; ++j) {
+        unsigned reach = 0;
+        int n = 0;
+        for (unsigned m = lit; m != 0; m &= m - 1) {  // gather
+          const int k = std::countr_zero(m);
+          ls[k] = light_sample_at(li, j, q[k].p, seed[k]);
+          if (!faces(ls[k], q[k].n)) continue;
+          reach |= 1u << k;
+          if (options.shadows) {
+            lane[n] = k;
+            shadow[n++] = shadow_ray(q[k].p, q[k].ng, ls[k]);
+          }
+        }
+        if (n > 0) {
+          c.shadow += std::uint64_t(n);
+          for (unsigned b = accel.occluded8(shadow, n); b != 0; b &= b - 1) reach &= ~(1u << lane[std::countr_zero(b)]);
+        }
+        for (unsigned m = lit; m != 0; m &= m - 1) {  // use
+          const int k = std::countr_zero(m);
+          if (!(reach >> k & 1u)) {
+            sum[k] += Color{};
+            continue;
+          }
+          sum[k] += with_reflection_model(q[k].s.model, [&](auto model) {
+            return reflect_light<decltype(model)::value>(q[k].s, ls[k], q[k].n, q[k].v);
+          });
+        }
+      }
+    for (unsigned m = found; m != 0; m &= m - 1) {
+      const int k = std::countr_zero(m);
+      const Color local = q[k].sp.has_radiance ? to_color(q[k].sp.radiance) : q[k].s.ambient + q[k].s.emission + sum[k];
+      out[k] = whitted(q[k], hit[k], local, 0, seed[k], c);
+    }
   }
 
   // render_centres's rays traced in packets of 4 × 2 pixels (SceneAccel::intersect8: each ray's
@@ -261,6 +355,9 @@ struct RayTracer::Impl {
     trace::Ray row_rays[2][kTile];
     trace::Ray packet[8];  // (made once: their default values cost as much as a packet's rays)
     Hit hits[8];
+    ShadingPoint points[8];
+    Color shaded[8];
+    std::uint32_t seeds[8];
     const int n = x1 - x0;
     for (int j = y0; j < y1; j += 2) {
       const int rows_n = std::min(2, y1 - j);
@@ -276,10 +373,15 @@ struct RayTracer::Impl {
           for (int k = 0; k < cols; ++k) packet[r * cols + k] = row_rays[r][b + k];
         const unsigned found = accel.intersect8(packet, hits, rows_n * cols, options.cull);
         for (int r = 0; r < rows_n; ++r)
+          for (int k = 0; k < cols; ++k)
+            seeds[r * cols + k] = centre_seed(static_cast<std::uint32_t>(j + r) * static_cast<std::uint32_t>(width) +
+                                              static_cast<std::uint32_t>(x0 + b + k));
+        shade_packet(packet, hits, found, seeds, points, shaded, c);
+        for (int r = 0; r < rows_n; ++r)
           for (int k = 0; k < cols; ++k) {
             const int q = r * cols + k, i = x0 + b + k;
             if (found >> q & 1u) {
-              shade_centre(i, j + r, packet[q], hits[q], row[r], depth_row[r], c);
+              write_centre(i, packet[q], hits[q], shaded[q], row[r], depth_row[r]);
             } else {
               row[r][i] = miss;
               if (depth_row[r]) depth_row[r][i] = trace::kInfinity;
