@@ -155,23 +155,35 @@ struct RayTracer::Impl {
   }
 
   // A hit as shade sees it before its lights: the surface point, its material (textured, with the
-  // mesh's tangent) and both normals turned toward the side the ray comes from.
+  // mesh's tangent) and both normals turned toward the side the ray comes from.  `s` is the
+  // material's own parameters, or `own` where a texel or a tangent changes them (no copy per hit
+  // otherwise).
   struct ShadingPoint {
     SurfacePoint sp;
     std::uint32_t material = 0;
-    SurfaceParams<double> s;
+    const SurfaceParams<double>* s = nullptr;
+    SurfaceParams<double> own;
     Vec3 p, d, v, ng, n;
+    ShadingPoint() = default;
+    ShadingPoint(const ShadingPoint&) = delete;  // (s may point at own)
+    ShadingPoint& operator=(const ShadingPoint&) = delete;
   };
 
   void shading_point(const trace::Ray& ray, const Hit& hit, ShadingPoint& q) const {
     q.sp = accel.surface(ray, hit);
     const SurfacePoint& sp = q.sp;
     const std::uint32_t mi = q.material = object_material[sp.tag.object];
-    q.s = surface[mi];
+    q.s = &surface[mi];
     // A texture multiplies the colour O_d (ambient and diffuse parts) by the texel at (u, v)
-    if (!textures[mi].empty() && sp.has_uv) q.s = q.s.textured(to_color(textures[mi].sample(sp.uv.x, sp.uv.y)));
+    if (!textures[mi].empty() && sp.has_uv) {
+      q.own = q.s->textured(to_color(textures[mi].sample(sp.uv.x, sp.uv.y)));
+      q.s = &q.own;
+    }
     // An anisotropic surface without a "tangent" of its own takes the mesh's u direction here.
-    if (is_anisotropic(q.s.model) && sp.tangent != Vec3f{}) q.s = q.s.with_point_tangent(to_double(sp.tangent));
+    if (is_anisotropic(q.s->model) && sp.tangent != Vec3f{}) {
+      q.own = q.s->with_point_tangent(to_double(sp.tangent));
+      q.s = &q.own;
+    }
 
     q.p = to_double(sp.position);
     q.d = normalize(to_double(ray.dir));
@@ -193,8 +205,8 @@ struct RayTracer::Impl {
     shading_point(ray, hit, q);
     // Baked radiance (a radiosity solution) is the light leaving the surface already: shown as it
     // is, unlit — no ambient, emission or shadow rays; the Whitted terms below still apply.
-    const Color result = q.sp.has_radiance ? to_color(q.sp.radiance) : with_reflection_model(q.s.model, [&](auto model) {
-      return q.s.ambient + q.s.emission + direct_all<decltype(model)::value>(q.s, q.p, q.n, q.ng, q.v, seed, c);
+    const Color result = q.sp.has_radiance ? to_color(q.sp.radiance) : with_reflection_model(q.s->model, [&](auto model) {
+      return q.s->ambient + q.s->emission + direct_all<decltype(model)::value>(*q.s, q.p, q.n, q.ng, q.v, seed, c);
     });
     return whitted(q, hit, result, depth, seed, c);
   }
@@ -300,18 +312,30 @@ struct RayTracer::Impl {
   // rays of the hits it reaches (those facing it), SceneAccel::occluded8 traces them together
   // (each result occluded's), and a use pass adds each hit's term in shade's order (Σ over the
   // lights and samples, a blocked or facing-away sample adding 0, as direct returns).
-  void shade_packet(const trace::Ray* ray, const Hit* hit, unsigned found, const std::uint32_t* seed,
-                    ShadingPoint* q, Color* out, Counters& c) const {
+  // (Made once per tile: default values per packet cost as much as a packet's shading.)
+  struct PacketShading {
+    ShadingPoint point[8];
+    std::uint32_t seed[8];  // of the hits' pixels
+    Color sum[8], out[8];
+    LightSample light[8];
+    trace::Ray shadow[8];
+    int lane[8];
+  };
+
+  void shade_packet(const trace::Ray* ray, const Hit* hit, unsigned found, PacketShading& buf, Counters& c) const {
+    ShadingPoint* q = buf.point;
+    const std::uint32_t* seed = buf.seed;
+    Color* sum = buf.sum;
+    LightSample* ls = buf.light;
+    trace::Ray* shadow = buf.shadow;
+    int* lane = buf.lane;
     unsigned lit = 0;  // the hits that the lights shade (no baked radiance)
     for (unsigned m = found; m != 0; m &= m - 1) {
       const int k = std::countr_zero(m);
       shading_point(ray[k], hit[k], q[k]);
+      sum[k] = Color{};
       if (!q[k].sp.has_radiance) lit |= 1u << k;
     }
-    Color sum[8];
-    LightSample ls[8];
-    trace::Ray shadow[8];
-    int lane[8];
     for (std::size_t li = 0; li < lights.size() && lit != 0; ++li)
       for (std::uint32_t j = 0; j < light_samples[li]; ++j) {
         unsigned reach = 0;
@@ -336,15 +360,15 @@ struct RayTracer::Impl {
             sum[k] += Color{};
             continue;
           }
-          sum[k] += with_reflection_model(q[k].s.model, [&](auto model) {
-            return reflect_light<decltype(model)::value>(q[k].s, ls[k], q[k].n, q[k].v);
+          sum[k] += with_reflection_model(q[k].s->model, [&](auto model) {
+            return reflect_light<decltype(model)::value>(*q[k].s, ls[k], q[k].n, q[k].v);
           });
         }
       }
     for (unsigned m = found; m != 0; m &= m - 1) {
       const int k = std::countr_zero(m);
-      const Color local = q[k].sp.has_radiance ? to_color(q[k].sp.radiance) : q[k].s.ambient + q[k].s.emission + sum[k];
-      out[k] = whitted(q[k], hit[k], local, 0, seed[k], c);
+      const Color local = q[k].sp.has_radiance ? to_color(q[k].sp.radiance) : q[k].s->ambient + q[k].s->emission + sum[k];
+      buf.out[k] = options.max_depth > 0 ? whitted(q[k], hit[k], local, 0, seed[k], c) : local;  // (whitted's first test)
     }
   }
 
@@ -355,9 +379,7 @@ struct RayTracer::Impl {
     trace::Ray row_rays[2][kTile];
     trace::Ray packet[8];  // (made once: their default values cost as much as a packet's rays)
     Hit hits[8];
-    ShadingPoint points[8];
-    Color shaded[8];
-    std::uint32_t seeds[8];
+    PacketShading shading;
     const int n = x1 - x0;
     for (int j = y0; j < y1; j += 2) {
       const int rows_n = std::min(2, y1 - j);
@@ -372,16 +394,17 @@ struct RayTracer::Impl {
         for (int r = 0; r < rows_n; ++r)
           for (int k = 0; k < cols; ++k) packet[r * cols + k] = row_rays[r][b + k];
         const unsigned found = accel.intersect8(packet, hits, rows_n * cols, options.cull);
-        for (int r = 0; r < rows_n; ++r)
-          for (int k = 0; k < cols; ++k)
-            seeds[r * cols + k] = centre_seed(static_cast<std::uint32_t>(j + r) * static_cast<std::uint32_t>(width) +
-                                              static_cast<std::uint32_t>(x0 + b + k));
-        shade_packet(packet, hits, found, seeds, points, shaded, c);
+        for (unsigned m = found; m != 0; m &= m - 1) {
+          const int q = std::countr_zero(m), r = q / cols, k = q - r * cols;
+          shading.seed[q] = centre_seed(static_cast<std::uint32_t>(j + r) * static_cast<std::uint32_t>(width) +
+                                        static_cast<std::uint32_t>(x0 + b + k));
+        }
+        if (found != 0) shade_packet(packet, hits, found, shading, c);
         for (int r = 0; r < rows_n; ++r)
           for (int k = 0; k < cols; ++k) {
             const int q = r * cols + k, i = x0 + b + k;
             if (found >> q & 1u) {
-              write_centre(i, packet[q], hits[q], shaded[q], row[r], depth_row[r]);
+              write_centre(i, packet[q], hits[q], shading.out[q], row[r], depth_row[r]);
             } else {
               row[r][i] = miss;
               if (depth_row[r]) depth_row[r][i] = trace::kInfinity;
