@@ -11,7 +11,8 @@ interleaved; softgfx's single rays and 8-ray packets (intersect8 on 4 x 2 pixel 
 rtcIntersect1, the 4-wide BVH's traversal time over the binary one's, and shadow rays (one by one
 and in packets of 8) against rtcOccluded1.  A
 second table splits the frame: its rays made alone, the traversal, writing the image alone, and
-shading as what is left.
+shading as what is left; and the frame with shadows (the renderer's shadow rays towards the scene's
+lights, in packets) against Embree's rtcIntersect1 frame plus rtcOccluded1 of one shadow ray per hit.
 
     cmake --preset bench && cmake --build --preset bench && cmake --preset release && cmake --build --preset release
     bench/trace/run.py [--runs 5] [SCENE.json ...]      (default: the bunny and the ogre)
@@ -91,6 +92,17 @@ def main():
         print(f"| {name} | {s['render_frame_ms_1t']:.1f} | {s['render_rays_ms_1t']:.1f} "
               f"| {s['render_traversal_ms_1t']:.1f} | {s['render_shading_ms_1t']:.1f} | {s['render_write_ms_1t']:.1f} "
               f"| {s['render_frame_ms_1t'] / s['render_traversal_ms_1t']:.2f} | {s['render_single_traversal_ms_1t']:.1f} |")
+    print()
+    print("| scene | frame with shadows, 1 thread (ms) | its shadow rays | frame without (ms) "
+          "| Embree rtcIntersect1 + rtcOccluded1, 1 thread (ms) | shadow rays (Embree) | frame with shadows / Embree time |")
+    print("|---|---|---|---|---|---|---|")
+    for scene, c, _ in rows:
+        s, e = c["softgfx"], c["embree"]
+        name = os.path.splitext(os.path.basename(scene))[0]
+        emb = e["frame_ms_1t"] + e["occluded1_ms_1t"]
+        print(f"| {name} | {s['render_shadows_frame_ms_1t']:.1f} | {s['render_shadows_frame_shadow_rays']} "
+              f"| {s['render_frame_ms_1t']:.1f} | {e['frame_ms_1t']:.1f} + {e['occluded1_ms_1t']:.1f} "
+              f"| {c['shadow_rays']} | {s['render_shadows_frame_ms_1t'] / emb:.2f} |")
     print()
     for scene, c, _ in rows:
         print(f"{os.path.basename(scene)}: {c['hits']} of {c['width'] * c['height']} rays hit, "

@@ -5,7 +5,8 @@
 // thread) for reference, and how far softgfx's hit distances are from Embree's.  Also the split of
 // softgfx's own frame: RayTracer::render (max_depth 0, no shadows, 1 thread: rays, traversal,
 // shading of the hits, the image) against the traversal alone of the same rays (the renderer's
-// rays, clipped to near/far, back faces of closed objects culled, made beforehand), interleaved.
+// rays, clipped to near/far, back faces of closed objects culled, made beforehand), interleaved,
+// and the same frame with shadows (the renderer's shadow rays towards the scene's lights).
 // Also the binary BVH's traversal against the 4-wide one on the same rays, and shadow rays
 // (any hit) towards one light against Embree's rtcOccluded1.
 //   trace_vs_embree SCENE.json [--runs N] [--json]
@@ -350,6 +351,10 @@ struct FrameSplit {
   // traversal: the renderer's packets (4 × 2 blocks of each 16 × 16 tile); single_ms: the same rays one by one
   double frame_ms = 0, traversal_ms = 0, rays_ms = 0, write_ms = 0, single_ms = 0;
   double frame_2t_ms = 0;  // RayTracer::render on 2 threads
+  // RayTracer::render with shadows (1 thread, max depth 0: the shadow rays of its hits towards the
+  // scene's lights, in packets), and how many shadow rays it traced
+  double shadows_frame_ms = 0;
+  std::uint64_t shadows_frame_rays = 0;
   double shading_ms() const { return frame_ms - traversal_ms - rays_ms - write_ms; }
 };
 
@@ -367,11 +372,15 @@ FrameSplit frame_vs_traversal(const Scene& scene, int runs) {
   RayTraceOptions o2 = o;
   o2.threads = 2;
   RayTracer tracer2(scene, o2);
-  RayTraceFrame frame, frame2;
+  RayTraceOptions o3 = o;
+  o3.shadows = true;
+  RayTracer tracer3(scene, o3);
+  RayTraceFrame frame, frame2, frame3;
   tracer.render(frame);  // the image allocated once, as with --repeat
   tracer2.render(frame2);
+  tracer3.render(frame3);
   std::vector<float> depth(std::size_t(w) * std::size_t(h));
-  std::vector<double> f, t, g, wr, t1, f2;
+  std::vector<double> f, t, g, wr, t1, f2, f3;
   std::size_t hits = 0;
   double checksum = 0;
   constexpr int kTileSide = 16;  // the renderer's tile
@@ -382,6 +391,9 @@ FrameSplit frame_vs_traversal(const Scene& scene, int runs) {
     t0 = Clock::now();
     tracer2.render(frame2);
     f2.push_back(ms_since(t0));
+    t0 = Clock::now();
+    tracer3.render(frame3);
+    f3.push_back(ms_since(t0));
     t0 = Clock::now();
     for (const trace::Ray& ray0 : rays) {
       trace::Ray ray = ray0;
@@ -432,6 +444,8 @@ FrameSplit frame_vs_traversal(const Scene& scene, int runs) {
     std::cerr << "(no hits)\n";
   FrameSplit split{median(f), median(t), median(g), median(wr), median(t1)};
   split.frame_2t_ms = median(f2);
+  split.shadows_frame_ms = median(f3);
+  split.shadows_frame_rays = tracer3.stats().shadow_rays;
   return split;
 }
 
@@ -593,6 +607,8 @@ int main(int argc, char** argv) {
                        {"shadow_packets_ms_2t", res.shadow_ms[3][1]},
                        {"render_single_traversal_ms_1t", split.single_ms},
                        {"render_frame_ms_2t", split.frame_2t_ms},
+                       {"render_shadows_frame_ms_1t", split.shadows_frame_ms},
+                       {"render_shadows_frame_shadow_rays", split.shadows_frame_rays},
                        {"mrays_1t", mrays / res.single_ms[0][0]},
                        {"mrays_2t", mrays / res.single_ms[0][1]},
                        {"render_frame_ms_1t", split.frame_ms},
@@ -644,6 +660,10 @@ int main(int argc, char** argv) {
         std::printf("  %d thread%s    softgfx render frame %7.2f ms: throughput / embree rtcIntersect1 %.2f\n", t + 1,
                     t ? "s" : " ", fr, res.single_ms[1][t] / fr);
       }
+      std::printf("  softgfx render frame with shadows (1 thread) %7.2f ms, %llu shadow rays:"
+                  " time / (embree rtcIntersect1 frame + rtcOccluded1 of one shadow ray per hit) %.2f\n",
+                  split.shadows_frame_ms, static_cast<unsigned long long>(split.shadows_frame_rays),
+                  split.shadows_frame_ms / (res.single_ms[1][0] + res.shadow_ms[2][0]));
       std::printf("  frame split: rays %.2f ms, traversal %.2f ms, shading %.2f ms (the rest), write %.2f ms\n",
                   split.rays_ms, split.traversal_ms, split.shading_ms(), split.write_ms);
       std::printf("  embree packets (1 thread): 8-wide %.2f ms, 16-wide %.2f ms\n", res.packet8_ms, res.packet16_ms);
