@@ -15,7 +15,7 @@
 namespace softgfx {
 namespace {
 
-std::size_t bitwise_differences(const RayTraceFrame& a, const RayTraceFrame& b, const char* scene, int width) {
+std::size_t shadow_packet_frame_differences(const RayTraceFrame& a, const RayTraceFrame& b, const char* scene, int width) {
   std::size_t differ = 0;
   for (std::size_t k = 0; k < b.color.pixels().size(); ++k) {
     const Rgba pa = a.color.pixels()[k], pb = b.color.pixels()[k];
@@ -52,7 +52,7 @@ TEST(RayTracerShadowPackets, ShadowPacketsGiveTheSingleShadowRaysImage) {
         EXPECT_EQ(packet_stats.shadow_rays, single_stats.shadow_rays) << info.name;
         EXPECT_GT(single_stats.shadow_rays, 0u) << info.name;
         EXPECT_EQ(packet_stats.secondary_rays, single_stats.secondary_rays) << info.name;
-        EXPECT_EQ(bitwise_differences(packets, single, info.name.c_str(), o.width), 0u)
+        EXPECT_EQ(shadow_packet_frame_differences(packets, single, info.name.c_str(), o.width), 0u)
             << info.name << " max depth " << depth << " area samples " << area;
         // The comparison means something only where shadows change the image.
         o.shadows = false;
