@@ -32,7 +32,6 @@
 #include <softgfx/pipeline/spectral_render.h>
 #include <softgfx/scene/builtin_scenes.h>
 #include <softgfx/scene/scene_json.h>
-#include <softgfx/scene/scene_spectra.h>
 #include <softgfx/scene/view_turn.h>
 #include <softgfx/util/atomic_file.h>
 #include <softgfx/util/check.h>

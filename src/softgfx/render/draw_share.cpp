@@ -76,7 +76,7 @@ std::vector<MeshData> prepare_mesh_share(const Scene& scene, const RasterOptions
     // and closedness: the attribute layout depends on every mesh's).
     const TriangleWindow window{std::clamp(first, base[i], base[i + 1]) - base[i], std::clamp(end, base[i], base[i + 1]) - base[i]};
     std::size_t made = 0;
-    meshes[i] = mesh_data(tessellate_window(scene.objects[i], levels, window, &made), cos_crease,
+    meshes[i] = mesh_data(tessellate_window(scene.objects[i], object_levels(scene, scene.objects[i], levels), window, &made), cos_crease,
                           wants_uv_tangents(scene, scene.objects[i].material));
     if (made != count[i]) fail("an object's triangles were counted twice differently");
   });

@@ -35,9 +35,13 @@ double ior_at(const Material& m, const MaterialSpectra* spectra, double nm);
 
 class SpectralScene {
  public:
-  // Fits every colour of `scene` once (the fits take most of the time); `spectra` are the
-  // spectra the scene names (none: every colour's smooth spectrum).  Both must outlive this.
-  explicit SpectralScene(const Scene& scene, const SceneSpectra& spectra = {});
+  // Fits every colour of `scene` once (the fits take most of the time), with the spectra the
+  // scene names (Scene::spectra; a colour without one: its smooth spectrum).  `scene` must
+  // outlive this.
+  explicit SpectralScene(const Scene& scene) : SpectralScene(scene, scene.spectra) {}
+  // The same with the spectra given apart (SceneWithSpectra::spectra; empty: every colour's
+  // smooth spectrum), which are read instead of scene.spectra.  Both must outlive this.
+  SpectralScene(const Scene& scene, const SceneSpectra& spectra);
   // The scene at 1 to 3 wavelengths: channel k holds wavelength nm[k]; with one wavelength all
   // three channels hold it, with two the blue channel is 0.  Dispersive materials take the index of
   // refraction of nm[0].

@@ -81,7 +81,19 @@ TEST(SpectralScene, SpectraInSceneFiles) {
   EXPECT_TRUE(gs->cauchy);
   EXPECT_NEAR(g.ior, 1.5121659, 1e-6);
   EXPECT_TRUE(SpectralScene(s, loaded.spectra).disperses());
-  EXPECT_FALSE(SpectralScene(s).disperses());
+  // The scene alone reads the spectra it holds (Scene::spectra): the same Cauchy glass and lights.
+  EXPECT_TRUE(SpectralScene(s).disperses());
+  const double nm[3] = {450, 550, 650};
+  const Scene apart = SpectralScene(s, loaded.spectra).at(nm), own = SpectralScene(s).at(nm);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(own.lights[i].color, apart.lights[i].color) << i;
+  // Explicitly no spectra: every colour's smooth spectrum, no dispersion; the table light is then
+  // the smooth spectrum of its RGB colour, not the table's ramp.
+  const SceneSpectra none;
+  EXPECT_FALSE(SpectralScene(s, none).disperses());
+  EXPECT_NE(SpectralScene(s, none).at(nm).lights[2].color, own.lights[2].color);
+  Scene plain = s;
+  plain.spectra = {};
+  EXPECT_FALSE(SpectralScene(plain).disperses());
 }
 
 TEST(SpectralScene, BadSpectraAreErrorsNamingTheirPath) {

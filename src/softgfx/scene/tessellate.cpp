@@ -16,6 +16,7 @@
 #include <softgfx/geometry/mesh_primitives.h>
 #include <softgfx/geometry/mesh_tangents.h>
 #include <softgfx/geometry/normals.h>
+#include <softgfx/geometry/shape_u_directions.h>
 #include <softgfx/geometry/teapot.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/overloaded.h>
@@ -23,6 +24,17 @@
 namespace softgfx {
 namespace {
 
+
+// A generated shape's u directions in object space (shape_u_directions.h), per output vertex key:
+// by its texture coordinate (spheres, quads, patches) or, for a box, by its face's normal.
+struct UDirections {
+  std::vector<Vec3> per_texcoord;
+  bool by_face_normal = false;
+  Vec3 at(Vec3 normal, std::uint32_t texcoord) const {
+    if (by_face_normal) return box_face_u_direction(normal);
+    return texcoord < per_texcoord.size() ? per_texcoord[texcoord] : Vec3{};
+  }
+};
 
 // Appends vertices given in object space to a TriangleMesh, in world space.
 class Builder {
@@ -36,6 +48,17 @@ class Builder {
     const Vec3 wn = apply_normal(normal_m_, n);
     out_.normals.push_back(to_float(length_squared(wn) > 0 ? normalize(wn) : Vec3{}));
     return static_cast<std::uint32_t>(out_.positions.size() - 1);
+  }
+  // The last vertex's u direction, given in object space (that of the vertex of object-space
+  // normal n and texture coordinate `texcoord`): ∂(Mp)/∂u = M·∂p/∂u (the linear part), made
+  // orthogonal to the vertex normal (Gram–Schmidt) and unit, or zero where none is left.
+  void tangent(const UDirections& u, Vec3 n, std::uint32_t texcoord) {
+    const Vec3 wt = apply_direction(m_, u.at(n, texcoord));
+    Vec3 wn = apply_normal(normal_m_, n);  // the vertex normal, as vertex() made it
+    if (length_squared(wn) > 0) wn = normalize(wn);
+    const Vec3 o = wt - wn * dot(wn, wt);
+    const double len = length(o);
+    out_.tangents.push_back(len > 0 && len > 1e-9 * length(wt) ? to_float(o / len) : Vec3f{});
   }
   void reserve(std::size_t vertices, bool uvs, bool colors) {
     out_.positions.reserve(vertices);
@@ -66,6 +89,16 @@ class Builder {
   Mat4 m_, normal_m_;
   bool mirrored_;
 };
+
+// The UV sphere's (sphere_mesh's) u direction at each of its texture coordinates, in their order.
+std::vector<Vec3> sphere_u_directions(int segments) {
+  const int S = std::max(segments, 3), R = std::max(S / 2, 2);
+  std::vector<Vec3> out;
+  out.reserve(static_cast<std::size_t>((R + 1) * (S + 1)));
+  for (int i = 0; i <= R; ++i)
+    for (int j = 0; j <= S; ++j) out.push_back(sphere_u_direction(2 * std::numbers::pi * (j == S ? 0 : j) / S));
+  return out;
+}
 
 // A face whose corners use the same index for position, normal and texture coordinate.
 void add_attributed_face(Mesh& m, std::initializer_list<std::uint32_t> v) {
@@ -206,11 +239,14 @@ class CornerVertexMap {
 // get one computed normal (each corner's sum then takes the same faces: its own face is within
 // the crease angle of itself), so comparing positions, texture coordinates and `key_normal` (the
 // file's corner normals, or empty for computed ones) decides it without computing the normals.
-void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::vector<std::uint32_t>& corner_normal,
-                    const std::vector<std::uint32_t>& position_normal, const Triangulation* tri, std::size_t begin,
-                    std::size_t end, bool uvs, const FaceFilter& filter, bool baked, Builder& b, TriangleMesh& out,
-                    const TriangleWindow& window = {}, const std::vector<std::uint32_t>& key_normal = {},
-                    std::size_t* counted = nullptr) {
+// kTangents: each new vertex also gets its u direction from `u_directions` (a separate instance,
+// so that the loop of the objects without tangents is the same code as before they existed).
+template <bool kTangents>
+void emit_triangles_of(const Mesh& m, const std::vector<Vec3>& normals, const std::vector<std::uint32_t>& corner_normal,
+                       const std::vector<std::uint32_t>& position_normal, const Triangulation* tri, std::size_t begin,
+                       std::size_t end, bool uvs, const FaceFilter& filter, bool baked, Builder& b, TriangleMesh& out,
+                       const TriangleWindow& window, const std::vector<std::uint32_t>& key_normal, std::size_t* counted,
+                       const UDirections* u_directions) {
   // Sized by the triangles drawn, not the mesh: a part of a split mesh may be a single face.
   const std::size_t drawn = std::min(end - begin, window.end - std::min(window.begin, window.end));
   CornerVertexMap vertex_of(m.positions.size(), 3 * drawn, corner_normal.empty() && !uvs);
@@ -227,13 +263,16 @@ void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::
     const std::uint32_t p = m.position_indices[c];
     const std::uint32_t n = corner_normal.empty() ? position_normal[p] : corner_normal[c];
     const std::uint32_t t = uvs ? m.texcoord_indices[c] : kNoIndex;
-    return vertex_of.get(p, n, t, [&] {
+    // Inlined into get(): left to itself GCC makes it a call per corner once the template grows
+    // (about 15 instructions a corner more, measured with callgrind).
+    return vertex_of.get(p, n, t, [&]() __attribute__((always_inline)) {
       const std::uint32_t v = uvs ? b.vertex(m.positions[p], normals[n], m.texcoords[t]) : b.vertex(m.positions[p], normals[n]);
       if (baked) out.colors.push_back(to_float(m.colors[p]));
+      if constexpr (kTangents) b.tangent(*u_directions, normals[n], t);
       return v;
     });
   };
-  if (whole && !tri && !filter.material && corner_normal.empty() && !uvs) {
+  if (!kTangents && whole && !tri && !filter.material && corner_normal.empty() && !uvs) {
     // The common case (the whole of a mesh of triangles, normals per position, nothing else per
     // corner): the same vertices in the same order as the general loop below, without its
     // per-corner tests.  (A window needs the loop's count of output triangles.)
@@ -267,6 +306,19 @@ void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::
   if (counted) *counted = output;
 }
 
+void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::vector<std::uint32_t>& corner_normal,
+                    const std::vector<std::uint32_t>& position_normal, const Triangulation* tri, std::size_t begin,
+                    std::size_t end, bool uvs, const FaceFilter& filter, bool baked, Builder& b, TriangleMesh& out,
+                    const TriangleWindow& window = {}, const std::vector<std::uint32_t>& key_normal = {},
+                    std::size_t* counted = nullptr, const UDirections* u_directions = nullptr) {
+  if (u_directions)
+    emit_triangles_of<true>(m, normals, corner_normal, position_normal, tri, begin, end, uvs, filter, baked, b, out, window,
+                            key_normal, counted, u_directions);
+  else
+    emit_triangles_of<false>(m, normals, corner_normal, position_normal, tri, begin, end, uvs, filter, baked, b, out,
+                             window, key_normal, counted, nullptr);
+}
+
 // Every face a triangle (face f: corners 3f .. 3f+2).
 bool all_triangles(const Mesh& m) {
   for (std::size_t f = 0; f < m.face_count(); ++f)
@@ -275,7 +327,8 @@ bool all_triangles(const Mesh& m) {
 }
 
 void tessellate_mesh(const Mesh& m, double crease_angle_deg, const FaceFilter& filter, bool baked, Builder& b,
-                     TriangleMesh& out, const TriangleWindow& window = {}, std::size_t* counted = nullptr) {
+                     TriangleMesh& out, const TriangleWindow& window = {}, std::size_t* counted = nullptr,
+                     const UDirections* u_directions = nullptr) {
   // The file's normals, or area-weighted ones within the crease angle, computed beside the mesh
   // (not into a copy of it) — not at all when the window is empty (counting only).
   CornerNormals computed;
@@ -290,10 +343,10 @@ void tessellate_mesh(const Mesh& m, double crease_angle_deg, const FaceFilter& f
   // A mesh of triangles is its own triangulation: the copy of its corners is not made.
   if (all_triangles(m))
     return emit_triangles(m, normals, corner_normal, computed.position_normal, nullptr, 0, m.face_count(), uvs, filter,
-                          baked, b, out, window, key_normal, counted);
+                          baked, b, out, window, key_normal, counted, u_directions);
   const Triangulation tri = triangulate(m);
   emit_triangles(m, normals, corner_normal, computed.position_normal, &tri, 0, tri.corners.size(), uvs, filter, baked,
-                 b, out, window, key_normal, counted);
+                 b, out, window, key_normal, counted, u_directions);
 }
 
 // The prepared parts of a split mesh, when `object` is one of them.
@@ -311,6 +364,9 @@ struct ObjectPolygons {
   double crease_angle_deg = 180;  // for meshes without normals
   enum Closed { Open, Solid, FromTopology } closed = Open;
   FaceFilter faces{};             // of `mesh`, the ones that belong to the object
+  // A generated shape's u directions, when the levels ask for tangents (none for a MeshShape,
+  // whose come from its texture coordinates).
+  std::optional<UDirections> u_directions{};
 };
 
 // Whether a shape's surface is closed: solids always, quads never, the others by their topology.
@@ -326,30 +382,43 @@ ObjectPolygons object_polygons(const SceneObject& object, const TessellationLeve
   const int steps = object.tessellation > 0 ? object.tessellation : levels.patch_steps;
   const int segments = object.tessellation > 0 ? object.tessellation : levels.sphere_segments;
   const ObjectPolygons::Closed closure = shape_closure(object.shape);
-  auto generated = [&](Mesh m) {
+  auto generated = [&](Mesh m, auto u_directions) {
     storage = std::move(m);
-    return ObjectPolygons{&storage, 180, closure};
+    ObjectPolygons p{&storage, 180, closure};
+    if (levels.tangents) p.u_directions = u_directions();
+    return p;
   };
+  auto by_texcoord = [](auto make) { return [make] { return UDirections{make(), false}; }; };
   static const Mesh kEmpty;
   return std::visit(
       Overloaded{
           [&](const MeshShape& s) {
             return ObjectPolygons{s.mesh ? s.mesh.get() : &kEmpty, s.crease_angle_deg, closure, {s.face_material}};
           },
-          [&](const SphereShape& s) { return generated(sphere_mesh(s, segments)); },
-          [&](const QuadShape& s) { return generated(quad_mesh(s)); },
+          [&](const SphereShape& s) {
+            return generated(sphere_mesh(s, segments), by_texcoord([&] { return sphere_u_directions(segments); }));
+          },
+          // u along edge1: the uv mapping puts (1, 0) at corner + edge1.
+          [&](const QuadShape& s) {
+            return generated(quad_mesh(s), by_texcoord([&] { return std::vector<Vec3>(4, s.edge1); }));
+          },
           // One normal per face (crease 0): no smoothing across the 90° edges.
           [&](const BoxShape& s) {
-            ObjectPolygons p = generated(make_box(s.min, s.max));
+            ObjectPolygons p = generated(make_box(s.min, s.max), [] { return UDirections{{}, true}; });
             p.crease_angle_deg = 0;
             return p;
           },
-          // Patches welded along shared borders, with the patches' exact normals.
+          // Patches welded along shared borders, with the patches' exact normals (and ∂P/∂u).
           [&](const TeapotShape&) {
-            return generated(tessellate(teapot_patches(), {steps, steps, true}));
+            const std::vector<BezierPatch> patches = teapot_patches();
+            const TessellationOptions grid{steps, steps, true};
+            return generated(tessellate(patches, grid),
+                             by_texcoord([&] { return tessellation_u_directions(patches, grid); }));
           },
           [&](const BezierShape& s) {
-            return generated(tessellate(std::span<const BezierPatch>(s.patches), {steps, steps, true}));
+            const TessellationOptions grid{steps, steps, true};
+            return generated(tessellate(std::span<const BezierPatch>(s.patches), grid),
+                             by_texcoord([&] { return tessellation_u_directions(s.patches, grid); }));
           }},
       object.shape);
 }
@@ -524,13 +593,14 @@ TriangleMesh tessellate_window(const SceneObject& object, const TessellationLeve
                    parts->mesh->normal_indices, total);
     out.closed = parts->closed;
   } else {
-    tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, baked, b, out, window, total);
+    tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, baked, b, out, window, total,
+                    p.u_directions ? &*p.u_directions : nullptr);
     out.closed = p.closed == ObjectPolygons::Solid || (p.closed == ObjectPolygons::FromTopology && is_closed_surface(*p.mesh));
   }
   // A mesh's u direction is its anisotropy's default x axis (world space: after the transform).
   // A vertex's tangent sums the triangles around it, so a window takes its vertices' tangents from
-  // the whole tessellation's (only meshes with texture coordinates pay for that).
-  if (shape && out.uvs.size() == out.positions.size() && !out.uvs.empty()) {
+  // the whole tessellation's (only anisotropic meshes with texture coordinates pay for that).
+  if (levels.tangents && shape && out.uvs.size() == out.positions.size() && !out.uvs.empty()) {
     if (window.begin == 0 && (window.end == SIZE_MAX || (total != nullptr && window.end >= *total))) {
       out.tangents = uv_tangents(out.positions, out.normals, out.uvs, out.triangles);
     } else {
@@ -616,11 +686,22 @@ TriangleMesh prepare_object(const SceneObject& object, const TessellationLevels&
   return out;
 }
 
+bool needs_tangents(const Scene& scene, const SceneObject& object) {
+  if (scene.materials.empty()) return false;
+  const Material& m = scene.materials[object.material < scene.materials.size() ? object.material : 0];
+  return (m.model == ReflectionModel::Ward || m.model == ReflectionModel::AshikhminShirley) && m.tangent == Vec3{};
+}
+
+TessellationLevels object_levels(const Scene& scene, const SceneObject& object, TessellationLevels levels) {
+  levels.tangents = levels.tangents || needs_tangents(scene, object);
+  return levels;
+}
+
 PreparedScene prepare_scene(const Scene& scene, const TessellationLevels& levels, AnalyticShapes analytic) {
   PreparedScene prepared;
   prepared.meshes.reserve(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    prepared.meshes.push_back(prepare_object(scene.objects[i], levels, analytic));
+    prepared.meshes.push_back(prepare_object(scene.objects[i], object_levels(scene, scene.objects[i], levels), analytic));
     prepared.meshes.back().object = static_cast<std::uint32_t>(i);
   }
   return prepared;
@@ -632,7 +713,9 @@ std::vector<TriangleMesh> tessellate(const Scene& scene, const TessellationLevel
 
 std::size_t tessellated_triangle_count(const SceneObject& object, const TessellationLevels& levels) {
   std::size_t n = 0;
-  tessellate_window(object, levels, {0, 0}, &n);
+  TessellationLevels counting = levels;
+  counting.tangents = false;  // (no vertices are made)
+  tessellate_window(object, counting, {0, 0}, &n);
   return n;
 }
 

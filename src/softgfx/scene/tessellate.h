@@ -25,8 +25,10 @@ struct TriangleMesh {
   std::vector<Vec3f> positions;  // world space
   std::vector<Vec3f> normals;    // world space, unit, one per position
   std::vector<Vec2f> uvs;        // one per position, or empty (no texture coordinates)
-  // A mesh object's u directions (∂p/∂u, geometry/mesh_tangents.h), one per position (zero where
-  // the uvs give none), or empty: no uvs, or a shape whose default frame is its own (shading/brdf.h).
+  // The object's u directions (unit ∂p/∂u, world space, ⊥ the normal), one per position, when
+  // TessellationLevels::tangents asks for them: a mesh's from its texture coordinates
+  // (geometry/mesh_tangents.h; zero where they give none), a generated shape's from its
+  // parametrisation (geometry/shape_u_directions.h).  Empty otherwise, and for a mesh without uvs.
   std::vector<Vec3f> tangents;
   std::vector<Vec3f> colors;     // baked radiance per position (MeshShape::baked_radiance), or empty
   std::vector<std::array<std::uint32_t, 3>> triangles;  // indices into positions
@@ -38,7 +40,16 @@ struct TriangleMesh {
 struct TessellationLevels {
   int sphere_segments = 64;  // around the axis; the sphere gets half as many rings
   int patch_steps = 16;      // per side of each Bézier patch (steps² quads)
+  // Make TriangleMesh::tangents.  Only an anisotropic surface's frame needs them (needs_tangents),
+  // so the others do not pay for them.
+  bool tangents = false;
 };
+
+// Whether the object's material is anisotropic (Ward, Ashikhmin–Shirley) without a "tangent" of
+// its own, so that its frame's x axis is the object's u direction (TriangleMesh::tangents).
+bool needs_tangents(const Scene& scene, const SceneObject& object);
+// `levels` with tangents for that object where it needs them.
+TessellationLevels object_levels(const Scene& scene, const SceneObject& object, TessellationLevels levels);
 
 TriangleMesh tessellate(const SceneObject& object, const TessellationLevels& options = {});
 // Every object of the scene, in order (mesh i comes from object i): prepare_scene(scene,

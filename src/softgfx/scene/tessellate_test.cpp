@@ -228,15 +228,20 @@ namespace {
 
 // tessellate_window against the whole tessellation: for K = 1 … 5 windows of ⌊kT/K⌋ … ⌊(k+1)T/K⌋
 // the triangles, in order, have the whole list's corner values bit for bit, and the count is T.
+// With tangents asked for (an anisotropic material's), a window's are the whole's too.
 void expect_windows_cut_the_whole(const SceneObject& o, const std::string& what) {
-  const TriangleMesh whole = tessellate(o);
+  TessellationLevels levels;
+  levels.tangents = true;
+  const TriangleMesh whole = tessellate(o, levels);
   const std::size_t t = whole.triangles.size();
-  EXPECT_EQ(tessellated_triangle_count(o), t) << what;
+  EXPECT_EQ(tessellated_triangle_count(o, levels), t) << what;
+  EXPECT_EQ(tessellate(o).triangles, whole.triangles) << what << ": the same triangles without tangents";
   for (std::size_t k = 1; k <= 5; ++k) {
     std::size_t next = 0;
     for (std::size_t s = 0; s < k; ++s) {
       std::size_t total = 0;
-      const TriangleMesh part = tessellate_window(o, {}, {t * s / k, t * (s + 1) / k}, &total);
+      const TriangleMesh part = tessellate_window(o, levels, {t * s / k, t * (s + 1) / k}, &total);
+      if (!whole.tangents.empty()) ASSERT_EQ(part.tangents.size(), part.positions.size()) << what;
       EXPECT_EQ(total, t) << what;
       ASSERT_EQ(part.triangles.size(), t * (s + 1) / k - t * s / k) << what << ", share " << s << " of " << k;
       EXPECT_LE(part.positions.size(), 3 * part.triangles.size()) << what << ": only the share's vertices";
@@ -282,7 +287,10 @@ TEST(Tessellate, WindowsCutTheWholeTessellationBitForBit) {
   for (const Vec3& q : grid.positions) mapped.texcoords.push_back({q.x * 0.5 + q.z * 0.25, q.z});
   mapped.texcoord_indices = mapped.position_indices;
   const SceneObject uv_grid = object_of(MeshShape{"", std::make_shared<const Mesh>(mapped)});
-  ASSERT_FALSE(tessellate(uv_grid).tangents.empty());
+  TessellationLevels with_tangents;
+  with_tangents.tangents = true;
+  ASSERT_FALSE(tessellate(uv_grid, with_tangents).tangents.empty());
+  EXPECT_TRUE(tessellate(uv_grid).tangents.empty());  // not made unless asked for
   expect_windows_cut_the_whole(uv_grid, "grid with uvs");
   Mesh box = make_box({0, 0, 0}, {1, 2, 3});  // the file's normals, one per face
   expect_windows_cut_the_whole(object_of(MeshShape{"", std::make_shared<const Mesh>(box)}), "box with normals");
@@ -290,6 +298,12 @@ TEST(Tessellate, WindowsCutTheWholeTessellationBitForBit) {
   SceneObject teapot = object_of(TeapotShape{});
   teapot.tessellation = 4;
   expect_windows_cut_the_whole(teapot, "teapot");
+  // The generated shapes' tangents (their parametrisations' u directions), under transforms.
+  expect_windows_cut_the_whole(object_of(SphereShape{{1, 0, 0}, 2}, rotate_x(30)), "turned sphere");
+  expect_windows_cut_the_whole(object_of(QuadShape{{0, 0, 0}, {2, 0, 0}, {1, 0, -3}}, scale3d(-1, 1, 2)), "mirrored quad");
+  expect_windows_cut_the_whole(object_of(BoxShape{{0, 0, 0}, {1, 2, 3}}, rotate_y(20)), "turned box");
+  teapot.transform = rotate_z(10);
+  expect_windows_cut_the_whole(teapot, "turned teapot");
 }
 
 TEST(Tessellate, SplitMeshPartsMatchFilteringTheWholeMesh) {

@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <variant>
 
+#include <softgfx/geometry/shape_u_directions.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/scene/tessellate.h>
 #include <softgfx/trace/box.h>
@@ -225,8 +226,9 @@ SceneGeometry scene_geometry(const Scene& scene) {
     const Mat4& m = obj.transform;
     try {
       // Every renderer's preparation (scene/tessellate.h), the analytic shapes kept exact.
-      const TriangleMesh tm = prepare_object(obj, {}, AnalyticShapes::Keep);
-      const PrimTag tag{id, tm.closed};
+      const TessellationLevels levels = object_levels(scene, obj, {});
+      const TriangleMesh tm = prepare_object(obj, levels, AnalyticShapes::Keep);
+      const PrimTag tag{id, tm.closed, levels.tangents};
       if (const auto* s = std::get_if<SphereShape>(&obj.shape)) {
         geo.add_sphere(s->center, s->radius, m, tag);
       } else if (const auto* q = std::get_if<QuadShape>(&obj.shape)) {
@@ -635,6 +637,7 @@ SurfacePoint SceneAccel::surface(const Ray& ray, const Hit& hit) const {
       sp.shading_normal = sp.geometric_normal;
       sp.uv = q.swap_uv ? Vec2f{hit.v, hit.u} : Vec2f{hit.u, hit.v};
       sp.has_uv = true;
+      if (sp.tag.tangents) sp.tangent = to_float(normalize(q.swap_uv ? q.edge2 : q.edge1));  // u's edge
       break;
     }
     case PrimKind::Sphere:
@@ -652,10 +655,13 @@ SurfacePoint SceneAccel::surface(const Ray& ray, const Hit& hit) const {
         sp.uv = {static_cast<float>(phi / (2 * std::numbers::pi)),
                  static_cast<float>(1 - std::acos(std::clamp(p.y, -1.0, 1.0)) / std::numbers::pi)};
         sp.has_uv = true;
+        if (sp.tag.tangents) sp.tangent = to_float(normalize(apply_direction(a.object_to_world, sphere_u_direction(phi))));
       } else {
         const auto axis = static_cast<std::size_t>(hit.box_axis);
         p[axis] = hit.box_sign > 0 ? a.hi[axis] : a.lo[axis];  // exactly onto the face plane
         n[axis] = hit.box_sign;
+        if (sp.tag.tangents)
+          sp.tangent = to_float(normalize(apply_direction(a.object_to_world, box_face_u_direction(hit.box_axis, hit.box_sign))));
       }
       sp.position = to_float(apply_affine(a.object_to_world, p));
       sp.geometric_normal = to_float(normalize(apply_direction(a.normal_to_world, n)));

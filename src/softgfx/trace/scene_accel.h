@@ -33,6 +33,7 @@ enum class PrimKind : std::uint8_t { Triangle, Sphere, Quad, Box };
 struct PrimTag {
   std::uint32_t object = 0;
   bool closed = false;
+  bool tangents = false;  // its material needs the surface's u direction (SurfacePoint::tangent)
 };
 
 // Per-vertex shading attributes of a triangle (each set optional).  `radiance` is baked radiance
@@ -147,7 +148,10 @@ struct SurfacePoint {
   Vec3f shading_normal;
   Vec2f uv;
   Vec3f radiance;
-  Vec3f tangent;  // the interpolated u direction of a UV-mapped mesh, or zero (brdf.h's default)
+  // The object's u direction (∂p/∂u, geometry/shape_u_directions.h; not yet ⊥ the shading normal)
+  // where its tag asks for it: a quad's edge1, a box face's u axis, a sphere's ∂p/∂φ, the
+  // interpolated vertex tangents of a tessellated surface; else zero (brdf.h's default).
+  Vec3f tangent;
   bool has_uv = false;
   bool has_radiance = false;
   PrimTag tag;
