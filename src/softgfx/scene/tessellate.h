@@ -2,7 +2,8 @@
 // rasterizer draws.  Spheres become UV spheres with their exact normals (p − c)/r, quads two
 // triangles, boxes 12 (one normal per face), Bézier patches and the teapot a grid over (u, v) with
 // the exact normals ∂P/∂u × ∂P/∂v, meshes keep their file's normals or get area-weighted vertex
-// normals (Gouraud's rule: the mean of the adjacent faces' normals).
+// normals (Gouraud's rule: the mean of the adjacent faces' normals).  Where asked (anisotropic
+// materials), each vertex also gets the object's u direction ∂p/∂u, the frame's default x axis.
 // Invariants: triangles are counterclockwise seen from their front (the side the normals point
 // to), also under mirroring transforms; normals are unit (zero only where a surface has none);
 // `closed` is true only for watertight, consistently oriented, outward-facing surfaces, which

@@ -241,7 +241,9 @@ void expect_windows_cut_the_whole(const SceneObject& o, const std::string& what)
     for (std::size_t s = 0; s < k; ++s) {
       std::size_t total = 0;
       const TriangleMesh part = tessellate_window(o, levels, {t * s / k, t * (s + 1) / k}, &total);
-      if (!whole.tangents.empty()) ASSERT_EQ(part.tangents.size(), part.positions.size()) << what;
+      if (!whole.tangents.empty()) {
+        ASSERT_EQ(part.tangents.size(), part.positions.size()) << what;
+      }
       EXPECT_EQ(total, t) << what;
       ASSERT_EQ(part.triangles.size(), t * (s + 1) / k - t * s / k) << what << ", share " << s << " of " << k;
       EXPECT_LE(part.positions.size(), 3 * part.triangles.size()) << what << ": only the share's vertices";
