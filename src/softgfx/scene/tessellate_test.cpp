@@ -289,9 +289,9 @@ TEST(Tessellate, WindowsCutTheWholeTessellationBitForBit) {
   for (const Vec3& q : grid.positions) mapped.texcoords.push_back({q.x * 0.5 + q.z * 0.25, q.z});
   mapped.texcoord_indices = mapped.position_indices;
   const SceneObject uv_grid = object_of(MeshShape{"", std::make_shared<const Mesh>(mapped)});
-  TessellationLevels with_tangents;
-  with_tangents.tangents = true;
-  ASSERT_FALSE(tessellate(uv_grid, with_tangents).tangents.empty());
+  TessellationLevels uv_levels;
+  uv_levels.tangents = true;
+  ASSERT_FALSE(tessellate(uv_grid, uv_levels).tangents.empty());
   EXPECT_TRUE(tessellate(uv_grid).tangents.empty());  // not made unless asked for
   expect_windows_cut_the_whole(uv_grid, "grid with uvs");
   Mesh box = make_box({0, 0, 0}, {1, 2, 3});  // the file's normals, one per face

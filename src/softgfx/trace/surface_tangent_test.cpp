@@ -36,7 +36,7 @@ SurfacePoint hit_surface(const Scene& s, Vec3 from, Vec3 to) {
   return accel.surface(r, h);
 }
 
-void expect_tangent(const SurfacePoint& sp, Vec3 want, const std::string& what) {
+void expect_hit_tangent(const SurfacePoint& sp, Vec3 want, const std::string& what) {
   EXPECT_NEAR(sp.tangent.x, want.x, 1e-6) << what;
   EXPECT_NEAR(sp.tangent.y, want.y, 1e-6) << what;
   EXPECT_NEAR(sp.tangent.z, want.z, 1e-6) << what;
@@ -44,13 +44,13 @@ void expect_tangent(const SurfacePoint& sp, Vec3 want, const std::string& what) 
 
 TEST(SurfaceTangent, QuadTakesItsFirstEdge) {
   const QuadShape q{{-1, 0, 1}, {2, 0, 0}, {0, 0, -2}};  // facing +y, u along x
-  expect_tangent(hit_surface(one_shape_scene(q, Mat4::identity(), ReflectionModel::Ward), {0.2, 5, 0.3}, {0.2, 0, 0.3}),
+  expect_hit_tangent(hit_surface(one_shape_scene(q, Mat4::identity(), ReflectionModel::Ward), {0.2, 5, 0.3}, {0.2, 0, 0.3}),
                  {1, 0, 0}, "quad");
   // Turned 90° about y: edge1 = (2, 0, 0) → (0, 0, −2).
-  expect_tangent(hit_surface(one_shape_scene(q, rotate_y(90), ReflectionModel::Ward), {0.2, 5, 0.3}, {0.2, 0, 0.3}),
+  expect_hit_tangent(hit_surface(one_shape_scene(q, rotate_y(90), ReflectionModel::Ward), {0.2, 5, 0.3}, {0.2, 0, 0.3}),
                  {0, 0, -1}, "turned quad");
   // Mirrored in x: the tracer exchanges the edges to keep the front; u stays along edge1's image.
-  expect_tangent(hit_surface(one_shape_scene(q, scale3d(-1, 1, 1), ReflectionModel::AshikhminShirley), {0.2, 5, 0.3},
+  expect_hit_tangent(hit_surface(one_shape_scene(q, scale3d(-1, 1, 1), ReflectionModel::AshikhminShirley), {0.2, 5, 0.3},
                              {0.2, 0, 0.3}),
                  {-1, 0, 0}, "mirrored quad");
 }
@@ -62,10 +62,10 @@ TEST(SurfaceTangent, BoxFacesTakeTheirUAxes) {
   const Scene s = one_shape_scene(BoxShape{{-1, -1, -1}, {1, 1, 1}}, translate3d(10, 0, 0) * rotate_z(90),
                                   ReflectionModel::Ward);
   const Vec3 c{10, 0, 0};
-  expect_tangent(hit_surface(s, c + Vec3{5, 0.2, 0.1}, c + Vec3{0, 0.2, 0.1}), {0, 1, 0}, "+x face");
-  expect_tangent(hit_surface(s, c + Vec3{0.2, 5, 0.1}, c + Vec3{0.2, 0, 0.1}), {0, 0, -1}, "+y face");
-  expect_tangent(hit_surface(s, c + Vec3{0.2, 0.1, 5}, c + Vec3{0.2, 0.1, 0}), {0, 1, 0}, "+z face");
-  expect_tangent(hit_surface(s, c + Vec3{-5, 0.2, 0.1}, c + Vec3{0, 0.2, 0.1}), {0, 1, 0}, "−x face");
+  expect_hit_tangent(hit_surface(s, c + Vec3{5, 0.2, 0.1}, c + Vec3{0, 0.2, 0.1}), {0, 1, 0}, "+x face");
+  expect_hit_tangent(hit_surface(s, c + Vec3{0.2, 5, 0.1}, c + Vec3{0.2, 0, 0.1}), {0, 0, -1}, "+y face");
+  expect_hit_tangent(hit_surface(s, c + Vec3{0.2, 0.1, 5}, c + Vec3{0.2, 0.1, 0}), {0, 1, 0}, "+z face");
+  expect_hit_tangent(hit_surface(s, c + Vec3{-5, 0.2, 0.1}, c + Vec3{0, 0.2, 0.1}), {0, 1, 0}, "−x face");
 }
 
 TEST(SurfaceTangent, SphereTakesItsLongitude) {
@@ -74,7 +74,7 @@ TEST(SurfaceTangent, SphereTakesItsLongitude) {
   for (Vec3 aim : {Vec3{0.5, 0.3, -10}, Vec3{-0.2, 0.6, -10}, Vec3{0.1, -0.4, -10}}) {
     const SurfacePoint sp = hit_surface(s, {0, 0, 0}, aim);
     const Vec3 n = to_double(sp.geometric_normal);
-    expect_tangent(sp, normalize(cross(Vec3{0, 0, 1}, n)), "sphere");
+    expect_hit_tangent(sp, normalize(cross(Vec3{0, 0, 1}, n)), "sphere");
   }
 }
 
