@@ -164,15 +164,10 @@ std::vector<Vec3> vertex_normals(const Mesh& mesh, NormalWeighting weighting) {
 
 namespace {
 
-// s += v·w as the general loop's `sum += other * w` compiles: one fused multiply-add a component
-// where the target has FMA (the build contracts a·b + c there), a product and a sum elsewhere.
-void add_product(Vec3& s, Vec3 v, double w) {
-#ifdef __FMA__
-  s = {std::fma(v.x, w, s.x), std::fma(v.y, w, s.y), std::fma(v.z, w, s.z)};
-#else
-  s += v * w;
-#endif
-}
+// s += v·w as the general loop's `sum += other * w` computes it: a rounded product, then a
+// rounded sum (the build does not contract them into a fused multiply-add, and neither does
+// WebAssembly), so that the two loops, and corner_normals_of, give the same bits.
+void add_product(Vec3& s, Vec3 v, double w) { s += v * w; }
 
 // corner_normals when every face of a vertex is within the crease angle of every other: each
 // corner of vertex v gets normalize(Σ weight·unit face normal) over the corners of v, summed in
@@ -221,17 +216,22 @@ bool smooth_corner_normals(const Mesh& mesh, NormalWeighting weighting, CornerNo
   return true;
 }
 
+// Faces within the crease angle of each other are smoothed together: cos of the angle between
+// their unit normals at least cos(crease).  A small slack keeps exactly-at-threshold pairs.
+double cos_crease_of(const VertexNormalOptions& options) {
+  const double crease = std::clamp(options.crease_angle_deg, 0.0, 180.0);
+  return std::cos(crease * std::numbers::pi / 180.0) - 1e-12;
+}
+// The dot of two unit (or zero) normals is at least −1 − 1e-15 after rounding: below this
+// threshold every face of a vertex is within the crease angle of every other.
+bool never_creased(double cos_crease) { return cos_crease < -1.0 - 1e-14; }
+
 }  // namespace
 
 CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& options) {
-  // Faces within the crease angle of each other are smoothed together: cos of the angle between
-  // their unit normals at least cos(crease).  A small slack keeps exactly-at-threshold pairs.
-  const double crease = std::clamp(options.crease_angle_deg, 0.0, 180.0);
-  const double cos_crease = std::cos(crease * std::numbers::pi / 180.0) - 1e-12;
-  // The dot of two unit (or zero) normals is at least −1 − 1e-15 after rounding: below that
-  // threshold every face of a vertex is within the crease angle of every other.
+  const double cos_crease = cos_crease_of(options);
   CornerNormals out;
-  if (cos_crease < -1.0 - 1e-14 && smooth_corner_normals(mesh, options.weighting, out)) return out;
+  if (never_creased(cos_crease) && smooth_corner_normals(mesh, options.weighting, out)) return out;
 
   const std::size_t nv = mesh.positions.size(), nc = mesh.corner_count(), nf = mesh.face_count();
   // Per face its unit normal; per face (area) or per corner (angle) the weight; per corner its face.
@@ -288,6 +288,102 @@ CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& option
       }
       out.normal_indices[c] = idx;
     }
+  }
+  return out;
+}
+
+std::uint32_t SomeCornerNormals::index_of(std::uint32_t corner) const {
+  const auto it = std::lower_bound(corners.begin(), corners.end(), corner);
+  return index[static_cast<std::size_t>(it - corners.begin())];
+}
+
+SomeCornerNormals corner_normals_of(const Mesh& mesh, std::vector<std::uint32_t> corners,
+                                    const VertexNormalOptions& options) {
+  SomeCornerNormals out;
+  out.corners = std::move(corners);
+  const double cos_crease = cos_crease_of(options);
+  const bool by_area = options.weighting == NormalWeighting::Area;
+  // The vertices of the corners asked for, ascending, and one bit per position to pass over the
+  // other vertices' corners without a search.
+  std::vector<std::uint32_t> vertices;
+  vertices.reserve(out.corners.size());
+  for (std::uint32_t c : out.corners) vertices.push_back(mesh.position_indices[c]);
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  std::vector<bool> wanted(mesh.positions.size(), false);
+  for (std::uint32_t v : vertices) wanted[v] = true;
+  auto slot_of = [&](std::uint32_t v) {
+    return static_cast<std::uint32_t>(std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin());
+  };
+  // Every corner of those vertices in the whole mesh, in corner order, with its face's unit
+  // normal and its weight, computed as corner_normals computes them.
+  struct AroundCorner {
+    std::uint32_t slot, corner;
+    Vec3 normal;
+    double weight;
+  };
+  std::vector<AroundCorner> around;
+  std::vector<Vec3> scratch;
+  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+    const auto face = mesh.face(f);
+    if (std::none_of(face.begin(), face.end(), [&](std::uint32_t v) { return wanted[v]; })) continue;
+    const Vec3 fv = face_vector(mesh, f, scratch);
+    const Vec3 n = length_squared(fv) > 0 ? normalize(fv) : Vec3{};
+    const double area = 0.5 * length(fv);
+    const std::uint32_t b = mesh.face_begin(f);
+    for (std::size_t k = 0; k < face.size(); ++k)
+      if (wanted[face[k]])
+        around.push_back({slot_of(face[k]), static_cast<std::uint32_t>(b + k), n, by_area ? area : corner_angle(mesh, face, k)});
+  }
+  // Grouped by vertex, each group in corner order (a stable counting sort).
+  std::vector<std::uint32_t> start(vertices.size() + 1, 0);
+  for (const AroundCorner& a : around) ++start[a.slot + 1];
+  for (std::size_t v = 0; v < vertices.size(); ++v) start[v + 1] += start[v];
+  std::vector<AroundCorner> grouped(around.size());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (const AroundCorner& a : around) grouped[fill[a.slot]++] = a;
+  }
+  around = {};
+  // Per vertex, every corner's normal by corner_normals' general loop, numbered as there: corners
+  // with equal normals share the first one's entry.  Never creased, the loop sums every face for
+  // every corner, in the same order, as the smooth loop does — unless a face normal is NaN (a NaN
+  // dot fails the crease test), which would leave the sum NaN: one sum then serves every corner
+  // when it is positive.
+  const bool smooth_options = never_creased(cos_crease);
+  std::vector<std::uint32_t> normal_of(grouped.size());
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
+    const std::size_t first_normal = out.normals.size();
+    Vec3 smooth{};
+    if (smooth_options)
+      for (std::uint32_t j = start[v]; j < start[v + 1]; ++j) add_product(smooth, grouped[j].normal, grouped[j].weight);
+    const bool one_sum = smooth_options && length_squared(smooth) > 0;
+    for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
+      const Vec3 own = grouped[i].normal;
+      const bool degenerate = length_squared(own) == 0;
+      Vec3 sum = one_sum ? smooth : Vec3{};
+      if (!one_sum)
+        for (std::uint32_t j = start[v]; j < start[v + 1]; ++j) {
+          const Vec3 other = grouped[j].normal;
+          if (degenerate || j == i || dot(own, other) >= cos_crease) sum += other * grouped[j].weight;
+        }
+      const Vec3 result = length_squared(sum) > 0 ? normalize(sum) : own;
+      std::uint32_t idx = kNoIndex;
+      for (std::size_t k = first_normal; k < out.normals.size(); ++k)
+        if (out.normals[k] == result) { idx = static_cast<std::uint32_t>(k); break; }
+      if (idx == kNoIndex) {
+        idx = static_cast<std::uint32_t>(out.normals.size());
+        out.normals.push_back(result);
+      }
+      normal_of[i] = idx;
+    }
+  }
+  out.index.resize(out.corners.size());
+  for (std::size_t i = 0; i < out.corners.size(); ++i) {
+    const std::uint32_t c = out.corners[i], v = slot_of(mesh.position_indices[c]);
+    const auto first = grouped.begin() + start[v], last = grouped.begin() + start[v + 1];
+    const auto at = std::lower_bound(first, last, c, [](const AroundCorner& a, std::uint32_t x) { return a.corner < x; });
+    out.index[i] = normal_of[static_cast<std::size_t>(at - grouped.begin())];
   }
   return out;
 }

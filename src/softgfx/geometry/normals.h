@@ -82,4 +82,19 @@ struct CornerNormals {
 };
 CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& options = {});
 
+// corner_normals for some corners only (sort-last rendering's share of a mesh): each of `corners`
+// (ascending, no repeats) gets the normal corner_normals(mesh, options) gives it, bit for bit, and
+// corners of one vertex with equal normals one index, as there.  A vertex's sum still takes every
+// face around it in the whole mesh, in corner order; the memory is that of the corners asked for
+// and their vertices' corners (and a bit per position), not of the whole mesh's normals.
+struct SomeCornerNormals {
+  std::vector<Vec3> normals;
+  std::vector<std::uint32_t> corners;  // the corners asked for, ascending
+  std::vector<std::uint32_t> index;    // per entry of `corners`: its normal in `normals`
+  // The normal index of `corner`, one of `corners`.
+  std::uint32_t index_of(std::uint32_t corner) const;
+};
+SomeCornerNormals corner_normals_of(const Mesh& mesh, std::vector<std::uint32_t> corners,
+                                    const VertexNormalOptions& options = {});
+
 }  // namespace softgfx

@@ -6,6 +6,7 @@
 // Results must be equal bit for bit: the fast paths change the work, not the numbers.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -273,6 +274,38 @@ TEST(PrepareReference, CornerNormalsEqualTheDefinitionBitForBit) {
         compute_vertex_normals(stored, {w, crease});
         EXPECT_EQ(stored.normal_indices, got_indices);
         EXPECT_EQ(stored.normals.size(), got.normals.size());
+      }
+  }
+}
+
+// A share's normals (corner_normals_of) against the whole mesh's: every corner asked for gets the
+// whole computation's normal bit for bit, and two corners of one vertex share an index exactly
+// where they do there — for random subsets of the corners of damaged and random meshes.
+TEST(PrepareReference, SomeCornersGetTheWholeMeshsNormalsBitForBit) {
+  std::mt19937 rng(19);
+  for (int trial = 0; trial < 120; ++trial) {
+    const Mesh m = trial % 2 ? random_polygons(rng) : damaged_torus(rng, trial % 3);
+    for (NormalWeighting w : {NormalWeighting::Area, NormalWeighting::Angle})
+      for (double crease : {180.0, 60.0, 0.0}) {
+        const CornerNormals whole = corner_normals(m, {w, crease});
+        std::vector<std::uint32_t> corners;
+        const std::uint32_t keep = 1 + static_cast<std::uint32_t>(rng() % 4);  // about 1/keep of the corners
+        for (std::uint32_t c = 0; c < m.corner_count(); ++c)
+          if (rng() % keep == 0) corners.push_back(c);
+        const SomeCornerNormals some = corner_normals_of(m, corners, {w, crease});
+        ASSERT_EQ(some.corners, corners);
+        for (std::size_t i = 0; i < corners.size(); ++i) {
+          const std::uint32_t c = corners[i];
+          const Vec3 a = some.normals[some.index_of(c)], b = whole.normals[whole.index(m, c)];
+          // Bits, not ==: +0 and −0 are told apart.
+          ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "trial " << trial << " crease " << crease << " corner " << c;
+          for (std::size_t j = 0; j < i; ++j) {
+            const std::uint32_t d = corners[j];
+            if (m.position_indices[c] != m.position_indices[d]) continue;
+            EXPECT_EQ(some.index_of(c) == some.index_of(d), whole.index(m, c) == whole.index(m, d))
+                << "trial " << trial << " corners " << c << ", " << d;
+          }
+        }
       }
   }
 }

@@ -195,45 +195,69 @@ class CornerVertexMap {
   std::unordered_map<Key, std::uint32_t, KeyHash> hashed_;
 };
 
-// The triangles of `tri` [begin, end) that the filter keeps, with the per-corner normals
-// `normals`[index of the corner]: `corner_normal`[corner], or without it
-// `position_normal`[position of the corner].  No `tri`: m is all triangles and each face is its
-// own (the triangulation would be face f = corners 3f, 3f+1, 3f+2).
-// With a window, only the output triangles [window.begin, window.end) are made (the vertices they
-// use numbered in first-use order, as in the whole list) and `counted` gets the whole list's
-// count.  An output triangle is one whose three corners are three vertices: a corner's vertex is
-// its key (position, normal, texture coordinate), and within one face two corners at one position
-// get one computed normal (each corner's sum then takes the same faces: its own face is within
-// the crease angle of itself), so comparing positions, texture coordinates and `key_normal` (the
+// Calls visit(c0, c1, c2) with the corners of each triangle of `tri` [begin, end) that the filter
+// keeps (no `tri`: m is all triangles, face f = corners 3f, 3f+1, 3f+2) and, unless `whole`, that
+// is an output triangle within `window`; returns the count of output triangles (unless `whole`).
+// An output triangle is one whose three corners are three vertices: a corner's vertex is its key
+// (position, normal, texture coordinate), and within one face two corners at one position get
+// one computed normal (each corner's sum then takes the same faces: its own face is within the
+// crease angle of itself), so comparing positions, texture coordinates and `key_normal` (the
 // file's corner normals, or empty for computed ones) decides it without computing the normals.
-void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::vector<std::uint32_t>& corner_normal,
-                    const std::vector<std::uint32_t>& position_normal, const Triangulation* tri, std::size_t begin,
-                    std::size_t end, bool uvs, const FaceFilter& filter, bool baked, Builder& b, TriangleMesh& out,
-                    const TriangleWindow& window = {}, const std::vector<std::uint32_t>& key_normal = {},
-                    std::size_t* counted = nullptr) {
-  // Sized by the triangles drawn, not the mesh: a part of a split mesh may be a single face.
-  const std::size_t drawn = std::min(end - begin, window.end - std::min(window.begin, window.end));
-  CornerVertexMap vertex_of(m.positions.size(), 3 * drawn, corner_normal.empty() && !uvs);
-  if (vertex_of.flat() && drawn > 0) b.reserve(std::min(m.positions.size(), 3 * drawn), uvs, baked);
-  out.triangles.reserve(drawn);
-  const bool whole = window.begin == 0 && window.end == TriangleWindow{}.end && !counted;
+template <class Visit>
+std::size_t for_each_window_triangle(const Mesh& m, const Triangulation* tri, std::size_t begin, std::size_t end,
+                                     bool uvs, const FaceFilter& filter, const TriangleWindow& window, bool whole,
+                                     const std::vector<std::uint32_t>& key_normal, Visit visit) {
   auto same_vertex = [&](std::uint32_t ca, std::uint32_t cb) {
     return m.position_indices[ca] == m.position_indices[cb] &&
            (!uvs || m.texcoord_indices[ca] == m.texcoord_indices[cb]) &&
            (key_normal.empty() || key_normal[ca] == key_normal[cb]);
   };
   std::size_t output = 0;  // output triangles so far
+  for (std::size_t i = begin; i < end; ++i) {
+    const auto face = tri ? tri->faces[i] : static_cast<std::uint32_t>(i);
+    if (!filter.keeps(m, face)) continue;
+    const auto c0 = tri ? tri->corners[i][0] : static_cast<std::uint32_t>(3 * i);
+    const auto c1 = tri ? tri->corners[i][1] : c0 + 1, c2 = tri ? tri->corners[i][2] : c0 + 2;
+    if (!whole) {
+      if (same_vertex(c0, c1) || same_vertex(c1, c2) || same_vertex(c0, c2)) continue;  // not output
+      const std::size_t at = output++;
+      if (at < window.begin || at >= window.end) continue;
+    }
+    visit(c0, c1, c2);
+  }
+  return output;
+}
+
+// The triangles of `tri` [begin, end) that the filter keeps (for_each_window_triangle), with the
+// per-corner normals `normals`[index of the corner]: `corner_normal`[corner], or without it
+// `position_normal`[position of the corner], or with `some` (a window's computed normals) its
+// normals[index_of(corner)].
+// With a window, only the output triangles [window.begin, window.end) are made (the vertices they
+// use numbered in first-use order, as in the whole list) and `counted` gets the whole list's
+// count.
+void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::vector<std::uint32_t>& corner_normal,
+                    const std::vector<std::uint32_t>& position_normal, const Triangulation* tri, std::size_t begin,
+                    std::size_t end, bool uvs, const FaceFilter& filter, bool baked, Builder& b, TriangleMesh& out,
+                    const TriangleWindow& window = {}, const std::vector<std::uint32_t>& key_normal = {},
+                    std::size_t* counted = nullptr, const SomeCornerNormals* some = nullptr) {
+  // Sized by the triangles drawn, not the mesh: a part of a split mesh may be a single face.
+  const std::size_t drawn = std::min(end - begin, window.end - std::min(window.begin, window.end));
+  CornerVertexMap vertex_of(m.positions.size(), 3 * drawn, corner_normal.empty() && !uvs && !some);
+  if (vertex_of.flat() && drawn > 0) b.reserve(std::min(m.positions.size(), 3 * drawn), uvs, baked);
+  out.triangles.reserve(drawn);
+  const bool whole = window.begin == 0 && window.end == TriangleWindow{}.end && !counted;
   auto corner_vertex = [&](std::uint32_t c) {
     const std::uint32_t p = m.position_indices[c];
-    const std::uint32_t n = corner_normal.empty() ? position_normal[p] : corner_normal[c];
+    const std::uint32_t n = some ? some->index_of(c) : corner_normal.empty() ? position_normal[p] : corner_normal[c];
     const std::uint32_t t = uvs ? m.texcoord_indices[c] : kNoIndex;
     return vertex_of.get(p, n, t, [&] {
-      const std::uint32_t v = uvs ? b.vertex(m.positions[p], normals[n], m.texcoords[t]) : b.vertex(m.positions[p], normals[n]);
+      const Vec3 normal = some ? some->normals[n] : normals[n];
+      const std::uint32_t v = uvs ? b.vertex(m.positions[p], normal, m.texcoords[t]) : b.vertex(m.positions[p], normal);
       if (baked) out.colors.push_back(to_float(m.colors[p]));
       return v;
     });
   };
-  if (whole && !tri && !filter.material && corner_normal.empty() && !uvs) {
+  if (whole && !tri && !filter.material && corner_normal.empty() && !uvs && !some) {
     // The common case (the whole of a mesh of triangles, normals per position, nothing else per
     // corner): the same vertices in the same order as the general loop below, without its
     // per-corner tests.  (A window needs the loop's count of output triangles.)
@@ -251,19 +275,12 @@ void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::
     }
     return;
   }
-  for (std::size_t i = begin; i < end; ++i) {
-    const auto face = tri ? tri->faces[i] : static_cast<std::uint32_t>(i);
-    if (!filter.keeps(m, face)) continue;
-    const auto c0 = tri ? tri->corners[i][0] : static_cast<std::uint32_t>(3 * i);
-    const auto c1 = tri ? tri->corners[i][1] : c0 + 1, c2 = tri ? tri->corners[i][2] : c0 + 2;
-    if (!whole) {
-      if (same_vertex(c0, c1) || same_vertex(c1, c2) || same_vertex(c0, c2)) continue;  // not output
-      const std::size_t at = output++;
-      if (at < window.begin || at >= window.end) continue;
-    }
-    const std::uint32_t a = corner_vertex(c0), bb = corner_vertex(c1), c = corner_vertex(c2);
-    b.triangle(a, bb, c);
-  }
+  const std::size_t output =
+      for_each_window_triangle(m, tri, begin, end, uvs, filter, window, whole, key_normal,
+                               [&](std::uint32_t c0, std::uint32_t c1, std::uint32_t c2) {
+                                 const std::uint32_t a = corner_vertex(c0), bb = corner_vertex(c1), c = corner_vertex(c2);
+                                 b.triangle(a, bb, c);
+                               });
   if (counted) *counted = output;
 }
 
@@ -277,23 +294,39 @@ bool all_triangles(const Mesh& m) {
 void tessellate_mesh(const Mesh& m, double crease_angle_deg, const FaceFilter& filter, bool baked, Builder& b,
                      TriangleMesh& out, const TriangleWindow& window = {}, std::size_t* counted = nullptr) {
   // The file's normals, or area-weighted ones within the crease angle, computed beside the mesh
-  // (not into a copy of it) — not at all when the window is empty (counting only).
+  // (not into a copy of it) — not at all when the window is empty (counting only), and for a
+  // window only at the corners of its triangles (corner_normals_of: still from every face around
+  // their vertices, so the same bits, but not a whole mesh's worth of normals per share).
+  const VertexNormalOptions options{NormalWeighting::Area, crease_angle_deg};
   CornerNormals computed;
+  SomeCornerNormals some;
   const bool own = m.has_normals() && every_corner(m.normal_indices);
   const bool counting = counted && window.begin >= window.end;
-  if (!own && !counting) computed = corner_normals(m, {NormalWeighting::Area, crease_angle_deg});
-  const std::vector<Vec3>& normals = own ? m.normals : computed.normals;
-  const std::vector<std::uint32_t>& corner_normal = own ? m.normal_indices : computed.normal_indices;
+  const bool part = window.begin != 0 || window.end != TriangleWindow{}.end;
   const std::vector<std::uint32_t> none;
   const std::vector<std::uint32_t>& key_normal = own ? m.normal_indices : none;
   const bool uvs = m.has_texcoords() && every_corner(m.texcoord_indices);
   // A mesh of triangles is its own triangulation: the copy of its corners is not made.
-  if (all_triangles(m))
-    return emit_triangles(m, normals, corner_normal, computed.position_normal, nullptr, 0, m.face_count(), uvs, filter,
-                          baked, b, out, window, key_normal, counted);
-  const Triangulation tri = triangulate(m);
-  emit_triangles(m, normals, corner_normal, computed.position_normal, &tri, 0, tri.corners.size(), uvs, filter, baked,
-                 b, out, window, key_normal, counted);
+  const bool triangles = all_triangles(m);
+  const Triangulation tri = triangles ? Triangulation{} : triangulate(m);
+  const Triangulation* t = triangles ? nullptr : &tri;
+  const std::size_t n = triangles ? m.face_count() : tri.corners.size();
+  if (!own && !counting && part) {
+    std::vector<std::uint32_t> corners;
+    for_each_window_triangle(m, t, 0, n, uvs, filter, window, false, key_normal,
+                             [&](std::uint32_t c0, std::uint32_t c1, std::uint32_t c2) {
+                               corners.insert(corners.end(), {c0, c1, c2});
+                             });
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    some = corner_normals_of(m, std::move(corners), options);
+  } else if (!own && !counting) {
+    computed = corner_normals(m, options);
+  }
+  const std::vector<Vec3>& normals = own ? m.normals : computed.normals;
+  const std::vector<std::uint32_t>& corner_normal = own ? m.normal_indices : computed.normal_indices;
+  emit_triangles(m, normals, corner_normal, computed.position_normal, t, 0, n, uvs, filter, baked, b, out, window,
+                 key_normal, counted, !own && !counting && part ? &some : nullptr);
 }
 
 // The prepared parts of a split mesh, when `object` is one of them.

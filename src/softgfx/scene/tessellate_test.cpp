@@ -276,6 +276,13 @@ TEST(Tessellate, WindowsCutTheWholeTessellationBitForBit) {
   grid.add_face({0, 0, 5});
   expect_windows_cut_the_whole(object_of(MeshShape{"", std::make_shared<const Mesh>(grid), 25.0}), "grid, crease 25");
   expect_windows_cut_the_whole(object_of(MeshShape{"", std::make_shared<const Mesh>(grid)}), "grid, smooth");
+  // A face of no area whose third vertex has no other face: that vertex's sum is zero, so the
+  // whole mesh's smooth normals take the general loop; a window's own computation must agree.
+  Mesh flat_face = grid;
+  flat_face.positions.push_back({4, 0, 0});
+  flat_face.add_face({0, 1, 16});
+  expect_windows_cut_the_whole(object_of(MeshShape{"", std::make_shared<const Mesh>(flat_face)}),
+                               "grid with a face of no area");
   // Texture coordinates: the tangents (u directions) of a window's vertices are the whole mesh's,
   // although the window lacks some of the triangles around them.
   Mesh mapped = grid;
