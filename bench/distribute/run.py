@@ -4,7 +4,9 @@ wall-clock time of the whole mpirun (medians of --runs interleaved runs: every K
 so that changes in the machine's load affect all alike), rank 0's render and composite times, and
 for depth compositing the pixels and bytes each rank sends against the textbook binary-swap cost
 A·(1 − 1/p) pixels per rank (p = the largest power of two ≤ K; a rank above p sends its whole
-frame A in the fold), plus the geometry each rank prepares and its process's peak resident memory.
+frame A in the fold), plus the geometry each rank prepares and its process's peak resident memory;
+and per rank (medians over the runs) its preparation (build), render and compositing times, the
+compositing's time blocked in receives (waiting for a slower partner, and the transfers) apart.
 The machine's load average (os.getloadavg) before and after is printed with the tables, since
 other work on the machine changes the times.  Prints Markdown tables (docs/distributed.md).
 
@@ -54,6 +56,7 @@ def main():
     load_before = os.getloadavg()
     walls = {(m, k): [] for m in modes for k in ranks}
     last = {}
+    every = {(m, k): [] for m in modes for k in ranks}
     with tempfile.TemporaryDirectory() as out:
         for _ in range(a.runs):
             for m in modes:
@@ -61,6 +64,7 @@ def main():
                     wall, j = run(a.softgfx, a.scene, m, k, w, h, out)
                     walls[(m, k)].append(wall)
                     last[(m, k)] = j
+                    every[(m, k)].append(j)
     load_after = os.getloadavg()
     print(f"scene {os.path.basename(a.scene)}, {w}x{h}, --threads 1 per rank, medians of {a.runs} runs "
           f"(frames: 8 frames of a 360° orbit); {os.cpu_count()} CPUs, load average (1, 5, 15 min) "
@@ -73,6 +77,18 @@ def main():
             med = statistics.median(walls[(m, k)])
             t = last[(m, k)]["time_ms"]
             print(f"| {m} | {k} | {med:.0f} | {base / med:.2f} | {t['render']:.1f} | {t.get('composite', 0):.1f} |")
+    print("\nper rank, medians of the runs (ms; depth: composite, of which blocked in receives):\n")
+    print("| mode | ranks | rank | build | render | composite | blocked |")
+    print("|---|---|---|---|---|---|---|")
+    for m in modes:
+        for k in ranks:
+            for r in range(k):
+                def med(key):
+                    v = [j["per_rank"][r]["time_ms"].get(key) for j in every[(m, k)]]
+                    v = [x for x in v if x is not None]
+                    return f"{statistics.median(v):.1f}" if v else "–"
+                print(f"| {m} | {k} | {r} | {med('build')} | {med('render')} | {med('composite')} "
+                      f"| {med('composite_wait')} |")
     if "depth" not in modes:
         return 0
     area = w * h

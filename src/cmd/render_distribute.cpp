@@ -31,6 +31,7 @@ nlohmann::json ranks_json(const std::vector<distribute::RankFigures>& ranks, Dis
                         {"bytes_sent", f.bytes_sent}};
     if (mode == DistributeMode::Depth) {
       j["time_ms"]["composite"] = f.composite_ms;
+      j["time_ms"]["composite_wait"] = f.composite_wait_ms;
       j["pixels_sent"] = f.pixels_sent;
       j["triangles"] = f.triangles;
       j["geometry_bytes"] = f.geometry_bytes;

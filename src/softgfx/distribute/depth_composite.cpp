@@ -72,9 +72,15 @@ DepthLayer binary_swap_composite(Communicator& comm, DepthLayer layer, Composite
   int p = 1;
   while (p * 2 <= k) p *= 2;
   CompositeStats st;
+  auto timed_receive = [&](int from, int tag) {
+    const SteadyClock::time_point t = SteadyClock::now();
+    Bytes in = comm.receive(from, tag);
+    st.wait_ms += ms_since(t);
+    return in;
+  };
   auto receive_merge = [&](int from, int tag) {
     std::size_t first = 0;
-    const DepthLayer piece = unpack(comm.receive(from, tag), first, z);
+    const DepthLayer piece = unpack(timed_receive(from, tag), first, z);
     merge_pixels(layer, first, piece, piece.keys.size());
   };
   // The fold: ranks p … K − 1 hand their whole frame down and are done.
@@ -109,7 +115,7 @@ DepthLayer binary_swap_composite(Communicator& comm, DepthLayer layer, Composite
     } else {
       for (int r = 1; r < p; ++r) {
         std::size_t first = 0;
-        const DepthLayer piece = unpack(comm.receive(r, kGatherTag), first, z);
+        const DepthLayer piece = unpack(timed_receive(r, kGatherTag), first, z);
         const std::size_t count = piece.keys.size();
         check_piece(layer, first, count);
         const auto d = static_cast<std::ptrdiff_t>(first);

@@ -97,6 +97,7 @@ DistributedResult render_depth(Communicator& comm, const Scene& scene, const Ren
   CompositeStats cs;
   layer = binary_swap_composite(comm, std::move(layer), &cs);
   me.composite_ms = cs.ms;
+  me.composite_wait_ms = cs.wait_ms;
   me.pixels_sent = cs.pixels_sent;
   me.peak_rss_bytes = peak_resident_bytes();
 

@@ -1,7 +1,11 @@
 // max_allreduce with ranks as threads, K = 1 … 7 (powers of two and folds), against the maximum
-// taken directly over every rank's array; and arrays of other lengths are an Error, not a hang.
+// taken directly over every rank's array, for lengths below and above K and arrays with long
+// empty (−∞) stretches; the bytes a rank sends against Rabenseifner's 2·M·(1 − 1/p); and arrays
+// of other lengths are an Error, not a hang.
 #include <softgfx/distribute/max_allreduce.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -26,23 +30,71 @@ std::vector<float> rank_values(int rank, std::size_t n) {
   return v;
 }
 
+// Rank r's array with the stretches of `rank_values` outside [n·r/(k+1), n·(r+2)/(k+1)) emptied:
+// each rank's occluders cover a part of the map, as a share's do.
+std::vector<float> rank_stretch(int rank, int k, std::size_t n) {
+  std::vector<float> v = rank_values(rank, n);
+  const std::size_t r = static_cast<std::size_t>(rank), kk = static_cast<std::size_t>(k) + 1;
+  for (std::size_t i = 0; i < n; ++i)
+    if (i < n * r / kk || i >= n * (r + 2) / kk) v[i] = -std::numeric_limits<float>::infinity();
+  return v;
+}
+
+void expect_maximum_on_every_rank(int k, std::size_t n, std::vector<float> (*values_of)(int, int, std::size_t)) {
+  std::vector<float> expected(n, -std::numeric_limits<float>::infinity());
+  for (int r = 0; r < k; ++r) {
+    const std::vector<float> v = values_of(r, k, n);
+    for (std::size_t i = 0; i < n; ++i) expected[i] = std::max(expected[i], v[i]);
+  }
+  std::vector<std::vector<float>> results(static_cast<std::size_t>(k));
+  run_ranks(k, [&](Communicator& c) {
+    std::vector<float> v = values_of(c.rank(), k, n);
+    max_allreduce(c, v);
+    results[static_cast<std::size_t>(c.rank())] = v;
+  });
+  for (int r = 0; r < k; ++r) {
+    ASSERT_EQ(results[static_cast<std::size_t>(r)].size(), n);
+    EXPECT_TRUE(n == 0 || std::memcmp(results[static_cast<std::size_t>(r)].data(), expected.data(), n * sizeof(float)) == 0)
+        << "rank " << r << " of " << k << ", length " << n;
+  }
+}
+
 TEST(MaxAllreduce, EveryRankGetsTheMaximumOverAllRanks) {
-  const std::size_t n = 37;
-  for (int k = 1; k <= 7; ++k) {
-    std::vector<float> expected(n, -std::numeric_limits<float>::infinity());
-    for (int r = 0; r < k; ++r) {
-      const std::vector<float> v = rank_values(r, n);
-      for (std::size_t i = 0; i < n; ++i) expected[i] = std::max(expected[i], v[i]);
-    }
-    std::vector<std::vector<float>> results(static_cast<std::size_t>(k));
-    run_ranks(k, [&](Communicator& c) {
-      std::vector<float> v = rank_values(c.rank(), n);
-      max_allreduce(c, v);
-      results[static_cast<std::size_t>(c.rank())] = v;
-    });
-    for (int r = 0; r < k; ++r)
-      EXPECT_EQ(std::memcmp(results[static_cast<std::size_t>(r)].data(), expected.data(), n * sizeof(float)), 0)
-          << "rank " << r << " of " << k;
+  for (int k = 1; k <= 7; ++k)
+    for (std::size_t n : {0, 1, 2, 3, 5, 37, 1000})
+      expect_maximum_on_every_rank(k, n, [](int r, int, std::size_t len) { return rank_values(r, len); });
+}
+
+TEST(MaxAllreduce, EveryRankGetsTheMaximumOfArraysWithEmptyStretches) {
+  for (int k = 1; k <= 7; ++k)
+    for (std::size_t n : {3, 37, 1000}) expect_maximum_on_every_rank(k, n, rank_stretch);
+}
+
+// Rabenseifner's allreduce sends 2·M·(1 − 1/p) elements per rank of p (recursive doubling sent
+// M·log₂ p: 2M at p = 4); the runs' headers (16 bytes each, one run per block of a dense array)
+// and each block's length (8 bytes) come on top.  A rank whose array is empty but for an eighth
+// sends at most that eighth twice over.
+TEST(MaxAllreduce, ARankSendsTwiceItsShareOfTheArrayAtMost) {
+  const std::size_t n = 4096, bytes = n * sizeof(float);
+  std::vector<std::uint64_t> dense(4), sparse(4);
+  run_ranks(4, [&](Communicator& c) {
+    std::vector<float> v(n, 1.0f + static_cast<float>(c.rank()));
+    const std::uint64_t before = c.bytes_sent();
+    max_allreduce(c, v);
+    dense[static_cast<std::size_t>(c.rank())] = c.bytes_sent() - before;
+    EXPECT_EQ(v[0], 4.0f);
+  });
+  run_ranks(4, [&](Communicator& c) {
+    std::vector<float> v(n, -std::numeric_limits<float>::infinity());
+    std::fill(v.begin(), v.begin() + n / 8, 1.0f);
+    const std::uint64_t before = c.bytes_sent();
+    max_allreduce(c, v);
+    sparse[static_cast<std::size_t>(c.rank())] = c.bytes_sent() - before;
+  });
+  for (int r = 0; r < 4; ++r) {
+    EXPECT_LE(dense[static_cast<std::size_t>(r)], 2 * bytes * 3 / 4 + 4 * (16 + 8)) << "rank " << r;
+    EXPECT_GE(dense[static_cast<std::size_t>(r)], 2 * bytes * 3 / 4) << "rank " << r;
+    EXPECT_LE(sparse[static_cast<std::size_t>(r)], 2 * bytes / 8 + 4 * (16 + 8)) << "rank " << r;
   }
 }
 
