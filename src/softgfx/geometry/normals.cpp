@@ -292,22 +292,22 @@ CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& option
   return out;
 }
 
-std::uint32_t SomeCornerNormals::index_of(std::uint32_t corner) const {
-  const auto it = std::lower_bound(corners.begin(), corners.end(), corner);
-  return index[static_cast<std::size_t>(it - corners.begin())];
+std::uint32_t SomeCornerNormals::index_of(const Mesh& mesh, std::uint32_t corner) const {
+  const auto v = std::lower_bound(vertices.begin(), vertices.end(), mesh.position_indices[corner]) - vertices.begin();
+  if (vertex_normal[static_cast<std::size_t>(v)] != kNoIndex) return vertex_normal[static_cast<std::size_t>(v)];
+  return corner_normal[static_cast<std::size_t>(std::lower_bound(corners.begin(), corners.end(), corner) - corners.begin())];
 }
 
-SomeCornerNormals corner_normals_of(const Mesh& mesh, std::vector<std::uint32_t> corners,
+SomeCornerNormals corner_normals_of(const Mesh& mesh, std::span<const std::uint32_t> corners,
                                     const VertexNormalOptions& options) {
   SomeCornerNormals out;
-  out.corners = std::move(corners);
   const double cos_crease = cos_crease_of(options);
   const bool by_area = options.weighting == NormalWeighting::Area;
-  // The vertices of the corners asked for, ascending, and one bit per position to pass over the
-  // other vertices' corners without a search.
-  std::vector<std::uint32_t> vertices;
-  vertices.reserve(out.corners.size());
-  for (std::uint32_t c : out.corners) vertices.push_back(mesh.position_indices[c]);
+  // The vertices of the corners asked for, ascending (vertex s of the share: vertices[s]), and
+  // one bit per position to pass over the other vertices' corners without a search.
+  std::vector<std::uint32_t>& vertices = out.vertices;
+  vertices.reserve(corners.size());
+  for (std::uint32_t c : corners) vertices.push_back(mesh.position_indices[c]);
   std::sort(vertices.begin(), vertices.end());
   vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
   std::vector<bool> wanted(mesh.positions.size(), false);
@@ -315,58 +315,71 @@ SomeCornerNormals corner_normals_of(const Mesh& mesh, std::vector<std::uint32_t>
   auto slot_of = [&](std::uint32_t v) {
     return static_cast<std::uint32_t>(std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin());
   };
-  // Every corner of those vertices in the whole mesh, in corner order, with its face's unit
-  // normal and its weight, computed as corner_normals computes them.
+  std::vector<Vec3> scratch;
+  // Never creased: smooth_corner_normals' sums, face by face, for these vertices only; a vertex
+  // whose sum is positive has that one normal at every corner (its entry is its slot).
+  std::vector<std::uint32_t>& vertex_normal = out.vertex_normal;
+  vertex_normal.assign(vertices.size(), kNoIndex);
+  if (never_creased(cos_crease)) {
+    std::vector<Vec3>& sum = out.normals;
+    sum.assign(vertices.size(), Vec3{});
+    for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+      const auto face = mesh.face(f);
+      if (std::none_of(face.begin(), face.end(), [&](std::uint32_t v) { return wanted[v]; })) continue;
+      const Vec3 fv = face_vector(mesh, f, scratch);
+      const double l2 = length_squared(fv), len = std::sqrt(l2);
+      const Vec3 n = l2 > 0 ? fv / len : Vec3{};
+      for (std::size_t k = 0; k < face.size(); ++k)
+        if (wanted[face[k]]) add_product(sum[slot_of(face[k])], n, by_area ? 0.5 * len : corner_angle(mesh, face, k));
+    }
+    for (std::size_t v = 0; v < vertices.size(); ++v)
+      if (length_squared(sum[v]) > 0) {
+        sum[v] = normalize(sum[v]);
+        vertex_normal[v] = static_cast<std::uint32_t>(v);
+      }
+  }
+  // The other vertices (creased, or a smooth sum that is zero or NaN, where corner_normals takes
+  // its general loop too): every corner of them in the whole mesh, grouped by vertex in corner
+  // order (counted, then placed), each with its face's row of unit normals and its weight.
   struct AroundCorner {
-    std::uint32_t slot, corner;
-    Vec3 normal;
+    std::uint32_t corner, face_row;
     double weight;
   };
-  std::vector<AroundCorner> around;
-  std::vector<Vec3> scratch;
-  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
-    const auto face = mesh.face(f);
-    if (std::none_of(face.begin(), face.end(), [&](std::uint32_t v) { return wanted[v]; })) continue;
-    const Vec3 fv = face_vector(mesh, f, scratch);
-    const Vec3 n = length_squared(fv) > 0 ? normalize(fv) : Vec3{};
-    const double area = 0.5 * length(fv);
-    const std::uint32_t b = mesh.face_begin(f);
-    for (std::size_t k = 0; k < face.size(); ++k)
-      if (wanted[face[k]])
-        around.push_back({slot_of(face[k]), static_cast<std::uint32_t>(b + k), n, by_area ? area : corner_angle(mesh, face, k)});
-  }
-  // Grouped by vertex, each group in corner order (a stable counting sort).
+  auto per_corner = [&](std::uint32_t v) { return wanted[v] && vertex_normal[slot_of(v)] == kNoIndex; };
   std::vector<std::uint32_t> start(vertices.size() + 1, 0);
-  for (const AroundCorner& a : around) ++start[a.slot + 1];
+  for (std::size_t c = 0; c < mesh.corner_count(); ++c)
+    if (per_corner(mesh.position_indices[c])) ++start[slot_of(mesh.position_indices[c]) + 1];
   for (std::size_t v = 0; v < vertices.size(); ++v) start[v + 1] += start[v];
-  std::vector<AroundCorner> grouped(around.size());
+  std::vector<AroundCorner> around(start.back());
+  std::vector<Vec3> face_row;  // the unit normals of the faces around those vertices
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (const AroundCorner& a : around) grouped[fill[a.slot]++] = a;
+    for (std::size_t f = 0; f < mesh.face_count() && !around.empty(); ++f) {
+      const auto face = mesh.face(f);
+      if (std::none_of(face.begin(), face.end(), per_corner)) continue;
+      const Vec3 fv = face_vector(mesh, f, scratch);
+      face_row.push_back(length_squared(fv) > 0 ? normalize(fv) : Vec3{});
+      const auto row = static_cast<std::uint32_t>(face_row.size() - 1);
+      const std::uint32_t b = mesh.face_begin(f);
+      for (std::size_t k = 0; k < face.size(); ++k)
+        if (per_corner(face[k]))
+          around[fill[slot_of(face[k])]++] = {static_cast<std::uint32_t>(b + k), row,
+                                              by_area ? 0.5 * length(fv) : corner_angle(mesh, face, k)};
+    }
   }
-  around = {};
-  // Per vertex, every corner's normal by corner_normals' general loop, numbered as there: corners
-  // with equal normals share the first one's entry.  Never creased, the loop sums every face for
-  // every corner, in the same order, as the smooth loop does — unless a face normal is NaN (a NaN
-  // dot fails the crease test), which would leave the sum NaN: one sum then serves every corner
-  // when it is positive.
-  const bool smooth_options = never_creased(cos_crease);
-  std::vector<std::uint32_t> normal_of(grouped.size());
+  // Each such corner by corner_normals' general loop, numbered as there: corners of one vertex
+  // with equal normals share the first one's entry.
+  std::vector<std::uint32_t> normal_of(around.size());
   for (std::size_t v = 0; v < vertices.size(); ++v) {
     const std::size_t first_normal = out.normals.size();
-    Vec3 smooth{};
-    if (smooth_options)
-      for (std::uint32_t j = start[v]; j < start[v + 1]; ++j) add_product(smooth, grouped[j].normal, grouped[j].weight);
-    const bool one_sum = smooth_options && length_squared(smooth) > 0;
     for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
-      const Vec3 own = grouped[i].normal;
-      const bool degenerate = length_squared(own) == 0;
-      Vec3 sum = one_sum ? smooth : Vec3{};
-      if (!one_sum)
-        for (std::uint32_t j = start[v]; j < start[v + 1]; ++j) {
-          const Vec3 other = grouped[j].normal;
-          if (degenerate || j == i || dot(own, other) >= cos_crease) sum += other * grouped[j].weight;
-        }
+      const Vec3 own = face_row[around[i].face_row];
+      const bool degenerate = length_squared(own) == 0;  // no normal: take the smooth one
+      Vec3 sum{};
+      for (std::uint32_t j = start[v]; j < start[v + 1]; ++j) {
+        const Vec3 other = face_row[around[j].face_row];
+        if (degenerate || j == i || dot(own, other) >= cos_crease) sum += other * around[j].weight;
+      }
       const Vec3 result = length_squared(sum) > 0 ? normalize(sum) : own;
       std::uint32_t idx = kNoIndex;
       for (std::size_t k = first_normal; k < out.normals.size(); ++k)
@@ -378,12 +391,13 @@ SomeCornerNormals corner_normals_of(const Mesh& mesh, std::vector<std::uint32_t>
       normal_of[i] = idx;
     }
   }
-  out.index.resize(out.corners.size());
-  for (std::size_t i = 0; i < out.corners.size(); ++i) {
-    const std::uint32_t c = out.corners[i], v = slot_of(mesh.position_indices[c]);
-    const auto first = grouped.begin() + start[v], last = grouped.begin() + start[v + 1];
+  for (std::uint32_t c : corners) {
+    const std::uint32_t v = slot_of(mesh.position_indices[c]);
+    if (vertex_normal[v] != kNoIndex) continue;
+    const auto first = around.begin() + start[v], last = around.begin() + start[v + 1];
     const auto at = std::lower_bound(first, last, c, [](const AroundCorner& a, std::uint32_t x) { return a.corner < x; });
-    out.index[i] = normal_of[static_cast<std::size_t>(at - grouped.begin())];
+    out.corners.push_back(c);
+    out.corner_normal.push_back(normal_of[static_cast<std::size_t>(at - around.begin())]);
   }
   return out;
 }

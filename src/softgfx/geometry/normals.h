@@ -85,16 +85,19 @@ CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& option
 // corner_normals for some corners only (sort-last rendering's share of a mesh): each of `corners`
 // (ascending, no repeats) gets the normal corner_normals(mesh, options) gives it, bit for bit, and
 // corners of one vertex with equal normals one index, as there.  A vertex's sum still takes every
-// face around it in the whole mesh, in corner order; the memory is that of the corners asked for
-// and their vertices' corners (and a bit per position), not of the whole mesh's normals.
+// face around it in the whole mesh, in corner order.  The memory is that of the corners asked
+// for and their vertices (with a crease angle, those vertices' corners), and a bit per position:
+// not a whole mesh's worth of normals.
 struct SomeCornerNormals {
   std::vector<Vec3> normals;
-  std::vector<std::uint32_t> corners;  // the corners asked for, ascending
-  std::vector<std::uint32_t> index;    // per entry of `corners`: its normal in `normals`
-  // The normal index of `corner`, one of `corners`.
-  std::uint32_t index_of(std::uint32_t corner) const;
+  std::vector<std::uint32_t> vertices;       // the positions of the corners asked for, ascending
+  std::vector<std::uint32_t> vertex_normal;  // per entry of `vertices`: its one normal, or kNoIndex
+  std::vector<std::uint32_t> corners;        // the corners asked for at the other vertices, ascending
+  std::vector<std::uint32_t> corner_normal;  // per entry of `corners`: its normal
+  // The normal index of `corner`, one of the corners asked for, of `mesh`.
+  std::uint32_t index_of(const Mesh& mesh, std::uint32_t corner) const;
 };
-SomeCornerNormals corner_normals_of(const Mesh& mesh, std::vector<std::uint32_t> corners,
+SomeCornerNormals corner_normals_of(const Mesh& mesh, std::span<const std::uint32_t> corners,
                                     const VertexNormalOptions& options = {});
 
 }  // namespace softgfx

@@ -293,16 +293,15 @@ TEST(PrepareReference, SomeCornersGetTheWholeMeshsNormalsBitForBit) {
         for (std::uint32_t c = 0; c < m.corner_count(); ++c)
           if (rng() % keep == 0) corners.push_back(c);
         const SomeCornerNormals some = corner_normals_of(m, corners, {w, crease});
-        ASSERT_EQ(some.corners, corners);
         for (std::size_t i = 0; i < corners.size(); ++i) {
           const std::uint32_t c = corners[i];
-          const Vec3 a = some.normals[some.index_of(c)], b = whole.normals[whole.index(m, c)];
+          const Vec3 a = some.normals[some.index_of(m, c)], b = whole.normals[whole.index(m, c)];
           // Bits, not ==: +0 and −0 are told apart.
           ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "trial " << trial << " crease " << crease << " corner " << c;
           for (std::size_t j = 0; j < i; ++j) {
             const std::uint32_t d = corners[j];
             if (m.position_indices[c] != m.position_indices[d]) continue;
-            EXPECT_EQ(some.index_of(c) == some.index_of(d), whole.index(m, c) == whole.index(m, d))
+            EXPECT_EQ(some.index_of(m, c) == some.index_of(m, d), whole.index(m, c) == whole.index(m, d))
                 << "trial " << trial << " corners " << c << ", " << d;
           }
         }

@@ -248,7 +248,7 @@ void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::
   const bool whole = window.begin == 0 && window.end == TriangleWindow{}.end && !counted;
   auto corner_vertex = [&](std::uint32_t c) {
     const std::uint32_t p = m.position_indices[c];
-    const std::uint32_t n = some ? some->index_of(c) : corner_normal.empty() ? position_normal[p] : corner_normal[c];
+    const std::uint32_t n = some ? some->index_of(m, c) : corner_normal.empty() ? position_normal[p] : corner_normal[c];
     const std::uint32_t t = uvs ? m.texcoord_indices[c] : kNoIndex;
     return vertex_of.get(p, n, t, [&] {
       const Vec3 normal = some ? some->normals[n] : normals[n];
@@ -319,7 +319,7 @@ void tessellate_mesh(const Mesh& m, double crease_angle_deg, const FaceFilter& f
                              });
     std::sort(corners.begin(), corners.end());
     corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-    some = corner_normals_of(m, std::move(corners), options);
+    some = corner_normals_of(m, corners, options);
   } else if (!own && !counting) {
     computed = corner_normals(m, options);
   }
