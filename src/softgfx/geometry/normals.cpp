@@ -293,84 +293,87 @@ CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& option
 }
 
 std::uint32_t SomeCornerNormals::index_of(const Mesh& mesh, std::uint32_t corner) const {
-  const auto v = std::lower_bound(vertices.begin(), vertices.end(), mesh.position_indices[corner]) - vertices.begin();
-  if (vertex_normal[static_cast<std::size_t>(v)] != kNoIndex) return vertex_normal[static_cast<std::size_t>(v)];
-  return corner_normal[static_cast<std::size_t>(std::lower_bound(corners.begin(), corners.end(), corner) - corners.begin())];
+  const std::uint32_t v = slot[mesh.position_indices[corner]];
+  if (vertex_normal[v] != kNoIndex) return vertex_normal[v];
+  const auto first = corners.begin() + corner_start[v], last = corners.begin() + corner_start[v + 1];
+  return corner_normal[static_cast<std::size_t>(std::lower_bound(first, last, corner) - corners.begin())];
 }
 
-SomeCornerNormals corner_normals_of(const Mesh& mesh, std::span<const std::uint32_t> corners,
+SomeCornerNormals corner_normals_of(const Mesh& mesh, std::span<const std::uint32_t> vertices,
                                     const VertexNormalOptions& options) {
   SomeCornerNormals out;
   const double cos_crease = cos_crease_of(options);
   const bool by_area = options.weighting == NormalWeighting::Area;
-  // The vertices of the corners asked for, ascending (vertex s of the share: vertices[s]), and
-  // one bit per position to pass over the other vertices' corners without a search.
-  std::vector<std::uint32_t>& vertices = out.vertices;
-  vertices.reserve(corners.size());
-  for (std::uint32_t c : corners) vertices.push_back(mesh.position_indices[c]);
-  std::sort(vertices.begin(), vertices.end());
-  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  std::vector<bool> wanted(mesh.positions.size(), false);
-  for (std::uint32_t v : vertices) wanted[v] = true;
-  auto slot_of = [&](std::uint32_t v) {
-    return static_cast<std::uint32_t>(std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin());
-  };
+  const std::size_t nv = vertices.size();
+  // Per position its entry s (vertex s: vertices[s]), to pass over the other vertices' corners.
+  std::vector<std::uint32_t>& slot = out.slot;
+  slot.assign(mesh.positions.size(), kNoIndex);
+  for (std::size_t s = 0; s < nv; ++s) slot[vertices[s]] = static_cast<std::uint32_t>(s);
+  auto wanted = [&](std::uint32_t v) { return slot[v] != kNoIndex; };
   std::vector<Vec3> scratch;
   // Never creased: smooth_corner_normals' sums, face by face, for these vertices only; a vertex
-  // whose sum is positive has that one normal at every corner (its entry is its slot).
+  // whose sum is positive has that one normal at every corner (its entry is its s).
   std::vector<std::uint32_t>& vertex_normal = out.vertex_normal;
-  vertex_normal.assign(vertices.size(), kNoIndex);
+  vertex_normal.assign(nv, kNoIndex);
   if (never_creased(cos_crease)) {
     std::vector<Vec3>& sum = out.normals;
-    sum.assign(vertices.size(), Vec3{});
+    sum.assign(nv, Vec3{});
     for (std::size_t f = 0; f < mesh.face_count(); ++f) {
       const auto face = mesh.face(f);
-      if (std::none_of(face.begin(), face.end(), [&](std::uint32_t v) { return wanted[v]; })) continue;
+      if (std::none_of(face.begin(), face.end(), wanted)) continue;
       const Vec3 fv = face_vector(mesh, f, scratch);
       const double l2 = length_squared(fv), len = std::sqrt(l2);
       const Vec3 n = l2 > 0 ? fv / len : Vec3{};
       for (std::size_t k = 0; k < face.size(); ++k)
-        if (wanted[face[k]]) add_product(sum[slot_of(face[k])], n, by_area ? 0.5 * len : corner_angle(mesh, face, k));
+        if (wanted(face[k])) add_product(sum[slot[face[k]]], n, by_area ? 0.5 * len : corner_angle(mesh, face, k));
     }
-    for (std::size_t v = 0; v < vertices.size(); ++v)
+    for (std::size_t v = 0; v < nv; ++v)
       if (length_squared(sum[v]) > 0) {
         sum[v] = normalize(sum[v]);
         vertex_normal[v] = static_cast<std::uint32_t>(v);
       }
   }
   // The other vertices (creased, or a smooth sum that is zero or NaN, where corner_normals takes
-  // its general loop too): every corner of them in the whole mesh, grouped by vertex in corner
-  // order (counted, then placed), each with its face's row of unit normals and its weight.
+  // its general loop too): every corner of them, grouped by vertex in corner order (counted,
+  // then placed), with its face's row of unit normals and its weight.
+  auto per_corner = [&](std::uint32_t v) { return wanted(v) && vertex_normal[slot[v]] == kNoIndex; };
+  std::vector<std::uint32_t>& start = out.corner_start;
+  start.assign(nv + 1, 0);
+  for (std::uint32_t v : mesh.position_indices)
+    if (per_corner(v)) ++start[slot[v] + 1];
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  if (start.back() == 0) {  // every vertex has its one normal
+    start.clear();
+    return out;
+  }
   struct AroundCorner {
-    std::uint32_t corner, face_row;
+    std::uint32_t face_row;
     double weight;
   };
-  auto per_corner = [&](std::uint32_t v) { return wanted[v] && vertex_normal[slot_of(v)] == kNoIndex; };
-  std::vector<std::uint32_t> start(vertices.size() + 1, 0);
-  for (std::size_t c = 0; c < mesh.corner_count(); ++c)
-    if (per_corner(mesh.position_indices[c])) ++start[slot_of(mesh.position_indices[c]) + 1];
-  for (std::size_t v = 0; v < vertices.size(); ++v) start[v + 1] += start[v];
   std::vector<AroundCorner> around(start.back());
+  out.corners.resize(start.back());
   std::vector<Vec3> face_row;  // the unit normals of the faces around those vertices
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t f = 0; f < mesh.face_count() && !around.empty(); ++f) {
+    for (std::size_t f = 0; f < mesh.face_count(); ++f) {
       const auto face = mesh.face(f);
       if (std::none_of(face.begin(), face.end(), per_corner)) continue;
       const Vec3 fv = face_vector(mesh, f, scratch);
       face_row.push_back(length_squared(fv) > 0 ? normalize(fv) : Vec3{});
       const auto row = static_cast<std::uint32_t>(face_row.size() - 1);
       const std::uint32_t b = mesh.face_begin(f);
-      for (std::size_t k = 0; k < face.size(); ++k)
-        if (per_corner(face[k]))
-          around[fill[slot_of(face[k])]++] = {static_cast<std::uint32_t>(b + k), row,
-                                              by_area ? 0.5 * length(fv) : corner_angle(mesh, face, k)};
+      for (std::size_t k = 0; k < face.size(); ++k) {
+        if (!per_corner(face[k])) continue;
+        const std::uint32_t at = fill[slot[face[k]]]++;
+        out.corners[at] = static_cast<std::uint32_t>(b + k);
+        around[at] = {row, by_area ? 0.5 * length(fv) : corner_angle(mesh, face, k)};
+      }
     }
   }
   // Each such corner by corner_normals' general loop, numbered as there: corners of one vertex
   // with equal normals share the first one's entry.
-  std::vector<std::uint32_t> normal_of(around.size());
-  for (std::size_t v = 0; v < vertices.size(); ++v) {
+  out.corner_normal.resize(around.size());
+  for (std::size_t v = 0; v < nv; ++v) {
     const std::size_t first_normal = out.normals.size();
     for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
       const Vec3 own = face_row[around[i].face_row];
@@ -388,16 +391,8 @@ SomeCornerNormals corner_normals_of(const Mesh& mesh, std::span<const std::uint3
         idx = static_cast<std::uint32_t>(out.normals.size());
         out.normals.push_back(result);
       }
-      normal_of[i] = idx;
+      out.corner_normal[i] = idx;
     }
-  }
-  for (std::uint32_t c : corners) {
-    const std::uint32_t v = slot_of(mesh.position_indices[c]);
-    if (vertex_normal[v] != kNoIndex) continue;
-    const auto first = around.begin() + start[v], last = around.begin() + start[v + 1];
-    const auto at = std::lower_bound(first, last, c, [](const AroundCorner& a, std::uint32_t x) { return a.corner < x; });
-    out.corners.push_back(c);
-    out.corner_normal.push_back(normal_of[static_cast<std::size_t>(at - around.begin())]);
   }
   return out;
 }

@@ -82,22 +82,25 @@ struct CornerNormals {
 };
 CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& options = {});
 
-// corner_normals for some corners only (sort-last rendering's share of a mesh): each of `corners`
-// (ascending, no repeats) gets the normal corner_normals(mesh, options) gives it, bit for bit, and
-// corners of one vertex with equal normals one index, as there.  A vertex's sum still takes every
-// face around it in the whole mesh, in corner order.  The memory is that of the corners asked
-// for and their vertices (with a crease angle, those vertices' corners), and a bit per position:
-// not a whole mesh's worth of normals.
+// corner_normals at some vertices only (sort-last rendering's share of a mesh): each corner at
+// `vertices` (positions, ascending, no repeats) gets the normal corner_normals(mesh, options)
+// gives it, bit for bit, and corners of one vertex with equal normals one index, as there.  A
+// vertex's sum still takes every face around it in the whole mesh, in corner order.  The memory
+// is that of those vertices (with a crease angle, of their corners) and 4 bytes per position (a
+// vertex's entry, for lookups without a search): not a whole mesh's worth of normals.
 struct SomeCornerNormals {
   std::vector<Vec3> normals;
-  std::vector<std::uint32_t> vertices;       // the positions of the corners asked for, ascending
+  std::vector<std::uint32_t> slot;           // per position of the mesh: its entry in `vertices`, or kNoIndex
   std::vector<std::uint32_t> vertex_normal;  // per entry of `vertices`: its one normal, or kNoIndex
-  std::vector<std::uint32_t> corners;        // the corners asked for at the other vertices, ascending
-  std::vector<std::uint32_t> corner_normal;  // per entry of `corners`: its normal
-  // The normal index of `corner`, one of the corners asked for, of `mesh`.
+  // The corners of the other vertices, vertex s's at [corner_start[s], corner_start[s + 1]) in
+  // corner order, and the normal of each.
+  std::vector<std::uint32_t> corner_start, corners, corner_normal;
+  // The normal index of `corner` of `mesh`, a corner at one of the vertices.
   std::uint32_t index_of(const Mesh& mesh, std::uint32_t corner) const;
+  // Every vertex has one normal (as in a smooth mesh): the index is a function of the position.
+  bool per_vertex() const { return corners.empty(); }
 };
-SomeCornerNormals corner_normals_of(const Mesh& mesh, std::span<const std::uint32_t> corners,
+SomeCornerNormals corner_normals_of(const Mesh& mesh, std::span<const std::uint32_t> vertices,
                                     const VertexNormalOptions& options = {});
 
 }  // namespace softgfx

@@ -278,9 +278,10 @@ TEST(PrepareReference, CornerNormalsEqualTheDefinitionBitForBit) {
   }
 }
 
-// A share's normals (corner_normals_of) against the whole mesh's: every corner asked for gets the
-// whole computation's normal bit for bit, and two corners of one vertex share an index exactly
-// where they do there — for random subsets of the corners of damaged and random meshes.
+// A share's normals (corner_normals_of) against the whole mesh's: every corner at the vertices
+// asked for gets the whole computation's normal bit for bit, and two corners of one vertex share
+// an index exactly where they do there — for random subsets of the vertices of damaged and
+// random meshes.
 TEST(PrepareReference, SomeCornersGetTheWholeMeshsNormalsBitForBit) {
   std::mt19937 rng(19);
   for (int trial = 0; trial < 120; ++trial) {
@@ -288,11 +289,15 @@ TEST(PrepareReference, SomeCornersGetTheWholeMeshsNormalsBitForBit) {
     for (NormalWeighting w : {NormalWeighting::Area, NormalWeighting::Angle})
       for (double crease : {180.0, 60.0, 0.0}) {
         const CornerNormals whole = corner_normals(m, {w, crease});
+        // About 1/keep of the positions, and every corner at them.
+        const std::uint32_t keep = 1 + static_cast<std::uint32_t>(rng() % 4);
+        std::vector<std::uint32_t> vertices;
+        for (std::uint32_t v = 0; v < m.positions.size(); ++v)
+          if (rng() % keep == 0) vertices.push_back(v);
         std::vector<std::uint32_t> corners;
-        const std::uint32_t keep = 1 + static_cast<std::uint32_t>(rng() % 4);  // about 1/keep of the corners
         for (std::uint32_t c = 0; c < m.corner_count(); ++c)
-          if (rng() % keep == 0) corners.push_back(c);
-        const SomeCornerNormals some = corner_normals_of(m, corners, {w, crease});
+          if (std::binary_search(vertices.begin(), vertices.end(), m.position_indices[c])) corners.push_back(c);
+        const SomeCornerNormals some = corner_normals_of(m, vertices, {w, crease});
         for (std::size_t i = 0; i < corners.size(); ++i) {
           const std::uint32_t c = corners[i];
           const Vec3 a = some.normals[some.index_of(m, c)], b = whole.normals[whole.index(m, c)];

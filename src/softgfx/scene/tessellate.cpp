@@ -242,7 +242,7 @@ void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::
                     std::size_t* counted = nullptr, const SomeCornerNormals* some = nullptr) {
   // Sized by the triangles drawn, not the mesh: a part of a split mesh may be a single face.
   const std::size_t drawn = std::min(end - begin, window.end - std::min(window.begin, window.end));
-  CornerVertexMap vertex_of(m.positions.size(), 3 * drawn, corner_normal.empty() && !uvs && !some);
+  CornerVertexMap vertex_of(m.positions.size(), 3 * drawn, corner_normal.empty() && !uvs && (!some || some->per_vertex()));
   if (vertex_of.flat() && drawn > 0) b.reserve(std::min(m.positions.size(), 3 * drawn), uvs, baked);
   out.triangles.reserve(drawn);
   const bool whole = window.begin == 0 && window.end == TriangleWindow{}.end && !counted;
@@ -312,14 +312,18 @@ void tessellate_mesh(const Mesh& m, double crease_angle_deg, const FaceFilter& f
   const Triangulation* t = triangles ? nullptr : &tri;
   const std::size_t n = triangles ? m.face_count() : tri.corners.size();
   if (!own && !counting && part) {
-    std::vector<std::uint32_t> corners;
-    for_each_window_triangle(m, t, 0, n, uvs, filter, window, false, key_normal,
-                             [&](std::uint32_t c0, std::uint32_t c1, std::uint32_t c2) {
-                               corners.insert(corners.end(), {c0, c1, c2});
-                             });
-    std::sort(corners.begin(), corners.end());
-    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-    some = corner_normals_of(m, corners, options);
+    // The positions the window's triangles use, ascending (marked, then listed: no sort).
+    std::vector<std::uint32_t> vertices;
+    {
+      std::vector<bool> used(m.positions.size(), false);
+      for_each_window_triangle(m, t, 0, n, uvs, filter, window, false, key_normal,
+                               [&](std::uint32_t c0, std::uint32_t c1, std::uint32_t c2) {
+                                 for (std::uint32_t c : {c0, c1, c2}) used[m.position_indices[c]] = true;
+                               });
+      for (std::size_t p = 0; p < used.size(); ++p)
+        if (used[p]) vertices.push_back(static_cast<std::uint32_t>(p));
+    }
+    some = corner_normals_of(m, vertices, options);
   } else if (!own && !counting) {
     computed = corner_normals(m, options);
   }
