@@ -6,7 +6,7 @@ for depth compositing the pixels and bytes each rank sends against the textbook 
 A·(1 − 1/p) pixels per rank (p = the largest power of two ≤ K; a rank above p sends its whole
 frame A in the fold), plus the geometry each rank prepares and its process's peak resident memory;
 and per rank (medians over the runs) its preparation (build), render and compositing times, the
-compositing's time blocked in receives (waiting for a slower partner, and the transfers) apart.
+compositing's time in sends and receives (waiting for a slower partner, and the transfers) apart.
 The machine's load average (os.getloadavg) before and after is printed with the tables, since
 other work on the machine changes the times.  Prints Markdown tables (docs/distributed.md).
 
@@ -77,8 +77,8 @@ def main():
             med = statistics.median(walls[(m, k)])
             t = last[(m, k)]["time_ms"]
             print(f"| {m} | {k} | {med:.0f} | {base / med:.2f} | {t['render']:.1f} | {t.get('composite', 0):.1f} |")
-    print("\nper rank, medians of the runs (ms; depth: composite, of which blocked in receives):\n")
-    print("| mode | ranks | rank | build | render | composite | blocked |")
+    print("\nper rank, medians of the runs (ms; depth: composite, of which in sends and receives):\n")
+    print("| mode | ranks | rank | build | render | composite | of which in send/receive |")
     print("|---|---|---|---|---|---|---|")
     for m in modes:
         for k in ranks:

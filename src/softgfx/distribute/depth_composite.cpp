@@ -72,6 +72,13 @@ DepthLayer binary_swap_composite(Communicator& comm, DepthLayer layer, Composite
   int p = 1;
   while (p * 2 <= k) p *= 2;
   CompositeStats st;
+  // The time in sends and receives: a large message is sent only once its receiver takes it, so
+  // a rank that finished first waits in its first send or receive for its partner's rendering.
+  auto timed_send = [&](int to, int tag, const Bytes& data) {
+    const SteadyClock::time_point t = SteadyClock::now();
+    comm.send(to, tag, data);
+    st.wait_ms += ms_since(t);
+  };
   auto timed_receive = [&](int from, int tag) {
     const SteadyClock::time_point t = SteadyClock::now();
     Bytes in = comm.receive(from, tag);
@@ -85,7 +92,7 @@ DepthLayer binary_swap_composite(Communicator& comm, DepthLayer layer, Composite
   };
   // The fold: ranks p … K − 1 hand their whole frame down and are done.
   if (rank >= p) {
-    comm.send(rank - p, kFoldTag, pack(layer, 0, n));
+    timed_send(rank - p, kFoldTag, pack(layer, 0, n));
     st.pixels_sent += n;
     layer = DepthLayer{};
   } else {
@@ -98,19 +105,19 @@ DepthLayer binary_swap_composite(Communicator& comm, DepthLayer layer, Composite
       const bool lower = (rank & bit) == 0;
       const std::size_t give_first = lower ? mid : lo, give_count = lower ? hi - mid : mid - lo;
       if (lower) {
-        comm.send(partner, kSwapTag, pack(layer, give_first, give_count));
+        timed_send(partner, kSwapTag, pack(layer, give_first, give_count));
         receive_merge(partner, kSwapTag);
         hi = mid;
       } else {
         receive_merge(partner, kSwapTag);
-        comm.send(partner, kSwapTag, pack(layer, give_first, give_count));
+        timed_send(partner, kSwapTag, pack(layer, give_first, give_count));
         lo = mid;
       }
       st.pixels_sent += give_count;
     }
     // The gather: every piece to rank 0, which has its own in place.
     if (rank != 0) {
-      comm.send(0, kGatherTag, pack(layer, lo, hi - lo));
+      timed_send(0, kGatherTag, pack(layer, lo, hi - lo));
       layer = DepthLayer{};
     } else {
       for (int r = 1; r < p; ++r) {

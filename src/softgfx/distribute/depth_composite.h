@@ -38,7 +38,7 @@ void merge_pixels(DepthLayer& into, std::size_t first, const DepthLayer& other, 
 
 struct CompositeStats {
   double ms = 0;                  // wall-clock time of the swap rounds and the gather
-  double wait_ms = 0;             // of which blocked in receives: a slower partner's rendering, and the transfers
+  double wait_ms = 0;             // of which in sends and receives: a slower partner's rendering, and the transfers
   std::uint64_t bytes_sent = 0;   // by this rank
   std::uint64_t pixels_sent = 0;  // in the swap rounds and the fold (not the gather)
   int rounds = 0;                 // swap rounds (log₂ p)

@@ -28,7 +28,7 @@ struct RankFigures {
   double build_ms = 0;            // its preparation
   double render_ms = 0;           // its rendering
   double composite_ms = 0;        // depth: its part of the compositing
-  double composite_wait_ms = 0;   // depth: of which blocked in receives (CompositeStats::wait_ms)
+  double composite_wait_ms = 0;   // depth: of which in sends and receives (CompositeStats::wait_ms)
   std::uint64_t bytes_sent = 0;   // every message it sent
   std::uint64_t pixels_sent = 0;  // depth: in the swap rounds and the fold
   std::uint64_t triangles = 0;    // depth: of its share
