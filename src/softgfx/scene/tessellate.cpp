@@ -544,8 +544,12 @@ TriangleMesh tessellate(const SceneObject& object, const TessellationLevels& lev
   return tessellate_window(object, levels, {}, nullptr);
 }
 
-TriangleMesh tessellate_window(const SceneObject& object, const TessellationLevels& levels, const TriangleWindow& window,
-                               std::size_t* total) {
+namespace {
+
+// tessellate_window, and whether to decide `closed` (a count needs no closedness test, which
+// walks the whole mesh's edges).
+TriangleMesh object_window(const SceneObject& object, const TessellationLevels& levels, const TriangleWindow& window,
+                           std::size_t* total, bool decide_closed) {
   Mesh storage;
   const ObjectPolygons p = object_polygons(object, levels, storage);
   TriangleMesh out;
@@ -562,7 +566,8 @@ TriangleMesh tessellate_window(const SceneObject& object, const TessellationLeve
     out.closed = parts->closed;
   } else {
     tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, baked, b, out, window, total);
-    out.closed = p.closed == ObjectPolygons::Solid || (p.closed == ObjectPolygons::FromTopology && is_closed_surface(*p.mesh));
+    out.closed = p.closed == ObjectPolygons::Solid ||
+                 (decide_closed && p.closed == ObjectPolygons::FromTopology && is_closed_surface(*p.mesh));
   }
   // A mesh's u direction is its anisotropy's default x axis (world space: after the transform).
   // A vertex's tangent sums the triangles around it, so a window takes its vertices' tangents from
@@ -581,6 +586,13 @@ TriangleMesh tessellate_window(const SceneObject& object, const TessellationLeve
     }
   }
   return out;
+}
+
+}  // namespace
+
+TriangleMesh tessellate_window(const SceneObject& object, const TessellationLevels& levels, const TriangleWindow& window,
+                               std::size_t* total) {
+  return object_window(object, levels, window, total, true);
 }
 
 Mesh object_mesh(const SceneObject& object, const TessellationLevels& levels) {
@@ -669,7 +681,7 @@ std::vector<TriangleMesh> tessellate(const Scene& scene, const TessellationLevel
 
 std::size_t tessellated_triangle_count(const SceneObject& object, const TessellationLevels& levels) {
   std::size_t n = 0;
-  tessellate_window(object, levels, {0, 0}, &n);
+  object_window(object, levels, {0, 0}, &n, false);
   return n;
 }
 

@@ -60,7 +60,7 @@ struct TriangleWindow {
 TriangleMesh tessellate_window(const SceneObject& object, const TessellationLevels& levels, const TriangleWindow& window,
                                std::size_t* total);
 // The number of triangles tessellate(object, levels) makes, without making them (a generated
-// shape's polygons are made; a mesh's normals are not computed).
+// shape's polygons are made; a mesh's normals are not computed, nor its closedness tested).
 std::size_t tessellated_triangle_count(const SceneObject& object, const TessellationLevels& levels = {});
 
 // ---- The one scene preparation of every renderer ----------------------------------------------
