@@ -164,15 +164,10 @@ std::vector<Vec3> vertex_normals(const Mesh& mesh, NormalWeighting weighting) {
 
 namespace {
 
-// s += v·w as the general loop's `sum += other * w` compiles: one fused multiply-add a component
-// where the target has FMA (the build contracts a·b + c there), a product and a sum elsewhere.
-void add_product(Vec3& s, Vec3 v, double w) {
-#ifdef __FMA__
-  s = {std::fma(v.x, w, s.x), std::fma(v.y, w, s.y), std::fma(v.z, w, s.z)};
-#else
-  s += v * w;
-#endif
-}
+// s += v·w as the general loop's `sum += other * w` computes it: a rounded product, then a
+// rounded sum (the build does not contract them into a fused multiply-add, and neither does
+// WebAssembly), so that the two loops, and corner_normals_of, give the same bits.
+void add_product(Vec3& s, Vec3 v, double w) { s += v * w; }
 
 // corner_normals when every face of a vertex is within the crease angle of every other: each
 // corner of vertex v gets normalize(Σ weight·unit face normal) over the corners of v, summed in
@@ -221,17 +216,22 @@ bool smooth_corner_normals(const Mesh& mesh, NormalWeighting weighting, CornerNo
   return true;
 }
 
+// Faces within the crease angle of each other are smoothed together: cos of the angle between
+// their unit normals at least cos(crease).  A small slack keeps exactly-at-threshold pairs.
+double cos_crease_of(const VertexNormalOptions& options) {
+  const double crease = std::clamp(options.crease_angle_deg, 0.0, 180.0);
+  return std::cos(crease * std::numbers::pi / 180.0) - 1e-12;
+}
+// The dot of two unit (or zero) normals is at least −1 − 1e-15 after rounding: below this
+// threshold every face of a vertex is within the crease angle of every other.
+bool never_creased(double cos_crease) { return cos_crease < -1.0 - 1e-14; }
+
 }  // namespace
 
 CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& options) {
-  // Faces within the crease angle of each other are smoothed together: cos of the angle between
-  // their unit normals at least cos(crease).  A small slack keeps exactly-at-threshold pairs.
-  const double crease = std::clamp(options.crease_angle_deg, 0.0, 180.0);
-  const double cos_crease = std::cos(crease * std::numbers::pi / 180.0) - 1e-12;
-  // The dot of two unit (or zero) normals is at least −1 − 1e-15 after rounding: below that
-  // threshold every face of a vertex is within the crease angle of every other.
+  const double cos_crease = cos_crease_of(options);
   CornerNormals out;
-  if (cos_crease < -1.0 - 1e-14 && smooth_corner_normals(mesh, options.weighting, out)) return out;
+  if (never_creased(cos_crease) && smooth_corner_normals(mesh, options.weighting, out)) return out;
 
   const std::size_t nv = mesh.positions.size(), nc = mesh.corner_count(), nf = mesh.face_count();
   // Per face its unit normal; per face (area) or per corner (angle) the weight; per corner its face.
@@ -287,6 +287,111 @@ CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& option
         out.normals.push_back(result);
       }
       out.normal_indices[c] = idx;
+    }
+  }
+  return out;
+}
+
+std::uint32_t SomeCornerNormals::index_of(const Mesh& mesh, std::uint32_t corner) const {
+  const std::uint32_t v = slot[mesh.position_indices[corner]];
+  if (vertex_normal[v] != kNoIndex) return vertex_normal[v];
+  const auto first = corners.begin() + corner_start[v], last = corners.begin() + corner_start[v + 1];
+  return corner_normal[static_cast<std::size_t>(std::lower_bound(first, last, corner) - corners.begin())];
+}
+
+SomeCornerNormals corner_normals_of(const Mesh& mesh, std::span<const std::uint32_t> vertices,
+                                    const VertexNormalOptions& options) {
+  SomeCornerNormals out;
+  const double cos_crease = cos_crease_of(options);
+  const bool by_area = options.weighting == NormalWeighting::Area;
+  const std::size_t nv = vertices.size();
+  // Per position its entry s (vertex s: vertices[s]), to pass over the other vertices' corners.
+  std::vector<std::uint32_t>& slot = out.slot;
+  slot.assign(mesh.positions.size(), kNoIndex);
+  for (std::size_t s = 0; s < nv; ++s) slot[vertices[s]] = static_cast<std::uint32_t>(s);
+  auto wanted = [&](std::uint32_t v) { return slot[v] != kNoIndex; };
+  std::vector<Vec3> scratch;
+  // Never creased: smooth_corner_normals' sums, face by face, for these vertices only; a vertex
+  // whose sum is positive has that one normal at every corner (its entry is its s).
+  std::vector<std::uint32_t>& vertex_normal = out.vertex_normal;
+  vertex_normal.assign(nv, kNoIndex);
+  if (never_creased(cos_crease)) {
+    std::vector<Vec3>& sum = out.normals;
+    sum.assign(nv, Vec3{});
+    for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+      const auto face = mesh.face(f);
+      if (std::none_of(face.begin(), face.end(), wanted)) continue;
+      const Vec3 fv = face_vector(mesh, f, scratch);
+      const double l2 = length_squared(fv), len = std::sqrt(l2);
+      const Vec3 n = l2 > 0 ? fv / len : Vec3{};
+      for (std::size_t k = 0; k < face.size(); ++k)
+        if (wanted(face[k])) add_product(sum[slot[face[k]]], n, by_area ? 0.5 * len : corner_angle(mesh, face, k));
+    }
+    for (std::size_t v = 0; v < nv; ++v)
+      if (length_squared(sum[v]) > 0) {
+        sum[v] = normalize(sum[v]);
+        vertex_normal[v] = static_cast<std::uint32_t>(v);
+      }
+  }
+  // The other vertices (creased, or a smooth sum that is zero or NaN, where corner_normals takes
+  // its general loop too): every corner of them, grouped by vertex in corner order (counted,
+  // then placed), with its face's row of unit normals and its weight.
+  auto per_corner = [&](std::uint32_t v) { return wanted(v) && vertex_normal[slot[v]] == kNoIndex; };
+  std::vector<std::uint32_t>& start = out.corner_start;
+  start.assign(nv + 1, 0);
+  for (std::uint32_t v : mesh.position_indices)
+    if (per_corner(v)) ++start[slot[v] + 1];
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  if (start.back() == 0) {  // every vertex has its one normal
+    start.clear();
+    return out;
+  }
+  struct AroundCorner {
+    std::uint32_t face_row;
+    double weight;
+  };
+  std::vector<AroundCorner> around(start.back());
+  out.corners.resize(start.back());
+  std::vector<Vec3> face_row;  // the unit normals of the faces around those vertices
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+      const auto face = mesh.face(f);
+      if (std::none_of(face.begin(), face.end(), per_corner)) continue;
+      const Vec3 fv = face_vector(mesh, f, scratch);
+      face_row.push_back(length_squared(fv) > 0 ? normalize(fv) : Vec3{});
+      const auto row = static_cast<std::uint32_t>(face_row.size() - 1);
+      const std::uint32_t b = mesh.face_begin(f);
+      for (std::size_t k = 0; k < face.size(); ++k) {
+        if (!per_corner(face[k])) continue;
+        const std::uint32_t at = fill[slot[face[k]]]++;
+        out.corners[at] = static_cast<std::uint32_t>(b + k);
+        around[at] = {row, by_area ? 0.5 * length(fv) : corner_angle(mesh, face, k)};
+      }
+    }
+  }
+  // Each such corner by corner_normals' general loop, numbered as there: corners of one vertex
+  // with equal normals share the first one's entry.
+  out.corner_normal.resize(around.size());
+  for (std::size_t v = 0; v < nv; ++v) {
+    const std::size_t first_normal = out.normals.size();
+    for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
+      const Vec3 own = face_row[around[i].face_row];
+      const bool degenerate = length_squared(own) == 0;  // no normal: take the smooth one
+      Vec3 sum{};
+      for (std::uint32_t j = start[v]; j < start[v + 1]; ++j) {
+        const Vec3 other = face_row[around[j].face_row];
+        if (degenerate || j == i || dot(own, other) >= cos_crease) sum += other * around[j].weight;
+      }
+      const Vec3 result = length_squared(sum) > 0 ? normalize(sum) : own;
+      std::uint32_t idx = kNoIndex;
+      for (std::size_t k = first_normal; k < out.normals.size(); ++k)
+        if (out.normals[k] == result) { idx = static_cast<std::uint32_t>(k); break; }
+      if (idx == kNoIndex) {
+        idx = static_cast<std::uint32_t>(out.normals.size());
+        out.normals.push_back(result);
+      }
+      out.corner_normal[i] = idx;
     }
   }
   return out;

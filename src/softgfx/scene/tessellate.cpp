@@ -228,17 +228,46 @@ class CornerVertexMap {
   std::unordered_map<Key, std::uint32_t, KeyHash> hashed_;
 };
 
-// The triangles of `tri` [begin, end) that the filter keeps, with the per-corner normals
-// `normals`[index of the corner]: `corner_normal`[corner], or without it
-// `position_normal`[position of the corner].  No `tri`: m is all triangles and each face is its
-// own (the triangulation would be face f = corners 3f, 3f+1, 3f+2).
+// Calls visit(c0, c1, c2) with the corners of each triangle of `tri` [begin, end) that the filter
+// keeps (no `tri`: m is all triangles, face f = corners 3f, 3f+1, 3f+2) and, unless `whole`, that
+// is an output triangle within `window`; returns the count of output triangles (unless `whole`).
+// An output triangle is one whose three corners are three vertices: a corner's vertex is its key
+// (position, normal, texture coordinate), and within one face two corners at one position get
+// one computed normal (each corner's sum then takes the same faces: its own face is within the
+// crease angle of itself), so comparing positions, texture coordinates and `key_normal` (the
+// file's corner normals, or empty for computed ones) decides it without computing the normals.
+template <class Visit>
+std::size_t for_each_window_triangle(const Mesh& m, const Triangulation* tri, std::size_t begin, std::size_t end,
+                                     bool uvs, const FaceFilter& filter, const TriangleWindow& window, bool whole,
+                                     const std::vector<std::uint32_t>& key_normal, Visit visit) {
+  auto same_vertex = [&](std::uint32_t ca, std::uint32_t cb) {
+    return m.position_indices[ca] == m.position_indices[cb] &&
+           (!uvs || m.texcoord_indices[ca] == m.texcoord_indices[cb]) &&
+           (key_normal.empty() || key_normal[ca] == key_normal[cb]);
+  };
+  std::size_t output = 0;  // output triangles so far
+  for (std::size_t i = begin; i < end; ++i) {
+    const auto face = tri ? tri->faces[i] : static_cast<std::uint32_t>(i);
+    if (!filter.keeps(m, face)) continue;
+    const auto c0 = tri ? tri->corners[i][0] : static_cast<std::uint32_t>(3 * i);
+    const auto c1 = tri ? tri->corners[i][1] : c0 + 1, c2 = tri ? tri->corners[i][2] : c0 + 2;
+    if (!whole) {
+      if (same_vertex(c0, c1) || same_vertex(c1, c2) || same_vertex(c0, c2)) continue;  // not output
+      const std::size_t at = output++;
+      if (at < window.begin || at >= window.end) continue;
+    }
+    visit(c0, c1, c2);
+  }
+  return output;
+}
+
+// The triangles of `tri` [begin, end) that the filter keeps (for_each_window_triangle), with the
+// per-corner normals `normals`[index of the corner]: `corner_normal`[corner], or without it
+// `position_normal`[position of the corner], or with `some` (a window's computed normals) its
+// normals[index_of(corner)].
 // With a window, only the output triangles [window.begin, window.end) are made (the vertices they
 // use numbered in first-use order, as in the whole list) and `counted` gets the whole list's
-// count.  An output triangle is one whose three corners are three vertices: a corner's vertex is
-// its key (position, normal, texture coordinate), and within one face two corners at one position
-// get one computed normal (each corner's sum then takes the same faces: its own face is within
-// the crease angle of itself), so comparing positions, texture coordinates and `key_normal` (the
-// file's corner normals, or empty for computed ones) decides it without computing the normals.
+// count.
 // kTangents: each new vertex also gets its u direction from `u_directions` (a separate instance,
 // so that the loop of the objects without tangents is the same code as before they existed).
 template <bool kTangents>
@@ -246,33 +275,28 @@ void emit_triangles_of(const Mesh& m, const std::vector<Vec3>& normals, const st
                        const std::vector<std::uint32_t>& position_normal, const Triangulation* tri, std::size_t begin,
                        std::size_t end, bool uvs, const FaceFilter& filter, bool baked, Builder& b, TriangleMesh& out,
                        const TriangleWindow& window, const std::vector<std::uint32_t>& key_normal, std::size_t* counted,
-                       const UDirections* u_directions) {
+                       const SomeCornerNormals* some, const UDirections* u_directions) {
   // Sized by the triangles drawn, not the mesh: a part of a split mesh may be a single face.
   const std::size_t drawn = std::min(end - begin, window.end - std::min(window.begin, window.end));
-  CornerVertexMap vertex_of(m.positions.size(), 3 * drawn, corner_normal.empty() && !uvs);
+  CornerVertexMap vertex_of(m.positions.size(), 3 * drawn, corner_normal.empty() && !uvs && (!some || some->per_vertex()));
   if (vertex_of.flat() && drawn > 0) b.reserve(std::min(m.positions.size(), 3 * drawn), uvs, baked);
   out.triangles.reserve(drawn);
   const bool whole = window.begin == 0 && window.end == TriangleWindow{}.end && !counted;
-  auto same_vertex = [&](std::uint32_t ca, std::uint32_t cb) {
-    return m.position_indices[ca] == m.position_indices[cb] &&
-           (!uvs || m.texcoord_indices[ca] == m.texcoord_indices[cb]) &&
-           (key_normal.empty() || key_normal[ca] == key_normal[cb]);
-  };
-  std::size_t output = 0;  // output triangles so far
   auto corner_vertex = [&](std::uint32_t c) {
     const std::uint32_t p = m.position_indices[c];
-    const std::uint32_t n = corner_normal.empty() ? position_normal[p] : corner_normal[c];
+    const std::uint32_t n = some ? some->index_of(m, c) : corner_normal.empty() ? position_normal[p] : corner_normal[c];
     const std::uint32_t t = uvs ? m.texcoord_indices[c] : kNoIndex;
     // Inlined into get(): left to itself GCC makes it a call per corner once the template grows
     // (about 15 instructions a corner more, measured with callgrind).
     return vertex_of.get(p, n, t, [&]() __attribute__((always_inline)) {
-      const std::uint32_t v = uvs ? b.vertex(m.positions[p], normals[n], m.texcoords[t]) : b.vertex(m.positions[p], normals[n]);
+      const Vec3 normal = some ? some->normals[n] : normals[n];
+      const std::uint32_t v = uvs ? b.vertex(m.positions[p], normal, m.texcoords[t]) : b.vertex(m.positions[p], normal);
       if (baked) out.colors.push_back(to_float(m.colors[p]));
-      if constexpr (kTangents) b.tangent(*u_directions, normals[n], t);
+      if constexpr (kTangents) b.tangent(*u_directions, normal, t);
       return v;
     });
   };
-  if (!kTangents && whole && !tri && !filter.material && corner_normal.empty() && !uvs) {
+  if (!kTangents && whole && !tri && !filter.material && corner_normal.empty() && !uvs && !some) {
     // The common case (the whole of a mesh of triangles, normals per position, nothing else per
     // corner): the same vertices in the same order as the general loop below, without its
     // per-corner tests.  (A window needs the loop's count of output triangles.)
@@ -290,19 +314,12 @@ void emit_triangles_of(const Mesh& m, const std::vector<Vec3>& normals, const st
     }
     return;
   }
-  for (std::size_t i = begin; i < end; ++i) {
-    const auto face = tri ? tri->faces[i] : static_cast<std::uint32_t>(i);
-    if (!filter.keeps(m, face)) continue;
-    const auto c0 = tri ? tri->corners[i][0] : static_cast<std::uint32_t>(3 * i);
-    const auto c1 = tri ? tri->corners[i][1] : c0 + 1, c2 = tri ? tri->corners[i][2] : c0 + 2;
-    if (!whole) {
-      if (same_vertex(c0, c1) || same_vertex(c1, c2) || same_vertex(c0, c2)) continue;  // not output
-      const std::size_t at = output++;
-      if (at < window.begin || at >= window.end) continue;
-    }
-    const std::uint32_t a = corner_vertex(c0), bb = corner_vertex(c1), c = corner_vertex(c2);
-    b.triangle(a, bb, c);
-  }
+  const std::size_t output =
+      for_each_window_triangle(m, tri, begin, end, uvs, filter, window, whole, key_normal,
+                               [&](std::uint32_t c0, std::uint32_t c1, std::uint32_t c2) {
+                                 const std::uint32_t a = corner_vertex(c0), bb = corner_vertex(c1), c = corner_vertex(c2);
+                                 b.triangle(a, bb, c);
+                               });
   if (counted) *counted = output;
 }
 
@@ -310,13 +327,14 @@ void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::
                     const std::vector<std::uint32_t>& position_normal, const Triangulation* tri, std::size_t begin,
                     std::size_t end, bool uvs, const FaceFilter& filter, bool baked, Builder& b, TriangleMesh& out,
                     const TriangleWindow& window = {}, const std::vector<std::uint32_t>& key_normal = {},
-                    std::size_t* counted = nullptr, const UDirections* u_directions = nullptr) {
+                    std::size_t* counted = nullptr, const SomeCornerNormals* some = nullptr,
+                    const UDirections* u_directions = nullptr) {
   if (u_directions)
     emit_triangles_of<true>(m, normals, corner_normal, position_normal, tri, begin, end, uvs, filter, baked, b, out, window,
-                            key_normal, counted, u_directions);
+                            key_normal, counted, some, u_directions);
   else
     emit_triangles_of<false>(m, normals, corner_normal, position_normal, tri, begin, end, uvs, filter, baked, b, out,
-                             window, key_normal, counted, nullptr);
+                             window, key_normal, counted, some, nullptr);
 }
 
 // Every face a triangle (face f: corners 3f .. 3f+2).
@@ -330,23 +348,43 @@ void tessellate_mesh(const Mesh& m, double crease_angle_deg, const FaceFilter& f
                      TriangleMesh& out, const TriangleWindow& window = {}, std::size_t* counted = nullptr,
                      const UDirections* u_directions = nullptr) {
   // The file's normals, or area-weighted ones within the crease angle, computed beside the mesh
-  // (not into a copy of it) — not at all when the window is empty (counting only).
+  // (not into a copy of it) — not at all when the window is empty (counting only), and for a
+  // window only at the corners of its triangles (corner_normals_of: still from every face around
+  // their vertices, so the same bits, but not a whole mesh's worth of normals per share).
+  const VertexNormalOptions options{NormalWeighting::Area, crease_angle_deg};
   CornerNormals computed;
+  SomeCornerNormals some;
   const bool own = m.has_normals() && every_corner(m.normal_indices);
   const bool counting = counted && window.begin >= window.end;
-  if (!own && !counting) computed = corner_normals(m, {NormalWeighting::Area, crease_angle_deg});
-  const std::vector<Vec3>& normals = own ? m.normals : computed.normals;
-  const std::vector<std::uint32_t>& corner_normal = own ? m.normal_indices : computed.normal_indices;
+  const bool part = window.begin != 0 || window.end != TriangleWindow{}.end;
   const std::vector<std::uint32_t> none;
   const std::vector<std::uint32_t>& key_normal = own ? m.normal_indices : none;
   const bool uvs = m.has_texcoords() && every_corner(m.texcoord_indices);
   // A mesh of triangles is its own triangulation: the copy of its corners is not made.
-  if (all_triangles(m))
-    return emit_triangles(m, normals, corner_normal, computed.position_normal, nullptr, 0, m.face_count(), uvs, filter,
-                          baked, b, out, window, key_normal, counted, u_directions);
-  const Triangulation tri = triangulate(m);
-  emit_triangles(m, normals, corner_normal, computed.position_normal, &tri, 0, tri.corners.size(), uvs, filter, baked,
-                 b, out, window, key_normal, counted, u_directions);
+  const bool triangles = all_triangles(m);
+  const Triangulation tri = triangles ? Triangulation{} : triangulate(m);
+  const Triangulation* t = triangles ? nullptr : &tri;
+  const std::size_t n = triangles ? m.face_count() : tri.corners.size();
+  if (!own && !counting && part) {
+    // The positions the window's triangles use, ascending (marked, then listed: no sort).
+    std::vector<std::uint32_t> vertices;
+    {
+      std::vector<bool> used(m.positions.size(), false);
+      for_each_window_triangle(m, t, 0, n, uvs, filter, window, false, key_normal,
+                               [&](std::uint32_t c0, std::uint32_t c1, std::uint32_t c2) {
+                                 for (std::uint32_t c : {c0, c1, c2}) used[m.position_indices[c]] = true;
+                               });
+      for (std::size_t p = 0; p < used.size(); ++p)
+        if (used[p]) vertices.push_back(static_cast<std::uint32_t>(p));
+    }
+    some = corner_normals_of(m, vertices, options);
+  } else if (!own && !counting) {
+    computed = corner_normals(m, options);
+  }
+  const std::vector<Vec3>& normals = own ? m.normals : computed.normals;
+  const std::vector<std::uint32_t>& corner_normal = own ? m.normal_indices : computed.normal_indices;
+  emit_triangles(m, normals, corner_normal, computed.position_normal, t, 0, n, uvs, filter, baked, b, out, window,
+                 key_normal, counted, !own && !counting && part ? &some : nullptr, u_directions);
 }
 
 // The prepared parts of a split mesh, when `object` is one of them.
@@ -576,8 +614,12 @@ TriangleMesh tessellate(const SceneObject& object, const TessellationLevels& lev
   return tessellate_window(object, levels, {}, nullptr);
 }
 
-TriangleMesh tessellate_window(const SceneObject& object, const TessellationLevels& levels, const TriangleWindow& window,
-                               std::size_t* total) {
+namespace {
+
+// tessellate_window, and whether to decide `closed` (a count needs no closedness test, which
+// walks the whole mesh's edges).
+TriangleMesh object_window(const SceneObject& object, const TessellationLevels& levels, const TriangleWindow& window,
+                           std::size_t* total, bool decide_closed) {
   Mesh storage;
   const ObjectPolygons p = object_polygons(object, levels, storage);
   TriangleMesh out;
@@ -595,7 +637,8 @@ TriangleMesh tessellate_window(const SceneObject& object, const TessellationLeve
   } else {
     tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, baked, b, out, window, total,
                     p.u_directions ? &*p.u_directions : nullptr);
-    out.closed = p.closed == ObjectPolygons::Solid || (p.closed == ObjectPolygons::FromTopology && is_closed_surface(*p.mesh));
+    out.closed = p.closed == ObjectPolygons::Solid ||
+                 (decide_closed && p.closed == ObjectPolygons::FromTopology && is_closed_surface(*p.mesh));
   }
   // A mesh's u direction is its anisotropy's default x axis (world space: after the transform).
   // A vertex's tangent sums the triangles around it, so a window takes its vertices' tangents from
@@ -614,6 +657,13 @@ TriangleMesh tessellate_window(const SceneObject& object, const TessellationLeve
     }
   }
   return out;
+}
+
+}  // namespace
+
+TriangleMesh tessellate_window(const SceneObject& object, const TessellationLevels& levels, const TriangleWindow& window,
+                               std::size_t* total) {
+  return object_window(object, levels, window, total, true);
 }
 
 Mesh object_mesh(const SceneObject& object, const TessellationLevels& levels) {
@@ -715,7 +765,7 @@ std::size_t tessellated_triangle_count(const SceneObject& object, const Tessella
   std::size_t n = 0;
   TessellationLevels counting = levels;
   counting.tangents = false;  // (no vertices are made)
-  tessellate_window(object, counting, {0, 0}, &n);
+  object_window(object, counting, {0, 0}, &n, false);
   return n;
 }
 
