@@ -1,24 +1,30 @@
-// The SVG reader: XML by pugixml (parsed in place, once), then an iterative walk of the element
-// tree (an explicit stack of open groups, so nesting depth costs heap, not call stack) that
-// resolves inherited style and transforms and turns every shape into a path in user units.
-// Attribute values are string_views into the parsed buffer and numbers are read by from_chars:
-// nothing is allocated per attribute, only per shape (its display-list item and path).
+// The SVG reader: the elements in document order, from the pull reader of SVG's XML subset
+// (svg_xml_reader.h, one pass, no tree) or, for any other text, from pugixml's tree (parsed in
+// place, once; the reference, which also words every XML error); an explicit stack of the open
+// groups (nesting depth costs heap, not call stack) resolves inherited style and transforms and
+// every shape becomes a path in user units.  Attribute values are string_views into the text and
+// numbers are read by from_chars: nothing is allocated per attribute, only per shape (its
+// display-list item and path).  Invariant: both element sources give the same document.
 #include <softgfx/raster2d/svg.h>
 
 #include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <sstream>
 
 #include <pugixml.hpp>
 
 #include <softgfx/math/transform2d.h>
 #include <softgfx/raster2d/svg_color.h>
+#include <softgfx/raster2d/svg_parse_paths.h>
+#include <softgfx/raster2d/svg_xml_reader.h>
 #include <softgfx/util/double_chars.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/input_file.h>
@@ -54,8 +60,15 @@ constexpr std::string_view kPropNames[] = {"color", "fill", "stroke", "fill-rule
                                            "opacity", "visibility", "stroke-dasharray", "display", "transform"};
 constexpr std::size_t kProps = std::size(kPropNames);
 
-// The property named exactly `name` (attributes are case-sensitive), or -1.
+// The property named exactly `name` (attributes are case-sensitive), or -1.  Most attributes
+// are geometry (x1, width, d, ...): names that start with none of the properties' letters are
+// answered without comparing strings.
 int prop_index(std::string_view name) {
+  if (name.empty()) return -1;
+  switch (name[0]) {
+    case 'c': case 'f': case 's': case 'o': case 'v': case 'd': case 't': break;
+    default: return -1;
+  }
   for (std::size_t i = 0; i < kProps; ++i)
     if (kPropNames[i] == name) return static_cast<int>(i);
   return -1;
@@ -123,6 +136,10 @@ class Scanner {
     }
     std::string_view num = t_.substr(start, j - start);
     if (!num.empty() && num.front() == '+') num.remove_prefix(1);
+    if (fast_decimal(num, v)) {  // within ±10^15 (kMaxSvgNumber)
+      i_ = j;
+      return true;
+    }
     double r = 0;
     auto [end, ec] = double_from_chars(num.data(), num.data() + num.size(), r);
     if (end != num.data() + num.size()) return false;
@@ -145,6 +162,34 @@ class Scanner {
     i_ = j;
     return true;
   }
+  // Clinger's fast path: a decimal "[-]d…d[.d…d]" of at most 15 digits is m / 10^k with the
+  // integer m < 2^53 and 10^k (k ≤ 15) exact doubles, so the one IEEE division is the correctly
+  // rounded value, the same double as from_chars' (−0 included).  False for anything else.
+  static bool fast_decimal(std::string_view num, double& v) {
+    static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+    std::size_t i = 0;
+    const bool neg = !num.empty() && num[0] == '-';
+    if (neg) ++i;
+    std::uint64_t m = 0;
+    int digits = 0, frac = -1;
+    for (; i < num.size(); ++i) {
+      const char c = num[i];
+      if (c >= '0' && c <= '9') {
+        if (++digits > 15) return false;
+        m = m * 10 + static_cast<std::uint64_t>(c - '0');
+        if (frac >= 0) ++frac;
+      } else if (c == '.' && frac < 0) {
+        frac = 0;
+      } else {
+        return false;  // an exponent
+      }
+    }
+    if (digits == 0) return false;
+    const double r = static_cast<double>(m) / kPow10[frac < 0 ? 0 : frac];
+    v = neg ? -r : r;
+    return true;
+  }
+
   // After number() failed: the number it refused for its magnitude, else empty.
   const std::string& out_of_range() const { return out_of_range_; }
 
@@ -165,9 +210,25 @@ class Scanner {
   std::string out_of_range_;
 };
 
+// One element as either reader gives it: its name, the offset of the name in the text (for line
+// numbers) and its attributes in document order.
+struct SvgElement {
+  std::string_view name;
+  std::ptrdiff_t offset = 0;
+  std::span<const SvgXmlAttribute> attributes;
+  // The first attribute of that name (as pugixml's attribute(name) finds it), or null.
+  const std::string_view* attribute(std::string_view n) const {
+    for (const SvgXmlAttribute& a : attributes)
+      if (a.name == n) return &a.value;
+    return nullptr;
+  }
+  std::string_view value_or_empty(std::string_view n) const {
+    const std::string_view* v = attribute(n);
+    return v ? *v : std::string_view{};
+  }
+};
+
 struct Frame {
-  pugi::xml_node node;
-  pugi::xml_node next;       // for an open group: its next child element to read
   SvgStyle style;
   Rgba8 color = kBlack8;     // the 'color' property, for currentColor
   Mat3 ctm = Mat3::identity();
@@ -183,7 +244,10 @@ class Parser {
     doc_.name = name;
   }
 
-  SvgDocument run();
+  // The document from pugixml's tree (any text; every error).
+  SvgDocument run_dom();
+  // The document from the pull reader, or nothing where the text is outside its subset.
+  std::optional<SvgDocument> run_stream();
 
  private:
   // The line of a byte offset in the original text.  Elements come in document order, so the
@@ -207,7 +271,7 @@ class Parser {
     line_pos_ = o;
     return static_cast<int>(line_count_) + 1;
   }
-  int line_of(const pugi::xml_node& n) const { return line_of(n.offset_debug()); }
+  int line_of(const SvgElement& n) const { return line_of(n.offset); }
   [[noreturn]] void error(int line, const std::string& msg) const {
     fail(doc_.name + ":" + std::to_string(line) + ": " + msg);
   }
@@ -240,7 +304,7 @@ class Parser {
       has[static_cast<std::size_t>(i)] = true;
     }
   };
-  Props props_of(const pugi::xml_node& n, int line);
+  Props props_of(const SvgElement& n, int line);
 
   // What a message names: `prefix` then `name` ("attribute " "x1", or "stroke-width" alone); the
   // string is built only for an error.
@@ -261,10 +325,10 @@ class Parser {
   // A length in user units: a number with an optional unit (px, pt, pc, mm, cm, in, em, ex) or a
   // percentage of `ref`.
   double length(std::string_view text, What what, int line, double ref);
-  double length_attr(const pugi::xml_node& n, const char* attr, double def, int line, double ref) {
-    const pugi::xml_attribute a = n.attribute(attr);
+  double length_attr(const SvgElement& n, const char* attr, double def, int line, double ref) {
+    const std::string_view* a = n.attribute(attr);
     if (!a) return def;
-    return length(a.value(), What("attribute ", attr), line, ref);
+    return length(*a, What("attribute ", attr), line, ref);
   }
   std::vector<double> number_list(std::string_view text, std::string_view what, int line);
   // The same into `out` (cleared first; its capacity is reused from shape to shape).
@@ -274,7 +338,16 @@ class Parser {
   SvgPaint paint(std::string_view v, const SvgPaint& inherited, Rgba8 current, const char* prop, int line);
   void parse_aspect(std::string_view text, std::string& align, bool& slice, int line);
   void path_data(std::string_view d, Path2& path, int line);
-  void shape(const pugi::xml_node& n, std::string_view name, const Frame& f, int line);
+  void shape(const SvgElement& n, std::string_view name, const Frame& f, int line);
+  void check_size() const;
+  // The root element's viewport (width, height, viewBox, preserveAspectRatio).
+  void root_viewport(const SvgElement& root);
+  // Reads an element (style, transform, viewport; a shape into the display list) as the child of
+  // the innermost open group; true if it is a group whose children are to be read next (it is
+  // then open until leave()).
+  bool enter(const SvgElement& n);
+  void leave() { stack_.pop_back(); }
+  SvgDocument finish();
   void count_commands(std::size_t n, int line) {
     commands_ += n;
     if (commands_ > limits_.max_path_commands)
@@ -289,21 +362,24 @@ class Parser {
   std::vector<double> numbers_;                          // reused by the shapes' point lists
   std::size_t commands_ = 0, warning_count_ = 0;
   std::string_view element_ = "svg";  // the element being read, for messages (a view into the buffer)
+  std::vector<Frame> stack_;          // the open groups
+  Frame top_;                         // the root's parent: initial style, root viewport
+  std::size_t visited_ = 0;           // elements read
+  bool first_ = true;                 // the next element is the root
 };
 
-Parser::Props Parser::props_of(const pugi::xml_node& n, int line) {
+Parser::Props Parser::props_of(const SvgElement& n, int line) {
   Props p;
-  pugi::xml_attribute style;
-  for (const pugi::xml_attribute& a : n.attributes()) {
-    const std::string_view name = a.name();
-    if (name == "style") {
-      if (!style) style = a;  // the first, as pugixml's attribute("style") finds it
+  const std::string_view* style = nullptr;
+  for (const SvgXmlAttribute& a : n.attributes) {
+    if (a.name == "style") {
+      if (!style) style = &a.value;  // the first, as pugixml's attribute("style") finds it
     } else {
-      p.set(prop_index(name), a.value());
+      p.set(prop_index(a.name), a.value);
     }
   }
-  if (const pugi::xml_attribute st = style) {
-    std::string_view s = st.value();
+  if (style) {
+    std::string_view s = *style;
     while (!s.empty()) {
       const std::size_t semi = s.find(';');
       const std::string_view decl = s.substr(0, semi);
@@ -638,7 +714,7 @@ void Parser::path_data(std::string_view d, Path2& path, int line) {
   count_commands(count % 4096, line);
 }
 
-void Parser::shape(const pugi::xml_node& n, std::string_view name, const Frame& f, int line) {
+void Parser::shape(const SvgElement& n, std::string_view name, const Frame& f, int line) {
   SvgItem item;
   item.ctm = f.ctm;
   item.style = f.style;
@@ -653,7 +729,7 @@ void Parser::shape(const pugi::xml_node& n, std::string_view name, const Frame& 
     p.line_to({length_attr(n, "x2", 0, line, vw), length_attr(n, "y2", 0, line, vh)});
     count_commands(2, line);
   } else if (name == "polyline" || name == "polygon") {
-    number_list(n.attribute("points").value(), "attribute points", line, numbers_);
+    number_list(n.value_or_empty("points"), "attribute points", line, numbers_);
     const std::vector<double>& v = numbers_;
     if (v.size() % 2) error(line, "attribute points: an odd number of coordinates (" + std::to_string(v.size()) + ")");
     count_commands(v.size() / 2, line);
@@ -666,9 +742,9 @@ void Parser::shape(const pugi::xml_node& n, std::string_view name, const Frame& 
     const double x = length_attr(n, "x", 0, line, vw), y = length_attr(n, "y", 0, line, vh);
     const double w = length_attr(n, "width", 0, line, vw), h = length_attr(n, "height", 0, line, vh);
     if (w < 0 || h < 0) error(line, "rect: negative width or height");
-    const pugi::xml_attribute arx = n.attribute("rx"), ary = n.attribute("ry");
-    double rx = arx ? length(arx.value(), "attribute rx", line, vw) : -1;
-    double ry = ary ? length(ary.value(), "attribute ry", line, vh) : -1;
+    const std::string_view *arx = n.attribute("rx"), *ary = n.attribute("ry");
+    double rx = arx ? length(*arx, "attribute rx", line, vw) : -1;
+    double ry = ary ? length(*ary, "attribute ry", line, vh) : -1;
     if ((arx && rx < 0) || (ary && ry < 0)) error(line, "rect: negative rx or ry");
     if (rx < 0) rx = ry < 0 ? 0 : ry;
     if (ry < 0) ry = rx;
@@ -701,9 +777,9 @@ void Parser::shape(const pugi::xml_node& n, std::string_view name, const Frame& 
     if (name == "circle") {
       rx = ry = length_attr(n, "r", 0, line, diag);
     } else {
-      const pugi::xml_attribute arx = n.attribute("rx"), ary = n.attribute("ry");
-      rx = arx && std::string_view(arx.value()) != "auto" ? length(arx.value(), "attribute rx", line, vw) : -1;
-      ry = ary && std::string_view(ary.value()) != "auto" ? length(ary.value(), "attribute ry", line, vh) : -1;
+      const std::string_view *arx = n.attribute("rx"), *ary = n.attribute("ry");
+      rx = arx && *arx != "auto" ? length(*arx, "attribute rx", line, vw) : -1;
+      ry = ary && *ary != "auto" ? length(*ary, "attribute ry", line, vh) : -1;
       if (rx < 0 && ry < 0) rx = ry = 0;
       if (rx < 0) rx = ry;
       if (ry < 0) ry = rx;
@@ -722,47 +798,40 @@ void Parser::shape(const pugi::xml_node& n, std::string_view name, const Frame& 
       p.close();
     }
   } else {  // path
-    path_data(n.attribute("d").value(), p, line);
+    path_data(n.value_or_empty("d"), p, line);
   }
   ++doc_.elements;
   if (f.visible && !p.empty()) doc_.items.push_back(std::move(item));
 }
 
-SvgDocument Parser::run() {
+void Parser::check_size() const {
   if (text_.size() > limits_.max_bytes)
     fail(doc_.name + ": the file has " + std::to_string(text_.size()) + " bytes (at most " +
          std::to_string(limits_.max_bytes) + ")");
-  // Parsed once, in place, in a copy of the text (the parser writes its terminators into the
-  // buffer; text_ stays intact for line numbers).  parse_default less parse_cdata: the flags that
-  // change attribute values (entities, whitespace and line-end normalisation) stay, so the values
-  // are the same as before; character data is never read.
-  std::string buffer(text_);
-  pugi::xml_document xml;
-  constexpr unsigned kFlags = pugi::parse_escapes | pugi::parse_wconv_attribute | pugi::parse_eol;
-  const pugi::xml_parse_result res = xml.load_buffer_inplace(buffer.data(), buffer.size(), kFlags, pugi::encoding_utf8);
-  if (!res) error(line_of(res.offset), std::string("malformed XML: ") + res.description());
-  const pugi::xml_node root = xml.document_element();
-  std::string root_name = root.name();
+}
+
+void Parser::root_viewport(const SvgElement& root) {
+  std::string root_name(root.name);
   if (root_name.rfind("svg:", 0) == 0) root_name = root_name.substr(4);
-  if (root_name != "svg") error(line_of(root), "the root element is <" + std::string(root.name()) + ">, not <svg>");
+  if (root_name != "svg") error(line_of(root), "the root element is <" + std::string(root.name) + ">, not <svg>");
   const int rl = line_of(root);
 
   // The root viewport: width/height (lengths; a percentage is of the viewBox size), viewBox and
   // preserveAspectRatio.
-  if (const pugi::xml_attribute vb = root.attribute("viewBox")) {
-    const std::vector<double> v = number_list(vb.value(), "attribute viewBox", rl);
+  if (const std::string_view* vb = root.attribute("viewBox")) {
+    const std::vector<double> v = number_list(*vb, "attribute viewBox", rl);
     if (v.size() != 4) error(rl, "attribute viewBox: expected 4 numbers, got " + std::to_string(v.size()));
     if (v[2] < 0 || v[3] < 0) error(rl, "attribute viewBox: negative width or height");
     if (v[2] == 0 || v[3] == 0) error(rl, "attribute viewBox: zero width or height (nothing can be drawn)");
     doc_.has_viewbox = true;
     doc_.viewbox = {v[0], v[1], v[0] + v[2], v[1] + v[3]};
   }
-  if (const pugi::xml_attribute par = root.attribute("preserveAspectRatio")) parse_aspect(par.value(), doc_.align, doc_.slice, rl);
+  if (const std::string_view* par = root.attribute("preserveAspectRatio")) parse_aspect(*par, doc_.align, doc_.slice, rl);
   const double vbw = doc_.viewbox.xmax - doc_.viewbox.xmin, vbh = doc_.viewbox.ymax - doc_.viewbox.ymin;
   auto size_attr = [&](const char* a, double vb_len, double def) -> double {
-    const pugi::xml_attribute at = root.attribute(a);
-    if (!at || trim(at.value()) == "auto") return -1;
-    const double v = length(at.value(), What("attribute ", a), rl, doc_.has_viewbox ? vb_len : def);
+    const std::string_view* at = root.attribute(a);
+    if (!at || trim(*at) == "auto") return -1;
+    const double v = length(*at, What("attribute ", a), rl, doc_.has_viewbox ? vb_len : def);
     if (v <= 0) error(rl, std::string("attribute ") + a + ": the drawing must have a positive size");
     return v;
   };
@@ -788,95 +857,162 @@ SvgDocument Parser::run() {
   // copied as it grows; bounded by the element limit.
   doc_.items.reserve(std::min<std::size_t>(static_cast<std::size_t>(std::count(text_.begin(), text_.end(), '<')),
                                            limits_.max_elements));
-  // Walk the tree in document order (painter's order) with an explicit stack of the open groups,
-  // each with its next child: a shape is read where it is met, never copied onto the stack.
-  std::vector<Frame> stack;
-  Frame top;
-  top.node = root;
-  top.viewport = {vbw > 0 && doc_.has_viewbox ? vbw : w, vbh > 0 && doc_.has_viewbox ? vbh : h};
-  auto next_element = [](pugi::xml_node c) {
-    while (c && c.type() != pugi::node_element) c = c.next_sibling();
-    return c;
-  };
-  std::size_t elements = 0;
-  bool first = true;
-  // Reads element f.node (style, transform, viewport); a group is pushed to have its children read.
-  auto visit = [&](Frame&& f) {
-    const pugi::xml_node n = f.node;
-    const int line = line_of(n);
-    if (++elements > limits_.max_elements)
-      error(line, "more than " + std::to_string(limits_.max_elements) + " elements");
-    if (f.depth > limits_.max_depth) error(line, "elements nested deeper than " + std::to_string(limits_.max_depth) + " levels");
-    std::string_view name = n.name();
-    if (name.rfind("svg:", 0) == 0) name = name.substr(4);
-    if (name.find(':') != std::string_view::npos) return;  // another namespace (editor metadata)
-    element_ = name;
-    const bool is_root = first;
-    first = false;
+  top_.viewport = {vbw > 0 && doc_.has_viewbox ? vbw : w, vbh > 0 && doc_.has_viewbox ? vbh : h};
+}
 
-    static constexpr std::string_view kSilent[] = {"defs", "symbol", "title", "desc", "metadata", "clipPath", "mask", "marker",
-                                                   "pattern", "linearGradient", "radialGradient", "filter", "script"};
-    if (std::find(std::begin(kSilent), std::end(kSilent), name) != std::end(kSilent)) return;
-    static constexpr std::string_view kShapes[] = {"line", "polyline", "polygon", "rect", "circle", "ellipse", "path"};
-    const auto shape_name = std::find(std::begin(kShapes), std::end(kShapes), name);
-    const bool is_shape = shape_name != std::end(kShapes);
-    if (is_shape) name = *shape_name;  // the static name, which the display list keeps
-    const bool is_group = name == "g" || name == "a" || name == "switch" || name == "svg";
-    if (!is_shape && !is_group) {
-      warn(line, "<" + std::string(name) + "> is not supported; skipped");
-      return;
-    }
-    const Props p = props_of(n, line);
-    if (const auto* d = p.get(Prop::Display); d && trim(*d) == "none") return;
-    apply_style(p, f, line);
-    if (const auto* t = p.get(Prop::Transform)) f.ctm = f.ctm * transform_attr(*t, line);
-    if (name == "svg" && !is_root) {
-      // A nested viewport: x, y, width, height and its own viewBox (no clipping to it).
-      const double x = length_attr(n, "x", 0, line, f.viewport.x), y = length_attr(n, "y", 0, line, f.viewport.y);
-      const double nw = length_attr(n, "width", f.viewport.x, line, f.viewport.x);
-      const double nh = length_attr(n, "height", f.viewport.y, line, f.viewport.y);
-      f.ctm = f.ctm * translate2d(x, y);
-      if (const pugi::xml_attribute vb = n.attribute("viewBox")) {
-        const std::vector<double> v = number_list(vb.value(), "attribute viewBox", line);
-        if (v.size() != 4 || v[2] <= 0 || v[3] <= 0) error(line, "attribute viewBox: expected 4 numbers with positive size");
-        std::string align = "xMidYMid";
-        bool slice = false;
-        if (const pugi::xml_attribute par = n.attribute("preserveAspectRatio")) parse_aspect(par.value(), align, slice, line);
-        if (nw > 0 && nh > 0) f.ctm = f.ctm * svg_viewbox_transform({v[0], v[1], v[0] + v[2], v[1] + v[3]}, nw, nh, align, slice);
-        f.viewport = {v[2], v[3]};
-      } else {
-        f.viewport = {nw, nh};
-      }
-    }
-    if (is_shape) {
-      shape(n, name, f, line);
-      return;
-    }
-    f.next = next_element(n.first_child());
-    stack.push_back(std::move(f));
-  };
-  visit(std::move(top));
-  while (!stack.empty()) {
-    Frame& g = stack.back();
-    if (!g.next) {
-      stack.pop_back();
-      continue;
-    }
-    Frame child = g;  // inherits style, transform and viewport
-    child.node = g.next;
-    child.depth = g.depth + 1;
-    g.next = next_element(g.next.next_sibling());
-    visit(std::move(child));  // may push (g is not used after this)
+bool Parser::enter(const SvgElement& n) {
+  // The element inherits style, transform and viewport from its group (the root from top_).
+  Frame f = stack_.empty() ? top_ : stack_.back();
+  f.depth = stack_.empty() ? 0 : stack_.back().depth + 1;
+  const int line = line_of(n);
+  if (++visited_ > limits_.max_elements) error(line, "more than " + std::to_string(limits_.max_elements) + " elements");
+  if (f.depth > limits_.max_depth) error(line, "elements nested deeper than " + std::to_string(limits_.max_depth) + " levels");
+  std::string_view name = n.name;
+  if (name.rfind("svg:", 0) == 0) name = name.substr(4);
+  if (name.find(':') != std::string_view::npos) return false;  // another namespace (editor metadata)
+  element_ = name;
+  const bool is_root = first_;
+  first_ = false;
+
+  static constexpr std::string_view kSilent[] = {"defs", "symbol", "title", "desc", "metadata", "clipPath", "mask", "marker",
+                                                 "pattern", "linearGradient", "radialGradient", "filter", "script"};
+  if (std::find(std::begin(kSilent), std::end(kSilent), name) != std::end(kSilent)) return false;
+  static constexpr std::string_view kShapes[] = {"line", "polyline", "polygon", "rect", "circle", "ellipse", "path"};
+  const auto shape_name = std::find(std::begin(kShapes), std::end(kShapes), name);
+  const bool is_shape = shape_name != std::end(kShapes);
+  if (is_shape) name = *shape_name;  // the static name, which the display list keeps
+  const bool is_group = name == "g" || name == "a" || name == "switch" || name == "svg";
+  if (!is_shape && !is_group) {
+    warn(line, "<" + std::string(name) + "> is not supported; skipped");
+    return false;
   }
+  const Props p = props_of(n, line);
+  if (const auto* d = p.get(Prop::Display); d && trim(*d) == "none") return false;
+  apply_style(p, f, line);
+  if (const auto* t = p.get(Prop::Transform)) f.ctm = f.ctm * transform_attr(*t, line);
+  if (name == "svg" && !is_root) {
+    // A nested viewport: x, y, width, height and its own viewBox (no clipping to it).
+    const double x = length_attr(n, "x", 0, line, f.viewport.x), y = length_attr(n, "y", 0, line, f.viewport.y);
+    const double nw = length_attr(n, "width", f.viewport.x, line, f.viewport.x);
+    const double nh = length_attr(n, "height", f.viewport.y, line, f.viewport.y);
+    f.ctm = f.ctm * translate2d(x, y);
+    if (const std::string_view* vb = n.attribute("viewBox")) {
+      const std::vector<double> v = number_list(*vb, "attribute viewBox", line);
+      if (v.size() != 4 || v[2] <= 0 || v[3] <= 0) error(line, "attribute viewBox: expected 4 numbers with positive size");
+      std::string align = "xMidYMid";
+      bool slice = false;
+      if (const std::string_view* par = n.attribute("preserveAspectRatio")) parse_aspect(*par, align, slice, line);
+      if (nw > 0 && nh > 0) f.ctm = f.ctm * svg_viewbox_transform({v[0], v[1], v[0] + v[2], v[1] + v[3]}, nw, nh, align, slice);
+      f.viewport = {v[2], v[3]};
+    } else {
+      f.viewport = {nw, nh};
+    }
+  }
+  if (is_shape) {
+    shape(n, name, f, line);
+    return false;
+  }
+  stack_.push_back(std::move(f));
+  return true;
+}
+
+SvgDocument Parser::finish() {
   if (warning_count_ > doc_.warnings.size())
     doc_.warnings.push_back(doc_.name + ": " + std::to_string(warning_count_ - doc_.warnings.size()) + " more warnings");
   return std::move(doc_);
 }
 
+SvgDocument Parser::run_dom() {
+  check_size();
+  // Parsed once, in place, in a copy of the text (the parser writes its terminators into the
+  // buffer; text_ stays intact for line numbers).  parse_default less parse_cdata: the flags that
+  // change attribute values (entities, whitespace and line-end normalisation) stay, so the values
+  // are the same as before; character data is never read.
+  std::string buffer(text_);
+  pugi::xml_document xml;
+  constexpr unsigned kFlags = pugi::parse_escapes | pugi::parse_wconv_attribute | pugi::parse_eol;
+  const pugi::xml_parse_result res = xml.load_buffer_inplace(buffer.data(), buffer.size(), kFlags, pugi::encoding_utf8);
+  if (!res) error(line_of(res.offset), std::string("malformed XML: ") + res.description());
+  std::vector<SvgXmlAttribute> attrs;
+  auto element_of = [&](const pugi::xml_node& node) {
+    attrs.clear();
+    for (const pugi::xml_attribute& a : node.attributes()) attrs.push_back({a.name(), a.value()});
+    return SvgElement{node.name(), node.offset_debug(), attrs};
+  };
+  auto next_element = [](pugi::xml_node c) {
+    while (c && c.type() != pugi::node_element) c = c.next_sibling();
+    return c;
+  };
+  const pugi::xml_node root = xml.document_element();
+  const SvgElement r = element_of(root);
+  root_viewport(r);
+  // Document order (painter's order): each open group with its next child element to read.
+  std::vector<pugi::xml_node> next;
+  if (enter(r)) next.push_back(next_element(root.first_child()));
+  while (!next.empty()) {
+    const pugi::xml_node c = next.back();
+    if (!c) {
+      next.pop_back();
+      leave();
+      continue;
+    }
+    next.back() = next_element(c.next_sibling());
+    if (enter(element_of(c))) next.push_back(next_element(c.first_child()));
+  }
+  return finish();
+}
+
+std::optional<SvgDocument> Parser::run_stream() {
+  check_size();
+  SvgXmlReader reader(text_);
+  std::size_t skipped = 0;  // depth inside an element whose children are not read
+  for (;;) {
+    switch (reader.next()) {
+      case SvgXmlReader::Event::Unsupported:
+        return std::nullopt;
+      case SvgXmlReader::Event::Done:
+        return finish();
+      case SvgXmlReader::Event::Start: {
+        if (skipped > 0) {
+          if (!reader.self_closing()) ++skipped;
+          break;
+        }
+        const SvgElement e{reader.name(), static_cast<std::ptrdiff_t>(reader.offset()), reader.attributes()};
+        if (first_) root_viewport(e);
+        const bool open = enter(e);
+        if (reader.self_closing()) {
+          if (open) leave();
+        } else if (!open) {
+          skipped = 1;
+        }
+        break;
+      }
+      case SvgXmlReader::Event::End:
+        if (skipped > 0) --skipped;
+        else leave();
+        break;
+    }
+  }
+}
+
 }  // namespace
 
 SvgDocument parse_svg(std::string_view text, const std::string& name, const SvgLimits& limits) {
-  return Parser(text, name, limits).run();
+  // The pull reader where it reads the text; for anything else, and for every error (so that
+  // errors are worded and ordered as the tree reader finds them: malformed XML first), the tree.
+  try {
+    if (std::optional<SvgDocument> doc = parse_svg_streaming(text, name, limits)) return std::move(*doc);
+  } catch (const Error&) {
+  }
+  return parse_svg_tree(text, name, limits);
+}
+
+std::optional<SvgDocument> parse_svg_streaming(std::string_view text, const std::string& name, const SvgLimits& limits) {
+  return Parser(text, name, limits).run_stream();
+}
+
+SvgDocument parse_svg_tree(std::string_view text, const std::string& name, const SvgLimits& limits) {
+  return Parser(text, name, limits).run_dom();
 }
 
 SvgDocument load_svg(const std::string& path, const SvgLimits& limits) {
