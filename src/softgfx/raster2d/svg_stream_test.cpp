@@ -139,7 +139,7 @@ bool expect_same_documents(const std::string& text, const SvgLimits& limits = {}
 
 TEST(SvgStream, ProjectDrawingsReadAlikeByBothReaders) {
   for (const char* file : {"examples/svg/house.svg", "examples/svg/paths.svg", "fuzz/corpus/svg/shapes.svg",
-                           "fuzz/corpus/svg/paths.svg", "fuzz/corpus/svg/strokes.svg"}) {
+                           "fuzz/corpus/svg/paths.svg", "fuzz/corpus/svg/strokes.svg", "fuzz/corpus/svg/markup.svg"}) {
     std::ifstream in(std::string(SOFTGFX_SOURCE_DIR) + "/" + file, std::ios::binary);
     ASSERT_TRUE(in) << file;
     std::stringstream ss;
