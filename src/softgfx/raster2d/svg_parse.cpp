@@ -27,7 +27,9 @@
 #include <softgfx/raster2d/svg_xml_reader.h>
 #include <softgfx/util/double_chars.h>
 #include <softgfx/util/error.h>
+#include <softgfx/util/huge_pages.h>
 #include <softgfx/util/input_file.h>
+#include <softgfx/util/mapped_input_file.h>
 
 namespace softgfx {
 namespace {
@@ -218,8 +220,8 @@ struct SvgElement {
   std::span<const SvgXmlAttribute> attributes;
   // The first attribute of that name (as pugixml's attribute(name) finds it), or null.
   const std::string_view* attribute(std::string_view n) const {
-    for (const SvgXmlAttribute& a : attributes)
-      if (a.name == n) return &a.value;
+    for (const SvgXmlAttribute& a : attributes)  // (the first character before any memcmp)
+      if (a.name.size() == n.size() && (n.empty() || a.name[0] == n[0]) && a.name == n) return &a.value;
     return nullptr;
   }
   std::string_view value_or_empty(std::string_view n) const {
@@ -854,9 +856,10 @@ void Parser::root_viewport(const SvgElement& root) {
   doc_.height = h;
 
   // Room for the display list at once (an element has at least one '<'), so that it is not
-  // copied as it grows; bounded by the element limit.
-  doc_.items.reserve(std::min<std::size_t>(static_cast<std::size_t>(std::count(text_.begin(), text_.end(), '<')),
-                                           limits_.max_elements));
+  // copied as it grows; bounded by the element limit.  In huge pages where the system has them
+  // (about 27 MB for 10^5 lines: thousands of first-touch page faults otherwise).
+  reserve_huge_pages(doc_.items, std::min<std::size_t>(static_cast<std::size_t>(std::count(text_.begin(), text_.end(), '<')),
+                                                   limits_.max_elements));
   top_.viewport = {vbw > 0 && doc_.has_viewbox ? vbw : w, vbh > 0 && doc_.has_viewbox ? vbh : h};
 }
 
@@ -1017,6 +1020,9 @@ SvgDocument parse_svg_tree(std::string_view text, const std::string& name, const
 
 SvgDocument load_svg(const std::string& path, const SvgLimits& limits) {
   // Regular files only (a directory, FIFO or device is an Io Error naming the path and why).
+  // Mapped where it can be (the parser reads the text once, in place), else read.
+  const MappedInputFile mapped(path, limits.max_bytes, "an SVG file");
+  if (mapped.mapped()) return parse_svg(mapped.text(), path, limits);
   const std::string text = read_input_file(path, limits.max_bytes, "an SVG file");
   return parse_svg(text, path, limits);
 }
