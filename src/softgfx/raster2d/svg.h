@@ -1,10 +1,11 @@
-// SVG drawings rendered with the 2D raster algorithms.  The parser (pugixml) turns the subset of
-// SVG that simple drawings use into a display list: one item per shape, holding its outline as a
-// path in user units, the current transformation matrix composed from the nested `transform`
-// attributes, and its resolved style.  The renderer maps user units to the viewport with the
-// window→viewport transform of the viewBox (preserveAspectRatio), flattens curves adaptively,
-// fills with the scan-line fill (non-zero / even-odd) and strokes 1-pixel lines with Bresenham and
-// wider ones as filled outlines, everything clipped analytically to the canvas and aliased.
+// SVG drawings rendered with the 2D raster algorithms.  The parser (a one-pass pull reader of the
+// XML; pugixml's tree for other text) turns the subset of SVG that simple drawings use into a
+// display list: one item per shape, holding its outline as a path in user units, the current
+// transformation matrix composed from the nested `transform` attributes, and its resolved style.
+// The renderer maps user units to the viewport with the window→viewport transform of the viewBox
+// (preserveAspectRatio), flattens curves adaptively, fills with the scan-line fill (non-zero /
+// even-odd) and strokes 1-pixel lines with Bresenham and wider ones as filled outlines, everything
+// clipped analytically to the canvas and aliased.
 //   Elements: svg (nested too), g, a, switch, line, polyline, polygon, rect (rx, ry), circle,
 //   ellipse, path (M L H V C S Q T A Z, absolute and relative).  Skipped silently: defs, symbol,
 //   title, desc, metadata and foreign-namespace elements; anything else is skipped with a warning.
