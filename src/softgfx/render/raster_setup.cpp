@@ -2,6 +2,7 @@
 // program, its edge functions and its attribute planes, and binned into the tiles it touches.
 // Invariants: planes are set up against the whole viewport, so they do not depend on the bands
 // or row ranges; a part's bins are written by one thread in polygon order.
+#include <softgfx/raster/detail/triangle_setup.h>
 #include <softgfx/render/detail/raster_impl.h>
 
 #include <algorithm>
@@ -61,7 +62,28 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
 
   const bool with_ids = options.visibility != Visibility::ZBuffer;
   const bool whole_image = band.y0 == 0 && band.y1 == height;
+  // The set-up reads each polygon's vertices and attributes from the shared arrays, which a frame
+  // of a large mesh does not keep in the caches: it fetches those of the polygon kPrefetchAhead
+  // places ahead, so that they arrive while the polygons before it are set up.
+  constexpr std::size_t kPrefetchAhead = 8;
+  const std::size_t shared = list.shared_count();
+  const std::size_t attribute_bytes = static_cast<std::size_t>(list.attribute_count) * sizeof(float);
+  const std::size_t polygon_count = part.polygons.size();
+  TileRecord rec;  // (every field is set for each polygon and triangle before it is binned)
   for (const ScreenPolygon& poly : part.polygons) {
+    if (const std::size_t ahead = static_cast<std::size_t>(&poly - part.polygons.data()) + kPrefetchAhead; ahead < polygon_count) {
+      const ScreenPolygon& next = part.polygons[ahead];
+      const std::uint32_t* c = part.corners.data() + next.first;
+      for (int k = 0; k < 3; ++k)
+        if (c[k] < shared) {
+          __builtin_prefetch(&list.vertices[c[k]].x);  // x, y, depth: what the set-up reads
+          if (attribute_bytes > 0) {
+            const float* a = list.attributes.data() + static_cast<std::size_t>(c[k]) * static_cast<std::size_t>(list.attribute_count);
+            __builtin_prefetch(a);
+            __builtin_prefetch(reinterpret_cast<const char*>(a) + attribute_bytes - 1);
+          }
+        }
+    }
     // A polygon whose rows (with a pixel to spare for snapping) miss the band has no triangle in it.
     if (!whole_image) {
       float y_min = std::numeric_limits<float>::infinity(), y_max = -y_min;
@@ -78,7 +100,6 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
     const bool textured = !samplers[material].empty();
     const Program program = choose_program(options.shading, plain(material), md.curved[poly.triangle] != 0);
     const bool flat = options.shading == ShadingMode::Flat;
-    TileRecord rec;
     rec.material = static_cast<std::uint16_t>(material);
     rec.program = program;
     rec.model = shading->model(material);
@@ -119,32 +140,57 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
     const int tangent_planes = program == Program::Phong && layout.tangent >= 0 && !md.tangents.empty() ? 3 : 0;
 
     // Set up against the whole viewport, so that a triangle's planes do not depend on the bands.
-    for_each_fan_triangle(list, part, poly, viewport, [&](const RasterTriangle& tri, const std::uint32_t* corner) {
-      if (tri.bounds.intersect(band).empty()) return;
+    // The polygon fanned into triangles (corner 0, k, k + 1) as for_each_fan_triangle does, with
+    // the barycentric basis computed once per triangle for its depth and attribute planes.
+    const std::uint32_t* fan = part.corners.data() + poly.first;
+    const ScreenVertex& v0 = list.vertex(part, fan[0]);
+    const float* a0 = list.attributes_of(part, fan[0]);
+    const float z0 = persp ? v0.depth : 1.0f;
+    for (int k = 1; k + 1 < poly.count; ++k) {
+      const ScreenVertex& v1 = list.vertex(part, fan[k]);
+      const ScreenVertex& v2 = list.vertex(part, fan[k + 1]);
+      const Vec2f xy[3] = {{v0.x, v0.y}, {v1.x, v1.y}, {v2.x, v2.y}};
+      RasterTriangle tri;
+      if (!detail::setup_edges(xy, viewport, tri)) continue;
+      if (tri.bounds.intersect(band).empty()) continue;
       if (std::max(tri.bounds.y0, row_begin) >= band.y0) ++rasterized;
-      const float* a0 = list.attributes_of(part, corner[0]);
-      const float* a1 = list.attributes_of(part, corner[1]);
-      const float* a2 = list.attributes_of(part, corner[2]);
-      const float z[3] = {list.vertex(part, corner[0]).depth, list.vertex(part, corner[1]).depth,
-                          list.vertex(part, corner[2]).depth};
+      const detail::PlaneBasis basis = detail::plane_basis(tri);
+      {
+        const float depth[3] = {v0.depth, v1.depth, v2.depth};
+        detail::basis_planes(basis, depth, depth + 1, depth + 2, 1, &tri.depth);
+      }
+      const float* a1 = list.attributes_of(part, fan[k]);
+      const float* a2 = list.attributes_of(part, fan[k + 1]);
       // Attribute planes: a·ζ under perspective (divided by ζ = 1/w per pixel: perspective-correct),
       // a itself under a parallel projection (w = 1).
       int n = 0;
-      const float z0 = persp ? z[0] : 1.0f, z1 = persp ? z[1] : 1.0f, z2 = persp ? z[2] : 1.0f;
+      const float z1 = persp ? v1.depth : 1.0f, z2 = persp ? v2.depth : 1.0f;
+      if (program == Program::Gouraud) {
+        // The common case on its own: the three colour channels, no other plane.
+        const int* g = gouraud_index[side];
+        for (int c = 0; c < 3; ++c) va[c] = a0[g[c]] * z0, vb[c] = a1[g[c]] * z1, vc[c] = a2[g[c]] * z2;
+        detail::basis_planes(basis, va, vb, vc, 3, pl);
+        rec.edges = tri;
+        rec.plane_count = 3;
+        record_bins.add(p, tri.bounds, rec);
+        plane_bins.add(p, tri.bounds, pl, 3);
+        if (with_ids) id_bins.add(p, tri.bounds, id);
+        continue;
+      }
       for (int c = 0; c < n_const; ++c, ++n) va[n] = face_terms[c] * z0, vb[n] = face_terms[c] * z1, vc[n] = face_terms[c] * z2;
       for (int c = 0; c < n_attr; ++c, ++n) va[n] = a0[index[c]] * z0, vb[n] = a1[index[c]] * z1, vc[n] = a2[index[c]] * z2;
       for (int c = 0; c < uv_planes; ++c, ++n)
         va[n] = a0[layout.uv + c] * z0, vb[n] = a1[layout.uv + c] * z1, vc[n] = a2[layout.uv + c] * z2;
       for (int c = 0; c < tangent_planes; ++c, ++n)
         va[n] = a0[layout.tangent + c] * z0, vb[n] = a1[layout.tangent + c] * z1, vc[n] = a2[layout.tangent + c] * z2;
-      tri.planes(va, vb, vc, n, pl);
+      detail::basis_planes(basis, va, vb, vc, n, pl);
       if (program != Program::Gouraud) pl[n++] = {extra.x, extra.y, extra.z};
       rec.edges = tri;
       rec.plane_count = static_cast<std::uint8_t>(n);
       record_bins.add(p, tri.bounds, rec);
       plane_bins.add(p, tri.bounds, pl, static_cast<std::size_t>(n));
       if (with_ids) id_bins.add(p, tri.bounds, id);
-    });
+    }
   }
   part_rasterized[p] += rasterized;
 }

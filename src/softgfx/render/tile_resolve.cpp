@@ -3,6 +3,10 @@
 // Invariants: the values written are the tile's own, bit for bit, with or without AVX2.
 #include <softgfx/render/detail/tile_resolve.h>
 
+// (simd.h says whether the build has AVX2: without it, SOFTGFX_SIMD_AVX2 is undefined here and
+// the resolve silently falls back to its scalar loop.)
+#include <softgfx/raster/detail/simd.h>
+
 #include <cstddef>
 #include <cstdint>
 

@@ -9,7 +9,10 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
+#include <memory>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include <softgfx/raster/rasterizer.h>
@@ -31,6 +34,37 @@ struct TileGrid {
     const int x0 = area.x0 + (t % cols) * kTileSize, y0 = area.y0 + (t / cols) * kTileSize;
     return ScreenRect{x0, y0, std::min(x0 + kTileSize, area.x1), std::min(y0 + kTileSize, area.y1)};
   }
+};
+
+// A growable array of trivially copyable items that appends n of them with one capacity check
+// (std::vector::push_back checks per item, insert() calls memmove): a tile bin.  Its storage is
+// kept from frame to frame; clear() only forgets the items.
+template <typename T>
+class BinBuffer {
+  static_assert(std::is_trivially_copyable_v<T>);
+
+ public:
+  void clear() { size_ = 0; }
+  std::size_t size() const { return size_; }
+  const T* data() const { return data_.get(); }
+  // Room for n more items at the end, returned for the caller to fill (every one of them).
+  T* append(std::size_t n) {
+    if (size_ + n > capacity_) grow(size_ + n);
+    T* p = data_.get() + size_;
+    size_ += n;
+    return p;
+  }
+
+ private:
+  void grow(std::size_t need) {
+    const std::size_t cap = std::max({need, 2 * capacity_, std::size_t{16}});
+    std::unique_ptr<T[]> d = std::make_unique_for_overwrite<T[]>(cap);
+    if (size_ > 0) std::memcpy(d.get(), data_.get(), size_ * sizeof(T));
+    data_ = std::move(d);
+    capacity_ = cap;
+  }
+  std::unique_ptr<T[]> data_;
+  std::size_t size_ = 0, capacity_ = 0;
 };
 
 // Per part and per tile, the items (triangle records, their planes) of the triangles that touch
@@ -56,23 +90,24 @@ class TileBins {
     if (r.empty()) return;
     const int c0 = (r.x0 - grid_.area.x0) / kTileSize, c1 = (r.x1 - 1 - grid_.area.x0) / kTileSize;
     const int r0 = (r.y0 - grid_.area.y0) / kTileSize, r1 = (r.y1 - 1 - grid_.area.y0) / kTileSize;
-    std::vector<T>* base = bins_.data() + part * static_cast<std::size_t>(grid_.count());
+    BinBuffer<T>* base = bins_.data() + part * static_cast<std::size_t>(grid_.count());
     for (int row = r0; row <= r1; ++row)
       for (int col = c0; col <= c1; ++col) {
-        std::vector<T>& bin = base[row * grid_.cols + col];
-        for (std::size_t i = 0; i < n; ++i) bin.push_back(items[i]);  // (insert() would call memmove)
+        T* out = base[row * grid_.cols + col].append(n);
+        for (std::size_t i = 0; i < n; ++i) out[i] = items[i];
       }
   }
   void add(std::size_t part, const ScreenRect& bounds, const T& item) { add(part, bounds, &item, 1); }
 
   std::span<const T> get(std::size_t part, int tile) const {
-    return bins_[part * static_cast<std::size_t>(grid_.count()) + static_cast<std::size_t>(tile)];
+    const BinBuffer<T>& b = bins_[part * static_cast<std::size_t>(grid_.count()) + static_cast<std::size_t>(tile)];
+    return {b.data(), b.size()};
   }
 
  private:
   TileGrid grid_;
   std::size_t parts_ = 0;
-  std::vector<std::vector<T>> bins_;  // part-major
+  std::vector<BinBuffer<T>> bins_;  // part-major
 };
 
 }  // namespace softgfx

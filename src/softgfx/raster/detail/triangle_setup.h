@@ -1,0 +1,132 @@
+// Triangle setup for the edge-function rasterizer (Pineda 1988; rasterizer.h states the rules),
+// inline so that the tiled renderer's set-up loop computes a triangle's barycentric plane basis
+// once for its depth and all its attribute planes.  Invariants: every result is the one the
+// scalar definition gives, bit for bit (snapping is exact in floats as in doubles, the basis and
+// the planes are the same products and sums in the same order); the AVX2 snap has a scalar twin,
+// snap_vertices_scalar, that the tests compare it with.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <softgfx/raster/detail/simd.h>
+#include <softgfx/raster/rasterizer.h>
+
+namespace softgfx::detail {
+
+// Continuous raster coordinates of three vertices → the sub-pixel grid (round to nearest, even on
+// ties), X[k], Y[k]; false when one is NaN or beyond ±kMaxRasterCoordinate, so that the caller
+// drops the triangle instead of producing inexact edge values.  In doubles: s = v·256 is exact.
+inline bool snap_vertices_scalar(const Vec2f p[3], std::int64_t X[3], std::int64_t Y[3]) {
+  for (int k = 0; k < 3; ++k) {
+    const double sx = static_cast<double>(p[k].x) * kSubpixels, sy = static_cast<double>(p[k].y) * kSubpixels;
+    if (!(std::fabs(sx) <= kMaxRasterCoordinate * kSubpixels) || !(std::fabs(sy) <= kMaxRasterCoordinate * kSubpixels)) return false;
+    X[k] = static_cast<std::int64_t>(std::nearbyint(sx));
+    Y[k] = static_cast<std::int64_t>(std::nearbyint(sy));
+  }
+  return true;
+}
+
+// The same six snaps in one AVX register.  v·256 is exact in float too (a power of two; an
+// overflow gives ±inf, which fails the range test as the double does), |v·256| ≤ 2^24 is the same
+// test, and rounding the same exact value to the nearest integer gives the same integer, which
+// fits an int32.
+inline bool snap_vertices(const Vec2f p[3], std::int64_t X[3], std::int64_t Y[3]) {
+#if SOFTGFX_SIMD_AVX2
+  const __m256 v = _mm256_setr_ps(p[0].x, p[0].y, p[1].x, p[1].y, p[2].x, p[2].y, 0.0f, 0.0f);
+  const __m256 s = _mm256_mul_ps(v, _mm256_set1_ps(static_cast<float>(kSubpixels)));
+  const __m256 abs = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), s);
+  const __m256 ok = _mm256_cmp_ps(abs, _mm256_set1_ps(static_cast<float>(kMaxRasterCoordinate * kSubpixels)), _CMP_LE_OQ);
+  if ((_mm256_movemask_ps(ok) & 0x3f) != 0x3f) return false;
+  alignas(32) std::int32_t q[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(q), _mm256_cvtps_epi32(_mm256_round_ps(s, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC)));
+  for (int k = 0; k < 3; ++k) X[k] = q[2 * k], Y[k] = q[2 * k + 1];
+  return true;
+#else
+  return snap_vertices_scalar(p, X, Y);
+#endif
+}
+
+// ⌊a / 256⌋ and ⌈a / 256⌉: an arithmetic shift rounds toward −∞.
+constexpr std::int64_t floor_subpixels(std::int64_t a) { return a >> kSubpixelBits; }
+constexpr std::int64_t ceil_subpixels(std::int64_t a) { return -((-a) >> kSubpixelBits); }
+
+// Snaps, orients and computes the edge functions, bounds and 1/area2 of a triangle (everything
+// setup_triangle does but the depth plane).  False: it covers no pixel centre of the viewport.
+inline bool setup_edges(const Vec2f p[3], const ScreenRect& viewport, RasterTriangle& tri) {
+  std::int64_t X[3], Y[3];
+  if (!snap_vertices(p, X, Y)) return false;
+  std::int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
+  if (area2 == 0) return false;
+  tri.swapped = area2 < 0;
+  if (tri.swapped) {
+    std::swap(X[1], X[2]);
+    std::swap(Y[1], Y[2]);
+    area2 = -area2;
+  }
+
+  // Pixels whose centres 256·i + 128 lie within the snapped bounding box.
+  const std::int64_t half = kSubpixels / 2;
+  const std::int64_t min_x = std::min(X[0], std::min(X[1], X[2])), max_x = std::max(X[0], std::max(X[1], X[2]));
+  const std::int64_t min_y = std::min(Y[0], std::min(Y[1], Y[2])), max_y = std::max(Y[0], std::max(Y[1], Y[2]));
+  const ScreenRect box{static_cast<int>(ceil_subpixels(min_x - half)), static_cast<int>(ceil_subpixels(min_y - half)),
+                       static_cast<int>(floor_subpixels(max_x - half)) + 1, static_cast<int>(floor_subpixels(max_y - half)) + 1};
+  tri.bounds = box.intersect(viewport);
+  if (tri.bounds.empty()) return false;
+
+  // Edge k runs from vertex a to vertex b, opposite vertex k.
+  const std::int64_t px = std::int64_t{tri.bounds.x0} * kSubpixels + half;
+  const std::int64_t py = std::int64_t{tri.bounds.y0} * kSubpixels + half;
+  unsigned bias = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int a = k == 2 ? 0 : k + 1, b = k == 0 ? 2 : k - 1;
+    const std::int64_t dx = X[b] - X[a], dy = Y[b] - Y[a];
+    std::int64_t e = dx * (py - Y[a]) - dy * (px - X[a]);
+    // A centre exactly on a right or bottom edge is outside: E ≥ 0 becomes E − 1 ≥ 0, i.e. E > 0.
+    if (!is_top_left_edge(dx, dy)) {
+      e -= 1;
+      bias |= 1u << k;
+    }
+    tri.e0[k] = e;
+    tri.dx[k] = static_cast<std::int32_t>(dx);
+    tri.dy[k] = static_cast<std::int32_t>(dy);
+  }
+  tri.bias = bias;
+  tri.inv_area2 = 1.0 / static_cast<double>(area2);
+  return true;
+}
+
+// The barycentric weights λ_k = E_k / area2 (the unbiased edge functions) at the centre of the
+// bounds' corner pixel and their steps to the right and down, for the vertices in the triangle's
+// own (oriented) order.
+struct PlaneBasis {
+  double ec[3], sx[3], sy[3];
+  bool swapped;
+};
+
+inline PlaneBasis plane_basis(const RasterTriangle& t) {
+  PlaneBasis b;
+  for (int k = 0; k < 3; ++k) {
+    const double e = static_cast<double>(t.e0[k] + ((t.bias >> k) & 1u));
+    b.sx[k] = static_cast<double>(t.step_x(k)) * t.inv_area2;
+    b.sy[k] = static_cast<double>(t.step_y(k)) * t.inv_area2;
+    b.ec[k] = e * t.inv_area2;
+  }
+  b.swapped = t.swapped;
+  return b;
+}
+
+// n planes through a[i], b[i], c[i] at vertices 0, 1, 2 in the caller's order: value = Σ λ_k v_k.
+inline void basis_planes(const PlaneBasis& q, const float* a, const float* b, const float* c, int n, ScreenPlane* out) {
+  const float* v1 = q.swapped ? c : b;
+  const float* v2 = q.swapped ? b : c;
+  for (int i = 0; i < n; ++i) {
+    const double w0 = a[i], w1 = v1[i], w2 = v2[i];
+    out[i] = {static_cast<float>(q.ec[0] * w0 + q.ec[1] * w1 + q.ec[2] * w2),
+              static_cast<float>(q.sx[0] * w0 + q.sx[1] * w1 + q.sx[2] * w2),
+              static_cast<float>(q.sy[0] * w0 + q.sy[1] * w1 + q.sy[2] * w2)};
+  }
+}
+
+}  // namespace softgfx::detail

@@ -1,0 +1,120 @@
+// The inline triangle setup (raster/detail/triangle_setup.h): the AVX2 snap against its scalar
+// twin, the shift-based ⌊·/256⌋ and ⌈·/256⌉ against the real quotients, and the bounds and
+// planes of setup_triangle against a direct evaluation in doubles.
+#include <softgfx/raster/detail/triangle_setup.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace softgfx {
+namespace {
+
+// A coordinate for the snap test: mostly ordinary raster positions, some exactly on a half
+// sub-pixel (the ties of round-to-nearest-even), some at or just past the ±65536 limit, a few
+// non-finite.
+float snap_test_coordinate(std::mt19937& rng) {
+  std::uniform_int_distribution<int> kind(0, 9);
+  std::uniform_real_distribution<float> wide(-70000.0f, 70000.0f), screen(-10.0f, 2000.0f);
+  switch (kind(rng)) {
+    case 0: return static_cast<float>(std::uniform_int_distribution<int>(-4000, 4000)(rng)) / 512.0f;  // halves of 1/256
+    case 1: return std::uniform_int_distribution<int>(0, 1)(rng) ? 65536.0f : -65536.0f;
+    case 2: return std::nextafter(65536.0f, 1e9f) * (std::uniform_int_distribution<int>(0, 1)(rng) ? 1.0f : -1.0f);
+    case 3: return wide(rng);
+    case 4: {
+      const float special[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                               -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::max(), -0.0f,
+                               std::numeric_limits<float>::denorm_min()};
+      return special[std::uniform_int_distribution<int>(0, 5)(rng)];
+    }
+    default: return screen(rng);
+  }
+}
+
+TEST(TriangleSetup, SnapMatchesItsScalarTwin) {
+  std::mt19937 rng(7);
+  int accepted = 0, rejected = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    Vec2f p[3];
+    for (Vec2f& v : p) v = {snap_test_coordinate(rng), snap_test_coordinate(rng)};
+    std::int64_t X[3], Y[3], Xs[3], Ys[3];
+    const bool ok = detail::snap_vertices(p, X, Y);
+    ASSERT_EQ(ok, detail::snap_vertices_scalar(p, Xs, Ys)) << trial;
+    if (!ok) {
+      ++rejected;
+      continue;
+    }
+    ++accepted;
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_EQ(X[k], Xs[k]) << trial;
+      ASSERT_EQ(Y[k], Ys[k]) << trial;
+    }
+  }
+  // Both outcomes were exercised.
+  EXPECT_GT(accepted, 1000);
+  EXPECT_GT(rejected, 1000);
+}
+
+TEST(TriangleSetup, SnapRoundsHalvesToEven) {
+  // 1/512 pixel is half a sub-pixel: 0.5 → 0, 1.5 → 2, −0.5 → 0, −1.5 → −2 sub-pixels.
+  const Vec2f p[3] = {{0.5f / 256, 1.5f / 256}, {-0.5f / 256, -1.5f / 256}, {2.5f / 256, 65536.0f}};
+  std::int64_t X[3], Y[3];
+  ASSERT_TRUE(detail::snap_vertices(p, X, Y));
+  EXPECT_EQ(X[0], 0);
+  EXPECT_EQ(Y[0], 2);
+  EXPECT_EQ(X[1], 0);
+  EXPECT_EQ(Y[1], -2);
+  EXPECT_EQ(X[2], 2);
+  EXPECT_EQ(Y[2], 65536 * 256);
+}
+
+TEST(TriangleSetup, ShiftDivisionsAreFloorAndCeiling) {
+  for (std::int64_t a = -2000; a <= 2000; ++a) {
+    ASSERT_EQ(detail::floor_subpixels(a), static_cast<std::int64_t>(std::floor(static_cast<double>(a) / 256.0))) << a;
+    ASSERT_EQ(detail::ceil_subpixels(a), static_cast<std::int64_t>(std::ceil(static_cast<double>(a) / 256.0))) << a;
+  }
+  const std::int64_t far = std::int64_t{1} << 40;
+  EXPECT_EQ(detail::floor_subpixels(-far - 1), -(far >> 8) - 1);
+  EXPECT_EQ(detail::ceil_subpixels(far + 1), (far >> 8) + 1);
+}
+
+TEST(TriangleSetup, BoundsAndPlanesAgreeWithDirectEvaluation) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> coord(-50.0f, 300.0f), value(-2.0f, 2.0f);
+  const ScreenRect viewport{0, 0, 256, 200};
+  int set_up = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Vec2f p[3] = {{coord(rng), coord(rng)}, {coord(rng), coord(rng)}, {coord(rng), coord(rng)}};
+    const float depth[3] = {value(rng), value(rng), value(rng)};
+    RasterTriangle t;
+    if (!setup_triangle(p, depth, viewport, t)) continue;
+    ++set_up;
+    // The bounds: pixels whose centres lie within the snapped box, from the quotients in doubles.
+    double X[3], Y[3];
+    for (int k = 0; k < 3; ++k) X[k] = std::nearbyint(double{p[k].x} * 256), Y[k] = std::nearbyint(double{p[k].y} * 256);
+    const double lo_x = std::min({X[0], X[1], X[2]}), hi_x = std::max({X[0], X[1], X[2]});
+    const double lo_y = std::min({Y[0], Y[1], Y[2]}), hi_y = std::max({Y[0], Y[1], Y[2]});
+    const ScreenRect box{static_cast<int>(std::ceil((lo_x - 128) / 256)), static_cast<int>(std::ceil((lo_y - 128) / 256)),
+                         static_cast<int>(std::floor((hi_x - 128) / 256)) + 1, static_cast<int>(std::floor((hi_y - 128) / 256)) + 1};
+    const ScreenRect expect = box.intersect(viewport);
+    ASSERT_EQ(t.bounds.x0, expect.x0);
+    ASSERT_EQ(t.bounds.y0, expect.y0);
+    ASSERT_EQ(t.bounds.x1, expect.x1);
+    ASSERT_EQ(t.bounds.y1, expect.y1);
+    // The depth plane reproduces the vertex depths at the snapped vertices (barycentric weights
+    // 1, 0, 0 there), to the float rounding of its three coefficients.
+    for (int k = 0; k < 3; ++k) {
+      const double u = (X[k] - 128) / 256 - t.bounds.x0, v = (Y[k] - 128) / 256 - t.bounds.y0;
+      const double at = double{t.depth.c} + double{t.depth.dx} * u + double{t.depth.dy} * v;
+      const double size = 1 + std::fabs(double{t.depth.c}) + std::fabs(double{t.depth.dx} * u) + std::fabs(double{t.depth.dy} * v);
+      ASSERT_NEAR(at, depth[k], 1e-5 * size) << trial << " vertex " << k;
+    }
+  }
+  EXPECT_GT(set_up, 5000);
+}
+
+}  // namespace
+}  // namespace softgfx
