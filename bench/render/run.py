@@ -13,7 +13,10 @@ Last, the whole process of each (start, file loading, scene preparation, one fra
 written, exit), wall clock, alternating round after round, with softgfx's own split
 (time_ms.load / build / render) beside it.
 
-Usage: bench/render/run.py [--build build-bench] [--rounds 5] [--scenes stanford-bunny ogre]
+With --baseline OTHER_SOFTGFX another softgfx binary (an earlier build) is timed in the same
+rounds, shadows off, and the frame table gains its column: before and after on the same machine.
+
+Usage: bench/render/run.py [--build build-bench] [--rounds 5] [--scenes stanford-bunny ogre] [--baseline BIN]
 Build first: cmake --preset bench && cmake --build --preset bench
 """
 import argparse
@@ -40,6 +43,7 @@ def main():
     ap.add_argument("--repeat", type=int, default=10)
     ap.add_argument("--scenes", nargs="+", default=["stanford-bunny", "ogre"])
     ap.add_argument("--threads", nargs="+", type=int, default=[1, 2])
+    ap.add_argument("--baseline", help="another softgfx binary, timed in the same rounds (shadows off)")
     a = ap.parse_args()
     softgfx = os.path.join(a.build, "softgfx")
     llvmpipe = os.path.join(a.build, "bench", "render", "compare_llvmpipe")
@@ -50,11 +54,11 @@ def main():
     tmp = tempfile.mkdtemp(prefix="raster-bench-")
     load_before = os.getloadavg()[0]
 
-    rows = []
+    rows, baseline_rows = [], []
     for scene in a.scenes:
         path = os.path.join(scenes_dir, scene + ".json")
         for t in a.threads:
-            sg, sg_shadows, lp = [], [], []
+            sg, sg_shadows, lp, before = [], [], [], []
             triangles = 0
             for _ in range(a.rounds):
                 base = [softgfx, "render", path, "--method", "raster", "--shading", "gouraud", "--threads", str(t),
@@ -64,9 +68,14 @@ def main():
                 triangles = r["triangles"]
                 r = run_json([llvmpipe, path, "--threads", str(t), "--repeat", str(a.repeat)])
                 lp.append(r["time_ms"]["render"])
+                if a.baseline:
+                    r = run_json([a.baseline] + base[1:] + ["--shadows", "off"])
+                    before.append(r["time_ms"]["render"])
                 r = run_json(base + ["--shadows", "on"])
                 sg_shadows.append(r["time_ms"]["render"])
             rows.append((scene, triangles, t, statistics.median(sg), statistics.median(lp), statistics.median(sg_shadows)))
+            if a.baseline:
+                baseline_rows.append((scene, t, statistics.median(before), statistics.median(sg), statistics.median(lp)))
 
     print(f"machine: {os.cpu_count()} hardware threads, load average {load_before:.1f} before and "
           f"{os.getloadavg()[0]:.1f} after; medians of {a.rounds} rounds of {a.repeat} frames\n")
@@ -75,6 +84,12 @@ def main():
     for scene, tri, t, s, l, sh in rows:
         print(f"| {scene} | {tri} | {t} | {s:.1f} | {l:.1f} | {s / l:.2f} | {sh:.1f} |")
     print()
+    if baseline_rows:
+        print("| scene | threads | before (ms) | after (ms) | llvmpipe (ms) | before / llvmpipe | after / llvmpipe |")
+        print("|---|---:|---:|---:|---:|---:|---:|")
+        for scene, t, b, s, l in baseline_rows:
+            print(f"| {scene} | {t} | {b:.1f} | {s:.1f} | {l:.1f} | {b / l:.2f} | {s / l:.2f} |")
+        print()
     print("| scene | softgfx speed-up 1 → 2 threads | llvmpipe speed-up 1 → 2 threads |")
     print("|---|---:|---:|")
     for scene in a.scenes:

@@ -9,8 +9,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
-#include <memory>
 #include <span>
 #include <type_traits>
 #include <vector>
@@ -46,25 +44,18 @@ class BinBuffer {
  public:
   void clear() { size_ = 0; }
   std::size_t size() const { return size_; }
-  const T* data() const { return data_.get(); }
+  const T* data() const { return store_.data(); }
   // Room for n more items at the end, returned for the caller to fill (every one of them).
   T* append(std::size_t n) {
-    if (size_ + n > capacity_) grow(size_ + n);
-    T* p = data_.get() + size_;
+    if (size_ + n > store_.size()) store_.resize(std::max({size_ + n, 2 * store_.size(), std::size_t{16}}));
+    T* p = store_.data() + size_;
     size_ += n;
     return p;
   }
 
  private:
-  void grow(std::size_t need) {
-    const std::size_t cap = std::max({need, 2 * capacity_, std::size_t{16}});
-    std::unique_ptr<T[]> d = std::make_unique_for_overwrite<T[]>(cap);
-    if (size_ > 0) std::memcpy(d.get(), data_.get(), size_ * sizeof(T));
-    data_ = std::move(d);
-    capacity_ = cap;
-  }
-  std::unique_ptr<T[]> data_;
-  std::size_t size_ = 0, capacity_ = 0;
+  std::vector<T> store_;  // its size is the capacity; items [0, size_) are the bin's
+  std::size_t size_ = 0;
 };
 
 // Per part and per tile, the items (triangle records, their planes) of the triangles that touch
@@ -88,8 +79,12 @@ class TileBins {
   void add(std::size_t part, const ScreenRect& bounds, const T* items, std::size_t n) {
     const ScreenRect r = bounds.intersect(grid_.area);
     if (r.empty()) return;
-    const int c0 = (r.x0 - grid_.area.x0) / kTileSize, c1 = (r.x1 - 1 - grid_.area.x0) / kTileSize;
-    const int r0 = (r.y0 - grid_.area.y0) / kTileSize, r1 = (r.y1 - 1 - grid_.area.y0) / kTileSize;
+    // (Offsets within the area, never negative: unsigned, so that the divisions are shifts.)
+    constexpr unsigned kSize = kTileSize;
+    const int c0 = static_cast<int>(static_cast<unsigned>(r.x0 - grid_.area.x0) / kSize);
+    const int c1 = static_cast<int>(static_cast<unsigned>(r.x1 - 1 - grid_.area.x0) / kSize);
+    const int r0 = static_cast<int>(static_cast<unsigned>(r.y0 - grid_.area.y0) / kSize);
+    const int r1 = static_cast<int>(static_cast<unsigned>(r.y1 - 1 - grid_.area.y0) / kSize);
     BinBuffer<T>* base = bins_.data() + part * static_cast<std::size_t>(grid_.count());
     for (int row = r0; row <= r1; ++row)
       for (int col = c0; col <= c1; ++col) {

@@ -42,12 +42,14 @@ struct TileRecord {
   RasterEdges edges;
   std::uint16_t material = 0;
   Program program = Program::Constant;
-  ReflectionModel model = ReflectionModel::Phong;
   // Planes in the plane bin after this record's: its attribute planes, then for Constant the face's
   // colour and for Terms and Phong the unit face normal on the shaded side, as one extra plane
-  // (c, dx, dy) = (x, y, z).
+  // (c, dx, dy) = (x, y, z).  (Before `model`, in the byte the padding left: 88 bytes a record,
+  // not 96, in every bin it is copied to.)
   std::uint8_t plane_count = 0;
+  ReflectionModel model = ReflectionModel::Phong;
 };
+static_assert(sizeof(TileRecord) <= sizeof(RasterEdges) + 8, "a tile record: the edges and 8 bytes");
 
 // One worker's tile-local buffers.
 struct TileTarget {
