@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include <softgfx/raster/rasterizer.h>
@@ -33,6 +34,30 @@ struct TileGrid {
   }
 };
 
+// A growable array of trivially copyable items that appends n of them with one capacity check
+// (std::vector::push_back checks per item, insert() calls memmove): a tile bin.  Its storage is
+// kept from frame to frame; clear() only forgets the items.
+template <typename T>
+class BinBuffer {
+  static_assert(std::is_trivially_copyable_v<T>);
+
+ public:
+  void clear() { size_ = 0; }
+  std::size_t size() const { return size_; }
+  const T* data() const { return store_.data(); }
+  // Room for n more items at the end, returned for the caller to fill (every one of them).
+  T* append(std::size_t n) {
+    if (size_ + n > store_.size()) store_.resize(std::max({size_ + n, 2 * store_.size(), std::size_t{16}}));
+    T* p = store_.data() + size_;
+    size_ += n;
+    return p;
+  }
+
+ private:
+  std::vector<T> store_;  // its size is the capacity; items [0, size_) are the bin's
+  std::size_t size_ = 0;
+};
+
 // Per part and per tile, the items (triangle records, their planes) of the triangles that touch
 // the tile, stored by value so that a tile reads its own lists front to back.
 template <typename T>
@@ -54,25 +79,30 @@ class TileBins {
   void add(std::size_t part, const ScreenRect& bounds, const T* items, std::size_t n) {
     const ScreenRect r = bounds.intersect(grid_.area);
     if (r.empty()) return;
-    const int c0 = (r.x0 - grid_.area.x0) / kTileSize, c1 = (r.x1 - 1 - grid_.area.x0) / kTileSize;
-    const int r0 = (r.y0 - grid_.area.y0) / kTileSize, r1 = (r.y1 - 1 - grid_.area.y0) / kTileSize;
-    std::vector<T>* base = bins_.data() + part * static_cast<std::size_t>(grid_.count());
+    // (Offsets within the area, never negative: unsigned, so that the divisions are shifts.)
+    constexpr unsigned kSize = kTileSize;
+    const int c0 = static_cast<int>(static_cast<unsigned>(r.x0 - grid_.area.x0) / kSize);
+    const int c1 = static_cast<int>(static_cast<unsigned>(r.x1 - 1 - grid_.area.x0) / kSize);
+    const int r0 = static_cast<int>(static_cast<unsigned>(r.y0 - grid_.area.y0) / kSize);
+    const int r1 = static_cast<int>(static_cast<unsigned>(r.y1 - 1 - grid_.area.y0) / kSize);
+    BinBuffer<T>* base = bins_.data() + part * static_cast<std::size_t>(grid_.count());
     for (int row = r0; row <= r1; ++row)
       for (int col = c0; col <= c1; ++col) {
-        std::vector<T>& bin = base[row * grid_.cols + col];
-        for (std::size_t i = 0; i < n; ++i) bin.push_back(items[i]);  // (insert() would call memmove)
+        T* out = base[row * grid_.cols + col].append(n);
+        for (std::size_t i = 0; i < n; ++i) out[i] = items[i];
       }
   }
   void add(std::size_t part, const ScreenRect& bounds, const T& item) { add(part, bounds, &item, 1); }
 
   std::span<const T> get(std::size_t part, int tile) const {
-    return bins_[part * static_cast<std::size_t>(grid_.count()) + static_cast<std::size_t>(tile)];
+    const BinBuffer<T>& b = bins_[part * static_cast<std::size_t>(grid_.count()) + static_cast<std::size_t>(tile)];
+    return {b.data(), b.size()};
   }
 
  private:
   TileGrid grid_;
   std::size_t parts_ = 0;
-  std::vector<std::vector<T>> bins_;  // part-major
+  std::vector<BinBuffer<T>> bins_;  // part-major
 };
 
 }  // namespace softgfx
