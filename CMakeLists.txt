@@ -188,6 +188,10 @@ if(SOFTGFX_BUILD_TESTS)
     add_test(NAME include_layers
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.py
                      ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    # A file that tests SOFTGFX_SIMD_AVX2 without its header silently builds the scalar twin.
+    add_test(NAME simd_macro_includes
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_simd_includes.py
+                     ${CMAKE_CURRENT_SOURCE_DIR}/src)
     add_test(NAME gltf_reference_reader
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/src/softgfx/geometry/gltf_reference_test.py
                      $<TARGET_FILE:softgfx_cli>)
