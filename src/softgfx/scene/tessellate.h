@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <softgfx/geometry/closed_surface.h>
 #include <softgfx/geometry/mesh.h>
 #include <softgfx/math/vec.h>
 #include <softgfx/scene/scene.h>
@@ -112,9 +113,6 @@ Mesh world_polygons(const SceneObject& object, const TessellationLevels& levels 
 // Every object's polygons in world space, positions and faces only: what a wireframe draws.
 Mesh world_mesh(const Scene& scene, const TessellationLevels& levels = {});
 
-// Watertight (every edge shared by exactly two faces once equal positions are welded), a
-// consistently oriented manifold, and enclosing a positive volume (fronts facing out).
-bool is_closed_surface(const Mesh& mesh);
 
 // A mesh whose faces are split by MTL material into one object each (split_by_mesh_materials),
 // prepared once for all of them.  Part k holds the faces of material k, and part

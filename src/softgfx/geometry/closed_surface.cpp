@@ -1,0 +1,130 @@
+// The closed-surface test: weld equal positions, then every directed edge must occur once and
+// so must its reverse (watertight, consistently oriented manifold), and the signed volume of the
+// faces' fans must be positive (fronts facing out).  No hashing per edge: counting sorts by vertex.
+#include <softgfx/geometry/closed_surface.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <vector>
+
+namespace softgfx {
+namespace {
+
+// Every face a triangle (face f: corners 3f .. 3f+2): the loops below then need no face spans.
+bool faces_are_triangles(const Mesh& m) {
+  for (std::size_t f = 0; f < m.face_count(); ++f)
+    if (m.face_offsets[f + 1] != 3 * (f + 1)) return false;
+  return true;
+}
+
+// The welded index of every position: the index of the first position equal to it (operator==,
+// so 0 and −0 weld; a NaN welds with nothing).  An open-addressing table over the coordinates'
+// bits, sized to a power of two at least 1.5 times the positions (load at most 2/3): no
+// allocation per entry.
+std::vector<std::uint32_t> weld_equal_positions(const std::vector<Vec3>& positions) {
+  auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x == 0 ? 0.0 : x); };  // −0 hashes as 0
+  auto hash = [&](const Vec3& p) {
+    std::uint64_t h = bits(p.x) * 0x9E3779B97F4A7C15ull;
+    h = (h ^ (h >> 29) ^ bits(p.y)) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 32) ^ bits(p.z)) * 0x94D049BB133111EBull;
+    return h ^ (h >> 31);
+  };
+  const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(16, positions.size() + positions.size() / 2));
+  std::vector<std::uint32_t> slot(capacity, kNoIndex);  // a first position, or kNoIndex when free
+  std::vector<std::uint32_t> remap(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const Vec3& p = positions[i];
+    std::size_t s = hash(p) & (capacity - 1);
+    while (slot[s] != kNoIndex && !(positions[slot[s]] == p)) s = (s + 1) & (capacity - 1);
+    if (slot[s] == kNoIndex) slot[s] = static_cast<std::uint32_t>(i);
+    remap[i] = slot[s];
+  }
+  return remap;
+}
+
+// Every directed edge a → b of the faces over the welded vertices (`remap`, below `vertices`)
+// occurs exactly once and so does its reverse b → a.  The edges are bucketed by their start a
+// (a counting sort: the targets of a's edges are one run), each run sorted: a repeat is two equal
+// neighbours in a run, and b → a is a binary search in b's run.  O(E log valence), no hashing.
+bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, std::size_t vertices) {
+  const bool triangles = faces_are_triangles(mesh);
+  auto for_each_edge = [&](auto visit) {
+    if (triangles) {  // corners 3f, 3f+1, 3f+2: no face spans, no modulo
+      const std::uint32_t* pi = mesh.position_indices.data();
+      for (std::size_t c = 0; c + 2 < mesh.corner_count(); c += 3) {
+        const std::uint32_t a = remap[pi[c]], b = remap[pi[c + 1]], d = remap[pi[c + 2]];
+        if (a != b) visit(a, b);
+        if (b != d) visit(b, d);
+        if (d != a) visit(d, a);
+      }
+      return;
+    }
+    for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+      const auto face = mesh.face(f);
+      for (std::size_t k = 0; k < face.size(); ++k) {
+        const std::uint32_t a = remap[face[k]], b = remap[face[(k + 1) % face.size()]];
+        if (a != b) visit(a, b);  // a zero-length side is no edge
+      }
+    }
+  };
+  std::vector<std::uint32_t> run(vertices + 1, 0);  // edges leaving a: targets [run[a], run[a+1])
+  for_each_edge([&](std::uint32_t a, std::uint32_t) { ++run[a + 1]; });
+  for (std::size_t v = 0; v < vertices; ++v) run[v + 1] += run[v];
+  const std::uint32_t edges = run[vertices];
+  if (edges == 0) return false;
+  // Placed through run[a + 1] moved down one to a's start: once a's edges are in, it is a's end,
+  // which is a + 1's start, and run is as before.
+  std::copy_backward(run.begin(), run.end() - 1, run.end());
+  run[0] = 0;
+  std::vector<std::uint32_t> target(edges);
+  for_each_edge([&](std::uint32_t a, std::uint32_t b) { target[run[a + 1]++] = b; });
+  // A short run (the usual valence) is scanned as it stands; a long one is sorted so that its
+  // repeats are neighbours and a reverse edge is a binary search (no quadratic cost at a hub).
+  constexpr std::uint32_t kShortRun = 12;
+  auto is_short = [&](std::size_t v) { return run[v + 1] - run[v] <= kShortRun; };
+  for (std::size_t v = 0; v < vertices; ++v) {
+    const auto first = target.begin() + run[v], last = target.begin() + run[v + 1];
+    if (is_short(v)) {
+      for (auto i = first; i != last; ++i)
+        if (std::find(i + 1, last, *i) != last) return false;
+      continue;
+    }
+    std::sort(first, last);
+    if (std::adjacent_find(first, last) != last) return false;
+  }
+  for (std::size_t a = 0; a < vertices; ++a)
+    for (std::uint32_t i = run[a]; i < run[a + 1]; ++i) {
+      const std::uint32_t b = target[i];
+      const auto first = target.begin() + run[b], last = target.begin() + run[b + 1];
+      const auto from = static_cast<std::uint32_t>(a);
+      if (is_short(b) ? std::find(first, last, from) == last : !std::binary_search(first, last, from)) return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+bool is_closed_surface(const Mesh& mesh) {
+  // Weld equal positions (files often split vertices along texture seams).
+  const std::vector<std::uint32_t> remap = weld_equal_positions(mesh.positions);
+  // Watertight and consistently oriented ⇔ every directed edge a → b occurs exactly once and so
+  // does its reverse b → a (each edge has two faces that traverse it in opposite directions).
+  if (!edges_pair_up(mesh, remap, mesh.positions.size())) return false;
+  // Outward: the signed volume Σ a·(b × c)/6 over a fan of every face is positive.
+  double volume = 0;
+  auto at = [&](std::uint32_t v) { return mesh.positions[remap[v]]; };
+  if (faces_are_triangles(mesh)) {  // the same sum, term by term, without the face spans
+    const std::uint32_t* pi = mesh.position_indices.data();
+    for (std::size_t c = 0; c + 2 < mesh.corner_count(); c += 3) volume += dot(at(pi[c]), cross(at(pi[c + 1]), at(pi[c + 2])));
+    return volume > 0;
+  }
+  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+    const auto face = mesh.face(f);
+    const Vec3 a = at(face[0]);
+    for (std::size_t k = 1; k + 1 < face.size(); ++k) volume += dot(a, cross(at(face[k]), at(face[k + 1])));
+  }
+  return volume > 0;
+}
+
+}  // namespace softgfx
