@@ -8,6 +8,7 @@
 #include <string>
 
 #include <softgfx/math/portable_atan2.h>
+#include <softgfx/math/portable_exp.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
 
@@ -130,11 +131,13 @@ Rule tanh_sinh(double h) {
   Rule r;
   const double half_pi = std::numbers::pi / 2;
   for (int k = -static_cast<int>(std::ceil(3.2 / h)); k * h <= 3.2; ++k) {
-    const double t = k * h, s = half_pi * std::sinh(t);
+    // (portable_*: the same nodes natively and in the playground, whose C library rounds cosh
+    // differently on [ln2/2, ln2).)
+    const double t = k * h, s = half_pi * portable_sinh(t);
     // 1 − x = 1/(1 + e^{2s}) keeps precision at the upper end; both ends avoided by construction.
-    const double x = 1.0 / (1.0 + std::exp(-2 * s));
-    const double c = std::cosh(s);
-    const double w = h * half_pi * std::cosh(t) / (2 * c * c);
+    const double x = 1.0 / (1.0 + portable_exp(-2 * s));
+    const double c = portable_cosh(s);
+    const double w = h * half_pi * portable_cosh(t) / (2 * c * c);
     if (!(w > 1e-300) || x <= 0 || x >= 1) continue;
     r.x.push_back(x);
     r.w.push_back(w);

@@ -17,6 +17,7 @@
 #include <softgfx/geometry/mesh_tangents.h>
 #include <softgfx/geometry/normals.h>
 #include <softgfx/geometry/teapot.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/overloaded.h>
 
@@ -85,7 +86,10 @@ Mesh sphere_mesh(const SphereShape& s, int segments) {
     const double theta = std::numbers::pi * i / R;
     for (int j = 0; j <= S; ++j) {
       const double phi = 2 * std::numbers::pi * (j == S ? 0 : j) / S;
-      const Vec3 dir{std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)};
+      // (portable_sin/cos: the same vertices natively and in the playground, whose C library
+      // rounds sin and cos differently for about one angle in thirty.)
+      const double st = portable_sin(theta);
+      const Vec3 dir{st * portable_cos(phi), portable_cos(theta), -st * portable_sin(phi)};
       m.add_vertex(s.center + dir * s.radius);
       m.normals.push_back(dir);
       m.texcoords.push_back({double(j) / S, 1.0 - double(i) / R});
