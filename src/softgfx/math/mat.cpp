@@ -43,8 +43,14 @@ Mat<N> inverse_gauss_jordan(Mat<N> a) {
     for (std::size_t r = c + 1; r < N; ++r)
       if (std::fabs(a.m[r][c]) > std::fabs(a.m[p][c])) p = r;
     if (std::fabs(a.m[p][c]) <= 1e-13 * scale) fail("matrix is singular (it has no inverse)");
-    std::swap(a.m[p], a.m[c]);
-    std::swap(inv.m[p], inv.m[c]);
+    // Entry by entry, and only for two different rows: Emscripten 3.1.6's vectoriser miscompiles
+    // the swap of whole std::array rows followed by the division below (the pivot row's first two
+    // entries kept their old values, which scaled every ray-traced sphere in the playground).
+    if (p != c)
+      for (std::size_t k = 0; k < N; ++k) {
+        std::swap(a.m[p][k], a.m[c][k]);
+        std::swap(inv.m[p][k], inv.m[c][k]);
+      }
     double d = a.m[c][c];
     for (std::size_t k = 0; k < N; ++k) {
       a.m[c][k] /= d;
