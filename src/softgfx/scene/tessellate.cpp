@@ -84,12 +84,12 @@ Mesh sphere_mesh(const SphereShape& s, int segments) {
   m.reserve(static_cast<std::size_t>((R + 1) * (S + 1)), static_cast<std::size_t>(R * S), static_cast<std::size_t>(4 * R * S));
   for (int i = 0; i <= R; ++i) {
     const double theta = std::numbers::pi * i / R;
+    // (portable_sin/cos: the same vertices natively and in the playground, whose C library
+    // rounds sin and cos differently for about one angle in thirty.)
+    const double st = portable_sin(theta), ct = portable_cos(theta);
     for (int j = 0; j <= S; ++j) {
       const double phi = 2 * std::numbers::pi * (j == S ? 0 : j) / S;
-      // (portable_sin/cos: the same vertices natively and in the playground, whose C library
-      // rounds sin and cos differently for about one angle in thirty.)
-      const double st = portable_sin(theta);
-      const Vec3 dir{st * portable_cos(phi), portable_cos(theta), -st * portable_sin(phi)};
+      const Vec3 dir{st * portable_cos(phi), ct, -st * portable_sin(phi)};
       m.add_vertex(s.center + dir * s.radius);
       m.normals.push_back(dir);
       m.texcoords.push_back({double(j) / S, 1.0 - double(i) / R});

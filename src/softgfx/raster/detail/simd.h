@@ -35,11 +35,9 @@ inline F8 operator-(F8 a, F8 b) { return {_mm256_sub_ps(a.v, b.v)}; }
 inline F8 operator*(F8 a, F8 b) { return {_mm256_mul_ps(a.v, b.v)}; }
 inline F8 operator/(F8 a, F8 b) { return {_mm256_div_ps(a.v, b.v)}; }
 inline F8 fma(F8 a, F8 b, F8 c) { return {_mm256_fmadd_ps(a.v, b.v, c.v)}; }  // a·b + c
-// 1/a to about 23 bits: the hardware estimate refined by one Newton step r·(2 − a·r).
-inline F8 rcp(F8 a) {
-  const __m256 r = _mm256_rcp_ps(a.v);
-  return {_mm256_mul_ps(r, _mm256_fnmadd_ps(a.v, r, _mm256_set1_ps(2.0f)))};
-}
+// 1/a correctly rounded, as the plain lanes compute it (the hardware estimate _mm256_rcp_ps, even
+// refined by a Newton step, is not: its bits differ between processors, and from WebAssembly's).
+inline F8 rcp(F8 a) { return {_mm256_div_ps(_mm256_set1_ps(1.0f), a.v)}; }
 inline F8 min(F8 a, F8 b) { return {_mm256_min_ps(a.v, b.v)}; }
 inline F8 max(F8 a, F8 b) { return {_mm256_max_ps(a.v, b.v)}; }
 inline I8 operator+(I8 a, I8 b) { return {_mm256_add_epi32(a.v, b.v)}; }
