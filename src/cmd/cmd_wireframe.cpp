@@ -13,6 +13,7 @@
 #include "cmd/output_files.h"
 #include "cmd/points_arg.h"
 
+#include <softgfx/geometry/face_positions.h>
 #include <softgfx/geometry/mesh_io.h>
 #include <softgfx/image/image_io.h>
 #include <softgfx/geometry/teapot.h>
@@ -107,12 +108,16 @@ void run_wireframe(Io& io, const WireframeCliOptions& o) {
   }
   const auto t_loaded = clock::now();
 
-  // Frame what will be drawn: the mesh, and the control nets when they are shown.
-  std::vector<Vec3> frame_pts = mesh.positions;
+  // Frame what will be drawn: the positions the faces use (a vertex no face names is not drawn),
+  // and the control nets when they are shown.  A mesh whose faces name no vertex frames them all.
+  std::vector<Vec3> drawn = face_positions(mesh);
+  if (drawn.empty()) drawn = mesh.positions;
+  std::vector<Vec3> frame_pts = drawn;
   if (o.control_polygon)
     for (const BezierPatch& p : patches) frame_pts.insert(frame_pts.end(), p.control_points().begin(), p.control_points().end());
   for (const NormalSegment& n : normal_segments) frame_pts.push_back(n.to);
-  const MeshBounds b = bounds(mesh);
+  MeshBounds b;  // the box of the drawn positions (the vanishing points' box)
+  for (Vec3 p : drawn) b.add(p);
   if (o.vanishing_points && kind == ProjectionKind::Perspective && !b.empty()) {
     // The bounding box whose edges are extended to the vanishing points, and the points themselves.
     for (int k = 0; k < 8; ++k) frame_pts.push_back({(k & 1) ? b.hi.x : b.lo.x, (k & 2) ? b.hi.y : b.lo.y, (k & 4) ? b.hi.z : b.lo.z});

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -129,6 +130,30 @@ int wireframe_pixels_of_colour(const Image& img, Rgba want) {
       n += std::abs(p.r - want.r) < 0.02f && std::abs(p.g - want.g) < 0.02f && std::abs(p.b - want.b) < 0.02f ? 1 : 0;
     }
   return n;
+}
+
+TEST_F(WireframeCli, FramesOnlyThePositionsTheFacesUse) {
+  // The cube with a ninth vertex far away that no face names: the same picture as the cube alone
+  // (the same PNG bytes, the same vanishing points), in perspective and in a parallel view.
+  {
+    std::ofstream out(path("cube_stray.obj"));
+    out << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nv 40 -30 25\n"
+           "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  }
+  for (const char* p : {"perspective", "isometric"}) {
+    const std::string a = path(std::string("plain_") + p + ".png"), b = path(std::string("stray_") + p + ".png");
+    const Result ra = run_cli({"wireframe", path("cube.obj"), "-o", a, "--projection", p, "--width", "80", "--height", "60"});
+    const Result rb = run_cli({"wireframe", path("cube_stray.obj"), "-o", b, "--projection", p, "--width", "80", "--height", "60"});
+    ASSERT_EQ(ra.status, 0) << ra.err;
+    ASSERT_EQ(rb.status, 0) << rb.err;
+    EXPECT_EQ(ra.out.substr(ra.out.find('\n')), rb.out.substr(rb.out.find('\n'))) << p;  // after the "wrote" line
+    std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+    std::ostringstream ba, bb;
+    ba << fa.rdbuf();
+    bb << fb.rdbuf();
+    EXPECT_FALSE(ba.str().empty());
+    EXPECT_EQ(ba.str(), bb.str()) << p;
+  }
 }
 
 TEST_F(WireframeCli, TopologyDrawsTheBoundaryAndTheNonManifoldEdges) {
