@@ -57,40 +57,8 @@ const extra = [
   ['color', 'convert', '0.2,0.4,0.6', '--from', 'rgb', '--to', 'hsv'],
 ];
 
-// The first real number that two outputs print differently, as "native X, page Y" (for the notes).
-function firstDifference(a, b) {
-  const num = /-?[0-9]+(?:\.[0-9]+)?(?:e[-+]?[0-9]+)?/g;
-  const nx = withoutTimings(a.stdout + a.stderr).match(num) || [], ny = withoutTimings(b.stdout + b.stderr).match(num) || [];
-  const i = nx.findIndex((x, k) => x !== ny[k]);
-  return i < 0 ? '' : `native ${nx[i]}, page ${ny[i]}`;
-}
-
-// The commands allowed to differ in the last digits (docs/playground.md, "Known differences"): the
-// form factor between two polygons, whose tanh-sinh nodes call sinh, cosh and exp.  Every other
-// command must give the native bytes.
-const knownRounding = (args) => args[0] === 'formfactor' && !args.includes('--point') && !args.includes('hemicube');
-
 function sameResult(a, b) {
   return a.code === b.code && withoutTimings(a.stdout) === withoutTimings(b.stdout) && withoutTimings(a.stderr) === withoutTimings(b.stderr);
-}
-
-// The same text apart from the last digits of real numbers (relative difference below 1e-12, or
-// both below 1e-12 in magnitude): what the native build's contracted FMAs and glibc's libm give
-// differently from WebAssembly's separate multiply-add and musl's libm.
-function sameUpToRounding(a, b) {
-  if (a.code !== b.code) return false;
-  const num = /-?[0-9]+(?:\.[0-9]+)?(?:e[-+]?[0-9]+)?/g;
-  for (const [x, y] of [[a.stdout, b.stdout], [a.stderr, b.stderr]]) {
-    const tx = withoutTimings(x), ty = withoutTimings(y);
-    if (tx.replace(num, '#').replace(/ +/g, ' ') !== ty.replace(num, '#').replace(/ +/g, ' ')) return false;
-    const nx = tx.match(num) || [], ny = ty.match(num) || [];
-    if (nx.length !== ny.length) return false;
-    for (let i = 0; i < nx.length; ++i) {
-      const u = Number(nx[i]), v = Number(ny[i]);
-      if (u !== v && Math.abs(u - v) > 1e-12 * Math.max(Math.abs(u), Math.abs(v)) && Math.max(Math.abs(u), Math.abs(v)) > 1e-12) return false;
-    }
-  }
-  return true;
 }
 
 await withSession(async ({ tally, base, browser, scratch }) => {
@@ -103,7 +71,6 @@ await withSession(async ({ tally, base, browser, scratch }) => {
   for (const f of docs) for (const c of consoleCommands(f)) battery.push({ name: path.basename(f) + ': ' + c, args: shellWords(c) });
   for (const args of extra) battery.push({ name: 'extra: ' + args.join(' '), args });
   const subcommands = new Set();
-  const roundingOnly = [];
   for (const { name, args } of battery) {
     const native = runNative(args, scratch);
     // (the native CLI runs in a scratch folder where the page has /work)
@@ -111,10 +78,6 @@ await withSession(async ({ tally, base, browser, scratch }) => {
     native.stderr = native.stderr.split(scratch).join('/work');
     const wasm = await page.evaluate((a) => window.softgfx.run(a).then((r) => ({ code: r.code, stdout: r.stdout, stderr: r.stderr })), args);
     if (native.code === 0 && args.length) subcommands.add(args[0]);
-    if (!sameResult(native, wasm) && knownRounding(args) && sameUpToRounding(native, wasm)) {
-      roundingOnly.push(name + ' (' + firstDifference(native, wasm) + ')');
-      continue;
-    }
     // Known: the page has no OpenEXR writer; it says so instead of writing the file.
     if (args.some((a) => /\.exr$/i.test(a))) {
       tally.check(native.code === 0 && wasm.code === 2 && /no OpenEXR writer/.test(wasm.stderr),
@@ -124,8 +87,6 @@ await withSession(async ({ tally, base, browser, scratch }) => {
     tally.check(sameResult(native, wasm), 'run equals the native CLI: ' + name,
       `native ${native.code}:\n${native.stdout.slice(0, 800)}${native.stderr.slice(0, 400)}\npage ${wasm.code}:\n${wasm.stdout.slice(0, 800)}${wasm.stderr.slice(0, 400)}`);
   }
-  // Known: these differ from the native CLI in the last digits of some real numbers only.
-  for (const name of roundingOnly) console.log('note: equal up to floating-point rounding only: ' + name);
   const help = runNative(['--help'], scratch).stdout;
   const listed = [...help.matchAll(/^ {2}([a-z0-9]+)\s/gm)].map((m) => m[1]);
   const missing = listed.filter((s) => !subcommands.has(s));
@@ -137,6 +98,9 @@ await withSession(async ({ tally, base, browser, scratch }) => {
     ['render', '--scene', 'cornell', '--width', '64', '--height', '48', '--visibility', 'painter', '--shading', 'flat', '-o', 'r3.png'],
     ['render2d', 'examples/svg/house.svg', '-o', 'r4.png'],
     ['draw', 'line', '0', '0', '9', '4', '--png', 'r5.png'],
+    // The ray tracer: spheres of radius other than 1 (the inverses of their transforms) and glass.
+    ['render', 'docs/scenes/spheres.json', '--width', '80', '--height', '60', '--method', 'raytrace', '-o', 'rt.png'],
+    ['render', '--scene', 'glass', '--width', '80', '--height', '60', '--method', 'raytrace', '-o', 'rt2.png'],
   ];
   for (const args of renders) {
     const out = args[args.length - 1];
@@ -150,16 +114,6 @@ await withSession(async ({ tally, base, browser, scratch }) => {
     tally.check(native.code === 0 && wasm.code === 0 && Buffer.from(wasm.bytes).equals(nativeBytes),
       'a PNG rendered in the page has the native bytes: ' + args.join(' '),
       `native ${native.code} ${native.stderr} (${nativeBytes.length} bytes), page ${wasm.code} ${wasm.stderr} (${wasm.bytes.length} bytes)`);
-  }
-
-  // Known difference: the ray tracer's colours depend on sqrt/pow rounding and FMA contraction,
-  // so its PNG is not byte-identical yet (printed, not failed).
-  {
-    const args = ['render', 'docs/scenes/spheres.json', '--width', '80', '--height', '60', '--method', 'raytrace', '-o', 'rt.png'];
-    runNative(args, scratch);
-    const bytes = await page.evaluate(async (a) => { await window.softgfx.run(a); return Array.from(await window.softgfx.readFile('rt.png')); }, args);
-    const same = Buffer.from(bytes).equals(fs.readFileSync(path.join(scratch, 'rt.png')));
-    console.log('note: the ray-traced PNG ' + (same ? 'has' : 'does not have') + ' the native bytes: ' + args.join(' '));
   }
 
   // A command cancelled mid-way: the page gets an answer and the next command still runs.

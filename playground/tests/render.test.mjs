@@ -41,14 +41,39 @@ await withSession(async ({ tally, base, browser, scratch }) => {
   runNative(['render', 'view.json', '-o', path.join(scratch, 'o.png'), ...opts], scratch);
   fs.writeFileSync(path.join(scratch, 'o-page.png'), Buffer.from(await pageFile(page, 'render-out.png')));
   const cmp = JSON.parse(runNative(['compare', 'o-page.png', 'o.png', '--json'], scratch).stdout);
-  // The turned camera has no round coordinates: the native build's contracted multiply-adds (and,
-  // built without them, still the C libraries' pow, presumably in the specular term) move a few
-  // pixels by one level (docs/playground.md, known differences).
-  tally.check(cmp.differing_pixels <= 0.01 * 160 * 120 && cmp.max_difference <= 1 / 255 + 1e-9,
-    'after the orbit the picture is the native render of the turned scene (up to one level in under 1 % of the pixels)', JSON.stringify(cmp));
+  // The turned camera has no round coordinates; the spheres' tessellation (portable sin and cos)
+  // and everything after it give the native bits.
+  tally.check(Buffer.compare(fs.readFileSync(path.join(scratch, 'o-page.png')), fs.readFileSync(path.join(scratch, 'o.png'))) === 0,
+    'after the orbit the picture is the native render of the turned scene (the same PNG bytes)', JSON.stringify(cmp));
   await page.keyboard.press('Control+z');
   await settled(page);
   tally.check(new URL(page.url()).searchParams.get('az') === '0', 'undo brings the camera back', page.url());
+
+  // Pinch: two touch pointers moving apart zoom in about the picture's centre (zoom = the fingers'
+  // first spread over their last, the URL's state); the picture is the native --view-turn render.
+  {
+    const pz = await openPage(browser, base, 'render.html?scene=builtin:teapot&method=raster&vis=zbuffer&shade=gouraud&size=160x120', { hasTouch: true });
+    await settled(pz.page);
+    const box = await (await pz.page.$('#picture')).boundingBox();
+    const cx = Math.round(box.x + box.width / 2), cy = Math.round(box.y + box.height / 2);
+    const cdp = await pz.page.context().newCDPSession(pz.page);
+    const fingers = (d) => [{ x: cx - d, y: cy, id: 1 }, { x: cx + d, y: cy, id: 2 }];
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: fingers(20) });
+    for (const d of [25, 30, 35, 40]) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: fingers(d) });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await cdp.detach();
+    await settled(pz.page);
+    const pq = new URL(pz.page.url()).searchParams;
+    // Spread 40 px, then 80 px: zoom 40/80 = 0.5, the midpoint unmoved (no pan), no orbit.
+    tally.check(pq.get('zoom') === '0.5' && Number(pq.get('px')) === 0 && Number(pq.get('py')) === 0 && Number(pq.get('az')) === 0,
+      'a pinch zooms the built-in scene by the fingers\' spread ratio (zoom 0.5 in the URL)', pz.page.url());
+    runNative(['render', '--scene', 'teapot', '-o', path.join(scratch, 'pz.png'), ...opts, '--view-turn', '0,0,0.5,0,0'], scratch);
+    fs.writeFileSync(path.join(scratch, 'pz-page.png'), Buffer.from(await pageFile(pz.page, 'render-out.png')));
+    tally.check(Buffer.compare(fs.readFileSync(path.join(scratch, 'pz-page.png')), fs.readFileSync(path.join(scratch, 'pz.png'))) === 0,
+      'after the pinch the picture is the native render --view-turn 0,0,0.5,0,0');
+    tally.check(pz.errors.length === 0, 'no console error after a pinch', pz.errors.join('\n'));
+    await pz.page.close();
+  }
 
   // Orbit of a built-in scene: the page passes the turn to the CLI (--view-turn), and the picture is
   // the native render with the same options (the same PNG bytes).
