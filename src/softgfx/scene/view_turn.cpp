@@ -4,6 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include <softgfx/math/portable_atan2.h>
+#include <softgfx/math/portable_trig.h>
+
 namespace softgfx {
 
 SceneCamera turned_camera(const SceneCamera& camera, const ViewTurn& turn) {
@@ -13,11 +16,15 @@ SceneCamera turned_camera(const SceneCamera& camera, const ViewTurn& turn) {
   const double len = length(v);
   const double r = len * turn.zoom;
   const double deg = std::numbers::pi / 180;
-  const double theta = std::atan2(v.x, v.z) + turn.azimuth_deg * deg;
-  const double phi = std::clamp((len > 0 ? std::asin(std::clamp(v.y / len, -1.0, 1.0)) : 0.0) + turn.elevation_deg * deg, -1.5, 1.5);
-  const Vec3 right{std::cos(theta), 0, -std::sin(theta)};
+  // The angles and their sines and cosines by the project's portable functions, so the turned
+  // camera has the same bits in the playground (whose C library rounds atan2, asin, sin and cos
+  // differently); the elevation asin(v_y/|v|) as atan2(v_y, √(v_x² + v_z²)).
+  const double theta = portable_atan2(v.x, v.z) + turn.azimuth_deg * deg;
+  const double phi = std::clamp(portable_atan2(v.y, std::sqrt(v.x * v.x + v.z * v.z)) + turn.elevation_deg * deg, -1.5, 1.5);
+  const double ct = portable_cos(theta), st = portable_sin(theta), cp = portable_cos(phi), sp = portable_sin(phi);
+  const Vec3 right{ct, 0, -st};
   out.target = camera.target + (right * turn.pan_x + Vec3{0, turn.pan_y, 0}) * (r * 0.1);
-  out.eye = out.target + Vec3{r * std::cos(phi) * std::sin(theta), r * std::sin(phi), r * std::cos(phi) * std::cos(theta)};
+  out.eye = out.target + Vec3{r * cp * st, r * sp, r * cp * ct};
   return out;
 }
 
