@@ -19,6 +19,7 @@
 #include <softgfx/geometry/normals.h>
 #include <softgfx/geometry/shape_u_directions.h>
 #include <softgfx/geometry/teapot.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/overloaded.h>
 
@@ -117,9 +118,12 @@ Mesh sphere_mesh(const SphereShape& s, int segments) {
   m.reserve(static_cast<std::size_t>((R + 1) * (S + 1)), static_cast<std::size_t>(R * S), static_cast<std::size_t>(4 * R * S));
   for (int i = 0; i <= R; ++i) {
     const double theta = std::numbers::pi * i / R;
+    // (portable_sin/cos: the same vertices natively and in the playground, whose C library
+    // rounds sin and cos differently for about one angle in thirty.)
+    const double st = portable_sin(theta), ct = portable_cos(theta);
     for (int j = 0; j <= S; ++j) {
       const double phi = 2 * std::numbers::pi * (j == S ? 0 : j) / S;
-      const Vec3 dir{std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)};
+      const Vec3 dir{st * portable_cos(phi), ct, -st * portable_sin(phi)};
       m.add_vertex(s.center + dir * s.radius);
       m.normals.push_back(dir);
       m.texcoords.push_back({double(j) / S, 1.0 - double(i) / R});
