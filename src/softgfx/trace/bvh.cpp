@@ -163,6 +163,34 @@ struct BinMap {
 // fall into the same bin, and one set would make each update wait for the previous one's store.
 constexpr std::uint32_t kTwoBinSets = 128;
 
+// On a pool, a node of at least kParallelNode records on a level of fewer nodes than workers is
+// binned and partitioned in chunks of kParallelChunk over the workers.
+constexpr std::uint32_t kParallelNode = 16384;
+constexpr std::uint32_t kParallelChunk = 8192;
+
+// A subtree's nodes, written into a slice of a buffer with room for them (the parallel build's
+// subtrees): the operations of std::vector that build_subtree uses.
+struct NodeSlice {
+  BvhNode* data = nullptr;
+  std::size_t n = 0;
+  void clear() { n = 0; }
+  std::size_t size() const { return n; }
+  void push_back(const BvhNode& node) { data[n++] = node; }
+  BvhNode& operator[](std::size_t i) { return data[i]; }
+  const BvhNode& operator[](std::size_t i) const { return data[i]; }
+};
+
+// Memory from allocate_huge_pages, freed on leaving the scope.  (BvhNode is an aggregate, an
+// implicit-lifetime type: assigning nodes into the memory is well-defined.)
+struct HugeBuffer {
+  explicit HugeBuffer(std::size_t b) : data(allocate_huge_pages(b)), bytes(b) {}
+  ~HugeBuffer() { free_huge_pages(data, bytes); }
+  HugeBuffer(const HugeBuffer&) = delete;
+  HugeBuffer& operator=(const HugeBuffer&) = delete;
+  void* data;
+  std::size_t bytes;
+};
+
 class Builder {
  public:
   Builder(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config)
@@ -247,6 +275,12 @@ class Builder {
   // the planes within a run of empty bins (all of the same cost) the first one wins: the plane
   // right after a non-empty bin, the only ones evaluated here.
   Split best_split(const PrimRef* refs, std::uint32_t count, const BinMap& map, Scratch& s) const {
+    bin_records(refs, count, map, s);
+    return sweep(map, s);
+  }
+
+  // The records into s.bins (which hold what they held plus these records afterwards).
+  void bin_records(const PrimRef* refs, std::uint32_t count, const BinMap& map, Scratch& s) const {
     BinSet& bins = s.bins;
     if (count >= kTwoBinSets) {
       BinSet& other = s.bins2;
@@ -266,6 +300,11 @@ class Builder {
     } else {
       for (std::uint32_t i = 0; i < count; ++i) bin_into(bins, bins_, map, refs[i]);
     }
+  }
+
+  // The sweep over s.bins, which it leaves empty.
+  Split sweep(const BinMap& map, Scratch& s) const {
+    BinSet& bins = s.bins;
     alignas(16) float scale[4];
     _mm_store_ps(scale, map.scale);
     Split best;
@@ -328,15 +367,105 @@ class Builder {
     }
   }
 
-  // Decides what `task` becomes and, for a split, partitions its records in place.
-  Step step(const Task& task, Scratch& scratch) {
+  // The records of a large node in chunks over the pool, each worker into its own bins; boxes merge
+  // by min and counts by sum, exact in any order, so the merged bins (and the split) are those
+  // of one pass.
+  Split best_split_parallel(const PrimRef* refs, std::uint32_t count, const BinMap& map, Scratch* scratch,
+                            ThreadPool& pool) const {
+    pool.parallel_for((count + kParallelChunk - 1) / kParallelChunk, [&](std::size_t c, int w) {
+      const auto b = static_cast<std::uint32_t>(c) * kParallelChunk;
+      bin_records(refs + b, std::min(count - b, kParallelChunk), map, scratch[w]);
+    });
+    BinSet& bins = scratch[0].bins;
+    for (int w = 1; w < pool.size(); ++w) {
+      BinSet& other = scratch[w].bins;
+      for (std::size_t b = 0; b < std::size_t(3 * bins_); ++b) {
+        bins.box[b].extend(other.box[b]);
+        bins.count[b] += other.count[b];
+        other.box[b] = Box8{};
+        other.count[b] = 0;
+      }
+    }
+    return sweep(map, scratch[0]);
+  }
+
+  // Hoare's partition (partition() above) swaps the k-th record from the front that goes right
+  // with the k-th record from the back that goes left, for k = 1…M (M: the right-goers before the
+  // pivot, as many as the left-goers after it), and moves nothing else.  So the same permutation
+  // is made in passes over chunks: classify and count, rank the misplaced records on each side,
+  // swap the pairs.  Returns the pivot (relative to refs).
+  template <typename Pred>
+  static std::uint32_t partition_parallel(PrimRef* refs, std::uint32_t count, Pred goes_left, Box4& cl, Box4& cr,
+                                          ThreadPool& pool) {
+    const std::size_t chunks = (count + kParallelChunk - 1) / kParallelChunk;
+    auto chunk_end = [&](std::size_t c) { return static_cast<std::uint32_t>(std::min<std::size_t>(count, (c + 1) * kParallelChunk)); };
+    std::vector<std::uint8_t> left(count);
+    std::vector<std::uint32_t> lefts(chunks, 0), front_n(chunks, 0), back_n(chunks, 0);
+    std::vector<Box4> cls(static_cast<std::size_t>(pool.size())), crs(cls.size());
+    pool.parallel_for(chunks, [&](std::size_t c, int w) {
+      std::uint32_t n = 0;
+      for (auto i = static_cast<std::uint32_t>(c * kParallelChunk); i < chunk_end(c); ++i) {
+        const bool l = goes_left(refs[i]) != 0;
+        left[i] = l;
+        n += l;
+        (l ? cls : crs)[static_cast<std::size_t>(w)].extend(refs[i].center);
+      }
+      lefts[c] = n;
+    });
+    const auto mid = std::accumulate(lefts.begin(), lefts.end(), std::uint32_t{0});
+    pool.parallel_for(chunks, [&](std::size_t c, int) {
+      for (auto i = static_cast<std::uint32_t>(c * kParallelChunk); i < chunk_end(c); ++i) {
+        front_n[c] += i < mid && !left[i];
+        back_n[c] += i >= mid && left[i];
+      }
+    });
+    // front[k]: the k-th right-goer before mid, ascending; back[k]: the k-th left-goer from mid on,
+    // descending (chunk c's come after those of the chunks beyond it).
+    std::vector<std::uint32_t> front_at(chunks), back_at(chunks);
+    std::uint32_t m = 0, mb = 0;
+    for (std::size_t c = 0; c < chunks; ++c) {
+      front_at[c] = m;
+      m += front_n[c];
+    }
+    for (std::size_t c = chunks; c-- > 0;) {
+      mb += back_n[c];
+      back_at[c] = mb;  // one past chunk c's first (highest) rank
+    }
+    std::vector<std::uint32_t> front(m), back(m);
+    pool.parallel_for(chunks, [&](std::size_t c, int) {
+      std::uint32_t f = front_at[c], b = back_at[c];
+      for (auto i = static_cast<std::uint32_t>(c * kParallelChunk); i < chunk_end(c); ++i) {
+        if (i < mid && !left[i]) front[f++] = i;
+        if (i >= mid && left[i]) back[--b] = i;
+      }
+    });
+    pool.parallel_for((m + kParallelChunk - 1) / kParallelChunk, [&](std::size_t c, int) {
+      const auto end = static_cast<std::uint32_t>(std::min<std::size_t>(m, (c + 1) * kParallelChunk));
+      for (auto k = static_cast<std::uint32_t>(c * kParallelChunk); k < end; ++k) std::swap(refs[front[k]], refs[back[k]]);
+    });
+    for (std::size_t w = 0; w < cls.size(); ++w) {
+      cl.extend(cls[w]);
+      cr.extend(crs[w]);
+    }
+    return mid;
+  }
+
+  // Decides what `task` becomes and, for a split, partitions its records in place.  With a pool
+  // (scratch: one per worker), the binning and the partition are spread over its workers and give
+  // the same bins and the same permutation as on one thread.
+  Step step(const Task& task, Scratch& scratch) { return step(task, &scratch, nullptr); }
+
+  Step step(const Task& task, Scratch* scratch, ThreadPool* pool) {
     PrimRef* refs = refs_.data();
     const std::uint32_t count = task.end - task.begin;
     const float leaf_cost = config_.intersection_cost * static_cast<float>(count);
     const bool may_split = count > 1 && task.depth + 1 < Bvh::kMaxDepth;
     const BinMap map = bin_map(task.centroids);
     Split split;
-    if (may_split) split = best_split(refs + task.begin, count, map, scratch);
+    if (may_split) {
+      split = pool != nullptr ? best_split_parallel(refs + task.begin, count, map, scratch, *pool)
+                              : best_split(refs + task.begin, count, map, *scratch);
+    }
     if (split.axis >= 0) {
       split.cost = config_.traversal_cost +
                    config_.intersection_cost * split.cost / std::max(task.box.half_area(), 1e-30f);
@@ -353,8 +482,11 @@ class Builder {
       const int axis = split.axis;
       auto goes_left = [&](const PrimRef& r) { return (_mm_movemask_ps(_mm_cmplt_ps(map.coord(r.center), k)) >> axis) & 1; };
       Box4 cl, cr;
-      const PrimRef* pivot = partition(refs + task.begin, refs + task.end, goes_left, cl, cr);
-      mid = static_cast<std::uint32_t>(pivot - refs);
+      if (pool != nullptr) {
+        mid = task.begin + partition_parallel(refs + task.begin, count, goes_left, cl, cr, *pool);
+      } else {
+        mid = static_cast<std::uint32_t>(partition(refs + task.begin, refs + task.end, goes_left, cl, cr) - refs);
+      }
       out.left.box = split.left;
       out.right.box = split.right;
       out.left.centroids = cl;
@@ -382,7 +514,8 @@ class Builder {
   // The subtree of `root` into `out` (cleared): out[0] is root's node, its children from out[1],
   // each node's children allocated when it is split and its left subtree laid out before its right
   // one.  Returns the depth of its deepest node (root.depth counted).
-  int build_subtree(const Task& root, std::vector<BvhNode>& out, Scratch& scratch) {
+  template <typename Nodes>
+  int build_subtree(const Task& root, Nodes& out, Scratch& scratch) {
     out.clear();
     out.push_back({});
     struct Entry {
@@ -440,9 +573,16 @@ class Builder {
         }
       }
       std::vector<Step> steps(work.size());
-      pool.parallel_for(work.size(), [&](std::size_t i, int w) {
-        steps[i] = step(top[work[i]].task, scratch[static_cast<std::size_t>(w)]);
-      });
+      if (work.size() < static_cast<std::size_t>(pool.size())) {
+        for (std::size_t i = 0; i < work.size(); ++i) {
+          const Task& task = top[work[i]].task;
+          steps[i] = task.end - task.begin >= kParallelNode ? step(task, scratch.data(), &pool) : step(task, scratch[0]);
+        }
+      } else {
+        pool.parallel_for(work.size(), [&](std::size_t i, int w) {
+          steps[i] = step(top[work[i]].task, scratch[static_cast<std::size_t>(w)]);
+        });
+      }
       level.clear();
       for (std::size_t i = 0; i < work.size(); ++i) {
         if (steps[i].leaf) continue;
@@ -460,7 +600,14 @@ class Builder {
     std::iota(order.begin(), order.end(), 0u);
     auto size_of = [&](std::uint32_t k) { return top[subtrees[k]].task.end - top[subtrees[k]].task.begin; };
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return size_of(a) > size_of(b); });
-    std::vector<std::vector<BvhNode>> built(subtrees.size());
+    // Subtree k's nodes in the slice of one buffer from 2·begin (at most 2·count − 1 of them; the
+    // ranges are disjoint), huge pages touched only where written: no allocation, regrowth or
+    // small-page faults per subtree.
+    const std::size_t n = root.end - root.begin;
+    const HugeBuffer buffer(2 * n * sizeof(BvhNode));
+    auto* const sub_nodes = static_cast<BvhNode*>(buffer.data);
+    std::vector<NodeSlice> built(subtrees.size());
+    for (std::size_t k = 0; k < subtrees.size(); ++k) built[k].data = sub_nodes + 2 * std::size_t{top[subtrees[k]].task.begin};
     std::vector<int> depths(subtrees.size(), 0);
     pool.parallel_for(order.size(), [&](std::size_t i, int w) {
       const std::uint32_t k = order[i];
@@ -492,7 +639,7 @@ class Builder {
         stack.push_back({t.left + 1, first_child + 1});
         stack.push_back({t.left, first_child});
       } else {
-        const std::vector<BvhNode>& local = built[t.sub];
+        const NodeSlice& local = built[t.sub];
         const auto shift = static_cast<std::uint32_t>(nodes.size()) - 1;
         auto placed = [&](BvhNode node) {
           if (!node.is_leaf()) node.index += shift;

@@ -153,6 +153,37 @@ TEST(BvhBuild, SameTreeOnAnyNumberOfThreads) {
   EXPECT_TRUE(build_bvh({}, {}, {}, pool).empty());
 }
 
+// Half of the triangles on one centroid: on 3 or more threads the level below the root has fewer
+// nodes than threads, and its node of 20000 coincident centroids (no plane separates them: the
+// halving fallback) is binned over the pool.
+testing::TriangleSoup half_on_one_point(int n, std::uint32_t seed) {
+  testing::TriangleSoup s = clustered(n, seed);
+  for (std::size_t f = 0; f < s.faces.size(); f += 2) {
+    const std::uint32_t base = s.faces[f][0];
+    s.vertices[base] = Vec3f{49.5f, 49.5f, 50};
+    s.vertices[base + 1] = Vec3f{50.5f, 49.5f, 50};
+    s.vertices[base + 2] = Vec3f{50, 50.5f, 50};
+  }
+  return s;
+}
+
+// Nodes of 16384 records or more on a level of fewer nodes than threads are binned and
+// partitioned in chunks over the pool (merged bins; the pairs that Hoare's partition swaps,
+// found in parallel): the earlier builder's tree (one thread, std::partition) on 2–4 threads.
+TEST(BvhBuild, LargeNodesSplitOverThePoolGiveTheEarlierBuildersTree) {
+  for (const testing::TriangleSoup& soup : {clustered(60000, 31), half_on_one_point(40000, 32)}) {
+    const Input in = input_of(soup);
+    const Bvh reference = testing::build_bvh_reference(in.boxes, in.centers);
+    for (int threads : {2, 3, 4}) {
+      SCOPED_TRACE(::testing::Message() << soup.faces.size() << " triangles, " << threads << " threads");
+      ThreadPool pool(threads);
+      const Bvh bvh = build_bvh(in.boxes, in.centers, {}, pool);
+      check_structure(bvh, in);
+      expect_same_tree(bvh, reference);
+    }
+  }
+}
+
 TEST(BvhBuild, SceneAccelOnTwoThreadsFindsTheSameHits) {
   const testing::TriangleSoup soup = testing::make_sphere({0, 0, 0}, 2, 60, 120, 0.3f, 5);
   auto geometry = [&] {

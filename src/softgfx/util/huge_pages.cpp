@@ -18,7 +18,7 @@ void advise_huge_pages(const void* data, std::size_t bytes) {
   const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
   const std::uintptr_t last = (begin + bytes) & ~(kHuge - 1);
   // Only advice: a kernel without transparent huge pages refuses it, and nothing changes.
-  if (data != nullptr && last > first) (void)madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+  if (data != nullptr && last > first && bytes <= kHugePageAdviceMax) (void)madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
 #else
   (void)data;
   (void)bytes;

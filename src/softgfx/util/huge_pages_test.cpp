@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 namespace softgfx {
 namespace {
@@ -49,6 +52,39 @@ TEST(HugePages, AllocatorAlignsLargeArraysToWholeHugePages) {
   EXPECT_EQ(small[3], 4);
   const std::vector<int, HugePageAllocator<int>> copy = small;
   EXPECT_EQ(copy, small);
+}
+
+// Whether the mapping that holds address p carries the MADV_HUGEPAGE flag ("hg" among the
+// VmFlags of /proc/self/smaps); -1 where there is no such file or mapping.
+int huge_page_flag_at(const void* p) {
+  std::ifstream smaps("/proc/self/smaps");
+  const auto a = reinterpret_cast<std::uintptr_t>(p);
+  std::string line;
+  bool inside = false;
+  while (std::getline(smaps, line)) {
+    std::uintptr_t lo = 0, hi = 0;
+    char dash = 0;
+    std::istringstream head(line);
+    if (head >> std::hex >> lo >> dash >> hi && dash == '-' && line.find(':') > line.find(' ')) {
+      inside = lo <= a && a < hi;
+    } else if (inside && line.rfind("VmFlags:", 0) == 0) {
+      return line.find(" hg") != std::string::npos ? 1 : 0;
+    }
+  }
+  return -1;
+}
+
+// Up to kHugePageAdviceMax the advice is given, above it not (a process taking much fresh huge-page
+// memory stalls now and then).
+TEST(HugePages, AdviceOnlyUpToTheCap) {
+  void* small = allocate_huge_pages(4 * kHugePage);
+  void* large = allocate_huge_pages(kHugePageAdviceMax + kHugePage);
+  const int small_flag = huge_page_flag_at(static_cast<char*>(small) + kHugePage);
+  const int large_flag = huge_page_flag_at(static_cast<char*>(large) + kHugePage);
+  free_huge_pages(small, 4 * kHugePage);
+  free_huge_pages(large, kHugePageAdviceMax + kHugePage);
+  if (small_flag != 1) GTEST_SKIP() << "no transparent huge pages here (or no /proc/self/smaps)";
+  EXPECT_EQ(large_flag, 0);
 }
 
 }  // namespace
