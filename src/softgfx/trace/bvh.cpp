@@ -22,6 +22,9 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
 #include <numeric>
 
 #include <softgfx/util/error.h>
@@ -544,76 +547,100 @@ class Builder {
     return depth;
   }
 
-  // The top levels one level at a time (each level's nodes in parallel), down to subtrees of at
-  // most `cutoff` primitives, which are then built in parallel, largest first.  Every node is
-  // split by the same step() as in build_subtree, and emit() lays the nodes out in the one-thread
-  // build's order, so the tree does not depend on the thread count or on the cutoff.
+  // The top of the tree as a queue of nodes that the workers take, largest first, in ONE
+  // parallel_for (on a loaded machine every join waits for the last worker's next time slice):
+  // a node above `cutoff` primitives is split by the same step() as in build_subtree and its
+  // children queued, a smaller one is built whole as a subtree.  Nodes of kParallelNode
+  // primitives or more near the root are split first, each over the whole pool.  The layout below
+  // follows the links from the root, not the order in which the nodes were taken, so the tree does
+  // not depend on the thread count, on the timing or on the cutoff.
   void build_parallel(const Task& root, Bvh& bvh, ThreadPool& pool) {
     struct Top {
+      explicit Top(const Task& t) : task(t) {}
       Task task;
-      int kind = 0;                  // 0: leaf, 1: split into top nodes left, left + 1; 2: subtree
-      std::uint32_t left = 0, sub = 0;
+      int kind = 0;  // 0: leaf, 1: split into top nodes left, right; 2: subtree in `nodes`
+      std::uint32_t left = 0, right = 0;
+      NodeSlice nodes;
+      int depth = 0;
     };
     const std::uint32_t cutoff =
         std::max<std::uint32_t>(256, (root.end - root.begin) / (8 * static_cast<std::uint32_t>(pool.size())));
     std::vector<Scratch> scratch(static_cast<std::size_t>(pool.size()), Scratch(bins_));
-    std::vector<Top> top{{root}};
-    std::vector<std::uint32_t> level{0}, subtrees;
-    int depth = 0;
-    while (!level.empty()) {
-      std::vector<std::uint32_t> work;
-      for (std::uint32_t t : level) {
-        depth = std::max(depth, top[t].task.depth);
-        if (top[t].task.end - top[t].task.begin <= cutoff) {
-          top[t].kind = 2;
-          top[t].sub = static_cast<std::uint32_t>(subtrees.size());
-          subtrees.push_back(t);
-        } else {
-          work.push_back(t);
-        }
-      }
-      std::vector<Step> steps(work.size());
-      if (work.size() < static_cast<std::size_t>(pool.size())) {
-        for (std::size_t i = 0; i < work.size(); ++i) {
-          const Task& task = top[work[i]].task;
-          steps[i] = task.end - task.begin >= kParallelNode ? step(task, scratch.data(), &pool) : step(task, scratch[0]);
-        }
-      } else {
-        pool.parallel_for(work.size(), [&](std::size_t i, int w) {
-          steps[i] = step(top[work[i]].task, scratch[static_cast<std::size_t>(w)]);
-        });
-      }
-      level.clear();
-      for (std::size_t i = 0; i < work.size(); ++i) {
-        if (steps[i].leaf) continue;
-        const auto left = static_cast<std::uint32_t>(top.size());
-        top[work[i]].kind = 1;
-        top[work[i]].left = left;
-        top.push_back({steps[i].left});
-        top.push_back({steps[i].right});
-        level.push_back(left);
-        level.push_back(left + 1);
-      }
-    }
-    // Subtrees, largest first (the dynamic hand-out then balances the threads)
-    std::vector<std::uint32_t> order(subtrees.size());
-    std::iota(order.begin(), order.end(), 0u);
-    auto size_of = [&](std::uint32_t k) { return top[subtrees[k]].task.end - top[subtrees[k]].task.begin; };
-    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return size_of(a) > size_of(b); });
-    // Subtree k's nodes in the slice of one buffer from 2·begin (at most 2·count − 1 of them; the
+    // Subtree nodes in the slice of one buffer from 2·begin (at most 2·count − 1 of them; the
     // ranges are disjoint), huge pages touched only where written: no allocation, regrowth or
     // small-page faults per subtree.
-    const std::size_t n = root.end - root.begin;
-    const HugeBuffer buffer(2 * n * sizeof(BvhNode));
+    const HugeBuffer buffer(2 * std::size_t{root.end - root.begin} * sizeof(BvhNode));
     auto* const sub_nodes = static_cast<BvhNode*>(buffer.data);
-    std::vector<NodeSlice> built(subtrees.size());
-    for (std::size_t k = 0; k < subtrees.size(); ++k) built[k].data = sub_nodes + 2 * std::size_t{top[subtrees[k]].task.begin};
-    std::vector<int> depths(subtrees.size(), 0);
-    pool.parallel_for(order.size(), [&](std::size_t i, int w) {
-      const std::uint32_t k = order[i];
-      depths[k] = build_subtree(top[subtrees[k]].task, built[k], scratch[static_cast<std::size_t>(w)]);
+    std::deque<Top> top;  // references stay valid as it grows
+    top.emplace_back(root);
+    std::vector<std::uint32_t> queue;
+    auto split_into = [&](std::uint32_t t, const Step& s) {  // under the lock, or before the workers start
+      if (s.leaf) return;
+      const auto left = static_cast<std::uint32_t>(top.size());
+      top[t].kind = 1;
+      top[t].left = left;
+      top[t].right = left + 1;
+      top.emplace_back(s.left);
+      top.emplace_back(s.right);
+      queue.push_back(left);
+      queue.push_back(left + 1);
+    };
+    // The large nodes at the top, each over the pool
+    std::vector<std::uint32_t> large{0};
+    for (std::size_t i = 0; i < large.size(); ++i) {
+      const Task& task = top[large[i]].task;
+      if (task.end - task.begin < kParallelNode || large.size() >= static_cast<std::size_t>(pool.size())) {
+        queue.push_back(large[i]);
+        continue;
+      }
+      const auto before = queue.size();
+      split_into(large[i], step(task, scratch.data(), &pool));
+      large.insert(large.end(), queue.begin() + static_cast<std::ptrdiff_t>(before), queue.end());
+      queue.resize(before);
+    }
+    std::mutex mutex;
+    std::condition_variable more;
+    std::size_t outstanding = queue.size();  // queued or being worked on
+    bool failed = false;
+    pool.parallel_for(static_cast<std::size_t>(pool.size()), [&](std::size_t, int w) {
+      Scratch& mine = scratch[static_cast<std::size_t>(w)];
+      std::unique_lock lock(mutex);
+      for (;;) {
+        more.wait(lock, [&] { return !queue.empty() || outstanding == 0 || failed; });
+        if (queue.empty() || failed) return;
+        auto largest = queue.begin();
+        for (auto q = queue.begin(); q != queue.end(); ++q) {
+          if (top[*q].task.end - top[*q].task.begin > top[*largest].task.end - top[*largest].task.begin) largest = q;
+        }
+        const std::uint32_t t = *largest;
+        queue.erase(largest);
+        Top& node = top[t];
+        lock.unlock();
+        try {
+          if (node.task.end - node.task.begin <= cutoff) {
+            node.kind = 2;
+            node.nodes.data = sub_nodes + 2 * std::size_t{node.task.begin};
+            node.depth = build_subtree(node.task, node.nodes, mine);
+            lock.lock();
+          } else {
+            node.depth = node.task.depth;
+            const Step s = step(node.task, mine);
+            lock.lock();
+            split_into(t, s);
+            outstanding += s.leaf ? 0 : 2;
+          }
+        } catch (...) {
+          lock.lock();
+          failed = true;
+          more.notify_all();
+          throw;
+        }
+        --outstanding;
+        more.notify_all();
+      }
     });
-    for (int d : depths) depth = std::max(depth, d);
+    int depth = 0;
+    for (const Top& t : top) depth = std::max({depth, t.depth, t.task.depth});
     bvh.depth = depth;
 
     // Layout: node `at` is top node t.  A split allocates its two children at the end of the
@@ -636,10 +663,10 @@ class Builder {
         nodes.push_back({});
         nodes.push_back({});
         nodes[p.at] = {t.task.box.aabb(), first_child, 0};
-        stack.push_back({t.left + 1, first_child + 1});
+        stack.push_back({t.right, first_child + 1});
         stack.push_back({t.left, first_child});
       } else {
-        const NodeSlice& local = built[t.sub];
+        const NodeSlice& local = t.nodes;
         const auto shift = static_cast<std::uint32_t>(nodes.size()) - 1;
         auto placed = [&](BvhNode node) {
           if (!node.is_leaf()) node.index += shift;
