@@ -1,7 +1,8 @@
 // BVH build times side by side, interleaved run by run so that changes in the machine's load
 // affect all alike: softgfx's SceneAccel (boxes, centroids, binned SAH, primitives reordered into
-// leaf order) on 1 and 2 threads, the earlier builder (trace/detail/bvh_reference.h, the BVH
-// alone, with its SceneAccel-equivalent share measured separately), and Embree 3's rtcCommitScene
+// leaf order) on 1 and 2 threads, the builder alone (from boxes and centroids) on 1 and 2
+// threads, the earlier builder (trace/detail/bvh_reference.h, the BVH alone, with its
+// SceneAccel-equivalent share measured separately), and Embree 3's rtcCommitScene
 // on a device with threads=1.  Checks that 1 and 2 threads and the earlier builder give the same
 // tree, and prints the SAH cost of each.
 //   build_vs_embree SCENE.json [--runs N] [--json]
@@ -110,7 +111,8 @@ int main(int argc, char** argv) {
       b.extend(s.vertices[3 * k + 2]);
       boxes.push_back(b);
     }
-    std::vector<double> t1, t2, tref, tnew, temb, c1, c2, cemb;
+    std::vector<double> t1, t2, tref, tnew, tnew2, temb, c1, c2, cemb;
+    bool alone_same = true;
     trace::Bvh ref, bvh1, bvh2;
     auto softgfx1 = [&] {
       trace::SceneGeometry g = geometry(s);
@@ -161,9 +163,17 @@ int main(int argc, char** argv) {
         const trace::Bvh b = trace::build_bvh(boxes, centers);
         tnew.push_back(ms_since(t0));
       }
+      {
+        const auto t0 = Clock::now();
+        std::vector<Vec3f> centers(boxes.size());
+        for (std::size_t i = 0; i < boxes.size(); ++i) centers[i] = boxes[i].center();
+        const trace::Bvh b = trace::build_bvh(boxes, centers, {}, pool2);
+        tnew2.push_back(ms_since(t0));
+        alone_same = alone_same && same_tree(b, ref);
+      }
     }
     rtcReleaseDevice(device);
-    const bool same = same_tree(bvh1, bvh2) && same_tree(bvh1, ref);
+    const bool same = same_tree(bvh1, bvh2) && same_tree(bvh1, ref) && alone_same;
     const nlohmann::json j{{"scene", path},
                            {"triangles", s.triangles()},
                            {"runs", runs},
@@ -174,6 +184,7 @@ int main(int argc, char** argv) {
                            {"softgfx_2t_cpu_ms", median(c2)},
                            {"embree_1t_cpu_ms", median(cemb)},
                            {"bvh_only_new_ms", median(tnew)},
+                           {"bvh_only_new_2t_ms", median(tnew2)},
                            {"bvh_only_reference_ms", median(tref)},
                            {"sah_cost", trace::sah_cost(bvh1)},
                            {"sah_cost_reference", trace::sah_cost(ref)},
@@ -190,7 +201,8 @@ int main(int argc, char** argv) {
       std::printf("  CPU time         softgfx 1 thread %7.2f ms  2 threads %7.2f ms   embree 1 thread %7.2f ms"
                   "   ratio (1 thread) %.2f\n",
                   median(c1), median(c2), median(cemb), median(c1) / median(cemb));
-      std::printf("  BVH alone         this builder %7.2f ms   earlier builder %7.2f ms\n", median(tnew), median(tref));
+      std::printf("  BVH alone         this builder %7.2f ms  2 threads %7.2f ms   earlier builder %7.2f ms\n", median(tnew),
+                  median(tnew2), median(tref));
       std::printf("  SAH cost %.4f (earlier builder %.4f), %zu nodes, depth %d, same tree: %s\n", trace::sah_cost(bvh1),
                   trace::sah_cost(ref), bvh1.nodes.size(), bvh1.depth, same ? "yes" : "NO");
     }
