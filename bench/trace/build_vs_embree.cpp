@@ -84,6 +84,30 @@ double embree_build(RTCDevice device, const bench::BenchScene& s, double& cpu) {
   return ms;
 }
 
+// A calibration of the machine's parallelism in the same run: the ms of a fixed amount of pure
+// arithmetic on one thread, or split in two halves over the pool.  On a machine whose other core
+// is busy (and with the kernel's autogroup scheduling, which shares the CPU per session, not per
+// thread) the halves take as long as the whole: no program can gain from a second thread then.
+double busy_ms(ThreadPool* pool) {
+  constexpr long kSteps = 8'000'000;
+  double out[2] = {0, 0};
+  auto half = [&](std::size_t h, int) {
+    double x = 1.0 + static_cast<double>(h);
+    for (long i = 0; i < kSteps / 2; ++i) x = x * 1.0000001 + 1e-9;
+    out[h] = x;
+  };
+  const auto t0 = Clock::now();
+  if (pool != nullptr) {
+    pool->parallel_for(2, half);
+  } else {
+    half(0, 0);
+    half(1, 0);
+  }
+  const double ms = ms_since(t0);
+  if (out[0] + out[1] == 0) std::printf(" ");  // keeps the loops
+  return ms;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,7 +135,7 @@ int main(int argc, char** argv) {
       b.extend(s.vertices[3 * k + 2]);
       boxes.push_back(b);
     }
-    std::vector<double> t1, t2, tref, tnew, tnew2, temb, c1, c2, cemb;
+    std::vector<double> t1, t2, tref, tnew, tnew2, temb, c1, c2, cemb, busy1, busy2, build_ratio, busy_ratio;
     bool alone_same = true;
     trace::Bvh ref, bvh1, bvh2;
     auto softgfx1 = [&] {
@@ -149,6 +173,10 @@ int main(int argc, char** argv) {
         softgfx2();
         softgfx1();
       }
+      busy1.push_back(busy_ms(nullptr));
+      busy2.push_back(busy_ms(&pool2));
+      build_ratio.push_back(t2.back() / t1.back());
+      busy_ratio.push_back(busy2.back() / busy1.back());
       {
         const auto t0 = Clock::now();
         std::vector<Vec3f> centers(boxes.size());
@@ -185,6 +213,10 @@ int main(int argc, char** argv) {
                            {"embree_1t_cpu_ms", median(cemb)},
                            {"bvh_only_new_ms", median(tnew)},
                            {"bvh_only_new_2t_ms", median(tnew2)},
+                           {"busy_1t_ms", median(busy1)},
+                           {"busy_2t_ms", median(busy2)},
+                           {"build_2t_over_1t", build_ratio},
+                           {"busy_2t_over_1t", busy_ratio},
                            {"bvh_only_reference_ms", median(tref)},
                            {"sah_cost", trace::sah_cost(bvh1)},
                            {"sah_cost_reference", trace::sah_cost(ref)},
@@ -201,6 +233,8 @@ int main(int argc, char** argv) {
       std::printf("  CPU time         softgfx 1 thread %7.2f ms  2 threads %7.2f ms   embree 1 thread %7.2f ms"
                   "   ratio (1 thread) %.2f\n",
                   median(c1), median(c2), median(cemb), median(c1) / median(cemb));
+      std::printf("  2 threads / 1    SceneAccel build %.2f   pure arithmetic (the machine's parallelism now) %.2f\n",
+                  median(build_ratio), median(busy_ratio));
       std::printf("  BVH alone         this builder %7.2f ms  2 threads %7.2f ms   earlier builder %7.2f ms\n", median(tnew),
                   median(tnew2), median(tref));
       std::printf("  SAH cost %.4f (earlier builder %.4f), %zu nodes, depth %d, same tree: %s\n", trace::sah_cost(bvh1),
