@@ -18,10 +18,10 @@ namespace softgfx {
 // fill in 2–19 ms against 100–180 ms in 4 KiB pages, fresh processes on a virtual machine) but a
 // process that takes 64 MiB or more of them stalls now and then for 0.2–1.5 s (with no
 // compaction counted by the guest kernel); 32 MiB or less never did (docs/raytrace-bench.md,
-// "Huge pages and their tail").  With the cap a scene's arrays of up to 8 MiB each (meshes of up
-// to ~130k triangles) keep the advice, and the large arrays of larger scenes are faulted in
-// small pages, a steady ~2.3 ms per MiB.
-inline constexpr std::size_t kHugePageAdviceMax = std::size_t{8} << 20;
+// "Huge pages and their tail").  With the cap the arrays of a mesh of up to ~200k triangles keep
+// the advice (an 8 MiB cap took it from the ogre's 10 MiB leaf blocks: 13 % slower), and the
+// large arrays of larger scenes are faulted in small pages, a steady ~2.3 ms per MiB.
+inline constexpr std::size_t kHugePageAdviceMax = std::size_t{16} << 20;
 void advise_huge_pages(const void* data, std::size_t bytes);
 
 // v.reserve(count) with that advice on the new buffer (when the reservation allocates one).
