@@ -25,7 +25,6 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
-#include <numeric>
 
 #include <softgfx/util/error.h>
 #include <softgfx/util/huge_pages.h>
@@ -166,10 +165,6 @@ struct BinMap {
 // fall into the same bin, and one set would make each update wait for the previous one's store.
 constexpr std::uint32_t kTwoBinSets = 128;
 
-// On a pool, a node of at least kParallelNode records on a level of fewer nodes than workers is
-// binned and partitioned in chunks of kParallelChunk over the workers.
-constexpr std::uint32_t kParallelNode = 16384;
-constexpr std::uint32_t kParallelChunk = 8192;
 
 // A subtree's nodes, written into a slice of a buffer with room for them (the parallel build's
 // subtrees): the operations of std::vector that build_subtree uses.
@@ -370,105 +365,15 @@ class Builder {
     }
   }
 
-  // The records of a large node in chunks over the pool, each worker into its own bins; boxes merge
-  // by min and counts by sum, exact in any order, so the merged bins (and the split) are those
-  // of one pass.
-  Split best_split_parallel(const PrimRef* refs, std::uint32_t count, const BinMap& map, Scratch* scratch,
-                            ThreadPool& pool) const {
-    pool.parallel_for((count + kParallelChunk - 1) / kParallelChunk, [&](std::size_t c, int w) {
-      const auto b = static_cast<std::uint32_t>(c) * kParallelChunk;
-      bin_records(refs + b, std::min(count - b, kParallelChunk), map, scratch[w]);
-    });
-    BinSet& bins = scratch[0].bins;
-    for (int w = 1; w < pool.size(); ++w) {
-      BinSet& other = scratch[w].bins;
-      for (std::size_t b = 0; b < std::size_t(3 * bins_); ++b) {
-        bins.box[b].extend(other.box[b]);
-        bins.count[b] += other.count[b];
-        other.box[b] = Box8{};
-        other.count[b] = 0;
-      }
-    }
-    return sweep(map, scratch[0]);
-  }
-
-  // Hoare's partition (partition() above) swaps the k-th record from the front that goes right
-  // with the k-th record from the back that goes left, for k = 1…M (M: the right-goers before the
-  // pivot, as many as the left-goers after it), and moves nothing else.  So the same permutation
-  // is made in passes over chunks: classify and count, rank the misplaced records on each side,
-  // swap the pairs.  Returns the pivot (relative to refs).
-  template <typename Pred>
-  static std::uint32_t partition_parallel(PrimRef* refs, std::uint32_t count, Pred goes_left, Box4& cl, Box4& cr,
-                                          ThreadPool& pool) {
-    const std::size_t chunks = (count + kParallelChunk - 1) / kParallelChunk;
-    auto chunk_end = [&](std::size_t c) { return static_cast<std::uint32_t>(std::min<std::size_t>(count, (c + 1) * kParallelChunk)); };
-    std::vector<std::uint8_t> left(count);
-    std::vector<std::uint32_t> lefts(chunks, 0), front_n(chunks, 0), back_n(chunks, 0);
-    std::vector<Box4> cls(static_cast<std::size_t>(pool.size())), crs(cls.size());
-    pool.parallel_for(chunks, [&](std::size_t c, int w) {
-      std::uint32_t n = 0;
-      for (auto i = static_cast<std::uint32_t>(c * kParallelChunk); i < chunk_end(c); ++i) {
-        const bool l = goes_left(refs[i]) != 0;
-        left[i] = l;
-        n += l;
-        (l ? cls : crs)[static_cast<std::size_t>(w)].extend(refs[i].center);
-      }
-      lefts[c] = n;
-    });
-    const auto mid = std::accumulate(lefts.begin(), lefts.end(), std::uint32_t{0});
-    pool.parallel_for(chunks, [&](std::size_t c, int) {
-      for (auto i = static_cast<std::uint32_t>(c * kParallelChunk); i < chunk_end(c); ++i) {
-        front_n[c] += i < mid && !left[i];
-        back_n[c] += i >= mid && left[i];
-      }
-    });
-    // front[k]: the k-th right-goer before mid, ascending; back[k]: the k-th left-goer from mid on,
-    // descending (chunk c's come after those of the chunks beyond it).
-    std::vector<std::uint32_t> front_at(chunks), back_at(chunks);
-    std::uint32_t m = 0, mb = 0;
-    for (std::size_t c = 0; c < chunks; ++c) {
-      front_at[c] = m;
-      m += front_n[c];
-    }
-    for (std::size_t c = chunks; c-- > 0;) {
-      mb += back_n[c];
-      back_at[c] = mb;  // one past chunk c's first (highest) rank
-    }
-    std::vector<std::uint32_t> front(m), back(m);
-    pool.parallel_for(chunks, [&](std::size_t c, int) {
-      std::uint32_t f = front_at[c], b = back_at[c];
-      for (auto i = static_cast<std::uint32_t>(c * kParallelChunk); i < chunk_end(c); ++i) {
-        if (i < mid && !left[i]) front[f++] = i;
-        if (i >= mid && left[i]) back[--b] = i;
-      }
-    });
-    pool.parallel_for((m + kParallelChunk - 1) / kParallelChunk, [&](std::size_t c, int) {
-      const auto end = static_cast<std::uint32_t>(std::min<std::size_t>(m, (c + 1) * kParallelChunk));
-      for (auto k = static_cast<std::uint32_t>(c * kParallelChunk); k < end; ++k) std::swap(refs[front[k]], refs[back[k]]);
-    });
-    for (std::size_t w = 0; w < cls.size(); ++w) {
-      cl.extend(cls[w]);
-      cr.extend(crs[w]);
-    }
-    return mid;
-  }
-
-  // Decides what `task` becomes and, for a split, partitions its records in place.  With a pool
-  // (scratch: one per worker), the binning and the partition are spread over its workers and give
-  // the same bins and the same permutation as on one thread.
-  Step step(const Task& task, Scratch& scratch) { return step(task, &scratch, nullptr); }
-
-  Step step(const Task& task, Scratch* scratch, ThreadPool* pool) {
+  // Decides what `task` becomes and, for a split, partitions its records in place.
+  Step step(const Task& task, Scratch& scratch) {
     PrimRef* refs = refs_.data();
     const std::uint32_t count = task.end - task.begin;
     const float leaf_cost = config_.intersection_cost * static_cast<float>(count);
     const bool may_split = count > 1 && task.depth + 1 < Bvh::kMaxDepth;
     const BinMap map = bin_map(task.centroids);
     Split split;
-    if (may_split) {
-      split = pool != nullptr ? best_split_parallel(refs + task.begin, count, map, scratch, *pool)
-                              : best_split(refs + task.begin, count, map, *scratch);
-    }
+    if (may_split) split = best_split(refs + task.begin, count, map, scratch);
     if (split.axis >= 0) {
       split.cost = config_.traversal_cost +
                    config_.intersection_cost * split.cost / std::max(task.box.half_area(), 1e-30f);
@@ -485,11 +390,7 @@ class Builder {
       const int axis = split.axis;
       auto goes_left = [&](const PrimRef& r) { return (_mm_movemask_ps(_mm_cmplt_ps(map.coord(r.center), k)) >> axis) & 1; };
       Box4 cl, cr;
-      if (pool != nullptr) {
-        mid = task.begin + partition_parallel(refs + task.begin, count, goes_left, cl, cr, *pool);
-      } else {
-        mid = static_cast<std::uint32_t>(partition(refs + task.begin, refs + task.end, goes_left, cl, cr) - refs);
-      }
+      mid = static_cast<std::uint32_t>(partition(refs + task.begin, refs + task.end, goes_left, cl, cr) - refs);
       out.left.box = split.left;
       out.right.box = split.right;
       out.left.centroids = cl;
@@ -550,8 +451,7 @@ class Builder {
   // The top of the tree as a queue of nodes that the workers take, largest first, in ONE
   // parallel_for (on a loaded machine every join waits for the last worker's next time slice):
   // a node above `cutoff` primitives is split by the same step() as in build_subtree and its
-  // children queued, a smaller one is built whole as a subtree.  Nodes of kParallelNode
-  // primitives or more near the root are split first, each over the whole pool.  The layout below
+  // children queued, a smaller one is built whole as a subtree.  The layout below
   // follows the links from the root, not the order in which the nodes were taken, so the tree does
   // not depend on the thread count, on the timing or on the cutoff.
   void build_parallel(const Task& root, Bvh& bvh, ThreadPool& pool) {
@@ -574,7 +474,7 @@ class Builder {
     std::deque<Top> top;  // references stay valid as it grows
     top.emplace_back(root);
     std::vector<std::uint32_t> queue;
-    auto split_into = [&](std::uint32_t t, const Step& s) {  // under the lock, or before the workers start
+    auto split_into = [&](std::uint32_t t, const Step& s) {  // under the lock
       if (s.leaf) return;
       const auto left = static_cast<std::uint32_t>(top.size());
       top[t].kind = 1;
@@ -585,19 +485,7 @@ class Builder {
       queue.push_back(left);
       queue.push_back(left + 1);
     };
-    // The large nodes at the top, each over the pool
-    std::vector<std::uint32_t> large{0};
-    for (std::size_t i = 0; i < large.size(); ++i) {
-      const Task& task = top[large[i]].task;
-      if (task.end - task.begin < kParallelNode || large.size() >= static_cast<std::size_t>(pool.size())) {
-        queue.push_back(large[i]);
-        continue;
-      }
-      const auto before = queue.size();
-      split_into(large[i], step(task, scratch.data(), &pool));
-      large.insert(large.end(), queue.begin() + static_cast<std::ptrdiff_t>(before), queue.end());
-      queue.resize(before);
-    }
+    queue.push_back(0);
     std::mutex mutex;
     std::condition_variable more;
     std::size_t outstanding = queue.size();  // queued or being worked on

@@ -153,9 +153,8 @@ TEST(BvhBuild, SameTreeOnAnyNumberOfThreads) {
   EXPECT_TRUE(build_bvh({}, {}, {}, pool).empty());
 }
 
-// Half of the triangles on one centroid: on 3 or more threads the level below the root has fewer
-// nodes than threads, and its node of 20000 coincident centroids (no plane separates them: the
-// halving fallback) is binned over the pool.
+// Half of the triangles on one centroid: a top node of 20000 coincident centroids (no plane
+// separates them: the halving fallback) taken from the workers' queue.
 testing::TriangleSoup half_on_one_point(int n, std::uint32_t seed) {
   testing::TriangleSoup s = clustered(n, seed);
   for (std::size_t f = 0; f < s.faces.size(); f += 2) {
@@ -167,10 +166,10 @@ testing::TriangleSoup half_on_one_point(int n, std::uint32_t seed) {
   return s;
 }
 
-// Nodes of 16384 records or more on a level of fewer nodes than threads are binned and
-// partitioned in chunks over the pool (merged bins; the pairs that Hoare's partition swaps,
-// found in parallel): the earlier builder's tree (one thread, std::partition) on 2–4 threads.
-TEST(BvhBuild, LargeNodesSplitOverThePoolGiveTheEarlierBuildersTree) {
+// On a pool the top nodes are a queue that the workers take in whatever order the timing gives,
+// the rest whole subtrees in slices of one buffer: the earlier builder's tree (one thread, nodes
+// laid out depth first) on 2–4 threads, whatever the order was.
+TEST(BvhBuild, QueuedTopNodesGiveTheEarlierBuildersTreeOnAnyPool) {
   for (const testing::TriangleSoup& soup : {clustered(60000, 31), half_on_one_point(40000, 32)}) {
     const Input in = input_of(soup);
     const Bvh reference = testing::build_bvh_reference(in.boxes, in.centers);
