@@ -165,7 +165,6 @@ struct BinMap {
 // fall into the same bin, and one set would make each update wait for the previous one's store.
 constexpr std::uint32_t kTwoBinSets = 128;
 
-
 // A subtree's nodes, written into a slice of a buffer with room for them (the parallel build's
 // subtrees): the operations of std::vector that build_subtree uses.
 struct NodeSlice {
@@ -273,12 +272,6 @@ class Builder {
   // the planes within a run of empty bins (all of the same cost) the first one wins: the plane
   // right after a non-empty bin, the only ones evaluated here.
   Split best_split(const PrimRef* refs, std::uint32_t count, const BinMap& map, Scratch& s) const {
-    bin_records(refs, count, map, s);
-    return sweep(map, s);
-  }
-
-  // The records into s.bins (which hold what they held plus these records afterwards).
-  void bin_records(const PrimRef* refs, std::uint32_t count, const BinMap& map, Scratch& s) const {
     BinSet& bins = s.bins;
     if (count >= kTwoBinSets) {
       BinSet& other = s.bins2;
@@ -298,11 +291,6 @@ class Builder {
     } else {
       for (std::uint32_t i = 0; i < count; ++i) bin_into(bins, bins_, map, refs[i]);
     }
-  }
-
-  // The sweep over s.bins, which it leaves empty.
-  Split sweep(const BinMap& map, Scratch& s) const {
-    BinSet& bins = s.bins;
     alignas(16) float scale[4];
     _mm_store_ps(scale, map.scale);
     Split best;
@@ -390,7 +378,8 @@ class Builder {
       const int axis = split.axis;
       auto goes_left = [&](const PrimRef& r) { return (_mm_movemask_ps(_mm_cmplt_ps(map.coord(r.center), k)) >> axis) & 1; };
       Box4 cl, cr;
-      mid = static_cast<std::uint32_t>(partition(refs + task.begin, refs + task.end, goes_left, cl, cr) - refs);
+      const PrimRef* pivot = partition(refs + task.begin, refs + task.end, goes_left, cl, cr);
+      mid = static_cast<std::uint32_t>(pivot - refs);
       out.left.box = split.left;
       out.right.box = split.right;
       out.left.centroids = cl;
