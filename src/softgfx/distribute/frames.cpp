@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include <softgfx/distribute/work_farm.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/stopwatch.h>
 
@@ -21,7 +22,7 @@ Vec3 rotate_y(const Vec3& v, double c, double s) { return {c * v.x + s * v.z, v.
 
 Scene orbit_scene(const Scene& scene, double degrees) {
   Scene out = scene;
-  const double t = degrees * std::numbers::pi / 180.0, c = std::cos(t), s = std::sin(t);
+  const double t = degrees * std::numbers::pi / 180.0, c = portable_cos(t), s = portable_sin(t);
   SceneCamera& cam = out.camera;
   cam.eye = cam.target + rotate_y(cam.eye - cam.target, c, s);
   cam.up = rotate_y(cam.up, c, s);
