@@ -226,6 +226,15 @@ double cos_crease_of(const VertexNormalOptions& options) {
 // threshold every face of a vertex is within the crease angle of every other.
 bool never_creased(double cos_crease) { return cos_crease < -1.0 - 1e-14; }
 
+// The index of `n` among a vertex's normals (those from `first` on), appended if new: corners of
+// one vertex with the same normal share one entry.
+std::uint32_t vertex_normal_entry(std::vector<Vec3>& normals, std::size_t first, const Vec3& n) {
+  for (std::size_t k = first; k < normals.size(); ++k)
+    if (normals[k] == n) return static_cast<std::uint32_t>(k);
+  normals.push_back(n);
+  return static_cast<std::uint32_t>(normals.size() - 1);
+}
+
 }  // namespace
 
 CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& options) {
@@ -278,15 +287,7 @@ CornerNormals corner_normals(const Mesh& mesh, const VertexNormalOptions& option
         if (degenerate || c2 == c || dot(own, other) >= cos_crease) sum += other * weight(c2);
       }
       Vec3 result = length_squared(sum) > 0 ? normalize(sum) : own;
-      // Corners of this vertex with the same normal share one entry.
-      std::uint32_t idx = kNoIndex;
-      for (std::size_t k = first_normal; k < out.normals.size(); ++k)
-        if (out.normals[k] == result) { idx = static_cast<std::uint32_t>(k); break; }
-      if (idx == kNoIndex) {
-        idx = static_cast<std::uint32_t>(out.normals.size());
-        out.normals.push_back(result);
-      }
-      out.normal_indices[c] = idx;
+      out.normal_indices[c] = vertex_normal_entry(out.normals, first_normal, result);
     }
   }
   return out;
@@ -384,14 +385,7 @@ SomeCornerNormals corner_normals_of(const Mesh& mesh, std::span<const std::uint3
         if (degenerate || j == i || dot(own, other) >= cos_crease) sum += other * around[j].weight;
       }
       const Vec3 result = length_squared(sum) > 0 ? normalize(sum) : own;
-      std::uint32_t idx = kNoIndex;
-      for (std::size_t k = first_normal; k < out.normals.size(); ++k)
-        if (out.normals[k] == result) { idx = static_cast<std::uint32_t>(k); break; }
-      if (idx == kNoIndex) {
-        idx = static_cast<std::uint32_t>(out.normals.size());
-        out.normals.push_back(result);
-      }
-      out.corner_normal[i] = idx;
+      out.corner_normal[i] = vertex_normal_entry(out.normals, first_normal, result);
     }
   }
   return out;

@@ -13,30 +13,14 @@
 #include <softgfx/math/transform3d.h>
 #include <softgfx/render/raster_renderer.h>
 #include <softgfx/scene/scene.h>
+#include <softgfx/trace/detail/brushed_test_scene.h>
 #include <softgfx/trace/ray_tracer.h>
 
 namespace softgfx {
 namespace {
 
 Scene brushed_scene(Shape shape, Vec3 tangent, const Mat4& transform = Mat4::identity()) {
-  Scene s;
-  s.camera.eye = {0, 2.2, 2.2};
-  s.camera.target = {0, 0, 0};
-  s.image.width = 64;
-  s.image.height = 48;
-  Light light;
-  light.position = {0.3, 2, -1.6};
-  light.color = {0.8, 0.8, 0.8};
-  s.lights.push_back(light);
-  Material m;
-  m.name = "brushed";
-  m.model = ReflectionModel::Ward;
-  m.alpha_x = 0.05;
-  m.alpha_y = 0.4;
-  m.kd = 0.2;
-  m.ks = 0.8;
-  m.tangent = tangent;
-  s.materials.push_back(m);
+  Scene s = testing::brushed_stage(tangent);
   SceneObject o;
   o.shape = std::move(shape);
   o.name = "brushed";
