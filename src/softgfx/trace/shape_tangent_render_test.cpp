@@ -51,20 +51,8 @@ ImageDifference shape_image_difference(const Image& a, const Image& b) {
   return d;
 }
 
-Image shape_raster(const Scene& s) {
-  RasterOptions o;
-  o.shading = ShadingMode::Phong;
-  o.shadows = false;
-  o.threads = 1;
-  return render_raster(s, o).color;
-}
-Image shape_raytrace(const Scene& s) {
-  RayTraceOptions o;
-  o.shadows = false;
-  o.max_depth = 0;
-  o.threads = 1;
-  return render_raytrace(s, o).color;
-}
+Image shape_raster(const Scene& s) { return testing::brushed_raster(s); }
+Image shape_raytrace(const Scene& s) { return testing::brushed_raytrace(s); }
 
 // The square [−1, 1]² facing +y with u along x (edge1 = 2x̂) or along z (edge1 = 2ẑ).
 const QuadShape kUAlongX{{-1, 0, 1}, {2, 0, 0}, {0, 0, -2}};

@@ -55,20 +55,8 @@ double max_difference(const Image& a, const Image& b) {
   return d;
 }
 
-Image raster(const Scene& s, ShadingMode mode) {
-  RasterOptions o;
-  o.shading = mode;
-  o.shadows = false;
-  o.threads = 1;
-  return render_raster(s, o).color;
-}
-Image raytrace(const Scene& s) {
-  RayTraceOptions o;
-  o.shadows = false;
-  o.max_depth = 0;
-  o.threads = 1;
-  return render_raytrace(s, o).color;
-}
+Image raster(const Scene& s, ShadingMode mode) { return testing::brushed_raster(s, mode); }
+Image raytrace(const Scene& s) { return testing::brushed_raytrace(s); }
 
 template <typename Render> void expect_u_direction_is_the_axis(Render render) {
   const Image by_uv = render(brushed_square(true, {}));

@@ -1,9 +1,12 @@
 // Test helper: the lit, Ward-brushed stage the tangent render tests put one object on (a camera
 // above and in front of the origin, one light behind, a strongly anisotropic material with the
-// given "tangent", zero for the object's own u direction).
+// given "tangent", zero for the object's own u direction), and its pictures without shadows on
+// one thread by either renderer.
 #pragma once
 
+#include <softgfx/render/raster_renderer.h>
 #include <softgfx/scene/scene.h>
+#include <softgfx/trace/ray_tracer.h>
 
 namespace softgfx::testing {
 
@@ -27,6 +30,22 @@ inline Scene brushed_stage(Vec3 tangent) {
   m.tangent = tangent;
   s.materials.push_back(m);
   return s;
+}
+
+inline Image brushed_raster(const Scene& s, ShadingMode mode = ShadingMode::Phong) {
+  RasterOptions o;
+  o.shading = mode;
+  o.shadows = false;
+  o.threads = 1;
+  return render_raster(s, o).color;
+}
+
+inline Image brushed_raytrace(const Scene& s) {
+  RayTraceOptions o;
+  o.shadows = false;
+  o.max_depth = 0;
+  o.threads = 1;
+  return render_raytrace(s, o).color;
 }
 
 }  // namespace softgfx::testing
