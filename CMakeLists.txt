@@ -156,7 +156,13 @@ if(SOFTGFX_BUILD_TESTS)
   # two optimisation levels may round differently, FMAs contracted or not, and the linker keeps
   # one copy for both, so images that must be bit-identical would not be.)
   add_dependencies(softgfx_tests softgfx_cli)
-  gtest_discover_tests(softgfx_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  # The tests' scratch files go to a folder of this build's own (TMPDIR, which
+  # std::filesystem::temp_directory_path reads): tests name their folders by test, so two
+  # checkouts testing at once would otherwise delete each other's files in /tmp.
+  set(SOFTGFX_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/test-tmp)
+  file(MAKE_DIRECTORY ${SOFTGFX_TEST_TMPDIR})
+  gtest_discover_tests(softgfx_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 120 ENVIRONMENT "TMPDIR=${SOFTGFX_TEST_TMPDIR}")
 
   # One-definition-rule probe: two classes of one name in one namespace (two PixelRects once,
   # closed in raster2d, half-open in raster) make their inline members one symbol, and at -O0,

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>  // getpid
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -73,7 +75,8 @@ class ScratchDirTest : public ::testing::Test {
 // Whether this build writes image files (the end-to-end tests that need them are skipped
 // without PNG support).
 inline bool image_files_available() {
-  const std::string probe = ::testing::TempDir() + "softgfx_image_probe.png";
+  const std::string probe =
+      (std::filesystem::temp_directory_path() / ("softgfx_image_probe_" + std::to_string(::getpid()) + ".png")).string();
   try {
     save_image_file(Image(1, 1), probe);
   } catch (const Error&) {
