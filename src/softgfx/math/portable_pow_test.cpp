@@ -118,7 +118,9 @@ TEST(PortablePow, IntegerPowersAreExactWhereRepresentable) {
       double exact = 1;
       for (int j = 0; j < k; ++j) exact *= x;
       EXPECT_EQ(portable_pow(x, k), exact) << x << "^" << k;
-      if (std::fabs(exact) < 1 << 24) EXPECT_EQ(portable_powf(static_cast<float>(x), static_cast<float>(k)), static_cast<float>(exact));
+      if (std::fabs(exact) < 1 << 24) {
+        EXPECT_EQ(portable_powf(static_cast<float>(x), static_cast<float>(k)), static_cast<float>(exact));
+      }
     }
   EXPECT_EQ(portable_pow(2, -1074), 0x1p-1074);  // the least subnormal
   EXPECT_EQ(portable_pow(2, 1023), 0x1p1023);
