@@ -55,7 +55,36 @@ const extra = [
   ['mesh', 'info', 'examples/meshes/bowtie.ply'], ['mesh', 'info', 'no/such/file.obj'],
   ['render', '--scene', 'no-such-scene'], ['render', 'docs/scenes/spheres.json', '--size', '0x0'],
   ['color', 'convert', '0.2,0.4,0.6', '--from', 'rgb', '--to', 'hsv'],
+  // Curves at a parameter (de Casteljau's levels), in the plane and in space.
+  ['curve', 'bezier', '--points', '0,0 1,2 3,2 4,0', '--at', '0.3', '--trace', '--json'],
+  ['curve', 'bezier', '--points', '0,0,0 1,2,0.5 3,2,-1 4,0,2 5,1,1', '--at', '0.61', '--json'],
 ];
+
+// A scene for the shading models and the sphere's texture coordinates: a textured sphere of
+// radius other than 1 (its u, v from atan2 and acos), Phong, Blinn and Cook–Torrance specular
+// terms (pow, exp), a spot light (Warn's exponent, the cutoff's cosine), a field of view whose
+// tangent glibc and musl round differently (31°).  The texture is a PNG the CLI draws first.
+const shadingScene = JSON.stringify({
+  camera: { eye: [0.3, 1.8, 6], target: [0, 0.8, 0], fov_y: 31 },
+  image: { width: 96, height: 72, background: [0.1, 0.12, 0.18] },
+  ambient: [0.1, 0.1, 0.1],
+  lights: [
+    { type: 'point', position: [-3, 5, 4], color: [0.8, 0.8, 0.8] },
+    { type: 'spot', position: [2, 4, 3], direction: [-0.4, -1, -0.6], exponent: 7.3, cutoff: 31, color: [0.6, 0.6, 0.5] },
+  ],
+  materials: {
+    floor: { color: [0.75, 0.75, 0.7], ks: 0.2, shininess: 13.7 },
+    earth: { color: [1, 1, 1], ks: 0.5, shininess: 37.5, texture: 'shading-tex.png' },
+    blinn: { color: [0.2, 0.5, 0.85], ks: 0.6, shininess: 71, model: 'blinn' },
+    metal: { color: [0.9, 0.6, 0.3], ks: 0.8, roughness: 0.3, model: 'cook-torrance' },
+  },
+  objects: [
+    { type: 'quad', corner: [-4, 0, -4], edge1: [0, 0, 8], edge2: [8, 0, 0], material: 'floor' },
+    { type: 'sphere', center: [-0.9, 1.2, 0], radius: 1.2, material: 'earth' },
+    { type: 'sphere', center: [1.2, 0.6, 0.9], radius: 0.6, material: 'blinn' },
+    { type: 'sphere', center: [1.0, 0.5, -1.4], radius: 0.5, material: 'metal' },
+  ],
+});
 
 function sameResult(a, b) {
   return a.code === b.code && withoutTimings(a.stdout) === withoutTimings(b.stdout) && withoutTimings(a.stderr) === withoutTimings(b.stderr);
@@ -101,7 +130,20 @@ await withSession(async ({ tally, base, browser, scratch }) => {
     // The ray tracer: spheres of radius other than 1 (the inverses of their transforms) and glass.
     ['render', 'docs/scenes/spheres.json', '--width', '80', '--height', '60', '--method', 'raytrace', '-o', 'rt.png'],
     ['render', '--scene', 'glass', '--width', '80', '--height', '60', '--method', 'raytrace', '-o', 'rt2.png'],
+    // Phong specular in the rasterizer's float shading (powf).
+    ['render', 'docs/scenes/spheres.json', '--width', '80', '--height', '60', '-o', 'phong.png'],
+    // The shading scene above, ray-traced (the textured sphere's u, v; pow, exp in double) and
+    // rasterised (powf, expf), and with a spectral render.
+    ['render2d', 'examples/svg/house.svg', '-o', 'shading-tex.png'],
+    ['render', 'shading.json', '--method', 'raytrace', '-o', 'shading-rt.png'],
+    ['render', 'shading.json', '-o', 'shading-raster.png'],
+    // Meshes rendered directly: the camera fitted to them (atan, tan, sin).
+    ['render', 'examples/meshes/tetra.stl', '--width', '72', '--height', '40', '-o', 'mesh1.png'],
+    ['render', 'examples/meshes/cube.off', '--width', '40', '--height', '64', '--method', 'raytrace', '-o', 'mesh2.png'],
+    ['render', 'examples/meshes/boxes.gltf', '--width', '64', '--height', '48', '-o', 'mesh3.png'],
   ];
+  fs.writeFileSync(path.join(scratch, 'shading.json'), shadingScene);
+  await page.evaluate((text) => window.softgfx.writeFile('shading.json', text), shadingScene);
   for (const args of renders) {
     const out = args[args.length - 1];
     const native = runNative(args, scratch);

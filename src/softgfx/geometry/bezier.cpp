@@ -4,6 +4,7 @@
 #include <string>
 #include <utility>
 
+#include <softgfx/math/portable_pow.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -19,7 +20,9 @@ double binomial(int n, int k) {
 
 double bernstein(int i, int n, double u) {
   if (i < 0 || i > n) return 0;
-  return binomial(n, i) * std::pow(u, i) * std::pow(1 - u, n - i);
+  // (The portable pow: the same weights natively and in the playground; for integer powers it is
+  // the C library's value but where glibc's FMA variant rounds the last bit otherwise.)
+  return binomial(n, i) * portable_pow(u, i) * portable_pow(1 - u, n - i);
 }
 
 std::vector<double> bernstein_basis(int n, double u) {

@@ -11,14 +11,15 @@
 #include <vector>
 
 #include <softgfx/geometry/bezier_surface.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/math/vec.h>
 
 namespace softgfx {
 
 // The UV sphere p = c + r·(sin θ cos φ, cos θ, −sin θ sin φ), u = φ/2π: ∂p/∂φ = r·sin θ·(−sin φ, 0,
 // −cos φ), whose direction (ŷ × n away from the poles) is defined at the poles too, as the limit
-// along the meridian φ.
-inline Vec3 sphere_u_direction(double phi) { return {-std::sin(phi), 0, -std::cos(phi)}; }
+// along the meridian φ.  (The portable sin and cos: the same tangents natively and in the playground.)
+inline Vec3 sphere_u_direction(double phi) { return {-portable_sin(phi), 0, -portable_cos(phi)}; }
 
 // A box face's u axis: seen from outside, to the right with v up on the four sides (u × v = n:
 // +z → +x, +x → −z, −z → −x, −x → +z), and +x on the top and bottom (v = ∓z there).

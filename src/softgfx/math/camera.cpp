@@ -4,6 +4,7 @@
 #include <string>
 
 #include <softgfx/math/angle.h>
+#include <softgfx/math/portable_tan.h>
 #include <softgfx/math/transform3d.h>
 #include <softgfx/util/error.h>
 
@@ -61,8 +62,9 @@ Camera Camera::perspective(const CameraPose& pose, double d, ViewWindow window, 
 Camera Camera::perspective_fov(const CameraPose& pose, double fov_y_deg, double aspect, double near, double far) {
   if (!(fov_y_deg > 0 && fov_y_deg < 180)) fail("camera: fov_y must lie strictly between 0 and 180 degrees");
   if (!(aspect > 0) || !std::isfinite(aspect)) fail("camera: the aspect ratio must be positive");
-  // Window half-height at d = 1 is tan(fov_y / 2).
-  const double h = std::tan(radians(fov_y_deg) / 2);
+  // Window half-height at d = 1 is tan(fov_y / 2) (the portable tan: the same projection natively
+  // and in the playground, whose C library rounds tan differently for about one angle in thirty).
+  const double h = portable_tan(radians(fov_y_deg) / 2);
   return perspective(pose, 1.0, {-h * aspect, -h, h * aspect, h}, near, far);
 }
 

@@ -480,4 +480,8 @@ inline float portable_expf(float x) {
   return static_cast<float>(y * s);
 }
 
+// The float overloads, for templates on the precision (shading's Brdf<M, T>): powf and expf.
+inline float portable_pow(float x, float y) { return portable_powf(x, y); }
+inline float portable_exp(float x) { return portable_expf(x); }
+
 }  // namespace softgfx

@@ -117,13 +117,13 @@ TEST(PortablePow, IntegerPowersAreExactWhereRepresentable) {
     for (int k = 0; k <= 15; ++k) {
       double exact = 1;
       for (int j = 0; j < k; ++j) exact *= x;
-      EXPECT_EQ(portable_pow(x, k), exact) << x << "^" << k;
+      EXPECT_EQ(portable_pow(static_cast<double>(x), static_cast<double>(k)), exact) << x << "^" << k;
       if (std::fabs(exact) < 1 << 24) {
         EXPECT_EQ(portable_powf(static_cast<float>(x), static_cast<float>(k)), static_cast<float>(exact));
       }
     }
-  EXPECT_EQ(portable_pow(2, -1074), 0x1p-1074);  // the least subnormal
-  EXPECT_EQ(portable_pow(2, 1023), 0x1p1023);
+  EXPECT_EQ(portable_pow(2.0, -1074.0), 0x1p-1074);  // the least subnormal
+  EXPECT_EQ(portable_pow(2.0, 1023.0), 0x1p1023);
   EXPECT_EQ(portable_pow(0.5, 3), 0.125);
   EXPECT_EQ(portable_pow(4, 0.5), 2.0);
   EXPECT_EQ(portable_powf(0.25f, 0.5f), 0.5f);

@@ -5,6 +5,7 @@
 
 #include <softgfx/math/angle.h>
 #include <softgfx/math/camera.h>
+#include <softgfx/math/portable_tan.h>
 #include <softgfx/raster/detail/depth_lanes.h>
 #include <softgfx/raster/detail/rasterize.h>
 #include <softgfx/raster/detail/tile_binner.h>
@@ -96,7 +97,7 @@ ShadowMap::ShadowMap(const Light& light, const MeshBounds& bounds_in, int resolu
     const double fov = 2 * light.cutoff_deg + 2;
     const CameraPose pose{pos, pos + axis, up_for(axis), 0};
     faces_.push_back(make_face(Camera::perspective_fov(pose, fov, 1.0, near, far), resolution,
-                               static_cast<float>(2 * std::tan(radians(fov) / 2)) / res));
+                               static_cast<float>(2 * portable_tan(radians(fov) / 2)) / res));
     return;
   }
   // A cube of six 90° faces around the light: +x, −x, +y, −y, +z, −z.

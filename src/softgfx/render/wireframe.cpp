@@ -7,6 +7,7 @@
 #include <string>
 
 #include <softgfx/math/angle.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/raster2d/lines.h>
 #include <softgfx/util/error.h>
 
@@ -43,7 +44,7 @@ Camera frame_points(ProjectionKind kind, std::span<const Vec3> points, int width
     case ProjectionKind::Perspective:
     case ProjectionKind::Parallel: {
       if (!(length(o.view_from) > 0)) fail("wireframe: the view direction is zero");
-      const double dist = perspective ? r / std::sin(radians(o.fov_y_deg) / 2) : far_off;
+      const double dist = perspective ? r / portable_sin(radians(o.fov_y_deg) / 2) : far_off;
       pose = {c + normalize(o.view_from) * dist, c, o.up, o.twist_deg};
       break;
     }

@@ -10,6 +10,7 @@
 #include <softgfx/color/cornell_spectra.h>
 #include <softgfx/color/rgb_spectrum.h>
 #include <softgfx/math/angle.h>
+#include <softgfx/math/portable_inverse_trig.h>
 #include <softgfx/math/transform3d.h>
 #include <softgfx/scene/scene_spectra.h>
 #include <softgfx/util/error.h>
@@ -102,7 +103,7 @@ std::shared_ptr<const Mesh> cornell_block(const std::vector<Vec3>& top, const st
 
 Scene cornell_box() {
   // The published camera: 35 mm lens, 25 mm × 25 mm film → fov_y = 2·atan(12.5/35) ≈ 39.31°.
-  Scene s = staged("cornell", {278, 273, -800}, {278, 273, 0}, degrees(2 * std::atan(12.5 / 35.0)),
+  Scene s = staged("cornell", {278, 273, -800}, {278, 273, 0}, degrees(2 * portable_atan(12.5 / 35.0)),
                    {512, 512, Color{0, 0, 0}});
   s.ambient = Color::gray(0.25);
 

@@ -14,6 +14,7 @@
 #include <softgfx/geometry/mesh_io.h>
 #include <softgfx/image/image_io.h>
 #include <softgfx/math/angle.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/scene/mesh_scene.h>
 #include <softgfx/util/error.h>
 
@@ -104,7 +105,7 @@ Light scene_light(const GltfLight& g) {
       l.cutoff_deg = degrees(g.outer_cone);
       // Warn's (cos θ)^e is 1/2 midway between the cone angles: e = ln ½ / ln cos θ_mid.
       const double mid = 0.5 * (g.inner_cone + g.outer_cone);
-      const double c = std::cos(mid);
+      const double c = portable_cos(mid);  // (portable: the same exponent in the playground)
       l.exponent = mid > 1e-6 && c > 0 ? std::clamp(std::log(0.5) / std::log(c), 0.0, 1000.0) : 1.0;
       break;
     }

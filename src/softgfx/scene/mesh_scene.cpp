@@ -8,6 +8,8 @@
 
 #include <softgfx/geometry/mesh_io.h>
 #include <softgfx/math/angle.h>
+#include <softgfx/math/portable_inverse_trig.h>
+#include <softgfx/math/portable_tan.h>
 
 namespace softgfx {
 
@@ -25,14 +27,15 @@ SceneCamera camera_framing_bounds(const MeshBounds& bounds, double fov_y_deg, do
   double radius = bounds.empty() ? 1.0 : 0.5 * length(bounds.extent());
   if (!(radius > 0)) radius = 1.0;
   // The half-angles of the view: vertical fov_y/2, horizontal atan(aspect · tan(fov_y/2)); the
-  // sphere fits the narrower one when the eye is radius / sin(half) from its centre.
+  // sphere fits the narrower one when the eye is radius / sin(half) from its centre.  (Portable
+  // atan, tan and sin: the same camera natively and in the playground.)
   const double half_y = radians(std::clamp(fov_y_deg, 1.0, 179.0)) / 2;
-  const double half_x = std::atan(std::max(aspect, 1e-6) * std::tan(half_y));
+  const double half_x = portable_atan(std::max(aspect, 1e-6) * portable_tan(half_y));
   const double half = std::min(half_y, half_x);
   Vec3 away = normalize(Vec3{0.35, 0.45, 1});
   if (std::abs(dot(normalize(up), Vec3{0, 0, 1})) > 0.99) away = normalize(Vec3{0.35, 1, 0.45});
   c.target = centre;
-  c.eye = centre + away * (radius / std::sin(half) * 1.05);
+  c.eye = centre + away * (radius / portable_sin(half) * 1.05);
   return c;
 }
 

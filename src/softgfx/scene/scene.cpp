@@ -11,6 +11,7 @@
 #include <softgfx/geometry/teapot.h>
 #include <softgfx/image/image_io.h>
 #include <softgfx/math/angle.h>
+#include <softgfx/math/portable_tan.h>
 #include <softgfx/math/transform3d.h>
 #include <softgfx/scene/tessellate.h>
 #include <softgfx/util/error.h>
@@ -188,7 +189,7 @@ void fit_eye_and_target(Scene& scene, bool fit_eye, bool fit_target) {
     Vec3 away{0, 0, 1};
     if (std::abs(dot(normalize(c.up), away)) > 0.99) away = {0, 1, 0};
     const double half = radians(std::clamp(c.fov_y_deg, 1.0, 179.0)) / 2;
-    const double dist = (radius + length(centre - c.target)) / std::sin(half) * 1.05;
+    const double dist = (radius + length(centre - c.target)) / portable_sin(half) * 1.05;  // (portable: as in the playground)
     c.eye = c.target + away * dist;
   }
 }
@@ -207,7 +208,7 @@ Camera camera_for(const Scene& scene, int width, int height) {
 
 SceneCamera fitted_camera(const Scene& scene) {
   SceneCamera c = scene.camera;
-  if (c.height == 0) c.height = 2 * length(c.target - c.eye) * std::tan(radians(c.fov_y_deg) / 2);
+  if (c.height == 0) c.height = 2 * length(c.target - c.eye) * portable_tan(radians(c.fov_y_deg) / 2);
   if (c.near != 0 && c.far != 0) {
     if (!(c.far > c.near)) fail("camera.far must be greater than camera.near");
     return c;

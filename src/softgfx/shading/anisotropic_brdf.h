@@ -14,6 +14,7 @@
 #include <cmath>
 #include <numbers>
 
+#include <softgfx/math/portable_pow.h>
 #include <softgfx/math/vec.h>
 
 namespace softgfx {
@@ -47,7 +48,7 @@ inline T ward_brdf(Vec3T<T> n, Vec3T<T> t, Vec3T<T> l, Vec3T<T> v, T alpha_x, T 
   // tan²δ (cos²φ/αx² + sin²φ/αy²) = ((h·t/αx)² + (h·b/αy)²)/(h·n)²
   const T xt = ht / alpha_x, yb = hb / alpha_y;
   const T exponent = (xt * xt + yb * yb) / (hn * hn);
-  return std::exp(-exponent) / (T(4) * std::numbers::pi_v<T> * alpha_x * alpha_y * std::sqrt(nl * nv));
+  return portable_exp(-exponent) / (T(4) * std::numbers::pi_v<T> * alpha_x * alpha_y * std::sqrt(nl * nv));
 }
 
 // Ashikhmin–Shirley's anisotropic Phong lobe with Schlick's Fresnel of normal reflectance f0.
@@ -66,7 +67,7 @@ inline T ashikhmin_shirley_brdf(Vec3T<T> n, Vec3T<T> t, Vec3T<T> l, Vec3T<T> v, 
   const T e = s2 > T(0) ? (nu * ht * ht + nv_exp * hb * hb) / s2 : nu;
   const T m = T(1) - hk, m2 = m * m;
   const T fresnel = f0 + (T(1) - f0) * (m2 * m2 * m);
-  return std::sqrt((nu + T(1)) * (nv_exp + T(1))) / (T(8) * std::numbers::pi_v<T>) * std::pow(hn, e) /
+  return std::sqrt((nu + T(1)) * (nv_exp + T(1))) / (T(8) * std::numbers::pi_v<T>) * portable_pow(hn, e) /
          (hk * (nl > nv ? nl : nv)) * fresnel;
 }
 

@@ -11,6 +11,7 @@
 // f_s = specular/(π (n·l)); for Ward and Ashikhmin–Shirley, whose published form is f itself,
 // specular = π·f·(n·l).  Invariants: f ≥ 0; f = 0 where n·l ≤ 0; the cosine-weighted forms are
 // computed exactly as the renderers always did (images do not change with the interface).
+// Powers and exponentials are math/portable_pow.h's (the same bits natively and in the playground).
 // Importance sampling of the lobes, with their pdfs: shading/brdf_sampling.h.
 #pragma once
 
@@ -19,6 +20,7 @@
 #include <type_traits>
 
 #include <softgfx/color/color.h>
+#include <softgfx/math/portable_pow.h>
 #include <softgfx/math/vec.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/shading/anisotropic_brdf.h>
@@ -50,7 +52,7 @@ template <typename T> inline T phong_specular(Vec3T<T> n, Vec3T<T> v, Vec3T<T> l
   if (nl <= T(0)) return T(0);
   const Vec3T<T> r = n * (T(2) * nl) - l;
   const T rv = dot(r, v);
-  return rv > T(0) ? std::pow(rv, shininess) : T(0);
+  return rv > T(0) ? portable_pow(rv, shininess) : T(0);
 }
 
 // Blinn: (n·h)^n with h = normalize(l + v), the bisector of light and view; 0 where n·l ≤ 0.
@@ -58,7 +60,7 @@ template <typename T> inline T blinn_specular(Vec3T<T> n, Vec3T<T> v, Vec3T<T> l
   if (dot(n, l) <= T(0)) return T(0);
   const Vec3T<T> h = normalize(l + v);
   const T nh = dot(n, h);
-  return nh > T(0) ? std::pow(nh, shininess) : T(0);
+  return nh > T(0) ? portable_pow(nh, shininess) : T(0);
 }
 
 // Schlick's Fresnel approximation F = F0 + (1 − F0)(1 − cos θ)^5, cos θ = v·h.
@@ -78,7 +80,7 @@ template <typename T> inline T beckmann_d(T cos_alpha, T m) {
   const T c2 = cos_alpha * cos_alpha;
   const T m2 = m * m;
   const T tan2 = (T(1) - c2) / c2;
-  return std::exp(-tan2 / m2) / (m2 * c2 * c2);
+  return portable_exp(-tan2 / m2) / (m2 * c2 * c2);
 }
 // Torrance–Sparrow geometric attenuation (masking and shadowing by V-grooves):
 //   G = min(1, 2(n·h)(n·v)/(v·h), 2(n·h)(n·l)/(v·h)).

@@ -22,6 +22,8 @@
 #include <type_traits>
 
 #include <softgfx/color/color.h>
+#include <softgfx/math/portable_pow.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/math/vec.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/shading/brdf.h>
@@ -42,7 +44,7 @@ template <typename T> inline T attenuation_factor(Vec3T<T> c, T d) {
 template <typename T> inline T warn_spot_factor(Vec3T<T> s_hat, Vec3T<T> l, T exponent, T cos_cutoff) {
   const T c = -dot(s_hat, l);
   if (c < cos_cutoff) return T(0);
-  return c > T(0) ? std::pow(c, exponent) : (exponent == T(0) ? T(1) : T(0));
+  return c > T(0) ? portable_pow(c, exponent) : (exponent == T(0) ? T(1) : T(0));
 }
 
 // The specular term of model M (without ks): Brdf<M, T>::specular in the frame of n and the
@@ -82,7 +84,7 @@ template <typename T> LightParams<T> light_params(const Light& light) {
   p.color = to_rgb<T>(light.color);
   p.attenuation = Vec3T<T>(T(light.attenuation.x), T(light.attenuation.y), T(light.attenuation.z));
   p.exponent = T(light.exponent);
-  p.cos_cutoff = T(std::cos(light.cutoff_deg * (std::numbers::pi / 180.0)));
+  p.cos_cutoff = T(portable_cos(light.cutoff_deg * (std::numbers::pi / 180.0)));
   const Vec3 dir = normalize(light.direction);
   switch (light.type) {
     case LightType::Point: p.position = Vec3T<T>(T(light.position.x), T(light.position.y), T(light.position.z)); break;

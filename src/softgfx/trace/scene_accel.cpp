@@ -10,6 +10,8 @@
 #include <variant>
 
 #include <softgfx/geometry/shape_u_directions.h>
+#include <softgfx/math/portable_atan2.h>
+#include <softgfx/math/portable_inverse_trig.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/scene/tessellate.h>
 #include <softgfx/trace/box.h>
@@ -416,11 +418,12 @@ SurfacePoint SceneAccel::surface(const Ray& ray, const Hit& hit) const {
       if (geo_.kinds_[s] == PrimKind::Sphere) {
         p = normalize(p);  // back onto the unit sphere: removes the error of org + t·dir
         n = p;
-        // p = (sin θ cos φ, cos θ, −sin θ sin φ), as the tessellation's UV sphere
-        double phi = std::atan2(-p.z, p.x);
+        // p = (sin θ cos φ, cos θ, −sin θ sin φ), as the tessellation's UV sphere (the portable
+        // atan2 and acos: the same texture coordinates natively and in the playground)
+        double phi = portable_atan2(-p.z, p.x);
         if (phi < 0) phi += 2 * std::numbers::pi;
         sp.uv = {static_cast<float>(phi / (2 * std::numbers::pi)),
-                 static_cast<float>(1 - std::acos(std::clamp(p.y, -1.0, 1.0)) / std::numbers::pi)};
+                 static_cast<float>(1 - portable_acos(std::clamp(p.y, -1.0, 1.0)) / std::numbers::pi)};
         sp.has_uv = true;
         if (sp.tag.tangents) sp.tangent = to_float(normalize(apply_direction(a.object_to_world, sphere_u_direction(phi))));
       } else {
