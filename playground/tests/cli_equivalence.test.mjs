@@ -58,6 +58,10 @@ const extra = [
   // Curves at a parameter (de Casteljau's levels), in the plane and in space.
   ['curve', 'bezier', '--points', '0,0 1,2 3,2 4,0', '--at', '0.3', '--trace', '--json'],
   ['curve', 'bezier', '--points', '0,0,0 1,2,0.5 3,2,-1 4,0,2 5,1,1', '--at', '0.61', '--json'],
+  // The camera fitted at fields of view whose sin(fov/2) glibc and musl round differently: the
+  // vanishing points' every digit.
+  ['wireframe', 'examples/meshes/cube.off', '--fov', '57', '--json', '-o', 'wf57.png'],
+  ['wireframe', 'examples/meshes/cube.off', '--fov', '92', '--json', '-o', 'wf92.png'],
 ];
 
 // A scene for the shading models and the sphere's texture coordinates: a textured sphere of
