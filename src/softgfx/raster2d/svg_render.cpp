@@ -83,39 +83,100 @@ class Renderer {
       m_ = to_lattice * it.ctm;
       const Mat3 d = user_to_device * it.ctm;
       det_ = std::fabs(d.m[0][0] * d.m[1][1] - d.m[0][1] * d.m[1][0]);
+      finite_ = finite(m_);
+      // A command's unused points are (0, 0), which m takes exactly to its translation column.
+      origin_in_range_ = in_lattice_range({m_.m[0][2], m_.m[1][2]});
     }
-    const Mat3& m = m_;
     // Every value is finite and bounded when the geometry reaches the raster code, which clips
     // it to the canvas in floating point before any conversion to integers.
-    if (!finite(m)) out_of_range(it);
+    if (!finite_) out_of_range(it);
+    const SvgStyle& st = it.style;
+    // Shapes whose drawing needs no path on the lattice: the range check that decides the error
+    // is then made without transforming the path (the same answer, see the two functions).
+    if (segment_only(it) || (it.ellipse && midpoint_only(it))) return;
     // Into a reused path: no allocation per item once the buffers have grown.
-    it.path.transform_into(m, lattice_path_);
+    it.path.transform_into(m_, lattice_path_);
     const Path2& lattice_path = lattice_path_;
     for (const PathCommand& c : lattice_path.commands())
       for (const Vec2& q : c.p)
         if (!in_lattice_range(q)) out_of_range(it);
-    const SvgStyle& st = it.style;
-    const std::optional<LatticeEllipse> lattice = it.ellipse ? on_lattice(*it.ellipse, m) : std::nullopt;
+    const std::optional<LatticeEllipse> lattice = it.ellipse ? on_lattice(*it.ellipse, m_) : std::nullopt;
     if (it.fillable && !st.fill.none) {
-      const double a = alpha8(st.fill.color) / 255.0 * st.fill_opacity * st.opacity;
+      const double a = fill_alpha(st);
       if (lattice && a >= 1) midpoint(*lattice, opaque(st.fill.color), true);
       else if (a > 0) fill(lattice_path, st.fill.color, a, st.fill_rule);
     }
     if (!st.stroke.none && st.stroke_style.width > 0) {
-      const double a = alpha8(st.stroke.color) / 255.0 * st.stroke_opacity * st.opacity;
+      const double a = stroke_alpha(st);
       if (a <= 0) return;
-      const double det = det_;
       // 1-pixel (or thinner) strokes are Bresenham lines; wider ones are filled outlines.
-      if (st.stroke_style.width * std::sqrt(det) <= 1 + 1e-9) {
+      if (thin(st)) {
         if (lattice && a >= 1) midpoint(*lattice, opaque(st.stroke.color), false);
         else thin_stroke(lattice_path, st, a);
       } else {
-        wide_stroke(it, m, a);
+        wide_stroke(it, m_, a);
       }
     }
   }
 
  private:
+  static double fill_alpha(const SvgStyle& st) { return alpha8(st.fill.color) / 255.0 * st.fill_opacity * st.opacity; }
+  static double stroke_alpha(const SvgStyle& st) {
+    return alpha8(st.stroke.color) / 255.0 * st.stroke_opacity * st.opacity;
+  }
+  bool thin(const SvgStyle& st) const { return st.stroke_style.width * std::sqrt(det_) <= 1 + 1e-9; }
+
+  // An unfilled move + line (a <line>) with an opaque 1-pixel stroke, drawn as item() would draw
+  // it (range check, then thin_stroke's single segment) from its two transformed end points: the
+  // path's other four points are (0, 0), checked once per CTM.  True if it was drawn, false (and
+  // nothing done) where item() has to take the general way.
+  bool segment_only(const SvgItem& it) {
+    const auto& cmds = it.path.commands();
+    const SvgStyle& st = it.style;
+    if (cmds.size() != 2 || cmds[0].op != PathCommand::Op::Move || cmds[1].op != PathCommand::Op::Line) return false;
+    if ((it.fillable && !st.fill.none) || st.stroke.none || !(st.stroke_style.width > 0)) return false;
+    if (!(stroke_alpha(st) >= 1) || !thin(st) || points_ + 2 > limits_.max_points) return false;
+    const Vec2 p0 = apply(m_, cmds[0].p[0]), p1 = apply(m_, cmds[1].p[0]);
+    if (!origin_in_range_ || !in_lattice_range(p0) || !in_lattice_range(p1)) out_of_range(it);
+    count_points(2);
+    const Rgba8 c = opaque(st.stroke.color);
+    if (p0 == p1) {
+      if (st.stroke_style.cap != LineCap::Butt) segment(p0, p0, c, false);
+    } else {
+      segment(p0, p1, c, false);
+    }
+    return true;
+  }
+
+  // A circle or ellipse on the lattice whose fill and stroke are each opaque midpoint pixels or
+  // nothing: drawn as item() would draw it, with the range check of the path made on its
+  // bounding box.  m neither rotates nor skews here (m01 = m10 = 0), so a transformed x is
+  // fl(fl(m00·x) + m02) whatever y is, monotone in x (rounding is monotone), and likewise y: the
+  // points' largest |x'| and |y'| are those of the box's corners.  False (nothing done) otherwise.
+  bool midpoint_only(const SvgItem& it) {
+    const SvgStyle& st = it.style;
+    const bool fills = it.fillable && !st.fill.none, strokes = !st.stroke.none && st.stroke_style.width > 0;
+    const double fa = fills ? fill_alpha(st) : 0, sa = strokes ? stroke_alpha(st) : 0;
+    // item()'s three cases of each (nothing, midpoint, path), NaN included.
+    if (fills && !(fa >= 1) && fa > 0) return false;
+    if (strokes && !(sa <= 0) && !(sa >= 1 && thin(st))) return false;
+    const std::optional<LatticeEllipse> lattice = on_lattice(*it.ellipse, m_);
+    if (!lattice) return false;
+    const auto& cmds = it.path.commands();
+    if (!cmds.empty()) {
+      Vec2 lo = cmds[0].p[0], hi = lo;
+      for (const PathCommand& c : cmds)
+        for (const Vec2& q : c.p) {
+          lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)};
+          hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+        }
+      if (!in_lattice_range(apply(m_, lo)) || !in_lattice_range(apply(m_, hi))) out_of_range(it);
+    }
+    if (fills && fa >= 1) midpoint(*lattice, opaque(st.fill.color), true);
+    if (strokes && sa >= 1) midpoint(*lattice, opaque(st.stroke.color), false);
+    return true;
+  }
+
   [[noreturn]] void out_of_range(const SvgItem& it) const {
     fail(name_ + ":" + std::to_string(it.line) + ": <" + std::string(it.element) +
          ">: the geometry lies beyond 1e18 pixels after the transforms (a coordinate, length or transform is too "
@@ -274,6 +335,7 @@ class Renderer {
   Mat3 ctm_, m_;  // the last item's CTM, and to_lattice · CTM
   double det_ = 0;  // |det| of user_to_device · CTM
   bool have_ctm_ = false;
+  bool finite_ = true, origin_in_range_ = true;  // of m_, and of where it takes (0, 0)
   Path2 lattice_path_;           // the item's path on the lattice
   std::vector<Polyline> lines_;  // a pool: flatten_reuse fills its first slots
   std::vector<Pixel> translucent_;
