@@ -58,7 +58,10 @@ struct LatticeEllipse {
 std::optional<LatticeEllipse> on_lattice(const SvgEllipse& e, const Mat3& m) {
   if (m.m[0][1] != 0 || m.m[1][0] != 0) return std::nullopt;
   auto whole = [](double v, double bound) -> std::optional<int> {
-    const double r = std::round(v);
+    // nearbyint (one instruction) rounds ties to even where round() rounds them away from zero;
+    // at a tie |v − r| = ½ passes the tolerance only for |v| ≥ 5·10^6, beyond both bounds, so
+    // the answer is round()'s.
+    const double r = std::nearbyint(v);
     if (!(std::fabs(v - r) <= 1e-7 * std::max(1.0, std::fabs(v))) || std::fabs(r) > bound) return std::nullopt;
     return static_cast<int>(r);
   };
