@@ -1,13 +1,15 @@
 // Google Benchmark micro-benchmarks of the ray tracer's acceleration structure: binned SAH
 // build (1 and 2 threads, and the builder alone) and nearest-hit / any-hit queries on a
-// benchmark scene's primary rays.
+// benchmark scene's primary rays; the renderer's camera rays made per tile row.
 //   bench_trace [--benchmark_*]          (scene: $SOFTGFX_BENCH_SCENE, default the bunny)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "bench_scene.h"
 
+#include <softgfx/trace/primary_rays.h>
 #include <softgfx/trace/scene_accel.h>
 #include <softgfx/util/parallel.h>
 
@@ -106,5 +108,25 @@ void BM_OcclusionRays(benchmark::State& state) {
 BENCHMARK(BM_OcclusionRays)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// The camera's rays of a whole frame as RayTracer makes them: PrimaryRays::row per row of each
+// 16 × 16 tile (the exact incremental rays, ray_through's bit for bit).
+void BM_CameraRays(benchmark::State& state) {
+  const auto& s = scene();
+  const trace::PrimaryRays primary(s.camera, s.width, s.height);
+  constexpr int kTileSide = 16;
+  trace::Ray row[kTileSide];
+  for (auto _ : state) {
+    for (int y0 = 0; y0 < s.height; y0 += kTileSide)
+      for (int x0 = 0; x0 < s.width; x0 += kTileSide)
+        for (int j = y0; j < std::min(s.height, y0 + kTileSide); ++j) {
+          primary.row(j, x0, std::min(kTileSide, s.width - x0), row);
+          benchmark::DoNotOptimize(row);
+          benchmark::ClobberMemory();
+        }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * s.width * s.height);
+}
+BENCHMARK(BM_CameraRays)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
