@@ -185,6 +185,53 @@ void PrimaryRays::row(int j, int x0, int count, Ray* out) const {
   for (; k < count; ++k) out[k] = at(x0 + k + 0.5, j + 0.5);
 }
 
+PrimaryRays::TileCone PrimaryRays::tile_cone(int x0, int x1, int y0, int y1) const {
+  // Every ray of the tile runs from the eye along u(x, y) = D + Dx·x + Dy·y (normalised, a
+  // positive factor) with (x, y) in the rectangle of its corner pixel centres, and u is affine in
+  // (x, y): each direction is a positive combination of the four corner directions, so every ray
+  // lies in their cone, a convex one (its section by the window plane is the parallelogram of the
+  // corners).  Its side planes through the eye have the normals c_e × c_{e+1}, turned toward the
+  // other two corners.
+  TileCone cone;
+  cone.eye = eye_;
+  if (!perspective_ || x0 >= x1 || y0 >= y1) return cone;
+  const RasterRayBasis& b = basis_;
+  auto u = [&b](double x, double y) { return b.direction + b.direction_dx * x + b.direction_dy * y; };
+  const double xa = x0 + 0.5, xb = x1 - 0.5, ya = y0 + 0.5, yb = y1 - 0.5;
+  const Vec3 c[4] = {u(xa, ya), u(xb, ya), u(xb, yb), u(xa, yb)};
+  for (int e = 0; e < 4; ++e) {
+    Vec3 m = cross(c[e], c[(e + 1) % 4]);
+    const double ml = length(m);
+    if (!(ml > 0) || !std::isfinite(ml)) continue;  // a tile one pixel wide or high: that side is no plane
+    m = m / ml;
+    if (dot(m, c[(e + 2) % 4]) + dot(m, c[(e + 3) % 4]) < 0) m = -m;
+    cone.normal[cone.planes++] = m;
+  }
+  return cone;
+}
+
+bool PrimaryRays::TileCone::misses(const Aabb& box) const {
+  // A box whose eight corners all lie beyond the margin outside one side plane meets no ray of
+  // the cone: a ray's float origin and direction are within 2^-23 relative of the exact ones, so
+  // a point at distance t along it is off by at most 2^-23·(|eye| + t), far inside the margin.
+  if (planes == 0 || box.empty()) return false;
+  const Vec3 lo = to_double(box.lo) - eye, hi = to_double(box.hi) - eye;
+  Vec3 p[8];
+  double reach = 0;
+  for (int k = 0; k < 8; ++k) {
+    p[k] = {k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z};
+    reach = std::max(reach, length(p[k]));
+  }
+  const double margin = 1e-5 * (reach + length(eye));
+  if (!std::isfinite(margin)) return false;
+  for (int e = 0; e < planes; ++e) {
+    bool outside = true;
+    for (int k = 0; k < 8 && outside; ++k) outside = dot(normal[e], p[k]) < -margin;
+    if (outside) return true;
+  }
+  return false;
+}
+
 double PrimaryRays::view_depth(const Ray& ray, float t) const {
   return dot(to_double(ray.org) - eye_, z_axis_) + double(t) * dot(to_double(ray.dir), z_axis_);
 }

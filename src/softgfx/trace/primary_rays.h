@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include <softgfx/math/camera.h>
+#include <softgfx/trace/aabb.h>
 #include <softgfx/trace/ray.h>
 
 namespace softgfx::trace {
@@ -34,6 +35,20 @@ class PrimaryRays {
   // The affine basis alone, without the comparison against the reference: returns whether every
   // float of *out is then certainly the reference's (tests; at() falls back when it is not).
   bool incremental(double x, double y, Ray& out) const;
+
+  // The cone from the eye that the rays of the pixel centres (i + 0.5, j + 0.5), i in [x0, x1),
+  // j in [y0, y1), lie in: misses(box) says whether no such ray can meet the box.
+  struct TileCone {
+    Vec3 eye;
+    Vec3 normal[4];  // unit normals of the side planes through the eye, pointing inwards
+    int planes = 0;  // 0: no cone (a parallel camera, an empty tile), nothing is missed
+    // Whether the box lies, by a margin of 10⁻⁵ of its distance from the origin (far above the
+    // rays' float rounding and a hit test's), outside one of the side planes.  Conservative:
+    // false where it cannot tell (the eye inside or near the box, a box across the sides).
+    bool misses(const Aabb& box) const;
+  };
+  TileCone tile_cone(int x0, int x1, int y0, int y1) const;
+  bool tile_misses(const Aabb& box, int x0, int x1, int y0, int y1) const { return tile_cone(x0, x1, y0, y1).misses(box); }
 
   // The view depth z_v of the point at parameter t of one of these rays.
   double view_depth(const Ray& ray, float t) const;

@@ -12,6 +12,7 @@
 #include <softgfx/scene/builtin_scenes.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/trace/ray_tracer.h>
+#include <softgfx/trace/scene_accel.h>
 
 namespace softgfx::trace {
 namespace {
@@ -124,6 +125,61 @@ TEST(PrimaryRays, IncrementalRaysAreRayThroughWithinFloatTolerance) {
   EXPECT_GT(unsafe, 0u);
 }
 
+// Whether the ray, as traced (its floats, t ≥ 0), meets the box grown by `pad` on every side: the
+// slab test in double.
+bool ray_meets_box(const Ray& r, const Aabb& box, double pad) {
+  const double o[3] = {r.org.x, r.org.y, r.org.z}, d[3] = {r.dir.x, r.dir.y, r.dir.z};
+  const double lo[3] = {box.lo.x - pad, box.lo.y - pad, box.lo.z - pad}, hi[3] = {box.hi.x + pad, box.hi.y + pad, box.hi.z + pad};
+  double enter = 0, leave = INFINITY;
+  for (int a = 0; a < 3; ++a) {
+    if (d[a] == 0) {
+      if (o[a] < lo[a] || o[a] > hi[a]) return false;
+      continue;
+    }
+    const double t0 = (lo[a] - o[a]) / d[a], t1 = (hi[a] - o[a]) / d[a];
+    enter = std::max(enter, std::min(t0, t1));
+    leave = std::min(leave, std::max(t0, t1));
+  }
+  return enter <= leave;
+}
+
+TEST(PrimaryRays, TileMissesOnlyTilesWhoseRaysAllMissTheBox) {
+  // Random boxes around and in the views of the cameras, random tiles (1 to 16 pixels a side):
+  // where tile_misses says so, every pixel centre's ray misses the box even grown by 10⁻⁶ of the
+  // scene's scale (a second method: the slab test of each ray); and it does say so for a good
+  // share of the tiles whose rays all miss (otherwise the test would prove nothing).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (const NamedCamera& nc : cameras()) {
+    const PrimaryRays rays(nc.camera, nc.width, nc.height);
+    const double scale = length(nc.camera.pose().eye) + std::fabs(nc.camera.far());
+    std::size_t culled = 0, all_miss = 0, wrong = 0;
+    for (int s = 0; s < 3000; ++s) {
+      // A box about a point of the view at a random depth, of a random size (some enclose the eye)
+      const double depth = nc.camera.near() + u(rng) * 0.3 * (nc.camera.far() - nc.camera.near());
+      const softgfx::Ray through = nc.camera.ray_through(u(rng) * nc.width, u(rng) * nc.height, nc.width, nc.height);
+      const Vec3 centre = through.origin + through.direction * depth;
+      const double half = depth * (s % 7 == 0 ? 2.0 : 0.02 + 0.2 * u(rng));
+      const Aabb box{to_float(centre - Vec3{half, half * 0.5, half}), to_float(centre + Vec3{half, half * 0.5, half})};
+      const int w = 1 + int(u(rng) * 16), h = 1 + int(u(rng) * 16);
+      const int x0 = int(u(rng) * (nc.width - w)), y0 = int(u(rng) * (nc.height - h));
+      const bool misses = rays.tile_misses(box, x0, x0 + w, y0, y0 + h);
+      bool any = false;
+      for (int j = y0; j < y0 + h; ++j)
+        for (int i = x0; i < x0 + w; ++i) any = any || ray_meets_box(rays.reference(i + 0.5, j + 0.5), box, 1e-6 * scale);
+      wrong += misses && any;
+      all_miss += !any;
+      culled += misses;
+    }
+    EXPECT_EQ(wrong, 0u) << nc.name;
+    if (nc.camera.kind() == CameraProjection::Perspective) {
+      EXPECT_GT(double(culled), 0.5 * double(all_miss)) << nc.name << ": " << culled << " of " << all_miss;
+    } else {
+      EXPECT_EQ(culled, 0u) << nc.name;  // (parallel cameras are not culled)
+    }
+  }
+}
+
 // The ray tracer's image with the incremental rays (tile rows, shading only hits) against the
 // per-pixel path with Camera::ray_through kept as the scalar twin: identical colours, alpha and
 // depths, bit for bit.
@@ -163,6 +219,26 @@ TEST(PrimaryRays, RayTracerImageIsThePerPixelReferenceImage) {
   glass.camera.projection = SceneProjection::Orthographic;
   glass.camera.height = 5;
   expect_same_image(glass, o, "orthographic glass");
+  // The teapot far off, small in a larger image: most tiles miss the scene's box and are the
+  // background without rays (PrimaryRays::tile_misses); the per-pixel path traces every ray.
+  Scene far = builtin_scene("teapot");
+  far.camera.eye = far.camera.target + (far.camera.eye - far.camera.target) * 4.0;
+  far.camera.near = far.camera.far = 0;  // (fitted again to the new view)
+  RayTraceOptions wide = o;
+  wide.width = 211;
+  wide.height = 133;
+  expect_same_image(far, wide, "teapot far off");
+  {
+    const SceneAccel accel(scene_geometry(far));
+    const PrimaryRays far_rays(camera_for(far, wide.width, wide.height), wide.width, wide.height);
+    int culled = 0, tiles = 0;
+    for (int y0 = 0; y0 < wide.height; y0 += 16)
+      for (int x0 = 0; x0 < wide.width; x0 += 16, ++tiles)
+        culled += far_rays.tile_misses(accel.bvh().nodes[0].bounds, x0, std::min(x0 + 16, wide.width), y0,
+                                       std::min(y0 + 16, wide.height));
+    EXPECT_GT(culled, tiles / 2) << "teapot far off: tiles without rays";
+    EXPECT_LT(culled, tiles);
+  }
   o.samples = 2;
   expect_same_image(builtin_scene("teapot"), o, "teapot, 2 samples");
   o.samples = 1;

@@ -372,10 +372,50 @@ struct RayTracer::Impl {
     }
   }
 
+  // Whether no ray of the tile can hit anything: its cone (PrimaryRays::tile_cone) misses every
+  // box of the BVH's top levels that it reaches, down to kCullLevels levels below the root (a box
+  // contains everything below it; a leaf or the last level that the cone may meet decides "no").
+  bool tile_misses_scene(int x0, int x1, int y0, int y1) const {
+    constexpr int kCullLevels = 4;
+    const std::vector<trace::BvhNode>& nodes = accel.bvh().nodes;
+    if (nodes.empty()) return false;
+    const trace::PrimaryRays::TileCone cone = rays.tile_cone(x0, x1, y0, y1);
+    if (cone.planes == 0) return false;
+    std::uint32_t stack[kCullLevels + 1];
+    int level[kCullLevels + 1];
+    stack[0] = 0;
+    level[0] = 0;
+    for (int n = 1; n > 0;) {  // depth first: at most one pending sibling per level
+      --n;
+      const trace::BvhNode& node = nodes[stack[n]];
+      const int l = level[n];
+      if (cone.misses(node.bounds)) continue;
+      if (node.is_leaf() || l == kCullLevels) return false;
+      stack[n] = node.index;
+      level[n] = l + 1;
+      stack[n + 1] = node.index + 1;
+      level[n + 1] = l + 1;
+      n += 2;
+    }
+    return true;
+  }
+
   // render_centres's rays traced in packets of 4 × 2 pixels (SceneAccel::intersect8: each ray's
-  // hit is intersect's, bit for bit), the tile's rays made two rows at a time.
+  // hit is intersect's, bit for bit), the tile's rays made two rows at a time.  A tile whose rays
+  // certainly all miss (tile_misses_scene) is the background without making or tracing its rays:
+  // each of them would miss (the reference traversal and the per-pixel path check this one).
   void render_centre_packets(int x0, int x1, int y0, int y1, int row0, Rgba miss, RayTraceFrame& frame,
                              Counters& c) const {
+    if (tile_misses_scene(x0, x1, y0, y1)) {
+      for (int j = y0; j < y1; ++j) {
+        std::fill(frame.color.row(j - row0) + x0, frame.color.row(j - row0) + x1, miss);
+        if (options.keep_depth) {
+          float* depth_row = frame.depth.data() + std::size_t(j - row0) * std::size_t(width);
+          std::fill(depth_row + x0, depth_row + x1, trace::kInfinity);
+        }
+      }
+      return;
+    }
     trace::Ray row_rays[2][kTile];
     trace::Ray packet[8];  // (made once: their default values cost as much as a packet's rays)
     Hit hits[8];
