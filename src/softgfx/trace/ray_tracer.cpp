@@ -376,7 +376,7 @@ struct RayTracer::Impl {
   // box of the BVH's top levels that it reaches, down to kCullLevels levels below the root (a box
   // contains everything below it; a leaf or the last level that the cone may meet decides "no").
   bool tile_misses_scene(int x0, int x1, int y0, int y1) const {
-    constexpr int kCullLevels = 4;
+    constexpr int kCullLevels = 7;
     const std::vector<trace::BvhNode>& nodes = accel.bvh().nodes;
     if (nodes.empty()) return false;
     const trace::PrimaryRays::TileCone cone = rays.tile_cone(x0, x1, y0, y1);
