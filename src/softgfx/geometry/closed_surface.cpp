@@ -45,8 +45,9 @@ std::vector<std::uint32_t> weld_equal_positions(const std::vector<Vec3>& positio
 
 // Every directed edge a → b of the faces over the welded vertices (`remap`, below `vertices`)
 // occurs exactly once and so does its reverse b → a.  The edges are bucketed by their start a
-// (a counting sort: the targets of a's edges are one run), each run sorted: a repeat is two equal
-// neighbours in a run, and b → a is a binary search in b's run.  O(E log valence), no hashing.
+// (a counting sort: the targets of a's edges are one run); a repeat is a target met twice in a
+// run, and b → a is a search in b's run (by bisection in a long run, sorted).  O(E log valence),
+// no hashing.
 bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, std::size_t vertices) {
   const bool triangles = faces_are_triangles(mesh);
   auto for_each_edge = [&](auto visit) {
@@ -79,28 +80,39 @@ bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, st
   run[0] = 0;
   std::vector<std::uint32_t> target(edges);
   for_each_edge([&](std::uint32_t a, std::uint32_t b) { target[run[a + 1]++] = b; });
-  // A short run (the usual valence) is scanned as it stands; a long one is sorted so that its
-  // repeats are neighbours and a reverse edge is a binary search (no quadratic cost at a hub).
+  // A short run (the usual valence) is searched as it stands for a reverse edge; a long one is
+  // sorted first, and searched by bisection (no quadratic cost at a hub).
   constexpr std::uint32_t kShortRun = 12;
   auto is_short = [&](std::size_t v) { return run[v + 1] - run[v] <= kShortRun; };
-  for (std::size_t v = 0; v < vertices; ++v) {
-    const auto first = target.begin() + run[v], last = target.begin() + run[v + 1];
-    if (is_short(v)) {
-      for (auto i = first; i != last; ++i)
-        if (std::find(i + 1, last, *i) != last) return false;
-      continue;
-    }
-    std::sort(first, last);
-    if (std::adjacent_find(first, last) != last) return false;
-  }
-  for (std::size_t a = 0; a < vertices; ++a)
+  for (std::size_t v = 0; v < vertices; ++v)
+    if (!is_short(v)) std::sort(target.begin() + run[v], target.begin() + run[v + 1]);
+  auto in_run = [&](std::uint32_t b, std::uint32_t a) {
+    const std::uint32_t* first = target.data() + run[b];
+    const std::uint32_t* last = target.data() + run[b + 1];
+    if (!is_short(b)) return std::binary_search(first, last, a);
+    for (; first != last; ++first)
+      if (*first == a) return true;
+    return false;
+  };
+  // Run by run (an open surface usually fails early): no repeat — the targets of a's run are
+  // marked with a, one after the other, so a target already marked with a is one (a look per
+  // edge, whatever the valence) — and the reverse b → a of each edge going up (a < b).  That map
+  // from the up edges to the down ones is one to one (no repeats), so when there are as many
+  // down edges as up ones it is onto: every down edge is the reverse of an up edge as well.
+  std::vector<std::uint32_t> marked(vertices, kNoIndex);
+  std::uint32_t up = 0;
+  for (std::size_t a = 0; a < vertices; ++a) {
+    const auto from = static_cast<std::uint32_t>(a);
     for (std::uint32_t i = run[a]; i < run[a + 1]; ++i) {
       const std::uint32_t b = target[i];
-      const auto first = target.begin() + run[b], last = target.begin() + run[b + 1];
-      const auto from = static_cast<std::uint32_t>(a);
-      if (is_short(b) ? std::find(first, last, from) == last : !std::binary_search(first, last, from)) return false;
+      if (marked[b] == from) return false;
+      marked[b] = from;
+      if (b < from) continue;
+      ++up;
+      if (!in_run(b, from)) return false;
     }
-  return true;
+  }
+  return 2 * std::uint64_t{up} == edges;
 }
 
 }  // namespace
@@ -112,8 +124,11 @@ bool is_closed_surface(const Mesh& mesh) {
   // does its reverse b → a (each edge has two faces that traverse it in opposite directions).
   if (!edges_pair_up(mesh, remap, mesh.positions.size())) return false;
   // Outward: the signed volume Σ a·(b × c)/6 over a fan of every face is positive.
+  // (At the positions themselves, not their welded ones: a welded position equals its own but
+  // for the sign of a zero coordinate, which changes no nonzero term or sum, so not the sign of
+  // the volume.)
   double volume = 0;
-  auto at = [&](std::uint32_t v) { return mesh.positions[remap[v]]; };
+  auto at = [&](std::uint32_t v) { return mesh.positions[v]; };
   if (faces_are_triangles(mesh)) {  // the same sum, term by term, without the face spans
     const std::uint32_t* pi = mesh.position_indices.data();
     for (std::size_t c = 0; c + 2 < mesh.corner_count(); c += 3) volume += dot(at(pi[c]), cross(at(pi[c + 1]), at(pi[c + 2])));

@@ -164,6 +164,13 @@ std::vector<Vec3> vertex_normals(const Mesh& mesh, NormalWeighting weighting) {
 
 namespace {
 
+// Every face a triangle (face f: corners 3f .. 3f+2).
+bool mesh_is_triangle_list(const Mesh& m) {
+  for (std::size_t f = 0; f < m.face_count(); ++f)
+    if (m.face_offsets[f + 1] != 3 * (f + 1)) return false;
+  return true;
+}
+
 // s += v·w as the general loop's `sum += other * w` computes it: a rounded product, then a
 // rounded sum (the build does not contract them into a fused multiply-add, and neither does
 // WebAssembly), so that the two loops, and corner_normals_of, give the same bits.
@@ -184,7 +191,25 @@ bool smooth_corner_normals(const Mesh& mesh, NormalWeighting weighting, CornerNo
   sum.assign(nv, Vec3{});
   std::vector<std::uint32_t> index(nv, kNoIndex);  // per vertex: used (0) or not, then its normal
   std::vector<Vec3> scratch;
-  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+  const bool triangle_list = weighting == NormalWeighting::Area && mesh_is_triangle_list(mesh);
+  if (triangle_list) {
+    // The loop below for faces 3f, 3f+1, 3f+2 (the same sums in the same order), without the
+    // face spans and the per-face corner loop.
+    const std::uint32_t* pi = mesh.position_indices.data();
+    for (std::size_t c = 0; c + 2 < mesh.corner_count(); c += 3) {
+      const std::uint32_t a = pi[c], b = pi[c + 1], d = pi[c + 2];
+      const Vec3 pa = mesh.positions[a];
+      const Vec3 fv = cross(mesh.positions[b] - pa, mesh.positions[d] - pa);
+      const double l2 = length_squared(fv), len = std::sqrt(l2);
+      const Vec3 n = l2 > 0 ? fv / len : Vec3{};
+      const double area = 0.5 * len;
+      add_product(sum[a], n, area);
+      add_product(sum[b], n, area);
+      add_product(sum[d], n, area);
+      index[a] = index[b] = index[d] = 0;
+    }
+  }
+  for (std::size_t f = 0; f < (triangle_list ? 0 : mesh.face_count()); ++f) {
     const auto face = mesh.face(f);
     const Vec3 fv = face_vector(mesh, f, scratch);
     // normalize(fv) and 0.5·length(fv) from one square root (l² > 0 ⇔ l > 0).

@@ -62,6 +62,25 @@ class Builder {
     const double len = length(o);
     out_.tangents.push_back(len > 0 && len > 1e-9 * length(wt) ? to_float(o / len) : Vec3f{});
   }
+  // vertex(position(k), normal(k)) for k = 0 … count − 1, in one loop over the matrices held in
+  // locals: the same values (apply_affine, and apply_normal's products and sums in its order).
+  template <class PositionOf, class NormalOf>
+  void vertices(std::size_t count, PositionOf position, NormalOf normal) {
+    const std::size_t first = out_.positions.size();
+    out_.positions.resize(first + count);
+    out_.normals.resize(first + count);
+    Vec3f* const pos = out_.positions.data() + first;
+    Vec3f* const nrm = out_.normals.data() + first;
+    const Mat4 m = m_, it = normal_m_;
+    for (std::size_t k = 0; k < count; ++k) {
+      pos[k] = to_float(apply_affine(m, position(k)));
+      const Vec3 n = normal(k);
+      const Vec3 wn{it.m[0][0] * n.x + it.m[0][1] * n.y + it.m[0][2] * n.z,
+                    it.m[1][0] * n.x + it.m[1][1] * n.y + it.m[1][2] * n.z,
+                    it.m[2][0] * n.x + it.m[2][1] * n.y + it.m[2][2] * n.z};
+      nrm[k] = to_float(length_squared(wn) > 0 ? normalize(wn) : Vec3{});
+    }
+  }
   void reserve(std::size_t vertices, bool uvs, bool colors) {
     out_.positions.reserve(vertices);
     out_.normals.reserve(vertices);
@@ -186,7 +205,7 @@ class CornerVertexMap {
   // `by_position`: the caller's n and t are functions of p (normals indexed per position, no
   // texture coordinates), so head_ maps a position straight to its one vertex.
   CornerVertexMap(std::size_t positions, std::size_t corners, bool by_position)
-      : flat_(positions <= 8 * corners + 64), by_position_(flat_ && by_position) {
+      : flat_(is_flat(positions, corners)), by_position_(flat_ && by_position) {
     if (flat_) {
       head_.assign(positions, kNoIndex);
       if (!by_position_) entries_.reserve(std::min(positions, corners));  // one vertex per position is usual
@@ -195,6 +214,8 @@ class CornerVertexMap {
     }
   }
   bool flat() const { return flat_; }
+  // Whether a map for `corners` corners over `positions` positions is the flat one.
+  static bool is_flat(std::size_t positions, std::size_t corners) { return positions <= 8 * corners + 64; }
   // The vertex of key (p, n, t): found, or made by make() and remembered.
   template <class Make> std::uint32_t get(std::uint32_t p, std::uint32_t n, std::uint32_t t, Make make) {
     if (!flat_) {
@@ -266,6 +287,43 @@ std::size_t for_each_window_triangle(const Mesh& m, const Triangulation* tri, st
   return output;
 }
 
+// The whole of a mesh of triangles [begin, end) (face f: corners 3f .. 3f+2) with one normal per
+// position (normals[position_normal[p]]) and nothing else per corner, where CornerVertexMap is
+// flat and keyed by position: the same vertices, numbered in the same first-use order, and the
+// same triangles as emit_triangles_of's general loop.  Two passes instead of one: the corners are
+// numbered first (a table per position, no call per corner), then the vertices are made in their
+// order in one loop.
+void emit_whole_triangle_list(const Mesh& m, const std::vector<Vec3>& normals,
+                              const std::vector<std::uint32_t>& position_normal, std::size_t begin, std::size_t end,
+                              bool baked, Builder& b, TriangleMesh& out) {
+  const auto first = static_cast<std::uint32_t>(out.positions.size());
+  std::vector<std::uint32_t> vertex_of(m.positions.size(), kNoIndex);  // per position: its output vertex
+  std::vector<std::uint32_t> position_of;                              // per output vertex: its position
+  position_of.reserve(std::min(m.positions.size(), 3 * (end - begin)));
+  out.triangles.reserve(out.triangles.size() + (end - begin));
+  const std::uint32_t* pi = m.position_indices.data();
+  auto at = [&](std::uint32_t p) {
+    std::uint32_t& v = vertex_of[p];
+    if (v == kNoIndex) {
+      v = first + static_cast<std::uint32_t>(position_of.size());
+      position_of.push_back(p);
+    }
+    return v;
+  };
+  for (std::size_t i = begin; i < end; ++i) {
+    const std::uint32_t a = at(pi[3 * i]), bb = at(pi[3 * i + 1]), c = at(pi[3 * i + 2]);
+    b.triangle(a, bb, c);
+  }
+  const std::uint32_t* const order = position_of.data();
+  b.vertices(
+      position_of.size(), [&](std::size_t k) { return m.positions[order[k]]; },
+      [&](std::size_t k) { return normals[position_normal[order[k]]]; });
+  if (baked) {
+    out.colors.reserve(out.colors.size() + position_of.size());
+    for (const std::uint32_t p : position_of) out.colors.push_back(to_float(m.colors[p]));
+  }
+}
+
 // The triangles of `tri` [begin, end) that the filter keeps (for_each_window_triangle), with the
 // per-corner normals `normals`[index of the corner]: `corner_normal`[corner], or without it
 // `position_normal`[position of the corner], or with `some` (a window's computed normals) its
@@ -283,10 +341,15 @@ void emit_triangles_of(const Mesh& m, const std::vector<Vec3>& normals, const st
                        const SomeCornerNormals* some, const UDirections* u_directions) {
   // Sized by the triangles drawn, not the mesh: a part of a split mesh may be a single face.
   const std::size_t drawn = std::min(end - begin, window.end - std::min(window.begin, window.end));
+  const bool whole = window.begin == 0 && window.end == TriangleWindow{}.end && !counted;
+  if (!kTangents && whole && !tri && !filter.material && corner_normal.empty() && !uvs && !some &&
+      CornerVertexMap::is_flat(m.positions.size(), 3 * drawn)) {
+    emit_whole_triangle_list(m, normals, position_normal, begin, end, baked, b, out);
+    return;
+  }
   CornerVertexMap vertex_of(m.positions.size(), 3 * drawn, corner_normal.empty() && !uvs && (!some || some->per_vertex()));
   if (vertex_of.flat() && drawn > 0) b.reserve(std::min(m.positions.size(), 3 * drawn), uvs, baked);
   out.triangles.reserve(drawn);
-  const bool whole = window.begin == 0 && window.end == TriangleWindow{}.end && !counted;
   auto corner_vertex = [&](std::uint32_t c) {
     const std::uint32_t p = m.position_indices[c];
     const std::uint32_t n = some ? some->index_of(m, c) : corner_normal.empty() ? position_normal[p] : corner_normal[c];
@@ -303,7 +366,8 @@ void emit_triangles_of(const Mesh& m, const std::vector<Vec3>& normals, const st
   };
   if (!kTangents && whole && !tri && !filter.material && corner_normal.empty() && !uvs && !some) {
     // The common case (the whole of a mesh of triangles, normals per position, nothing else per
-    // corner): the same vertices in the same order as the general loop below, without its
+    // corner) with the hashed map (far more positions than corners; else emit_whole_triangle_list
+    // above): the same vertices in the same order as the general loop below, without its
     // per-corner tests.  (A window needs the loop's count of output triangles.)
     const std::uint32_t* pi = m.position_indices.data();
     auto at = [&](std::uint32_t p) {
