@@ -13,9 +13,11 @@ namespace {
 
 // Every face a triangle (face f: corners 3f .. 3f+2): the loops below then need no face spans.
 bool faces_are_triangles(const Mesh& m) {
-  for (std::size_t f = 0; f < m.face_count(); ++f)
-    if (m.face_offsets[f + 1] != 3 * (f + 1)) return false;
-  return true;
+  // (Without an early exit, so that the loop is vectorized: a few instructions per 4 faces.)
+  const std::uint32_t* offsets = m.face_offsets.data();
+  std::size_t differ = 0;
+  for (std::size_t f = 0; f < m.face_count(); ++f) differ |= offsets[f + 1] ^ (3 * (f + 1));
+  return differ == 0;
 }
 
 // The welded index of every position: the index of the first position equal to it (operator==,
@@ -96,23 +98,21 @@ bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, st
   };
   // Run by run (an open surface usually fails early): no repeat — the targets of a's run are
   // marked with a, one after the other, so a target already marked with a is one (a look per
-  // edge, whatever the valence) — and the reverse b → a of each edge going up (a < b).  That map
-  // from the up edges to the down ones is one to one (no repeats), so when there are as many
-  // down edges as up ones it is onto: every down edge is the reverse of an up edge as well.
+  // edge, whatever the valence) — and the reverse b → a of each edge going up (a < b) only.
+  // That suffices: the steps b − a of all edges sum to 0 (each face is a cycle), the up edges'
+  // reverses (distinct down edges, as nothing repeats) cancel the up edges' steps, so the
+  // remaining down edges' steps, each negative, sum to 0: there are none.
   std::vector<std::uint32_t> marked(vertices, kNoIndex);
-  std::uint32_t up = 0;
   for (std::size_t a = 0; a < vertices; ++a) {
     const auto from = static_cast<std::uint32_t>(a);
     for (std::uint32_t i = run[a]; i < run[a + 1]; ++i) {
       const std::uint32_t b = target[i];
       if (marked[b] == from) return false;
       marked[b] = from;
-      if (b < from) continue;
-      ++up;
-      if (!in_run(b, from)) return false;
+      if (b > from && !in_run(b, from)) return false;
     }
   }
-  return 2 * std::uint64_t{up} == edges;
+  return true;
 }
 
 }  // namespace

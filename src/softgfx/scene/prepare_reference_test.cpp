@@ -18,6 +18,7 @@
 
 #include <softgfx/geometry/mesh_primitives.h>
 #include <softgfx/geometry/normals.h>
+#include <softgfx/math/transform3d.h>
 #include <softgfx/scene/tessellate.h>
 
 namespace softgfx {
@@ -355,6 +356,43 @@ TEST(PrepareReference, TessellatedVerticesAreNumberedInFirstUse) {
     EXPECT_EQ(got.triangles, triangles) << "trial " << trial;
     EXPECT_EQ(got.uvs.size(), textured ? positions.size() : 0u);
   }
+}
+
+// A mesh of triangles without normals or texture coordinates is emitted in two passes (corners
+// numbered, then vertices made); with many unused positions appended (more than 8 per corner)
+// the same mesh takes the per-corner loop with a hashed vertex map.  The unused positions change
+// nothing (no triangle reaches them; the welding maps each position to the first equal one), so
+// both must give the same vertices, normals, triangles and closedness bit for bit — under a
+// mirroring, scaling and rotating transform, which the two paths apply to each vertex.
+TEST(PrepareReference, TriangleListInTwoPassesEqualsThePerCornerLoop) {
+  std::mt19937 rng(23);
+  int closed = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Mesh m = triangulated(trial % 2 ? random_polygons(rng) : damaged_torus(rng, trial % 3));
+    Mesh padded = m;
+    const std::size_t unused = 8 * m.corner_count() + 65;
+    for (std::size_t i = 0; i < unused; ++i) padded.add_vertex({1e3 + double(i), -7.0, 0.25});
+    SceneObject a, b;
+    a.transform = b.transform = rotate_y(30.0 + trial) * scale3d(-1.5, 0.75, 2.0) * translate3d(0.5, -1, 3);
+    MeshShape shape;
+    shape.mesh = std::make_shared<const Mesh>(m);
+    a.shape = shape;
+    shape.mesh = std::make_shared<const Mesh>(padded);
+    b.shape = shape;
+    const TriangleMesh two_pass = tessellate(a), per_corner = tessellate(b);
+    ASSERT_EQ(two_pass.positions.size(), per_corner.positions.size()) << "trial " << trial;
+    ASSERT_FALSE(two_pass.positions.empty());
+    ASSERT_EQ(std::memcmp(two_pass.positions.data(), per_corner.positions.data(), two_pass.positions.size() * sizeof(Vec3f)), 0)
+        << "trial " << trial;
+    ASSERT_EQ(two_pass.normals.size(), per_corner.normals.size());
+    EXPECT_EQ(std::memcmp(two_pass.normals.data(), per_corner.normals.data(), two_pass.normals.size() * sizeof(Vec3f)), 0)
+        << "trial " << trial;
+    EXPECT_EQ(two_pass.triangles, per_corner.triangles) << "trial " << trial;
+    EXPECT_EQ(two_pass.closed, per_corner.closed) << "trial " << trial;
+    EXPECT_EQ(two_pass.closed, reference_closed(m)) << "trial " << trial;
+    closed += two_pass.closed ? 1 : 0;
+  }
+  EXPECT_GT(closed, 0);  // (the mirroring transform keeps a closed torus closed)
 }
 
 }  // namespace

@@ -408,9 +408,11 @@ void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::
 
 // Every face a triangle (face f: corners 3f .. 3f+2).
 bool all_triangles(const Mesh& m) {
-  for (std::size_t f = 0; f < m.face_count(); ++f)
-    if (m.face_offsets[f + 1] != 3 * (f + 1)) return false;
-  return true;
+  // (Without an early exit, so that the loop is vectorized: a few instructions per 4 faces.)
+  const std::uint32_t* offsets = m.face_offsets.data();
+  std::size_t differ = 0;
+  for (std::size_t f = 0; f < m.face_count(); ++f) differ |= offsets[f + 1] ^ (3 * (f + 1));
+  return differ == 0;
 }
 
 void tessellate_mesh(const Mesh& m, double crease_angle_deg, const FaceFilter& filter, bool baked, Builder& b,
