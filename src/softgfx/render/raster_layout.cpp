@@ -3,6 +3,8 @@
 // Invariants: every vertex index of a mesh is in range; face normals are computed in double.
 #include <softgfx/render/detail/raster_layout.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <softgfx/math/angle.h>
@@ -60,16 +62,24 @@ MeshData mesh_data(TriangleMesh&& tess, float cos_crease, bool uv_tangents) {
   md.normals.resize(nv);  // (the tessellation gives one per position; be safe)
   if (!md.uvs.empty()) md.uvs.resize(nv);
   if (!md.colors.empty()) md.colors.resize(nv);
-  md.face_normals.reserve(md.triangles.size());
-  md.curved.reserve(md.triangles.size());
-  for (const auto& tri : md.triangles) {
-    if (tri[0] >= nv || tri[1] >= nv || tri[2] >= nv) fail("tessellation produced a vertex index out of range");
+  // Written in place (sized once, no capacity test per triangle).
+  const std::size_t nt = md.triangles.size();
+  md.face_normals.resize(nt);
+  md.curved.resize(nt);
+  const std::array<std::uint32_t, 3>* const triangles = md.triangles.data();
+  const Vec3f* const positions = md.positions.data();
+  const Vec3f* const normals = md.normals.data();
+  Vec3f* const face_normals = md.face_normals.data();
+  std::uint8_t* const curved = md.curved.data();
+  for (std::size_t i = 0; i < nt; ++i) {
+    const auto& tri = triangles[i];
+    if (std::max({tri[0], tri[1], tri[2]}) >= nv) fail("tessellation produced a vertex index out of range");
     // The face normal in double: thin triangles lose it in float.
-    const Vec3 n = normalize(outward_normal(to_double(md.positions[tri[0]]), to_double(md.positions[tri[1]]),
-                                            to_double(md.positions[tri[2]])));
+    const Vec3 n =
+        normalize(outward_normal(to_double(positions[tri[0]]), to_double(positions[tri[1]]), to_double(positions[tri[2]])));
     const Vec3f nf = to_float(n);
-    md.face_normals.push_back(nf);
-    md.curved.push_back(is_curved(nf, md.normals[tri[0]], md.normals[tri[1]], md.normals[tri[2]], cos_crease) ? 1 : 0);
+    face_normals[i] = nf;
+    curved[i] = is_curved(nf, normals[tri[0]], normals[tri[1]], normals[tri[2]], cos_crease) ? 1 : 0;
   }
   return md;
 }

@@ -134,38 +134,27 @@ void SceneGeometry::add_mesh(const TriangleMesh& tm, PrimTag tag) {
   if (any)
     first = add_shading_vertices(nv, normals ? tm.normals.data() : nullptr, uvs ? tm.uvs.data() : nullptr,
                                  radiance ? tm.colors.data() : nullptr, tangents ? tm.tangents.data() : nullptr);
-  // The arrays grown once and written in place: what add() and push_back would append, without
-  // a call and six capacity tests per triangle.
+  // add() and the appends inlined, into the room reserved for them (no call per triangle).
   const std::size_t n = tm.triangles.size();
   if (kinds_.size() + n > (std::size_t{1} << 31)) fail("ray tracer: too many primitives");
   reserve_more_triangles(n);
-  const std::size_t prim = kinds_.size(), tri = triangles_.size(), shade = shading_.size();
-  kinds_.resize(prim + n, PrimKind::Triangle);
-  tags_.resize(prim + n, tag);
-  index_.resize(prim + n);
-  bounds_.resize(prim + n);
-  triangles_.resize(tri + n);
-  shading_.resize(shade + n);
-  std::uint32_t* const index = index_.data() + prim;
-  Aabb* const bounds = bounds_.data() + prim;
-  Triangle* const triangles = triangles_.data() + tri;
-  ShadingRef* const shading = shading_.data() + shade;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& t = tm.triangles[i];
+  for (const auto& t : tm.triangles) {
     const Vec3f v0 = tm.positions[t[0]], v1 = tm.positions[t[1]], v2 = tm.positions[t[2]];
     Aabb b = Aabb::of_point(v0);
     b.extend(v1);
     b.extend(v2);
-    index[i] = static_cast<std::uint32_t>(tri + i);
-    bounds[i] = b;
-    triangles[i] = {v0, v1, v2};
+    kinds_.push_back(PrimKind::Triangle);
+    index_.push_back(static_cast<std::uint32_t>(triangles_.size()));
+    tags_.push_back(tag);
+    bounds_.push_back(b);
+    triangles_.push_back({v0, v1, v2});
     ShadingRef ref;
     ref.has_normals = normals;
     ref.has_uvs = uvs;
     ref.has_radiance = radiance;
     ref.has_tangents = tangents;
     if (any) ref.vertex = {first + t[0], first + t[1], first + t[2]};
-    shading[i] = ref;
+    shading_.push_back(ref);
   }
 }
 
