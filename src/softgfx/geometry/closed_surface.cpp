@@ -50,7 +50,8 @@ std::vector<std::uint32_t> weld_equal_positions(const std::vector<Vec3>& positio
 // (a counting sort: the targets of a's edges are one run); a repeat is a target met twice in a
 // run, and b → a is a search in b's run (by bisection in a long run, sorted).  O(E log valence),
 // no hashing.
-bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, std::size_t vertices) {
+// (`remap` is taken over: once the edges are placed, its memory holds the marks below.)
+bool edges_pair_up(const Mesh& mesh, std::vector<std::uint32_t> remap, std::size_t vertices) {
   const bool triangles = faces_are_triangles(mesh);
   auto for_each_edge = [&](auto visit) {
     if (triangles) {  // corners 3f, 3f+1, 3f+2: no face spans, no modulo
@@ -102,7 +103,8 @@ bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, st
   // That suffices: the steps b − a of all edges sum to 0 (each face is a cycle), the up edges'
   // reverses (distinct down edges, as nothing repeats) cancel the up edges' steps, so the
   // remaining down edges' steps, each negative, sum to 0: there are none.
-  std::vector<std::uint32_t> marked(vertices, kNoIndex);
+  std::vector<std::uint32_t>& marked = remap;
+  std::fill(marked.begin(), marked.end(), kNoIndex);
   for (std::size_t a = 0; a < vertices; ++a) {
     const auto from = static_cast<std::uint32_t>(a);
     for (std::uint32_t i = run[a]; i < run[a + 1]; ++i) {
@@ -119,10 +121,9 @@ bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, st
 
 bool is_closed_surface(const Mesh& mesh) {
   // Weld equal positions (files often split vertices along texture seams).
-  const std::vector<std::uint32_t> remap = weld_equal_positions(mesh.positions);
   // Watertight and consistently oriented ⇔ every directed edge a → b occurs exactly once and so
   // does its reverse b → a (each edge has two faces that traverse it in opposite directions).
-  if (!edges_pair_up(mesh, remap, mesh.positions.size())) return false;
+  if (!edges_pair_up(mesh, weld_equal_positions(mesh.positions), mesh.positions.size())) return false;
   // Outward: the signed volume Σ a·(b × c)/6 over a fan of every face is positive.
   // (At the positions themselves, not their welded ones: a welded position equals its own but
   // for the sign of a zero coordinate, which changes no nonzero term or sum, so not the sign of

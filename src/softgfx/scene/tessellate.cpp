@@ -62,24 +62,22 @@ class Builder {
     const double len = length(o);
     out_.tangents.push_back(len > 0 && len > 1e-9 * length(wt) ? to_float(o / len) : Vec3f{});
   }
-  // vertex(position(k), normal(k)) for k = 0 … count − 1, in one loop over the matrices held in
-  // locals: the same values (apply_affine, and apply_normal's products and sums in its order).
-  template <class PositionOf, class NormalOf>
-  void vertices(std::size_t count, PositionOf position, NormalOf normal) {
+  // Room for `count` more vertices, each then set by vertex_at; returns the first one's index.
+  std::uint32_t grow(std::size_t count) {
     const std::size_t first = out_.positions.size();
     out_.positions.resize(first + count);
     out_.normals.resize(first + count);
-    Vec3f* const pos = out_.positions.data() + first;
-    Vec3f* const nrm = out_.normals.data() + first;
-    const Mat4 m = m_, it = normal_m_;
-    for (std::size_t k = 0; k < count; ++k) {
-      pos[k] = to_float(apply_affine(m, position(k)));
-      const Vec3 n = normal(k);
-      const Vec3 wn{it.m[0][0] * n.x + it.m[0][1] * n.y + it.m[0][2] * n.z,
-                    it.m[1][0] * n.x + it.m[1][1] * n.y + it.m[1][2] * n.z,
-                    it.m[2][0] * n.x + it.m[2][1] * n.y + it.m[2][2] * n.z};
-      nrm[k] = to_float(length_squared(wn) > 0 ? normalize(wn) : Vec3{});
-    }
+    return static_cast<std::uint32_t>(first);
+  }
+  // Vertex v (made room for by grow) as vertex(p, n) makes it: apply_affine, and apply_normal's
+  // products and sums in its order, inline.
+  void vertex_at(std::uint32_t v, Vec3 p, Vec3 n) {
+    out_.positions[v] = to_float(apply_affine(m_, p));
+    const Mat4& it = normal_m_;
+    const Vec3 wn{it.m[0][0] * n.x + it.m[0][1] * n.y + it.m[0][2] * n.z,
+                  it.m[1][0] * n.x + it.m[1][1] * n.y + it.m[1][2] * n.z,
+                  it.m[2][0] * n.x + it.m[2][1] * n.y + it.m[2][2] * n.z};
+    out_.normals[v] = to_float(length_squared(wn) > 0 ? normalize(wn) : Vec3{});
   }
   void reserve(std::size_t vertices, bool uvs, bool colors) {
     out_.positions.reserve(vertices);
@@ -291,36 +289,34 @@ std::size_t for_each_window_triangle(const Mesh& m, const Triangulation* tri, st
 // position (normals[position_normal[p]]) and nothing else per corner, where CornerVertexMap is
 // flat and keyed by position: the same vertices, numbered in the same first-use order, and the
 // same triangles as emit_triangles_of's general loop.  Two passes instead of one: the corners are
-// numbered first (a table per position, no call per corner), then the vertices are made in their
-// order in one loop.
+// numbered first (a table per position, no call per corner), then the vertices are made in one
+// loop over the positions.
 void emit_whole_triangle_list(const Mesh& m, const std::vector<Vec3>& normals,
                               const std::vector<std::uint32_t>& position_normal, std::size_t begin, std::size_t end,
                               bool baked, Builder& b, TriangleMesh& out) {
   const auto first = static_cast<std::uint32_t>(out.positions.size());
   std::vector<std::uint32_t> vertex_of(m.positions.size(), kNoIndex);  // per position: its output vertex
-  std::vector<std::uint32_t> position_of;                              // per output vertex: its position
-  position_of.reserve(std::min(m.positions.size(), 3 * (end - begin)));
+  std::uint32_t next = first;
   out.triangles.reserve(out.triangles.size() + (end - begin));
   const std::uint32_t* pi = m.position_indices.data();
   auto at = [&](std::uint32_t p) {
     std::uint32_t& v = vertex_of[p];
-    if (v == kNoIndex) {
-      v = first + static_cast<std::uint32_t>(position_of.size());
-      position_of.push_back(p);
-    }
+    if (v == kNoIndex) v = next++;
     return v;
   };
   for (std::size_t i = begin; i < end; ++i) {
     const std::uint32_t a = at(pi[3 * i]), bb = at(pi[3 * i + 1]), c = at(pi[3 * i + 2]);
     b.triangle(a, bb, c);
   }
-  const std::uint32_t* const order = position_of.data();
-  b.vertices(
-      position_of.size(), [&](std::size_t k) { return m.positions[order[k]]; },
-      [&](std::size_t k) { return normals[position_normal[order[k]]]; });
-  if (baked) {
-    out.colors.reserve(out.colors.size() + position_of.size());
-    for (const std::uint32_t p : position_of) out.colors.push_back(to_float(m.colors[p]));
+  // Each used position's vertex, in place (the numbering is done: the order of making them does
+  // not matter).
+  b.grow(next - first);
+  if (baked) out.colors.resize(next);
+  for (std::size_t p = 0; p < vertex_of.size(); ++p) {
+    const std::uint32_t v = vertex_of[p];
+    if (v == kNoIndex) continue;
+    b.vertex_at(v, m.positions[p], normals[position_normal[p]]);
+    if (baked) out.colors[v] = to_float(m.colors[p]);
   }
 }
 
