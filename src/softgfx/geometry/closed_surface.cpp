@@ -13,9 +13,11 @@ namespace {
 
 // Every face a triangle (face f: corners 3f .. 3f+2): the loops below then need no face spans.
 bool faces_are_triangles(const Mesh& m) {
-  for (std::size_t f = 0; f < m.face_count(); ++f)
-    if (m.face_offsets[f + 1] != 3 * (f + 1)) return false;
-  return true;
+  // (Without an early exit, so that the loop is vectorized: a few instructions per 4 faces.)
+  const std::uint32_t* offsets = m.face_offsets.data();
+  std::size_t differ = 0;
+  for (std::size_t f = 0; f < m.face_count(); ++f) differ |= offsets[f + 1] ^ (3 * (f + 1));
+  return differ == 0;
 }
 
 // The welded index of every position: the index of the first position equal to it (operator==,
@@ -45,9 +47,11 @@ std::vector<std::uint32_t> weld_equal_positions(const std::vector<Vec3>& positio
 
 // Every directed edge a → b of the faces over the welded vertices (`remap`, below `vertices`)
 // occurs exactly once and so does its reverse b → a.  The edges are bucketed by their start a
-// (a counting sort: the targets of a's edges are one run), each run sorted: a repeat is two equal
-// neighbours in a run, and b → a is a binary search in b's run.  O(E log valence), no hashing.
-bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, std::size_t vertices) {
+// (a counting sort: the targets of a's edges are one run); a repeat is a target met twice in a
+// run, and b → a is a search in b's run (by bisection in a long run, sorted).  O(E log valence),
+// no hashing.
+// (`remap` is taken over: once the edges are placed, its memory holds the marks below.)
+bool edges_pair_up(const Mesh& mesh, std::vector<std::uint32_t> remap, std::size_t vertices) {
   const bool triangles = faces_are_triangles(mesh);
   auto for_each_edge = [&](auto visit) {
     if (triangles) {  // corners 3f, 3f+1, 3f+2: no face spans, no modulo
@@ -79,27 +83,37 @@ bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, st
   run[0] = 0;
   std::vector<std::uint32_t> target(edges);
   for_each_edge([&](std::uint32_t a, std::uint32_t b) { target[run[a + 1]++] = b; });
-  // A short run (the usual valence) is scanned as it stands; a long one is sorted so that its
-  // repeats are neighbours and a reverse edge is a binary search (no quadratic cost at a hub).
+  // A short run (the usual valence) is searched as it stands for a reverse edge; a long one is
+  // sorted first, and searched by bisection (no quadratic cost at a hub).
   constexpr std::uint32_t kShortRun = 12;
   auto is_short = [&](std::size_t v) { return run[v + 1] - run[v] <= kShortRun; };
-  for (std::size_t v = 0; v < vertices; ++v) {
-    const auto first = target.begin() + run[v], last = target.begin() + run[v + 1];
-    if (is_short(v)) {
-      for (auto i = first; i != last; ++i)
-        if (std::find(i + 1, last, *i) != last) return false;
-      continue;
-    }
-    std::sort(first, last);
-    if (std::adjacent_find(first, last) != last) return false;
-  }
-  for (std::size_t a = 0; a < vertices; ++a)
+  for (std::size_t v = 0; v < vertices; ++v)
+    if (!is_short(v)) std::sort(target.begin() + run[v], target.begin() + run[v + 1]);
+  auto in_run = [&](std::uint32_t b, std::uint32_t a) {
+    const std::uint32_t* first = target.data() + run[b];
+    const std::uint32_t* last = target.data() + run[b + 1];
+    if (!is_short(b)) return std::binary_search(first, last, a);
+    for (; first != last; ++first)
+      if (*first == a) return true;
+    return false;
+  };
+  // Run by run (an open surface usually fails early): no repeat — the targets of a's run are
+  // marked with a, one after the other, so a target already marked with a is one (a look per
+  // edge, whatever the valence) — and the reverse b → a of each edge going up (a < b) only.
+  // That suffices: the steps b − a of all edges sum to 0 (each face is a cycle), the up edges'
+  // reverses (distinct down edges, as nothing repeats) cancel the up edges' steps, so the
+  // remaining down edges' steps, each negative, sum to 0: there are none.
+  std::vector<std::uint32_t>& marked = remap;
+  std::fill(marked.begin(), marked.end(), kNoIndex);
+  for (std::size_t a = 0; a < vertices; ++a) {
+    const auto from = static_cast<std::uint32_t>(a);
     for (std::uint32_t i = run[a]; i < run[a + 1]; ++i) {
       const std::uint32_t b = target[i];
-      const auto first = target.begin() + run[b], last = target.begin() + run[b + 1];
-      const auto from = static_cast<std::uint32_t>(a);
-      if (is_short(b) ? std::find(first, last, from) == last : !std::binary_search(first, last, from)) return false;
+      if (marked[b] == from) return false;
+      marked[b] = from;
+      if (b > from && !in_run(b, from)) return false;
     }
+  }
   return true;
 }
 
@@ -107,13 +121,15 @@ bool edges_pair_up(const Mesh& mesh, const std::vector<std::uint32_t>& remap, st
 
 bool is_closed_surface(const Mesh& mesh) {
   // Weld equal positions (files often split vertices along texture seams).
-  const std::vector<std::uint32_t> remap = weld_equal_positions(mesh.positions);
   // Watertight and consistently oriented ⇔ every directed edge a → b occurs exactly once and so
   // does its reverse b → a (each edge has two faces that traverse it in opposite directions).
-  if (!edges_pair_up(mesh, remap, mesh.positions.size())) return false;
+  if (!edges_pair_up(mesh, weld_equal_positions(mesh.positions), mesh.positions.size())) return false;
   // Outward: the signed volume Σ a·(b × c)/6 over a fan of every face is positive.
+  // (At the positions themselves, not their welded ones: a welded position equals its own but
+  // for the sign of a zero coordinate, which changes no nonzero term or sum, so not the sign of
+  // the volume.)
   double volume = 0;
-  auto at = [&](std::uint32_t v) { return mesh.positions[remap[v]]; };
+  auto at = [&](std::uint32_t v) { return mesh.positions[v]; };
   if (faces_are_triangles(mesh)) {  // the same sum, term by term, without the face spans
     const std::uint32_t* pi = mesh.position_indices.data();
     for (std::size_t c = 0; c + 2 < mesh.corner_count(); c += 3) volume += dot(at(pi[c]), cross(at(pi[c + 1]), at(pi[c + 2])));

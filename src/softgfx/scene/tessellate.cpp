@@ -62,6 +62,23 @@ class Builder {
     const double len = length(o);
     out_.tangents.push_back(len > 0 && len > 1e-9 * length(wt) ? to_float(o / len) : Vec3f{});
   }
+  // Room for `count` more vertices, each then set by vertex_at; returns the first one's index.
+  std::uint32_t grow(std::size_t count) {
+    const std::size_t first = out_.positions.size();
+    out_.positions.resize(first + count);
+    out_.normals.resize(first + count);
+    return static_cast<std::uint32_t>(first);
+  }
+  // Vertex v (made room for by grow) as vertex(p, n) makes it: apply_affine, and apply_normal's
+  // products and sums in its order, inline.
+  void vertex_at(std::uint32_t v, Vec3 p, Vec3 n) {
+    out_.positions[v] = to_float(apply_affine(m_, p));
+    const Mat4& it = normal_m_;
+    const Vec3 wn{it.m[0][0] * n.x + it.m[0][1] * n.y + it.m[0][2] * n.z,
+                  it.m[1][0] * n.x + it.m[1][1] * n.y + it.m[1][2] * n.z,
+                  it.m[2][0] * n.x + it.m[2][1] * n.y + it.m[2][2] * n.z};
+    out_.normals[v] = to_float(length_squared(wn) > 0 ? normalize(wn) : Vec3{});
+  }
   void reserve(std::size_t vertices, bool uvs, bool colors) {
     out_.positions.reserve(vertices);
     out_.normals.reserve(vertices);
@@ -186,7 +203,7 @@ class CornerVertexMap {
   // `by_position`: the caller's n and t are functions of p (normals indexed per position, no
   // texture coordinates), so head_ maps a position straight to its one vertex.
   CornerVertexMap(std::size_t positions, std::size_t corners, bool by_position)
-      : flat_(positions <= 8 * corners + 64), by_position_(flat_ && by_position) {
+      : flat_(is_flat(positions, corners)), by_position_(flat_ && by_position) {
     if (flat_) {
       head_.assign(positions, kNoIndex);
       if (!by_position_) entries_.reserve(std::min(positions, corners));  // one vertex per position is usual
@@ -195,6 +212,8 @@ class CornerVertexMap {
     }
   }
   bool flat() const { return flat_; }
+  // Whether a map for `corners` corners over `positions` positions is the flat one.
+  static bool is_flat(std::size_t positions, std::size_t corners) { return positions <= 8 * corners + 64; }
   // The vertex of key (p, n, t): found, or made by make() and remembered.
   template <class Make> std::uint32_t get(std::uint32_t p, std::uint32_t n, std::uint32_t t, Make make) {
     if (!flat_) {
@@ -266,6 +285,41 @@ std::size_t for_each_window_triangle(const Mesh& m, const Triangulation* tri, st
   return output;
 }
 
+// The whole of a mesh of triangles [begin, end) (face f: corners 3f .. 3f+2) with one normal per
+// position (normals[position_normal[p]]) and nothing else per corner, where CornerVertexMap is
+// flat and keyed by position: the same vertices, numbered in the same first-use order, and the
+// same triangles as emit_triangles_of's general loop.  Two passes instead of one: the corners are
+// numbered first (a table per position, no call per corner), then the vertices are made in one
+// loop over the positions.
+void emit_whole_triangle_list(const Mesh& m, const std::vector<Vec3>& normals,
+                              const std::vector<std::uint32_t>& position_normal, std::size_t begin, std::size_t end,
+                              bool baked, Builder& b, TriangleMesh& out) {
+  const auto first = static_cast<std::uint32_t>(out.positions.size());
+  std::vector<std::uint32_t> vertex_of(m.positions.size(), kNoIndex);  // per position: its output vertex
+  std::uint32_t next = first;
+  out.triangles.reserve(out.triangles.size() + (end - begin));
+  const std::uint32_t* pi = m.position_indices.data();
+  auto at = [&](std::uint32_t p) {
+    std::uint32_t& v = vertex_of[p];
+    if (v == kNoIndex) v = next++;
+    return v;
+  };
+  for (std::size_t i = begin; i < end; ++i) {
+    const std::uint32_t a = at(pi[3 * i]), bb = at(pi[3 * i + 1]), c = at(pi[3 * i + 2]);
+    b.triangle(a, bb, c);
+  }
+  // Each used position's vertex, in place (the numbering is done: the order of making them does
+  // not matter).
+  b.grow(next - first);
+  if (baked) out.colors.resize(next);
+  for (std::size_t p = 0; p < vertex_of.size(); ++p) {
+    const std::uint32_t v = vertex_of[p];
+    if (v == kNoIndex) continue;
+    b.vertex_at(v, m.positions[p], normals[position_normal[p]]);
+    if (baked) out.colors[v] = to_float(m.colors[p]);
+  }
+}
+
 // The triangles of `tri` [begin, end) that the filter keeps (for_each_window_triangle), with the
 // per-corner normals `normals`[index of the corner]: `corner_normal`[corner], or without it
 // `position_normal`[position of the corner], or with `some` (a window's computed normals) its
@@ -283,10 +337,15 @@ void emit_triangles_of(const Mesh& m, const std::vector<Vec3>& normals, const st
                        const SomeCornerNormals* some, const UDirections* u_directions) {
   // Sized by the triangles drawn, not the mesh: a part of a split mesh may be a single face.
   const std::size_t drawn = std::min(end - begin, window.end - std::min(window.begin, window.end));
+  const bool whole = window.begin == 0 && window.end == TriangleWindow{}.end && !counted;
+  if (!kTangents && whole && !tri && !filter.material && corner_normal.empty() && !uvs && !some &&
+      CornerVertexMap::is_flat(m.positions.size(), 3 * drawn)) {
+    emit_whole_triangle_list(m, normals, position_normal, begin, end, baked, b, out);
+    return;
+  }
   CornerVertexMap vertex_of(m.positions.size(), 3 * drawn, corner_normal.empty() && !uvs && (!some || some->per_vertex()));
   if (vertex_of.flat() && drawn > 0) b.reserve(std::min(m.positions.size(), 3 * drawn), uvs, baked);
   out.triangles.reserve(drawn);
-  const bool whole = window.begin == 0 && window.end == TriangleWindow{}.end && !counted;
   auto corner_vertex = [&](std::uint32_t c) {
     const std::uint32_t p = m.position_indices[c];
     const std::uint32_t n = some ? some->index_of(m, c) : corner_normal.empty() ? position_normal[p] : corner_normal[c];
@@ -303,7 +362,8 @@ void emit_triangles_of(const Mesh& m, const std::vector<Vec3>& normals, const st
   };
   if (!kTangents && whole && !tri && !filter.material && corner_normal.empty() && !uvs && !some) {
     // The common case (the whole of a mesh of triangles, normals per position, nothing else per
-    // corner): the same vertices in the same order as the general loop below, without its
+    // corner) with the hashed map (far more positions than corners; else emit_whole_triangle_list
+    // above): the same vertices in the same order as the general loop below, without its
     // per-corner tests.  (A window needs the loop's count of output triangles.)
     const std::uint32_t* pi = m.position_indices.data();
     auto at = [&](std::uint32_t p) {
@@ -344,9 +404,11 @@ void emit_triangles(const Mesh& m, const std::vector<Vec3>& normals, const std::
 
 // Every face a triangle (face f: corners 3f .. 3f+2).
 bool all_triangles(const Mesh& m) {
-  for (std::size_t f = 0; f < m.face_count(); ++f)
-    if (m.face_offsets[f + 1] != 3 * (f + 1)) return false;
-  return true;
+  // (Without an early exit, so that the loop is vectorized: a few instructions per 4 faces.)
+  const std::uint32_t* offsets = m.face_offsets.data();
+  std::size_t differ = 0;
+  for (std::size_t f = 0; f < m.face_count(); ++f) differ |= offsets[f + 1] ^ (3 * (f + 1));
+  return differ == 0;
 }
 
 void tessellate_mesh(const Mesh& m, double crease_angle_deg, const FaceFilter& filter, bool baked, Builder& b,

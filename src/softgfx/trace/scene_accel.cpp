@@ -136,13 +136,19 @@ void SceneGeometry::add_mesh(const TriangleMesh& tm, PrimTag tag) {
   if (any)
     first = add_shading_vertices(nv, normals ? tm.normals.data() : nullptr, uvs ? tm.uvs.data() : nullptr,
                                  radiance ? tm.colors.data() : nullptr, tangents ? tm.tangents.data() : nullptr);
-  reserve_more_triangles(tm.triangles.size());
+  // add() and the appends inlined, into the room reserved for them (no call per triangle).
+  const std::size_t n = tm.triangles.size();
+  if (kinds_.size() + n > (std::size_t{1} << 31)) fail("ray tracer: too many primitives");
+  reserve_more_triangles(n);
   for (const auto& t : tm.triangles) {
     const Vec3f v0 = tm.positions[t[0]], v1 = tm.positions[t[1]], v2 = tm.positions[t[2]];
     Aabb b = Aabb::of_point(v0);
     b.extend(v1);
     b.extend(v2);
-    add(PrimKind::Triangle, static_cast<std::uint32_t>(triangles_.size()), b, tag);
+    kinds_.push_back(PrimKind::Triangle);
+    index_.push_back(static_cast<std::uint32_t>(triangles_.size()));
+    tags_.push_back(tag);
+    bounds_.push_back(b);
     triangles_.push_back({v0, v1, v2});
     ShadingRef ref;
     ref.has_normals = normals;
