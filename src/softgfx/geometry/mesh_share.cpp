@@ -1,0 +1,673 @@
+// The streaming share reader (see mesh_share.h): OBJ lines scanned one at a time from 1 MiB
+// chunks, in four passes; anything it does not take is read whole and the share cut from that.
+#include <softgfx/geometry/mesh_share.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include <softgfx/geometry/detail/line_scanner.h>
+#include <softgfx/geometry/mesh_io.h>
+#include <softgfx/geometry/obj_io.h>
+#include <softgfx/util/error.h>
+#include <softgfx/util/input_file.h>
+
+namespace softgfx {
+namespace {
+
+// The OBJ lines of a file or of text in memory, one at a time (without '\n'; a '\r' before it
+// stays, as LineScanner strips it).  A file is read in chunks: the memory is a chunk and the
+// longest line, never the file.
+class ShareLines {
+ public:
+  explicit ShareLines(std::string_view text) : text_(text) {}
+  explicit ShareLines(const std::string& path) : file_(std::make_unique<InputFile>(path)) {}
+
+  bool next(std::string_view& line) {
+    if (!file_) {
+      if (pos_ >= text_.size()) return false;
+      const std::size_t nl = text_.find('\n', pos_);
+      const std::size_t e = nl == std::string_view::npos ? text_.size() : nl;
+      line = text_.substr(pos_, e - pos_);
+      pos_ = nl == std::string_view::npos ? text_.size() : nl + 1;
+      return true;
+    }
+    for (;;) {
+      const std::size_t nl = buffer_.find('\n', pos_);
+      if (nl != std::string::npos) {
+        line = std::string_view(buffer_).substr(pos_, nl - pos_);
+        pos_ = nl + 1;
+        return true;
+      }
+      if (eof_) {
+        if (pos_ >= buffer_.size()) return false;
+        line = std::string_view(buffer_).substr(pos_);
+        pos_ = buffer_.size();
+        return true;
+      }
+      buffer_.erase(0, pos_);
+      pos_ = 0;
+      const std::size_t have = buffer_.size();
+      buffer_.resize(have + kChunk);
+      const std::size_t got = std::fread(buffer_.data() + have, 1, kChunk, file_->file());
+      buffer_.resize(have + got);
+      if (got < kChunk) {
+        if (std::ferror(file_->file())) fail_io("cannot read a mesh file: read error");
+        eof_ = true;
+      }
+    }
+  }
+
+ private:
+  static constexpr std::size_t kChunk = std::size_t{1} << 20;
+  std::string_view text_;
+  std::unique_ptr<InputFile> file_;
+  std::string buffer_;
+  std::size_t pos_ = 0;
+  bool eof_ = false;
+};
+
+// Where the streaming reader gives up (a statement it does not take, or an error): the whole
+// read then decides, with its own messages.
+struct NotStreamed {};
+
+// One OBJ line, classified as ObjParser::parse does.
+enum class ObjLine { Blank, Vertex, Normal, Texcoord, Face, Ignored };
+
+ObjLine classify(LineScanner& s) {
+  s.skip_blanks();
+  if (s.p == s.eol || *s.p == '#') return ObjLine::Blank;
+  const char c0 = *s.p;
+  const char c1 = s.p + 1 < s.eol ? s.p[1] : ' ';
+  if (c0 == 'v' && is_blank(c1)) {
+    s.p += 1;
+    return ObjLine::Vertex;
+  }
+  if (c0 == 'f' && is_blank(c1)) {
+    s.p += 1;
+    return ObjLine::Face;
+  }
+  if (c0 == 'v' && c1 == 'n' && (s.p + 2 == s.eol || is_blank(s.p[2]))) {
+    s.p += 2;
+    return ObjLine::Normal;
+  }
+  if (c0 == 'v' && c1 == 't' && (s.p + 2 == s.eol || is_blank(s.p[2]))) {
+    s.p += 2;
+    return ObjLine::Texcoord;
+  }
+  // Object and group names and smoothing groups change nothing that a share draws; materials and
+  // every other statement are left to the whole read.
+  const std::string_view kw = s.token();
+  if (kw == "o" || kw == "g" || kw == "s") return ObjLine::Ignored;
+  throw NotStreamed{};
+}
+
+// An index of a face corner resolved as obj_io's resolve() does (out of range: the whole read).
+std::uint32_t resolve_index(long long i, std::size_t count) {
+  const auto n = static_cast<long long>(count);
+  const long long r = i > 0 ? i - 1 : n + i;
+  if (i == 0 || r < 0 || r >= n) throw NotStreamed{};
+  return static_cast<std::uint32_t>(r);
+}
+
+// A face line's corners (ObjParser::face's syntax): position, texcoord and normal indices.
+struct FaceCorners {
+  std::vector<std::uint32_t> v, t, n;
+};
+void scan_face(LineScanner& s, std::size_t positions, std::size_t texcoords, std::size_t normals, FaceCorners& out) {
+  out.v.clear();
+  out.t.clear();
+  out.n.clear();
+  while (!s.at_eol()) {
+    long long i;
+    if (!scan_integer(s.p, s.eol, i)) throw NotStreamed{};
+    out.v.push_back(resolve_index(i, positions));
+    std::uint32_t t = kNoIndex, n = kNoIndex;
+    if (s.p < s.eol && *s.p == '/') {
+      ++s.p;
+      if (s.p < s.eol && *s.p != '/') {
+        if (!scan_integer(s.p, s.eol, i)) throw NotStreamed{};
+        t = resolve_index(i, texcoords);
+      }
+      if (s.p < s.eol && *s.p == '/') {
+        ++s.p;
+        if (!scan_integer(s.p, s.eol, i)) throw NotStreamed{};
+        n = resolve_index(i, normals);
+      } else if (t == kNoIndex) {
+        throw NotStreamed{};
+      }
+    }
+    if (s.p < s.eol && !is_blank(*s.p)) throw NotStreamed{};
+    out.t.push_back(t);
+    out.n.push_back(n);
+  }
+  if (out.v.empty() || out.v.size() >= kNoIndex / 2) throw NotStreamed{};
+}
+
+std::size_t face_triangles(std::size_t corners) { return corners >= 3 ? corners - 2 : 0; }
+
+// Which faces a share keeps: those that hold triangles of [first, end), and those it owns.
+// Every face is owned by exactly one share — the one whose range holds the face's first
+// triangle position `at` (the triangles before it), the last share also the faces at the end —
+// so that the shares' closedness facts (a face's edges and volume) add up to the whole mesh's.
+// Both sets are runs of consecutive faces, and so is their union [first_face, end_face).
+struct FaceWindow {
+  std::size_t first, end, total;
+  std::size_t first_face = SIZE_MAX, end_face = 0, first_triangle = 0;
+  std::size_t owned_first = SIZE_MAX, owned_end = 0;
+  // Face f with triangles [at, at + t), in face order.
+  void visit(std::size_t f, std::size_t at, std::size_t t) {
+    const bool owned = (at >= first && at < end) || (at == end && end == total && first < end);
+    if (owned) {
+      if (owned_first == SIZE_MAX) owned_first = f;
+      owned_end = f + 1;
+    }
+    if (!owned && (t == 0 || at + t <= first || at >= end)) return;
+    if (first_face == SIZE_MAX) {
+      first_face = f;
+      first_triangle = at;
+    }
+    end_face = f + 1;
+  }
+  void finish() {
+    if (first_face == SIZE_MAX) first_face = end_face = 0;
+    if (owned_first == SIZE_MAX) owned_first = owned_end = first_face;
+  }
+  bool holds(std::size_t f) const { return f >= first_face && f < end_face; }
+};
+
+// A position's value as the closedness test welds it (operator==: −0 is 0).
+Vec3 weld_key(Vec3 p) { return {p.x == 0 ? 0.0 : p.x, p.y == 0 ? 0.0 : p.y, p.z == 0 ? 0.0 : p.z}; }
+bool key_less(const Vec3& a, const Vec3& b) {
+  if (a.x != b.x) return a.x < b.x;
+  if (a.y != b.y) return a.y < b.y;
+  return a.z < b.z;
+}
+bool has_nan(const Vec3& p) { return p.x != p.x || p.y != p.y || p.z != p.z; }
+
+// The share's part of is_closed_surface (closed_surface.h): over equal positions welded, every
+// directed edge a → b of the faces it owns must occur exactly once among `src`'s faces and so
+// must b → a, and its faces' fans add their signed volume.  `src` holds every face with a corner
+// at a position equal to one of the owned faces' (the whole mesh, or the streaming reader's
+// ring), so the counts are the whole mesh's.
+ShareClosure closure_of(const Mesh& src, std::span<const std::uint32_t> owned) {
+  // Weld classes: positions sorted by value, a run of equal ones one class (a NaN its own).
+  std::vector<std::uint32_t> order;
+  order.reserve(src.positions.size());
+  for (std::uint32_t i = 0; i < src.positions.size(); ++i)
+    if (!has_nan(src.positions[i])) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return key_less(weld_key(src.positions[a]), weld_key(src.positions[b]));
+  });
+  std::vector<std::uint32_t> cls(src.positions.size());
+  for (std::uint32_t i = 0; i < cls.size(); ++i) cls[i] = i;
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (!key_less(weld_key(src.positions[order[k - 1]]), weld_key(src.positions[order[k]])))
+      cls[order[k]] = cls[order[k - 1]];
+  using Edge = std::pair<std::uint32_t, std::uint32_t>;
+  auto for_each_edge = [&](std::uint32_t f, auto visit) {
+    const auto face = src.face(f);
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      const std::uint32_t a = cls[face[k]], b = cls[face[(k + 1) % face.size()]];
+      if (a != b) visit(Edge{a, b});
+    }
+  };
+  std::vector<Edge> all;
+  for (std::uint32_t f = 0; f < src.face_count(); ++f) for_each_edge(f, [&](Edge e) { all.push_back(e); });
+  std::sort(all.begin(), all.end());
+  auto count = [&](Edge e) {
+    const auto [lo, hi] = std::equal_range(all.begin(), all.end(), e);
+    return hi - lo;
+  };
+  ShareClosure c;
+  for (std::uint32_t f : owned) {
+    for_each_edge(f, [&](Edge e) {
+      ++c.edges;
+      if (count(e) != 1 || count({e.second, e.first}) != 1) c.edges_paired = false;
+    });
+    const auto face = src.face(f);
+    for (std::size_t k = 1; k + 1 < face.size(); ++k)
+      c.volume += dot(src.positions[face[0]], cross(src.positions[face[k]], src.positions[face[k + 1]]));
+  }
+  return c;
+}
+
+// The share's mesh from a source mesh (the whole mesh, or the faces the streaming reader kept):
+// `faces` of `src` in order, over the positions they use ascending (file_of maps a source position
+// to the file's; the order is the file's in both sources), texture coordinates and file normals
+// likewise, computed normals (`some`) renumbered in first use.  The one assembly of both paths.
+Mesh assemble_share(const Mesh& src, std::span<const std::uint32_t> faces, const SomeCornerNormals* some, bool uvs,
+                    bool colors, const std::vector<std::uint32_t>& file_of, std::vector<std::uint32_t>& file_position) {
+  auto compact = [](std::vector<std::uint32_t>& map) {  // used marks (non-zero) → ascending new indices
+    std::uint32_t next = 0;
+    for (std::uint32_t& m : map) m = m ? next++ : kNoIndex;
+    return next;
+  };
+  std::vector<std::uint32_t> pos(src.positions.size(), 0), tex(uvs ? src.texcoords.size() : 0, 0),
+      nor(some ? 0 : src.normals.size(), 0);
+  for (std::uint32_t f : faces)
+    for (std::uint32_t c = src.face_offsets[f]; c < src.face_offsets[f + 1]; ++c) {
+      pos[src.position_indices[c]] = 1;
+      if (uvs) tex[src.texcoord_indices[c]] = 1;
+      if (!some) nor[src.normal_indices[c]] = 1;
+    }
+  compact(pos);
+  compact(tex);
+  compact(nor);
+  Mesh m;
+  file_position.clear();
+  for (std::size_t p = 0; p < pos.size(); ++p)
+    if (pos[p] != kNoIndex) {
+      m.positions.push_back(src.positions[p]);
+      if (colors) m.colors.push_back(src.colors.empty() ? Vec3{1, 1, 1} : src.colors[p]);
+      file_position.push_back(file_of.empty() ? static_cast<std::uint32_t>(p) : file_of[p]);
+    }
+  for (std::size_t t = 0; t < tex.size(); ++t)
+    if (tex[t] != kNoIndex) m.texcoords.push_back(src.texcoords[t]);
+  for (std::size_t n = 0; n < nor.size(); ++n)
+    if (nor[n] != kNoIndex) m.normals.push_back(src.normals[n]);
+  std::vector<std::uint32_t> some_new(some ? some->normals.size() : 0, kNoIndex);
+  std::vector<std::uint32_t> v, t, n;
+  for (std::uint32_t f : faces) {
+    v.clear();
+    t.clear();
+    n.clear();
+    for (std::uint32_t c = src.face_offsets[f]; c < src.face_offsets[f + 1]; ++c) {
+      v.push_back(pos[src.position_indices[c]]);
+      if (uvs) t.push_back(tex[src.texcoord_indices[c]]);
+      if (!some) {
+        n.push_back(nor[src.normal_indices[c]]);
+        continue;
+      }
+      const std::uint32_t k = some->index_of(src, c);
+      if (some_new[k] == kNoIndex) {
+        some_new[k] = static_cast<std::uint32_t>(m.normals.size());
+        m.normals.push_back(some->normals[k]);
+      }
+      n.push_back(some_new[k]);
+    }
+    m.add_face(v, t, n);
+  }
+  return m;
+}
+
+// The computed normals of the corners of `faces` of `src` (corner_normals_of at their positions).
+SomeCornerNormals share_normals(const Mesh& src, std::span<const std::uint32_t> faces, const VertexNormalOptions& options) {
+  std::vector<bool> used(src.positions.size(), false);
+  for (std::uint32_t f : faces)
+    for (std::uint32_t p : src.face(f)) used[p] = true;
+  std::vector<std::uint32_t> vertices;
+  for (std::size_t p = 0; p < used.size(); ++p)
+    if (used[p]) vertices.push_back(static_cast<std::uint32_t>(p));
+  return corner_normals_of(src, vertices, options);
+}
+
+MeshFileSummary summary_of(const Mesh& m) {
+  MeshFileSummary s;
+  s.positions = m.positions.size();
+  s.texcoords = m.texcoords.size();
+  s.normals = m.normals.size();
+  s.faces = m.face_count();
+  s.corners = m.corner_count();
+  for (std::size_t f = 0; f < m.face_count(); ++f) s.triangles += face_triangles(m.face_size(f));
+  s.bounds = bounds(m);
+  auto every = [](const std::vector<std::uint32_t>& idx) {
+    return !idx.empty() && std::find(idx.begin(), idx.end(), kNoIndex) == idx.end();
+  };
+  s.uvs = every(m.texcoord_indices);
+  s.own_normals = every(m.normal_indices);
+  s.colors = !m.colors.empty();
+  s.materials = !m.face_materials.empty();
+  return s;
+}
+
+// The streaming reader's passes over `open()`'s lines.  nullopt where it gives up.
+template <class Open>
+std::optional<MeshFileSummary> stream_summary(Open open) {
+  try {
+    ShareLines lines = open();
+    MeshFileSummary s;
+    bool every_t = true, every_n = true;
+    std::string_view line;
+    FaceCorners fc;
+    bool first_line = true;
+    while (lines.next(line)) {
+      if (first_line && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+      first_line = false;
+      LineScanner sc(line, "");
+      sc.next_line();
+      switch (classify(sc)) {
+        case ObjLine::Vertex: {
+          Vec3 p;
+          p.x = sc.number("x");
+          p.y = sc.number("y");
+          p.z = sc.number("z");
+          double extra[4];
+          int n = 0;
+          while (n < 4 && sc.optional_number(extra[n], "")) ++n;
+          if (n == 4 || n == 2) throw NotStreamed{};
+          s.colors = s.colors || n == 3;
+          s.bounds.add(p);
+          ++s.positions;
+          break;
+        }
+        case ObjLine::Normal:
+          for (int k = 0; k < 3; ++k) sc.number("");
+          sc.expect_eol("");
+          ++s.normals;
+          break;
+        case ObjLine::Texcoord: {
+          sc.number("");
+          double v = 0, w = 0;
+          if (sc.optional_number(v, "")) sc.optional_number(w, "");
+          sc.expect_eol("");
+          ++s.texcoords;
+          break;
+        }
+        case ObjLine::Face:
+          scan_face(sc, s.positions, s.texcoords, s.normals, fc);
+          ++s.faces;
+          s.corners += fc.v.size();
+          s.triangles += face_triangles(fc.v.size());
+          every_t = every_t && std::find(fc.t.begin(), fc.t.end(), kNoIndex) == fc.t.end();
+          every_n = every_n && std::find(fc.n.begin(), fc.n.end(), kNoIndex) == fc.n.end();
+          break;
+        case ObjLine::Blank:
+        case ObjLine::Ignored:
+          break;
+      }
+    }
+    if (s.positions >= kNoIndex || s.corners >= kNoIndex || s.faces >= kNoIndex) throw NotStreamed{};
+    s.uvs = s.faces > 0 && every_t;
+    s.own_normals = s.faces > 0 && every_n;
+    s.streamed = true;
+    return s;
+  } catch (const NotStreamed&) {
+    return std::nullopt;
+  } catch (const Error& e) {
+    if (e.kind() == ErrorKind::Io) throw;
+    return std::nullopt;  // (a malformed line: the whole read names it)
+  }
+}
+
+// Calls visit(f, corners) for every face line, after the summary pass has validated the text.
+// What pass 4 keeps: per file position, texture coordinate and normal its new index, or kNoIndex.
+struct KeptElements {
+  std::vector<std::uint32_t> positions, texcoords, normals;
+};
+
+template <class Visit>
+void for_each_face_line(ShareLines lines, Visit visit, const KeptElements* keep = nullptr, Mesh* kept = nullptr) {
+  std::size_t positions = 0, texcoords = 0, normals = 0, faces = 0;
+  std::string_view line;
+  FaceCorners fc;
+  bool first_line = true;
+  while (lines.next(line)) {
+    if (first_line && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+    first_line = false;
+    LineScanner sc(line, "");
+    sc.next_line();
+    switch (classify(sc)) {
+      case ObjLine::Vertex:
+        if (kept && keep->positions[positions] != kNoIndex) {
+          Vec3 p;
+          p.x = sc.number("x");
+          p.y = sc.number("y");
+          p.z = sc.number("z");
+          double extra[3];
+          int n = 0;
+          while (n < 3 && sc.optional_number(extra[n], "")) ++n;
+          kept->positions.push_back(p);
+          kept->colors.push_back(n == 3 ? Vec3{extra[0], extra[1], extra[2]} : Vec3{1, 1, 1});
+        }
+        ++positions;
+        break;
+      case ObjLine::Normal:
+        if (kept && !keep->normals.empty() && keep->normals[normals] != kNoIndex) {
+          Vec3 n;
+          n.x = sc.number("");
+          n.y = sc.number("");
+          n.z = sc.number("");
+          kept->normals.push_back(n);
+        }
+        ++normals;
+        break;
+      case ObjLine::Texcoord:
+        if (kept && !keep->texcoords.empty() && keep->texcoords[texcoords] != kNoIndex) {
+          Vec2 t;
+          t.x = sc.number("");
+          double v = 0;
+          sc.optional_number(v, "");
+          t.y = v;
+          kept->texcoords.push_back(t);
+        }
+        ++texcoords;
+        break;
+      case ObjLine::Face:
+        scan_face(sc, positions, texcoords, normals, fc);
+        visit(faces++, fc);
+        break;
+      case ObjLine::Blank:
+      case ObjLine::Ignored:
+        break;
+    }
+  }
+}
+
+void set_window(MeshShare& out, const FaceWindow& w) {
+  out.first_face = w.first_face;
+  out.end_face = w.end_face;
+  out.first_triangle = w.first_triangle;
+  out.owned_first_face = w.owned_first;
+  out.owned_end_face = w.owned_end;
+}
+
+// Calls on_vertex(p, position) for every vertex line and, with kFaces, on_face(f, corners) for
+// every face line (after the summary pass validated the text).
+template <bool kFaces, class OnVertex, class OnFace>
+void for_each_vertex_and_face(ShareLines lines, OnVertex on_vertex, OnFace on_face) {
+  std::size_t positions = 0, texcoords = 0, normals = 0, faces = 0;
+  std::string_view line;
+  FaceCorners fc;
+  bool first_line = true;
+  while (lines.next(line)) {
+    if (first_line && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+    first_line = false;
+    LineScanner sc(line, "");
+    sc.next_line();
+    switch (classify(sc)) {
+      case ObjLine::Vertex: {
+        Vec3 p;
+        p.x = sc.number("x");
+        p.y = sc.number("y");
+        p.z = sc.number("z");
+        on_vertex(positions++, p);
+        break;
+      }
+      case ObjLine::Normal:
+        ++normals;
+        break;
+      case ObjLine::Texcoord:
+        ++texcoords;
+        break;
+      case ObjLine::Face:
+        if constexpr (kFaces) {
+          scan_face(sc, positions, texcoords, normals, fc);
+          on_face(faces++, fc);
+        }
+        break;
+      case ObjLine::Blank:
+      case ObjLine::Ignored:
+        break;
+    }
+  }
+}
+
+template <class Open>
+std::optional<MeshShare> stream_share(Open open, std::size_t first, std::size_t end, const VertexNormalOptions& options) {
+  std::optional<MeshFileSummary> summary = stream_summary(open);
+  if (!summary) return std::nullopt;
+  MeshShare out;
+  out.whole = *summary;
+  const MeshFileSummary& s = out.whole;
+  FaceWindow window{first, std::min(end, s.triangles), s.triangles};
+  // Pass 2: which faces the share keeps, and the positions they use.
+  std::vector<bool> share_position(s.positions, false);
+  std::size_t at = 0;
+  for_each_face_line(open(), [&](std::size_t f, const FaceCorners& fc) {
+    const std::size_t t = face_triangles(fc.v.size());
+    window.visit(f, at, t);
+    at += t;
+    if (window.holds(f))
+      for (std::uint32_t p : fc.v) share_position[p] = true;
+  });
+  window.finish();
+  // Pass 3: the values of those positions (for the closedness test's welding).
+  std::vector<Vec3> share_values;
+  for_each_vertex_and_face<false>(
+      open(), [&](std::size_t p, Vec3 v) {
+        if (share_position[p]) share_values.push_back(weld_key(v));
+      },
+      [](std::size_t, const FaceCorners&) {});
+  std::sort(share_values.begin(), share_values.end(), key_less);
+  // Pass 4: the ring: every face with a corner at a position equal to a share position (which
+  // holds every face around a share vertex, for the normals, and every face with a share edge,
+  // welded, for the closedness test).  A face's positions come before it in the file.
+  std::vector<bool> welded(s.positions, false);
+  auto in_ring = [&](std::size_t f, const FaceCorners& fc) {
+    return window.holds(f) || std::any_of(fc.v.begin(), fc.v.end(), [&](std::uint32_t p) { return welded[p]; });
+  };
+  // Per file element: kept (its new index, in file order) or kNoIndex.
+  KeptElements keep{std::vector<std::uint32_t>(s.positions, kNoIndex),
+                    std::vector<std::uint32_t>(s.uvs ? s.texcoords : 0, kNoIndex),
+                    std::vector<std::uint32_t>(s.own_normals ? s.normals : 0, kNoIndex)};
+  // (ring_face: pass 5 reads the ring from these marks, not again from `welded`.)
+  std::vector<bool> ring_face(s.faces, false);
+  for_each_vertex_and_face<true>(
+      open(),
+      [&](std::size_t p, Vec3 v) { welded[p] = std::binary_search(share_values.begin(), share_values.end(), weld_key(v), key_less); },
+      [&](std::size_t f, const FaceCorners& fc) {
+        if (!in_ring(f, fc)) return;
+        ring_face[f] = true;
+        for (std::size_t k = 0; k < fc.v.size(); ++k) {
+          keep.positions[fc.v[k]] = 0;
+          if (s.uvs) keep.texcoords[fc.t[k]] = 0;
+          if (s.own_normals) keep.normals[fc.n[k]] = 0;
+        }
+      });
+  std::vector<std::uint32_t> file_of;
+  auto number = [](std::vector<std::uint32_t>& map, std::vector<std::uint32_t>* listed) {
+    std::uint32_t next = 0;
+    for (std::size_t i = 0; i < map.size(); ++i)
+      if (map[i] != kNoIndex) {
+        map[i] = next++;
+        if (listed) listed->push_back(static_cast<std::uint32_t>(i));
+      }
+  };
+  number(keep.positions, &file_of);
+  number(keep.texcoords, nullptr);
+  number(keep.normals, nullptr);
+  // Pass 5: the kept positions, texture coordinates and normals (file order), the ring's faces.
+  Mesh src;
+  std::vector<std::uint32_t> share_faces, owned_faces, v, t, n;
+  for_each_face_line(
+      open(),
+      [&](std::size_t f, const FaceCorners& fc) {
+        if (!ring_face[f]) return;
+        if (window.holds(f)) share_faces.push_back(static_cast<std::uint32_t>(src.face_count()));
+        if (f >= window.owned_first && f < window.owned_end) owned_faces.push_back(static_cast<std::uint32_t>(src.face_count()));
+        v.clear();
+        t.clear();
+        n.clear();
+        for (std::size_t k = 0; k < fc.v.size(); ++k) {
+          v.push_back(keep.positions[fc.v[k]]);
+          if (s.uvs) t.push_back(keep.texcoords[fc.t[k]]);
+          if (s.own_normals) n.push_back(keep.normals[fc.n[k]]);
+        }
+        src.add_face(v, t, n);
+      },
+      &keep, &src);
+  std::optional<SomeCornerNormals> some;
+  if (!s.own_normals) some = share_normals(src, share_faces, options);
+  out.mesh = assemble_share(src, share_faces, some ? &*some : nullptr, s.uvs, s.colors, file_of, out.file_position);
+  out.closure = closure_of(src, owned_faces);
+  set_window(out, window);
+  return out;
+}
+
+}  // namespace
+
+bool closed_from_shares(std::span<const ShareClosure> shares) {
+  bool paired = true;
+  std::uint64_t edges = 0;
+  double volume = 0;
+  for (const ShareClosure& c : shares) {
+    paired = paired && c.edges_paired;
+    edges += c.edges;
+    volume += c.volume;
+  }
+  return paired && edges > 0 && volume > 0;
+}
+
+MeshShare mesh_share_of(const Mesh& whole, std::size_t first, std::size_t end, const VertexNormalOptions& normals) {
+  MeshShare out;
+  out.whole = summary_of(whole);
+  FaceWindow window{first, std::min(end, out.whole.triangles), out.whole.triangles};
+  std::size_t at = 0;
+  for (std::size_t f = 0; f < whole.face_count(); ++f) {
+    const std::size_t t = face_triangles(whole.face_size(f));
+    window.visit(f, at, t);
+    at += t;
+  }
+  window.finish();
+  std::vector<std::uint32_t> faces;
+  for (std::size_t f = window.first_face; f < window.end_face; ++f) faces.push_back(static_cast<std::uint32_t>(f));
+  std::optional<SomeCornerNormals> some;
+  if (!out.whole.own_normals) some = share_normals(whole, faces, normals);
+  out.mesh = assemble_share(whole, faces, some ? &*some : nullptr, out.whole.uvs, out.whole.colors, {}, out.file_position);
+  std::vector<std::uint32_t> owned;
+  for (std::size_t f = window.owned_first; f < window.owned_end; ++f) owned.push_back(static_cast<std::uint32_t>(f));
+  out.closure = closure_of(whole, owned);
+  set_window(out, window);
+  return out;
+}
+
+namespace {
+
+bool is_obj_path(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  for (char& c : ext) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return ext == ".obj";
+}
+
+bool streamable_file(const std::string& path) {
+  if (!is_obj_path(path)) return false;
+  const InputFile f(path);  // (an unreadable path: its Io error, as the whole read gives it)
+  return f.size() <= kMaxMeshFileBytes;
+}
+
+}  // namespace
+
+MeshFileSummary summarize_mesh_file(const std::string& path) {
+  if (streamable_file(path))
+    if (std::optional<MeshFileSummary> s = stream_summary([&] { return ShareLines(path); })) return *s;
+  return summary_of(load_mesh(path));
+}
+
+MeshShare read_mesh_share(const std::string& path, std::size_t first, std::size_t end, const VertexNormalOptions& normals) {
+  if (streamable_file(path))
+    if (std::optional<MeshShare> s = stream_share([&] { return ShareLines(path); }, first, end, normals)) return std::move(*s);
+  return mesh_share_of(load_mesh(path), first, end, normals);
+}
+
+MeshShare parse_obj_share(std::string_view text, const std::string& name, std::size_t first, std::size_t end,
+                          const VertexNormalOptions& normals) {
+  if (std::optional<MeshShare> s = stream_share([&] { return ShareLines(text); }, first, end, normals)) return std::move(*s);
+  ObjReadOptions options;
+  options.load_materials = false;
+  return mesh_share_of(parse_obj(text, name, options), first, end, normals);
+}
+
+}  // namespace softgfx
