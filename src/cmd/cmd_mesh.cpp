@@ -1,6 +1,8 @@
 // softgfx mesh info FILE [--json]: loads an OBJ or PLY mesh and reports its size and topology
 // (Euler characteristic, components, boundary, manifoldness, orientation, genus); --elements also
 // lists the edges of each boundary loop and the non-manifold edges (as vertex index pairs).
+// softgfx mesh share FILE --rank R --ranks K [--whole] [--json]: reads rank R's share of the
+// file's triangles (mesh_share.h) and reports what it kept and the process's peak memory.
 #include "cmd/cli.h"
 
 #include <ostream>
@@ -8,6 +10,9 @@
 #include <softgfx/geometry/boundary_loops.h>
 #include <softgfx/geometry/half_edge.h>
 #include <softgfx/geometry/mesh_io.h>
+#include <softgfx/geometry/mesh_share.h>
+#include <softgfx/util/error.h>
+#include <softgfx/util/peak_memory.h>
 
 namespace softgfx::cli {
 namespace {
@@ -108,6 +113,49 @@ void run_mesh_info(Io& io, const MeshInfoOptions& o) {
   }
 }
 
+struct MeshShareOptions {
+  std::string file;
+  long long rank = 0, ranks = 1;
+  bool whole = false;  // --whole: read the file whole and cut the share from it (the comparison)
+  bool json = false;
+};
+
+void run_mesh_share(Io& io, const MeshShareOptions& o) {
+  if (o.ranks < 1 || o.ranks > 1000000) fail("--ranks: must be a whole number from 1 to 1000000");
+  if (o.rank < 0 || o.rank >= o.ranks) fail("--rank: must be from 0 to --ranks - 1");
+  const auto r = static_cast<std::size_t>(o.rank), k = static_cast<std::size_t>(o.ranks);
+  MeshShare s;
+  if (o.whole) {
+    const Mesh whole = load_mesh(o.file);
+    const std::size_t t = triangle_count(whole);
+    s = mesh_share_of(whole, t * r / k, t * (r + 1) / k, {NormalWeighting::Area, 180.0});
+  } else {
+    const std::size_t t = summarize_mesh_file(o.file).triangles;
+    s = read_mesh_share(o.file, t * r / k, t * (r + 1) / k);
+  }
+  const std::size_t t = s.whole.triangles, first = t * r / k, end = t * (r + 1) / k;
+  const std::uint64_t peak = peak_resident_bytes();
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["rank"] = o.rank;
+    j["ranks"] = o.ranks;
+    j["triangles"] = {first, end};
+    j["faces"] = {s.first_face, s.end_face};
+    j["positions"] = s.mesh.positions.size();
+    j["normals"] = s.mesh.normals.size();
+    j["file_triangles"] = t;
+    j["file_faces"] = s.whole.faces;
+    j["file_positions"] = s.whole.positions;
+    j["streamed"] = s.whole.streamed;
+    j["peak_rss_bytes"] = peak;
+    io.out << j.dump() << "\n";
+    return;
+  }
+  io.out << o.file << ": rank " << o.rank << " of " << o.ranks << ": triangles " << first << " .. " << end << " of " << t
+         << ", faces " << s.first_face << " .. " << s.end_face << " of " << s.whole.faces << ", " << s.mesh.positions.size()
+         << " of " << s.whole.positions << " positions (" << (s.whole.streamed ? "streamed" : "read whole") << ")\n";
+}
+
 }  // namespace
 
 Action register_mesh(CLI::App& app) {
@@ -118,8 +166,16 @@ Action register_mesh(CLI::App& app) {
   info->add_option("FILE", o->file, "OBJ or PLY file")->required();
   info->add_flag("--elements", o->elements, "Also list each boundary loop's edges and the non-manifold edges (vertex pairs)");
   add_json_flag(*info, o->json);
-  return [o, info](Io& io) {
+  auto* share = mesh->add_subcommand("share", "Read one rank's share of a mesh file's triangles (sort-last rendering)");
+  auto so = std::make_shared<MeshShareOptions>();
+  share->add_option("FILE", so->file, "OBJ (streamed) or PLY file")->required();
+  share->add_option("--rank", so->rank, "The share's rank R: triangles [R·T/K, (R+1)·T/K) [0]");
+  share->add_option("--ranks", so->ranks, "The number of shares K [1]");
+  share->add_flag("--whole", so->whole, "Read the file whole and cut the share from it (for comparison)");
+  add_json_flag(*share, so->json);
+  return [o, info, so, share](Io& io) {
     if (info->parsed()) run_mesh_info(io, *o);
+    if (share->parsed()) run_mesh_share(io, *so);
   };
 }
 
