@@ -205,26 +205,34 @@ ShareClosure closure_of(const Mesh& src, std::span<const std::uint32_t> owned) {
   for (std::size_t k = 1; k < order.size(); ++k)
     if (!key_less(weld_key(src.positions[order[k - 1]]), weld_key(src.positions[order[k]])))
       cls[order[k]] = cls[order[k - 1]];
-  using Edge = std::pair<std::uint32_t, std::uint32_t>;
+  // The directed edges a → b of src's faces bucketed by a (a counting sort: 4 bytes an edge),
+  // each bucket sorted, so that counting b in a's bucket is a binary search.
   auto for_each_edge = [&](std::uint32_t f, auto visit) {
     const auto face = src.face(f);
     for (std::size_t k = 0; k < face.size(); ++k) {
       const std::uint32_t a = cls[face[k]], b = cls[face[(k + 1) % face.size()]];
-      if (a != b) visit(Edge{a, b});
+      if (a != b) visit(a, b);
     }
   };
-  std::vector<Edge> all;
-  for (std::uint32_t f = 0; f < src.face_count(); ++f) for_each_edge(f, [&](Edge e) { all.push_back(e); });
-  std::sort(all.begin(), all.end());
-  auto count = [&](Edge e) {
-    const auto [lo, hi] = std::equal_range(all.begin(), all.end(), e);
+  std::vector<std::uint32_t> run(src.positions.size() + 1, 0);
+  for (std::uint32_t f = 0; f < src.face_count(); ++f) for_each_edge(f, [&](std::uint32_t a, std::uint32_t) { ++run[a + 1]; });
+  for (std::size_t v = 0; v + 1 < run.size(); ++v) run[v + 1] += run[v];
+  std::vector<std::uint32_t> target(run.back());
+  {
+    std::vector<std::uint32_t> next(run.begin(), run.end() - 1);
+    for (std::uint32_t f = 0; f < src.face_count(); ++f)
+      for_each_edge(f, [&](std::uint32_t a, std::uint32_t b) { target[next[a]++] = b; });
+  }
+  for (std::size_t v = 0; v + 1 < run.size(); ++v) std::sort(target.begin() + run[v], target.begin() + run[v + 1]);
+  auto count = [&](std::uint32_t a, std::uint32_t b) {
+    const auto [lo, hi] = std::equal_range(target.begin() + run[a], target.begin() + run[a + 1], b);
     return hi - lo;
   };
   ShareClosure c;
   for (std::uint32_t f : owned) {
-    for_each_edge(f, [&](Edge e) {
+    for_each_edge(f, [&](std::uint32_t a, std::uint32_t b) {
       ++c.edges;
-      if (count(e) != 1 || count({e.second, e.first}) != 1) c.edges_paired = false;
+      if (count(a, b) != 1 || count(b, a) != 1) c.edges_paired = false;
     });
     const auto face = src.face(f);
     for (std::size_t k = 1; k + 1 < face.size(); ++k)
@@ -233,63 +241,87 @@ ShareClosure closure_of(const Mesh& src, std::span<const std::uint32_t> owned) {
   return c;
 }
 
-// The share's mesh from a source mesh (the whole mesh, or the faces the streaming reader kept):
-// `faces` of `src` in order, over the positions they use ascending (file_of maps a source position
-// to the file's; the order is the file's in both sources), texture coordinates and file normals
-// likewise, computed normals (`some`) renumbered in first use.  The one assembly of both paths.
-Mesh assemble_share(const Mesh& src, std::span<const std::uint32_t> faces, const SomeCornerNormals* some, bool uvs,
-                    bool colors, const std::vector<std::uint32_t>& file_of, std::vector<std::uint32_t>& file_position) {
+// The share's mesh from a source mesh (a copy of the whole mesh, or the faces the streaming
+// reader kept), in place: its faces [first, end) (the share's, consecutive in both sources) over
+// the positions they use ascending (file_of maps a source position to the file's; the order is
+// the file's in both sources), texture coordinates and file normals likewise, computed normals
+// (`some`, of `src`) renumbered in first use.  The one assembly of both paths.  Each array is
+// compacted where it lies (every new index is at most the old one), then trimmed.
+Mesh assemble_share(Mesh src, std::size_t first, std::size_t end, const SomeCornerNormals* some, bool uvs, bool colors,
+                    const std::vector<std::uint32_t>& file_of, std::vector<std::uint32_t>& file_position) {
+  const std::uint32_t c0 = src.face_offsets[first], c1 = src.face_offsets[end];
   auto compact = [](std::vector<std::uint32_t>& map) {  // used marks (non-zero) → ascending new indices
     std::uint32_t next = 0;
     for (std::uint32_t& m : map) m = m ? next++ : kNoIndex;
-    return next;
   };
   std::vector<std::uint32_t> pos(src.positions.size(), 0), tex(uvs ? src.texcoords.size() : 0, 0),
       nor(some ? 0 : src.normals.size(), 0);
-  for (std::uint32_t f : faces)
-    for (std::uint32_t c = src.face_offsets[f]; c < src.face_offsets[f + 1]; ++c) {
-      pos[src.position_indices[c]] = 1;
-      if (uvs) tex[src.texcoord_indices[c]] = 1;
-      if (!some) nor[src.normal_indices[c]] = 1;
-    }
+  for (std::uint32_t c = c0; c < c1; ++c) {
+    pos[src.position_indices[c]] = 1;
+    if (uvs) tex[src.texcoord_indices[c]] = 1;
+    if (!some) nor[src.normal_indices[c]] = 1;
+  }
   compact(pos);
   compact(tex);
   compact(nor);
-  Mesh m;
+  // Computed normals: each corner's entry (read before the positions are renumbered), in first use.
+  std::vector<Vec3> normals;
+  std::vector<std::uint32_t> corner_normal;
+  if (some) {
+    std::vector<std::uint32_t> renumbered(some->normals.size(), kNoIndex);
+    corner_normal.resize(c1 - c0);
+    for (std::uint32_t c = c0; c < c1; ++c) {
+      const std::uint32_t k = some->index_of(src, c);
+      if (renumbered[k] == kNoIndex) {
+        renumbered[k] = static_cast<std::uint32_t>(normals.size());
+        normals.push_back(some->normals[k]);
+      }
+      corner_normal[c - c0] = renumbered[k];
+    }
+  }
+  auto keep_used = [](auto& values, const std::vector<std::uint32_t>& map) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < map.size(); ++i)
+      if (map[i] != kNoIndex) values[n++] = values[i];
+    values.resize(n);
+    values.shrink_to_fit();
+  };
   file_position.clear();
   for (std::size_t p = 0; p < pos.size(); ++p)
-    if (pos[p] != kNoIndex) {
-      m.positions.push_back(src.positions[p]);
-      if (colors) m.colors.push_back(src.colors.empty() ? Vec3{1, 1, 1} : src.colors[p]);
-      file_position.push_back(file_of.empty() ? static_cast<std::uint32_t>(p) : file_of[p]);
-    }
-  for (std::size_t t = 0; t < tex.size(); ++t)
-    if (tex[t] != kNoIndex) m.texcoords.push_back(src.texcoords[t]);
-  for (std::size_t n = 0; n < nor.size(); ++n)
-    if (nor[n] != kNoIndex) m.normals.push_back(src.normals[n]);
-  std::vector<std::uint32_t> some_new(some ? some->normals.size() : 0, kNoIndex);
-  std::vector<std::uint32_t> v, t, n;
-  for (std::uint32_t f : faces) {
-    v.clear();
-    t.clear();
-    n.clear();
-    for (std::uint32_t c = src.face_offsets[f]; c < src.face_offsets[f + 1]; ++c) {
-      v.push_back(pos[src.position_indices[c]]);
-      if (uvs) t.push_back(tex[src.texcoord_indices[c]]);
-      if (!some) {
-        n.push_back(nor[src.normal_indices[c]]);
-        continue;
-      }
-      const std::uint32_t k = some->index_of(src, c);
-      if (some_new[k] == kNoIndex) {
-        some_new[k] = static_cast<std::uint32_t>(m.normals.size());
-        m.normals.push_back(some->normals[k]);
-      }
-      n.push_back(some_new[k]);
-    }
-    m.add_face(v, t, n);
+    if (pos[p] != kNoIndex) file_position.push_back(file_of.empty() ? static_cast<std::uint32_t>(p) : file_of[p]);
+  if (colors && src.colors.empty()) src.colors.assign(src.positions.size(), Vec3{1, 1, 1});
+  keep_used(src.positions, pos);
+  if (colors) keep_used(src.colors, pos);
+  else src.colors = {};
+  if (uvs) keep_used(src.texcoords, tex);
+  else src.texcoords = {};
+  if (!some) keep_used(src.normals, nor);
+  else src.normals = std::move(normals);
+  for (std::uint32_t c = c0; c < c1; ++c) src.position_indices[c - c0] = pos[src.position_indices[c]];
+  src.position_indices.resize(c1 - c0);
+  src.position_indices.shrink_to_fit();
+  if (uvs) {
+    for (std::uint32_t c = c0; c < c1; ++c) src.texcoord_indices[c - c0] = tex[src.texcoord_indices[c]];
+    src.texcoord_indices.resize(c1 - c0);
+    src.texcoord_indices.shrink_to_fit();
+  } else {
+    src.texcoord_indices = {};
   }
-  return m;
+  if (some) {
+    src.normal_indices = std::move(corner_normal);
+  } else {
+    for (std::uint32_t c = c0; c < c1; ++c) src.normal_indices[c - c0] = nor[src.normal_indices[c]];
+    src.normal_indices.resize(c1 - c0);
+    src.normal_indices.shrink_to_fit();
+  }
+  for (std::size_t f = first; f <= end; ++f) src.face_offsets[f - first] = src.face_offsets[f] - c0;
+  src.face_offsets.resize(end - first + 1);
+  src.face_offsets.shrink_to_fit();
+  src.face_materials = {};
+  src.materials = {};
+  src.objects = {};
+  src.groups = {};
+  return src;
 }
 
 // The computed normals of the corners of `faces` of `src` (corner_normals_of at their positions).
@@ -395,6 +427,7 @@ std::optional<MeshFileSummary> stream_summary(Open open) {
 // What pass 4 keeps: per file position, texture coordinate and normal its new index, or kNoIndex.
 struct KeptElements {
   std::vector<std::uint32_t> positions, texcoords, normals;
+  bool colors = false;  // some vertex of the file has a colour
 };
 
 template <class Visit>
@@ -419,7 +452,7 @@ void for_each_face_line(ShareLines lines, Visit visit, const KeptElements* keep 
           int n = 0;
           while (n < 3 && sc.optional_number(extra[n], "")) ++n;
           kept->positions.push_back(p);
-          kept->colors.push_back(n == 3 ? Vec3{extra[0], extra[1], extra[2]} : Vec3{1, 1, 1});
+          if (keep->colors) kept->colors.push_back(n == 3 ? Vec3{extra[0], extra[1], extra[2]} : Vec3{1, 1, 1});
         }
         ++positions;
         break;
@@ -541,15 +574,18 @@ std::optional<MeshShare> stream_share(Open open, std::size_t first, std::size_t 
   // Per file element: kept (its new index, in file order) or kNoIndex.
   KeptElements keep{std::vector<std::uint32_t>(s.positions, kNoIndex),
                     std::vector<std::uint32_t>(s.uvs ? s.texcoords : 0, kNoIndex),
-                    std::vector<std::uint32_t>(s.own_normals ? s.normals : 0, kNoIndex)};
+                    std::vector<std::uint32_t>(s.own_normals ? s.normals : 0, kNoIndex), s.colors};
   // (ring_face: pass 5 reads the ring from these marks, not again from `welded`.)
   std::vector<bool> ring_face(s.faces, false);
+  std::size_t ring_faces = 0, ring_corners = 0;
   for_each_vertex_and_face<true>(
       open(),
       [&](std::size_t p, Vec3 v) { welded[p] = std::binary_search(share_values.begin(), share_values.end(), weld_key(v), key_less); },
       [&](std::size_t f, const FaceCorners& fc) {
         if (!in_ring(f, fc)) return;
         ring_face[f] = true;
+        ++ring_faces;
+        ring_corners += fc.v.size();
         for (std::size_t k = 0; k < fc.v.size(); ++k) {
           keep.positions[fc.v[k]] = 0;
           if (s.uvs) keep.texcoords[fc.t[k]] = 0;
@@ -570,6 +606,10 @@ std::optional<MeshShare> stream_share(Open open, std::size_t first, std::size_t 
   number(keep.normals, nullptr);
   // Pass 5: the kept positions, texture coordinates and normals (file order), the ring's faces.
   Mesh src;
+  src.reserve(file_of.size(), ring_faces, ring_corners);
+  if (s.uvs) src.texcoord_indices.reserve(ring_corners);
+  if (s.own_normals) src.normal_indices.reserve(ring_corners);
+  if (s.colors) src.colors.reserve(file_of.size());
   std::vector<std::uint32_t> share_faces, owned_faces, v, t, n;
   for_each_face_line(
       open(),
@@ -590,8 +630,10 @@ std::optional<MeshShare> stream_share(Open open, std::size_t first, std::size_t 
       &keep, &src);
   std::optional<SomeCornerNormals> some;
   if (!s.own_normals) some = share_normals(src, share_faces, options);
-  out.mesh = assemble_share(src, share_faces, some ? &*some : nullptr, s.uvs, s.colors, file_of, out.file_position);
   out.closure = closure_of(src, owned_faces);
+  const std::size_t first_face = share_faces.empty() ? 0 : share_faces.front();
+  out.mesh = assemble_share(std::move(src), first_face, first_face + share_faces.size(), some ? &*some : nullptr, s.uvs,
+                            s.colors, file_of, out.file_position);
   set_window(out, window);
   return out;
 }
@@ -625,10 +667,11 @@ MeshShare mesh_share_of(const Mesh& whole, std::size_t first, std::size_t end, c
   for (std::size_t f = window.first_face; f < window.end_face; ++f) faces.push_back(static_cast<std::uint32_t>(f));
   std::optional<SomeCornerNormals> some;
   if (!out.whole.own_normals) some = share_normals(whole, faces, normals);
-  out.mesh = assemble_share(whole, faces, some ? &*some : nullptr, out.whole.uvs, out.whole.colors, {}, out.file_position);
   std::vector<std::uint32_t> owned;
   for (std::size_t f = window.owned_first; f < window.owned_end; ++f) owned.push_back(static_cast<std::uint32_t>(f));
   out.closure = closure_of(whole, owned);
+  out.mesh = assemble_share(whole, window.first_face, window.end_face, some ? &*some : nullptr, out.whole.uvs,
+                            out.whole.colors, {}, out.file_position);
   set_window(out, window);
   return out;
 }
