@@ -1,0 +1,77 @@
+#!/usr/bin/python3
+"""Peak resident memory of reading one rank's share of a large mesh file, K = 1 ... 5 ranks:
+`softgfx mesh share FILE --rank R --ranks K --json` for every rank (the streaming reader,
+geometry/mesh_share.h) and the same share cut from the file read whole (`--whole`), each in a
+process of its own, against a process that reads a one-triangle file (what every process costs).
+The mesh is generated here into a temporary folder and removed afterwards: a torus of
+--segments × --segments/2 ... quads cut into triangles (2·S·R triangles, S·R positions), written
+as OBJ `v` and `f` lines.  Prints a Markdown table (docs/distributed.md).
+
+usage: bench/distribute/share_memory.py [--segments 1600] [--rings 400] [--ranks 1,2,3,4,5]
+                                        [--softgfx build/softgfx]"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import tempfile
+
+
+def torus_obj(path, segments, rings):
+    with open(path, "w") as f:
+        for j in range(rings):
+            v = 2 * math.pi * j / rings
+            for i in range(segments):
+                u = 2 * math.pi * i / segments
+                r = 2 + 0.5 * math.cos(v)
+                f.write("v %.6f %.6f %.6f\n" % (r * math.cos(u), 0.5 * math.sin(v), -r * math.sin(u)))
+        for j in range(rings):
+            for i in range(segments):
+                a = j * segments + i + 1
+                b = j * segments + (i + 1) % segments + 1
+                c = ((j + 1) % rings) * segments + (i + 1) % segments + 1
+                d = ((j + 1) % rings) * segments + i + 1
+                f.write("f %d %d %d\nf %d %d %d\n" % (a, b, c, a, c, d))
+
+
+def share(softgfx, path, r, k, whole):
+    args = [softgfx, "mesh", "share", path, "--rank", str(r), "--ranks", str(k), "--json"]
+    if whole:
+        args.append("--whole")
+    return json.loads(subprocess.run(args, check=True, capture_output=True, text=True).stdout)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--segments", type=int, default=1600)
+    ap.add_argument("--rings", type=int, default=400)
+    ap.add_argument("--ranks", default="1,2,3,4,5")
+    ap.add_argument("--softgfx", default="build/softgfx")
+    a = ap.parse_args()
+    mib = 1024.0 * 1024.0
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "torus.obj")
+        torus_obj(path, a.segments, a.rings)
+        tiny = os.path.join(d, "tiny.obj")
+        with open(tiny, "w") as f:
+            f.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+        base = share(a.softgfx, tiny, 0, 1, False)["peak_rss_bytes"] / mib
+        size = os.path.getsize(path) / mib
+        first = share(a.softgfx, path, 0, 1, False)
+        print("torus: %d triangles, %d positions, %.1f MiB of OBJ text; a process reading a one-triangle "
+              "file: %.1f MiB" % (first["file_triangles"], first["file_positions"], size, base))
+        print()
+        print("| ranks K | streamed: peak RSS per rank (MiB) | positions kept per rank | read whole: peak RSS per rank (MiB) |")
+        print("|---|---|---|---|")
+        for k in [int(x) for x in a.ranks.split(",")]:
+            streamed = [share(a.softgfx, path, r, k, False) for r in range(k)]
+            whole = [share(a.softgfx, path, r, k, True) for r in range(k)]
+            def span(js, key, scale=1.0, fmt="%.1f"):
+                v = [j[key] / scale for j in js]
+                return (fmt % min(v)) + ("" if min(v) == max(v) else (" – " + fmt % max(v)))
+            print("| %d | %s | %s | %s |" % (k, span(streamed, "peak_rss_bytes", mib), span(streamed, "positions", 1.0, "%d"),
+                                             span(whole, "peak_rss_bytes", mib)))
+
+
+if __name__ == "__main__":
+    main()
