@@ -3,7 +3,7 @@
 #  - with the tests: softgfx_fuzz_replay, every target linked to a plain main that feeds it the
 #    files of corpus/NAME and regressions/NAME, one ctest test per target, so every build
 #    replays the seeds and every crash input found so far.
-set(SOFTGFX_FUZZ_TARGETS transform obj obj_share mtl ply scene svg png ppm pfm spectrum stl off gltf)
+set(SOFTGFX_FUZZ_TARGETS transform obj obj_share mtl ply ply_share scene svg png ppm pfm spectrum stl off gltf)
 
 if(SOFTGFX_FUZZ)
   foreach(name IN LISTS SOFTGFX_FUZZ_TARGETS)

@@ -15,7 +15,7 @@
 
 // Each target's source is compiled here with LLVMFuzzerTestOneInput renamed to fuzz_entry_NAME
 // (see fuzz/CMakeLists.txt).
-#define SOFTGFX_FUZZ_TARGETS(X) X(transform) X(obj) X(obj_share) X(mtl) X(ply) X(scene) X(svg) X(png) X(ppm) X(pfm) X(spectrum) X(stl) X(off) X(gltf)
+#define SOFTGFX_FUZZ_TARGETS(X) X(transform) X(obj) X(obj_share) X(mtl) X(ply) X(ply_share) X(scene) X(svg) X(png) X(ppm) X(pfm) X(spectrum) X(stl) X(off) X(gltf)
 #define SOFTGFX_DECLARE(name) extern "C" int fuzz_entry_##name(const std::uint8_t* data, std::size_t size);
 SOFTGFX_FUZZ_TARGETS(SOFTGFX_DECLARE)
 

@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-20}"
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(transform obj obj_share mtl ply scene svg png ppm pfm spectrum stl off gltf)
+((${#targets[@]})) || targets=(transform obj obj_share mtl ply ply_share scene svg png ppm pfm spectrum stl off gltf)
 bin=build-fuzz/fuzz
 work=build-fuzz/fuzz-run
 # Findings must stop the run at once and print a stack (UBSan's default is to continue).

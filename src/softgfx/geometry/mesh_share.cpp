@@ -8,6 +8,7 @@
 #include <optional>
 
 #include <softgfx/geometry/detail/line_scanner.h>
+#include <softgfx/geometry/detail/ply_stream.h>
 #include <softgfx/geometry/mesh_io.h>
 #include <softgfx/geometry/obj_io.h>
 #include <softgfx/util/error.h>
@@ -75,7 +76,7 @@ struct NotStreamed {};
 // One OBJ line, classified as ObjParser::parse does.
 enum class ObjLine { Blank, Vertex, Normal, Texcoord, Face, Ignored };
 
-ObjLine classify(LineScanner& s) {
+ObjLine classify_obj_line(LineScanner& s) {
   s.skip_blanks();
   if (s.p == s.eol || *s.p == '#') return ObjLine::Blank;
   const char c0 = *s.p;
@@ -179,12 +180,12 @@ struct FaceWindow {
 
 // A position's value as the closedness test welds it (operator==: −0 is 0).
 Vec3 weld_key(Vec3 p) { return {p.x == 0 ? 0.0 : p.x, p.y == 0 ? 0.0 : p.y, p.z == 0 ? 0.0 : p.z}; }
-bool key_less(const Vec3& a, const Vec3& b) {
+bool weld_key_less(const Vec3& a, const Vec3& b) {
   if (a.x != b.x) return a.x < b.x;
   if (a.y != b.y) return a.y < b.y;
   return a.z < b.z;
 }
-bool has_nan(const Vec3& p) { return p.x != p.x || p.y != p.y || p.z != p.z; }
+bool position_has_nan(const Vec3& p) { return p.x != p.x || p.y != p.y || p.z != p.z; }
 
 // The share's part of is_closed_surface (closed_surface.h): over equal positions welded, every
 // directed edge a → b of the faces it owns must occur exactly once among `src`'s faces and so
@@ -196,14 +197,14 @@ ShareClosure closure_of(const Mesh& src, std::span<const std::uint32_t> owned) {
   std::vector<std::uint32_t> order;
   order.reserve(src.positions.size());
   for (std::uint32_t i = 0; i < src.positions.size(); ++i)
-    if (!has_nan(src.positions[i])) order.push_back(i);
+    if (!position_has_nan(src.positions[i])) order.push_back(i);
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return key_less(weld_key(src.positions[a]), weld_key(src.positions[b]));
+    return weld_key_less(weld_key(src.positions[a]), weld_key(src.positions[b]));
   });
   std::vector<std::uint32_t> cls(src.positions.size());
   for (std::uint32_t i = 0; i < cls.size(); ++i) cls[i] = i;
   for (std::size_t k = 1; k < order.size(); ++k)
-    if (!key_less(weld_key(src.positions[order[k - 1]]), weld_key(src.positions[order[k]])))
+    if (!weld_key_less(weld_key(src.positions[order[k - 1]]), weld_key(src.positions[order[k]])))
       cls[order[k]] = cls[order[k - 1]];
   // The directed edges a → b of src's faces bucketed by a (a counting sort: 4 bytes an edge),
   // each bucket sorted, so that counting b in a's bucket is a binary search.
@@ -366,10 +367,13 @@ std::optional<MeshFileSummary> stream_summary(Open open) {
     bool first_line = true;
     while (lines.next(line)) {
       if (first_line && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+      // (A scanner of one line would skip a byte order mark that starts a later line; the whole
+      // reader does not.)
+      if (line.substr(0, 3) == "\xEF\xBB\xBF") throw NotStreamed{};
       first_line = false;
       LineScanner sc(line, "");
       sc.next_line();
-      switch (classify(sc)) {
+      switch (classify_obj_line(sc)) {
         case ObjLine::Vertex: {
           Vec3 p;
           p.x = sc.number("x");
@@ -441,7 +445,7 @@ void for_each_face_line(ShareLines lines, Visit visit, const KeptElements* keep 
     first_line = false;
     LineScanner sc(line, "");
     sc.next_line();
-    switch (classify(sc)) {
+    switch (classify_obj_line(sc)) {
       case ObjLine::Vertex:
         if (kept && keep->positions[positions] != kNoIndex) {
           Vec3 p;
@@ -509,7 +513,7 @@ void for_each_vertex_and_face(ShareLines lines, OnVertex on_vertex, OnFace on_fa
     first_line = false;
     LineScanner sc(line, "");
     sc.next_line();
-    switch (classify(sc)) {
+    switch (classify_obj_line(sc)) {
       case ObjLine::Vertex: {
         Vec3 p;
         p.x = sc.number("x");
@@ -537,9 +541,105 @@ void for_each_vertex_and_face(ShareLines lines, OnVertex on_vertex, OnFace on_fa
   }
 }
 
+// The streaming reader's view of an OBJ file or text: its passes (a fresh ShareLines each).
 template <class Open>
-std::optional<MeshShare> stream_share(Open open, std::size_t first, std::size_t end, const VertexNormalOptions& options) {
-  std::optional<MeshFileSummary> summary = stream_summary(open);
+class ObjShareSource {
+ public:
+  explicit ObjShareSource(Open open) : open_(open) {}
+  std::optional<MeshFileSummary> summary() { return stream_summary(open_); }
+  template <class F> void faces(F visit) { for_each_face_line(open_(), visit); }
+  template <class V> void vertices(V visit) {
+    for_each_vertex_and_face<false>(open_(), visit, [](std::size_t, const FaceCorners&) {});
+  }
+  // A face's positions come before it in an OBJ file: one pass.
+  template <class V, class F> void vertices_and_faces(V on_vertex, F on_face) {
+    for_each_vertex_and_face<true>(open_(), on_vertex, on_face);
+  }
+  template <class F> void keep(const KeptElements& keep, Mesh& kept, F visit) { for_each_face_line(open_(), visit, &keep, &kept); }
+
+ private:
+  Open open_;
+};
+
+// The same of a binary PLY file (detail/ply_stream.h).  A PLY vertex carries its normal and
+// texture coordinate (their indices are the position's), unless the faces carry texcoord lists
+// (one per corner, numbered in file order).
+class PlyShareSource {
+ public:
+  explicit PlyShareSource(const std::string& path) : path_(path) {}
+  std::optional<MeshFileSummary> summary() {
+    try {
+      layout_ = ply_detail::ply_body_layout(path_);
+      MeshFileSummary s;
+      const ply_detail::PlyVertexVisit v = [&](std::size_t, const ply_detail::PlyVertex& x) { s.bounds.add(x.position); };
+      const ply_detail::PlyFaceVisit f = [&](std::size_t, std::span<const std::uint32_t> idx, std::span<const double>) {
+        ++s.faces;
+        s.corners += idx.size();
+        s.triangles += face_triangles(idx.size());
+      };
+      ply_detail::walk_ply_body(path_, &v, &f);
+      if (s.corners >= kNoIndex) return std::nullopt;
+      s.positions = layout_.vertices;
+      s.texcoords = layout_.face_uvs ? s.corners : layout_.vertex_uvs ? s.positions : 0;
+      s.normals = layout_.normals ? s.positions : 0;
+      s.uvs = (layout_.face_uvs || layout_.vertex_uvs) && s.corners > 0;
+      s.own_normals = layout_.normals && s.corners > 0;
+      s.colors = layout_.colors;
+      s.streamed = true;
+      return s;
+    } catch (const Error& e) {
+      if (e.kind() == ErrorKind::Io) throw;
+      return std::nullopt;  // (the whole read names what is wrong)
+    }
+  }
+  template <class F> void faces(F visit) { walk(nullptr, &visit, nullptr); }
+  template <class V> void vertices(V visit) {
+    const ply_detail::PlyVertexVisit v = [&](std::size_t i, const ply_detail::PlyVertex& x) { visit(i, x.position); };
+    ply_detail::walk_ply_body(path_, &v, nullptr);
+  }
+  // The faces may come before the vertices in a PLY file: two walks.
+  template <class V, class F> void vertices_and_faces(V on_vertex, F on_face) {
+    vertices(on_vertex);
+    faces(on_face);
+  }
+  template <class F> void keep(const KeptElements& keep, Mesh& kept, F visit) { walk(&keep, &visit, &kept); }
+
+ private:
+  // One walk: the faces as FaceCorners to `visit` and, with `kept`, the kept elements into it.
+  template <class F>
+  void walk(const KeptElements* keep, F* visit, Mesh* kept) {
+    FaceCorners fc;
+    std::size_t corner = 0;
+    const ply_detail::PlyFaceVisit f = [&](std::size_t i, std::span<const std::uint32_t> idx, std::span<const double> uv) {
+      fc.v.assign(idx.begin(), idx.end());
+      fc.t.clear();
+      fc.n.clear();
+      for (std::size_t k = 0; k < idx.size(); ++k, ++corner) {
+        const auto c = static_cast<std::uint32_t>(corner);
+        fc.t.push_back(layout_.face_uvs ? c : layout_.vertex_uvs ? idx[k] : kNoIndex);
+        fc.n.push_back(layout_.normals ? idx[k] : kNoIndex);
+        if (kept && layout_.face_uvs && !keep->texcoords.empty() && keep->texcoords[c] != kNoIndex)
+          kept->texcoords.push_back({uv[2 * k], uv[2 * k + 1]});
+      }
+      (*visit)(i, fc);
+    };
+    const ply_detail::PlyVertexVisit v = [&](std::size_t i, const ply_detail::PlyVertex& x) {
+      if (keep->positions[i] != kNoIndex) {
+        kept->positions.push_back(x.position);
+        if (keep->colors) kept->colors.push_back(x.color);
+      }
+      if (!keep->normals.empty() && keep->normals[i] != kNoIndex) kept->normals.push_back(x.normal);
+      if (!layout_.face_uvs && !keep->texcoords.empty() && keep->texcoords[i] != kNoIndex) kept->texcoords.push_back(x.uv);
+    };
+    ply_detail::walk_ply_body(path_, kept ? &v : nullptr, &f);
+  }
+  std::string path_;
+  ply_detail::PlyBodyLayout layout_;
+};
+
+template <class Source>
+std::optional<MeshShare> stream_share(Source& file, std::size_t first, std::size_t end, const VertexNormalOptions& options) {
+  std::optional<MeshFileSummary> summary = file.summary();
   if (!summary) return std::nullopt;
   MeshShare out;
   out.whole = *summary;
@@ -548,7 +648,7 @@ std::optional<MeshShare> stream_share(Open open, std::size_t first, std::size_t 
   // Pass 2: which faces the share keeps, and the positions they use.
   std::vector<bool> share_position(s.positions, false);
   std::size_t at = 0;
-  for_each_face_line(open(), [&](std::size_t f, const FaceCorners& fc) {
+  file.faces([&](std::size_t f, const FaceCorners& fc) {
     const std::size_t t = face_triangles(fc.v.size());
     window.visit(f, at, t);
     at += t;
@@ -558,15 +658,13 @@ std::optional<MeshShare> stream_share(Open open, std::size_t first, std::size_t 
   window.finish();
   // Pass 3: the values of those positions (for the closedness test's welding).
   std::vector<Vec3> share_values;
-  for_each_vertex_and_face<false>(
-      open(), [&](std::size_t p, Vec3 v) {
-        if (share_position[p]) share_values.push_back(weld_key(v));
-      },
-      [](std::size_t, const FaceCorners&) {});
-  std::sort(share_values.begin(), share_values.end(), key_less);
+  file.vertices([&](std::size_t p, Vec3 v) {
+    if (share_position[p]) share_values.push_back(weld_key(v));
+  });
+  std::sort(share_values.begin(), share_values.end(), weld_key_less);
   // Pass 4: the ring: every face with a corner at a position equal to a share position (which
   // holds every face around a share vertex, for the normals, and every face with a share edge,
-  // welded, for the closedness test).  A face's positions come before it in the file.
+  // welded, for the closedness test).  A face's positions are visited before it.
   std::vector<bool> welded(s.positions, false);
   auto in_ring = [&](std::size_t f, const FaceCorners& fc) {
     return window.holds(f) || std::any_of(fc.v.begin(), fc.v.end(), [&](std::uint32_t p) { return welded[p]; });
@@ -578,9 +676,8 @@ std::optional<MeshShare> stream_share(Open open, std::size_t first, std::size_t 
   // (ring_face: pass 5 reads the ring from these marks, not again from `welded`.)
   std::vector<bool> ring_face(s.faces, false);
   std::size_t ring_faces = 0, ring_corners = 0;
-  for_each_vertex_and_face<true>(
-      open(),
-      [&](std::size_t p, Vec3 v) { welded[p] = std::binary_search(share_values.begin(), share_values.end(), weld_key(v), key_less); },
+  file.vertices_and_faces(
+      [&](std::size_t p, Vec3 v) { welded[p] = std::binary_search(share_values.begin(), share_values.end(), weld_key(v), weld_key_less); },
       [&](std::size_t f, const FaceCorners& fc) {
         if (!in_ring(f, fc)) return;
         ring_face[f] = true;
@@ -611,8 +708,8 @@ std::optional<MeshShare> stream_share(Open open, std::size_t first, std::size_t 
   if (s.own_normals) src.normal_indices.reserve(ring_corners);
   if (s.colors) src.colors.reserve(file_of.size());
   std::vector<std::uint32_t> share_faces, owned_faces, v, t, n;
-  for_each_face_line(
-      open(),
+  file.keep(
+      keep, src,
       [&](std::size_t f, const FaceCorners& fc) {
         if (!ring_face[f]) return;
         if (window.holds(f)) share_faces.push_back(static_cast<std::uint32_t>(src.face_count()));
@@ -626,8 +723,7 @@ std::optional<MeshShare> stream_share(Open open, std::size_t first, std::size_t 
           if (s.own_normals) n.push_back(keep.normals[fc.n[k]]);
         }
         src.add_face(v, t, n);
-      },
-      &keep, &src);
+      });
   std::optional<SomeCornerNormals> some;
   if (!s.own_normals) some = share_normals(src, share_faces, options);
   out.closure = closure_of(src, owned_faces);
@@ -678,15 +774,27 @@ MeshShare mesh_share_of(const Mesh& whole, std::size_t first, std::size_t end, c
 
 namespace {
 
-bool is_obj_path(const std::string& path) {
+bool share_path_has_extension(const std::string& path, std::string_view want) {
   if (path.size() < 4) return false;
   std::string ext = path.substr(path.size() - 4);
   for (char& c : ext) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-  return ext == ".obj";
+  return ext == want;
+}
+
+template <class Open>
+std::optional<MeshShare> stream_share_of(Open open, std::size_t first, std::size_t end, const VertexNormalOptions& options) {
+  ObjShareSource<Open> source(open);
+  return stream_share(source, first, end, options);
+}
+
+bool streamable_ply(const std::string& path) {
+  if (!share_path_has_extension(path, ".ply")) return false;
+  const InputFile f(path);
+  return f.size() <= kMaxMeshFileBytes;
 }
 
 bool streamable_file(const std::string& path) {
-  if (!is_obj_path(path)) return false;
+  if (!share_path_has_extension(path, ".obj")) return false;
   const InputFile f(path);  // (an unreadable path: its Io error, as the whole read gives it)
   return f.size() <= kMaxMeshFileBytes;
 }
@@ -696,18 +804,26 @@ bool streamable_file(const std::string& path) {
 MeshFileSummary summarize_mesh_file(const std::string& path) {
   if (streamable_file(path))
     if (std::optional<MeshFileSummary> s = stream_summary([&] { return ShareLines(path); })) return *s;
+  if (streamable_ply(path)) {
+    PlyShareSource source(path);
+    if (std::optional<MeshFileSummary> s = source.summary()) return *s;
+  }
   return summary_of(load_mesh(path));
 }
 
 MeshShare read_mesh_share(const std::string& path, std::size_t first, std::size_t end, const VertexNormalOptions& normals) {
   if (streamable_file(path))
-    if (std::optional<MeshShare> s = stream_share([&] { return ShareLines(path); }, first, end, normals)) return std::move(*s);
+    if (std::optional<MeshShare> s = stream_share_of([&] { return ShareLines(path); }, first, end, normals)) return std::move(*s);
+  if (streamable_ply(path)) {
+    PlyShareSource source(path);
+    if (std::optional<MeshShare> s = stream_share(source, first, end, normals)) return std::move(*s);
+  }
   return mesh_share_of(load_mesh(path), first, end, normals);
 }
 
 MeshShare parse_obj_share(std::string_view text, const std::string& name, std::size_t first, std::size_t end,
                           const VertexNormalOptions& normals) {
-  if (std::optional<MeshShare> s = stream_share([&] { return ShareLines(text); }, first, end, normals)) return std::move(*s);
+  if (std::optional<MeshShare> s = stream_share_of([&] { return ShareLines(text); }, first, end, normals)) return std::move(*s);
   ObjReadOptions options;
   options.load_materials = false;
   return mesh_share_of(parse_obj(text, name, options), first, end, normals);

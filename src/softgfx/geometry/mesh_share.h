@@ -9,7 +9,9 @@
 // has no normal at every corner, each corner's normal is corner_normals(whole mesh, options)'s
 // at that corner bit for bit (a vertex's area- or angle-weighted sum takes every face around it,
 // and the ring holds those faces in file order, so the sums add the same terms in the same order).
-// Input the streaming reader does not take (materials, PLY, any malformed line) is read whole by
+// A binary PLY file is streamed the same way, its body walked element by element
+// (detail/ply_stream.h).  Input the streaming reader does not take (OBJ materials or statements
+// other than v, vt, vn, f, o, g, s; an ASCII PLY body; any malformed line or element) is read whole by
 // load_mesh and the share cut from it: the same share, and the same one-line errors.  A share
 // keeps no materials, objects or groups (MeshFileSummary::materials tells a mesh that has some).
 #pragma once
@@ -69,7 +71,7 @@ struct MeshShare {
   MeshFileSummary whole;
 };
 
-// The summary of a mesh file (OBJ streamed; other formats read whole).
+// The summary of a mesh file (OBJ and binary PLY streamed; other formats read whole).
 MeshFileSummary summarize_mesh_file(const std::string& path);
 
 // The faces holding triangles [first, end) of the whole triangulation (clamped to its count; an

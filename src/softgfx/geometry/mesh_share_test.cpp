@@ -219,6 +219,89 @@ TEST(MeshShare, APlyShareIsTheWholeMeshsFaces) {
   std::filesystem::remove(path);
 }
 
+// A grid of quads over a bumpy sheet, with per-vertex normals, texture coordinates and colours
+// when asked (what format_ply writes per vertex).
+Mesh bumpy_grid(int n, bool attributes) {
+  Mesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      m.add_vertex({i * 0.25, j * 0.5, ((i * 7 + j * 3) % 5) * 0.1});
+      if (attributes) {
+        m.normals.push_back(normalize(Vec3{0.1 * i, 0.2, 1.0}));
+        m.texcoords.push_back({double(i) / n, double(j) / n});
+        m.colors.push_back({i / 255.0, j / 255.0, 1.0});
+      }
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const auto a = static_cast<std::uint32_t>(j * (n + 1) + i);
+      const auto b = a + 1, c = a + static_cast<std::uint32_t>(n) + 2, d = a + static_cast<std::uint32_t>(n) + 1;
+      if ((i + j) % 3 == 0) {
+        m.add_face({a, b, c});
+        m.add_face({a, c, d});
+      } else {
+        m.add_face({a, b, c, d});
+      }
+    }
+  if (attributes) {
+    m.normal_indices = m.position_indices;
+    m.texcoord_indices = m.position_indices;
+  }
+  return m;
+}
+
+TEST(MeshShare, ABinaryPlyIsStreamedWithTheSameShares) {
+  for (const PlyFormat format : {PlyFormat::BinaryLittleEndian, PlyFormat::BinaryBigEndian})
+    for (const bool attributes : {false, true}) {
+      const std::string bytes = format_ply(bumpy_grid(9, attributes), format);
+      const std::filesystem::path path = std::filesystem::temp_directory_path() / "softgfx_mesh_share_grid.ply";
+      std::ofstream(path, std::ios::binary) << bytes;
+      const Mesh whole = parse_ply(bytes, "grid.ply");
+      const std::size_t t = triangle_count(whole);
+      for (std::size_t k = 1; k <= 4; ++k) {
+        std::vector<ShareClosure> closures;
+        for (std::size_t r = 0; r < k; ++r) {
+          SCOPED_TRACE("K = " + std::to_string(k) + ", rank " + std::to_string(r) + (attributes ? ", attributes" : ""));
+          const MeshShare s = read_mesh_share(path.string(), t * r / k, t * (r + 1) / k, {NormalWeighting::Area, 30.0});
+          EXPECT_TRUE(s.whole.streamed);
+          EXPECT_EQ(s.whole.own_normals, attributes);
+          EXPECT_EQ(s.whole.uvs, attributes);
+          expect_same_share(s, mesh_share_of(whole, t * r / k, t * (r + 1) / k, {NormalWeighting::Area, 30.0}));
+          expect_faces_of_whole(s, whole, {NormalWeighting::Area, 30.0});
+          closures.push_back(s.closure);
+        }
+        EXPECT_EQ(closed_from_shares(closures), is_closed_surface(whole));
+      }
+      const MeshFileSummary sum = summarize_mesh_file(path.string());
+      EXPECT_TRUE(sum.streamed);
+      EXPECT_EQ(sum.positions, 100u);
+      EXPECT_EQ(sum.triangles, t);
+      std::filesystem::remove(path);
+    }
+}
+
+TEST(MeshShare, AMalformedBinaryPlyIsTheWholeReadersError) {
+  std::string bytes = format_ply(bumpy_grid(3, false), PlyFormat::BinaryLittleEndian);
+  bytes.resize(bytes.size() - 5);  // the last face cut short
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "softgfx_mesh_share_cut.ply";
+  std::ofstream(path, std::ios::binary) << bytes;
+  std::string whole_message;
+  try {
+    read_ply(path.string());
+  } catch (const Error& e) {
+    whole_message = e.what();
+  }
+  ASSERT_FALSE(whole_message.empty());
+  try {
+    read_mesh_share(path.string(), 0, 4);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), whole_message);
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(MeshShare, BadInputIsTheWholeReadersOneLineError) {
   for (const std::string& text : {std::string("v 0 0 0\nv 1 0 0\nf 1 2 3\n"), std::string("v 0 0\n"),
                                  std::string("v 0 0 0\nf 1/ 1 1\n"), std::string("frobnicate\n"),

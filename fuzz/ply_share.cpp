@@ -1,0 +1,54 @@
+// Fuzz target: the streaming PLY share reader (a scratch .ply file, detail/ply_stream.h) against
+// the whole reader.  The first byte picks the share (K = 1 … 5 ranks, one rank r), the rest is the
+// file.  Either both readers reject it with the same message, or the streamed share is the one
+// cut from the whole mesh, bit for bit; anything else is a finding (an abort).
+#include <softgfx/geometry/mesh_share.h>
+#include <softgfx/geometry/ply_io.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+
+#include "fuzz_util.h"
+
+namespace {
+
+template <class T>
+bool same_ply_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+bool same_ply_share(const softgfx::MeshShare& a, const softgfx::MeshShare& b) {
+  return a.first_face == b.first_face && a.end_face == b.end_face && a.first_triangle == b.first_triangle &&
+         a.file_position == b.file_position && same_ply_bits(a.mesh.positions, b.mesh.positions) &&
+         same_ply_bits(a.mesh.colors, b.mesh.colors) && same_ply_bits(a.mesh.texcoords, b.mesh.texcoords) &&
+         same_ply_bits(a.mesh.normals, b.mesh.normals) && a.mesh.face_offsets == b.mesh.face_offsets &&
+         a.mesh.position_indices == b.mesh.position_indices && a.mesh.texcoord_indices == b.mesh.texcoord_indices &&
+         a.mesh.normal_indices == b.mesh.normal_indices && a.closure.edges == b.closure.edges &&
+         a.closure.edges_paired == b.closure.edges_paired;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  static softgfx::fuzz::ScratchFile file(".ply");
+  const std::size_t k = 1 + data[0] % 5, r = (data[0] / 5) % k;
+  const std::string& path = file.write(data + 1, size - 1);
+  std::optional<softgfx::Mesh> whole;
+  std::string whole_error;
+  try {
+    whole = softgfx::parse_ply(softgfx::fuzz::as_text(data + 1, size - 1), path);
+  } catch (const softgfx::Error& e) {
+    whole_error = e.what();
+  }
+  const std::size_t t = whole ? softgfx::triangle_count(*whole) : 0;
+  const softgfx::VertexNormalOptions normals{softgfx::NormalWeighting::Area, data[0] % 2 ? 180.0 : 40.0};
+  try {
+    const softgfx::MeshShare s = softgfx::read_mesh_share(path, t * r / k, t * (r + 1) / k, normals);
+    if (!whole || !same_ply_share(s, softgfx::mesh_share_of(*whole, t * r / k, t * (r + 1) / k, normals))) std::abort();
+  } catch (const softgfx::Error& e) {
+    if (whole || whole_error != e.what()) std::abort();
+  }
+  return 0;
+}
