@@ -5,14 +5,16 @@ geometry/mesh_share.h) and the same share cut from the file read whole (`--whole
 process of its own, against a process that reads a one-triangle file (what every process costs).
 The mesh is generated here into a temporary folder and removed afterwards: a torus of
 --segments × --segments/2 ... quads cut into triangles (2·S·R triangles, S·R positions), written
-as OBJ `v` and `f` lines.  Prints a Markdown table (docs/distributed.md).
+as OBJ `v` and `f` lines or (--format ply) as binary little-endian PLY (float x y z, faces as a
+uchar count and int indices).  Prints a Markdown table (docs/distributed.md).
 
 usage: bench/distribute/share_memory.py [--segments 1600] [--rings 400] [--ranks 1,2,3,4,5]
-                                        [--softgfx build/softgfx]"""
+                                        [--format obj|ply] [--softgfx build/softgfx]"""
 import argparse
 import json
 import math
 import os
+import struct
 import subprocess
 import tempfile
 
@@ -34,6 +36,30 @@ def torus_obj(path, segments, rings):
                 f.write("f %d %d %d\nf %d %d %d\n" % (a, b, c, a, c, d))
 
 
+def torus_ply(path, segments, rings):
+    with open(path, "wb") as f:
+        f.write(("ply\nformat binary_little_endian 1.0\nelement vertex %d\nproperty float x\nproperty float y\n"
+                 "property float z\nelement face %d\nproperty list uchar int vertex_indices\nend_header\n"
+                 % (segments * rings, 2 * segments * rings)).encode())
+        for j in range(rings):
+            v = 2 * math.pi * j / rings
+            row = []
+            for i in range(segments):
+                u = 2 * math.pi * i / segments
+                r = 2 + 0.5 * math.cos(v)
+                row.append(struct.pack("<fff", r * math.cos(u), 0.5 * math.sin(v), -r * math.sin(u)))
+            f.write(b"".join(row))
+        for j in range(rings):
+            row = []
+            for i in range(segments):
+                a = j * segments + i
+                b = j * segments + (i + 1) % segments
+                c = ((j + 1) % rings) * segments + (i + 1) % segments
+                d = ((j + 1) % rings) * segments + i
+                row.append(struct.pack("<BiiiBiii", 3, a, b, c, 3, a, c, d))
+            f.write(b"".join(row))
+
+
 def share(softgfx, path, r, k, whole):
     args = [softgfx, "mesh", "share", path, "--rank", str(r), "--ranks", str(k), "--json"]
     if whole:
@@ -46,20 +72,22 @@ def main():
     ap.add_argument("--segments", type=int, default=1600)
     ap.add_argument("--rings", type=int, default=400)
     ap.add_argument("--ranks", default="1,2,3,4,5")
+    ap.add_argument("--format", choices=["obj", "ply"], default="obj")
     ap.add_argument("--softgfx", default="build/softgfx")
     a = ap.parse_args()
     mib = 1024.0 * 1024.0
     with tempfile.TemporaryDirectory() as d:
-        path = os.path.join(d, "torus.obj")
-        torus_obj(path, a.segments, a.rings)
+        path = os.path.join(d, "torus." + a.format)
+        (torus_obj if a.format == "obj" else torus_ply)(path, a.segments, a.rings)
         tiny = os.path.join(d, "tiny.obj")
         with open(tiny, "w") as f:
             f.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
         base = share(a.softgfx, tiny, 0, 1, False)["peak_rss_bytes"] / mib
         size = os.path.getsize(path) / mib
         first = share(a.softgfx, path, 0, 1, False)
-        print("torus: %d triangles, %d positions, %.1f MiB of OBJ text; a process reading a one-triangle "
+        print("torus: %d triangles, %d positions, %.1f MiB of file; a process reading a one-triangle "
               "file: %.1f MiB" % (first["file_triangles"], first["file_positions"], size, base))
+        print("(%s)" % a.format.upper())
         print()
         print("| ranks K | streamed: peak RSS per rank (MiB) | positions kept per rank | read whole: peak RSS per rank (MiB) |")
         print("|---|---|---|---|")
