@@ -19,6 +19,7 @@
 #include <softgfx/geometry/normals.h>
 #include <softgfx/geometry/shape_u_directions.h>
 #include <softgfx/geometry/teapot.h>
+#include <softgfx/geometry/uv_tangent_terms.h>
 #include <softgfx/math/portable_trig.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/overloaded.h>
@@ -72,6 +73,9 @@ class Builder {
     out_.uvs.push_back({float(uv.x), float(uv.y)});
     return vertex(p, n);
   }
+  // A position as vertex() stores it, and whether triangle() reverses the windings.
+  Vec3f world_position(Vec3 p) const { return to_float(apply_affine(m_, p)); }
+  bool mirrored() const { return mirrored_; }
   // a, b, c counterclockwise seen from the front in object space.
   void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     if (a == b || b == c || a == c) return;
@@ -349,9 +353,79 @@ bool all_triangles(const Mesh& m) {
   return true;
 }
 
+// A window's u directions without the whole tessellation (uv_tangents over the whole list, at
+// the window's vertices): a vertex sums the T of every output triangle around it, so the whole
+// mesh's output triangles are walked again (counted, not made) and each one with a corner at a
+// window vertex — the same key (position, normal, texture coordinate) — adds its T, computed from
+// the positions and uvs Builder gives its corners, in the whole list's order and corner order.
+// False (out.tangents left empty) if the window's triangles do not line up with `out`'s.
+bool window_u_tangents(const Mesh& m, const Triangulation* tri, std::size_t n, const FaceFilter& filter,
+                       const TriangleWindow& window, const std::vector<std::uint32_t>& key_normal,
+                       const SomeCornerNormals* some, const Builder& b, TriangleMesh& out) {
+  struct KeyEntry {
+    std::uint32_t normal, texcoord, vertex, next;
+  };
+  std::vector<std::uint32_t> head(m.positions.size(), kNoIndex);  // per position: its window vertices' chain
+  std::vector<KeyEntry> entries;
+  auto normal_of = [&](std::uint32_t c) { return some ? some->index_of(m, c) : m.normal_indices[c]; };
+  auto vertex_at = [&](std::uint32_t c) {
+    const std::uint32_t p = m.position_indices[c];
+    if (head[p] == kNoIndex) return kNoIndex;
+    const std::uint32_t nn = normal_of(c), tt = m.texcoord_indices[c];
+    for (std::uint32_t e = head[p]; e != kNoIndex; e = entries[e].next)
+      if (entries[e].normal == nn && entries[e].texcoord == tt) return entries[e].vertex;
+    return kNoIndex;
+  };
+  // Output triangle corners in the order Builder::triangle stores them (b and c swapped when mirrored).
+  auto stored = [&](std::uint32_t c0, std::uint32_t c1, std::uint32_t c2) {
+    return std::array<std::uint32_t, 3>{c0, b.mirrored() ? c2 : c1, b.mirrored() ? c1 : c2};
+  };
+  std::size_t i = 0;
+  bool aligned = true;
+  for_each_window_triangle(m, tri, 0, n, true, filter, window, false, key_normal,
+                           [&](std::uint32_t c0, std::uint32_t c1, std::uint32_t c2) {
+                             if (i >= out.triangles.size()) {
+                               aligned = false;
+                               return;
+                             }
+                             const std::array<std::uint32_t, 3> cs = stored(c0, c1, c2), vs = out.triangles[i++];
+                             for (std::size_t k = 0; k < 3; ++k) {
+                               const std::uint32_t found = vertex_at(cs[k]);
+                               if (found == vs[k]) continue;
+                               if (found != kNoIndex) aligned = false;
+                               const std::uint32_t p = m.position_indices[cs[k]];
+                               entries.push_back({normal_of(cs[k]), m.texcoord_indices[cs[k]], vs[k], head[p]});
+                               head[p] = static_cast<std::uint32_t>(entries.size() - 1);
+                             }
+                           });
+  if (!aligned || i != out.triangles.size()) return false;
+  std::vector<Vec3> sum(out.positions.size());
+  auto uv_of = [&](std::uint32_t c) {
+    const Vec2 t = m.texcoords[m.texcoord_indices[c]];
+    return Vec2f{float(t.x), float(t.y)};
+  };
+  for_each_window_triangle(m, tri, 0, n, true, filter, TriangleWindow{}, false, key_normal,
+                           [&](std::uint32_t c0, std::uint32_t c1, std::uint32_t c2) {
+                             const std::array<std::uint32_t, 3> cs = stored(c0, c1, c2);
+                             const std::array<std::uint32_t, 3> vs{vertex_at(cs[0]), vertex_at(cs[1]), vertex_at(cs[2])};
+                             if (vs[0] == kNoIndex && vs[1] == kNoIndex && vs[2] == kNoIndex) return;
+                             Vec3 tangent;
+                             if (!triangle_u_tangent(b.world_position(m.positions[m.position_indices[cs[0]]]),
+                                                     b.world_position(m.positions[m.position_indices[cs[1]]]),
+                                                     b.world_position(m.positions[m.position_indices[cs[2]]]),
+                                                     uv_of(cs[0]), uv_of(cs[1]), uv_of(cs[2]), tangent))
+                               return;
+                             for (const std::uint32_t v : vs)
+                               if (v != kNoIndex) sum[v] += tangent;
+                           });
+  out.tangents.resize(out.positions.size());
+  for (std::size_t v = 0; v < out.positions.size(); ++v) out.tangents[v] = orthonormal_u_tangent(sum[v], out.normals[v]);
+  return true;
+}
+
 void tessellate_mesh(const Mesh& m, double crease_angle_deg, const FaceFilter& filter, bool baked, Builder& b,
                      TriangleMesh& out, const TriangleWindow& window = {}, std::size_t* counted = nullptr,
-                     const UDirections* u_directions = nullptr) {
+                     const UDirections* u_directions = nullptr, bool window_tangents = false) {
   // The file's normals, or area-weighted ones within the crease angle, computed beside the mesh
   // (not into a copy of it) — not at all when the window is empty (counting only), and for a
   // window only at the corners of its triangles (corner_normals_of: still from every face around
@@ -390,6 +464,9 @@ void tessellate_mesh(const Mesh& m, double crease_angle_deg, const FaceFilter& f
   const std::vector<std::uint32_t>& corner_normal = own ? m.normal_indices : computed.normal_indices;
   emit_triangles(m, normals, corner_normal, computed.position_normal, t, 0, n, uvs, filter, baked, b, out, window,
                  key_normal, counted, !own && !counting && part ? &some : nullptr, u_directions);
+  if (window_tangents && part && uvs && !counting && !out.triangles.empty() &&
+      !window_u_tangents(m, t, n, filter, window, key_normal, own ? nullptr : &some, b, out))
+    out.tangents.clear();
 }
 
 // The prepared parts of a split mesh, when `object` is one of them.
@@ -534,14 +611,16 @@ TriangleMesh object_window(const SceneObject& object, const TessellationLevels& 
     out.closed = parts->closed;
   } else {
     tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, baked, b, out, window, total,
-                    p.u_directions ? &*p.u_directions : nullptr);
+                    p.u_directions ? &*p.u_directions : nullptr, levels.tangents && shape != nullptr);
     out.closed = p.closed == ObjectPolygons::Solid ||
                  (decide_closed && p.closed == ObjectPolygons::FromTopology && is_closed_surface(*p.mesh));
   }
   // A mesh's u direction is its anisotropy's default x axis (world space: after the transform).
-  // A vertex's tangent sums the triangles around it, so a window takes its vertices' tangents from
-  // the whole tessellation's (only anisotropic meshes with texture coordinates pay for that).
-  if (levels.tangents && shape && out.uvs.size() == out.positions.size() && !out.uvs.empty()) {
+  // A vertex's tangent sums the triangles around it: a window of a mesh has its own
+  // (window_u_tangents, above); a part of a split mesh takes its vertices' from the whole
+  // tessellation's (only anisotropic meshes with texture coordinates pay for that).
+  if (levels.tangents && shape && out.uvs.size() == out.positions.size() && !out.uvs.empty() &&
+      out.tangents.size() != out.positions.size()) {
     if (window.begin == 0 && (window.end == SIZE_MAX || (total != nullptr && window.end >= *total))) {
       out.tangents = uv_tangents(out.positions, out.normals, out.uvs, out.triangles);
     } else {

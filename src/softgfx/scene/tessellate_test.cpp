@@ -301,6 +301,16 @@ TEST(Tessellate, WindowsCutTheWholeTessellationBitForBit) {
   ASSERT_FALSE(tessellate(uv_grid, uv_levels).tangents.empty());
   EXPECT_TRUE(tessellate(uv_grid).tangents.empty());  // not made unless asked for
   expect_windows_cut_the_whole(uv_grid, "grid with uvs");
+  // A window's own tangents under a mirroring transform (the windings reversed), with creased
+  // computed normals, and with per-corner texture coordinates that split vertices along a seam.
+  expect_windows_cut_the_whole(object_of(MeshShape{"", std::make_shared<const Mesh>(mapped), 25.0}, scale3d(-1, 2, 1)),
+                               "mirrored, creased grid with uvs");
+  Mesh seamed = mapped;
+  seamed.texcoords.push_back({9, 9});
+  for (std::size_t c = 0; c < seamed.texcoord_indices.size(); c += 5)
+    seamed.texcoord_indices[c] = static_cast<std::uint32_t>(seamed.texcoords.size() - 1);
+  expect_windows_cut_the_whole(object_of(MeshShape{"", std::make_shared<const Mesh>(seamed)}, rotate_x(30)),
+                               "turned grid with a uv seam");
   Mesh box = make_box({0, 0, 0}, {1, 2, 3});  // the file's normals, one per face
   expect_windows_cut_the_whole(object_of(MeshShape{"", std::make_shared<const Mesh>(box)}), "box with normals");
   expect_windows_cut_the_whole(object_of(SphereShape{{0, 0, 0}, 1}), "sphere");
