@@ -31,7 +31,7 @@ std::vector<Vec3f> uv_tangents(std::span<const Vec3f> positions, std::span<const
                                std::span<const Vec2f> uvs, std::span<const std::array<std::uint32_t, 3>> triangles) {
   std::vector<Vec3> sum(positions.size());
   for (const auto& t : triangles) {
-    Vec3 tangent;
+    Vec3 tangent{};
     if (!triangle_u_tangent(positions[t[0]], positions[t[1]], positions[t[2]], uvs[t[0]], uvs[t[1]], uvs[t[2]], tangent)) continue;
     for (std::uint32_t k : t) sum[k] += tangent;
   }

@@ -409,7 +409,7 @@ bool window_u_tangents(const Mesh& m, const Triangulation* tri, std::size_t n, c
                              const std::array<std::uint32_t, 3> cs = stored(c0, c1, c2);
                              const std::array<std::uint32_t, 3> vs{vertex_at(cs[0]), vertex_at(cs[1]), vertex_at(cs[2])};
                              if (vs[0] == kNoIndex && vs[1] == kNoIndex && vs[2] == kNoIndex) return;
-                             Vec3 tangent;
+                             Vec3 tangent{};
                              if (!triangle_u_tangent(b.world_position(m.positions[m.position_indices[cs[0]]]),
                                                      b.world_position(m.positions[m.position_indices[cs[1]]]),
                                                      b.world_position(m.positions[m.position_indices[cs[2]]]),
