@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include <softgfx/math/angle.h>
+#include <softgfx/math/portable_atan2.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -15,7 +17,7 @@ Mat3 translate2d(double tx, double ty) {
 }
 
 Mat3 rotate2d(double theta_deg) {
-  const double c = std::cos(radians(theta_deg)), s = std::sin(radians(theta_deg));
+  const double c = portable_cos(radians(theta_deg)), s = portable_sin(radians(theta_deg));
   Mat3 m = Mat3::identity();
   m.m[0][0] = c;
   m.m[0][1] = -s;
@@ -58,7 +60,7 @@ Mat3 reflect_origin() { return scale2d(-1, -1); }
 Mat3 reflect_line(double x0, double y0, double x1, double y1) {
   const double dx = x1 - x0, dy = y1 - y0;
   if (dx == 0 && dy == 0) fail("reflect_line: the two points coincide, so they define no line");
-  const double phi = degrees(std::atan2(dy, dx));
+  const double phi = degrees(portable_atan2(dy, dx));
   // Move the line onto Ox, mirror there, and move it back.
   return translate2d(x0, y0) * rotate2d(phi) * reflect_x() * rotate2d(-phi) * translate2d(-x0, -y0);
 }

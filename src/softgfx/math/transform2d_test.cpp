@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <softgfx/math/angle.h>
+#include <softgfx/math/portable_atan2.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -34,6 +36,20 @@ TEST(Transform2d, ElementaryMatricesAreTheNotesFormulas) {
   Mat3 r = rotate2d(30);
   Mat3 want{{{{std::sqrt(3.0) / 2, -0.5, 0}, {0.5, std::sqrt(3.0) / 2, 0}, {0, 0, 1}}}};
   EXPECT_LT(max_abs_diff(r, want), kEps);
+}
+
+TEST(Transform2d, RotationAndReflectionAnglesTakeThePortableFunctions) {
+  // The playground (WebAssembly, musl's libm) must print the native matrices, so rotate2d takes
+  // portable_cos/portable_sin of the angle and reflect_line portable_atan2, not the C library's:
+  // glibc rounds cos 53°, sin 46° and atan2(3, 8) otherwise than musl does.
+  EXPECT_EQ(rotate2d(53).m[0][0], portable_cos(radians(53)));
+  EXPECT_EQ(rotate2d(46).m[1][0], portable_sin(radians(46)));
+  const double phi = degrees(portable_atan2(3, 8));
+  EXPECT_EQ(reflect_line(1, 2, 9, 5), translate2d(1, 2) * rotate2d(phi) * reflect_x() * rotate2d(-phi) * translate2d(-1, -2));
+  // The line's direction (8, 3) is its own mirror image under the linear part.
+  const Mat3 m = reflect_line(1, 2, 9, 5);
+  EXPECT_NEAR(m.m[0][0] * 8 + m.m[0][1] * 3, 8, 1e-12);
+  EXPECT_NEAR(m.m[1][0] * 8 + m.m[1][1] * 3, 3, 1e-12);
 }
 
 TEST(Transform2d, RotationIsOrthogonalWithDeterminantOne) {

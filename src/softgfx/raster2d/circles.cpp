@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/raster2d/limits.h>
 #include <softgfx/raster2d/lines.h>
 #include <softgfx/util/error.h>
@@ -143,8 +144,8 @@ PixelList circle_polygon_vertices(Pixel c, int r, int segments) {
   v.reserve(static_cast<std::size_t>(segments));
   for (int k = 0; k < segments; ++k) {
     const double t = 2.0 * std::numbers::pi * k / segments;
-    v.push_back({static_cast<int>(std::round(c.x + r * std::cos(t))),
-                 static_cast<int>(std::round(c.y + r * std::sin(t)))});
+    v.push_back({static_cast<int>(std::round(c.x + r * portable_cos(t))),
+                 static_cast<int>(std::round(c.y + r * portable_sin(t)))});
   }
   return v;
 }

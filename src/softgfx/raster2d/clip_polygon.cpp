@@ -11,6 +11,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include <softgfx/math/portable_atan2.h>
 #include <softgfx/raster2d/orient2d.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
@@ -505,7 +506,7 @@ std::vector<Polygon2> weiler_atherton(std::span<const Vec2> subject_in, std::spa
     double best = INFINITY;
     for (int cand : it->second) {
       const Vec2 o = dir(sel[static_cast<std::size_t>(cand)]);
-      double ccw = std::atan2(back.x * o.y - back.y * o.x, dot(back, o));  // (−π, π]
+      double ccw = portable_atan2(back.x * o.y - back.y * o.x, dot(back, o));  // (−π, π]
       double cw = ccw <= 0 ? -ccw : 2 * std::numbers::pi - ccw;         // clockwise angle in [0, 2π)
       if (cw == 0) cw = 2 * std::numbers::pi;                             // straight back: last resort
       if (cw < best) {

@@ -5,6 +5,10 @@
 #include <numbers>
 #include <string>
 
+#include <softgfx/math/portable_atan2.h>
+#include <softgfx/math/portable_hypot.h>
+#include <softgfx/math/portable_tan.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -17,8 +21,8 @@ Vec2 apply(const Mat3& m, Vec2 p) {
 // Distance of q from the line through a and b (from a when a = b).
 double dist_to_chord(Vec2 a, Vec2 b, Vec2 q) {
   const Vec2 d = b - a, v = q - a;
-  const double len = std::hypot(d.x, d.y);
-  if (len == 0) return std::hypot(v.x, v.y);
+  const double len = portable_hypot(d.x, d.y);
+  if (len == 0) return portable_hypot(v.x, v.y);
   return std::fabs(d.x * v.y - d.y * v.x) / len;
 }
 
@@ -90,7 +94,7 @@ void Path2::arc_to(double rx, double ry, double phi_deg, bool large_arc, bool sw
     return;
   }
   const double phi = phi_deg * std::numbers::pi / 180;
-  const double cph = std::cos(phi), sph = std::sin(phi);
+  const double cph = portable_cos(phi), sph = portable_sin(phi);
   // F.6.5.1: (x1', y1') = R(−φ)·((p0 − p)/2).
   const Vec2 h = (p0 - p) * 0.5;
   const double x1 = cph * h.x + sph * h.y, y1 = -sph * h.x + cph * h.y;
@@ -110,7 +114,7 @@ void Path2::arc_to(double rx, double ry, double phi_deg, bool large_arc, bool sw
   // F.6.5.3: the centre, F.6.5.5–6: start angle θ1 and sweep Δθ.
   const Vec2 mid = (p0 + p) * 0.5;
   const Vec2 c{cph * cxp - sph * cyp + mid.x, sph * cxp + cph * cyp + mid.y};
-  auto angle = [](double ux, double uy, double vx, double vy) { return std::atan2(ux * vy - uy * vx, ux * vx + uy * vy); };
+  auto angle = [](double ux, double uy, double vx, double vy) { return portable_atan2(ux * vy - uy * vx, ux * vx + uy * vy); };
   const double ux = (x1 - cxp) / rx, uy = (y1 - cyp) / ry, vx = (-x1 - cxp) / rx, vy = (-y1 - cyp) / ry;
   const double theta1 = angle(1, 0, ux, uy);
   double dtheta = angle(ux, uy, vx, vy);
@@ -118,13 +122,13 @@ void Path2::arc_to(double rx, double ry, double phi_deg, bool large_arc, bool sw
   if (sweep && dtheta < 0) dtheta += 2 * std::numbers::pi;
   // Cubics of at most 90° each: the control arm length k = 4/3·tan(Δ/4) of a unit circle arc.
   const int n = std::max(1, static_cast<int>(std::ceil(std::fabs(dtheta) / (std::numbers::pi / 2) - 1e-9)));
-  const double d = dtheta / n, k = 4.0 / 3.0 * std::tan(d / 4);
+  const double d = dtheta / n, k = 4.0 / 3.0 * portable_tan(d / 4);
   auto on_ellipse = [&](double t) {
-    const double ex = rx * std::cos(t), ey = ry * std::sin(t);
+    const double ex = rx * portable_cos(t), ey = ry * portable_sin(t);
     return Vec2{c.x + cph * ex - sph * ey, c.y + sph * ex + cph * ey};
   };
   auto derivative = [&](double t) {
-    const double ex = -rx * std::sin(t), ey = ry * std::cos(t);
+    const double ex = -rx * portable_sin(t), ey = ry * portable_cos(t);
     return Vec2{cph * ex - sph * ey, sph * ex + cph * ey};
   };
   double t = theta1;

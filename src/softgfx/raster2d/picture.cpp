@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <softgfx/math/portable_hypot.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/raster2d/bitmap_font.h>
 #include <softgfx/raster2d/clip_line.h>
 #include <softgfx/raster2d/lines.h>
@@ -55,7 +57,7 @@ void stamp_curve(Canvas& cv, F&& f, double t0, double t1, double speed, double r
 
 void stamp_segment(Canvas& cv, Vec2 a, Vec2 b, double radius, Rgba8 color) {
   const Vec2 d = b - a;
-  stamp_curve(cv, [&](double t) { return a + d * t; }, 0.0, 1.0, std::hypot(d.x, d.y), radius, color);
+  stamp_curve(cv, [&](double t) { return a + d * t; }, 0.0, 1.0, portable_hypot(d.x, d.y), radius, color);
 }
 
 // A segment as the clip diagrams draw it: clipped to the canvas with Liang–Barsky, then a
@@ -194,7 +196,7 @@ void render_item(Canvas& cv, const PictureItem& it, PictureScratch& s) {
     case K::Ellipse: {
       const Vec2 c = it.at;
       const double ax = it.size.x, ay = it.size.y;
-      stamp_curve(cv, [&](double t) { return Vec2{c.x + ax * std::cos(t), c.y + ay * std::sin(t)}; }, 0.0,
+      stamp_curve(cv, [&](double t) { return Vec2{c.x + ax * portable_cos(t), c.y + ay * portable_sin(t)}; }, 0.0,
                   2 * std::numbers::pi, std::max(ax, ay), it.width / 2, it.color);
       break;
     }

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include <softgfx/math/portable_atan2.h>
 #include <softgfx/raster2d/orient2d.h>
 #include <softgfx/util/error.h>
 
@@ -52,7 +53,7 @@ bool convex_clean(const Polygon2& p) {
     const double cr = u.x * v.y - u.y * v.x, dt = u.x * v.x + u.y * v.y;
     // A collinear reversal (the boundary doubling back on itself) turns by π: not convex.
     if (s == 0 && dt < 0) return false;
-    turning += std::atan2(cr, dt);
+    turning += portable_atan2(cr, dt);
   }
   if (sign == 0) return false;  // all vertices collinear
   return std::fabs(std::fabs(turning) - 2 * std::numbers::pi) < 1e-6;

@@ -4,16 +4,24 @@
 #include <cmath>
 #include <numbers>
 
+#include <softgfx/math/portable_atan2.h>
+#include <softgfx/math/portable_hypot.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/raster2d/polygon2d.h>
 
 namespace softgfx {
 namespace {
 
 Vec2 unit(Vec2 v) {
-  const double l = std::hypot(v.x, v.y);
+  const double l = portable_hypot(v.x, v.y);
   return l > 0 ? v / l : Vec2{1, 0};
 }
 Vec2 left_normal(Vec2 d) { return {-d.y, d.x}; }
+
+// acos x = atan2(√((1 − x)(1 + x)), x) for x in [−1, 1]: the C library's acos rounds differently
+// in glibc and in the playground's musl, the portable atan2 and the correctly rounded sqrt do not.
+// (1 − x) and (1 + x) are exact near ±1, where 1 − x² would cancel.
+double stroke_acos(double x) { return portable_atan2(std::sqrt((1 - x) * (1 + x)), x); }
 
 }  // namespace
 
@@ -32,11 +40,11 @@ void circle_polygon(Vec2 c, double r, double tol, std::vector<Vec2>& out) {
   // Counted in floating point and clamped before the conversion: a tolerance far below the
   // radius makes acos(1 − tol/r) zero and the quotient infinite.
   double count = 8;
-  if (tol < r) count = tol > 0 ? std::ceil(std::numbers::pi / std::acos(1 - tol / r)) : 1024;
+  if (tol < r) count = tol > 0 ? std::ceil(std::numbers::pi / stroke_acos(1 - tol / r)) : 1024;
   const int n = count >= 8 ? static_cast<int>(std::min(count, 1024.0)) : 8;
   for (int k = 0; k < n; ++k) {
     const double t = 2 * std::numbers::pi * k / n;
-    out.push_back({c.x + r * std::cos(t), c.y + r * std::sin(t)});
+    out.push_back({c.x + r * portable_cos(t), c.y + r * portable_sin(t)});
   }
 }
 

@@ -21,6 +21,8 @@
 
 #include <pugixml.hpp>
 
+#include <softgfx/math/portable_hypot.h>
+#include <softgfx/math/portable_tan.h>
 #include <softgfx/math/transform2d.h>
 #include <softgfx/raster2d/svg_color.h>
 #include <softgfx/raster2d/svg_parse_paths.h>
@@ -483,10 +485,10 @@ Mat3 Parser::transform_attr(std::string_view text, int line) {
       t = a.size() == 1 ? rotate2d(a[0]) : rotate2d_about(a[0], a[1], a[2]);
     } else if (name == "skewX") {
       need({1});
-      t = shear_x(std::tan(a[0] * std::numbers::pi / 180));
+      t = shear_x(portable_tan(a[0] * std::numbers::pi / 180));
     } else if (name == "skewY") {
       need({1});
-      t = shear_y(std::tan(a[0] * std::numbers::pi / 180));
+      t = shear_y(portable_tan(a[0] * std::numbers::pi / 180));
     } else {
       error(line, "transform: unknown function '" + name + "'");
     }
@@ -540,7 +542,7 @@ void Parser::apply_style(const Props& p, Frame& f, int line) {
                       std::string(enum_name(kFillRuleNames, FillRule::EvenOdd)));
   }
   if (const auto* v = p.get(Prop::StrokeWidth); v && trim(*v) != "inherit") {
-    const double diag = std::hypot(f.viewport.x, f.viewport.y) / std::numbers::sqrt2;
+    const double diag = portable_hypot(f.viewport.x, f.viewport.y) / std::numbers::sqrt2;
     const double w = length(*v, "stroke-width", line, diag);
     if (w < 0) error(line, "stroke-width: '" + S(*v) + "' is negative");
     f.style.stroke_style.width = w;
@@ -724,7 +726,7 @@ void Parser::shape(const SvgElement& n, std::string_view name, const Frame& f, i
   item.element = name;
   Path2& p = item.path;
   if (name == "line") p.reserve(2);
-  const double vw = f.viewport.x, vh = f.viewport.y, diag = std::hypot(vw, vh) / std::numbers::sqrt2;
+  const double vw = f.viewport.x, vh = f.viewport.y, diag = portable_hypot(vw, vh) / std::numbers::sqrt2;
   if (name == "line") {
     item.fillable = false;
     p.move_to({length_attr(n, "x1", 0, line, vw), length_attr(n, "y1", 0, line, vh)});

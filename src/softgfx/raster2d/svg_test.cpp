@@ -2,12 +2,15 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <set>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
+#include <softgfx/math/portable_tan.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/raster2d/circles.h>
 #include <softgfx/raster2d/ellipses.h>
 #include <softgfx/raster2d/lines.h>
@@ -197,6 +200,23 @@ TEST(Svg, TransformsCompose) {
   // skewX(45): x' = x + y, so the unit-height rows of a 2×2 square shift right by their y.
   p = render(R"svg(<svg width="12" height="12"><rect width="2" height="2" fill="red" transform="translate(1,1) skewX(45)"/></svg>)svg");
   EXPECT_TRUE(p.cells(kRed).count({1, 1}) && p.cells(kRed).count({3, 2}) && !p.cells(kRed).count({1, 2}));
+}
+
+TEST(Svg, SkewAndRotateAnglesTakeThePortableFunctions) {
+  // The playground (WebAssembly, musl's libm) must draw the native pixels, so skewX/skewY take
+  // portable_tan and rotate portable_sin/portable_cos of the angle, not the C library's: glibc
+  // rounds tan 36°, tan 57° and sin 46° otherwise than musl does.
+  const SvgDocument d = parse_svg(R"svg(<svg width="12" height="12"><rect width="1" height="1" transform="skewX(36)"/>
+    <rect width="1" height="1" transform="skewY(-57)"/><rect width="1" height="1" transform="rotate(46)"/></svg>)svg");
+  ASSERT_EQ(d.items.size(), 3u);
+  const double pi = std::numbers::pi;
+  EXPECT_EQ(d.items[0].ctm.m[0][1], portable_tan(36 * pi / 180));
+  EXPECT_EQ(d.items[1].ctm.m[1][0], portable_tan(-57 * pi / 180));
+  EXPECT_EQ(d.items[2].ctm.m[1][0], portable_sin(46 * (pi / 180)));
+  EXPECT_EQ(d.items[2].ctm.m[0][0], portable_cos(46 * (pi / 180)));
+  // And they are the tangent, sine and cosine (tan 36° = √(5 − 2√5)).
+  EXPECT_NEAR(d.items[0].ctm.m[0][1], std::sqrt(5 - 2 * std::sqrt(5.0)), 1e-15);
+  EXPECT_NEAR(d.items[2].ctm.m[1][0], std::sin(46 * pi / 180), 1e-15);
 }
 
 TEST(Svg, OnePixelStrokeIsBresenham) {
