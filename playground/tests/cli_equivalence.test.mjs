@@ -48,6 +48,9 @@ const extra = [
   ['draw', 'circle', '0', '0', '6', '--trace'], ['draw', 'ellipse', '0', '0', '7', '4', '--trace', '--json'],
   ['draw', 'line', '0', '0', 'x', '4'], ['transform', 'rotate(30) translate(2,3)', '--points', '1,0 0,1'],
   ['transform', 'rotate(90)', '--digits', '6'], ['transform', 'scale(2'], ['scenes'], ['scenes', '--json'],
+  // Rotations whose sine or cosine glibc and musl round differently (53°, 26.5°), a reflection's
+  // angle (atan2): the portable functions give the page the native matrix.
+  ['transform', 'rotate(53) rotate(26.5,3,4) reflect_line(1,2,9,5)', '--apply', '1,0 0,1', '--json'],
   ['clip', 'line', '--window', '0,0,10,10', '--segment', '-5,3,15,7', '--trace', '--json'],
   ['clip', 'line', '5', '-2', '-1', '4', '--window', '0', '0', '4', '4', '--trace', '--json'],
   ['clip', 'line', '-1', '5', '5', '6', '--window', '0', '0', '4', '4', '--algo', 'liang-barsky', '--trace', '--json'],
@@ -113,6 +116,39 @@ await withSession(async ({ tally, base, browser, scratch }) => {
     const nativeBytes = native.code === 0 ? fs.readFileSync(path.join(scratch, out)) : Buffer.alloc(0);
     tally.check(native.code === 0 && wasm.code === 0 && Buffer.from(wasm.bytes).equals(nativeBytes),
       'a PNG rendered in the page has the native bytes: ' + args.join(' '),
+      `native ${native.code} ${native.stderr} (${nativeBytes.length} bytes), page ${wasm.code} ${wasm.stderr} (${wasm.bytes.length} bytes)`);
+  }
+
+  // 2D paths: skewX, skewY and rotate at angles whose tangent, sine or cosine glibc and musl round
+  // differently, elliptical arcs (the centre's angles by atan2, the cubics' arms by tan, the
+  // points by sin and cos), stroke widths in per cent of the viewport's diagonal (hypot) and
+  // round joins and caps (circle polygons): the page's PNG has the native bytes.
+  const arcsSvg = `<svg xmlns="http://www.w3.org/2000/svg" width="360" height="241" viewBox="0 0 180 120.5">
+  <rect width="100%" height="100%" fill="#fffdf5"/>
+  <g fill="none" stroke-width="0.9%" stroke-linejoin="round" stroke-linecap="round">
+    <path d="M 20,60 A 25,12 46 1,1 60,75" stroke="#c33"/>
+    <path d="M 70,20 a 18,30 123 0,0 30,40 A 9,14 -57 1,0 85,95" stroke="#36c"/>
+    <path d="M 110,90 A 30,20 53 0,1 165,50 a 12,7 237 1,1 -20,-25" stroke="#393"/>
+  </g>
+  <rect x="12" y="8" width="26" height="18" fill="#e94" transform="skewX(36) rotate(46, 25, 17)"/>
+  <rect x="120" y="98" width="30" height="12" fill="#c6c" transform="skewY(-57) translate(0,140)"/>
+  <g transform="translate(150,88) rotate(53) skewX(3) skewY(72) scale(0.6)">
+    <ellipse rx="12" ry="5" fill="#6cc" stroke="#066" stroke-width="1.5"/>
+  </g>
+  <circle cx="40" cy="100" r="11" fill="#fd3" stroke="#960" stroke-width="2.3%" transform="rotate(123, 40, 100)"/>
+</svg>
+`;
+  fs.writeFileSync(path.join(scratch, 'arcs.svg'), arcsSvg);
+  await page.evaluate((text) => window.softgfx.writeFile('arcs.svg', text), arcsSvg);
+  for (const args of [['render2d', 'arcs.svg', '-o', 'arcs.png'], ['render2d', 'arcs.svg', '-o', 'arcs-wide.png', '--width', '900']]) {
+    const native = runNative(args, scratch);
+    const wasm = await page.evaluate(async (a) => {
+      const r = await window.softgfx.run(a);
+      return { code: r.code, stderr: r.stderr, bytes: r.code === 0 ? Array.from(await window.softgfx.readFile(a[3])) : [] };
+    }, args);
+    const nativeBytes = native.code === 0 ? fs.readFileSync(path.join(scratch, args[3])) : Buffer.alloc(0);
+    tally.check(native.code === 0 && wasm.code === 0 && nativeBytes.length > 0 && Buffer.from(wasm.bytes).equals(nativeBytes),
+      'an SVG of skews, rotations and arcs renders to the native PNG bytes in the page: ' + args.join(' '),
       `native ${native.code} ${native.stderr} (${nativeBytes.length} bytes), page ${wasm.code} ${wasm.stderr} (${wasm.bytes.length} bytes)`);
   }
 

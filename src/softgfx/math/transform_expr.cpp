@@ -28,6 +28,14 @@ struct TermDef {
   std::function<Mat4(Args)> make4;
 };
 
+// The running product times the next term, out of line, on copies: inlined into the loop below,
+// Emscripten 3.1.6's SLP vectoriser (-msimd128) read the running product's entries after storing
+// the new ones (rotate(26.5,3,4) alone gave m[1][2] = c·t_y instead of t_y in the page).
+template <class M>
+[[gnu::noinline]] M transform_term_product(M a, M b) {
+  return a * b;
+}
+
 Vec3 v3(Args a, std::size_t i) { return {a[i], a[i + 1], a[i + 2]}; }
 
 const std::map<std::string, TermDef, std::less<>>& table() {
@@ -218,9 +226,9 @@ TransformExpr parse_transform(std::string_view text) {
     }
     try {
       if (dim == 2)
-        e.m3 = e.m3 * def.make2(term.args);
+        e.m3 = transform_term_product(e.m3, def.make2(term.args));
       else
-        e.m4 = e.m4 * def.make4(term.args);
+        e.m4 = transform_term_product(e.m4, def.make4(term.args));
     } catch (const Error& err) {
       fail_at(term.column, err.what());
     }
