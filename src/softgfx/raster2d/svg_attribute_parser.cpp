@@ -10,6 +10,8 @@
 #include <optional>
 #include <sstream>
 
+#include <softgfx/math/portable_hypot.h>
+#include <softgfx/math/portable_tan.h>
 #include <softgfx/math/transform2d.h>
 #include <softgfx/raster2d/svg_color.h>
 #include <softgfx/util/error.h>
@@ -152,10 +154,10 @@ Mat3 SvgAttributeParser::transform_attr(std::string_view text, int line) {
       t = a.size() == 1 ? rotate2d(a[0]) : rotate2d_about(a[0], a[1], a[2]);
     } else if (name == "skewX") {
       need({1});
-      t = shear_x(std::tan(a[0] * std::numbers::pi / 180));
+      t = shear_x(portable_tan(a[0] * std::numbers::pi / 180));
     } else if (name == "skewY") {
       need({1});
-      t = shear_y(std::tan(a[0] * std::numbers::pi / 180));
+      t = shear_y(portable_tan(a[0] * std::numbers::pi / 180));
     } else {
       error(line, "transform: unknown function '" + name + "'");
     }
@@ -209,7 +211,7 @@ void SvgAttributeParser::apply_style(const Props& p, SvgFrame& f, int line) {
                       std::string(enum_name(kFillRuleNames, FillRule::EvenOdd)));
   }
   if (const auto* v = p.get(SvgProp::StrokeWidth); v && svg_trim(*v) != "inherit") {
-    const double diag = std::hypot(f.viewport.x, f.viewport.y) / std::numbers::sqrt2;
+    const double diag = portable_hypot(f.viewport.x, f.viewport.y) / std::numbers::sqrt2;
     const double w = length(*v, "stroke-width", line, diag);
     if (w < 0) error(line, "stroke-width: '" + S(*v) + "' is negative");
     f.style.stroke_style.width = w;

@@ -15,6 +15,7 @@
 
 #include <pugixml.hpp>
 
+#include <softgfx/math/portable_hypot.h>
 #include <softgfx/math/transform2d.h>
 #include <softgfx/raster2d/svg_attribute_parser.h>
 #include <softgfx/raster2d/svg_parse_paths.h>
@@ -88,7 +89,7 @@ void Parser::shape(const SvgElement& n, std::string_view name, const SvgFrame& f
   item.element = name;
   Path2& p = item.path;
   if (name == "line") p.reserve(2);
-  const double vw = f.viewport.x, vh = f.viewport.y, diag = std::hypot(vw, vh) / std::numbers::sqrt2;
+  const double vw = f.viewport.x, vh = f.viewport.y, diag = portable_hypot(vw, vh) / std::numbers::sqrt2;
   if (name == "line") {
     item.fillable = false;
     p.move_to({length_attr(n, "x1", 0, line, vw), length_attr(n, "y1", 0, line, vh)});
