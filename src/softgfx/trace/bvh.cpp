@@ -44,11 +44,14 @@ struct Box8 {
   __m256 v = _mm256_setr_ps(kInfinity, kInfinity, kInfinity, kInfinity, kInfinity, kInfinity, kInfinity, kInfinity);
   void extend(const Box8& b) { v = _mm256_min_ps(v, b.v); }
   void extend(const float* record) { v = _mm256_min_ps(v, _mm256_loadu_ps(record)); }
+  // ex·ey + ey·ez + ez·ex with e = hi − lo = (−(−hi)) − lo, in registers: the same operations
+  // in the same order as on scalars (lane 3 of the upper half, the index's bits, zeroed first so
+  // that no denormal enters the arithmetic).
   float half_area() const {
-    alignas(32) float f[8];
-    _mm256_store_ps(f, v);
-    const float ex = -f[4] - f[0], ey = -f[5] - f[1], ez = -f[6] - f[2];
-    return ex * ey + ey * ez + ez * ex;
+    const __m128 hi = _mm_blend_ps(_mm_xor_ps(_mm256_extractf128_ps(v, 1), _mm_set1_ps(-0.0f)), _mm_setzero_ps(), 8);
+    const __m128 e = _mm_sub_ps(hi, _mm256_castps256_ps128(v));
+    const __m128 p = _mm_mul_ps(e, _mm_shuffle_ps(e, e, _MM_SHUFFLE(3, 0, 2, 1)));  // ex·ey, ey·ez, ez·ex
+    return _mm_cvtss_f32(_mm_add_ss(_mm_add_ss(p, _mm_movehdup_ps(p)), _mm_movehl_ps(p, p)));
   }
   Aabb aabb() const {
     alignas(32) float f[8];
@@ -244,7 +247,12 @@ class Builder {
     const Aabb& b = bounds_[i];
     _mm256_storeu_ps(r.box, _mm256_setr_ps(b.lo.x, b.lo.y, b.lo.z, 0.0f, -b.hi.x, -b.hi.y, -b.hi.z,
                                            std::bit_cast<float>(i ^ PrimRef::kIndexMark)));
-    r.center = _mm_setr_ps(centers_[i].x, centers_[i].y, centers_[i].z, 0.0f);
+    if (centers_.empty()) {  // the box's centre, (lo + hi)·0.5 as Aabb::center rounds it
+      r.center = _mm_mul_ps(_mm_add_ps(_mm_setr_ps(b.lo.x, b.lo.y, b.lo.z, 0.0f), _mm_setr_ps(b.hi.x, b.hi.y, b.hi.z, 0.0f)),
+                            _mm_set1_ps(0.5f));
+    } else {
+      r.center = _mm_setr_ps(centers_[i].x, centers_[i].y, centers_[i].z, 0.0f);
+    }
   }
 
   BinMap bin_map(const Box4& centroids) const {
@@ -267,11 +275,79 @@ class Builder {
     }
   }
 
+  // The sweeps over the m non-empty bins of axis a (box_of(j), count_of(j): the j-th of them in
+  // increasing bin order, used[j] its bin), keeping the cheaper plane in best.
+  template <typename BoxOf, typename CountOf>
+  static void sweep(int a, int m, const int* used, BoxOf box_of, CountOf count_of, Scratch& s, Split& best) {
+    // From the right: cost and box of the non-empty bins [j, m)
+    Box8 acc;
+    std::uint32_t n = 0;
+    for (int j = m - 1; j > 0; --j) {
+      acc.v = _mm256_min_ps(acc.v, box_of(j));
+      n += count_of(j);
+      s.right_box[std::size_t(j)] = acc;
+      s.right_cost[std::size_t(j)] = acc.half_area() * static_cast<float>(n);
+    }
+    // From the left, combining with the right sweep at each plane
+    acc = Box8{};
+    n = 0;
+    for (int j = 0; j + 1 < m; ++j) {
+      acc.v = _mm256_min_ps(acc.v, box_of(j));
+      n += count_of(j);
+      const float cost = acc.half_area() * static_cast<float>(n) + s.right_cost[std::size_t(j + 1)];
+      if (cost < best.cost) best = {a, used[j] + 1, cost, acc, s.right_box[std::size_t(j + 1)]};
+    }
+  }
+
+  // A node of at most kSmallNode primitives (most nodes: those just above the leaves, and the
+  // leaves of 2–8 that are tested for a split) finds the same split without the bin arrays: per
+  // axis its primitives stably sorted by bin, each run of one bin being a non-empty bin, its box
+  // extended in the primitives' order as the bin's is; then the same sweeps.  An axis on which the
+  // centroids do not spread (scale 0) has every primitive in bin 0: no plane, as in best_split.
+  static constexpr std::uint32_t kSmallNode = 4;
+  static Split best_split_small(const PrimRef* refs, std::uint32_t count, const BinMap& map, Scratch& s) {
+    std::array<int, 4> bin[kSmallNode];
+    for (std::uint32_t i = 0; i < count; ++i) bin[i] = map.bins(refs[i].center);
+    alignas(16) float scale[4];
+    _mm_store_ps(scale, map.scale);
+    Split best;
+    __m256 box[kSmallNode];
+    std::uint32_t in_bin[kSmallNode];
+    int used[kSmallNode];
+    const int c = static_cast<int>(count);
+    for (int a = 0; a < 3; ++a) {
+      if (scale[a] == 0.0f) continue;
+      const auto axis = static_cast<std::size_t>(a);
+      int order[kSmallNode];
+      for (int i = 0; i < c; ++i) {  // insertion sort, stable: equal bins keep the records' order
+        int j = i;
+        for (; j > 0 && bin[order[j - 1]][axis] > bin[i][axis]; --j) order[j] = order[j - 1];
+        order[j] = i;
+      }
+      int m = 0;
+      for (int k = 0; k < c; ++k) {
+        const int i = order[k];
+        const int b = bin[i][axis];
+        if (m == 0 || used[m - 1] != b) {
+          used[m] = b;
+          box[m] = Box8{}.v;
+          in_bin[m] = 0;
+          ++m;
+        }
+        box[m - 1] = _mm256_min_ps(box[m - 1], _mm256_loadu_ps(refs[i].box));
+        ++in_bin[m - 1];
+      }
+      sweep(a, m, used, [&](int j) { return box[j]; }, [&](int j) { return in_bin[j]; }, s, best);
+    }
+    return best;
+  }
+
   // The plane between bins with the lowest Σ area·count (the SAH up to its constant factors).
   // Planes are tried in increasing order and only a strictly cheaper one replaces the best, so of
   // the planes within a run of empty bins (all of the same cost) the first one wins: the plane
   // right after a non-empty bin, the only ones evaluated here.
   Split best_split(const PrimRef* refs, std::uint32_t count, const BinMap& map, Scratch& s) const {
+    if (count <= kSmallNode) return best_split_small(refs, count, map, s);
     BinSet& bins = s.bins;
     if (count >= kTwoBinSets) {
       BinSet& other = s.bins2;
@@ -299,26 +375,8 @@ class Builder {
       std::uint32_t* ac = bins.count.data() + a * bins_;
       int used[kMaxBins];
       const int m = bvh_nonzero_bins(ac, bins_, used);
-      if (scale[a] != 0.0f) {
-        // Sweep from the right: cost and box of the non-empty bins [j, m)
-        Box8 acc;
-        std::uint32_t n = 0;
-        for (int j = m - 1; j > 0; --j) {
-          acc.extend(ab[used[j]]);
-          n += ac[used[j]];
-          s.right_box[std::size_t(j)] = acc;
-          s.right_cost[std::size_t(j)] = acc.half_area() * static_cast<float>(n);
-        }
-        // Sweep from the left, combining with the right sweep at each plane
-        acc = Box8{};
-        n = 0;
-        for (int j = 0; j + 1 < m; ++j) {
-          acc.extend(ab[used[j]]);
-          n += ac[used[j]];
-          const float cost = acc.half_area() * static_cast<float>(n) + s.right_cost[std::size_t(j + 1)];
-          if (cost < best.cost) best = {a, used[j] + 1, cost, acc, s.right_box[std::size_t(j + 1)]};
-        }
-      }
+      if (scale[a] != 0.0f)
+        sweep(a, m, used, [&](int j) { return ab[used[j]].v; }, [&](int j) { return ac[used[j]]; }, s, best);
       for (int j = 0; j < m; ++j) {
         ab[used[j]] = Box8{};
         ac[used[j]] = 0;
@@ -564,15 +622,20 @@ class Builder {
 
 #endif  // __AVX2__
 
-Bvh build(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config, ThreadPool* pool) {
-  if (bounds.size() != centers.size()) fail("build_bvh: " + std::to_string(bounds.size()) + " boxes but " +
+// centers empty: the boxes' centres.
+Bvh build(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config, ThreadPool* pool,
+          bool at_box_centers = false) {
+  if (!at_box_centers && bounds.size() != centers.size()) fail("build_bvh: " + std::to_string(bounds.size()) + " boxes but " +
                                             std::to_string(centers.size()) + " centres");
   if (bounds.size() >= 0x7fffffffu) fail("build_bvh: too many primitives");
 #if defined(__AVX2__)
-  return Builder(bounds, centers, config).build(pool);
+  return Builder(bounds, at_box_centers ? std::span<const Vec3f>{} : centers, config).build(pool);
 #else
   (void)pool;
-  return testing::build_bvh_reference(bounds, centers, config);
+  if (!at_box_centers) return testing::build_bvh_reference(bounds, centers, config);
+  std::vector<Vec3f> box_centers(bounds.size());
+  for (std::size_t i = 0; i < bounds.size(); ++i) box_centers[i] = bounds[i].center();
+  return testing::build_bvh_reference(bounds, box_centers, config);
 #endif
 }
 
@@ -589,6 +652,14 @@ Bvh build_bvh(std::span<const Aabb> bounds, std::span<const Vec3f> centers, cons
 Bvh build_bvh(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config,
               ThreadPool& pool) {
   return build(bounds, centers, config, &pool);
+}
+
+Bvh build_bvh_at_box_centers(std::span<const Aabb> bounds, const BvhConfig& config) {
+  return build(bounds, {}, config, nullptr, true);
+}
+
+Bvh build_bvh_at_box_centers(std::span<const Aabb> bounds, const BvhConfig& config, ThreadPool& pool) {
+  return build(bounds, {}, config, &pool, true);
 }
 
 }  // namespace softgfx::trace

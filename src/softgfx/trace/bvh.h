@@ -71,6 +71,10 @@ Bvh build_bvh(std::span<const Aabb> bounds, std::span<const Vec3f> centers, cons
 // laid out where the one-thread build puts them.  Not reentrant on the pool (util/parallel.h).
 Bvh build_bvh(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config,
               ThreadPool& pool);
+// The same with centers[i] = bounds[i].center(), computed as the builder reads the boxes (no
+// array of centres to fill and read back).
+Bvh build_bvh_at_box_centers(std::span<const Aabb> bounds, const BvhConfig& config = {});
+Bvh build_bvh_at_box_centers(std::span<const Aabb> bounds, const BvhConfig& config, ThreadPool& pool);
 
 // ---------------------------------------------------------------------------------------------
 // Traversal (templates: the leaf callback is inlined into the loop).

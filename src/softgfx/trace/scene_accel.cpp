@@ -220,41 +220,32 @@ SceneAccel::SceneAccel(SceneGeometry geometry, const BvhConfig& config, ThreadPo
 
 void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPool* pool) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<Vec3f> centers;
-  reserve_huge_pages(centers, geometry.bounds_.size());
-  centers.resize(geometry.bounds_.size());
-  for (std::size_t i = 0; i < centers.size(); ++i) centers[i] = geometry.bounds_[i].center();
-  bvh_ = pool ? build_bvh(geometry.bounds_, centers, config, *pool) : build_bvh(geometry.bounds_, centers, config);
+  // The centroids are the boxes' centres, made as the builder reads the boxes.
+  bvh_ = pool ? build_bvh_at_box_centers(geometry.bounds_, config, *pool) : build_bvh_at_box_centers(geometry.bounds_, config);
 
-  // Reorder the per-primitive arrays that traversal reads into slot order; triangles are stored
-  // per slot so the hot loop reads them without an indirection.  The shading attributes (read
-  // once per hit, ~100 bytes a triangle) stay in the order they were added: a slot's triangle is
-  // shading_[index_[slot]].
+  // Reorder the per-primitive arrays that traversal reads per slot into slot order.  The
+  // triangles stay in the order they were added (a slot's triangle is triangles_[index_[slot]]):
+  // the hot loop reads the leaves' blocks of four below, made from them here, and the triangle
+  // itself is read once per hit or by the one-at-a-time reference loop.  So are the shading
+  // attributes (~100 bytes a triangle): shading_[index_[slot]].
   const std::size_t n = geometry.size();
+  const std::vector<std::uint32_t>& from = bvh_.prim_indices;
   if (geometry.triangles_.size() == n) {
-    // Only triangles (the meshes' case): primitive p is triangle p, and the arrays are gathered
-    // into slot order (new[s] = old[prim_indices[s]]): independent loads that the processor
-    // overlaps, where permuting in place along the cycles is a chain of dependent ones.  The new
-    // arrays are written once, in order, without zeroing them first (huge pages: few faults).
+    // Only triangles (the meshes' case): primitive p is triangle p, so index_ is the slot order;
+    // the tags are gathered into it (new[s] = old[from[s]]: independent loads that the processor
+    // overlaps), written once, in order, without zeroing them first (huge pages: few faults).
     geo_ = std::move(geometry);
     geo_.bounds_ = {};  // the BVH holds them now
-    geo_.index_.assign(bvh_.prim_indices.begin(), bvh_.prim_indices.end());
-    const std::vector<std::uint32_t>& from = bvh_.prim_indices;
-    SceneGeometry::PrimArray<SceneGeometry::Triangle> triangles;
+    geo_.index_.assign(from.begin(), from.end());
     SceneGeometry::PrimArray<PrimTag> tags;
-    reserve_huge_pages(triangles, n);
     reserve_huge_pages(tags, n);
-    for (std::size_t s = 0; s < n; ++s) {
-      triangles.push_back(geo_.triangles_[from[s]]);
-      tags.push_back(geo_.tags_[from[s]]);
-    }
-    geo_.triangles_ = std::move(triangles);
+    for (std::size_t s = 0; s < n; ++s) tags.push_back(geo_.tags_[from[s]]);
     geo_.tags_ = std::move(tags);
   } else {
     geo_.kinds_.resize(n);
     geo_.index_.resize(n);
     geo_.tags_.resize(n);
-    geo_.triangles_.resize(n);
+    geo_.triangles_ = std::move(geometry.triangles_);
     geo_.shading_ = std::move(geometry.shading_);
     geo_.shading_vertices_ = geometry.shading_vertices_;
     geo_.vertex_normals_ = std::move(geometry.vertex_normals_);
@@ -264,30 +255,36 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
     geo_.analytic_ = std::move(geometry.analytic_);
     geo_.quads_ = std::move(geometry.quads_);
     for (std::size_t s = 0; s < n; ++s) {
-      const std::uint32_t p = bvh_.prim_indices[s];
+      const std::uint32_t p = from[s];
       geo_.kinds_[s] = geometry.kinds_[p];
       geo_.index_[s] = geometry.index_[p];
       geo_.tags_[s] = geometry.tags_[p];
-      if (geometry.kinds_[p] == PrimKind::Triangle) geo_.triangles_[s] = geometry.triangles_[geometry.index_[p]];
     }
   }
   wide_ = WideBvh(bvh_);
-  // The leaves of triangles in blocks of four for the 4-wide test.
+  // The leaves of triangles in blocks of four for the 4-wide test, read from the triangles in
+  // the order added through index_ (the leaf's slots in order; its last triangle repeated into
+  // the unused lanes of its last block).
   tri4_.clear();
   std::size_t blocks = 0;
   for (const BvhNode& node : bvh_.nodes) blocks += (node.count + 3) / 4;
   reserve_huge_pages(tri4_, blocks);  // an upper bound (leaves with other primitives get none): no regrowth
   leaf_block_.assign(n, kNoBlock);
+  const bool only_triangles = geo_.triangles_.size() == n;
+  const SceneGeometry::Triangle* tris = geo_.triangles_.data();
+  const std::uint32_t* index = geo_.index_.data();
   for (const BvhNode& node : bvh_.nodes) {
     if (node.count == 0) continue;
-    bool triangles = true;
-    for (std::uint32_t s = node.index; s < node.index + node.count; ++s) triangles &= geo_.kinds_[s] == PrimKind::Triangle;
-    if (!triangles) continue;
+    if (!only_triangles) {
+      bool triangles = true;
+      for (std::uint32_t s = node.index; s < node.index + node.count; ++s) triangles &= geo_.kinds_[s] == PrimKind::Triangle;
+      if (!triangles) continue;
+    }
     leaf_block_[node.index] = static_cast<std::uint32_t>(tri4_.size());
     for (std::uint32_t base = 0; base < node.count; base += 4) {
       Triangle4& q = tri4_.emplace_back();
       for (std::uint32_t l = 0; l < 4; ++l) {
-        const auto& t = geo_.triangles_[node.index + std::min(base + l, node.count - 1)];
+        const auto& t = tris[index[node.index + std::min(base + l, node.count - 1)]];
         for (std::size_t a = 0; a < 3; ++a) {
           q.v[0][a][l] = t.v0[a];
           q.v[1][a][l] = t.v1[a];
@@ -369,7 +366,7 @@ SurfacePoint SceneAccel::surface(const Ray& ray, const Hit& hit) const {
     case PrimKind::Triangle: {
       // The point from the barycentric weights, not from org + t·dir: its error is that of
       // the vertices, independent of the ray's length.
-      const auto& tri = geo_.triangles_[s];
+      const auto& tri = geo_.triangles_[geo_.index_[s]];
       const float b0 = 1.0f - hit.u - hit.v;
       sp.position = tri.v0 * b0 + tri.v1 * hit.u + tri.v2 * hit.v;
       sp.geometric_normal = geometric_normal_of(tri.v0, tri.v1, tri.v2);

@@ -4,7 +4,8 @@
 // closed family, no virtual calls).  Spheres and boxes carry the affine map into their own frame,
 // where they are the unit sphere and an axis-aligned box (so a scaled sphere is an ellipsoid and a
 // rotated box stays a box); an affine map keeps the ray parameter t, so hits compare directly.
-// Invariant after build(): the primitive arrays are in BVH slot order.
+// Invariant after build(): the kinds, indices and tags are in BVH slot order; a slot's triangle,
+// sphere, box or quad is its kind's array at index_[slot] (those arrays in the order added).
 #pragma once
 
 #include <array>
@@ -227,7 +228,7 @@ class SceneAccel {
   template <int kMode>
   bool accept(std::uint32_t s, Hit& h, Ray& ray, Hit& hit, NearTies* ties) const;
 
-  SceneGeometry geo_;  // in slot order
+  SceneGeometry geo_;  // kinds_, index_, tags_ in slot order (see the invariant above)
   // The triangles of each leaf that holds triangles only, in blocks of four (SoA) in slot order;
   // leaf_block_[first slot of such a leaf] is its first block, kNoBlock for every other slot.
   static constexpr std::uint32_t kNoBlock = ~0u;

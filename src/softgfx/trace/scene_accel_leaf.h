@@ -99,7 +99,7 @@ bool SceneAccel::test_leaf(std::uint32_t first, std::uint32_t count, Ray& ray, c
     Hit h;
     switch (geo_.kinds_[s]) {
       case PrimKind::Triangle: {
-        const auto& tri = geo_.triangles_[s];
+        const auto& tri = geo_.triangles_[geo_.index_[s]];
         TriangleHit th;
         ok = intersect_triangle(ray, pre, tri.v0, tri.v1, tri.v2, th);
         if (ok) {
