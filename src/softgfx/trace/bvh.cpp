@@ -23,6 +23,7 @@
 #include <array>
 #include <bit>
 #include <condition_variable>
+#include <cstddef>
 #include <deque>
 #include <mutex>
 
@@ -58,7 +59,18 @@ struct Box8 {
     _mm256_store_ps(f, v);
     return {{f[0], f[1], f[2]}, {-f[4], -f[5], -f[6]}};
   }
+  // The node {aabb(), index, count} in one register: the upper corner negated back (exact), the
+  // lanes moved to BvhNode's layout (lo, hi, index, count).
+  BvhNode node(std::uint32_t index, std::uint32_t count) const {
+    const __m256 sign = _mm256_setr_ps(0.0f, 0.0f, 0.0f, 0.0f, -0.0f, -0.0f, -0.0f, 0.0f);
+    const __m256 corners = _mm256_permutevar8x32_ps(_mm256_xor_ps(v, sign), _mm256_setr_epi32(0, 1, 2, 4, 5, 6, 7, 7));
+    const __m256i ints = _mm256_setr_epi32(0, 0, 0, 0, 0, 0, static_cast<int>(index), static_cast<int>(count));
+    BvhNode out;
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(&out), _mm256_blend_epi32(_mm256_castps_si256(corners), ints, 0xc0));
+    return out;
+  }
 };
+static_assert(sizeof(BvhNode) == 32 && offsetof(BvhNode, index) == 24 && offsetof(BvhNode, count) == 28);
 
 // A box of points (the centroids) in SSE registers (lane 3 unused).
 struct Box4 {
@@ -417,9 +429,12 @@ class Builder {
     const std::uint32_t count = task.end - task.begin;
     const float leaf_cost = config_.intersection_cost * static_cast<float>(count);
     const bool may_split = count > 1 && task.depth + 1 < Bvh::kMaxDepth;
-    const BinMap map = bin_map(task.centroids);
     Split split;
-    if (may_split) split = best_split(refs + task.begin, count, map, scratch);
+    BinMap map{};
+    if (may_split) {  // (a leaf of one primitive needs no map: its three divisions saved)
+      map = bin_map(task.centroids);
+      split = best_split(refs + task.begin, count, map, scratch);
+    }
     if (split.axis >= 0) {
       split.cost = config_.traversal_cost +
                    config_.intersection_cost * split.cost / std::max(task.box.half_area(), 1e-30f);
@@ -481,13 +496,13 @@ class Builder {
       depth = std::max(depth, e.task.depth);
       const Step s = step(e.task, scratch);
       if (s.leaf) {
-        out[e.node] = {e.task.box.aabb(), e.task.begin, e.task.end - e.task.begin};
+        out[e.node] = e.task.box.node(e.task.begin, e.task.end - e.task.begin);
         continue;
       }
       const auto first_child = static_cast<std::uint32_t>(out.size());
       out.push_back({});
       out.push_back({});
-      out[e.node] = {e.task.box.aabb(), first_child, 0};
+      out[e.node] = e.task.box.node(first_child, 0);
       // The left child is processed first, so a subtree's nodes lie close together in memory.
       stack.push_back({first_child + 1, s.right});
       stack.push_back({first_child, s.left});
@@ -592,12 +607,12 @@ class Builder {
       stack.pop_back();
       const Top& t = top[p.top];
       if (t.kind == 0) {
-        nodes[p.at] = {t.task.box.aabb(), t.task.begin, t.task.end - t.task.begin};
+        nodes[p.at] = t.task.box.node(t.task.begin, t.task.end - t.task.begin);
       } else if (t.kind == 1) {
         const auto first_child = static_cast<std::uint32_t>(nodes.size());
         nodes.push_back({});
         nodes.push_back({});
-        nodes[p.at] = {t.task.box.aabb(), first_child, 0};
+        nodes[p.at] = t.task.box.node(first_child, 0);
         stack.push_back({t.right, first_child + 1});
         stack.push_back({t.left, first_child});
       } else {

@@ -4,10 +4,15 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <memory>
 #include <type_traits>
 #include <variant>
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 #include <softgfx/geometry/shape_u_directions.h>
 #include <softgfx/scene/scene.h>
@@ -49,6 +54,35 @@ Aabb widened(Aabb b) {
   b.lo -= Vec3f{pad, pad, pad};
   b.hi += Vec3f{pad, pad, pad};
   return b;
+}
+
+// A block of four triangles: q.v[k][a][l] = corner k's coordinate a of lane l's triangle, the
+// transpose of the four triangles' nine floats (moved, not computed: the same bits).
+// (Tri: SceneGeometry's triangle, three Vec3f corners.)
+template <typename Tri>
+void pack_triangle4(const Tri* const (&lane)[4], Triangle4& q) {
+  static_assert(sizeof(Tri) == 9 * sizeof(float) && sizeof(q.v) == 36 * sizeof(float));
+  float* out = &q.v[0][0][0];
+#if defined(__AVX2__)
+  // The first eight floats of each triangle as rows, transposed in two 4 × 4 halves.
+  const __m256 r0 = _mm256_loadu_ps(&lane[0]->v0.x), r1 = _mm256_loadu_ps(&lane[1]->v0.x);
+  const __m256 r2 = _mm256_loadu_ps(&lane[2]->v0.x), r3 = _mm256_loadu_ps(&lane[3]->v0.x);
+  const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
+  const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
+  const __m256 c0 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0)), c1 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+  const __m256 c2 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0)), c3 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+  _mm256_storeu_ps(out, _mm256_permute2f128_ps(c0, c1, 0x20));
+  _mm256_storeu_ps(out + 8, _mm256_permute2f128_ps(c2, c3, 0x20));
+  _mm256_storeu_ps(out + 16, _mm256_permute2f128_ps(c0, c1, 0x31));
+  _mm256_storeu_ps(out + 24, _mm256_permute2f128_ps(c2, c3, 0x31));
+  _mm_storeu_ps(out + 32, _mm_setr_ps(lane[0]->v2.z, lane[1]->v2.z, lane[2]->v2.z, lane[3]->v2.z));
+#else
+  for (int l = 0; l < 4; ++l) {
+    float t[9];
+    std::memcpy(t, lane[l], sizeof t);
+    for (int k = 0; k < 9; ++k) out[4 * k + l] = t[k];
+  }
+#endif
 }
 
 bool is_affine(const Mat4& m) { return m.m[3][0] == 0 && m.m[3][1] == 0 && m.m[3][2] == 0 && m.m[3][3] == 1; }
@@ -282,15 +316,9 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
     }
     leaf_block_[node.index] = static_cast<std::uint32_t>(tri4_.size());
     for (std::uint32_t base = 0; base < node.count; base += 4) {
-      Triangle4& q = tri4_.emplace_back();
-      for (std::uint32_t l = 0; l < 4; ++l) {
-        const auto& t = tris[index[node.index + std::min(base + l, node.count - 1)]];
-        for (std::size_t a = 0; a < 3; ++a) {
-          q.v[0][a][l] = t.v0[a];
-          q.v[1][a][l] = t.v1[a];
-          q.v[2][a][l] = t.v2[a];
-        }
-      }
+      const SceneGeometry::Triangle* lane[4];
+      for (std::uint32_t l = 0; l < 4; ++l) lane[l] = &tris[index[node.index + std::min(base + l, node.count - 1)]];
+      pack_triangle4(lane, tri4_.emplace_back());
     }
   }
   stats_.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

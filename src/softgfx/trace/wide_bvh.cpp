@@ -10,6 +10,36 @@
 
 namespace softgfx::trace {
 
+namespace {
+
+// out.bounds[a][l] = lane l's node's lo[a], out.bounds[a][4 + l] its hi[a]: the transpose of the
+// four nodes' first six floats (moved, not computed).
+void store_lane_bounds(const BvhNode* nodes, const std::uint32_t (&lanes)[4], WideBvhNode& out) {
+#if defined(__AVX2__)
+  // Each node as a row (lo.x, lo.y, lo.z, hi.x, hi.y, hi.z, index, count), transposed in two
+  // 4 × 4 halves: c_k holds column k in its lower half and column k + 4 in its upper one.
+  const auto row = [&](int l) { return _mm256_loadu_ps(&nodes[lanes[l]].bounds.lo.x); };
+  const __m256 r0 = row(0), r1 = row(1), r2 = row(2), r3 = row(3);
+  const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
+  const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
+  const __m256 c0 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0)), c1 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+  const __m256 c2 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0)), c3 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+  _mm256_store_ps(out.bounds[0], _mm256_permute2f128_ps(c0, c3, 0x20));  // lo.x | hi.x
+  _mm256_store_ps(out.bounds[1], _mm256_permute2f128_ps(c1, c0, 0x30));  // lo.y | hi.y
+  _mm256_store_ps(out.bounds[2], _mm256_permute2f128_ps(c2, c1, 0x30));  // lo.z | hi.z
+#else
+  for (int l = 0; l < 4; ++l) {
+    const Aabb& b = nodes[lanes[l]].bounds;
+    for (int a = 0; a < 3; ++a) {
+      out.bounds[a][l] = b.lo[static_cast<std::size_t>(a)];
+      out.bounds[a][4 + l] = b.hi[static_cast<std::size_t>(a)];
+    }
+  }
+#endif
+}
+
+}  // namespace
+
 WideBvh::WideBvh(const Bvh& binary) {
   if (binary.nodes.empty()) return;
   empty_ = false;
@@ -43,12 +73,9 @@ WideBvh::WideBvh(const Bvh& binary) {
     WideBvhNode out{};
     Work inner[4];  // the lanes that are inner nodes (no allocation per node)
     int inner_count = 0;
+    store_lane_bounds(binary.nodes.data(), lanes, out);
     for (int l = 0; l < 4; ++l) {
       const BvhNode& b = binary.nodes[lanes[l]];
-      for (int a = 0; a < 3; ++a) {
-        out.bounds[a][l] = b.bounds.lo[static_cast<std::size_t>(a)];
-        out.bounds[a][4 + l] = b.bounds.hi[static_cast<std::size_t>(a)];
-      }
       if (b.is_leaf()) {
         out.ref[l] = b.index;
         out.count[l] = b.count;
