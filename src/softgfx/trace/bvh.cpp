@@ -6,7 +6,8 @@
 // partition moves, so every pass over a node reads memory sequentially; a box is one AVX register
 // (lower corner, negated upper corner), extended by one min.  One pass bins a node, one
 // partitions it (and bounds the children's centroids on the way); the sweep visits only the
-// planes after non-empty bins, found eight counts at a time.
+// planes after non-empty bins, found eight counts at a time; a node of at most four primitives
+// finds the same non-empty bins by sorting its primitives by bin.
 // Invariant: the tree is the same for any thread count, and the same as the earlier builder's
 // (trace/detail/bvh_reference.h; bvh_test checks it node for node).
 #include <softgfx/trace/bvh.h>

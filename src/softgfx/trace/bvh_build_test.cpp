@@ -153,6 +153,44 @@ TEST(BvhBuild, SameTreeOnAnyNumberOfThreads) {
   EXPECT_TRUE(build_bvh({}, {}, {}, pool).empty());
 }
 
+// The centroids taken as the boxes' centres inside the builder: the tree of the same boxes with
+// the array of Aabb::center() given, on one thread and on a pool.
+TEST(BvhBuild, AtBoxCentersIsTheTreeOfTheBoxesCentres) {
+  const Input in = input_of(clustered(3000, 31));
+  const Bvh given = testing::build_bvh_reference(in.boxes, in.centers);
+  check_structure(given, in);
+  expect_same_tree(build_bvh_at_box_centers(in.boxes), given);
+  ThreadPool pool(2);
+  expect_same_tree(build_bvh_at_box_centers(in.boxes, {}, pool), given);
+  EXPECT_TRUE(build_bvh_at_box_centers({}).empty());
+}
+
+// Trees of 1–12 primitives: every node is one of the small nodes that search their split without
+// the bin arrays (up to four primitives) or just above them, against the earlier builder's bins.
+// Centroids on a coarse grid (shared bins, equal coordinates, flat axes), boxes of random sizes.
+TEST(BvhBuild, SmallNodesSplitAsTheBinsDo) {
+  std::mt19937 rng(44);
+  std::uniform_int_distribution<int> grid(0, 3);
+  std::uniform_real_distribution<float> size(0.01f, 2.0f);
+  for (int n = 1; n <= 12; ++n) {
+    for (int trial = 0; trial < 20; ++trial) {
+      SCOPED_TRACE(::testing::Message() << n << " primitives, trial " << trial);
+      Input in;
+      for (int k = 0; k < n; ++k) {
+        const Vec3f c{float(grid(rng)), float(grid(rng)) * 0.5f, trial % 4 == 0 ? 1.0f : float(grid(rng))};
+        const Vec3f e{size(rng), size(rng), size(rng)};
+        in.boxes.push_back({c - e, c + e});
+        in.centers.push_back(in.boxes.back().center());
+      }
+      for (const BvhConfig& config : {BvhConfig{}, BvhConfig{4, 1, 0.5f, 1.0f}, BvhConfig{64, 2, 0.1f, 2.0f}}) {
+        const Bvh bvh = build_bvh(in.boxes, in.centers, config);
+        check_structure(bvh, in);
+        expect_same_tree(bvh, testing::build_bvh_reference(in.boxes, in.centers, config));
+      }
+    }
+  }
+}
+
 // Half of the triangles on one centroid: a top node of 20000 coincident centroids (no plane
 // separates them: the halving fallback) taken from the workers' queue.
 testing::TriangleSoup half_on_one_point(int n, std::uint32_t seed) {
