@@ -633,7 +633,7 @@ class Builder {
   int bins_;
   std::span<const Aabb> bounds_;
   std::span<const Vec3f> centers_;
-  std::vector<PrimRef> refs_;
+  std::vector<PrimRef, HugePageAllocator<PrimRef>> refs_;  // whole 2 MiB pages (util/huge_pages.h)
 };
 
 #endif  // __AVX2__
