@@ -27,6 +27,7 @@
 #include <cstddef>
 #include <deque>
 #include <mutex>
+#include <optional>
 
 #include <softgfx/util/error.h>
 #include <softgfx/util/huge_pages.h>
@@ -213,8 +214,10 @@ class Builder {
     Bvh bvh;
     const auto n = static_cast<std::uint32_t>(bounds_.size());
     if (n == 0) return bvh;
-    reserve_huge_pages(refs_, n);  // faulted in 2 MiB at a time (util/huge_pages.h)
-    refs_.resize(n);
+    // Whole 2 MiB pages (util/huge_pages.h), first touched by the records themselves (no zeroing
+    // pass; PrimRef is an implicit-lifetime type, as BvhNode in HugeBuffer below).
+    refs_memory_.emplace(std::size_t{n} * sizeof(PrimRef));
+    refs_ = static_cast<PrimRef*>(refs_memory_->data);
     // The records and the root's boxes in one pass, in chunks (in parallel on a pool); boxes merge
     // exactly in any order.
     constexpr std::uint32_t kChunk = 1u << 14;
@@ -426,7 +429,7 @@ class Builder {
 
   // Decides what `task` becomes and, for a split, partitions its records in place.
   Step step(const Task& task, Scratch& scratch) {
-    PrimRef* refs = refs_.data();
+    PrimRef* refs = refs_;
     const std::uint32_t count = task.end - task.begin;
     const float leaf_cost = config_.intersection_cost * static_cast<float>(count);
     const bool may_split = count > 1 && task.depth + 1 < Bvh::kMaxDepth;
@@ -633,7 +636,8 @@ class Builder {
   int bins_;
   std::span<const Aabb> bounds_;
   std::span<const Vec3f> centers_;
-  std::vector<PrimRef, HugePageAllocator<PrimRef>> refs_;  // whole 2 MiB pages (util/huge_pages.h)
+  std::optional<HugeBuffer> refs_memory_;
+  PrimRef* refs_ = nullptr;  // n records in refs_memory_
 };
 
 #endif  // __AVX2__
