@@ -62,6 +62,14 @@ const extra = [
   // vanishing points' every digit.
   ['wireframe', 'examples/meshes/cube.off', '--fov', '57', '--json', '-o', 'wf57.png'],
   ['wireframe', 'examples/meshes/cube.off', '--fov', '92', '--json', '-o', 'wf92.png'],
+  // 3D rotations, cavalier and cabinet projections (sin, cos), a B-spline's joint angles (atan2),
+  // spectra (pow, exp, expm1) and ray-cast form factors (the hemisphere's sin, cos).
+  ['transform', 'rotate_x(30) rotate_y(17.3) rotate_z(71)', '--apply', '1,2,3 0.3,-1,2'],
+  ['transform', 'rotate_axis(0,0,0,1,2,3,41)', '--json'], ['transform', 'cavalier(30) cabinet(63.4)', '--apply', '1,2,3'],
+  ['curve', 'bspline', '--points', '0,0,0 1,3,1 2,1.7,-1 3,0.2,0.5 4,1.1,2 5,2.9,0.3 6,0,1', '--degree', '2', '--knots', '0,0,0,1,1,2,2,3,3,3', '--samples', '2', '--joints', '--json'],
+  ['curve', 'bspline', '--points', '0,0 1,1 2,1.3 3,0 4,2.3 5,1 6,0', '--degree', '3', '--knots', '0,0,0,0,1,1,1,2,2,2,2', '--samples', '2', '--joints'],
+  ['spectrum', 'blackbody:2700', '--json'], ['spectrum', 'blackbody:1234.5'], ['spectrum', 'illuminant:A', '--json'],
+  ['formfactor', '--from', '0,0,0 1,0,0 1,1,0 0,1,0', '--to', '0.2,-0.5,0.7 0.2,0.8,1.1 1.4,0.8,1.1 1.4,-0.5,0.7', '--method', 'raycast', '--samples', '5', '--resolution', '17', '--json'],
 ];
 
 // A scene for the shading models and the sphere's texture coordinates: a textured sphere of
@@ -145,6 +153,12 @@ await withSession(async ({ tally, base, browser, scratch }) => {
     ['render', 'examples/meshes/tetra.stl', '--width', '72', '--height', '40', '-o', 'mesh1.png'],
     ['render', 'examples/meshes/cube.off', '--width', '40', '--height', '64', '--method', 'raytrace', '-o', 'mesh2.png'],
     ['render', 'examples/meshes/boxes.gltf', '--width', '64', '--height', '48', '-o', 'mesh3.png'],
+    // Cavalier and cabinet wireframes (sin, cos of the receding axis' angle), a mesh with
+    // angle-weighted vertex normals (atan2), the hybrid shading's crease (cos).
+    ['wireframe', 'examples/meshes/cube.off', '--projection', 'cavalier', '--angle', '30', '-o', 'wf-cavalier.png'],
+    ['wireframe', 'examples/meshes/open_box.obj', '--projection', 'cabinet', '--angle', '63.4', '-o', 'wf-cabinet.png'],
+    ['render', 'docs/scenes/house.obj', '--width', '64', '--height', '48', '-o', 'house.png'],
+    ['render', 'docs/scenes/hill.obj', '--width', '64', '--height', '48', '--shading', 'hybrid', '--crease-angle', '17', '-o', 'hill.png'],
   ];
   fs.writeFileSync(path.join(scratch, 'shading.json'), shadingScene);
   await page.evaluate((text) => window.softgfx.writeFile('shading.json', text), shadingScene);

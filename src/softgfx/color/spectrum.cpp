@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <softgfx/color/cie_tables.h>
+#include <softgfx/math/portable_pow.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
 #include <softgfx/util/parse.h>
@@ -64,12 +65,12 @@ double planck_relative(double nm, double kelvin) {
   // Planck's (2hc²/λ⁵)/(e^{c2/(λT)} − 1) with numerator and denominator divided by e^{c2/(λT)}.
   const double l = nm * 1e-9, l0 = 830e-9;
   const double a = kC2 / (l * kelvin), a0 = kC2 / (l0 * kelvin);
-  return std::pow(l0 / l, 5) * std::exp(a0 - a) * (-std::expm1(-a0)) / (-std::expm1(-a));
+  return portable_pow(l0 / l, 5.0) * portable_exp(a0 - a) * (-portable_expm1(-a0)) / (-portable_expm1(-a));
 }
 
 double illuminant_a(double nm) {
   const double l = nm * 1e-9, l560 = 560e-9, t = 2848;
-  return 100 * std::pow(l560 / l, 5) * std::expm1(kC2IlluminantA / (t * l560)) / std::expm1(kC2IlluminantA / (t * l));
+  return 100 * portable_pow(l560 / l, 5.0) * portable_expm1(kC2IlluminantA / (t * l560)) / portable_expm1(kC2IlluminantA / (t * l));
 }
 
 double d65_at(double nm) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <softgfx/math/angle.h>
+#include <softgfx/math/portable_atan2.h>
 
 namespace softgfx {
 namespace {
@@ -31,7 +32,7 @@ JointContinuity joint_continuity(const CurveEnd& a, const CurveEnd& b, double to
   if (la > 0 && lb > 0) {
     const Vec3 ua = a.d1 / la, ub = b.d1 / lb;
     // atan2 of |u × v| and u·v keeps small angles accurate.
-    j.tangent_angle = degrees(std::atan2(length(cross(ua, ub)), dot(ua, ub)));
+    j.tangent_angle = degrees(portable_atan2(length(cross(ua, ub)), dot(ua, ub)));
     j.g1 = j.c0 && (j.c1 || length(ua - ub) <= tol);
   } else {
     j.g1 = j.c1;  // a zero tangent has no direction: only equal derivatives join smoothly

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include <softgfx/math/portable_atan2.h>
+#include <softgfx/math/portable_trig.h>
+
 namespace softgfx {
 
 namespace {
@@ -123,7 +126,7 @@ double corner_angle(const Mesh& mesh, std::span<const std::uint32_t> face, std::
   while (j != k && mesh.positions[face[j]] == v) j = (j + n - 1) % n;
   if (i == k || j == k) return 0.0;
   const Vec3 a = mesh.positions[face[i]] - v, b = mesh.positions[face[j]] - v;
-  return std::atan2(length(cross(a, b)), dot(a, b));
+  return portable_atan2(length(cross(a, b)), dot(a, b));
 }
 
 // Per corner: the weight of its face's normal at its vertex (area or corner angle).
@@ -220,7 +223,7 @@ bool smooth_corner_normals(const Mesh& mesh, NormalWeighting weighting, CornerNo
 // their unit normals at least cos(crease).  A small slack keeps exactly-at-threshold pairs.
 double cos_crease_of(const VertexNormalOptions& options) {
   const double crease = std::clamp(options.crease_angle_deg, 0.0, 180.0);
-  return std::cos(crease * std::numbers::pi / 180.0) - 1e-12;
+  return portable_cos(crease * std::numbers::pi / 180.0) - 1e-12;
 }
 // The dot of two unit (or zero) normals is at least −1 − 1e-15 after rounding: below this
 // threshold every face of a vertex is within the crease angle of every other.

@@ -2,13 +2,33 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <softgfx/math/angle.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/format.h>
 
 namespace softgfx {
+
+namespace {
+
+// √(x² + y²) in plain IEEE operations (std::hypot rounds differently in glibc and in musl, the
+// playground's C library): the direct sum of squares where it cannot overflow or underflow, else
+// scaled by the larger magnitude, m·√(1 + (n/m)²).
+double projected_axis_length(double x, double y) {
+  if (std::isinf(x) || std::isinf(y)) return std::numeric_limits<double>::infinity();  // ∞ even with a NaN
+  if (std::isnan(x) || std::isnan(y)) return std::numeric_limits<double>::quiet_NaN();
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  const double big = ax > ay ? ax : ay, small = ax > ay ? ay : ax;
+  if (big >= 1e-150 && big <= 1e150) return std::sqrt(x * x + y * y);
+  if (big == 0) return 0;
+  const double r = small / big;
+  return big * std::sqrt(1 + r * r);
+}
+
+}  // namespace
 
 Mat4 perspective(double d) {
   if (!(d != 0)) fail("perspective: d must not be zero");
@@ -47,8 +67,8 @@ Mat4 parallel(Vec3 dir) {
   return m;
 }
 
-Mat4 cavalier(double a) { return parallel({std::cos(radians(a)), std::sin(radians(a)), -1}); }
-Mat4 cabinet(double a) { return parallel({std::cos(radians(a)) / 2, std::sin(radians(a)) / 2, -1}); }
+Mat4 cavalier(double a) { return parallel({portable_cos(radians(a)), portable_sin(radians(a)), -1}); }
+Mat4 cabinet(double a) { return parallel({portable_cos(radians(a)) / 2, portable_sin(radians(a)) / 2, -1}); }
 
 Mat4 isometric() {
   const double r2 = 1 / std::sqrt(2.0), r6 = 1 / std::sqrt(6.0);
@@ -131,7 +151,7 @@ Mat4 dimetric(double ratio) {
 
 Vec3 axis_foreshortening(const Mat4& m) {
   Vec3 f;
-  for (int i = 0; i < 3; ++i) f[i] = std::hypot(m.m[0][i], m.m[1][i]);
+  for (int i = 0; i < 3; ++i) f[i] = projected_axis_length(m.m[0][i], m.m[1][i]);
   return f;
 }
 
@@ -151,7 +171,7 @@ const char* to_string(AxonometricKind k) { return enum_c_name(kAxonometricKindNa
 Mat4 oblique(double alpha_deg, double ratio) {
   if (!(ratio > 0) || !std::isfinite(ratio)) fail("oblique: the ratio must be positive");
   if (!std::isfinite(alpha_deg)) fail("oblique: the angle must be finite");
-  return parallel({ratio * std::cos(radians(alpha_deg)), ratio * std::sin(radians(alpha_deg)), -1});
+  return parallel({ratio * portable_cos(radians(alpha_deg)), ratio * portable_sin(radians(alpha_deg)), -1});
 }
 
 std::optional<Vec2> vanishing_point(const Mat4& m, Vec3 dir) {

@@ -1,6 +1,7 @@
 #include <softgfx/math/projection.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -176,6 +177,21 @@ TEST(Projection, DimetricFromTheForeshorteningRatios) {
   // Orthographic: the projected direction n = (1, 1, √7)/3 vanishes.
   const Vec2 n = project(m, Vec3{1, 1, std::sqrt(7.0)} / 3.0) - project(m, {0, 0, 0});
   EXPECT_NEAR(length(n), 0, 1e-14);
+}
+
+TEST(Projection, AxisForeshorteningScalesWhereSquaresWouldOverflowOrUnderflow) {
+  // The projected x axis (3k, 4k) has length 5k at every scale: k = 1e200 would overflow the
+  // squares' sum and k = 1e-200 would underflow it to 0 without the scaling by the larger entry.
+  for (const double k : {1.0, 1e200, 1e-200}) {
+    Mat4 m = Mat4::identity();
+    m.m[0][0] = 3 * k;
+    m.m[1][0] = 4 * k;
+    EXPECT_NEAR(axis_foreshortening(m).x / (5 * k), 1, 1e-15) << "k = " << k;
+  }
+  Mat4 m = Mat4::identity();
+  m.m[0][1] = std::numeric_limits<double>::infinity();
+  m.m[1][1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(axis_foreshortening(m).y, std::numeric_limits<double>::infinity());  // as C's hypot
 }
 
 TEST(Projection, TrimetricKeepsTheRatiosAndIsOrthographic) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <softgfx/math/angle.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -52,9 +53,9 @@ Mat4 rot_z_cs(double c, double s) {
 }
 }  // namespace
 
-Mat4 rotate_x(double t) { return rot_x_cs(std::cos(radians(t)), std::sin(radians(t))); }
-Mat4 rotate_y(double t) { return rot_y_cs(std::cos(radians(t)), std::sin(radians(t))); }
-Mat4 rotate_z(double t) { return rot_z_cs(std::cos(radians(t)), std::sin(radians(t))); }
+Mat4 rotate_x(double t) { return rot_x_cs(portable_cos(radians(t)), portable_sin(radians(t))); }
+Mat4 rotate_y(double t) { return rot_y_cs(portable_cos(radians(t)), portable_sin(radians(t))); }
+Mat4 rotate_z(double t) { return rot_z_cs(portable_cos(radians(t)), portable_sin(radians(t))); }
 
 Mat4 align_with_y(Vec3 d) {
   const double r = std::sqrt(d.x * d.x + d.z * d.z);
@@ -78,7 +79,7 @@ Mat4 rotate_axis(Vec3 a1, Vec3 a2, double theta_deg) {
 
 Mat4 rotate_axis_rodrigues(Vec3 point, Vec3 axis, double theta_deg) {
   const Vec3 k = normalize(axis);
-  const double c = std::cos(radians(theta_deg)), s = std::sin(radians(theta_deg));
+  const double c = portable_cos(radians(theta_deg)), s = portable_sin(radians(theta_deg));
   Mat4 kx{};  // the cross-product matrix K with K v = k × v
   kx.m[0][1] = -k.z;
   kx.m[0][2] = k.y;

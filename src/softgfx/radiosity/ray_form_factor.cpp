@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/trace/sampling.h>
 
 namespace softgfx::radiosity {
@@ -38,7 +39,7 @@ double ray_point_form_factor(Vec3 x, Vec3 n, std::span<const Vec3> poly, int ray
     const Vec2 xi = trace::cmj_sample(s, count, pattern);
     const double r = std::sqrt(xi.x), phi = 2 * std::numbers::pi * xi.y;
     const double z = std::sqrt(std::max(0.0, 1 - xi.x));
-    const Vec3 d = t * (r * std::cos(phi)) + b * (r * std::sin(phi)) + n * z;
+    const Vec3 d = t * (r * portable_cos(phi)) + b * (r * portable_sin(phi)) + n * z;
     hits += ray_hits_front(x, d, poly) ? 1u : 0u;
   }
   return static_cast<double>(hits) / count;

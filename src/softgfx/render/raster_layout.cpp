@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include <softgfx/math/angle.h>
+#include <softgfx/math/portable_trig.h>
 #include <softgfx/raster/clip.h>
 #include <softgfx/shading/shading.h>
 #include <softgfx/scene/scene.h>
@@ -81,7 +82,7 @@ TessellationLevels tessellation_levels(const RasterOptions& options) {
   return levels;
 }
 
-float crease_cosine(const RasterOptions& options) { return static_cast<float>(std::cos(radians(options.hybrid_crease_deg))); }
+float crease_cosine(const RasterOptions& options) { return static_cast<float>(portable_cos(radians(options.hybrid_crease_deg))); }
 
 std::vector<MeshData> prepare_meshes(const Scene& scene, const RasterOptions& options, ThreadPool& pool) {
   std::vector<TriangleMesh> tess = tessellate(scene, tessellation_levels(options));

@@ -55,8 +55,8 @@ Camera frame_points(ProjectionKind kind, std::span<const Vec3> points, int width
     // The contract's cavalier(α) / cabinet(α) applied to the front view's left-handed coordinates
     // (z_v away from the viewer, as in the notes): projectors along ±(k cos α, k sin α, −1) in view
     // space, so the axis that recedes from the viewer is drawn at α with length k.
-    case ProjectionKind::Cavalier: direction = {-std::cos(alpha), -std::sin(alpha), 1}; break;
-    case ProjectionKind::Cabinet: direction = {-std::cos(alpha) / 2, -std::sin(alpha) / 2, 1}; break;
+    case ProjectionKind::Cavalier: direction = {-portable_cos(alpha), -portable_sin(alpha), 1}; break;
+    case ProjectionKind::Cabinet: direction = {-portable_cos(alpha) / 2, -portable_sin(alpha) / 2, 1}; break;
   }
 
   // A provisional camera gives the view transform; the window then fits the projected points.
