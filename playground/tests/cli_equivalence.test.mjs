@@ -154,11 +154,12 @@ await withSession(async ({ tally, base, browser, scratch }) => {
     ['render', 'examples/meshes/cube.off', '--width', '40', '--height', '64', '--method', 'raytrace', '-o', 'mesh2.png'],
     ['render', 'examples/meshes/boxes.gltf', '--width', '64', '--height', '48', '-o', 'mesh3.png'],
     // Cavalier and cabinet wireframes (sin, cos of the receding axis' angle), a mesh with
-    // angle-weighted vertex normals (atan2), the hybrid shading's crease (cos).
+    // angle-weighted vertex normals (atan2), the hybrid shading's crease (cos), the sRGB curve (powf).
     ['wireframe', 'examples/meshes/cube.off', '--projection', 'cavalier', '--angle', '30', '-o', 'wf-cavalier.png'],
     ['wireframe', 'examples/meshes/open_box.obj', '--projection', 'cabinet', '--angle', '63.4', '-o', 'wf-cabinet.png'],
     ['render', 'docs/scenes/house.obj', '--width', '64', '--height', '48', '-o', 'house.png'],
     ['render', 'docs/scenes/hill.obj', '--width', '64', '--height', '48', '--shading', 'hybrid', '--crease-angle', '17', '-o', 'hill.png'],
+    ['render', '--scene', 'teapot', '--width', '64', '--height', '48', '--srgb', '-o', 'srgb.png'],
   ];
   fs.writeFileSync(path.join(scratch, 'shading.json'), shadingScene);
   await page.evaluate((text) => window.softgfx.writeFile('shading.json', text), shadingScene);

@@ -73,16 +73,10 @@ inline std::uint8_t to_8bit(float v) {
 }
 
 // The sRGB transfer curve (IEC 61966-2-1) from linear intensity to the encoded value, both in
-// [0, 1]: a linear toe below 0.0031308, then 1.055·v^(1/2.4) − 0.055.
-inline float srgb_encode(float v) {
-  v = v > 0 ? (v < 1 ? v : 1) : 0;
-  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-}
+// [0, 1]: a linear toe below 0.0031308, then 1.055·v^(1/2.4) − 0.055 (image/srgb_curve.cpp).
+float srgb_encode(float v);
 // Its inverse, from an encoded value to linear intensity.
-inline float srgb_decode(float e) {
-  e = e > 0 ? (e < 1 ? e : 1) : 0;
-  return e <= 0.04045f ? e / 12.92f : std::pow((e + 0.055f) / 1.055f, 2.4f);
-}
+float srgb_decode(float e);
 
 // 8-bit quantisation of a linear value, through the sRGB curve when `srgb` is set.
 inline std::uint8_t encode_8bit(float v, bool srgb) { return to_8bit(srgb ? srgb_encode(v) : v); }
