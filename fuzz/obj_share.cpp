@@ -24,7 +24,7 @@ bool same_share(const softgfx::MeshShare& a, const softgfx::MeshShare& b) {
          same_bits(a.mesh.colors, b.mesh.colors) && same_bits(a.mesh.texcoords, b.mesh.texcoords) &&
          same_bits(a.mesh.normals, b.mesh.normals) && a.mesh.face_offsets == b.mesh.face_offsets &&
          a.mesh.position_indices == b.mesh.position_indices && a.mesh.texcoord_indices == b.mesh.texcoord_indices &&
-         a.mesh.normal_indices == b.mesh.normal_indices;
+         a.mesh.normal_indices == b.mesh.normal_indices && a.whole.drawn_triangles == b.whole.drawn_triangles;
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ bool same_ply_share(const softgfx::MeshShare& a, const softgfx::MeshShare& b) {
          same_ply_bits(a.mesh.normals, b.mesh.normals) && a.mesh.face_offsets == b.mesh.face_offsets &&
          a.mesh.position_indices == b.mesh.position_indices && a.mesh.texcoord_indices == b.mesh.texcoord_indices &&
          a.mesh.normal_indices == b.mesh.normal_indices && a.closure.edges == b.closure.edges &&
-         a.closure.edges_paired == b.closure.edges_paired;
+         a.closure.edges_paired == b.closure.edges_paired && a.whole.drawn_triangles == b.whole.drawn_triangles;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <span>
 
 #include <softgfx/geometry/detail/mesh_share_sources.h>
 #include <softgfx/geometry/mesh_io.h>
@@ -214,7 +215,41 @@ SomeCornerNormals share_normals(const Mesh& src, std::span<const std::uint32_t> 
   return corner_normals_of(src, vertices, options);
 }
 
-MeshFileSummary summary_of(const Mesh& m) {
+// Per face of m, its triangles that the tessellation draws (drawn_face_triangles; a polygon that
+// repeats a position counts triangulate's triangles, the tessellation's own).
+std::vector<std::uint32_t> drawn_triangles_per_face(const Mesh& m) {
+  auto every = [](const std::vector<std::uint32_t>& idx) {
+    return !idx.empty() && std::find(idx.begin(), idx.end(), kNoIndex) == idx.end();
+  };
+  const bool uvs = every(m.texcoord_indices), own = every(m.normal_indices);
+  std::vector<std::uint32_t> per_face(m.face_count(), 0);
+  bool clipped = false;
+  for (std::size_t f = 0; f < m.face_count(); ++f) {
+    const std::uint32_t b = m.face_begin(f), n = m.face_size(f);
+    auto corners = [&](const std::vector<std::uint32_t>& idx) {
+      return idx.empty() ? std::span<const std::uint32_t>() : std::span<const std::uint32_t>(idx.data() + b, n);
+    };
+    const std::size_t d = share_detail::drawn_face_triangles(corners(m.position_indices), corners(m.texcoord_indices),
+                                                             corners(m.normal_indices), uvs, own);
+    clipped = clipped || d == SIZE_MAX;
+    per_face[f] = d == SIZE_MAX ? 0 : static_cast<std::uint32_t>(d);
+  }
+  if (!clipped) return per_face;
+  // Two corners are one vertex: the tessellation's key (position, texture coordinate, file normal).
+  auto same = [&](std::uint32_t a, std::uint32_t b) {
+    return m.position_indices[a] == m.position_indices[b] && (!uvs || m.texcoord_indices[a] == m.texcoord_indices[b]) &&
+           (!own || m.normal_indices[a] == m.normal_indices[b]);
+  };
+  std::fill(per_face.begin(), per_face.end(), 0);
+  const Triangulation tri = triangulate(m);
+  for (std::size_t i = 0; i < tri.corners.size(); ++i) {
+    const auto& c = tri.corners[i];
+    if (!same(c[0], c[1]) && !same(c[1], c[2]) && !same(c[0], c[2])) ++per_face[tri.faces[i]];
+  }
+  return per_face;
+}
+
+MeshFileSummary summary_of(const Mesh& m, const Mat4& transform) {
   MeshFileSummary s;
   s.positions = m.positions.size();
   s.texcoords = m.texcoords.size();
@@ -223,6 +258,7 @@ MeshFileSummary summary_of(const Mesh& m) {
   s.corners = m.corner_count();
   for (std::size_t f = 0; f < m.face_count(); ++f) s.triangles += face_triangles(m.face_size(f));
   s.bounds = bounds(m);
+  for (const Vec3 p : m.positions) s.world_bounds.add(apply_affine(transform, p));
   auto every = [](const std::vector<std::uint32_t>& idx) {
     return !idx.empty() && std::find(idx.begin(), idx.end(), kNoIndex) == idx.end();
   };
@@ -230,6 +266,7 @@ MeshFileSummary summary_of(const Mesh& m) {
   s.own_normals = every(m.normal_indices);
   s.colors = !m.colors.empty();
   s.materials = !m.face_materials.empty();
+  s.drawn_triangles = drawn_triangle_count(m);
   return s;
 }
 
@@ -244,18 +281,24 @@ void set_window(MeshShare& out, const FaceWindow& w) {
 
 
 template <class Source>
-std::optional<MeshShare> stream_share(Source& file, std::size_t first, std::size_t end, const VertexNormalOptions& options) {
-  std::optional<MeshFileSummary> summary = file.summary();
+std::optional<MeshShare> stream_share(Source& file, std::size_t first, std::size_t end, const VertexNormalOptions& options,
+                                      TriangleCounting counting, const Mat4& transform) {
+  std::optional<MeshFileSummary> summary = file.summary(transform);
   if (!summary) return std::nullopt;
   MeshShare out;
   out.whole = *summary;
   const MeshFileSummary& s = out.whole;
-  FaceWindow window{first, std::min(end, s.triangles), s.triangles};
+  const bool drawn = counting == TriangleCounting::Drawn;
+  const std::size_t total = drawn ? s.drawn_triangles : s.triangles;
+  FaceWindow window{first, std::min(end, total), total};
   // Pass 2: which faces the share keeps, and the positions they use.
   std::vector<bool> share_position(s.positions, false);
   std::size_t at = 0;
   file.faces([&](std::size_t f, const FaceCorners& fc) {
-    const std::size_t t = face_triangles(fc.v.size());
+    // (The summary streamed no polygon whose drawn triangles only its ear clipping decides.)
+    const std::size_t t = drawn ? std::min(share_detail::drawn_face_triangles(fc.v, fc.t, fc.n, s.uvs, s.own_normals),
+                                           face_triangles(fc.v.size()))
+                                : face_triangles(fc.v.size());
     window.visit(f, at, t);
     at += t;
     if (window.holds(f))
@@ -354,13 +397,17 @@ bool closed_from_shares(std::span<const ShareClosure> shares) {
   return paired && edges > 0 && volume > 0;
 }
 
-MeshShare mesh_share_of(const Mesh& whole, std::size_t first, std::size_t end, const VertexNormalOptions& normals) {
+MeshShare mesh_share_of(const Mesh& whole, std::size_t first, std::size_t end, const VertexNormalOptions& normals,
+                        TriangleCounting counting, const Mat4& transform) {
   MeshShare out;
-  out.whole = summary_of(whole);
-  FaceWindow window{first, std::min(end, out.whole.triangles), out.whole.triangles};
+  out.whole = summary_of(whole, transform);
+  const bool drawn = counting == TriangleCounting::Drawn;
+  const std::size_t total = drawn ? out.whole.drawn_triangles : out.whole.triangles;
+  FaceWindow window{first, std::min(end, total), total};
+  const std::vector<std::uint32_t> drawn_per_face = drawn ? drawn_triangles_per_face(whole) : std::vector<std::uint32_t>{};
   std::size_t at = 0;
   for (std::size_t f = 0; f < whole.face_count(); ++f) {
-    const std::size_t t = face_triangles(whole.face_size(f));
+    const std::size_t t = drawn ? drawn_per_face[f] : face_triangles(whole.face_size(f));
     window.visit(f, at, t);
     at += t;
   }
@@ -388,9 +435,10 @@ bool share_path_has_extension(const std::string& path, std::string_view want) {
 }
 
 template <class Open>
-std::optional<MeshShare> stream_share_of(Open open, std::size_t first, std::size_t end, const VertexNormalOptions& options) {
+std::optional<MeshShare> stream_share_of(Open open, std::size_t first, std::size_t end, const VertexNormalOptions& options,
+                                         TriangleCounting counting, const Mat4& transform) {
   ObjShareSource<Open> source(open);
-  return stream_share(source, first, end, options);
+  return stream_share(source, first, end, options, counting, transform);
 }
 
 bool streamable_ply(const std::string& path) {
@@ -407,32 +455,44 @@ bool streamable_file(const std::string& path) {
 
 }  // namespace
 
-MeshFileSummary summarize_mesh_file(const std::string& path) {
-  if (streamable_file(path))
-    if (std::optional<MeshFileSummary> s = stream_summary([&] { return ShareLines(path); })) return *s;
-  if (streamable_ply(path)) {
-    PlyShareSource source(path);
-    if (std::optional<MeshFileSummary> s = source.summary()) return *s;
-  }
-  return summary_of(load_mesh(path));
+std::size_t drawn_triangle_count(const Mesh& m) {
+  const std::vector<std::uint32_t> per_face = drawn_triangles_per_face(m);
+  std::size_t drawn = 0;
+  for (const std::uint32_t d : per_face) drawn += d;
+  return drawn;
 }
 
-MeshShare read_mesh_share(const std::string& path, std::size_t first, std::size_t end, const VertexNormalOptions& normals) {
+MeshFileSummary summarize_mesh_file(const std::string& path, const Mat4& transform) {
   if (streamable_file(path))
-    if (std::optional<MeshShare> s = stream_share_of([&] { return ShareLines(path); }, first, end, normals)) return std::move(*s);
+    if (std::optional<MeshFileSummary> s = stream_summary([&] { return ShareLines(path); }, transform)) return *s;
   if (streamable_ply(path)) {
     PlyShareSource source(path);
-    if (std::optional<MeshShare> s = stream_share(source, first, end, normals)) return std::move(*s);
+    if (std::optional<MeshFileSummary> s = source.summary(transform)) return *s;
   }
-  return mesh_share_of(load_mesh(path), first, end, normals);
+  return summary_of(load_mesh(path), transform);
+}
+
+MeshShare read_mesh_share(const std::string& path, std::size_t first, std::size_t end, const VertexNormalOptions& normals,
+                          TriangleCounting counting, const Mat4& transform) {
+  if (streamable_file(path))
+    if (std::optional<MeshShare> s =
+            stream_share_of([&] { return ShareLines(path); }, first, end, normals, counting, transform))
+      return std::move(*s);
+  if (streamable_ply(path)) {
+    PlyShareSource source(path);
+    if (std::optional<MeshShare> s = stream_share(source, first, end, normals, counting, transform)) return std::move(*s);
+  }
+  return mesh_share_of(load_mesh(path), first, end, normals, counting, transform);
 }
 
 MeshShare parse_obj_share(std::string_view text, const std::string& name, std::size_t first, std::size_t end,
-                          const VertexNormalOptions& normals) {
-  if (std::optional<MeshShare> s = stream_share_of([&] { return ShareLines(text); }, first, end, normals)) return std::move(*s);
+                          const VertexNormalOptions& normals, TriangleCounting counting, const Mat4& transform) {
+  if (std::optional<MeshShare> s =
+          stream_share_of([&] { return ShareLines(text); }, first, end, normals, counting, transform))
+    return std::move(*s);
   ObjReadOptions options;
   options.load_materials = false;
-  return mesh_share_of(parse_obj(text, name, options), first, end, normals);
+  return mesh_share_of(parse_obj(text, name, options), first, end, normals, counting, transform);
 }
 
 }  // namespace softgfx

@@ -25,6 +25,7 @@
 
 #include <softgfx/geometry/mesh.h>
 #include <softgfx/geometry/normals.h>
+#include <softgfx/math/mat.h>
 
 namespace softgfx {
 
@@ -32,7 +33,13 @@ namespace softgfx {
 struct MeshFileSummary {
   std::size_t positions = 0, texcoords = 0, normals = 0, faces = 0, corners = 0;
   std::size_t triangles = 0;   // Σ max(n_f − 2, 0): triangulate()'s count
+  // The renderer's count (drawn_triangle_count): of those, the ones whose three corners are three
+  // vertices (scene/tessellate.h draws no triangle with two corners at one vertex).
+  std::size_t drawn_triangles = 0;
   MeshBounds bounds;           // of every position (bounds(whole mesh))
+  // Of every position under the reader's transform (world_bounds of an object of the whole mesh
+  // with that transform: the camera's fit and the shadow maps' frusta need the whole mesh's).
+  MeshBounds world_bounds;
   bool uvs = false;            // every corner has a texture coordinate
   bool own_normals = false;    // every corner has a normal of the file
   bool colors = false;         // some vertex has a colour
@@ -55,6 +62,11 @@ struct ShareClosure {
 // encloses nothing.)
 bool closed_from_shares(std::span<const ShareClosure> shares);
 
+// What a share's triangle range [first, end) counts: the file's triangulation, Σ max(n_f − 2, 0)
+// (MeshFileSummary::triangles), or the triangles the tessellation draws (drawn_triangles: the
+// count sort-last rendering deals its shares in).
+enum class TriangleCounting { Triangulation, Drawn };
+
 struct MeshShare {
   // The faces [first_face, end_face) of the file over the positions they use (in file order),
   // with one normal per corner: the file's where it has one at every corner, else the whole
@@ -62,7 +74,7 @@ struct MeshShare {
   Mesh mesh;
   std::vector<std::uint32_t> file_position;  // per position of `mesh`: its index in the file
   std::size_t first_face = 0, end_face = 0;
-  std::size_t first_triangle = 0;  // triangles of the faces before first_face
+  std::size_t first_triangle = 0;  // triangles of the faces before first_face (as the range counts them)
   // The faces it owns, [owned_first_face, owned_end_face) ⊆ [first_face, end_face): the shares'
   // are disjoint and cover the mesh (a polygon cut by a boundary is kept by both, owned by one;
   // a share within one polygon owns none: an empty range).
@@ -71,20 +83,33 @@ struct MeshShare {
   MeshFileSummary whole;
 };
 
-// The summary of a mesh file (OBJ and binary PLY streamed; other formats read whole).
-MeshFileSummary summarize_mesh_file(const std::string& path);
+// The triangles of triangulate(m) that the tessellation draws (tessellated_triangle_count of a
+// MeshShape of m): those whose corners differ pairwise in position, or in texture coordinate where
+// every corner has one, or in normal where every corner has a file normal.
+std::size_t drawn_triangle_count(const Mesh& m);
 
-// The faces holding triangles [first, end) of the whole triangulation (clamped to its count; an
-// empty range keeps no face), their normals computed with `normals` where the file has none.
+// The summary of a mesh file (OBJ and binary PLY streamed; other formats read whole), its
+// world_bounds under `transform` (as are a share's).
+MeshFileSummary summarize_mesh_file(const std::string& path, const Mat4& transform = Mat4::identity());
+
+// The faces holding triangles [first, end) of the whole triangulation, or with `counting` Drawn of
+// the triangles drawn (clamped to the count; an empty range keeps no face), their normals
+// computed with `normals` where the file has none.
 MeshShare read_mesh_share(const std::string& path, std::size_t first, std::size_t end,
-                          const VertexNormalOptions& normals = {NormalWeighting::Area, 180.0});
+                          const VertexNormalOptions& normals = {NormalWeighting::Area, 180.0},
+                          TriangleCounting counting = TriangleCounting::Triangulation,
+                          const Mat4& transform = Mat4::identity());
 
 // The same from OBJ text in memory, streamed line by line as from a file (for the tests and the
 // fuzzer): `name` starts every error message, as in parse_obj.
 MeshShare parse_obj_share(std::string_view text, const std::string& name, std::size_t first, std::size_t end,
-                          const VertexNormalOptions& normals = {NormalWeighting::Area, 180.0});
+                          const VertexNormalOptions& normals = {NormalWeighting::Area, 180.0},
+                          TriangleCounting counting = TriangleCounting::Triangulation,
+                          const Mat4& transform = Mat4::identity());
 
 // The share cut from a whole mesh: what the streaming reader gives (the reference of the tests).
-MeshShare mesh_share_of(const Mesh& whole, std::size_t first, std::size_t end, const VertexNormalOptions& normals);
+MeshShare mesh_share_of(const Mesh& whole, std::size_t first, std::size_t end, const VertexNormalOptions& normals,
+                        TriangleCounting counting = TriangleCounting::Triangulation,
+                        const Mat4& transform = Mat4::identity());
 
 }  // namespace softgfx

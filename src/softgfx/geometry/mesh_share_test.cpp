@@ -49,6 +49,7 @@ void expect_same_share(const MeshShare& a, const MeshShare& b) {
   EXPECT_EQ(a.mesh.texcoord_indices, b.mesh.texcoord_indices);
   EXPECT_EQ(a.mesh.normal_indices, b.mesh.normal_indices);
   EXPECT_EQ(a.whole.triangles, b.whole.triangles);
+  EXPECT_EQ(a.whole.drawn_triangles, b.whole.drawn_triangles);
   EXPECT_EQ(a.whole.faces, b.whole.faces);
 }
 

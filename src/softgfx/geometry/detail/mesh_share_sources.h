@@ -15,9 +15,11 @@
 #include <string_view>
 #include <vector>
 
+#include <softgfx/geometry/detail/drawn_triangles.h>
 #include <softgfx/geometry/detail/line_scanner.h>
 #include <softgfx/geometry/detail/ply_stream.h>
 #include <softgfx/geometry/mesh.h>
+#include <softgfx/math/mat.h>
 #include <softgfx/geometry/mesh_share.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/input_file.h>
@@ -157,10 +159,11 @@ inline std::size_t face_triangles(std::size_t corners) { return corners >= 3 ? c
 
 // The streaming reader's passes over `open()`'s lines.  nullopt where it gives up.
 template <class Open>
-std::optional<MeshFileSummary> stream_summary(Open open) {
+std::optional<MeshFileSummary> stream_summary(Open open, const Mat4& transform) {
   try {
     ShareLines lines = open();
     MeshFileSummary s;
+    share_detail::DrawnTriangleCount drawn;
     bool every_t = true, every_n = true;
     std::string_view line;
     FaceCorners fc;
@@ -185,6 +188,7 @@ std::optional<MeshFileSummary> stream_summary(Open open) {
           if (n == 4 || n == 2) throw NotStreamed{};
           s.colors = s.colors || n == 3;
           s.bounds.add(p);
+          s.world_bounds.add(apply_affine(transform, p));
           ++s.positions;
           break;
         }
@@ -206,6 +210,7 @@ std::optional<MeshFileSummary> stream_summary(Open open) {
           ++s.faces;
           s.corners += fc.v.size();
           s.triangles += face_triangles(fc.v.size());
+          if (!drawn.add_face(fc.v, fc.t, fc.n)) throw NotStreamed{};
           every_t = every_t && std::find(fc.t.begin(), fc.t.end(), kNoIndex) == fc.t.end();
           every_n = every_n && std::find(fc.n.begin(), fc.n.end(), kNoIndex) == fc.n.end();
           break;
@@ -217,6 +222,7 @@ std::optional<MeshFileSummary> stream_summary(Open open) {
     if (s.positions >= kNoIndex || s.corners >= kNoIndex || s.faces >= kNoIndex) throw NotStreamed{};
     s.uvs = s.faces > 0 && every_t;
     s.own_normals = s.faces > 0 && every_n;
+    s.drawn_triangles = drawn.drawn(s.triangles, s.uvs, s.own_normals);
     s.streamed = true;
     return s;
   } catch (const NotStreamed&) {
@@ -338,7 +344,7 @@ template <class Open>
 class ObjShareSource {
  public:
   explicit ObjShareSource(Open open) : open_(open) {}
-  std::optional<MeshFileSummary> summary() { return stream_summary(open_); }
+  std::optional<MeshFileSummary> summary(const Mat4& transform) { return stream_summary(open_, transform); }
   template <class F> void faces(F visit) { for_each_face_line(open_(), visit); }
   template <class V> void vertices(V visit) {
     for_each_vertex_and_face<false>(open_(), visit, [](std::size_t, const FaceCorners&) {});
@@ -359,23 +365,34 @@ class ObjShareSource {
 class PlyShareSource {
  public:
   explicit PlyShareSource(const std::string& path) : path_(path) {}
-  std::optional<MeshFileSummary> summary() {
+  std::optional<MeshFileSummary> summary(const Mat4& transform) {
     try {
       layout_ = ply_detail::ply_body_layout(path_);
       MeshFileSummary s;
-      const ply_detail::PlyVertexVisit v = [&](std::size_t, const ply_detail::PlyVertex& x) { s.bounds.add(x.position); };
+      share_detail::DrawnTriangleCount drawn;
+      bool drawable = true;
+      const ply_detail::PlyVertexVisit v = [&](std::size_t, const ply_detail::PlyVertex& x) {
+        s.bounds.add(x.position);
+        s.world_bounds.add(apply_affine(transform, x.position));
+      };
       const ply_detail::PlyFaceVisit f = [&](std::size_t, std::span<const std::uint32_t> idx, std::span<const double>) {
         ++s.faces;
         s.corners += idx.size();
         s.triangles += face_triangles(idx.size());
+        // A PLY file's normals and vertex texture coordinates are per position; face texture
+        // coordinates are per corner, each its own (parse_ply).
+        const std::uint32_t corner[3] = {0, 1, 2};
+        const std::span<const std::uint32_t> t = layout_.face_uvs && idx.size() == 3 ? std::span<const std::uint32_t>(corner) : idx;
+        drawable = drawable && drawn.add_face(idx, t, idx);
       };
       ply_detail::walk_ply_body(path_, &v, &f);
-      if (s.corners >= kNoIndex) return std::nullopt;
+      if (s.corners >= kNoIndex || !drawable) return std::nullopt;
       s.positions = layout_.vertices;
       s.texcoords = layout_.face_uvs ? s.corners : layout_.vertex_uvs ? s.positions : 0;
       s.normals = layout_.normals ? s.positions : 0;
       s.uvs = (layout_.face_uvs || layout_.vertex_uvs) && s.corners > 0;
       s.own_normals = layout_.normals && s.corners > 0;
+      s.drawn_triangles = drawn.drawn(s.triangles, s.uvs, s.own_normals);
       s.colors = layout_.colors;
       s.streamed = true;
       return s;
