@@ -27,7 +27,7 @@ std::size_t tessellation_count_of(const Mesh& m) {
 }
 
 // Checks the streamed summary, the whole mesh's count and the tessellation's agree, and are `by_hand`.
-void expect_counts(const std::string& text, std::size_t by_hand, bool streamed, const std::string& what) {
+void expect_drawn_counts(const std::string& text, std::size_t by_hand, bool streamed, const std::string& what) {
   const Mesh whole = parse_obj(text, "t.obj");
   const MeshShare s = parse_obj_share(text, "t.obj", 0, 0);
   EXPECT_EQ(s.whole.streamed, streamed) << what;
@@ -36,35 +36,35 @@ void expect_counts(const std::string& text, std::size_t by_hand, bool streamed, 
   EXPECT_EQ(tessellation_count_of(whole), by_hand) << what;
 }
 
-const char* const kPositions = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 2 0 0\n";
+const char* const kDrawnCountPositions = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 2 0 0\n";
 
 TEST(MeshShareCount, TrianglesWithTwoCornersAtOnePositionAreNotDrawn) {
   // Five faces, Σ(n − 2) = 5; the two with a corner repeated are not drawn (computed normals:
   // corners at one position are one vertex).
-  expect_counts(std::string(kPositions) + "f 1 2 3\nf 2 4 3\nf 1 1 3\nf 2 5 5\nf 2 5 4\n", 3, true, "positions only");
+  expect_drawn_counts(std::string(kDrawnCountPositions) + "f 1 2 3\nf 2 4 3\nf 1 1 3\nf 2 5 5\nf 2 5 4\n", 3, true, "positions only");
 }
 
 TEST(MeshShareCount, TextureCoordinatesAtEveryCornerTellCornersApart) {
   const std::string vt = "vt 0 0\nvt 1 0\nvt 0 1\n";
   // Every corner has a texture coordinate: `f 1/1 1/2 3/3` has three vertices (drawn), `f 2/2
   // 2/2 4/3` two (not drawn).
-  expect_counts(std::string(kPositions) + vt + "f 1/1 2/2 3/3\nf 1/1 1/2 3/3\nf 2/2 2/2 4/3\n", 2, true, "every uv");
+  expect_drawn_counts(std::string(kDrawnCountPositions) + vt + "f 1/1 2/2 3/3\nf 1/1 1/2 3/3\nf 2/2 2/2 4/3\n", 2, true, "every uv");
   // One corner without one: texture coordinates are not taken, and only positions tell corners apart.
-  expect_counts(std::string(kPositions) + vt + "f 1/1 2/2 3/3\nf 1/1 1/2 3/3\nf 2 5 4\n", 2, true, "some uv");
+  expect_drawn_counts(std::string(kDrawnCountPositions) + vt + "f 1/1 2/2 3/3\nf 1/1 1/2 3/3\nf 2 5 4\n", 2, true, "some uv");
 }
 
 TEST(MeshShareCount, FileNormalsAtEveryCornerTellCornersApart) {
   const std::string vn = "vn 0 0 1\nvn 0 1 0\n";
-  expect_counts(std::string(kPositions) + vn + "f 1//1 2//1 3//1\nf 1//1 1//2 3//1\nf 2//1 2//1 4//2\n", 2, true,
+  expect_drawn_counts(std::string(kDrawnCountPositions) + vn + "f 1//1 2//1 3//1\nf 1//1 1//2 3//1\nf 2//1 2//1 4//2\n", 2, true,
                 "every normal");
 }
 
 TEST(MeshShareCount, PolygonsCountTheirTriangles) {
   // A quad and a pentagon (2 + 3 triangles) whose positions differ: all drawn, streamed.
-  expect_counts(std::string(kPositions) + "f 1 2 4 3\nf 1 5 4 3 2\n", 5, true, "polygons");
+  expect_drawn_counts(std::string(kDrawnCountPositions) + "f 1 2 4 3\nf 1 5 4 3 2\n", 5, true, "polygons");
   // A quad that repeats a position: its ear clipping decides, so the file is read whole. Its
   // triangles are (1 2 2) and one of three positions: one drawn, and the triangle beside it.
-  expect_counts(std::string(kPositions) + "f 1 2 2 3\nf 2 5 4\n", 2, false, "repeated corner");
+  expect_drawn_counts(std::string(kDrawnCountPositions) + "f 1 2 2 3\nf 2 5 4\n", 2, false, "repeated corner");
 }
 
 TEST(MeshShareCount, BinaryPlyCountsAsTheTessellation) {
