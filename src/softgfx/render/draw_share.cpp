@@ -9,6 +9,7 @@
 #include <softgfx/scene/scene.h>
 #include <softgfx/util/error.h>
 #include <softgfx/scene/tessellate.h>
+#include <softgfx/scene/triangle_share.h>
 #include <softgfx/util/parallel.h>
 
 namespace softgfx::raster_detail {
@@ -64,17 +65,14 @@ std::vector<MeshData> prepare_mesh_share(const Scene& scene, const RasterOptions
   const std::size_t n = scene.objects.size();
   std::vector<std::size_t> count(n);
   pool.parallel_for(n, [&](std::size_t i, int) { count[i] = tessellated_triangle_count(scene.objects[i], levels); });
-  std::vector<std::size_t> base(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) base[i + 1] = base[i] + count[i];
-  total = base[n];
-  const auto bound = [&](int s) { return total * static_cast<std::size_t>(s) / static_cast<std::size_t>(shares); };
-  const std::size_t first = bound(share), end = bound(share + 1);
+  const SceneTriangleShare dealt = scene_triangle_share(count, share, shares);
+  total = dealt.total;
   const float cos_crease = crease_cosine(options);
   std::vector<MeshData> meshes(n);
   pool.parallel_for(n, [&](std::size_t i, int) {
     // The object's part of the share (empty for the objects outside it, which keep their material
     // and closedness: the attribute layout depends on every mesh's).
-    const TriangleWindow window{std::clamp(first, base[i], base[i + 1]) - base[i], std::clamp(end, base[i], base[i + 1]) - base[i]};
+    const TriangleWindow& window = dealt.windows[i];
     std::size_t made = 0;
     meshes[i] = mesh_data(tessellate_window(scene.objects[i], object_levels(scene, scene.objects[i], levels), window, &made), cos_crease,
                           wants_uv_tangents(scene, scene.objects[i].material));
