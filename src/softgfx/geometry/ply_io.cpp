@@ -114,6 +114,21 @@ T load(const unsigned char* p, bool swap) {
   return v;
 }
 
+// One binary value of type t at q, its bytes swapped when the file's order is not the machine's.
+double ply_binary_value(PlyType t, const unsigned char* q, bool swap) {
+  switch (t) {
+    case PlyType::Int8: return static_cast<double>(static_cast<std::int8_t>(*q));
+    case PlyType::UInt8: return static_cast<double>(*q);
+    case PlyType::Int16: return static_cast<double>(load<std::int16_t, std::uint16_t>(q, swap));
+    case PlyType::UInt16: return static_cast<double>(load<std::uint16_t, std::uint16_t>(q, swap));
+    case PlyType::Int32: return static_cast<double>(load<std::int32_t, std::uint32_t>(q, swap));
+    case PlyType::UInt32: return static_cast<double>(load<std::uint32_t, std::uint32_t>(q, swap));
+    case PlyType::Float32: return static_cast<double>(load<float, std::uint32_t>(q, swap));
+    case PlyType::Float64: return load<double, std::uint64_t>(q, swap);
+  }
+  return 0;
+}
+
 // The binary body: values at a cursor, errors naming the element and byte offset.
 class BinaryReader {
  public:
@@ -135,17 +150,7 @@ class BinaryReader {
     if (static_cast<std::size_t>(end_ - p_) < n) error("the file ends inside the element");
     const unsigned char* q = p_;
     p_ += n;
-    switch (t) {
-      case PlyType::Int8: return static_cast<double>(static_cast<std::int8_t>(*q));
-      case PlyType::UInt8: return static_cast<double>(*q);
-      case PlyType::Int16: return static_cast<double>(load<std::int16_t, std::uint16_t>(q, swap_));
-      case PlyType::UInt16: return static_cast<double>(load<std::uint16_t, std::uint16_t>(q, swap_));
-      case PlyType::Int32: return static_cast<double>(load<std::int32_t, std::uint32_t>(q, swap_));
-      case PlyType::UInt32: return static_cast<double>(load<std::uint32_t, std::uint32_t>(q, swap_));
-      case PlyType::Float32: return static_cast<double>(load<float, std::uint32_t>(q, swap_));
-      case PlyType::Float64: return load<double, std::uint64_t>(q, swap_);
-    }
-    return 0;
+    return ply_binary_value(t, q, swap_);
   }
   double finite_value(PlyType t) {
     const double v = value(t);
@@ -588,17 +593,7 @@ class ChunkedBinaryReader {
   double value(PlyType t) {
     const std::size_t n = type_size(t);
     const unsigned char* q = need(n);
-    switch (t) {
-      case PlyType::Int8: return static_cast<double>(static_cast<std::int8_t>(*q));
-      case PlyType::UInt8: return static_cast<double>(*q);
-      case PlyType::Int16: return static_cast<double>(load<std::int16_t, std::uint16_t>(q, swap_));
-      case PlyType::UInt16: return static_cast<double>(load<std::uint16_t, std::uint16_t>(q, swap_));
-      case PlyType::Int32: return static_cast<double>(load<std::int32_t, std::uint32_t>(q, swap_));
-      case PlyType::UInt32: return static_cast<double>(load<std::uint32_t, std::uint32_t>(q, swap_));
-      case PlyType::Float32: return static_cast<double>(load<float, std::uint32_t>(q, swap_));
-      case PlyType::Float64: return load<double, std::uint64_t>(q, swap_);
-    }
-    return 0;
+    return ply_binary_value(t, q, swap_);
   }
   double finite_value(PlyType t) {
     const double v = value(t);

@@ -233,13 +233,14 @@ std::optional<MeshFileSummary> stream_summary(Open open, const Mat4& transform) 
   }
 }
 
-// Calls visit(f, corners) for every face line, after the summary pass has validated the text.
 // What pass 4 keeps: per file position, texture coordinate and normal its new index, or kNoIndex.
 struct KeptElements {
   std::vector<std::uint32_t> positions, texcoords, normals;
   bool colors = false;  // some vertex of the file has a colour
 };
 
+// Calls visit(f, corners) for every face line, after the summary pass has validated the text; with
+// keep and kept, also copies the vertex elements keep marks into kept.
 template <class Visit>
 void for_each_face_line(ShareLines lines, Visit visit, const KeptElements* keep = nullptr, Mesh* kept = nullptr) {
   std::size_t positions = 0, texcoords = 0, normals = 0, faces = 0;
