@@ -26,8 +26,8 @@
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
+#include <memory>
 #include <mutex>
-#include <optional>
 
 #include <softgfx/util/error.h>
 #include <softgfx/util/huge_pages.h>
@@ -216,7 +216,7 @@ class Builder {
     if (n == 0) return bvh;
     // Whole 2 MiB pages (util/huge_pages.h), first touched by the records themselves (no zeroing
     // pass; PrimRef is an implicit-lifetime type, as BvhNode in HugeBuffer below).
-    refs_memory_.emplace(std::size_t{n} * sizeof(PrimRef));
+    refs_memory_ = std::make_unique<HugeBuffer>(std::size_t{n} * sizeof(PrimRef));
     refs_ = static_cast<PrimRef*>(refs_memory_->data);
     // The records and the root's boxes in one pass, in chunks (in parallel on a pool); boxes merge
     // exactly in any order.
@@ -636,7 +636,9 @@ class Builder {
   int bins_;
   std::span<const Aabb> bounds_;
   std::span<const Vec3f> centers_;
-  std::optional<HugeBuffer> refs_memory_;
+  // (A unique_ptr rather than std::optional: g++ 12 at -O1 warns that an optional's members
+  // "may be used uninitialized" in its destructor.)
+  std::unique_ptr<HugeBuffer> refs_memory_;
   PrimRef* refs_ = nullptr;  // n records in refs_memory_
 };
 
