@@ -2,8 +2,8 @@
 // portable_trig.h) and its kernel k_tan.c (Sun Microsystems, 1993; also musl's __tan.c), in plain
 // IEEE double operations, so a build that does not contract them into FMAs gets the same bits
 // natively and in WebAssembly, where std::tan comes from two C libraries (glibc and musl round
-// about one argument in thirty differently).  Error below 1 ulp, like fdlibm's.  Domain: as
-// portable_trig.h, |x| < 2^19·π/2; beyond it the C library's tan is used.
+// about one argument in thirty differently).  Error below 1 ulp, like fdlibm's.  Domain: every
+// finite x, reduced as in portable_trig.h (Payne–Hanek beyond 2^20·π/2), as musl does.
 //
 // Derived from fdlibm's s_tan.c and k_tan.c, whose notice asks to be kept:
 //   Copyright (C) 1993 by Sun Microsystems, Inc. All rights reserved.
@@ -84,9 +84,8 @@ inline double portable_tan(double x) {
     return portable_tan_detail::kernel_tan(x, 0.0, false);
   }
   if (ix >= 0x7ff00000u) return x - x;
-  if (ix >= kReductionLimitWord) return std::tan(x);
   double y0, y1;
-  const int n = reduce_pio2(x, y0, y1);
+  const int n = reduce_pio2_any(x, y0, y1);
   return portable_tan_detail::kernel_tan(y0, y1, (n & 1) != 0);
 }
 

@@ -100,7 +100,46 @@ TEST(PortableTan, PublishedValuesIdentitiesAndSpecialCases) {
   EXPECT_TRUE(std::isnan(portable_tan(inf)));
   EXPECT_TRUE(std::isnan(portable_tan(-inf)));
   EXPECT_TRUE(std::isnan(portable_tan(std::numeric_limits<double>::quiet_NaN())));
-  EXPECT_EQ(portable_tan(1e7), std::tan(1e7));  // beyond the reduction's domain: the C library's
+}
+
+TEST(PortableTan, BitForBitMuslsTanAtLargeArgumentsWhereGlibcRoundsOtherwise) {
+  // {x, tan x} as Emscripten 3.1.6's musl computes them beyond the three-part reduction's limit
+  // (2^20·π/2, but the first row), where the reduction uses the 1584-bit table of 2/π: the first
+  // twelve rows arguments where glibc's tan gives other bits, the last four where both agree.
+  constexpr std::uint64_t musl[][2] = {
+      {0x41217da7a001a0caull, 0x3fcbf948deba6e18ull},  // 573139.81251242128
+      {0xc2a650a0ca761739ull, 0x3ff7e47b9757d0adull},  // -12267775408907.611
+      {0xc50629d06420e8e4ull, 0xbfe7010d8aa2fa50ull},  // -3.3492286493886872e+24
+      {0x4b5a8e3f08e5da0dull, 0x3ff8dd4221cfaa8aull},  // 1.0174103547313064e+55
+      {0xd20fd2c5ea1d40feull, 0xbfd9e4f85abd4cfcull},  // -1.9783103350360551e+87
+      {0x58a0ff791f30de87ull, 0x3fe0e80c49bf4f50ull},  // 8.5728385658904545e+118
+      {0x5f7503f73393d84eull, 0xc02d89e57e08c43full},  // 6.8791910025528992e+151
+      {0xe5763bf1391918beull, 0xbfde4db738dfdf52ull},  // -5.7663093500110182e+180
+      {0x6c54f9bdc58781e2ull, 0xbfeac5d040703682ull},  // 7.0613922423695311e+213
+      {0xf30a07999dcb0000ull, 0xbfead8e74e88d358ull},  // -1.4218554048497685e+246
+      {0xf969299c88297e60ull, 0xbfe3fe4a0379c7b2ull},  // -6.9694834731942931e+276
+      {0x7fef53669894db49ull, 0x4002ae69dfc8a5a0ull},  // 1.7598171023222334e+308
+      {0x41200406ca5304e9ull, 0x3fd6cf94aa7d10acull},  // 524803.39516463608
+      {0xd01fe0dd93a9f35full, 0xbf99f3bda070f5a2ull},  // -9.2281608419483592e+77
+      {0x68254c6ac91f3113ull, 0xbffeb363f8e59d84ull},  // 4.8586580828921705e+193
+      {0x7fefa831b6fa543dull, 0x40118eabf3e82ee8ull},  // 1.778424593972373e+308
+  };
+  for (const auto& row : musl) {
+    const double x = tan_test_from_bits(row[0]);
+    EXPECT_EQ(portable_tan(x), tan_test_from_bits(row[1])) << x;
+  }
+}
+
+TEST(PortableTan, HugeArgumentsAreOddAndSineOverCosine) {
+  // Exponents 20 … 1023: the reduced argument is shared, so tan = sin/cos to the rounding of the
+  // three (relative to 1 + tan², tan's condition number).
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> mant(1, 2), expo(20, 1024);
+  for (int i = 0; i < 20000; ++i) {
+    const double x = std::ldexp(mant(rng), static_cast<int>(expo(rng))), t = portable_tan(x);
+    EXPECT_EQ(portable_tan(-x), -t);
+    EXPECT_NEAR(t, portable_sin(x) / portable_cos(x), 4e-16 * (1 + t * t)) << x;
+  }
 }
 
 }  // namespace

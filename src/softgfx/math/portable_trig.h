@@ -3,9 +3,10 @@
 // its kernel polynomials k_sin.c / k_cos.c (Sun Microsystems, 1993; also musl's), in plain IEEE
 // double operations, so a build that does not contract them into FMAs gets the same bits natively
 // and in WebAssembly, where std::sin and std::cos come from two C libraries (glibc and musl round
-// about one argument in thirty differently).  Error below 1 ulp, like fdlibm's.  Domain: the
-// reduction covers |x| < 2^19·π/2 (about 823 550), which every angle of a tessellation or a view
-// is; beyond it (where fdlibm needs its 1584-bit table of 2/π) the C library's functions are used.
+// about one argument in thirty differently).  Error below 1 ulp, like fdlibm's.  Domain: every
+// finite x; below 2^20·π/2 (about 1.65·10^6, every angle of a tessellation or a view) the three-part
+// reduction here, beyond it fdlibm's Payne–Hanek reduction with its 1584-bit table of 2/π
+// (payne_hanek_reduction.h), as musl does.
 //
 // Derived from fdlibm's s_sin.c, s_cos.c, k_sin.c, k_cos.c and e_rem_pio2.c, whose notice asks to
 // be kept:
@@ -14,6 +15,8 @@
 //   Permission to use, copy, modify, and distribute this software is freely granted, provided
 //   that this notice is preserved.
 #pragma once
+
+#include <softgfx/math/payne_hanek_reduction.h>
 
 #include <cmath>
 #include <cstdint>
@@ -63,7 +66,7 @@ inline double kernel_cos(double x, double y) {
   return a - (hz - (z * r - x * y));
 }
 
-// x − n·π/2 = y0 + y1 with |y0 + y1| ≤ π/4 (about), for 2^-27 ≤ |x| < 2^19·π/2; returns n.
+// x − n·π/2 = y0 + y1 with |y0 + y1| ≤ π/4 (about), for 2^-27 ≤ |x| < 2^20·π/2; returns n.
 // n = round(x·2/π); π/2 in three parts of 33 bits (pio2_1 + pio2_2 + pio2_3, each with its tail)
 // so that n·pio2_k is exact; the second and third parts are used only where the first
 // subtraction cancelled more than 16 (then 49) bits, i.e. x near a multiple of π/2.
@@ -98,7 +101,13 @@ inline int reduce_pio2(double x, double& y0, double& y1) {
 }
 
 constexpr std::uint32_t kPio4HighWord = 0x3fe921fbu;      // |x| ≤ π/4 (about)
-constexpr std::uint32_t kReductionLimitWord = 0x413921fbu;  // |x| < 2^19·π/2
+constexpr std::uint32_t kReductionLimitWord = 0x413921fbu;  // |x| < 2^20·π/2 (fdlibm's medium case)
+
+// x − n·π/2 = y0 + y1 for every finite |x| > π/4 (about); returns n (mod 8 beyond 2^20·π/2).
+inline int reduce_pio2_any(double x, double& y0, double& y1) {
+  if ((trig_high_word(x) & 0x7fffffffu) >= kReductionLimitWord) return reduce_pio2_large(x, y0, y1);
+  return reduce_pio2(x, y0, y1);
+}
 
 }  // namespace portable_trig_detail
 
@@ -108,9 +117,8 @@ inline double portable_sin(double x) {
   const std::uint32_t ix = trig_high_word(x) & 0x7fffffffu;
   if (ix <= kPio4HighWord) return kernel_sin(x, 0.0, true);
   if (ix >= 0x7ff00000u) return x - x;
-  if (ix >= kReductionLimitWord) return std::sin(x);
   double y0, y1;
-  switch (reduce_pio2(x, y0, y1) & 3) {
+  switch (reduce_pio2_any(x, y0, y1) & 3) {
     case 0: return kernel_sin(y0, y1, false);
     case 1: return kernel_cos(y0, y1);
     case 2: return -kernel_sin(y0, y1, false);
@@ -124,9 +132,8 @@ inline double portable_cos(double x) {
   const std::uint32_t ix = trig_high_word(x) & 0x7fffffffu;
   if (ix <= kPio4HighWord) return kernel_cos(x, 0.0);
   if (ix >= 0x7ff00000u) return x - x;
-  if (ix >= kReductionLimitWord) return std::cos(x);
   double y0, y1;
-  switch (reduce_pio2(x, y0, y1) & 3) {
+  switch (reduce_pio2_any(x, y0, y1) & 3) {
     case 0: return kernel_cos(y0, y1);
     case 1: return -kernel_sin(y0, y1, false);
     case 2: return -kernel_cos(y0, y1);

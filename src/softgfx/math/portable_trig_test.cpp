@@ -87,9 +87,22 @@ TEST(PortableTrig, SpecialCasesAreCs) {
   EXPECT_TRUE(std::isnan(portable_sin(inf)));
   EXPECT_TRUE(std::isnan(portable_cos(-inf)));
   EXPECT_TRUE(std::isnan(portable_sin(std::numeric_limits<double>::quiet_NaN())));
-  // Beyond the reduction's domain, the C library's values.
-  EXPECT_EQ(portable_sin(1e7), std::sin(1e7));
-  EXPECT_EQ(portable_cos(-3e9), std::cos(-3e9));
+  // The largest doubles reduce too.
+  EXPECT_TRUE(std::isfinite(portable_sin(std::numeric_limits<double>::max())));
+  EXPECT_EQ(portable_cos(-std::numeric_limits<double>::max()), portable_cos(std::numeric_limits<double>::max()));
+}
+
+TEST(PortableTrig, HugeArgumentsStayOnTheUnitCircle) {
+  // Exponents 20 … 1023, both signs: the reduction by the 1584-bit table of 2/π leaves a remainder
+  // good to about 2^-100, so sin² + cos² = 1 to the kernels' rounding, sin odd and cos even.
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> mant(1, 2), expo(20, 1024);
+  for (int i = 0; i < 20000; ++i) {
+    const double x = std::ldexp(mant(rng), static_cast<int>(expo(rng))), s = portable_sin(x), c = portable_cos(x);
+    EXPECT_NEAR(s * s + c * c, 1.0, 4.5e-16) << x;
+    EXPECT_EQ(portable_sin(-x), -s);
+    EXPECT_EQ(portable_cos(-x), c);
+  }
 }
 
 }  // namespace
