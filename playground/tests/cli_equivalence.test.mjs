@@ -68,6 +68,9 @@ const extra = [
   // 3D rotations, cavalier and cabinet projections (sin, cos), a B-spline's joint angles (atan2),
   // spectra (pow, exp, expm1) and ray-cast form factors (the hemisphere's sin, cos).
   ['transform', 'rotate_x(30) rotate_y(17.3) rotate_z(71)', '--apply', '1,2,3 0.3,-1,2'],
+  // Angles beyond 2^20·π/2 radians: the Payne–Hanek reduction, not the C library's.
+  ['transform', 'rotate(123456789012.5) rotate(-7.3e200)', '--digits', '15'],
+  ['transform', 'rotate_x(9.87e15) rotate_z(-4.4e11) rotate_y(1e300)', '--apply', '1,2,3', '--digits', '15'],
   ['transform', 'rotate_axis(0,0,0,1,2,3,41)', '--json'], ['transform', 'cavalier(30) cabinet(63.4)', '--apply', '1,2,3'],
   ['curve', 'bspline', '--points', '0,0,0 1,3,1 2,1.7,-1 3,0.2,0.5 4,1.1,2 5,2.9,0.3 6,0,1', '--degree', '2', '--knots', '0,0,0,1,1,2,2,3,3,3', '--samples', '2', '--joints', '--json'],
   ['curve', 'bspline', '--points', '0,0 1,1 2,1.3 3,0 4,2.3 5,1 6,0', '--degree', '3', '--knots', '0,0,0,0,1,1,1,2,2,2,2', '--samples', '2', '--joints'],
