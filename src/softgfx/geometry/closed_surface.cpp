@@ -8,8 +8,29 @@
 #include <cstdint>
 #include <vector>
 
+#include <softgfx/util/huge_pages.h>
+
 namespace softgfx {
 namespace {
+
+// The test's scratch memory in one block: the welded indices (then the marks), the edge runs, and
+// the edge targets, whose room the welding table uses first (it is dead before they are placed).
+// Fresh memory costs a page fault per 4 KiB page, ~2.3 µs on a virtual machine (a 0.8 MB array:
+// 0.5 ms); one block of 1 MiB or more is in whole 2 MiB pages (util/huge_pages.h), ~0.05 ms each.
+// Not zeroed: every part is filled before it is read.
+class ClosedTestScratch {
+ public:
+  explicit ClosedTestScratch(std::size_t count)
+      : bytes_(count * sizeof(std::uint32_t)), data_(static_cast<std::uint32_t*>(allocate_huge_pages(bytes_))) {}
+  ~ClosedTestScratch() { free_huge_pages(data_, bytes_); }
+  ClosedTestScratch(const ClosedTestScratch&) = delete;
+  ClosedTestScratch& operator=(const ClosedTestScratch&) = delete;
+  std::uint32_t* data() const { return data_; }
+
+ private:
+  std::size_t bytes_;
+  std::uint32_t* data_;
+};
 
 // Every face a triangle (face f: corners 3f .. 3f+2): the loops below then need no face spans.
 bool faces_are_triangles(const Mesh& m) {
@@ -22,9 +43,10 @@ bool faces_are_triangles(const Mesh& m) {
 
 // The welded index of every position: the index of the first position equal to it (operator==,
 // so 0 and −0 weld; a NaN welds with nothing).  An open-addressing table over the coordinates'
-// bits, sized to a power of two at least 1.5 times the positions (load at most 2/3): no
-// allocation per entry.
-std::vector<std::uint32_t> weld_equal_positions(const std::vector<Vec3>& positions) {
+// bits, sized to a power of two at least 1.5 times the positions (load at most 2/3,
+// weld_table_size): no allocation per entry.  Into remap[0, positions), with `slot` the table.
+std::size_t weld_table_size(std::size_t positions) { return std::bit_ceil(std::max<std::size_t>(16, positions + positions / 2)); }
+void weld_equal_positions(const std::vector<Vec3>& positions, std::uint32_t* slot, std::uint32_t* remap) {
   auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x == 0 ? 0.0 : x); };  // −0 hashes as 0
   auto hash = [&](const Vec3& p) {
     std::uint64_t h = bits(p.x) * 0x9E3779B97F4A7C15ull;
@@ -32,9 +54,8 @@ std::vector<std::uint32_t> weld_equal_positions(const std::vector<Vec3>& positio
     h = (h ^ (h >> 32) ^ bits(p.z)) * 0x94D049BB133111EBull;
     return h ^ (h >> 31);
   };
-  const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(16, positions.size() + positions.size() / 2));
-  std::vector<std::uint32_t> slot(capacity, kNoIndex);  // a first position, or kNoIndex when free
-  std::vector<std::uint32_t> remap(positions.size());
+  const std::size_t capacity = weld_table_size(positions.size());
+  std::fill(slot, slot + capacity, kNoIndex);  // a first position, or kNoIndex when free
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const Vec3& p = positions[i];
     std::size_t s = hash(p) & (capacity - 1);
@@ -42,7 +63,6 @@ std::vector<std::uint32_t> weld_equal_positions(const std::vector<Vec3>& positio
     if (slot[s] == kNoIndex) slot[s] = static_cast<std::uint32_t>(i);
     remap[i] = slot[s];
   }
-  return remap;
 }
 
 // Every directed edge a → b of the faces over the welded vertices (`remap`, below `vertices`)
@@ -50,8 +70,10 @@ std::vector<std::uint32_t> weld_equal_positions(const std::vector<Vec3>& positio
 // (a counting sort: the targets of a's edges are one run); a repeat is a target met twice in a
 // run, and b → a is a search in b's run (by bisection in a long run, sorted).  O(E log valence),
 // no hashing.
-// (`remap` is taken over: once the edges are placed, its memory holds the marks below.)
-bool edges_pair_up(const Mesh& mesh, std::vector<std::uint32_t> remap, std::size_t vertices) {
+// (`remap` is taken over: once the edges are placed, its memory holds the marks below.)  `run`
+// has room for vertices + 1 entries, `target` for one per corner (at least the edges).
+bool edges_pair_up(const Mesh& mesh, std::uint32_t* remap, std::size_t vertices, std::uint32_t* run,
+                   std::uint32_t* target) {
   const bool triangles = faces_are_triangles(mesh);
   auto for_each_edge = [&](auto visit) {
     if (triangles) {  // corners 3f, 3f+1, 3f+2: no face spans, no modulo
@@ -72,26 +94,25 @@ bool edges_pair_up(const Mesh& mesh, std::vector<std::uint32_t> remap, std::size
       }
     }
   };
-  std::vector<std::uint32_t> run(vertices + 1, 0);  // edges leaving a: targets [run[a], run[a+1])
+  std::fill(run, run + vertices + 1, 0u);  // edges leaving a: targets [run[a], run[a+1])
   for_each_edge([&](std::uint32_t a, std::uint32_t) { ++run[a + 1]; });
   for (std::size_t v = 0; v < vertices; ++v) run[v + 1] += run[v];
   const std::uint32_t edges = run[vertices];
   if (edges == 0) return false;
   // Placed through run[a + 1] moved down one to a's start: once a's edges are in, it is a's end,
   // which is a + 1's start, and run is as before.
-  std::copy_backward(run.begin(), run.end() - 1, run.end());
+  std::copy_backward(run, run + vertices, run + vertices + 1);
   run[0] = 0;
-  std::vector<std::uint32_t> target(edges);
   for_each_edge([&](std::uint32_t a, std::uint32_t b) { target[run[a + 1]++] = b; });
   // A short run (the usual valence) is searched as it stands for a reverse edge; a long one is
   // sorted first, and searched by bisection (no quadratic cost at a hub).
   constexpr std::uint32_t kShortRun = 12;
   auto is_short = [&](std::size_t v) { return run[v + 1] - run[v] <= kShortRun; };
   for (std::size_t v = 0; v < vertices; ++v)
-    if (!is_short(v)) std::sort(target.begin() + run[v], target.begin() + run[v + 1]);
+    if (!is_short(v)) std::sort(target + run[v], target + run[v + 1]);
   auto in_run = [&](std::uint32_t b, std::uint32_t a) {
-    const std::uint32_t* first = target.data() + run[b];
-    const std::uint32_t* last = target.data() + run[b + 1];
+    const std::uint32_t* first = target + run[b];
+    const std::uint32_t* last = target + run[b + 1];
     if (!is_short(b)) return std::binary_search(first, last, a);
     for (; first != last; ++first)
       if (*first == a) return true;
@@ -103,8 +124,8 @@ bool edges_pair_up(const Mesh& mesh, std::vector<std::uint32_t> remap, std::size
   // That suffices: the steps b − a of all edges sum to 0 (each face is a cycle), the up edges'
   // reverses (distinct down edges, as nothing repeats) cancel the up edges' steps, so the
   // remaining down edges' steps, each negative, sum to 0: there are none.
-  std::vector<std::uint32_t>& marked = remap;
-  std::fill(marked.begin(), marked.end(), kNoIndex);
+  std::uint32_t* marked = remap;
+  std::fill(marked, marked + vertices, kNoIndex);
   for (std::size_t a = 0; a < vertices; ++a) {
     const auto from = static_cast<std::uint32_t>(a);
     for (std::uint32_t i = run[a]; i < run[a + 1]; ++i) {
@@ -123,7 +144,14 @@ bool is_closed_surface(const Mesh& mesh) {
   // Weld equal positions (files often split vertices along texture seams).
   // Watertight and consistently oriented ⇔ every directed edge a → b occurs exactly once and so
   // does its reverse b → a (each edge has two faces that traverse it in opposite directions).
-  if (!edges_pair_up(mesh, weld_equal_positions(mesh.positions), mesh.positions.size())) return false;
+  // Scratch: remap [0, n), run [n, 2n + 1), then the welding table and, after it, the targets.
+  const std::size_t n = mesh.positions.size();
+  const ClosedTestScratch scratch(2 * n + 1 + std::max(weld_table_size(n), mesh.corner_count()));
+  std::uint32_t* remap = scratch.data();
+  std::uint32_t* run = remap + n;
+  std::uint32_t* rest = run + n + 1;
+  weld_equal_positions(mesh.positions, rest, remap);
+  if (!edges_pair_up(mesh, remap, n, run, rest)) return false;
   // Outward: the signed volume Σ a·(b × c)/6 over a fan of every face is positive.
   // (At the positions themselves, not their welded ones: a welded position equals its own but
   // for the sign of a zero coordinate, which changes no nonzero term or sum, so not the sign of

@@ -161,15 +161,45 @@ void SceneGeometry::add_triangle(Vec3f v0, Vec3f v1, Vec3f v2, PrimTag tag, cons
   shading_.push_back(ref);
 }
 
+SceneGeometry::ShadingRef SceneGeometry::mesh_attributes(const TriangleMesh& tm) {
+  const std::size_t nv = tm.positions.size();
+  ShadingRef ref;
+  ref.has_normals = tm.normals.size() == nv;
+  ref.has_uvs = tm.uvs.size() == nv;
+  ref.has_radiance = tm.colors.size() == nv;
+  ref.has_tangents = tm.tangents.size() == nv;
+  return ref;
+}
+
 void SceneGeometry::add_mesh(const TriangleMesh& tm, PrimTag tag) {
   const std::size_t nv = tm.positions.size();
-  const bool normals = tm.normals.size() == nv, uvs = tm.uvs.size() == nv, radiance = tm.colors.size() == nv;
-  const bool tangents = tm.tangents.size() == nv;
-  const bool any = normals || uvs || radiance || tangents;
+  const ShadingRef has = mesh_attributes(tm);
+  const bool normals = has.has_normals, uvs = has.has_uvs, radiance = has.has_radiance, tangents = has.has_tangents;
   std::uint32_t first = 0;
-  if (any)
+  if (normals || uvs || radiance || tangents)
     first = add_shading_vertices(nv, normals ? tm.normals.data() : nullptr, uvs ? tm.uvs.data() : nullptr,
                                  radiance ? tm.colors.data() : nullptr, tangents ? tm.tangents.data() : nullptr);
+  add_mesh_triangles(tm, tag, has, first);
+}
+
+void SceneGeometry::add_mesh(TriangleMesh&& tm, PrimTag tag) {
+  const std::size_t nv = tm.positions.size();
+  const ShadingRef has = mesh_attributes(tm);
+  if (shading_vertices_ != 0 || nv >= (1u << 31) ||
+      !(has.has_normals || has.has_uvs || has.has_radiance || has.has_tangents))
+    return add_mesh(static_cast<const TriangleMesh&>(tm), tag);
+  // The geometry's first shading vertices: every attribute array is still empty, and becomes the
+  // mesh's own (what add_shading_vertices would copy, without a second fresh array of its size).
+  if (has.has_normals) vertex_normals_ = std::move(tm.normals);
+  if (has.has_uvs) vertex_uvs_ = std::move(tm.uvs);
+  if (has.has_radiance) vertex_radiance_ = std::move(tm.colors);
+  if (has.has_tangents) vertex_tangents_ = std::move(tm.tangents);
+  shading_vertices_ = nv;
+  add_mesh_triangles(tm, tag, has, 0);
+}
+
+void SceneGeometry::add_mesh_triangles(const TriangleMesh& tm, PrimTag tag, ShadingRef has, std::uint32_t first) {
+  const bool any = has.has_normals || has.has_uvs || has.has_radiance || has.has_tangents;
   // add() and the appends inlined, into the room reserved for them (no call per triangle).
   const std::size_t n = tm.triangles.size();
   if (kinds_.size() + n > (std::size_t{1} << 31)) fail("ray tracer: too many primitives");
@@ -184,11 +214,7 @@ void SceneGeometry::add_mesh(const TriangleMesh& tm, PrimTag tag) {
     tags_.push_back(tag);
     bounds_.push_back(b);
     triangles_.push_back({v0, v1, v2});
-    ShadingRef ref;
-    ref.has_normals = normals;
-    ref.has_uvs = uvs;
-    ref.has_radiance = radiance;
-    ref.has_tangents = tangents;
+    ShadingRef ref = has;
     if (any) ref.vertex = {first + t[0], first + t[1], first + t[2]};
     shading_.push_back(ref);
   }
@@ -232,7 +258,7 @@ SceneGeometry scene_geometry(const Scene& scene) {
     try {
       // Every renderer's preparation (scene/tessellate.h), the analytic shapes kept exact.
       const TessellationLevels levels = object_levels(scene, obj, {});
-      const TriangleMesh tm = prepare_object(obj, levels, AnalyticShapes::Keep);
+      TriangleMesh tm = prepare_object(obj, levels, AnalyticShapes::Keep);
       const PrimTag tag{id, tm.closed, levels.tangents};
       if (const auto* s = std::get_if<SphereShape>(&obj.shape)) {
         geo.add_sphere(s->center, s->radius, m, tag);
@@ -245,7 +271,7 @@ SceneGeometry scene_geometry(const Scene& scene) {
       } else if (const auto* b = std::get_if<BoxShape>(&obj.shape)) {
         geo.add_box(b->min, b->max, m, tag);
       } else {
-        geo.add_mesh(tm, tag);
+        geo.add_mesh(std::move(tm), tag);
       }
     } catch (const Error& e) {
       fail(obj.name + ": " + e.what());

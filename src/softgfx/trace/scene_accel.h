@@ -72,6 +72,9 @@ class SceneGeometry {
   // and baked radiance it has), each as add_triangle would add it: its vertex attributes are
   // shared by index, not copied per triangle.
   void add_mesh(const TriangleMesh& mesh, PrimTag tag);
+  // The same, taking the mesh's vertex attribute arrays over where they are the geometry's first
+  // (moved, not copied: no second fresh array of the same size).
+  void add_mesh(TriangleMesh&& mesh, PrimTag tag);
 
  private:
   friend class SceneAccel;
@@ -97,6 +100,10 @@ class SceneGeometry {
     std::array<std::uint32_t, 3> vertex{};
     bool has_normals = false, has_uvs = false, has_radiance = false, has_tangents = false;
   };
+  // Which vertex attributes a tessellated mesh has (one per position), and its triangles added
+  // with those attributes at its vertices numbered from `first`.
+  static ShadingRef mesh_attributes(const TriangleMesh& tm);
+  void add_mesh_triangles(const TriangleMesh& tm, PrimTag tag, ShadingRef has, std::uint32_t first);
   // Appends `count` shading vertices (the attributes given, null for none) and returns the first.
   std::uint32_t add_shading_vertices(std::size_t count, const Vec3f* normals, const Vec2f* uvs, const Vec3f* radiance,
                                      const Vec3f* tangents);
