@@ -6,31 +6,11 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <memory>
 #include <vector>
-
-#include <softgfx/util/huge_pages.h>
 
 namespace softgfx {
 namespace {
-
-// The test's scratch memory in one block: the welded indices (then the marks), the edge runs, and
-// the edge targets, whose room the welding table uses first (it is dead before they are placed).
-// Fresh memory costs a page fault per 4 KiB page, ~2.3 µs on a virtual machine (a 0.8 MB array:
-// 0.5 ms); one block of 1 MiB or more is in whole 2 MiB pages (util/huge_pages.h), ~0.05 ms each.
-// Not zeroed: every part is filled before it is read.
-class ClosedTestScratch {
- public:
-  explicit ClosedTestScratch(std::size_t count)
-      : bytes_(count * sizeof(std::uint32_t)), data_(static_cast<std::uint32_t*>(allocate_huge_pages(bytes_))) {}
-  ~ClosedTestScratch() { free_huge_pages(data_, bytes_); }
-  ClosedTestScratch(const ClosedTestScratch&) = delete;
-  ClosedTestScratch& operator=(const ClosedTestScratch&) = delete;
-  std::uint32_t* data() const { return data_; }
-
- private:
-  std::size_t bytes_;
-  std::uint32_t* data_;
-};
 
 // Every face a triangle (face f: corners 3f .. 3f+2): the loops below then need no face spans.
 bool faces_are_triangles(const Mesh& m) {
@@ -138,16 +118,32 @@ bool edges_pair_up(const Mesh& mesh, std::uint32_t* remap, std::size_t vertices,
   return true;
 }
 
+// Uninitialised room for `count` indices (std::allocator: no zeroing, unlike a vector).
+struct ClosedTestScratch {
+  explicit ClosedTestScratch(std::size_t n) : count(n), data(std::allocator<std::uint32_t>().allocate(n)) {}
+  ~ClosedTestScratch() { std::allocator<std::uint32_t>().deallocate(data, count); }
+  ClosedTestScratch(const ClosedTestScratch&) = delete;
+  ClosedTestScratch& operator=(const ClosedTestScratch&) = delete;
+  std::size_t count;
+  std::uint32_t* data;
+};
+
 }  // namespace
 
 bool is_closed_surface(const Mesh& mesh) {
   // Weld equal positions (files often split vertices along texture seams).
   // Watertight and consistently oriented ⇔ every directed edge a → b occurs exactly once and so
   // does its reverse b → a (each edge has two faces that traverse it in opposite directions).
-  // Scratch: remap [0, n), run [n, 2n + 1), then the welding table and, after it, the targets.
+  // Scratch in one block: remap [0, n) (the welded indices, then the marks), run [n, 2n + 1) (the
+  // edge runs), then the welding table, whose room the edge targets take once it is dead.  Fresh
+  // memory costs a page fault per 4 KiB page (~2.3 µs on a virtual machine: 0.5 ms for the 0.8 MB
+  // of a 70k-triangle mesh's edges); one block fits where the tessellation's freed arrays were.
+  // (Whole 2 MiB pages were tried: one fault, but a fresh huge page cost the process more kernel
+  // time than the reused memory.)  Not zeroed: every part is filled before it is read.
   const std::size_t n = mesh.positions.size();
-  const ClosedTestScratch scratch(2 * n + 1 + std::max(weld_table_size(n), mesh.corner_count()));
-  std::uint32_t* remap = scratch.data();
+  const std::size_t count = 2 * n + 1 + std::max(weld_table_size(n), mesh.corner_count());
+  const ClosedTestScratch scratch(count);
+  std::uint32_t* remap = scratch.data;
   std::uint32_t* run = remap + n;
   std::uint32_t* rest = run + n + 1;
   weld_equal_positions(mesh.positions, rest, remap);

@@ -7,6 +7,7 @@
 
 #include <softgfx/math/portable_atan2.h>
 #include <softgfx/math/portable_trig.h>
+#include <softgfx/util/prefault.h>
 
 namespace softgfx {
 
@@ -193,6 +194,8 @@ bool smooth_corner_normals(const Mesh& mesh, NormalWeighting weighting, CornerNo
   // The sums are accumulated in out.normals itself and then packed: used vertex v's normal
   // moves to its rank among the used vertices (≤ v), so nothing is overwritten before it is read.
   std::vector<Vec3>& sum = out.normals;
+  sum.reserve(nv);
+  prefault_pages(sum.data(), nv * sizeof(Vec3));  // a fresh array: its pages mapped in one call
   sum.assign(nv, Vec3{});
   std::vector<std::uint32_t> index(nv, kNoIndex);  // per vertex: used (0) or not, then its normal
   std::vector<Vec3> scratch;

@@ -23,6 +23,7 @@
 #include <softgfx/math/portable_trig.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/overloaded.h>
+#include <softgfx/util/prefault.h>
 
 namespace softgfx {
 namespace {
@@ -66,6 +67,11 @@ class Builder {
   // Room for `count` more vertices, each then set by vertex_at; returns the first one's index.
   std::uint32_t grow(std::size_t count) {
     const std::size_t first = out_.positions.size();
+    // Fresh arrays: their pages mapped in one call each (util/prefault.h), then zeroed and set.
+    out_.positions.reserve(first + count);
+    out_.normals.reserve(first + count);
+    prefault_pages(out_.positions.data() + first, count * sizeof(Vec3f));
+    prefault_pages(out_.normals.data() + first, count * sizeof(Vec3f));
     out_.positions.resize(first + count);
     out_.normals.resize(first + count);
     return static_cast<std::uint32_t>(first);
@@ -302,6 +308,7 @@ void emit_whole_triangle_list(const Mesh& m, const std::vector<Vec3>& normals,
   std::vector<std::uint32_t> vertex_of(m.positions.size(), kNoIndex);  // per position: its output vertex
   std::uint32_t next = first;
   out.triangles.reserve(out.triangles.size() + (end - begin));
+  prefault_pages(out.triangles.data() + out.triangles.size(), (end - begin) * sizeof(out.triangles[0]));
   const std::uint32_t* pi = m.position_indices.data();
   auto at = [&](std::uint32_t p) {
     std::uint32_t& v = vertex_of[p];

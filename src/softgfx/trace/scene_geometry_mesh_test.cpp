@@ -111,5 +111,56 @@ TEST(SceneGeometryMesh, AddMeshGivesTheSurfacePointsOfTrianglesAddedOneByOne) {
   EXPECT_GT(with_radiance, 100);
 }
 
+TEST(SceneGeometryMesh, AMeshTakenOverGivesTheSurfacePointsOfTrianglesAddedOneByOne) {
+  // add_mesh(TriangleMesh&&) moves the first mesh's vertex arrays in (normals, uvs and radiance
+  // here) and copies the later ones (after a lone triangle with uvs only): the same surface points.
+  TriangleMesh a = sphere_mesh_at({-1, 0, 0}, 1, true, true), b = sphere_mesh_at({1.2, 0, 0}, 0.8, false, false);
+  ASSERT_EQ(a.uvs.size(), a.positions.size());
+  TriangleShading lone_uv;
+  lone_uv.has_uvs = true;
+  lone_uv.uvs = {Vec2f{0.1f, 0.2f}, Vec2f{0.9f, 0.3f}, Vec2f{0.4f, 0.8f}};
+  SceneGeometry taken, copied;
+  add_one_by_one(copied, a, {0, true});
+  copied.add_triangle({-1, 1.5f, -0.5f}, {1, 1.5f, -0.5f}, {0, 2.5f, -0.5f}, {1, false}, lone_uv);
+  add_one_by_one(copied, b, {2, true});
+  taken.add_mesh(std::move(a), {0, true});
+  taken.add_triangle({-1, 1.5f, -0.5f}, {1, 1.5f, -0.5f}, {0, 2.5f, -0.5f}, {1, false}, lone_uv);
+  taken.add_mesh(std::move(b), {2, true});
+  ASSERT_EQ(taken.size(), copied.size());
+  const SceneAccel at(std::move(taken)), ac(std::move(copied));
+
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1, 1);
+  int hits[3] = {0, 0, 0};
+  for (int k = 0; k < 3000; ++k) {
+    const Vec3f org{u(rng) * 3, u(rng) * 3, 6};
+    const Vec3f target{u(rng) * 2.2f, u(rng) * 2.6f, 0};
+    Ray rt{org, target - org}, rc = rt;
+    Hit ht, hc;
+    const bool hit = at.intersect(rt, ht);
+    ASSERT_EQ(ac.intersect(rc, hc), hit) << "ray " << k;
+    if (!hit) continue;
+    ASSERT_EQ(ht.t, hc.t) << "ray " << k;
+    const SurfacePoint pt = at.surface(rt, ht), pc = ac.surface(rc, hc);
+    ASSERT_EQ(pt.tag.object, pc.tag.object) << "ray " << k;
+    ++hits[pt.tag.object];
+    EXPECT_TRUE(pt.shading_normal == pc.shading_normal) << "ray " << k;
+    ASSERT_EQ(pt.has_uv, pc.has_uv) << "ray " << k;
+    ASSERT_EQ(pt.has_radiance, pc.has_radiance) << "ray " << k;
+    if (pt.has_uv) {
+      EXPECT_TRUE(pt.uv.x == pc.uv.x && pt.uv.y == pc.uv.y) << "ray " << k;
+    }
+    if (pt.has_radiance) {
+      EXPECT_TRUE(pt.radiance == pc.radiance) << "ray " << k;
+    }
+    // uvs and radiance on the first mesh only, uvs on the lone triangle, neither on the second.
+    EXPECT_EQ(pt.has_radiance, pt.tag.object == 0) << "ray " << k;
+    EXPECT_EQ(pt.has_uv, pt.tag.object <= 1) << "ray " << k;
+  }
+  EXPECT_GT(hits[0], 300);
+  EXPECT_GT(hits[1], 10);
+  EXPECT_GT(hits[2], 150);
+}
+
 }  // namespace
 }  // namespace softgfx::trace
