@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include <softgfx/geometry/detail/line_scanner.h>
+#include <softgfx/geometry/detail/obj_vertex_line.h>
 #include <softgfx/geometry/mesh_io.h>
 #include <softgfx/geometry/mtl_io.h>
 
@@ -80,18 +81,11 @@ class ObjParser {
 
  private:
   void vertex() {
-    Vec3 p;
-    p.x = s_.number("x");
-    p.y = s_.number("y");
-    p.z = s_.number("z");
-    double extra[4];
-    int n = 0;
-    while (n < 4 && s_.optional_number(extra[n], "a vertex colour or weight")) ++n;
-    if (n == 4 || (n == 2)) s_.error("v takes x y z, x y z w, or x y z r g b");
-    m_.positions.push_back(p);
-    if (n == 3) {
+    const ObjVertexLine v = scan_obj_vertex_line(s_);
+    m_.positions.push_back(v.position);
+    if (v.has_color()) {
       if (m_.colors.empty()) m_.colors.assign(m_.positions.size() - 1, Vec3{1, 1, 1});
-      m_.colors.push_back({extra[0], extra[1], extra[2]});
+      m_.colors.push_back(v.color());
     } else if (!m_.colors.empty()) {
       m_.colors.push_back({1, 1, 1});
     }

@@ -17,6 +17,7 @@
 
 #include <softgfx/geometry/detail/drawn_triangles.h>
 #include <softgfx/geometry/detail/line_scanner.h>
+#include <softgfx/geometry/detail/obj_vertex_line.h>
 #include <softgfx/geometry/detail/ply_stream.h>
 #include <softgfx/geometry/mesh.h>
 #include <softgfx/math/mat.h>
@@ -157,72 +158,99 @@ inline void scan_face(LineScanner& s, std::size_t positions, std::size_t texcoor
 
 inline std::size_t face_triangles(std::size_t corners) { return corners >= 3 ? corners - 2 : 0; }
 
+// The element counts of a walk so far (the indices the next elements get).
+struct ObjLineCounts {
+  std::size_t positions = 0, texcoords = 0, normals = 0, faces = 0;
+};
+
+// The walk every pass over the OBJ lines shares: the first line's byte order mark, each line
+// classified as ObjParser::parse does, the running counts, and each face's corners resolved against
+// them.  The visitor gets vertex(i, sc), normal(i, sc) and texcoord(i, sc) with the scanner past the
+// keyword, and, with kFaces, face(f, corners) (without, face lines are not read).
+template <bool kFaces, class Visitor>
+ObjLineCounts walk_obj_lines(ShareLines& lines, Visitor& visitor) {
+  ObjLineCounts c;
+  std::string_view line;
+  FaceCorners fc;
+  bool first_line = true;
+  while (lines.next(line)) {
+    if (first_line && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+    // (A scanner of one line would skip a byte order mark that starts a later line; the whole
+    // reader does not.)
+    if (line.substr(0, 3) == "\xEF\xBB\xBF") throw NotStreamed{};
+    first_line = false;
+    LineScanner sc(line, "");
+    sc.next_line();
+    switch (classify_obj_line(sc)) {
+      case ObjLine::Vertex:
+        visitor.vertex(c.positions++, sc);
+        break;
+      case ObjLine::Normal:
+        visitor.normal(c.normals++, sc);
+        break;
+      case ObjLine::Texcoord:
+        visitor.texcoord(c.texcoords++, sc);
+        break;
+      case ObjLine::Face:
+        if constexpr (kFaces) {
+          scan_face(sc, c.positions, c.texcoords, c.normals, fc);
+          visitor.face(c.faces++, fc);
+        }
+        break;
+      case ObjLine::Blank:
+      case ObjLine::Ignored:
+        break;
+    }
+  }
+  return c;
+}
+
 // The streaming reader's passes over `open()`'s lines.  nullopt where it gives up.
 template <class Open>
 std::optional<MeshFileSummary> stream_summary(Open open, const Mat4& transform) {
   try {
     ShareLines lines = open();
-    MeshFileSummary s;
-    share_detail::DrawnTriangleCount drawn;
-    bool every_t = true, every_n = true;
-    std::string_view line;
-    FaceCorners fc;
-    bool first_line = true;
-    while (lines.next(line)) {
-      if (first_line && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
-      // (A scanner of one line would skip a byte order mark that starts a later line; the whole
-      // reader does not.)
-      if (line.substr(0, 3) == "\xEF\xBB\xBF") throw NotStreamed{};
-      first_line = false;
-      LineScanner sc(line, "");
-      sc.next_line();
-      switch (classify_obj_line(sc)) {
-        case ObjLine::Vertex: {
-          Vec3 p;
-          p.x = sc.number("x");
-          p.y = sc.number("y");
-          p.z = sc.number("z");
-          double extra[4];
-          int n = 0;
-          while (n < 4 && sc.optional_number(extra[n], "")) ++n;
-          if (n == 4 || n == 2) throw NotStreamed{};
-          s.colors = s.colors || n == 3;
-          s.bounds.add(p);
-          s.world_bounds.add(apply_affine(transform, p));
-          ++s.positions;
-          break;
-        }
-        case ObjLine::Normal:
-          for (int k = 0; k < 3; ++k) sc.number("");
-          sc.expect_eol("");
-          ++s.normals;
-          break;
-        case ObjLine::Texcoord: {
-          sc.number("");
-          double v = 0, w = 0;
-          if (sc.optional_number(v, "")) sc.optional_number(w, "");
-          sc.expect_eol("");
-          ++s.texcoords;
-          break;
-        }
-        case ObjLine::Face:
-          scan_face(sc, s.positions, s.texcoords, s.normals, fc);
-          ++s.faces;
-          s.corners += fc.v.size();
-          s.triangles += face_triangles(fc.v.size());
-          if (!drawn.add_face(fc.v, fc.t, fc.n)) throw NotStreamed{};
-          every_t = every_t && std::find(fc.t.begin(), fc.t.end(), kNoIndex) == fc.t.end();
-          every_n = every_n && std::find(fc.n.begin(), fc.n.end(), kNoIndex) == fc.n.end();
-          break;
-        case ObjLine::Blank:
-        case ObjLine::Ignored:
-          break;
+    // The pass that validates: every statement as ObjParser reads it.
+    struct Summarize {
+      MeshFileSummary& s;
+      const Mat4& transform;
+      share_detail::DrawnTriangleCount drawn;
+      bool every_t = true, every_n = true;
+      void vertex(std::size_t, LineScanner& sc) {
+        const ObjVertexLine v = scan_obj_vertex_line(sc);
+        s.colors = s.colors || v.has_color();
+        s.bounds.add(v.position);
+        s.world_bounds.add(apply_affine(transform, v.position));
       }
-    }
+      void normal(std::size_t, LineScanner& sc) {
+        for (int k = 0; k < 3; ++k) sc.number("");
+        sc.expect_eol("");
+      }
+      void texcoord(std::size_t, LineScanner& sc) {
+        sc.number("");
+        double v = 0, w = 0;
+        if (sc.optional_number(v, "")) sc.optional_number(w, "");
+        sc.expect_eol("");
+      }
+      void face(std::size_t, const FaceCorners& fc) {
+        s.corners += fc.v.size();
+        s.triangles += face_triangles(fc.v.size());
+        if (!drawn.add_face(fc.v, fc.t, fc.n)) throw NotStreamed{};
+        every_t = every_t && std::find(fc.t.begin(), fc.t.end(), kNoIndex) == fc.t.end();
+        every_n = every_n && std::find(fc.n.begin(), fc.n.end(), kNoIndex) == fc.n.end();
+      }
+    };
+    MeshFileSummary s;
+    Summarize visitor{s, transform, {}};
+    const ObjLineCounts c = walk_obj_lines<true>(lines, visitor);
+    s.positions = c.positions;
+    s.texcoords = c.texcoords;
+    s.normals = c.normals;
+    s.faces = c.faces;
     if (s.positions >= kNoIndex || s.corners >= kNoIndex || s.faces >= kNoIndex) throw NotStreamed{};
-    s.uvs = s.faces > 0 && every_t;
-    s.own_normals = s.faces > 0 && every_n;
-    s.drawn_triangles = drawn.drawn(s.triangles, s.uvs, s.own_normals);
+    s.uvs = s.faces > 0 && visitor.every_t;
+    s.own_normals = s.faces > 0 && visitor.every_n;
+    s.drawn_triangles = visitor.drawn.drawn(s.triangles, s.uvs, s.own_normals);
     s.streamed = true;
     return s;
   } catch (const NotStreamed&) {
@@ -243,101 +271,53 @@ struct KeptElements {
 // keep and kept, also copies the vertex elements keep marks into kept.
 template <class Visit>
 void for_each_face_line(ShareLines lines, Visit visit, const KeptElements* keep = nullptr, Mesh* kept = nullptr) {
-  std::size_t positions = 0, texcoords = 0, normals = 0, faces = 0;
-  std::string_view line;
-  FaceCorners fc;
-  bool first_line = true;
-  while (lines.next(line)) {
-    if (first_line && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
-    first_line = false;
-    LineScanner sc(line, "");
-    sc.next_line();
-    switch (classify_obj_line(sc)) {
-      case ObjLine::Vertex:
-        if (kept && keep->positions[positions] != kNoIndex) {
-          Vec3 p;
-          p.x = sc.number("x");
-          p.y = sc.number("y");
-          p.z = sc.number("z");
-          double extra[3];
-          int n = 0;
-          while (n < 3 && sc.optional_number(extra[n], "")) ++n;
-          kept->positions.push_back(p);
-          if (keep->colors) kept->colors.push_back(n == 3 ? Vec3{extra[0], extra[1], extra[2]} : Vec3{1, 1, 1});
-        }
-        ++positions;
-        break;
-      case ObjLine::Normal:
-        if (kept && !keep->normals.empty() && keep->normals[normals] != kNoIndex) {
-          Vec3 n;
-          n.x = sc.number("");
-          n.y = sc.number("");
-          n.z = sc.number("");
-          kept->normals.push_back(n);
-        }
-        ++normals;
-        break;
-      case ObjLine::Texcoord:
-        if (kept && !keep->texcoords.empty() && keep->texcoords[texcoords] != kNoIndex) {
-          Vec2 t;
-          t.x = sc.number("");
-          double v = 0;
-          sc.optional_number(v, "");
-          t.y = v;
-          kept->texcoords.push_back(t);
-        }
-        ++texcoords;
-        break;
-      case ObjLine::Face:
-        scan_face(sc, positions, texcoords, normals, fc);
-        visit(faces++, fc);
-        break;
-      case ObjLine::Blank:
-      case ObjLine::Ignored:
-        break;
+  struct FacesAndKept {
+    Visit& visit;
+    const KeptElements* keep;
+    Mesh* kept;
+    void vertex(std::size_t i, LineScanner& sc) {
+      if (!kept || keep->positions[i] == kNoIndex) return;
+      const ObjVertexLine v = scan_obj_vertex_line(sc);
+      kept->positions.push_back(v.position);
+      if (keep->colors) kept->colors.push_back(v.color());
     }
-  }
+    void normal(std::size_t i, LineScanner& sc) {
+      if (!kept || keep->normals.empty() || keep->normals[i] == kNoIndex) return;
+      Vec3 n;
+      n.x = sc.number("");
+      n.y = sc.number("");
+      n.z = sc.number("");
+      kept->normals.push_back(n);
+    }
+    void texcoord(std::size_t i, LineScanner& sc) {
+      if (!kept || keep->texcoords.empty() || keep->texcoords[i] == kNoIndex) return;
+      Vec2 t;
+      t.x = sc.number("");
+      double v = 0;
+      sc.optional_number(v, "");
+      t.y = v;
+      kept->texcoords.push_back(t);
+    }
+    void face(std::size_t f, const FaceCorners& fc) { visit(f, fc); }
+  };
+  FacesAndKept visitor{visit, keep, kept};
+  walk_obj_lines<true>(lines, visitor);
 }
 
-// Calls on_vertex(p, position) for every vertex line and, with kFaces, on_face(f, corners) for
+// Calls on_vertex(p, position) for every vertex line and, with kWithFaces, on_face(f, corners) for
 // every face line (after the summary pass validated the text).
-template <bool kFaces, class OnVertex, class OnFace>
+template <bool kWithFaces, class OnVertex, class OnFace>
 void for_each_vertex_and_face(ShareLines lines, OnVertex on_vertex, OnFace on_face) {
-  std::size_t positions = 0, texcoords = 0, normals = 0, faces = 0;
-  std::string_view line;
-  FaceCorners fc;
-  bool first_line = true;
-  while (lines.next(line)) {
-    if (first_line && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
-    first_line = false;
-    LineScanner sc(line, "");
-    sc.next_line();
-    switch (classify_obj_line(sc)) {
-      case ObjLine::Vertex: {
-        Vec3 p;
-        p.x = sc.number("x");
-        p.y = sc.number("y");
-        p.z = sc.number("z");
-        on_vertex(positions++, p);
-        break;
-      }
-      case ObjLine::Normal:
-        ++normals;
-        break;
-      case ObjLine::Texcoord:
-        ++texcoords;
-        break;
-      case ObjLine::Face:
-        if constexpr (kFaces) {
-          scan_face(sc, positions, texcoords, normals, fc);
-          on_face(faces++, fc);
-        }
-        break;
-      case ObjLine::Blank:
-      case ObjLine::Ignored:
-        break;
-    }
-  }
+  struct VerticesAndFaces {
+    OnVertex& on_vertex;
+    OnFace& on_face;
+    void vertex(std::size_t i, LineScanner& sc) { on_vertex(i, scan_obj_vertex_line(sc).position); }
+    void normal(std::size_t, LineScanner&) {}
+    void texcoord(std::size_t, LineScanner&) {}
+    void face(std::size_t f, const FaceCorners& fc) { on_face(f, fc); }
+  };
+  VerticesAndFaces visitor{on_vertex, on_face};
+  walk_obj_lines<kWithFaces>(lines, visitor);
 }
 
 // The streaming reader's view of an OBJ file or text: its passes (a fresh ShareLines each).
