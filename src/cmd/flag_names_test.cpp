@@ -8,6 +8,8 @@
 
 #include "cmd/cli_test_util.h"
 
+#include <softgfx/util/detail/scratch_dir_test_util.h>
+
 namespace softgfx::cli {
 namespace {
 
@@ -82,7 +84,8 @@ TEST(FlagNames, EveryCommandsFlagsAreFlagsOfThatCommand) {
 TEST(FlagNames, LibraryFieldErrorsReachTheUserUnderTheFlags) {
   // The lattice picture's size (library field "region") and the visibility method's refusal of
   // z-buffer options (field "visibility" with its value, fields named in the detail).
-  const std::string dir = ::testing::TempDir();
+  const TestScratchDir scratch;
+  const std::string dir = scratch.dir().string();
   testing::Result r = testing::run_cli({"draw", "line", "0", "0", "20000", "0", "--png", dir + "/flag_names_big.png"});
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "softgfx: error: --png: the image would be 20001x1 pixels (at most 16384x16384)\n");

@@ -11,6 +11,7 @@
 #include "cmd/cli_test_util.h"
 
 #include <softgfx/pipeline/render_scene.h>
+#include <softgfx/util/detail/scratch_dir_test_util.h>
 
 namespace softgfx::cli {
 namespace {
@@ -58,7 +59,8 @@ TEST(RenderFlags, TheDepthTestsErrorIsUnderItsFlag) {
 }
 
 TEST(RenderFlags, RadiosityDisplayAndTheRayTracersOptions) {
-  const std::string out = ::testing::TempDir() + "/render_flags_rad.png";
+  const TestScratchDir scratch;
+  const std::string out = scratch.path("render_flags_rad.png");
   const std::vector<std::string> base = {"render",  "--method", "radiosity", "--patch-size", "120", "--width", "16",
                                          "--height", "16",      "-o",        out};
   auto with = [&](std::vector<std::string> more) {

@@ -23,6 +23,7 @@
 
 #include <softgfx/util/atomic_file.h>
 #include <softgfx/util/error.h>
+#include <softgfx/util/detail/scratch_dir_test_util.h>
 
 namespace softgfx {
 namespace {
@@ -30,39 +31,7 @@ namespace {
 // ---- helpers ---------------------------------------------------------------------------------
 
 
-// A fresh directory, removed with its contents when the object goes.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::random_device rd;
-    // tmpfs where there is one: the fuzz tests write thousands of small files, and a disk file
-    // system's journalling would make them I/O-bound.
-    std::error_code ec;
-    const std::filesystem::path base =
-        std::filesystem::is_directory("/dev/shm", ec) && ::access("/dev/shm", W_OK) == 0
-            ? std::filesystem::path("/dev/shm")
-            : std::filesystem::temp_directory_path();
-    dir_ = base / ("softgfx_test_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
-    std::filesystem::create_directories(dir_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  const std::filesystem::path& dir() const { return dir_; }
-  // Names of the files in the directory (to check that nothing was left behind).
-  std::vector<std::string> files() const {
-    std::vector<std::string> out;
-    for (const auto& e : std::filesystem::directory_iterator(dir_)) out.push_back(e.path().filename().string());
-    return out;
-  }
-
- private:
-  std::filesystem::path dir_;
-};
+using ScratchDir = TestScratchDir;  // a fresh directory, removed with its contents when it goes
 
 void write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream f(path, std::ios::binary | std::ios::trunc);

@@ -4,8 +4,6 @@
 // readers are the same decoders behind a sink.
 #include <softgfx/image/image_io.h>
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <string>
@@ -14,16 +12,10 @@
 #include <gtest/gtest.h>
 
 #include <softgfx/util/error.h>
+#include <softgfx/util/detail/scratch_dir_test_util.h>
 
 namespace softgfx {
 namespace {
-
-std::string scratch(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("softgfx_rows_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
 
 // A 5×3 pattern of codes: channel k of pixel (x, j) is (40·x + 70·j + 13·k) mod 256; alpha
 // varies only when `alpha`.
@@ -36,7 +28,8 @@ TEST(ImageRows, WriterAsksEachRowOnceInOrderAndCodesRoundTrip) {
   for (const char* ext : {"png", "ppm", "pfm"})
     for (bool alpha : {false, true}) {
       if (alpha && std::string(ext) != "png") continue;
-      const std::string path = scratch(std::string("rows_") + (alpha ? "a." : "o.") + ext);
+      const TestScratchDir dir;
+      const std::string path = dir.path(std::string("rows_") + (alpha ? "a." : "o.") + ext);
       std::vector<int> asked;
       WriteOptions opt;
       opt.alpha = alpha;
@@ -78,9 +71,10 @@ TEST(ImageRows, WriterAsksEachRowOnceInOrderAndCodesRoundTrip) {
 }
 
 TEST(ImageRows, ErrorsAsForWholeImages) {
+  const TestScratchDir dir;
   auto none = [](int, unsigned char*) {};
-  EXPECT_THROW(write_image_rgba8(0, 3, none, scratch("zero.png")), Error);
-  EXPECT_THROW(write_image_rgba8(16385, 1, none, scratch("wide.png")), Error);
+  EXPECT_THROW(write_image_rgba8(0, 3, none, dir.path("zero.png")), Error);
+  EXPECT_THROW(write_image_rgba8(16385, 1, none, dir.path("wide.png")), Error);
   try {
     write_image_rgba8(2, 2, none, "/nonexistent/dir/x.png");
     ADD_FAILURE();
@@ -88,7 +82,7 @@ TEST(ImageRows, ErrorsAsForWholeImages) {
     EXPECT_EQ(e.exit_status(), 1);
   }
   // A failing row source leaves no file behind.
-  const std::string path = scratch("thrown.png");
+  const std::string path = dir.path("thrown.png");
   EXPECT_THROW(write_image_rgba8(
                    2, 2, [](int j, unsigned char*) { if (j == 1) fail("no row 1"); }, path),
                Error);
@@ -100,7 +94,8 @@ TEST(ImageRows, LargePngsWrittenWithTheFastSettingsRoundTripExactly) {
   // same pixels.
   const int w = 2049, h = 2049;  // 4 198 401 pixels
   auto px = [](int x, int j, int k) { return static_cast<unsigned char>((x * 7 + j * 3 + k * 85 + (x * j) % 13) % 256); };
-  const std::string path = scratch("large.png");
+  const TestScratchDir dir;
+  const std::string path = dir.path("large.png");
   WriteOptions opt;
   opt.alpha = true;
   write_image_rgba8(
