@@ -1,6 +1,6 @@
 // The PLY body encodings (Turk 1994): binary values of the eight scalar types in either byte order,
-// and the two in-memory value readers read_ply_body drives, one per encoding, with the same interface.
-// Invariant: no read passes the end of the body, and no list count allocates more than the bytes left.
+// and the in-memory value reader per encoding that read_ply_body drives.  Invariant: no read passes
+// the body's end, and no list count exceeds the bytes (ASCII: the line) left, so none can over-allocate.
 #pragma once
 
 #include <bit>
