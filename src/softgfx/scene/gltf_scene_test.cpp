@@ -11,6 +11,7 @@
 
 #include <softgfx/geometry/detail/gltf_test_util.h>
 #include <softgfx/image/image_io.h>
+#include <softgfx/util/detail/scratch_dir_test_util.h>
 #include <softgfx/util/input_file.h>
 
 namespace softgfx {
@@ -46,8 +47,8 @@ TEST(GltfScene, MetallicRoughnessMapsOntoCookTorrance) {
   EXPECT_EQ(m.emission.r, 2.0f);
 }
 
-std::string write_file(const std::string& name, const std::string& bytes) {
-  const std::string path = ::testing::TempDir() + name;
+std::string write_file(const TestScratchDir& dir, const std::string& name, const std::string& bytes) {
+  const std::string path = dir.path(name);
   std::ofstream(path, std::ios::binary) << bytes;
   return path;
 }
@@ -62,6 +63,7 @@ test::GltfBuilder triangle() {
 }
 
 TEST(GltfScene, CameraAndLightsOfTheFile) {
+  const TestScratchDir scratch;
   test::GltfBuilder b = triangle();
   b.doc["cameras"] = json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.5}, {"zfar", 50}, {"aspectRatio", 2}}}}});
   b.doc["extensions"] = {{"KHR_lights_punctual",
@@ -71,7 +73,7 @@ TEST(GltfScene, CameraAndLightsOfTheFile) {
   b.doc["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"translation", {0, 5, 0}}});
   b.doc["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}, {"translation", {1, 2, 3}}});
   b.doc["scenes"][0]["nodes"] = {0, 1, 2, 3};
-  const SceneLoad s = scene_from_gltf_file(write_file("softgfx_gltf_scene.gltf", b.gltf()));
+  const SceneLoad s = scene_from_gltf_file(write_file(scratch, "softgfx_gltf_scene.gltf", b.gltf()));
   EXPECT_TRUE(s.warnings.empty());
   const SceneCamera& c = s.scene.camera;
   EXPECT_EQ(c.eye, (Vec3{0, 0, 10}));
@@ -95,7 +97,8 @@ TEST(GltfScene, CameraAndLightsOfTheFile) {
 }
 
 TEST(GltfScene, WithoutLightsADefaultLightAndAFittedCamera) {
-  const SceneLoad s = scene_from_gltf_file(write_file("softgfx_gltf_bare.glb", triangle().glb()));
+  const TestScratchDir scratch;
+  const SceneLoad s = scene_from_gltf_file(write_file(scratch, "softgfx_gltf_bare.glb", triangle().glb()));
   ASSERT_EQ(s.warnings.size(), 1u);
   EXPECT_NE(s.warnings[0].find("no KHR_lights_punctual lights: a default light is used"), std::string::npos);
   ASSERT_EQ(s.scene.lights.size(), 1u);
@@ -107,11 +110,12 @@ TEST(GltfScene, WithoutLightsADefaultLightAndAFittedCamera) {
 }
 
 TEST(GltfScene, EmbeddedPngTextureIsDecodedAndJpegIsAWarning) {
+  const TestScratchDir scratch;
   // A 2×1 PNG written by the project's writer, embedded through a buffer view of a .glb.
   Image tex(2, 1);
   tex.row(0)[0] = {1, 0, 0, 1};
   tex.row(0)[1] = {0, 0, 1, 1};
-  const std::string png_path = ::testing::TempDir() + "softgfx_gltf_tex.png";
+  const std::string png_path = scratch.path("softgfx_gltf_tex.png");
   write_image(tex, png_path);
   const std::string png = read_input_file(png_path, 1 << 20, "a test image");
   test::GltfBuilder b = triangle();
@@ -124,7 +128,7 @@ TEST(GltfScene, EmbeddedPngTextureIsDecodedAndJpegIsAWarning) {
   b.doc["meshes"][0]["primitives"][0]["material"] = 0;
   second["material"] = 1;
   b.doc["meshes"][0]["primitives"].push_back(second);
-  const std::string file = write_file("softgfx_gltf_tex.glb", b.glb());
+  const std::string file = write_file(scratch, "softgfx_gltf_tex.glb", b.glb());
   const SceneLoad s = scene_from_gltf_file(file);
   ASSERT_EQ(s.scene.textures.size(), 1u);
   EXPECT_EQ(s.scene.textures[0].image.row(0)[0].r, 1.0f);
