@@ -38,3 +38,15 @@ foreach(case missing-scene other-arguments rank-dies killed-mid-run)
                    ${MPIEXEC_EXECUTABLE} ${distributed_scene} ${distributed_dir}/fails_${case} ${case})
   set_tests_properties(distributed_fails_${case} PROPERTIES TIMEOUT 90 ENVIRONMENT "${distributed_env}")
 endforeach()
+# Each rank reads only its share of the scene's mesh files (an OBJ of quads and a binary PLY,
+# written by the test): the image and depths against one process, and each rank's
+# triangles_loaded about 1/K of the meshes'.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  foreach(ranks 2 3)
+    add_test(NAME distributed_depth_mesh_files_${ranks}
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_distributed_share.py
+                     $<TARGET_FILE:softgfx_cli> ${MPIEXEC_EXECUTABLE} ${ranks} ${distributed_dir}/depth_mesh_files_${ranks})
+    set_tests_properties(distributed_depth_mesh_files_${ranks} PROPERTIES TIMEOUT 90 ENVIRONMENT "${distributed_env}")
+  endforeach()
+endif()

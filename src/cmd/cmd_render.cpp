@@ -254,7 +254,8 @@ struct RenderInputs {
 
 // SCENE (a file, or else a built-in name), --scene NAME, or the default built-in scene, with the
 // spectra it names (Scene::spectra).
-SceneLoad load(Io& io, const RenderArgs& a) {
+// With `mesh_shares` (--distribute depth), mesh files are only counted (load_scene_for_shares).
+SceneLoad load(Io& io, const RenderArgs& a, bool mesh_shares = false) {
   std::vector<std::string> warnings;  // shown also when the load fails: a typo is often the cause
   auto builtin = [&](const std::string& name) { return SceneLoad{builtin_scene(name), {}, {}}; };
   if (const RenderCapture* capture = render_capture_of(io.out); capture && capture->scene_text) {
@@ -270,7 +271,7 @@ SceneLoad load(Io& io, const RenderArgs& a) {
   std::error_code ec;
   if (!std::filesystem::exists(a.scene_file, ec) && is_builtin_scene(a.scene_file)) return builtin(a.scene_file);
   try {
-    return load_scene(a.scene_file, &warnings);
+    return mesh_shares ? load_scene_for_shares(a.scene_file, &warnings) : load_scene(a.scene_file, &warnings);
   } catch (const Error&) {
     for (const std::string& w : warnings) io.err << "softgfx: warning: " << w << "\n";
     throw;
@@ -513,7 +514,7 @@ RenderJob prepare_job(Io& io, const RenderArgs& a, bool writes) {
   warn_unused(io, a, s.options.method);
   RenderJob job;
   const SteadyClock::time_point t_load = SteadyClock::now();
-  SceneLoad loaded = load(io, a);
+  SceneLoad loaded = load(io, a, a.distribute == "depth");
   job.load_ms = ms_since(t_load);
   if (!loaded.unlit_warning.empty() && s.options.method != RenderMethod::Wireframe) loaded.warnings.push_back(loaded.unlit_warning);
   for (const std::string& w : loaded.warnings) io.err << "softgfx: warning: " << w << "\n";

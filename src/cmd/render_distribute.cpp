@@ -11,6 +11,7 @@
 #include "mpi/process_world.h"
 
 #include <softgfx/distribute/frames.h>
+#include <softgfx/distribute/scene_share.h>
 #include <softgfx/distribute/thread_world.h>
 #include <softgfx/distribute/work_farm.h>
 #include <softgfx/util/error.h>
@@ -36,6 +37,7 @@ nlohmann::json ranks_json(const std::vector<distribute::RankFigures>& ranks, Dis
       j["triangles"] = f.triangles;
       j["geometry_bytes"] = f.geometry_bytes;
       j["peak_rss_bytes"] = f.peak_rss_bytes;
+      j["triangles_loaded"] = f.triangles_loaded;
     }
     out.push_back(j);
   }
@@ -44,6 +46,8 @@ nlohmann::json ranks_json(const std::vector<distribute::RankFigures>& ranks, Dis
 
 // One image by tiles or depth shares; rank 0 writes it.
 void run_image(Io& io, distribute::Communicator& comm, RenderJob& job, DistributeMode mode) {
+  // Sort-last: each rank reads its share of the mesh files the load only counted.
+  if (mode == DistributeMode::Depth) distribute::read_scene_share(comm, job.scene, job.options);
   distribute::DistributedResult d = distribute::render_distributed(comm, job.scene, job.options, mode);
   if (comm.rank() != 0) return;
   RenderResult& r = d.result;

@@ -7,6 +7,7 @@
 
 #include <softgfx/distribute/depth_composite.h>
 #include <softgfx/distribute/max_allreduce.h>
+#include <softgfx/distribute/scene_share.h>
 #include <softgfx/distribute/work_farm.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/peak_memory.h>
@@ -81,6 +82,7 @@ DistributedResult render_depth(Communicator& comm, const Scene& scene, const Ren
   me.geometry_bytes = renderer.geometry_bytes();
   const std::size_t t = renderer.triangle_count(), k = static_cast<std::size_t>(comm.size()), r = static_cast<std::size_t>(comm.rank());
   me.triangles = t * (r + 1) / k - t * r / k;
+  me.triangles_loaded = mesh_triangles_held(scene);
   const SteadyClock::time_point t1 = SteadyClock::now();
   RasterFrame frame = renderer.render();
   me.render_ms = ms_since(t1);

@@ -34,6 +34,7 @@ struct RankFigures {
   std::uint64_t triangles = 0;    // depth: of its share
   std::uint64_t geometry_bytes = 0;  // depth: the world-space geometry it keeps for drawing
   std::uint64_t peak_rss_bytes = 0;  // depth: its process's peak resident memory, compositing included
+  std::uint64_t triangles_loaded = 0;  // depth: of the mesh files' faces it holds (mesh_triangles_held)
 };
 
 struct DistributedResult {

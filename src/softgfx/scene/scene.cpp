@@ -129,7 +129,9 @@ MeshBounds world_bounds(const SceneObject& object) {
   const Mat4& m = object.transform;
   std::visit(Overloaded{
                  [&](const MeshShape& s) {
-                   if (s.mesh)
+                   // A share of the mesh: the whole mesh's bounds, read with it (camera fit, shadow frusta).
+                   if (s.share) b = s.share->world_bounds;
+                   else if (s.mesh)
                      for (Vec3 p : s.mesh->positions) b.add(apply_affine(m, p));
                  },
                  [&](const SphereShape& s) {

@@ -128,6 +128,18 @@ struct Texture {
 // vertex that lie within `crease_angle_deg` of each other (180 = smooth everywhere).
 struct MeshParts;  // tessellate.h
 
+// Sort-last rendering's share of a mesh file (distribute/scene_share.h): a MeshShape's `mesh`
+// holds only the faces of some of the object's drawn triangles (geometry/mesh_share.h: the whole
+// mesh's normals at every corner), and what preparing the share needs of the whole mesh is here.
+struct MeshFileShare {
+  std::string path;                   // the file as opened (resolved against the scene's folder)
+  std::size_t first = 0;              // the mesh's first drawn triangle, of the whole object's
+  std::size_t object_triangles = 0;   // the whole object's drawn triangles (tessellated_triangle_count)
+  bool closed = false;                // is_closed_surface of the whole mesh (agreed by the ranks)
+  MeshBounds world_bounds;            // of the whole mesh's positions under the object's transform
+  bool read = false;                  // false: only counted so far (`mesh` is empty)
+};
+
 struct MeshShape {
   std::string file;
   std::shared_ptr<const Mesh> mesh;
@@ -142,6 +154,8 @@ struct MeshShape {
   // The mesh's vertex colours (Mesh::colors) are light already computed (a radiosity solution):
   // the rasterizer's Gouraud shading draws them as they are, interpolated, instead of shading.
   bool baked_radiance = false;
+  // Set for sort-last's share of a mesh file; nullopt (every other path): `mesh` is the whole mesh.
+  std::optional<MeshFileShare> share = std::nullopt;
 };
 struct SphereShape {
   Vec3 center{0, 0, 0};

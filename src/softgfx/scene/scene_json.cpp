@@ -4,15 +4,18 @@
 #include <softgfx/scene/scene_json.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
 #include <softgfx/color/rgb_spectrum.h>
 #include <softgfx/geometry/mesh_io.h>
+#include <softgfx/geometry/mesh_share.h>
 #include <softgfx/image/image_io.h>
 #include <softgfx/math/transform3d.h>
 #include <softgfx/math/transform_expr.h>
@@ -515,7 +518,34 @@ class MeshCache {
 
 enum class Kind { Mesh, Sphere, Quad, Box, Teapot, Bezier };
 
-void read_objects(Reader& r, const json& root, Scene& scene) {
+// The files whose share the streaming reader reads (geometry/mesh_share.h): OBJ and PLY.
+bool is_share_format(const std::string& file) {
+  std::string ext = std::filesystem::path(file).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".obj" || ext == ".ply";
+}
+
+// A mesh object's file only counted (load_scene_for_shares): its summary under the object's
+// transform, or, where the streaming reader would read it whole or it has MTL materials, nullopt.
+std::optional<MeshFileShare> count_mesh_share(Reader& r, const std::string& file, const Mat4& transform,
+                                              const std::string& path) {
+  const std::string resolved = r.resolve(file);
+  MeshFileSummary summary;
+  try {
+    summary = summarize_mesh_file(resolved, transform);
+  } catch (const Error& e) {
+    if (e.kind() == ErrorKind::Io) r.error_io(path, e.what());
+    r.error(path, e.what());
+  }
+  if (!summary.streamed || summary.materials) return std::nullopt;
+  MeshFileShare share;
+  share.path = resolved;
+  share.object_triangles = summary.drawn_triangles;
+  share.world_bounds = summary.world_bounds;
+  return share;
+}
+
+void read_objects(Reader& r, const json& root, Scene& scene, bool mesh_shares) {
   const json* jo_all = r.find(root, "objects");
   if (!jo_all) return;
   if (!jo_all->is_array()) r.error("objects", "must be an array");
@@ -539,6 +569,7 @@ void read_objects(Reader& r, const json& root, Scene& scene) {
     SceneObject obj;
     obj.name = path;
     std::shared_ptr<const GltfScene> gltf;  // a glTF mesh object's file
+    bool counted_only = false;               // a mesh file whose share is read later
     switch (kind) {
       case Kind::Mesh: {
         keys(jo, path, "mesh", {"file", "crease_angle"});
@@ -554,6 +585,9 @@ void read_objects(Reader& r, const json& root, Scene& scene) {
           if (!r.find(jo, "crease_angle")) s.crease_angle_deg = 0;
           gltf = load_gltf_object(r, s.file, join(path, "file"));
           s.mesh = std::make_shared<const Mesh>(gltf->mesh);
+        } else if (mesh_shares && r.find(jo, "material") && is_share_format(s.file)) {
+          counted_only = true;  // (counted below, once the transform is known)
+          s.mesh = std::make_shared<const Mesh>();
         } else {
           s.mesh = cache.load(r, s.file, join(path, "file"));
         }
@@ -617,6 +651,11 @@ void read_objects(Reader& r, const json& root, Scene& scene) {
     const bool sphere = kind == Kind::Sphere;
     obj.tessellation = r.integer(jo, path, "tessellation", 0, sphere ? 3 : 1, sphere ? 1024 : 128);
     obj.transform = read_transform(r, jo, path);
+    if (counted_only) {
+      MeshShape& s = std::get<MeshShape>(obj.shape);
+      s.share = count_mesh_share(r, s.file, obj.transform, join(path, "file"));
+      if (!s.share) s.mesh = cache.load(r, s.file, join(path, "file"));
+    }
     if (const json* jm = r.find(jo, "material")) {
       const std::string mname = r.string(*jm, join(path, "material"));
       const std::optional<std::uint32_t> mi = scene.find_material(mname);
@@ -713,7 +752,7 @@ void warn_if_unlit(const Scene& scene, const std::string& name, std::string& war
 
 // Fills `out` as it reads, so the warnings found before an error are there when it is thrown.
 void parse_scene_into(SceneLoad& out, SceneSpectra& spectra, std::string_view text, const std::string& name,
-                      const std::string& base_dir) {
+                      const std::string& base_dir, bool mesh_shares = false) {
   json root;
   try {
     root = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
@@ -732,7 +771,7 @@ void parse_scene_into(SceneLoad& out, SceneSpectra& spectra, std::string_view te
   scene.ambient = r.color(root, "", "ambient", scene.ambient);
   read_lights(r, root, scene, spectra);
   read_materials(r, root, scene, spectra);
-  read_objects(r, root, scene);
+  read_objects(r, root, scene, mesh_shares);
   fit_eye_and_target(scene, !given.eye, !given.target);
   check_camera_frame(r, scene);
   try {
@@ -777,6 +816,23 @@ SceneWithSpectra load_scene_with_spectra(const std::string& path, std::vector<st
 
 SceneLoad load_scene(const std::string& path, std::vector<std::string>* warnings_on_error) {
   return load_scene_with_spectra(path, warnings_on_error).load;
+}
+
+}  // namespace softgfx
+
+namespace softgfx {
+
+SceneLoad load_scene_for_shares(const std::string& path, std::vector<std::string>* warnings_on_error) {
+  if (is_mesh_file(path) || is_gltf_file(path)) return load_scene(path, warnings_on_error);
+  const std::string text = read_input_file(path, kMaxSceneFileBytes, "a scene file");
+  SceneLoad out;
+  try {
+    parse_scene_into(out, out.scene.spectra, text, path, std::filesystem::path(path).parent_path().string(), true);
+  } catch (const Error&) {
+    if (warnings_on_error) warnings_on_error->insert(warnings_on_error->end(), out.warnings.begin(), out.warnings.end());
+    throw;
+  }
+  return out;
 }
 
 }  // namespace softgfx

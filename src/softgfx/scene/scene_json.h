@@ -45,4 +45,11 @@ SceneLoad load_scene(const std::string& path, std::vector<std::string>* warnings
 SceneLoad parse_scene(std::string_view text, const std::string& name, const std::string& base_dir = "",
                       std::vector<std::string>* warnings_on_error = nullptr);
 
+// As load_scene, for sort-last rendering's shares: the OBJ and PLY files of mesh objects with a
+// scene material are only checked and counted here (MeshShape::share, not yet read: `mesh` empty;
+// the whole mesh's bounds under the object's transform), for each rank to read its share of them
+// (distribute/scene_share.h).  Files the streaming reader would read whole, or with MTL
+// materials, are read whole as load_scene reads them.  The same errors as load_scene.
+SceneLoad load_scene_for_shares(const std::string& path, std::vector<std::string>* warnings_on_error = nullptr);
+
 }  // namespace softgfx

@@ -665,6 +665,21 @@ TriangleMesh object_window(const SceneObject& object, const TessellationLevels& 
   const auto* shape = std::get_if<MeshShape>(&object.shape);
   const bool baked = shape && shape->baked_radiance && p.mesh->colors.size() == p.mesh->positions.size();
   std::uint32_t k = 0;
+  if (shape && shape->share) {
+    // A share of the mesh file (MeshShape::share): the window counts the whole object's drawn
+    // triangles, and the loaded faces start at the share's first; closedness is the whole mesh's.
+    const MeshFileShare& share = *shape->share;
+    out.closed = share.closed;
+    if (total) *total = share.object_triangles;
+    if (window.begin >= window.end || window.begin >= share.object_triangles) return out;
+    const std::size_t end = std::min(window.end, share.object_triangles);
+    if (window.begin < share.first) fail(object.name + ": a window begins before the share of the mesh that was read");
+    const TriangleWindow local{window.begin - share.first, end - share.first};
+    std::size_t loaded = 0;
+    tessellate_mesh(*p.mesh, p.crease_angle_deg, p.faces, baked, b, out, local, &loaded);
+    if (local.end > loaded) fail(object.name + ": a window ends after the share of the mesh that was read");
+    return out;
+  }
   if (const MeshParts* parts = parts_of(object, k)) {
     // One part of a split mesh: only its own triangles, from the work done once for the mesh.
     emit_triangles(*parts->mesh, parts->mesh->normals, parts->mesh->normal_indices, {}, &parts->triangles,
