@@ -30,8 +30,9 @@ void read_scene_share(Communicator& comm, Scene& scene, const RenderOptions& opt
   std::vector<std::size_t> count(n);
   for (std::size_t i = 0; i < n; ++i) {
     SceneObject& o = scene.objects[i];
-    if (MeshShape* s = pending_share(o); s && needs_tangents(scene, o)) {
-      // A vertex's u tangent sums the whole tessellation's triangles around it: the whole mesh.
+    if (MeshShape* s = pending_share(o); s && (comm.size() == 1 || needs_tangents(scene, o))) {
+      // One rank's share is the whole mesh, which the whole reader reads in less memory; a vertex's
+      // u tangent sums the whole tessellation's triangles around it: the whole mesh.
       s->mesh = std::make_shared<const Mesh>(load_mesh(s->share->path));
       s->share.reset();
     }

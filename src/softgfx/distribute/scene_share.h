@@ -14,8 +14,8 @@
 namespace softgfx::distribute {
 
 // Every rank calls it with the same scene and options, before rendering its depth share: each
-// counted mesh file's share is read into its MeshShape (a mesh whose object needs the whole
-// tessellation's u tangents is read whole instead), then the ranks agree on each one's
+// counted mesh file's share is read into its MeshShape (read whole instead by one rank, or where
+// the object needs the whole tessellation's u tangents), then the ranks agree on each one's
 // closedness (collective, in object order).  Objects already read are left as they are.
 void read_scene_share(Communicator& comm, Scene& scene, const RenderOptions& options);
 

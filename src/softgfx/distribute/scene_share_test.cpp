@@ -52,14 +52,14 @@ TEST(SceneShare, RanksReadingSharesPrepareTheWholeScenesShareBitForBit) {
   std::ofstream(dir / "torus.obj") << scene_share_torus_obj(24, 12);
   std::ofstream(dir / "cone.obj") << scene_share_cone_obj(40);
   const std::string scene_file = (dir / "scene.json").string();
-  std::ofstream(scene_file) << R"({"camera": {"eye": [0, 3, 5], "target": [0, 0, 0]},
+  std::ofstream(scene_file) << R"json({"camera": {"eye": [0, 3, 5], "target": [0, 0, 0]},
     "lights": [{"type": "point", "position": [1, 3, 1]}],
     "materials": {"clay": {"color": [0.8, 0.6, 0.4]}},
     "objects": [{"type": "sphere", "radius": 0.3, "material": "clay"},
                 {"type": "mesh", "file": "torus.obj", "material": "clay", "transform": "scale(0.5, 0.5, 0.5)"},
                 {"type": "mesh", "file": "cone.obj", "crease_angle": 30, "material": "clay",
                  "transform": "translate(0, 1, 0)"},
-                {"type": "mesh", "file": "torus.obj", "material": "clay", "transform": "translate(0, -1, 0)"}]})";
+                {"type": "mesh", "file": "torus.obj", "material": "clay", "transform": "translate(0, -1, 0)"}]})json";
   const Scene whole = load_scene(scene_file).scene;
   RenderOptions options;
   ThreadPool pool(1);
