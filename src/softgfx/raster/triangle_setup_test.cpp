@@ -2,9 +2,11 @@
 // twin, the shift-based ⌊·/256⌋ and ⌈·/256⌉ against the real quotients, and the bounds and
 // planes of setup_triangle against a direct evaluation in doubles.
 #include <softgfx/raster/detail/triangle_setup.h>
+#include <softgfx/raster/detail/rasterize.h>
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <random>
 
@@ -114,6 +116,77 @@ TEST(TriangleSetup, BoundsAndPlanesAgreeWithDirectEvaluation) {
     }
   }
   EXPECT_GT(set_up, 5000);
+}
+
+// Whether the rasterizer's walk visits a covered pixel of the triangle: the independent answer.
+bool walk_covers_a_centre(const RasterEdges& t) {
+  bool any = false;
+  rasterize(t, t.bounds, [&](int, int, unsigned mask, simd::F8) { any |= mask != 0; });
+  return any;
+}
+
+// Small triangles (a few pixels or less, where coverage is decided by the shortcut), somewhat
+// larger ones (edges around the 2^12 sub-pixels the 32-bit lanes allow), and huge triangles seen
+// through a tiny viewport (edge values beyond the 32-bit lanes: the scalar fallback).
+TEST(TriangleSetup, CoverageShortcutMatchesItsScalarTwinAndTheWalk) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  int covered = 0, empty = 0, wide = 0, shortcut_sizes = 0;
+  for (int trial = 0; trial < 100000; ++trial) {
+    const int kind = trial % 4;
+    ScreenRect viewport{0, 0, 64, 48};
+    Vec2f p[3];
+    const Vec2f centre{unit(rng) * 64, unit(rng) * 48};
+    const float size = kind == 0 ? 0.6f : kind == 1 ? 3.0f : kind == 2 ? 8.0f + 12.0f * unit(rng) : 60000.0f;
+    for (Vec2f& v : p) v = {centre.x + (unit(rng) - 0.5f) * size, centre.y + (unit(rng) - 0.5f) * size};
+    if (kind == 3) {
+      // A tiny viewport somewhere inside a huge triangle's reach.
+      const int x0 = static_cast<int>(unit(rng) * 60), y0 = static_cast<int>(unit(rng) * 44);
+      viewport = {x0, y0, x0 + 1 + static_cast<int>(unit(rng) * 8), y0 + 1 + static_cast<int>(unit(rng) * 8)};
+    }
+    RasterTriangle t;
+    if (!detail::setup_edges(p, viewport, t)) continue;
+    const bool scalar = detail::covers_a_centre_scalar(t);
+    ASSERT_EQ(scalar, walk_covers_a_centre(t)) << trial;
+    const bool small = t.bounds.width() <= 8 && t.bounds.height() <= detail::kCoverageRows;
+    if (small) {
+      ++shortcut_sizes;
+      ASSERT_EQ(detail::covers_a_centre(t), scalar) << trial;
+    } else {
+      ++wide;
+      ASSERT_TRUE(detail::covers_a_centre(t)) << trial;  // never dropped untested
+    }
+    ++(scalar ? covered : empty);
+  }
+  EXPECT_GT(covered, 10000);
+  EXPECT_GT(empty, 5000);
+  EXPECT_GT(wide, 1000);
+  EXPECT_GT(shortcut_sizes, 30000);
+}
+
+// The four-plane set-up (AVX2) against basis_planes, bit for bit, in both vertex orders.
+TEST(TriangleSetup, FourPlanesMatchTheirScalarTwin) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<float> coord(-20.0f, 120.0f), value(-3.0f, 3.0f);
+  const ScreenRect viewport{0, 0, 100, 100};
+  int swapped = 0, compared = 0;
+  for (int trial = 0; trial < 50000; ++trial) {
+    const Vec2f p[3] = {{coord(rng), coord(rng)}, {coord(rng), coord(rng)}, {coord(rng), coord(rng)}};
+    RasterTriangle t;
+    if (!detail::setup_edges(p, viewport, t)) continue;
+    const detail::PlaneBasis basis = detail::plane_basis(t);
+    float a[4], b[4], c[4];
+    for (int i = 0; i < 4; ++i) a[i] = value(rng), b[i] = value(rng), c[i] = value(rng);
+    ScreenPlane fast[4], twin[4];
+    detail::basis_planes4(basis, a, b, c, fast);
+    detail::basis_planes(basis, a, b, c, 4, twin);
+    for (int i = 0; i < 4; ++i) ASSERT_EQ(std::memcmp(&fast[i], &twin[i], sizeof(ScreenPlane)), 0) << trial << " plane " << i;
+    swapped += t.swapped;
+    ++compared;
+  }
+  EXPECT_GT(compared, 20000);
+  EXPECT_GT(swapped, 5000);
+  EXPECT_GT(compared - swapped, 5000);
 }
 
 }  // namespace

@@ -250,6 +250,18 @@ void RasterRenderer::Impl::draw_tile(int tile, int worker, RasterFrame& frame) {
   const ScreenRect rect = record_bins.grid().tile(tile);
   tt.out_y0 = std::max(rect.y0, row_begin);
   tt.out_y1 = std::min(rect.y1, row_end);
+  // A tile of the z-buffer's frame that no triangle touches is the background: written straight
+  // into the image, the values the buffers would hold (nothing is read in, no depth kept).
+  if (options.visibility == Visibility::ZBuffer && !options.depth_in && !options.color_in && !options.keep_depth &&
+      !options.keep_depth_keys) {
+    bool empty = true;
+    for (std::size_t p = 0; p < record_bins.parts() && empty; ++p) empty = record_bins.get(p, tile).empty();
+    if (empty) {
+      const Rgba value{static_cast<float>(background.r), static_cast<float>(background.g), static_cast<float>(background.b), 1.0f};
+      raster_detail::resolve_tile_background(rect, tt.out_y0, tt.out_y1, value, frame.color, row_begin);
+      return;
+    }
+  }
   const std::size_t stride = static_cast<std::size_t>(rect.width());
   const std::size_t count = stride * static_cast<std::size_t>(rect.height());
   tt.depth.reset(rect);

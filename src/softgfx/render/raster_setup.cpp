@@ -154,11 +154,9 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
       if (!detail::setup_edges(xy, viewport, tri)) continue;
       if (tri.bounds.intersect(band).empty()) continue;
       if (std::max(tri.bounds.y0, row_begin) >= band.y0) ++rasterized;
+      // (Counted as set up all the same, so that the statistics do not depend on this shortcut.)
+      if (!detail::covers_a_centre(tri)) continue;
       const detail::PlaneBasis basis = detail::plane_basis(tri);
-      {
-        const float depth[3] = {v0.depth, v1.depth, v2.depth};
-        detail::basis_planes(basis, depth, depth + 1, depth + 2, 1, &tri.depth);
-      }
       const float* a1 = list.attributes_of(part, fan[k]);
       const float* a2 = list.attributes_of(part, fan[k + 1]);
       // Attribute planes: a·ζ under perspective (divided by ζ = 1/w per pixel: perspective-correct),
@@ -166,16 +164,25 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
       int n = 0;
       const float z1 = persp ? v1.depth : 1.0f, z2 = persp ? v2.depth : 1.0f;
       if (program == Program::Gouraud) {
-        // The common case on its own: the three colour channels, no other plane.
+        // The common case on its own: the depth and the three colour channels, no other plane,
+        // set up together (basis_planes4).
         const int* g = gouraud_index[side];
-        for (int c = 0; c < 3; ++c) va[c] = a0[g[c]] * z0, vb[c] = a1[g[c]] * z1, vc[c] = a2[g[c]] * z2;
-        detail::basis_planes(basis, va, vb, vc, 3, pl);
+        va[0] = v0.depth, vb[0] = v1.depth, vc[0] = v2.depth;
+        for (int c = 0; c < 3; ++c) va[c + 1] = a0[g[c]] * z0, vb[c + 1] = a1[g[c]] * z1, vc[c + 1] = a2[g[c]] * z2;
+        ScreenPlane planes4[4];
+        detail::basis_planes4(basis, va, vb, vc, planes4);
+        tri.depth = planes4[0];
+        for (int c = 0; c < 3; ++c) pl[c] = planes4[c + 1];
         rec.edges = tri;
         rec.plane_count = 3;
         record_bins.add(p, tri.bounds, rec);
         plane_bins.add(p, tri.bounds, pl, 3);
         if (with_ids) id_bins.add(p, tri.bounds, id);
         continue;
+      }
+      {
+        const float depth[3] = {v0.depth, v1.depth, v2.depth};
+        detail::basis_planes(basis, depth, depth + 1, depth + 2, 1, &tri.depth);
       }
       for (int c = 0; c < n_const; ++c, ++n) va[n] = face_terms[c] * z0, vb[n] = face_terms[c] * z1, vc[n] = face_terms[c] * z2;
       for (int c = 0; c < n_attr; ++c, ++n) va[n] = a0[index[c]] * z0, vb[n] = a1[index[c]] * z1, vc[n] = a2[index[c]] * z2;

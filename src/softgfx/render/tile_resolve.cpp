@@ -43,6 +43,35 @@ void resolve_tile_colors(const TileTarget& tt, const ScreenRect& rect, int y0, i
 #endif
 }
 
+void resolve_tile_background(const ScreenRect& rect, int y0, int y1, const Rgba& value, Image& color, int first_row) {
+  const std::size_t width = static_cast<std::size_t>(rect.width());
+  for (int y = y0; y < y1; ++y) {
+    Rgba* row = color.row(y - first_row) + rect.x0;
+    std::size_t i = 0;
+#if SOFTGFX_SIMD_AVX2
+    if (reinterpret_cast<std::uintptr_t>(row) % 16 == 0) {
+      // (One pixel to reach a 32-byte boundary, then two pixels a store.)
+      const __m128 c = _mm_setr_ps(value.r, value.g, value.b, value.a);
+      if (reinterpret_cast<std::uintptr_t>(row) % 32 != 0 && i < width) _mm_stream_ps(reinterpret_cast<float*>(row + i++), c);
+      const __m256 c2 = _mm256_setr_m128(c, c);
+      for (; i + 8 <= width; i += 8) {
+        float* dst = reinterpret_cast<float*>(row + i);
+        _mm256_stream_ps(dst, c2);
+        _mm256_stream_ps(dst + 8, c2);
+        _mm256_stream_ps(dst + 16, c2);
+        _mm256_stream_ps(dst + 24, c2);
+      }
+      for (; i + 2 <= width; i += 2) _mm256_stream_ps(reinterpret_cast<float*>(row + i), c2);
+      for (; i < width; ++i) _mm_stream_ps(reinterpret_cast<float*>(row + i), c);
+    }
+#endif
+    for (; i < width; ++i) row[i] = value;
+  }
+#if SOFTGFX_SIMD_AVX2
+  _mm_sfence();
+#endif
+}
+
 void resolve_tile_depths(const ZBuffer& depth, int y0, int y1, std::vector<float>& view_z, int width, int first_row,
                          const DepthKey& key) {
   const ScreenRect& r = depth.rect();

@@ -97,6 +97,50 @@ inline bool setup_edges(const Vec2f p[3], const ScreenRect& viewport, RasterTria
   return true;
 }
 
+// Whether a pixel centre of the bounds lies inside the triangle (E_k ≥ 0 for the three edges,
+// the top-left bias included): the rasterizer's own inside test, pixel by pixel.  The twin of
+// covers_a_centre, and its fallback.
+inline bool covers_a_centre_scalar(const RasterEdges& t) {
+  for (int j = 0; j < t.bounds.height(); ++j)
+    for (int i = 0; i < t.bounds.width(); ++i) {
+      bool inside = true;
+      for (int k = 0; k < 3; ++k) inside &= t.e0[k] + i * t.step_x(k) + j * t.step_y(k) >= 0;
+      if (inside) return true;
+    }
+  return false;
+}
+
+// Bounds up to 8 pixels wide and kCoverageRows high are tested before the planes are set up: a
+// triangle of a dense mesh far smaller than a pixel often has non-empty bounds and no centre
+// inside, and then costs neither planes nor bin entries.  Larger bounds are taken as covered
+// (the tiles' walk finds out).
+inline constexpr int kCoverageRows = 8;
+
+// covers_a_centre_scalar for bounds up to 8 × kCoverageRows (true for larger ones), a row of the
+// bounds at a time in eight 32-bit lanes.  Where every edge spans at most 2^12 sub-pixels in x and
+// y, so does the snapped box, which holds the bounds' pixel centres: there |E_k| ≤ 2·2^12·2^12 + 1
+// fits an int32 (and the lanes past the bounds, masked off, may wrap).  Otherwise the scalar twin.
+inline bool covers_a_centre(const RasterEdges& t) {
+  const int w = t.bounds.width(), h = t.bounds.height();
+  if (w > 8 || h > kCoverageRows) return true;
+  constexpr std::uint32_t kSpan = 1u << 12;
+  bool narrow = true;
+  for (int k = 0; k < 3; ++k)
+    narrow &= static_cast<std::uint32_t>(t.dx[k]) + kSpan <= 2 * kSpan && static_cast<std::uint32_t>(t.dy[k]) + kSpan <= 2 * kSpan;
+  if (!narrow) return covers_a_centre_scalar(t);
+  simd::I8 e[3], sy[3];
+  for (int k = 0; k < 3; ++k) {
+    e[k] = simd::splat_i(static_cast<std::int32_t>(t.e0[k])) + simd::lane_index_i() * simd::splat_i(-t.dy[k] * kSubpixels);
+    sy[k] = simd::splat_i(t.dx[k] * kSubpixels);
+  }
+  const unsigned lanes = (1u << w) - 1u;
+  for (int j = 0; j < h; ++j) {
+    if (~simd::sign_mask(e[0] | e[1] | e[2]) & lanes) return true;
+    for (int k = 0; k < 3; ++k) e[k] = e[k] + sy[k];
+  }
+  return false;
+}
+
 // The barycentric weights λ_k = E_k / area2 (the unbiased edge functions) at the centre of the
 // bounds' corner pixel and their steps to the right and down, for the vertices in the triangle's
 // own (oriented) order.
@@ -127,6 +171,29 @@ inline void basis_planes(const PlaneBasis& q, const float* a, const float* b, co
               static_cast<float>(q.sx[0] * w0 + q.sx[1] * w1 + q.sx[2] * w2),
               static_cast<float>(q.sy[0] * w0 + q.sy[1] * w1 + q.sy[2] * w2)};
   }
+}
+
+// basis_planes of exactly four planes (the depth and three colour channels of a Gouraud
+// triangle), one per double lane under AVX2: the same products and sums in the same order,
+// each rounded to float once, so the same bits as basis_planes, its twin.
+inline void basis_planes4(const PlaneBasis& q, const float* a, const float* b, const float* c, ScreenPlane* out) {
+#if SOFTGFX_SIMD_AVX2
+  const __m256d w0 = _mm256_cvtps_pd(_mm_loadu_ps(a));
+  const __m256d w1 = _mm256_cvtps_pd(_mm_loadu_ps(q.swapped ? c : b));
+  const __m256d w2 = _mm256_cvtps_pd(_mm_loadu_ps(q.swapped ? b : c));
+  // (k₀·w₀ + k₁·w₁) + k₂·w₂, as the scalar expression is evaluated (no contraction).
+  const auto combine = [&](const double* k) {
+    const __m256d s = _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(k[0]), w0), _mm256_mul_pd(_mm256_set1_pd(k[1]), w1));
+    return _mm256_cvtpd_ps(_mm256_add_pd(s, _mm256_mul_pd(_mm256_set1_pd(k[2]), w2)));
+  };
+  alignas(16) float value[4], step_x[4], step_y[4];
+  _mm_store_ps(value, combine(q.ec));
+  _mm_store_ps(step_x, combine(q.sx));
+  _mm_store_ps(step_y, combine(q.sy));
+  for (int i = 0; i < 4; ++i) out[i] = {value[i], step_x[i], step_y[i]};
+#else
+  basis_planes(q, a, b, c, 4, out);
+#endif
 }
 
 }  // namespace softgfx::detail
