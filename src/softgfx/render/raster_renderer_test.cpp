@@ -486,6 +486,42 @@ TEST(RasterRenderer, DepthTestModes) {
   EXPECT_EQ(centre(DepthTest::NotEqual), (Rgba{1, 0, 0, 1}));    // red passes against empty, green does not
 }
 
+// A tile that no triangle touches is written as the background without its tile buffers (when
+// no depth is kept): the frame is the one resolved through the buffers (depths kept), bit for
+// bit, and every pixel is either the background, opaque, or the quad's colour.
+TEST(RasterRenderer, UntouchedTilesAreTheBackground) {
+  Scene s = make_scene(200, 130, {0, 0, 3}, {0, 0, 0});
+  s.image.background = {0.25, 0.5, 0.75};
+  s.ambient = {1, 1, 1};
+  add_object(s, QuadShape{{-0.4, -0.3, 0}, {0.3, 0, 0}, {0, 0.2, 0}}, add_material(s, {1, 0, 0}, 1, 0));
+  const Rgba background{0.25f, 0.5f, 0.75f, 1.0f};
+  for (int threads : {1, 2})
+    for (RowRange rows : {RowRange{}, RowRange{30, 100}}) {
+      RasterOptions o = options(ShadingMode::Gouraud, false, threads);
+      o.rows = rows;
+      o.keep_depth = false;
+      const RasterFrame direct = render_raster(s, o);
+      o.keep_depth = true;
+      const RasterFrame buffered = render_raster(s, o);
+      ASSERT_EQ(direct.color.pixels().size(), buffered.color.pixels().size());
+      std::size_t differ = 0, back = 0, quad = 0, other = 0;
+      for (std::size_t i = 0; i < direct.color.pixels().size(); ++i) {
+        const Rgba c = direct.color.pixels()[i];
+        differ += !(c == buffered.color.pixels()[i]);
+        if (c == background)
+          ++back;
+        else if (c.r > 0.99f && c.g < 0.01f && c.b < 0.01f && c.a == 1.0f)
+          ++quad;
+        else
+          ++other;
+      }
+      EXPECT_EQ(differ, 0u) << threads;
+      EXPECT_EQ(other, 0u) << threads;
+      EXPECT_GT(quad, 100u) << threads;
+      EXPECT_GT(back, 10 * quad) << threads;
+    }
+}
+
 TEST(RasterRenderer, OpenSurfacesAreLitOnTheSideFacingTheEye) {
   // A quad facing up (+y), seen from below; the light below it lights the side the eye sees.
   for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong}) {
