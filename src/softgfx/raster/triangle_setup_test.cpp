@@ -131,7 +131,7 @@ bool walk_covers_a_centre(const RasterEdges& t) {
 TEST(TriangleSetup, CoverageShortcutMatchesItsScalarTwinAndTheWalk) {
   std::mt19937 rng(23);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-  int covered = 0, empty = 0, wide = 0, shortcut_sizes = 0;
+  int covered = 0, empty = 0, wide = 0, shortcut_sizes = 0, scalar_fallbacks = 0;
   for (int trial = 0; trial < 100000; ++trial) {
     const int kind = trial % 4;
     ScreenRect viewport{0, 0, 64, 48};
@@ -148,9 +148,12 @@ TEST(TriangleSetup, CoverageShortcutMatchesItsScalarTwinAndTheWalk) {
     if (!detail::setup_edges(p, viewport, t)) continue;
     const bool scalar = detail::covers_a_centre_scalar(t);
     ASSERT_EQ(scalar, walk_covers_a_centre(t)) << trial;
-    const bool small = t.bounds.width() <= 8 && t.bounds.height() <= detail::kCoverageRows;
+    const bool small = t.bounds.width() <= detail::kCoverageSide && t.bounds.height() <= detail::kCoverageSide;
     if (small) {
       ++shortcut_sizes;
+      bool wide_edges = false;
+      for (int k = 0; k < 3; ++k) wide_edges |= std::abs(t.dx[k]) > 4096 || std::abs(t.dy[k]) > 4096;
+      scalar_fallbacks += wide_edges;
       ASSERT_EQ(detail::covers_a_centre(t), scalar) << trial;
     } else {
       ++wide;
@@ -161,7 +164,8 @@ TEST(TriangleSetup, CoverageShortcutMatchesItsScalarTwinAndTheWalk) {
   EXPECT_GT(covered, 10000);
   EXPECT_GT(empty, 5000);
   EXPECT_GT(wide, 1000);
-  EXPECT_GT(shortcut_sizes, 30000);
+  EXPECT_GT(shortcut_sizes, 20000);
+  EXPECT_GT(scalar_fallbacks, 1000);
 }
 
 // The four-plane set-up (AVX2) against basis_planes, bit for bit, in both vertex orders.

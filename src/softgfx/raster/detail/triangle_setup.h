@@ -110,19 +110,20 @@ inline bool covers_a_centre_scalar(const RasterEdges& t) {
   return false;
 }
 
-// Bounds up to 8 pixels wide and kCoverageRows high are tested before the planes are set up: a
+// Bounds up to kCoverageSide × kCoverageSide pixels are tested before the planes are set up: a
 // triangle of a dense mesh far smaller than a pixel often has non-empty bounds and no centre
 // inside, and then costs neither planes nor bin entries.  Larger bounds are taken as covered
-// (the tiles' walk finds out).
-inline constexpr int kCoverageRows = 8;
+// (the tiles' walk finds out).  (3: callgrind counted fewer instructions a frame of the bunny and
+// the ogre than with 4 or 8, whose tests cost more than the triangles they drop save.)
+inline constexpr int kCoverageSide = 3;
 
-// covers_a_centre_scalar for bounds up to 8 × kCoverageRows (true for larger ones), a row of the
+// covers_a_centre_scalar for bounds up to kCoverageSide² (true for larger ones), a row of the
 // bounds at a time in eight 32-bit lanes.  Where every edge spans at most 2^12 sub-pixels in x and
 // y, so does the snapped box, which holds the bounds' pixel centres: there |E_k| ≤ 2·2^12·2^12 + 1
 // fits an int32 (and the lanes past the bounds, masked off, may wrap).  Otherwise the scalar twin.
 inline bool covers_a_centre(const RasterEdges& t) {
   const int w = t.bounds.width(), h = t.bounds.height();
-  if (w > 8 || h > kCoverageRows) return true;
+  if (w > kCoverageSide || h > kCoverageSide) return true;
   constexpr std::uint32_t kSpan = 1u << 12;
   bool narrow = true;
   for (int k = 0; k < 3; ++k)
