@@ -93,51 +93,14 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
       }
       if (!(y_max + 1.0f >= static_cast<float>(band.y0) && y_min - 1.0f <= static_cast<float>(band.y1))) continue;
     }
-    const std::uint32_t id = with_ids ? poly_base[p] + static_cast<std::uint32_t>(&poly - part.polygons.data()) : 0;
-    const MeshData& md = meshes[poly.mesh];
-    const std::uint32_t material = md.material;
-    const bool back = poly.flags & ScreenPolygon::kBackFacing;
-    const bool textured = !samplers[material].empty();
-    const Program program = choose_program(options.shading, plain(material), md.curved[poly.triangle] != 0);
-    const bool flat = options.shading == ShadingMode::Flat;
-    rec.material = static_cast<std::uint16_t>(material);
-    rec.program = program;
-    rec.model = shading->model(material);
-    Vec3f extra = back ? -md.face_normals[poly.triangle] : md.face_normals[poly.triangle];
-    // Flat shading: the model once per face, at the centroid of its source triangle.
-    if (flat) {
-      const auto& t = md.triangles[poly.triangle];
-      const Vec3f centroid = (md.positions[t[0]] + md.positions[t[1]] + md.positions[t[2]]) * (1.0f / 3.0f);
-      const Vec3f n = extra;
-      const Vec3f tangent = md.tangents.empty() ? Vec3f{} : md.tangents[t[0]] + md.tangents[t[1]] + md.tangents[t[2]];
-      with_reflection_model(rec.model, [&](auto model) {
-        constexpr ReflectionModel M = decltype(model)::value;
-        if (program == Program::Constant)
-          extra = shading->color<M>(material, centroid, n, tangent);
-        else
-          shading->terms<M>(material, centroid, n, face_terms, tangent);
-      });
-    }
-    // Which attributes become planes.
+    // The polygon's program and planes, worked out when its first triangle turns out to cover a
+    // pixel centre: a polygon none of whose triangles does (many, in a dense mesh) never needs them.
+    bool prepared = false;
+    std::uint32_t id = 0;
+    Program program = Program::Constant;
+    Vec3f extra;
     const int* index = nullptr;
-    int n_attr = 0, n_const = 0;
-    const int side = back ? 1 : 0;
-    switch (program) {
-      case Program::Constant: break;
-      case Program::Gouraud: index = gouraud_index[side], n_attr = 3; break;
-      case Program::Terms:
-        if (flat) {
-          n_const = 6 * groups;  // the face's terms, constant over it
-          index = position_index, n_attr = position_count;
-        } else {
-          index = terms_index[side], n_attr = terms_count;
-        }
-        break;
-      case Program::Phong: index = phong_index[side], n_attr = phong_count; break;
-    }
-    const int uv_planes = (program == Program::Terms || program == Program::Phong) && textured ? 2 : 0;
-    // Phong on an anisotropic UV mesh: its u direction too, after the uvs (fragment_programs.cpp).
-    const int tangent_planes = program == Program::Phong && layout.tangent >= 0 && !md.tangents.empty() ? 3 : 0;
+    int n_attr = 0, n_const = 0, side = 0, uv_planes = 0, tangent_planes = 0;
 
     // Set up against the whole viewport, so that a triangle's planes do not depend on the bands.
     // The polygon fanned into triangles (corner 0, k, k + 1) as for_each_fan_triangle does, with
@@ -156,6 +119,52 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
       if (std::max(tri.bounds.y0, row_begin) >= band.y0) ++rasterized;
       // (Counted as set up all the same, so that the statistics do not depend on this shortcut.)
       if (!detail::covers_a_centre(tri)) continue;
+      if (!prepared) {
+        prepared = true;
+        id = with_ids ? poly_base[p] + static_cast<std::uint32_t>(&poly - part.polygons.data()) : 0;
+        const MeshData& md = meshes[poly.mesh];
+        const std::uint32_t material = md.material;
+        const bool back = poly.flags & ScreenPolygon::kBackFacing;
+        const bool textured = !samplers[material].empty();
+        program = choose_program(options.shading, plain(material), md.curved[poly.triangle] != 0);
+        const bool flat = options.shading == ShadingMode::Flat;
+        rec.material = static_cast<std::uint16_t>(material);
+        rec.program = program;
+        rec.model = shading->model(material);
+        extra = back ? -md.face_normals[poly.triangle] : md.face_normals[poly.triangle];
+        // Flat shading: the model once per face, at the centroid of its source triangle.
+        if (flat) {
+          const auto& t = md.triangles[poly.triangle];
+          const Vec3f centroid = (md.positions[t[0]] + md.positions[t[1]] + md.positions[t[2]]) * (1.0f / 3.0f);
+          const Vec3f n = extra;
+          const Vec3f tangent = md.tangents.empty() ? Vec3f{} : md.tangents[t[0]] + md.tangents[t[1]] + md.tangents[t[2]];
+          with_reflection_model(rec.model, [&](auto model) {
+            constexpr ReflectionModel M = decltype(model)::value;
+            if (program == Program::Constant)
+              extra = shading->color<M>(material, centroid, n, tangent);
+            else
+              shading->terms<M>(material, centroid, n, face_terms, tangent);
+          });
+        }
+        // Which attributes become planes.
+        side = back ? 1 : 0;
+        switch (program) {
+          case Program::Constant: break;
+          case Program::Gouraud: index = gouraud_index[side], n_attr = 3; break;
+          case Program::Terms:
+            if (flat) {
+              n_const = 6 * groups;  // the face's terms, constant over it
+              index = position_index, n_attr = position_count;
+            } else {
+              index = terms_index[side], n_attr = terms_count;
+            }
+            break;
+          case Program::Phong: index = phong_index[side], n_attr = phong_count; break;
+        }
+        uv_planes = (program == Program::Terms || program == Program::Phong) && textured ? 2 : 0;
+        // Phong on an anisotropic UV mesh: its u direction too, after the uvs (fragment_programs.cpp).
+        tangent_planes = program == Program::Phong && layout.tangent >= 0 && !md.tangents.empty() ? 3 : 0;
+      }
       const detail::PlaneBasis basis = detail::plane_basis(tri);
       const float* a1 = list.attributes_of(part, fan[k]);
       const float* a2 = list.attributes_of(part, fan[k + 1]);
