@@ -93,51 +93,14 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
       }
       if (!(y_max + 1.0f >= static_cast<float>(band.y0) && y_min - 1.0f <= static_cast<float>(band.y1))) continue;
     }
-    const std::uint32_t id = with_ids ? poly_base[p] + static_cast<std::uint32_t>(&poly - part.polygons.data()) : 0;
-    const MeshData& md = meshes[poly.mesh];
-    const std::uint32_t material = md.material;
-    const bool back = poly.flags & ScreenPolygon::kBackFacing;
-    const bool textured = !samplers[material].empty();
-    const Program program = choose_program(options.shading, plain(material), md.curved[poly.triangle] != 0);
-    const bool flat = options.shading == ShadingMode::Flat;
-    rec.material = static_cast<std::uint16_t>(material);
-    rec.program = program;
-    rec.model = shading->model(material);
-    Vec3f extra = back ? -md.face_normals[poly.triangle] : md.face_normals[poly.triangle];
-    // Flat shading: the model once per face, at the centroid of its source triangle.
-    if (flat) {
-      const auto& t = md.triangles[poly.triangle];
-      const Vec3f centroid = (md.positions[t[0]] + md.positions[t[1]] + md.positions[t[2]]) * (1.0f / 3.0f);
-      const Vec3f n = extra;
-      const Vec3f tangent = md.tangents.empty() ? Vec3f{} : md.tangents[t[0]] + md.tangents[t[1]] + md.tangents[t[2]];
-      with_reflection_model(rec.model, [&](auto model) {
-        constexpr ReflectionModel M = decltype(model)::value;
-        if (program == Program::Constant)
-          extra = shading->color<M>(material, centroid, n, tangent);
-        else
-          shading->terms<M>(material, centroid, n, face_terms, tangent);
-      });
-    }
-    // Which attributes become planes.
+    // The polygon's program and planes, worked out when its first triangle turns out to cover a
+    // pixel centre: a polygon none of whose triangles does (many, in a dense mesh) never needs them.
+    bool prepared = false;
+    std::uint32_t id = 0;
+    Program program = Program::Constant;
+    Vec3f extra;
     const int* index = nullptr;
-    int n_attr = 0, n_const = 0;
-    const int side = back ? 1 : 0;
-    switch (program) {
-      case Program::Constant: break;
-      case Program::Gouraud: index = gouraud_index[side], n_attr = 3; break;
-      case Program::Terms:
-        if (flat) {
-          n_const = 6 * groups;  // the face's terms, constant over it
-          index = position_index, n_attr = position_count;
-        } else {
-          index = terms_index[side], n_attr = terms_count;
-        }
-        break;
-      case Program::Phong: index = phong_index[side], n_attr = phong_count; break;
-    }
-    const int uv_planes = (program == Program::Terms || program == Program::Phong) && textured ? 2 : 0;
-    // Phong on an anisotropic UV mesh: its u direction too, after the uvs (fragment_programs.cpp).
-    const int tangent_planes = program == Program::Phong && layout.tangent >= 0 && !md.tangents.empty() ? 3 : 0;
+    int n_attr = 0, n_const = 0, side = 0, uv_planes = 0, tangent_planes = 0;
 
     // Set up against the whole viewport, so that a triangle's planes do not depend on the bands.
     // The polygon fanned into triangles (corner 0, k, k + 1) as for_each_fan_triangle does, with
@@ -154,11 +117,55 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
       if (!detail::setup_edges(xy, viewport, tri)) continue;
       if (tri.bounds.intersect(band).empty()) continue;
       if (std::max(tri.bounds.y0, row_begin) >= band.y0) ++rasterized;
-      const detail::PlaneBasis basis = detail::plane_basis(tri);
-      {
-        const float depth[3] = {v0.depth, v1.depth, v2.depth};
-        detail::basis_planes(basis, depth, depth + 1, depth + 2, 1, &tri.depth);
+      // (Counted as set up all the same, so that the statistics do not depend on this shortcut.)
+      if (!detail::covers_a_centre(tri)) continue;
+      if (!prepared) {
+        prepared = true;
+        id = with_ids ? poly_base[p] + static_cast<std::uint32_t>(&poly - part.polygons.data()) : 0;
+        const MeshData& md = meshes[poly.mesh];
+        const std::uint32_t material = md.material;
+        const bool back = poly.flags & ScreenPolygon::kBackFacing;
+        const bool textured = !samplers[material].empty();
+        program = choose_program(options.shading, plain(material), md.curved[poly.triangle] != 0);
+        const bool flat = options.shading == ShadingMode::Flat;
+        rec.material = static_cast<std::uint16_t>(material);
+        rec.program = program;
+        rec.model = shading->model(material);
+        extra = back ? -md.face_normals[poly.triangle] : md.face_normals[poly.triangle];
+        // Flat shading: the model once per face, at the centroid of its source triangle.
+        if (flat) {
+          const auto& t = md.triangles[poly.triangle];
+          const Vec3f centroid = (md.positions[t[0]] + md.positions[t[1]] + md.positions[t[2]]) * (1.0f / 3.0f);
+          const Vec3f n = extra;
+          const Vec3f tangent = md.tangents.empty() ? Vec3f{} : md.tangents[t[0]] + md.tangents[t[1]] + md.tangents[t[2]];
+          with_reflection_model(rec.model, [&](auto model) {
+            constexpr ReflectionModel M = decltype(model)::value;
+            if (program == Program::Constant)
+              extra = shading->color<M>(material, centroid, n, tangent);
+            else
+              shading->terms<M>(material, centroid, n, face_terms, tangent);
+          });
+        }
+        // Which attributes become planes.
+        side = back ? 1 : 0;
+        switch (program) {
+          case Program::Constant: break;
+          case Program::Gouraud: index = gouraud_index[side], n_attr = 3; break;
+          case Program::Terms:
+            if (flat) {
+              n_const = 6 * groups;  // the face's terms, constant over it
+              index = position_index, n_attr = position_count;
+            } else {
+              index = terms_index[side], n_attr = terms_count;
+            }
+            break;
+          case Program::Phong: index = phong_index[side], n_attr = phong_count; break;
+        }
+        uv_planes = (program == Program::Terms || program == Program::Phong) && textured ? 2 : 0;
+        // Phong on an anisotropic UV mesh: its u direction too, after the uvs (fragment_programs.cpp).
+        tangent_planes = program == Program::Phong && layout.tangent >= 0 && !md.tangents.empty() ? 3 : 0;
       }
+      const detail::PlaneBasis basis = detail::plane_basis(tri);
       const float* a1 = list.attributes_of(part, fan[k]);
       const float* a2 = list.attributes_of(part, fan[k + 1]);
       // Attribute planes: a·ζ under perspective (divided by ζ = 1/w per pixel: perspective-correct),
@@ -166,16 +173,25 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
       int n = 0;
       const float z1 = persp ? v1.depth : 1.0f, z2 = persp ? v2.depth : 1.0f;
       if (program == Program::Gouraud) {
-        // The common case on its own: the three colour channels, no other plane.
+        // The common case on its own: the depth and the three colour channels, no other plane,
+        // set up together (basis_planes4).
         const int* g = gouraud_index[side];
-        for (int c = 0; c < 3; ++c) va[c] = a0[g[c]] * z0, vb[c] = a1[g[c]] * z1, vc[c] = a2[g[c]] * z2;
-        detail::basis_planes(basis, va, vb, vc, 3, pl);
+        va[0] = v0.depth, vb[0] = v1.depth, vc[0] = v2.depth;
+        for (int c = 0; c < 3; ++c) va[c + 1] = a0[g[c]] * z0, vb[c + 1] = a1[g[c]] * z1, vc[c + 1] = a2[g[c]] * z2;
+        ScreenPlane planes4[4];
+        detail::basis_planes4(basis, va, vb, vc, planes4);
+        tri.depth = planes4[0];
+        for (int c = 0; c < 3; ++c) pl[c] = planes4[c + 1];
         rec.edges = tri;
         rec.plane_count = 3;
         record_bins.add(p, tri.bounds, rec);
         plane_bins.add(p, tri.bounds, pl, 3);
         if (with_ids) id_bins.add(p, tri.bounds, id);
         continue;
+      }
+      {
+        const float depth[3] = {v0.depth, v1.depth, v2.depth};
+        detail::basis_planes(basis, depth, depth + 1, depth + 2, 1, &tri.depth);
       }
       for (int c = 0; c < n_const; ++c, ++n) va[n] = face_terms[c] * z0, vb[n] = face_terms[c] * z1, vc[n] = face_terms[c] * z2;
       for (int c = 0; c < n_attr; ++c, ++n) va[n] = a0[index[c]] * z0, vb[n] = a1[index[c]] * z1, vc[n] = a2[index[c]] * z2;
