@@ -7,8 +7,10 @@
 // second).  Times are the thread's CPU time (clock_gettime(CLOCK_THREAD_CPUTIME_ID)), so other
 // load on a shared machine inflates them less than wall-clock time; the wall-clock medians are
 // printed too.  "agree" is the share of touched pixels whose colour matches the softgfx image.
-//   compare_raster2d [--prims FILE] [--reps N] [--svg DIR] [--tsv]
-// --svg DIR also writes the primitives as SVG files for `softgfx render2d`.
+//   compare_raster2d [--prims FILE] [--reps N] [--svg DIR] [--tsv] [--kind K]
+// --svg DIR also writes the primitives as SVG files for `softgfx render2d`; --kind K (0 lines,
+// 1 polygons, 2 circle outlines, 3 filled circles) runs that kind only and --engine E (softgfx,
+// cairo, agg, agg-prim, render2d) that engine only (for callgrind, which counts the whole run).
 #include <cairo.h>
 
 #include <agg_conv_stroke.h>
@@ -329,14 +331,18 @@ int run(int argc, char** argv) {
   std::string path = "../shared/bench/prims2d.txt.gz", svg_dir;
   int reps = 7;
   bool tsv = false;
+  int only_kind = -1;
+  std::string only_engine;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--prims" && i + 1 < argc) path = argv[++i];
     else if (a == "--reps" && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
     else if (a == "--svg" && i + 1 < argc) svg_dir = argv[++i];
     else if (a == "--tsv") tsv = true;
+    else if (a == "--kind" && i + 1 < argc) only_kind = std::atoi(argv[++i]);
+    else if (a == "--engine" && i + 1 < argc) only_engine = argv[++i];
     else {
-      std::cerr << "usage: compare_raster2d [--prims FILE] [--reps N] [--svg DIR] [--tsv]\n";
+      std::cerr << "usage: compare_raster2d [--prims FILE] [--reps N] [--svg DIR] [--tsv] [--kind K] [--engine E]\n";
       return 2;
     }
   }
@@ -360,8 +366,10 @@ int run(int argc, char** argv) {
   using Clock = std::chrono::steady_clock;
   for (int rep = 0; rep < reps; ++rep)
     for (int k = 0; k < kKinds; ++k) {
+      if (only_kind >= 0 && k != only_kind) continue;
       const Kind kind = static_cast<Kind>(k);
       auto timed = [&](int e, auto& engine) {
+        if (!only_engine.empty() && only_engine != names[e]) return;
         engine.clear();
         const auto w0 = Clock::now();
         const double c0 = thread_cpu_ms();
@@ -373,14 +381,14 @@ int run(int argc, char** argv) {
       timed(1, cairo);
       timed(2, agg_scan);
       if (agg_prim.supports(kind)) timed(3, agg_prim);
-      if (!docs.empty()) {
+      if (!docs.empty() && (only_engine.empty() || only_engine == names[4])) {
         const auto w0 = Clock::now();
         const double c0 = thread_cpu_ms();
         const Canvas c = render_svg(docs[static_cast<std::size_t>(k)]);
         ms[k][4].push_back(thread_cpu_ms() - c0);
         wall[k][4].push_back(std::chrono::duration<double, std::milli>(Clock::now() - w0).count());
       }
-      if (rep == reps - 1) {
+      if (rep == reps - 1 && only_engine.empty()) {
         agree[k][0] = 1;
         agree[k][1] = agreement(soft, cairo, p.width, p.height);
         agree[k][2] = agreement(soft, agg_scan, p.width, p.height);

@@ -169,23 +169,36 @@ void draw_midpoint_circle(Canvas& canvas, Pixel c, int r, Rgba8 color) {
   if (clip.intersect(box).empty()) return;
   auto no_step = [](int, int, long long, bool) {};
   if (clip.contains(box.xmin, box.ymin) && clip.contains(box.xmax, box.ymax)) {
-    // Wholly inside: the 8 images are fixed offsets from the centre, written without tests.
-    Rgba8* o = canvas.pixel_ptr(c.x, c.y);
+    // Wholly inside: midpoint_octant's walk with the 8 images written through four row pointers
+    // kept beside it, o ± y·s (the rows of (±x, ±y)) and o ± x·s (those of (±y, ±x)), so a step
+    // is a few additions and each image one store, without tests.
+    Rgba8* const o = canvas.pixel_ptr(c.x, c.y);
     const std::ptrdiff_t s = canvas.stride();
-    midpoint_octant(
-        r,
-        [&](int x, int y) {
-          const std::ptrdiff_t ys = y * s, xs = x * s;
-          o[x + ys] = color;
-          o[-x + ys] = color;
-          o[x - ys] = color;
-          o[-x - ys] = color;
-          o[y + xs] = color;
-          o[-y + xs] = color;
-          o[y - xs] = color;
-          o[-y - xs] = color;
-        },
-        no_step);
+    Rgba8 *up_y = o + r * s, *down_y = o - r * s, *up_x = o, *down_x = o;
+    std::ptrdiff_t x = 0, y = r;
+    long long h = 1 - static_cast<long long>(r);  // as in midpoint_octant
+    for (;;) {
+      up_y[x] = color;
+      up_y[-x] = color;
+      down_y[x] = color;
+      down_y[-x] = color;
+      up_x[y] = color;
+      up_x[-y] = color;
+      down_x[y] = color;
+      down_x[-y] = color;
+      if (!(y > x)) break;
+      if (h >= 0) {
+        h += 2 * (x - y) + 5;
+        --y;
+        up_y -= s;
+        down_y += s;
+      } else {
+        h += 2 * x + 3;
+      }
+      ++x;
+      up_x += s;
+      down_x -= s;
+    }
     return;
   }
   midpoint_octant(

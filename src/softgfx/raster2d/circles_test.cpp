@@ -201,6 +201,28 @@ TEST(MidpointCircle, CanvasOutlineAndFillMatchTheList) {
   }
 }
 
+// The outline's path for circles wholly inside the scissor (row pointers, no tests) against the
+// pixel list, for every radius up to 150 at a centre that just fits, and for the circle touching
+// each side of the canvas.
+TEST(MidpointCircle, WhollyInsideOutlineMatchesTheList) {
+  for (int r = 0; r <= 150; ++r) {
+    const int side = 2 * r + 3;
+    for (const Pixel centre : {Pixel{r + 1, r + 1}, Pixel{r, r}, Pixel{r + 2, r + 2}}) {
+      Canvas outline(side, side);
+      draw_midpoint_circle(outline, centre, r, kWhite8);
+      const PixelList set = as_set(midpoint_circle(centre, r));
+      std::size_t lit = 0;
+      for (int y = 0; y < side; ++y)
+        for (int x = 0; x < side; ++x) {
+          const bool on = std::binary_search(set.begin(), set.end(), Pixel{x, y});
+          lit += outline.at(x, y) == kWhite8;
+          ASSERT_EQ(outline.at(x, y) == kWhite8, on) << "pixel " << x << "," << y << " R " << r;
+        }
+      ASSERT_EQ(lit, set.size()) << "R " << r;
+    }
+  }
+}
+
 TEST(MidpointCircle, DiscAreaIsAboutPiRSquared) {
   for (int r : {10, 50, 200}) {
     Canvas c(2 * r + 1, 2 * r + 1);

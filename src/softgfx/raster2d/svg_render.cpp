@@ -156,6 +156,12 @@ class Renderer {
   // bounding box.  m neither rotates nor skews here (m01 = m10 = 0), so a transformed x is
   // fl(fl(m00·x) + m02) whatever y is, monotone in x (rounding is monotone), and likewise y: the
   // points' largest |x'| and |y'| are those of the box's corners.  False (nothing done) otherwise.
+  // The box is that of the path the reader builds from the ellipse (svg_parse.cpp: four cubics
+  // with arms κ·r, κ < 1, and (0, 0) for the unused points), taken from the ellipse without
+  // reading the path, whose memory is the items' largest cost here: every point's x is one of
+  // fl(cx ± rx), fl(cx ± fl(κ·rx)), cx or 0, and fl(κ·rx) ≤ rx, so by monotone rounding the
+  // extremes are min(fl(cx − rx), 0) and max(fl(cx + rx), 0); likewise y.  (on_lattice has
+  // checked that cx, cy, rx and ry are finite.)
   bool midpoint_only(const SvgItem& it) {
     const SvgStyle& st = it.style;
     const bool fills = it.fillable && !st.fill.none, strokes = !st.stroke.none && st.stroke_style.width > 0;
@@ -165,16 +171,10 @@ class Renderer {
     if (strokes && !(sa <= 0) && !(sa >= 1 && thin(st))) return false;
     const std::optional<LatticeEllipse> lattice = on_lattice(*it.ellipse, m_);
     if (!lattice) return false;
-    const auto& cmds = it.path.commands();
-    if (!cmds.empty()) {
-      Vec2 lo = cmds[0].p[0], hi = lo;
-      for (const PathCommand& c : cmds)
-        for (const Vec2& q : c.p) {
-          lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)};
-          hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
-        }
-      if (!in_lattice_range(apply(m_, lo)) || !in_lattice_range(apply(m_, hi))) out_of_range(it);
-    }
+    const SvgEllipse& e = *it.ellipse;
+    const Vec2 lo{std::min(e.cx - e.rx, 0.0), std::min(e.cy - e.ry, 0.0)};
+    const Vec2 hi{std::max(e.cx + e.rx, 0.0), std::max(e.cy + e.ry, 0.0)};
+    if (!in_lattice_range(apply(m_, lo)) || !in_lattice_range(apply(m_, hi))) out_of_range(it);
     if (fills && fa >= 1) midpoint(*lattice, opaque(st.fill.color), true);
     if (strokes && sa >= 1) midpoint(*lattice, opaque(st.stroke.color), false);
     return true;
@@ -189,15 +189,45 @@ class Renderer {
   static Rgba8 opaque(Rgba8 c) { return rgba8(red8(c), green8(c), blue8(c)); }
 
   // The midpoint circle (a = b) or ellipse: its outline, or its disc as spans between the
-  // outline's outermost pixels.  Rows run downward here, which the 4-way symmetry makes moot.
+  // outline's outermost pixels.  Their pixel sets are symmetric about the centre's row, so while
+  // the rows are still in the canvas' own y-up order the shape is drawn there directly, about
+  // the mirrored centre row H − 1 − y: the same pixels as drawing it on the y-down lattice and
+  // mirroring the rows after.
   void midpoint(const LatticeEllipse& e, Rgba8 color, bool filled) {
-    if (e.a == e.b) {
-      if (filled) fill_midpoint_circle(canvas_, e.c, e.a, color);
-      else draw_midpoint_circle(canvas_, e.c, e.a, color);
-    } else {
-      if (filled) fill_midpoint_ellipse(canvas_, e.c, e.a, e.b, color);
-      else draw_midpoint_ellipse(canvas_, e.c, e.a, e.b, color);
+    Pixel c = e.c;
+    if (!rows_down_) {
+      c.y = canvas_.height() - 1 - c.y;
+      drawn_up_ = true;
     }
+    if (e.a == e.b) {
+      if (filled) fill_midpoint_circle(canvas_, c, e.a, color);
+      else draw_midpoint_circle(canvas_, c, e.a, color);
+    } else {
+      if (filled) fill_midpoint_ellipse(canvas_, c, e.a, e.b, color);
+      else draw_midpoint_ellipse(canvas_, c, e.a, e.b, color);
+    }
+  }
+
+ public:
+  // Puts the rows in y-down order for the drawing routines that are not symmetric about a row
+  // (lines, spans of fills, blends).  A canvas with nothing drawn yet is one colour, the same in
+  // either order, so only drawn rows are mirrored.
+  void rows_down() {
+    if (rows_down_) return;
+    if (drawn_up_) mirror_rows(canvas_);
+    rows_down_ = true;
+  }
+  // The canvas in its own y-up row order, as render_svg returns it.
+  void rows_up() {
+    if (!rows_down_) return;
+    mirror_rows(canvas_);
+    rows_down_ = false;
+  }
+
+ private:
+  static void mirror_rows(Canvas& c) {
+    const int w = c.width(), h = c.height();
+    for (int y = 0; y < h / 2; ++y) std::swap_ranges(c.row(y), c.row(y) + w, c.row(h - 1 - y));
   }
 
   void count_points(std::size_t n) {
@@ -207,6 +237,7 @@ class Renderer {
   }
 
   void paint_spans(Rgba8 color, double a, FillRule rule) {
+    rows_down();
     if (a >= 1) {
       filler_.fill(canvas_, rgba8(red8(color), green8(color), blue8(color)), rule);
       return;
@@ -297,6 +328,7 @@ class Renderer {
       if (l.closed && !(l.points.back() == l.points.front())) segment(l.points.back(), l.points.front(), opaque, blended);
     }
     if (blended) {
+      rows_down();
       // A pixel shared by consecutive segments is blended once.
       std::sort(translucent_.begin(), translucent_.end());
       translucent_.erase(std::unique(translucent_.begin(), translucent_.end()), translucent_.end());
@@ -312,6 +344,7 @@ class Renderer {
   // the line), so the integer walk stays in range; the walk itself is clipped to the canvas
   // analytically, giving exactly the pixels of the whole line that fall on the canvas.
   void segment(Vec2 a, Vec2 b, Rgba8 color, bool blended) {
+    rows_down();
     const double m = 1 << 20;
     const Rect2 big{-m, -m, canvas_.width() + m, canvas_.height() + m};
     auto inside = [&](Vec2 p) { return p.x >= big.xmin && p.x <= big.xmax && p.y >= big.ymin && p.y <= big.ymax; };
@@ -338,6 +371,9 @@ class Renderer {
   Mat3 ctm_, m_;  // the last item's CTM, and to_lattice · CTM
   double det_ = 0;  // |det| of user_to_device · CTM
   bool have_ctm_ = false;
+  // Whether the canvas rows are in the drawing lattice's y-down order (mirrored at the end), and
+  // whether anything was drawn while they were in the canvas' y-up order.
+  bool rows_down_ = false, drawn_up_ = false;
   bool finite_ = true, origin_in_range_ = true;  // of m_, and of where it takes (0, 0)
   Path2 lattice_path_;           // the item's path on the lattice
   std::vector<Polyline> lines_;  // a pool: flatten_reuse fills its first slots
@@ -395,13 +431,14 @@ Canvas render_svg(const SvgDocument& doc, const SvgRenderOptions& opt, const Svg
   // covers [i, i+1] × [j, j+1] and has its centre at lattice point (i, j), so x = u − ½,
   // y = v − ½.  The scan-line rule's half-open rows then include top edges and exclude bottom
   // ones in the picture (the top-left rule of image-space rasterisers).  The rows are mirrored
-  // at the end into the canvas' own y-up orientation.
+  // at the end into the canvas' own y-up orientation (not at all where only midpoint shapes,
+  // symmetric about a row, were drawn: see Renderer::midpoint).
   const Mat3 to_pixels = translate2d(-0.5, -0.5);
   const Mat3 vp = svg_viewport_matrix(doc, w, h);
   const Mat3 to_lattice = to_pixels * vp;
   Renderer r(canvas, opt, limits, doc.name);
   for (const SvgItem& it : doc.items) r.item(it, to_lattice, vp);
-  for (int y = 0; y < h / 2; ++y) std::swap_ranges(canvas.row(y), canvas.row(y) + w, canvas.row(h - 1 - y));
+  r.rows_up();
   return canvas;
 }
 

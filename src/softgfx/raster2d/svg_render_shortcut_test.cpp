@@ -1,7 +1,8 @@
 // The renderer's shortcuts that draw without the item's path on the lattice (an opaque 1-pixel
 // <line>; a circle on the lattice drawn by the midpoint algorithm) against second methods: the
 // same segment as a longer path that takes the general way, and the range check made on every
-// transformed point of the item's path.
+// transformed point of the item's path; midpoint shapes drawn straight into the canvas' y-up rows
+// against the library's routines on the y-down lattice with the rows mirrored after.
 #include <softgfx/raster2d/svg.h>
 
 #include <cmath>
@@ -11,6 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <softgfx/raster2d/circles.h>
+#include <softgfx/raster2d/ellipses.h>
+#include <softgfx/raster2d/lines.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {
@@ -114,6 +118,55 @@ TEST(SvgRenderShortcut, LineIsRefusedForItsTranslationAlone) {
   EXPECT_TRUE(any_point_beyond(body));
   EXPECT_TRUE(shortcut_out_of_range(body));
   EXPECT_FALSE(shortcut_out_of_range("<line x1='1' y1='1' x2='5' y2='3' stroke='black'/>"));
+}
+
+}  // namespace
+}  // namespace softgfx
+
+namespace softgfx {
+namespace {
+
+// Midpoint circles and ellipses are drawn in the canvas' own row order until an item needs the
+// drawing lattice's (a line here), when the rows drawn so far are mirrored once.  The second
+// method: the library's routines on a canvas in lattice rows (y down from the top of the
+// picture, pixel centre (i + ½, j + ½) at lattice (i, j)), then every row mirrored by hand.
+TEST(SvgRenderShortcut, MidpointShapesInEitherRowOrderMatchTheMirroredLattice) {
+  std::mt19937 rng(1225);
+  std::uniform_int_distribution<int> cx(-10, 73), cy(-10, 57), rad(1, 30), kind(0, 3), colour(0, 0xffffff);
+  for (int round = 0; round < 60; ++round) {
+    // round % 3: shapes only (never mirrored); a line first (no rows drawn yet); a line between.
+    const int line_at = round % 3 == 0 ? -1 : round % 3 == 1 ? 0 : 4;
+    std::string body;
+    Canvas lattice(64, 48, kWhite8);
+    for (int i = 0; i < 9; ++i) {
+      if (i == line_at) {
+        body += "<line x1='3.5' y1='40.5' x2='60.5' y2='2.5' stroke='#ff0000'/>\n";
+        draw_bresenham_line(lattice, {3, 40}, {60, 2}, rgba8(255, 0, 0), ClipMode::Analytic);
+      }
+      const int x = cx(rng), y = cy(rng), a = rad(rng), b = rad(rng), k = kind(rng);
+      const int c = colour(rng);
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "#%06x", c);
+      const Rgba8 c8 = rgba8(static_cast<std::uint8_t>(c >> 16), static_cast<std::uint8_t>(c >> 8), static_cast<std::uint8_t>(c));
+      const std::string centre = "cx='" + shortcut_num(x + 0.5) + "' cy='" + shortcut_num(y + 0.5) + "'";
+      const std::string paint = k % 2 ? std::string("fill='") + hex + "'" : std::string("fill='none' stroke='") + hex + "'";
+      if (k < 2) {
+        body += "<circle " + centre + " r='" + std::to_string(a) + "' " + paint + "/>\n";
+        if (k % 2) fill_midpoint_circle(lattice, {x, y}, a, c8);
+        else draw_midpoint_circle(lattice, {x, y}, a, c8);
+      } else {
+        body += "<ellipse " + centre + " rx='" + std::to_string(a) + "' ry='" + std::to_string(b) + "' " + paint + "/>\n";
+        if (k % 2) fill_midpoint_ellipse(lattice, {x, y}, a, b, c8);
+        else draw_midpoint_ellipse(lattice, {x, y}, a, b, c8);
+      }
+    }
+    Canvas mirrored(64, 48, kWhite8);
+    for (int y = 0; y < 48; ++y)
+      for (int x = 0; x < 64; ++x) mirrored.plot_unchecked(x, 47 - y, lattice.at(x, y));
+    const Canvas drawn = shortcut_draw(body);
+    ASSERT_TRUE(drawn == mirrored) << body;
+    ASSERT_GT(drawn.count_not(kWhite8), 0u);
+  }
 }
 
 }  // namespace
