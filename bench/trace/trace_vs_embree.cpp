@@ -105,6 +105,7 @@ trace::SceneAccel build_softgfx(const bench::BenchScene& s, int runs, double& bu
     trace::SceneGeometry geo;
     for (std::size_t k = 0; k < s.triangles(); ++k)
       geo.add_triangle(s.vertices[3 * k], s.vertices[3 * k + 1], s.vertices[3 * k + 2], {});
+    accel = {};  // the previous build freed outside the clock, as Embree's rtcReleaseScene is
     const auto t0 = Clock::now();
     accel = trace::SceneAccel(std::move(geo));
     builds.push_back(ms_since(t0));

@@ -207,8 +207,16 @@ struct HugeBuffer {
 
 class Builder {
  public:
-  Builder(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config)
-      : config_(config), bins_(std::clamp(config.bins, 2, kMaxBins)), bounds_(bounds), centers_(centers) {}
+  Builder(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config,
+          std::span<std::byte> scratch)
+      : config_(config), bins_(std::clamp(config.bins, 2, kMaxBins)), bounds_(bounds), centers_(centers),
+        scratch_(scratch) {}
+
+  // The records, then (on a pool) the subtrees' nodes from the next 64-byte boundary.
+  static std::size_t records_bytes(std::size_t n) { return (n * sizeof(PrimRef) + 63) / 64 * 64; }
+  static std::size_t scratch_bytes(std::size_t n, bool parallel) {
+    return records_bytes(n) + (parallel ? 2 * n * sizeof(BvhNode) : 0);
+  }
 
   Bvh build(ThreadPool* pool) {
     Bvh bvh;
@@ -216,8 +224,15 @@ class Builder {
     if (n == 0) return bvh;
     // Whole 2 MiB pages (util/huge_pages.h), first touched by the records themselves (no zeroing
     // pass; PrimRef is an implicit-lifetime type, as BvhNode in HugeBuffer below).
-    refs_memory_ = std::make_unique<HugeBuffer>(std::size_t{n} * sizeof(PrimRef));
-    refs_ = static_cast<PrimRef*>(refs_memory_->data);
+    // (Or the caller's memory, which it reuses after the build: pages faulted in once for both.)
+    const bool parallel = pool != nullptr && pool->size() > 1;
+    if (scratch_.size() >= scratch_bytes(n, parallel)) {
+      refs_ = reinterpret_cast<PrimRef*>(scratch_.data());
+    } else {
+      scratch_ = {};
+      refs_memory_ = std::make_unique<HugeBuffer>(std::size_t{n} * sizeof(PrimRef));
+      refs_ = static_cast<PrimRef*>(refs_memory_->data);
+    }
     // The records and the root's boxes in one pass, in chunks (in parallel on a pool); boxes merge
     // exactly in any order.
     constexpr std::uint32_t kChunk = 1u << 14;
@@ -244,7 +259,7 @@ class Builder {
     // At most 2n − 1 nodes; the capacity beyond the nodes written is never touched, so it costs
     // address space only (shrinking would copy the whole array).
     reserve_huge_pages(bvh.nodes, 2 * std::size_t{n});
-    if (pool == nullptr || pool->size() == 1) {
+    if (!parallel) {
       Scratch scratch(bins_);
       bvh.depth = build_subtree(root, bvh.nodes, scratch);
     } else {
@@ -535,8 +550,12 @@ class Builder {
     // Subtree nodes in the slice of one buffer from 2·begin (at most 2·count − 1 of them; the
     // ranges are disjoint), huge pages touched only where written: no allocation, regrowth or
     // small-page faults per subtree.
-    const HugeBuffer buffer(2 * std::size_t{root.end - root.begin} * sizeof(BvhNode));
-    auto* const sub_nodes = static_cast<BvhNode*>(buffer.data);
+    // (In the caller's scratch after the records when it lent one.)
+    const std::size_t n = root.end - root.begin;
+    std::unique_ptr<HugeBuffer> own;
+    if (scratch_.empty()) own = std::make_unique<HugeBuffer>(2 * n * sizeof(BvhNode));
+    auto* const sub_nodes =
+        reinterpret_cast<BvhNode*>(scratch_.empty() ? static_cast<std::byte*>(own->data) : scratch_.data() + records_bytes(n));
     std::deque<Top> top;  // references stay valid as it grows
     top.emplace_back(root);
     std::vector<std::uint32_t> queue;
@@ -636,24 +655,26 @@ class Builder {
   int bins_;
   std::span<const Aabb> bounds_;
   std::span<const Vec3f> centers_;
+  std::span<std::byte> scratch_;  // the caller's memory, empty when the builder allocates its own
   // (A unique_ptr rather than std::optional: g++ 12 at -O1 warns that an optional's members
   // "may be used uninitialized" in its destructor.)
   std::unique_ptr<HugeBuffer> refs_memory_;
-  PrimRef* refs_ = nullptr;  // n records in refs_memory_
+  PrimRef* refs_ = nullptr;  // n records in refs_memory_ or at the start of scratch_
 };
 
 #endif  // __AVX2__
 
 // centers empty: the boxes' centres.
 Bvh build(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config, ThreadPool* pool,
-          bool at_box_centers = false) {
+          bool at_box_centers = false, std::span<std::byte> scratch = {}) {
   if (!at_box_centers && bounds.size() != centers.size()) fail("build_bvh: " + std::to_string(bounds.size()) + " boxes but " +
                                             std::to_string(centers.size()) + " centres");
   if (bounds.size() >= 0x7fffffffu) fail("build_bvh: too many primitives");
 #if defined(__AVX2__)
-  return Builder(bounds, at_box_centers ? std::span<const Vec3f>{} : centers, config).build(pool);
+  return Builder(bounds, at_box_centers ? std::span<const Vec3f>{} : centers, config, scratch).build(pool);
 #else
   (void)pool;
+  (void)scratch;
   if (!at_box_centers) return testing::build_bvh_reference(bounds, centers, config);
   std::vector<Vec3f> box_centers(bounds.size());
   for (std::size_t i = 0; i < bounds.size(); ++i) box_centers[i] = bounds[i].center();
@@ -682,6 +703,21 @@ Bvh build_bvh_at_box_centers(std::span<const Aabb> bounds, const BvhConfig& conf
 
 Bvh build_bvh_at_box_centers(std::span<const Aabb> bounds, const BvhConfig& config, ThreadPool& pool) {
   return build(bounds, {}, config, &pool, true);
+}
+
+std::size_t bvh_build_scratch_bytes(std::size_t primitives, bool parallel) {
+#if defined(__AVX2__)
+  return Builder::scratch_bytes(primitives, parallel);
+#else
+  (void)primitives;
+  (void)parallel;
+  return 0;  // the reference builder allocates its own
+#endif
+}
+
+Bvh build_bvh_at_box_centers(std::span<const Aabb> bounds, const BvhConfig& config, ThreadPool* pool,
+                             std::span<std::byte> scratch) {
+  return build(bounds, {}, config, pool, true, scratch);
 }
 
 }  // namespace softgfx::trace

@@ -75,6 +75,15 @@ Bvh build_bvh(std::span<const Aabb> bounds, std::span<const Vec3f> centers, cons
 // array of centres to fill and read back).
 Bvh build_bvh_at_box_centers(std::span<const Aabb> bounds, const BvhConfig& config = {});
 Bvh build_bvh_at_box_centers(std::span<const Aabb> bounds, const BvhConfig& config, ThreadPool& pool);
+// The bytes of memory the builder works in for `primitives` primitives (its 48-byte records and,
+// when `parallel`, its subtrees' nodes).
+std::size_t bvh_build_scratch_bytes(std::size_t primitives, bool parallel);
+// The same tree, the builder working in the caller's `scratch` (16-byte aligned, at least
+// bvh_build_scratch_bytes(bounds.size(), pool has several threads) bytes, else it allocates its
+// own) instead of fresh memory: the caller may reuse it afterwards, its pages already faulted in
+// (SceneAccel writes its leaf blocks over the dead records).  pool may be null: one thread.
+Bvh build_bvh_at_box_centers(std::span<const Aabb> bounds, const BvhConfig& config, ThreadPool* pool,
+                             std::span<std::byte> scratch);
 
 // ---------------------------------------------------------------------------------------------
 // Traversal (templates: the leaf callback is inlined into the loop).

@@ -20,12 +20,14 @@
 #include <softgfx/scene/scene.h>
 #include <softgfx/scene/tessellate.h>
 #include <softgfx/trace/box.h>
+#include <softgfx/trace/leaf_blocks.h>
 #include <softgfx/trace/scene_accel_leaf.h>
 #include <softgfx/trace/quad.h>
 #include <softgfx/trace/sphere.h>
 #include <softgfx/trace/triangle.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/huge_pages.h>
+#include <softgfx/util/parallel.h>
 
 namespace softgfx::trace {
 namespace {
@@ -262,8 +264,19 @@ SceneAccel::SceneAccel(SceneGeometry geometry, const BvhConfig& config, ThreadPo
 
 void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPool* pool) {
   const auto start = std::chrono::steady_clock::now();
+  const bool parallel = pool != nullptr && pool->size() > 1;
+  // One allocation for the builder's records and then the leaf blocks written over them
+  // (trace/leaf_blocks.h): room for the larger of the two, at most one block per primitive (only
+  // the pages written are ever touched).  A builder that takes no memory (scratch 0: the
+  // reference builder without AVX2) gets none, and the blocks are allocated at their exact size.
+  const std::size_t scratch = bvh_build_scratch_bytes(geometry.size(), parallel);
+  LeafBlocks memory;
+  if (scratch != 0) {
+    memory = LeafBlocks(scratch, geometry.size());
+    memory.advise(scratch);
+  }
   // The centroids are the boxes' centres, made as the builder reads the boxes.
-  bvh_ = pool ? build_bvh_at_box_centers(geometry.bounds_, config, *pool) : build_bvh_at_box_centers(geometry.bounds_, config);
+  bvh_ = build_bvh_at_box_centers(geometry.bounds_, config, pool, memory.memory());
 
   // Reorder the per-primitive arrays that traversal reads per slot into slot order.  The
   // triangles stay in the order they were added (a slot's triangle is triangles_[index_[slot]]):
@@ -303,18 +316,13 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
       geo_.tags_[s] = geometry.tags_[p];
     }
   }
-  wide_ = WideBvh(bvh_);
   // The leaves of triangles in blocks of four for the 4-wide test, read from the triangles in
   // the order added through index_ (the leaf's slots in order; its last triangle repeated into
-  // the unused lanes of its last block).
-  tri4_.clear();
-  std::size_t blocks = 0;
-  for (const BvhNode& node : bvh_.nodes) blocks += (node.count + 3) / 4;
-  reserve_huge_pages(tri4_, blocks);  // an upper bound (leaves with other primitives get none): no regrowth
+  // the unused lanes of its last block), in the leaves' order in the nodes.  First each such
+  // leaf's first block, then the blocks, which any thread can write once it knows where.
   leaf_block_.assign(n, kNoBlock);
   const bool only_triangles = geo_.triangles_.size() == n;
-  const SceneGeometry::Triangle* tris = geo_.triangles_.data();
-  const std::uint32_t* index = geo_.index_.data();
+  std::size_t blocks = 0;
   for (const BvhNode& node : bvh_.nodes) {
     if (node.count == 0) continue;
     if (!only_triangles) {
@@ -322,13 +330,44 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
       for (std::uint32_t s = node.index; s < node.index + node.count; ++s) triangles &= geo_.kinds_[s] == PrimKind::Triangle;
       if (!triangles) continue;
     }
-    leaf_block_[node.index] = static_cast<std::uint32_t>(tri4_.size());
-    for (std::uint32_t base = 0; base < node.count; base += 4) {
-      const SceneGeometry::Triangle* lane[4];
-      for (std::uint32_t l = 0; l < 4; ++l) lane[l] = &tris[index[node.index + std::min(base + l, node.count - 1)]];
-      pack_triangle4(lane, tri4_.emplace_back());
-    }
+    leaf_block_[node.index] = static_cast<std::uint32_t>(blocks);
+    blocks += (node.count + 3) / 4;
   }
+  if (scratch == 0) memory = LeafBlocks(0, blocks);
+  memory.advise(blocks * sizeof(Triangle4));
+  const SceneGeometry::Triangle* tris = geo_.triangles_.data();
+  const std::uint32_t* index = geo_.index_.data();
+  auto pack_leaves = [&](std::size_t node_begin, std::size_t node_end) {
+    for (std::size_t k = node_begin; k < node_end; ++k) {
+      const BvhNode& node = bvh_.nodes[k];
+      if (node.count == 0 || leaf_block_[node.index] == kNoBlock) continue;
+      Triangle4* out = memory.blocks() + leaf_block_[node.index];
+      for (std::uint32_t base = 0; base < node.count; base += 4) {
+        const SceneGeometry::Triangle* lane[4];
+        for (std::uint32_t l = 0; l < 4; ++l) lane[l] = &tris[index[node.index + std::min(base + l, node.count - 1)]];
+        pack_triangle4(lane, *out++);
+      }
+    }
+  };
+  // On a pool the 4-wide collapse (which reads only the binary nodes) runs beside the blocks,
+  // which are packed in chunks of nodes; every result is written to its own place.  (Not for a
+  // tree of one chunk: a join costs more than its few blocks.)
+  constexpr std::size_t kNodeChunk = 1 << 13;
+  const std::size_t chunks = (bvh_.nodes.size() + kNodeChunk - 1) / kNodeChunk;
+  if (parallel && chunks > 1) {
+    pool->parallel_for(1 + chunks, [&](std::size_t i, int) {
+      if (i == 0) {
+        wide_ = WideBvh(bvh_);
+      } else {
+        pack_leaves((i - 1) * kNodeChunk, std::min(bvh_.nodes.size(), i * kNodeChunk));
+      }
+    });
+  } else {
+    wide_ = WideBvh(bvh_);
+    pack_leaves(0, bvh_.nodes.size());
+  }
+  memory.set_size(blocks);
+  tri4_ = std::move(memory);
   stats_.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   stats_.nodes = bvh_.nodes.size();
   stats_.leaves = bvh_.leaf_count();

@@ -15,6 +15,7 @@
 #include <softgfx/math/mat.h>
 #include <softgfx/shading/cull.h>
 #include <softgfx/trace/bvh.h>
+#include <softgfx/trace/leaf_blocks.h>
 #include <softgfx/trace/triangle.h>
 #include <softgfx/trace/triangle4.h>
 #include <softgfx/trace/wide_bvh.h>
@@ -232,7 +233,7 @@ class SceneAccel {
   // The triangles of each leaf that holds triangles only, in blocks of four (SoA) in slot order;
   // leaf_block_[first slot of such a leaf] is its first block, kNoBlock for every other slot.
   static constexpr std::uint32_t kNoBlock = ~0u;
-  SceneGeometry::PrimArray<Triangle4> tri4_;
+  LeafBlocks tri4_;  // in the memory the BVH builder worked in (trace/leaf_blocks.h)
   SceneGeometry::PrimArray<std::uint32_t> leaf_block_;
   bool four_wide_leaves_ = true;
   Bvh bvh_;
