@@ -1,7 +1,7 @@
 // The BVH build working in memory lent by its caller (the same tree, the records really written
 // there), the leaf blocks written over them (trace/leaf_blocks.h): a copy holds the same blocks,
-// and scenes of triangles and of mixed primitives built on a pool (the 4-wide collapse beside the
-// blocks, packed in chunks) find the hits of the one-thread build and of brute force.
+// and scenes of triangles and of mixed primitives built on a pool (records and subtree nodes in
+// the lent memory, the blocks over them) find the hits of the one-thread build and of brute force.
 #include <softgfx/trace/leaf_blocks.h>
 
 #include <gtest/gtest.h>
@@ -117,7 +117,7 @@ void leaf_blocks_same_hits(const SceneAccel& a, const SceneAccel& b, const testi
 }
 
 TEST(LeafBlocks, SceneOnAPoolAndItsCopyFindTheOneThreadHits) {
-  // 2 · 100 · 100 = 20000 triangles: two chunks of nodes packed beside the 4-wide collapse.
+  // 2 · 100 · 100 = 20000 triangles, subtrees built in parallel.
   const testing::TriangleSoup soup = testing::make_sphere({0, 0, 0}, 2, 100, 100, 0.3f, 9);
   auto geometry = [&] {
     SceneGeometry g;
@@ -129,7 +129,6 @@ TEST(LeafBlocks, SceneOnAPoolAndItsCopyFindTheOneThreadHits) {
   };
   ThreadPool pool(2);
   const SceneAccel one(geometry()), two(geometry(), {}, pool);
-  ASSERT_GT(two.bvh().nodes.size(), std::size_t{1} << 13);
   leaf_blocks_same_bvh(one.bvh(), two.bvh());
   leaf_blocks_same_hits(one, two, &soup, 6);
   const SceneAccel copy = two;  // NOLINT: the copy is the point
@@ -138,7 +137,7 @@ TEST(LeafBlocks, SceneOnAPoolAndItsCopyFindTheOneThreadHits) {
 
 TEST(LeafBlocks, MixedPrimitivesOnAPoolFindTheOneThreadHits) {
   // Leaves with a sphere or a quad among triangles get no blocks; the rest do.
-  const testing::TriangleSoup soup = testing::make_sphere({0, 0, 0}, 2, 80, 80, 0.3f, 4);
+  const testing::TriangleSoup soup = testing::make_sphere({0, 0, 0}, 2, 30, 60, 0.3f, 4);
   auto geometry = [&] {
     SceneGeometry g;
     for (std::size_t f = 0; f < soup.faces.size(); ++f) {
@@ -154,7 +153,6 @@ TEST(LeafBlocks, MixedPrimitivesOnAPoolFindTheOneThreadHits) {
   };
   ThreadPool pool(2);
   const SceneAccel one(geometry()), two(geometry(), {}, pool);
-  ASSERT_GT(two.bvh().nodes.size(), std::size_t{1} << 13);  // more than one chunk: the parallel blocks
   leaf_blocks_same_bvh(one.bvh(), two.bvh());
   leaf_blocks_same_hits(one, two, nullptr, 6);
 }

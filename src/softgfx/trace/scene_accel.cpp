@@ -318,8 +318,12 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
   }
   // The leaves of triangles in blocks of four for the 4-wide test, read from the triangles in
   // the order added through index_ (the leaf's slots in order; its last triangle repeated into
-  // the unused lanes of its last block), in the leaves' order in the nodes.  First each such
-  // leaf's first block, then the blocks, which any thread can write once it knows where.
+  // the unused lanes of its last block), in the leaves' order in the nodes: first each such leaf's
+  // first block (which sizes the exact allocation where the builder took no memory), then the
+  // blocks.  One thread: packing them in chunks on a pool beside the 4-wide collapse was tried
+  // and showed no gain on the loaded machine (the bunny's 2-thread build at 1.06–1.18× its
+  // one-thread time with it, 0.93–1.09× before; docs/raytrace-bench.md), for one more join.
+  wide_ = WideBvh(bvh_);
   leaf_block_.assign(n, kNoBlock);
   const bool only_triangles = geo_.triangles_.size() == n;
   std::size_t blocks = 0;
@@ -337,34 +341,14 @@ void SceneAccel::build(SceneGeometry geometry, const BvhConfig& config, ThreadPo
   memory.advise(blocks * sizeof(Triangle4));
   const SceneGeometry::Triangle* tris = geo_.triangles_.data();
   const std::uint32_t* index = geo_.index_.data();
-  auto pack_leaves = [&](std::size_t node_begin, std::size_t node_end) {
-    for (std::size_t k = node_begin; k < node_end; ++k) {
-      const BvhNode& node = bvh_.nodes[k];
-      if (node.count == 0 || leaf_block_[node.index] == kNoBlock) continue;
-      Triangle4* out = memory.blocks() + leaf_block_[node.index];
-      for (std::uint32_t base = 0; base < node.count; base += 4) {
-        const SceneGeometry::Triangle* lane[4];
-        for (std::uint32_t l = 0; l < 4; ++l) lane[l] = &tris[index[node.index + std::min(base + l, node.count - 1)]];
-        pack_triangle4(lane, *out++);
-      }
+  Triangle4* out = memory.blocks();
+  for (const BvhNode& node : bvh_.nodes) {
+    if (node.count == 0 || leaf_block_[node.index] == kNoBlock) continue;
+    for (std::uint32_t base = 0; base < node.count; base += 4) {
+      const SceneGeometry::Triangle* lane[4];
+      for (std::uint32_t l = 0; l < 4; ++l) lane[l] = &tris[index[node.index + std::min(base + l, node.count - 1)]];
+      pack_triangle4(lane, *out++);
     }
-  };
-  // On a pool the 4-wide collapse (which reads only the binary nodes) runs beside the blocks,
-  // which are packed in chunks of nodes; every result is written to its own place.  (Not for a
-  // tree of one chunk: a join costs more than its few blocks.)
-  constexpr std::size_t kNodeChunk = 1 << 13;
-  const std::size_t chunks = (bvh_.nodes.size() + kNodeChunk - 1) / kNodeChunk;
-  if (parallel && chunks > 1) {
-    pool->parallel_for(1 + chunks, [&](std::size_t i, int) {
-      if (i == 0) {
-        wide_ = WideBvh(bvh_);
-      } else {
-        pack_leaves((i - 1) * kNodeChunk, std::min(bvh_.nodes.size(), i * kNodeChunk));
-      }
-    });
-  } else {
-    wide_ = WideBvh(bvh_);
-    pack_leaves(0, bvh_.nodes.size());
   }
   memory.set_size(blocks);
   tri4_ = std::move(memory);

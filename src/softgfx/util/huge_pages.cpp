@@ -30,6 +30,20 @@ void* allocate_huge_pages(std::size_t bytes) {
   // Whole 2 MiB pages (aligned_alloc wants a multiple of the alignment); the tail beyond `bytes`
   // is never touched unless the huge page that holds it is.
   const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+#if defined(__linux__) && !defined(__EMSCRIPTEN__)
+  // Over the cap: a mapping of its own, 2 MiB-aligned, with no advice.  From malloc, once its
+  // threshold has risen to such sizes (glibc raises it to the largest mapped block freed), it
+  // could reuse heap memory that an earlier buffer advised, huge pages and all.
+  if (rounded > kHugePageAdviceMax) {
+    void* m = mmap(nullptr, rounded + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (m == MAP_FAILED) throw std::bad_alloc();
+    const auto begin = reinterpret_cast<std::uintptr_t>(m);
+    const std::uintptr_t aligned = (begin + kHugePage - 1) & ~(std::uintptr_t{kHugePage} - 1);
+    if (aligned > begin) (void)munmap(m, aligned - begin);
+    if (const std::size_t tail = begin + kHugePage - aligned; tail != 0) (void)munmap(reinterpret_cast<void*>(aligned + rounded), tail);
+    return reinterpret_cast<void*>(aligned);
+  }
+#endif
   void* p = std::aligned_alloc(kHugePage, rounded);
   if (p == nullptr) throw std::bad_alloc();
   advise_huge_pages(p, rounded);
@@ -39,6 +53,10 @@ void* allocate_huge_pages(std::size_t bytes) {
 void free_huge_pages(void* p, std::size_t bytes) {
   if (bytes < kHugePageMin) {
     ::operator delete(p);
+#if defined(__linux__) && !defined(__EMSCRIPTEN__)
+  } else if (const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage; rounded > kHugePageAdviceMax) {
+    (void)munmap(p, rounded);
+#endif
   } else {
     std::free(p);
   }

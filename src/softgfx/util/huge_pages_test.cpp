@@ -87,5 +87,26 @@ TEST(HugePages, AdviceOnlyUpToTheCap) {
   EXPECT_EQ(large_flag, 0);
 }
 
+// A block over the cap is a mapping of its own: 2 MiB-aligned, writable to its last byte, and
+// never flagged for huge pages even after freed blocks below the cap (advised) would have served it.
+TEST(HugePages, BlocksOverTheCapAreAlignedAndUnadvised) {
+  const std::size_t bytes = kHugePageAdviceMax + 3 * kHugePage / 2;
+  for (int round = 0; round < 3; ++round) {
+    void* small = allocate_huge_pages(kHugePageAdviceMax - kHugePage);
+    static_cast<char*>(small)[0] = 1;
+    free_huge_pages(small, kHugePageAdviceMax - kHugePage);
+    auto* large = static_cast<char*>(allocate_huge_pages(bytes));
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(large) % kHugePage, 0u);
+    large[0] = 1;
+    large[bytes - 1] = 2;
+    EXPECT_EQ(large[0] + large[bytes - 1], 3);
+    const int flag = huge_page_flag_at(large + kHugePage);
+    free_huge_pages(large, bytes);
+    if (flag >= 0) {
+      EXPECT_EQ(flag, 0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace softgfx
