@@ -225,10 +225,7 @@ TEST(BvhBuild, SceneAccelOnTwoThreadsFindsTheSameHits) {
   const testing::TriangleSoup soup = testing::make_sphere({0, 0, 0}, 2, 60, 120, 0.3f, 5);
   auto geometry = [&] {
     SceneGeometry g;
-    for (std::size_t f = 0; f < soup.faces.size(); ++f) {
-      const auto t = soup.triangle(f);
-      g.add_triangle(t[0], t[1], t[2], {static_cast<std::uint32_t>(f), true});
-    }
+    testing::add_soup_triangles(g, soup, true);
     return g;
   };
   ThreadPool pool(2);

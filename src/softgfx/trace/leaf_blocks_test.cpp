@@ -121,10 +121,7 @@ TEST(LeafBlocks, SceneOnAPoolAndItsCopyFindTheOneThreadHits) {
   const testing::TriangleSoup soup = testing::make_sphere({0, 0, 0}, 2, 100, 100, 0.3f, 9);
   auto geometry = [&] {
     SceneGeometry g;
-    for (std::size_t f = 0; f < soup.faces.size(); ++f) {
-      const auto t = soup.triangle(f);
-      g.add_triangle(t[0], t[1], t[2], {static_cast<std::uint32_t>(f), true});
-    }
+    testing::add_soup_triangles(g, soup, true);
     return g;
   };
   ThreadPool pool(2);
@@ -140,10 +137,7 @@ TEST(LeafBlocks, MixedPrimitivesOnAPoolFindTheOneThreadHits) {
   const testing::TriangleSoup soup = testing::make_sphere({0, 0, 0}, 2, 30, 60, 0.3f, 4);
   auto geometry = [&] {
     SceneGeometry g;
-    for (std::size_t f = 0; f < soup.faces.size(); ++f) {
-      const auto t = soup.triangle(f);
-      g.add_triangle(t[0], t[1], t[2], {static_cast<std::uint32_t>(f), true});
-    }
+    testing::add_soup_triangles(g, soup, true);
     for (int k = 0; k < 40; ++k) {
       const double a = 0.157 * k;
       g.add_sphere({2.2 * std::cos(a), 2.2 * std::sin(a), 0.1 * k - 2}, 0.3, Mat4::identity(), {100000u + static_cast<std::uint32_t>(k), true});

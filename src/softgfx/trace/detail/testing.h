@@ -48,6 +48,16 @@ inline TriangleSoup make_sphere(Vec3f center, float radius, int rings, int segme
   return s;
 }
 
+// Adds a soup's triangles to a scene geometry (SceneGeometry or any type with its add_triangle),
+// each tagged with its face index as the object and `closed` as the culling flag.
+template <class Geometry>
+void add_soup_triangles(Geometry& g, const TriangleSoup& soup, bool closed) {
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+    const auto t = soup.triangle(f);
+    g.add_triangle(t[0], t[1], t[2], {static_cast<std::uint32_t>(f), closed});
+  }
+}
+
 inline Vec3f random_unit(std::mt19937& rng) {
   std::normal_distribution<float> n(0, 1);
   for (;;) {
