@@ -5,7 +5,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
-#include <softgfx/util/enum_names_test_util.h>
+#include <softgfx/util/detail/enum_names_test_util.h>
 
 #include <softgfx/math/angle.h>
 #include <softgfx/math/transform3d.h>

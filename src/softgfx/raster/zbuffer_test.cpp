@@ -4,7 +4,7 @@
 #include <limits>
 
 #include <gtest/gtest.h>
-#include <softgfx/util/enum_names_test_util.h>
+#include <softgfx/util/detail/enum_names_test_util.h>
 
 #include <softgfx/raster/detail/depth_lanes.h>
 #include <softgfx/util/error.h>

@@ -1,7 +1,7 @@
 #include <softgfx/raster2d/circles.h>
 
 #include <gtest/gtest.h>
-#include <softgfx/util/enum_names_test_util.h>
+#include <softgfx/util/detail/enum_names_test_util.h>
 #include <softgfx/util/error.h>
 
 #include <cmath>

@@ -1,7 +1,7 @@
 #include <softgfx/raster2d/lines.h>
 
 #include <gtest/gtest.h>
-#include <softgfx/util/enum_names_test_util.h>
+#include <softgfx/util/detail/enum_names_test_util.h>
 
 #include <cstdlib>
 #include <random>

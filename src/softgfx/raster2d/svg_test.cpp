@@ -15,7 +15,7 @@
 #include <softgfx/raster2d/ellipses.h>
 #include <softgfx/raster2d/lines.h>
 #include <softgfx/raster2d/svg_color.h>
-#include <softgfx/util/enum_names_test_util.h>
+#include <softgfx/util/detail/enum_names_test_util.h>
 #include <softgfx/util/error.h>
 #include "softgfx_test_paths.h"  // SOFTGFX_SOURCE_DIR, SOFTGFX_TEST_BINARY
 

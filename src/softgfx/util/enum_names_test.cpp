@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include <softgfx/util/enum_names_test_util.h>
+#include <softgfx/util/detail/enum_names_test_util.h>
 #include <softgfx/util/error.h>
 
 namespace softgfx {

@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 #include <softgfx/visibility/visibility_test_polygons.h>
-#include <softgfx/util/enum_names_test_util.h>
+#include <softgfx/util/detail/enum_names_test_util.h>
 
 #include <softgfx/util/error.h>
 #include <softgfx/visibility/abuffer.h>
