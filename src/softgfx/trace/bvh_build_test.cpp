@@ -51,17 +51,6 @@ testing::TriangleSoup clustered(int n, std::uint32_t seed) {
   return s;
 }
 
-void expect_same_tree(const Bvh& a, const Bvh& b) {
-  ASSERT_EQ(a.nodes.size(), b.nodes.size());
-  EXPECT_EQ(a.depth, b.depth);
-  EXPECT_EQ(a.prim_indices, b.prim_indices);
-  for (std::size_t k = 0; k < a.nodes.size(); ++k) {
-    const BvhNode &x = a.nodes[k], &y = b.nodes[k];
-    ASSERT_TRUE(x.index == y.index && x.count == y.count && x.bounds.lo == y.bounds.lo && x.bounds.hi == y.bounds.hi)
-        << "node " << k;
-  }
-}
-
 // Every primitive in exactly one leaf, a leaf's box contains its primitives' boxes, an inner
 // node's box its children's; the nodes form one tree (each but the root is a child exactly once).
 void check_structure(const Bvh& bvh, const Input& in) {
@@ -110,7 +99,7 @@ TEST(BvhBuild, SameTreeAsTheEarlierBuilderAndSoNoWorseSah) {
       const Bvh reference = testing::build_bvh_reference(in.boxes, in.centers, config);
       const Bvh bvh = build_bvh(in.boxes, in.centers, config);
       check_structure(bvh, in);
-      expect_same_tree(bvh, reference);
+      testing::expect_same_bvh(bvh, reference);
       EXPECT_LE(sah_cost(bvh, config), sah_cost(reference, config));
     }
   }
@@ -129,7 +118,7 @@ TEST(BvhBuild, SameTreeAsTheEarlierBuilderForBinCountsOffTheVectorWidth) {
       const Bvh reference = testing::build_bvh_reference(in.boxes, in.centers, config);
       const Bvh bvh = build_bvh(in.boxes, in.centers, config);
       check_structure(bvh, in);
-      expect_same_tree(bvh, reference);
+      testing::expect_same_bvh(bvh, reference);
     }
   }
 }
@@ -145,11 +134,11 @@ TEST(BvhBuild, SameTreeOnAnyNumberOfThreads) {
     ThreadPool pool(threads);
     const Bvh bvh = build_bvh(in.boxes, in.centers, {}, pool);
     check_structure(bvh, in);
-    expect_same_tree(bvh, one);
+    testing::expect_same_bvh(bvh, one);
   }
   ThreadPool pool(2);
   const Input small = input_of(clustered(5, 22));
-  expect_same_tree(build_bvh(small.boxes, small.centers, {}, pool), build_bvh(small.boxes, small.centers));
+  testing::expect_same_bvh(build_bvh(small.boxes, small.centers, {}, pool), build_bvh(small.boxes, small.centers));
   EXPECT_TRUE(build_bvh({}, {}, {}, pool).empty());
 }
 
@@ -159,9 +148,9 @@ TEST(BvhBuild, AtBoxCentersIsTheTreeOfTheBoxesCentres) {
   const Input in = input_of(clustered(3000, 31));
   const Bvh given = testing::build_bvh_reference(in.boxes, in.centers);
   check_structure(given, in);
-  expect_same_tree(build_bvh_at_box_centers(in.boxes), given);
+  testing::expect_same_bvh(build_bvh_at_box_centers(in.boxes), given);
   ThreadPool pool(2);
-  expect_same_tree(build_bvh_at_box_centers(in.boxes, {}, pool), given);
+  testing::expect_same_bvh(build_bvh_at_box_centers(in.boxes, {}, pool), given);
   EXPECT_TRUE(build_bvh_at_box_centers({}).empty());
 }
 
@@ -185,7 +174,7 @@ TEST(BvhBuild, SmallNodesSplitAsTheBinsDo) {
       for (const BvhConfig& config : {BvhConfig{}, BvhConfig{4, 1, 0.5f, 1.0f}, BvhConfig{64, 2, 0.1f, 2.0f}}) {
         const Bvh bvh = build_bvh(in.boxes, in.centers, config);
         check_structure(bvh, in);
-        expect_same_tree(bvh, testing::build_bvh_reference(in.boxes, in.centers, config));
+        testing::expect_same_bvh(bvh, testing::build_bvh_reference(in.boxes, in.centers, config));
       }
     }
   }
@@ -216,7 +205,7 @@ TEST(BvhBuild, QueuedTopNodesGiveTheEarlierBuildersTreeOnAnyPool) {
       ThreadPool pool(threads);
       const Bvh bvh = build_bvh(in.boxes, in.centers, {}, pool);
       check_structure(bvh, in);
-      expect_same_tree(bvh, reference);
+      testing::expect_same_bvh(bvh, reference);
     }
   }
 }
@@ -230,7 +219,7 @@ TEST(BvhBuild, SceneAccelOnTwoThreadsFindsTheSameHits) {
   };
   ThreadPool pool(2);
   const SceneAccel one(geometry()), two(geometry(), {}, pool);
-  expect_same_tree(one.bvh(), two.bvh());
+  testing::expect_same_bvh(one.bvh(), two.bvh());
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(-1, 1);
   int hits = 0;

@@ -29,17 +29,6 @@ std::vector<Aabb> leaf_blocks_test_boxes(const testing::TriangleSoup& soup) {
   return boxes;
 }
 
-void leaf_blocks_same_bvh(const Bvh& a, const Bvh& b) {
-  ASSERT_EQ(a.nodes.size(), b.nodes.size());
-  EXPECT_EQ(a.depth, b.depth);
-  EXPECT_EQ(a.prim_indices, b.prim_indices);
-  for (std::size_t k = 0; k < a.nodes.size(); ++k) {
-    const BvhNode &x = a.nodes[k], &y = b.nodes[k];
-    ASSERT_TRUE(x.index == y.index && x.count == y.count && x.bounds.lo == y.bounds.lo && x.bounds.hi == y.bounds.hi)
-        << "node " << k;
-  }
-}
-
 TEST(LeafBlocks, BuilderInLentMemoryGivesTheEarlierBuildersTreeAndWritesThere) {
   const testing::TriangleSoup soup = testing::make_sphere({0, 0, 0}, 2, 40, 80, 0.3f, 7);
   const std::vector<Aabb> boxes = leaf_blocks_test_boxes(soup);
@@ -54,7 +43,7 @@ TEST(LeafBlocks, BuilderInLentMemoryGivesTheEarlierBuildersTreeAndWritesThere) {
     LeafBlocks memory(bytes, 0);
     ASSERT_GE(memory.memory().size(), bytes);
     std::memset(memory.memory().data(), 0x5a, memory.memory().size());
-    leaf_blocks_same_bvh(build_bvh_at_box_centers(boxes, {}, &pool, memory.memory()), reference);
+    testing::expect_same_bvh(build_bvh_at_box_centers(boxes, {}, &pool, memory.memory()), reference);
 #if defined(__AVX2__)
     // The builder's records went there (48 bytes each, so the pattern is gone from the start),
     // and on several threads its subtrees' nodes after them.
@@ -69,7 +58,7 @@ TEST(LeafBlocks, BuilderInLentMemoryGivesTheEarlierBuildersTreeAndWritesThere) {
   }
   // Too little memory lent: the builder uses its own, the same tree.
   std::vector<std::byte> tiny(64);
-  leaf_blocks_same_bvh(build_bvh_at_box_centers(boxes, {}, nullptr, tiny), reference);
+  testing::expect_same_bvh(build_bvh_at_box_centers(boxes, {}, nullptr, tiny), reference);
 }
 
 TEST(LeafBlocks, CopiesHoldTheSameBlocksAndMovesLeaveNone) {
@@ -126,7 +115,7 @@ TEST(LeafBlocks, SceneOnAPoolAndItsCopyFindTheOneThreadHits) {
   };
   ThreadPool pool(2);
   const SceneAccel one(geometry()), two(geometry(), {}, pool);
-  leaf_blocks_same_bvh(one.bvh(), two.bvh());
+  testing::expect_same_bvh(one.bvh(), two.bvh());
   leaf_blocks_same_hits(one, two, &soup, 6);
   const SceneAccel copy = two;  // NOLINT: the copy is the point
   leaf_blocks_same_hits(one, copy, &soup, 6);
@@ -147,7 +136,7 @@ TEST(LeafBlocks, MixedPrimitivesOnAPoolFindTheOneThreadHits) {
   };
   ThreadPool pool(2);
   const SceneAccel one(geometry()), two(geometry(), {}, pool);
-  leaf_blocks_same_bvh(one.bvh(), two.bvh());
+  testing::expect_same_bvh(one.bvh(), two.bvh());
   leaf_blocks_same_hits(one, two, nullptr, 6);
 }
 

@@ -8,6 +8,8 @@
 #include <random>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include <softgfx/trace/triangle.h>
 
 namespace softgfx::trace::testing {
@@ -55,6 +57,20 @@ void add_soup_triangles(Geometry& g, const TriangleSoup& soup, bool closed) {
   for (std::size_t f = 0; f < soup.faces.size(); ++f) {
     const auto t = soup.triangle(f);
     g.add_triangle(t[0], t[1], t[2], {static_cast<std::uint32_t>(f), closed});
+  }
+}
+
+// The same tree node for node: depth, primitive order, and every node's index, count and box
+// (a Bvh; a template so that this header needs only the triangle types).
+template <class Tree>
+void expect_same_bvh(const Tree& a, const Tree& b) {
+  ASSERT_EQ(a.nodes.size(), b.nodes.size());
+  EXPECT_EQ(a.depth, b.depth);
+  EXPECT_EQ(a.prim_indices, b.prim_indices);
+  for (std::size_t k = 0; k < a.nodes.size(); ++k) {
+    const auto &x = a.nodes[k], &y = b.nodes[k];
+    ASSERT_TRUE(x.index == y.index && x.count == y.count && x.bounds.lo == y.bounds.lo && x.bounds.hi == y.bounds.hi)
+        << "node " << k;
   }
 }
 
