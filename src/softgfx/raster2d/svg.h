@@ -110,6 +110,9 @@ Mat3 svg_viewbox_transform(const Rect2& viewbox, double w, double h, std::string
 // integers) for the document's viewBox on a width × height canvas.
 Mat3 svg_viewport_matrix(const SvgDocument& doc, int width, int height);
 
+// Draws the display list.  For a circle or ellipse on the lattice, the range check on its
+// geometry is made on the item's own centre and radii (`ellipse`), assuming its path is the one
+// parse_svg builds from them: a hand-built SvgDocument must keep `ellipse` and `path` consistent.
 Canvas render_svg(const SvgDocument& doc, const SvgRenderOptions& opt = {}, const SvgLimits& limits = {});
 
 }  // namespace softgfx
