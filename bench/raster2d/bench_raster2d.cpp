@@ -1,7 +1,8 @@
 // Google Benchmark of the 2D raster algorithms on ../shared/bench/prims2d.txt.gz (a 1024×1024
-// canvas): 100k lines with Bresenham (analytic clipping and per-pixel scissoring), 10k polygons
-// with the scan-line fill (even-odd), 10k circles outlined and filled with the midpoint
-// algorithm.  The counter Mpix/s is lattice pixels written per second.
+// canvas): 100k lines with Bresenham (analytic clipping and per-pixel scissoring, and queued in
+// a LineBatch drawn band by band), 10k polygons with the scan-line fill (even-odd), 10k circles
+// outlined and filled with the midpoint algorithm.  The counter Mpix/s is lattice pixels written
+// per second.
 //   build-bench/bench/raster2d/bench_raster2d [--prims FILE] [benchmark options]
 #include <benchmark/benchmark.h>
 
@@ -11,6 +12,7 @@
 #include <softgfx/raster2d/canvas.h>
 #include <softgfx/raster2d/circles.h>
 #include <softgfx/raster2d/ellipses.h>
+#include <softgfx/raster2d/line_batch.h>
 #include <softgfx/raster2d/lines.h>
 #include <softgfx/raster2d/polygon_fill.h>
 
@@ -42,6 +44,20 @@ void BM_Lines(benchmark::State& state) {
   report(state, canvas, pixels);
 }
 BENCHMARK(BM_Lines)->Arg(0)->Arg(1)->ArgName("scissor")->Unit(benchmark::kMillisecond);
+
+void BM_LineBatch(benchmark::State& state) {
+  // The same lines queued in a LineBatch and drawn band by band (what render2d does).
+  const Prims2d& p = prims();
+  Canvas canvas(p.width, p.height);
+  LineBatch batch;
+  const std::size_t pixels = count_pixels(kLines, p);
+  for (auto _ : state) {
+    for (const LinePrim& l : p.lines) batch.add({l.x0, l.y0}, {l.x1, l.y1}, l.color);
+    batch.flush(canvas);
+  }
+  report(state, canvas, pixels);
+}
+BENCHMARK(BM_LineBatch)->Unit(benchmark::kMillisecond);
 
 void BM_Polygons(benchmark::State& state) {
   const Prims2d& p = prims();

@@ -1,7 +1,8 @@
 // The SVG display list drawn with the 2D algorithms: scan-line fill for areas, Bresenham for
 // 1-pixel strokes, stroke outlines through the scan-line fill for wider ones; clipping is
 // analytic throughout (fills scan only the canvas rows and columns, lines are cut to the canvas
-// before they are walked).
+// before they are walked).  Opaque 1-pixel lines are queued and drawn band by band (LineBatch)
+// until something else is drawn: the same pixels, written in cache-friendly order.
 #include <softgfx/raster2d/svg.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <softgfx/raster2d/circles.h>
 #include <softgfx/raster2d/clip_line.h>
 #include <softgfx/raster2d/ellipses.h>
+#include <softgfx/raster2d/line_batch.h>
 #include <softgfx/raster2d/lines.h>
 #include <softgfx/util/error.h>
 
@@ -194,6 +196,7 @@ class Renderer {
   // the mirrored centre row H − 1 − y: the same pixels as drawing it on the y-down lattice and
   // mirroring the rows after.
   void midpoint(const LatticeEllipse& e, Rgba8 color, bool filled) {
+    draw_queued_lines();
     Pixel c = e.c;
     if (!rows_down_) {
       c.y = canvas_.height() - 1 - c.y;
@@ -214,17 +217,25 @@ class Renderer {
   // either order, so only drawn rows are mirrored.
   void rows_down() {
     if (rows_down_) return;
+    draw_queued_lines();
     if (drawn_up_) mirror_rows(canvas_);
     rows_down_ = true;
   }
   // The canvas in its own y-up row order, as render_svg returns it.
   void rows_up() {
     if (!rows_down_) return;
+    draw_queued_lines();
     mirror_rows(canvas_);
     rows_down_ = false;
   }
 
  private:
+  // Draws the queued opaque lines: before anything else touches the canvas, so that every pixel
+  // still receives the writes in the drawing's order.
+  void draw_queued_lines() {
+    if (!queued_lines_.empty()) queued_lines_.flush(canvas_);
+  }
+
   static void mirror_rows(Canvas& c) {
     const int w = c.width(), h = c.height();
     for (int y = 0; y < h / 2; ++y) std::swap_ranges(c.row(y), c.row(y) + w, c.row(h - 1 - y));
@@ -238,6 +249,7 @@ class Renderer {
 
   void paint_spans(Rgba8 color, double a, FillRule rule) {
     rows_down();
+    draw_queued_lines();
     if (a >= 1) {
       filler_.fill(canvas_, rgba8(red8(color), green8(color), blue8(color)), rule);
       return;
@@ -329,6 +341,7 @@ class Renderer {
     }
     if (blended) {
       rows_down();
+      draw_queued_lines();
       // A pixel shared by consecutive segments is blended once.
       std::sort(translucent_.begin(), translucent_.end());
       translucent_.erase(std::unique(translucent_.begin(), translucent_.end()), translucent_.end());
@@ -354,7 +367,9 @@ class Renderer {
     auto px = [](Vec2 p) { return Pixel{static_cast<int>(std::floor(p.x + 0.5)), static_cast<int>(std::floor(p.y + 0.5))}; };
     const Pixel p0 = px(c.segment.p0), p1 = px(c.segment.p1);
     if (!blended) {
-      draw_bresenham_line(canvas_, p0, p1, color, ClipMode::Analytic);
+      // Queued (a batch of up to 2^16 lines, whose bands then hold many lines each).
+      queued_lines_.add(p0, p1, color);
+      if (queued_lines_.size() >= (1u << 16)) draw_queued_lines();
       return;
     }
     const auto steps = clip_bresenham_steps(p0, p1, canvas_.scissor());
@@ -367,6 +382,7 @@ class Renderer {
   const SvgLimits& limits_;
   const std::string& name_;
   PolygonFiller filler_;
+  LineBatch queued_lines_;  // opaque 1-pixel lines not yet drawn
   ContourSet contours_;
   Mat3 ctm_, m_;  // the last item's CTM, and to_lattice · CTM
   double det_ = 0;  // |det| of user_to_device · CTM
