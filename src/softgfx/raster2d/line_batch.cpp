@@ -39,7 +39,7 @@ void LineBatch::flush(Canvas& canvas, int rows_per_band) {
     items_.clear();
     return;
   }
-  if (ymax - ymin < rows) {  // one band: the lines as they come
+  if (items_.size() == 1 || ymax - ymin < rows) {  // one line or one band: nothing to reorder
     for (const Item& it : items_) draw_bresenham_line(canvas, it.p0, it.p1, it.color, ClipMode::Analytic);
   } else {
     for (int y0 = ymin; y0 <= ymax; y0 += rows) {
