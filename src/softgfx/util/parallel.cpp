@@ -1,5 +1,7 @@
 #include <softgfx/util/parallel.h>
 
+#include <chrono>
+
 namespace softgfx {
 
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
@@ -9,6 +11,22 @@ constexpr bool kThreads = false;
 #else
 constexpr bool kThreads = true;
 #endif
+
+namespace {
+
+// How long a helper that finished a job keeps watching for the next one before it sleeps: the
+// jobs of one task often follow each other within tens of microseconds (the BVH build's record
+// pass, then its tree), and a sleeping thread takes a futex wake-up and, on a busy machine, its
+// next time slice to start.  Short, so an idle pool costs next to nothing.
+constexpr auto kSpin = std::chrono::microseconds(50);
+
+void pool_cpu_relax() {
+#if (defined(__x86_64__) || defined(__i386__)) && !defined(__EMSCRIPTEN__)
+  __builtin_ia32_pause();
+#endif
+}
+
+}  // namespace
 
 int hardware_threads() {
   if (!kThreads) return 1;
@@ -25,7 +43,7 @@ ThreadPool::ThreadPool(int threads) {
 ThreadPool::~ThreadPool() {
   {
     std::lock_guard lock(mutex_);
-    stop_ = true;
+    stop_.store(true, std::memory_order_relaxed);
   }
   wake_.notify_all();
   for (auto& t : helpers_) t.join();
@@ -49,21 +67,31 @@ void ThreadPool::work(int worker) {
 void ThreadPool::helper_loop(int worker) {
   std::size_t seen = 0;
   for (;;) {
-    {
-      std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
+    // Watch for the next job a little while before sleeping (without the lock).
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    for (int k = 0; generation_.load(std::memory_order_relaxed) == seen && !stop_.load(std::memory_order_relaxed); ++k) {
+      pool_cpu_relax();
+      if (k % 64 == 63 && std::chrono::steady_clock::now() > until) break;
     }
+    std::unique_lock lock(mutex_);
+    if (generation_.load(std::memory_order_relaxed) == seen && !stop_.load(std::memory_order_relaxed)) {
+      ++sleeping_;
+      wake_.wait(lock, [&] { return stop_.load(std::memory_order_relaxed) || generation_.load(std::memory_order_relaxed) != seen; });
+      --sleeping_;
+    }
+    if (stop_.load(std::memory_order_relaxed)) return;
+    seen = generation_.load(std::memory_order_relaxed);
+    if (!open_) continue;  // every index was claimed before this helper came: nothing to join
+    ++joined_;
+    lock.unlock();
     work(worker);
-    {
-      std::lock_guard lock(mutex_);
-      if (--busy_ == 0) done_.notify_one();
-    }
+    lock.lock();
+    if (--joined_ == 0 && !open_) done_.notify_one();
   }
 }
 
 void ThreadPool::run(std::size_t count, void* fn, Trampoline call) {
+  bool wake = false;
   {
     std::lock_guard lock(mutex_);
     job_count_ = count;
@@ -72,15 +100,20 @@ void ThreadPool::run(std::size_t count, void* fn, Trampoline call) {
     next_.store(0, std::memory_order_relaxed);
     failed_.store(false, std::memory_order_relaxed);
     error_ = nullptr;
-    busy_ = static_cast<int>(helpers_.size());
-    ++generation_;
+    open_ = true;
+    generation_.store(generation_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+    wake = sleeping_ > 0;
   }
-  wake_.notify_all();
+  // (A spinning helper sees the new generation and takes the lock; only sleepers need a wake-up.)
+  if (wake) wake_.notify_all();
+  // The caller works too, from the first index: the job does not wait for any helper to wake.
   work(0);
   std::exception_ptr error;
   {
+    // Every index is claimed: close the job to latecomers, wait for the helpers that joined.
     std::unique_lock lock(mutex_);
-    done_.wait(lock, [&] { return busy_ == 0; });
+    open_ = false;
+    done_.wait(lock, [&] { return joined_ == 0; });
     error = error_;
     error_ = nullptr;
   }

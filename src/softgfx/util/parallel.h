@@ -56,15 +56,19 @@ class ThreadPool {
   std::mutex mutex_;
   std::condition_variable wake_, done_;
   // The current job: published under mutex_ with a new generation_, claimed index by index.
+  // A helper joins it only while it is open_: the caller closes it once every index is claimed
+  // and waits only for the helpers that joined, not for those still waking up.
   std::size_t job_count_ = 0;
   void* job_fn_ = nullptr;
   Trampoline job_call_ = nullptr;
   std::atomic<std::size_t> next_{0};
   std::atomic<bool> failed_{false};
   std::exception_ptr error_;
-  std::size_t generation_ = 0;
-  int busy_ = 0;  // helpers still working on the current generation
-  bool stop_ = false;
+  std::atomic<std::size_t> generation_{0};  // also read without the lock by spinning helpers
+  bool open_ = false;
+  int joined_ = 0;    // helpers working on the current job
+  int sleeping_ = 0;  // helpers waiting on wake_
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace softgfx

@@ -1,7 +1,9 @@
 #include <softgfx/util/parallel.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -41,6 +43,28 @@ TEST(ThreadPool, ReusableAndRethrows) {
   std::atomic<int> n{0};
   pool.parallel_for(10, [&](std::size_t, int) { ++n; });
   EXPECT_EQ(n.load(), 10);
+}
+
+// Jobs back to back (the helpers still watching for the next one) and after a pause (the helpers
+// asleep), small and large: every index once, and no worker id in use by two calls at a time
+// (a helper that wakes after the caller has claimed every index must not join a later job's).
+TEST(ThreadPool, JobsBackToBackAndAfterTheHelpersSleptKeepWorkersApart) {
+  ThreadPool pool(3);
+  std::atomic<int> in_use[3] = {0, 0, 0};
+  for (int round = 0; round < 300; ++round) {
+    if (round % 25 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    const std::size_t count = static_cast<std::size_t>(round % 9 + 1) * (round % 2 == 0 ? 1u : 40u);
+    std::vector<std::atomic<int>> hits(count);
+    std::atomic<bool> shared_worker{false};
+    pool.parallel_for(count, [&](std::size_t i, int worker) {
+      if (in_use[worker].fetch_add(1) != 0) shared_worker = true;
+      hits[i].fetch_add(1);
+      if (i % 16 == 0) std::this_thread::yield();
+      in_use[worker].fetch_sub(1);
+    });
+    for (std::size_t i = 0; i < count; ++i) ASSERT_EQ(hits[i].load(), 1) << "round " << round << " index " << i;
+    ASSERT_FALSE(shared_worker.load()) << "round " << round;
+  }
 }
 
 TEST(ThreadPool, DefaultUsesTheHardware) {
