@@ -2,8 +2,7 @@
 // `bins` equal slabs along each axis, the SAH cost of the planes between slabs is evaluated with
 // one sweep from each side, and the cheapest plane over the three axes splits the node's range in
 // place.  O(N log N) for N primitives, no sorting.
-// The primitives are copied once into contiguous records (box and index, 32 bytes, the centroid
-// computed from the box where it is the box's centre; else 48 bytes with the centroid) that the
+// The primitives are copied once into contiguous 48-byte records (box, centroid, index) that the
 // partition moves, so every pass over a node reads memory sequentially; a box is one AVX register
 // (lower corner, negated upper corner), extended by one min.  One pass bins a node, one
 // partitions it (and bounds the children's centroids on the way); the sweep visits only the
@@ -28,7 +27,6 @@
 #include <cstddef>
 #include <deque>
 #include <memory>
-#include <type_traits>
 #include <mutex>
 
 #include <softgfx/util/error.h>
@@ -103,34 +101,14 @@ struct Box4 {
   }
 };
 
-// A record: the box as Box8 lays it out (unaligned, so that a record is not padded to 64) and
-// the point the SAH bins it by.  48 bytes with the caller's centroid stored beside the box.
+// 48 bytes: the box as Box8 lays it out (unaligned, so that a record is not padded to 64), the
+// centroid.
 struct alignas(16) PrimRef {
   float box[8];
-  __m128 c;
-  __m128 center() const { return c; }
-  __m128 center(__m256) const { return c; }
-  void set_center(__m128 p) { c = p; }
+  __m128 center;
   std::uint32_t index() const { return std::bit_cast<std::uint32_t>(box[7]) ^ kIndexMark; }
   static constexpr std::uint32_t kIndexMark = 0x80000000u;
 };
-
-// 32 bytes, the box alone, where the centroid is the box's centre (build_bvh_at_box_centers):
-// (lo − (−hi))·0.5, the same float as Aabb::center's (lo + hi)·0.5 (x − (−y) is x + y in IEEE
-// arithmetic), made from the register the box is loaded into.  Every pass over a node (binning,
-// partition, swaps) moves 2/3 of the bytes of a PrimRef, one AVX register a record.  Lane 3 of
-// the upper half (the index's bits, a denormal for small indices) is zeroed before the arithmetic.
-struct alignas(16) BoxRef {
-  float box[8];
-  __m128 center() const { return center(_mm256_loadu_ps(box)); }
-  static __m128 center(__m256 v) {
-    const __m128 neg_hi = _mm_blend_ps(_mm256_extractf128_ps(v, 1), _mm_setzero_ps(), 8);
-    return _mm_mul_ps(_mm_sub_ps(_mm256_castps256_ps128(v), neg_hi), _mm_set1_ps(0.5f));
-  }
-  void set_center(__m128) {}
-  std::uint32_t index() const { return std::bit_cast<std::uint32_t>(box[7]) ^ PrimRef::kIndexMark; }
-};
-static_assert(sizeof(PrimRef) == 48 && sizeof(BoxRef) == 32);
 
 struct Split {
   int axis = -1;
@@ -227,7 +205,6 @@ struct HugeBuffer {
   std::size_t bytes;
 };
 
-template <typename Ref>
 class Builder {
  public:
   Builder(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const BvhConfig& config,
@@ -236,7 +213,7 @@ class Builder {
         scratch_(scratch) {}
 
   // The records, then (on a pool) the subtrees' nodes from the next 64-byte boundary.
-  static std::size_t records_bytes(std::size_t n) { return (n * sizeof(Ref) + 63) / 64 * 64; }
+  static std::size_t records_bytes(std::size_t n) { return (n * sizeof(PrimRef) + 63) / 64 * 64; }
   static std::size_t scratch_bytes(std::size_t n, bool parallel) {
     return records_bytes(n) + (parallel ? 2 * n * sizeof(BvhNode) : 0);
   }
@@ -246,15 +223,15 @@ class Builder {
     const auto n = static_cast<std::uint32_t>(bounds_.size());
     if (n == 0) return bvh;
     // Whole 2 MiB pages (util/huge_pages.h), first touched by the records themselves (no zeroing
-    // pass; a record is an implicit-lifetime type, as BvhNode in HugeBuffer below).
+    // pass; PrimRef is an implicit-lifetime type, as BvhNode in HugeBuffer below).
     // (Or the caller's memory, which it reuses after the build: pages faulted in once for both.)
     const bool parallel = pool != nullptr && pool->size() > 1;
     if (scratch_.size() >= scratch_bytes(n, parallel)) {
-      refs_ = reinterpret_cast<Ref*>(scratch_.data());
+      refs_ = reinterpret_cast<PrimRef*>(scratch_.data());
     } else {
       scratch_ = {};
-      refs_memory_ = std::make_unique<HugeBuffer>(std::size_t{n} * sizeof(Ref));
-      refs_ = static_cast<Ref*>(refs_memory_->data);
+      refs_memory_ = std::make_unique<HugeBuffer>(std::size_t{n} * sizeof(PrimRef));
+      refs_ = static_cast<PrimRef*>(refs_memory_->data);
     }
     // The records and the root's boxes in one pass, in chunks (in parallel on a pool); boxes merge
     // exactly in any order.
@@ -266,7 +243,7 @@ class Builder {
       for (auto i = static_cast<std::uint32_t>(c * kChunk); i < end; ++i) {
         record(i, refs_[i]);
         parts[c].box.extend(refs_[i].box);
-        parts[c].centroids.extend(refs_[i].center());
+        parts[c].centroids.extend(refs_[i].center);
       }
     };
     if (pool != nullptr) {
@@ -297,17 +274,15 @@ class Builder {
   // The primitive's index rides in the unused lane 7 (only min touches that lane, never
   // arithmetic, and only in the copies that bins and nodes make, so the floats its bits make are
   // harmless; its top bit is set, as in the negated corner beside it).
-  void record(std::uint32_t i, Ref& r) const {
+  void record(std::uint32_t i, PrimRef& r) const {
     const Aabb& b = bounds_[i];
     _mm256_storeu_ps(r.box, _mm256_setr_ps(b.lo.x, b.lo.y, b.lo.z, 0.0f, -b.hi.x, -b.hi.y, -b.hi.z,
                                            std::bit_cast<float>(i ^ PrimRef::kIndexMark)));
-    if constexpr (std::is_same_v<Ref, BoxRef>) {
-      // the box's centre, computed from the record where it is read (BoxRef::center)
-    } else if (centers_.empty()) {  // the box's centre, (lo + hi)·0.5 as Aabb::center rounds it
-      r.set_center(_mm_mul_ps(_mm_add_ps(_mm_setr_ps(b.lo.x, b.lo.y, b.lo.z, 0.0f), _mm_setr_ps(b.hi.x, b.hi.y, b.hi.z, 0.0f)),
-                            _mm_set1_ps(0.5f)));
+    if (centers_.empty()) {  // the box's centre, (lo + hi)·0.5 as Aabb::center rounds it
+      r.center = _mm_mul_ps(_mm_add_ps(_mm_setr_ps(b.lo.x, b.lo.y, b.lo.z, 0.0f), _mm_setr_ps(b.hi.x, b.hi.y, b.hi.z, 0.0f)),
+                            _mm_set1_ps(0.5f));
     } else {
-      r.set_center(_mm_setr_ps(centers_[i].x, centers_[i].y, centers_[i].z, 0.0f));
+      r.center = _mm_setr_ps(centers_[i].x, centers_[i].y, centers_[i].z, 0.0f);
     }
   }
 
@@ -322,12 +297,11 @@ class Builder {
     return {centroids.lo, _mm_load_ps(scale), _mm_set1_ps(static_cast<float>(bins_ - 1))};
   }
 
-  static void bin_into(BinSet& bins, int stride, const BinMap& map, const Ref& r) {
-    const __m256 box = _mm256_loadu_ps(r.box);  // loaded once: the centre (BoxRef) and the bins' boxes
-    const std::array<int, 4> b = map.bins(r.center(box));
+  static void bin_into(BinSet& bins, int stride, const BinMap& map, const PrimRef& r) {
+    const std::array<int, 4> b = map.bins(r.center);
     for (int a = 0; a < 3; ++a) {
       const auto k = static_cast<std::size_t>(a * stride + b[static_cast<std::size_t>(a)]);
-      bins.box[k].v = _mm256_min_ps(bins.box[k].v, box);
+      bins.box[k].extend(r.box);
       ++bins.count[k];
     }
   }
@@ -362,9 +336,9 @@ class Builder {
   // extended in the primitives' order as the bin's is; then the same sweeps.  An axis on which the
   // centroids do not spread (scale 0) has every primitive in bin 0: no plane, as in best_split.
   static constexpr std::uint32_t kSmallNode = 4;
-  static Split best_split_small(const Ref* refs, std::uint32_t count, const BinMap& map, Scratch& s) {
+  static Split best_split_small(const PrimRef* refs, std::uint32_t count, const BinMap& map, Scratch& s) {
     std::array<int, 4> bin[kSmallNode];
-    for (std::uint32_t i = 0; i < count; ++i) bin[i] = map.bins(refs[i].center());
+    for (std::uint32_t i = 0; i < count; ++i) bin[i] = map.bins(refs[i].center);
     alignas(16) float scale[4];
     _mm_store_ps(scale, map.scale);
     Split best;
@@ -403,7 +377,7 @@ class Builder {
   // Planes are tried in increasing order and only a strictly cheaper one replaces the best, so of
   // the planes within a run of empty bins (all of the same cost) the first one wins: the plane
   // right after a non-empty bin, the only ones evaluated here.
-  Split best_split(const Ref* refs, std::uint32_t count, const BinMap& map, Scratch& s) const {
+  Split best_split(const PrimRef* refs, std::uint32_t count, const BinMap& map, Scratch& s) const {
     if (count <= kSmallNode) return best_split_small(refs, count, map, s);
     BinSet& bins = s.bins;
     if (count >= kTwoBinSets) {
@@ -446,26 +420,23 @@ class Builder {
   // come out in the earlier builder's order), bounding each side's centroids as it classifies each
   // record once.  Returns the first record of the right side.
   template <typename Pred>
-  static Ref* partition(Ref* first, Ref* last, Pred goes_left, Box4& cl, Box4& cr) {
+  static PrimRef* partition(PrimRef* first, PrimRef* last, Pred goes_left, Box4& cl, Box4& cr) {
     for (;;) {
-      __m128 c;
       for (;;) {
         if (first == last) return first;
-        c = first->center();
-        if (!goes_left(c)) break;
-        cl.extend(c);
+        if (!goes_left(*first)) break;
+        cl.extend(first->center);
         ++first;
       }
-      cr.extend(c);  // stays on the right: swapped to the back, or at the pivot
+      cr.extend(first->center);  // stays on the right: swapped to the back, or at the pivot
       --last;
       for (;;) {
         if (first == last) return first;
-        c = last->center();
-        if (goes_left(c)) break;
-        cr.extend(c);
+        if (goes_left(*last)) break;
+        cr.extend(last->center);
         --last;
       }
-      cl.extend(c);
+      cl.extend(last->center);
       std::swap(*first, *last);
       ++first;
     }
@@ -473,7 +444,7 @@ class Builder {
 
   // Decides what `task` becomes and, for a split, partitions its records in place.
   Step step(const Task& task, Scratch& scratch) {
-    Ref* refs = refs_;
+    PrimRef* refs = refs_;
     const std::uint32_t count = task.end - task.begin;
     const float leaf_cost = config_.intersection_cost * static_cast<float>(count);
     const bool may_split = count > 1 && task.depth + 1 < Bvh::kMaxDepth;
@@ -497,9 +468,9 @@ class Builder {
       // bin < k ⟺ coordinate < k, the coordinate being ≥ 0
       const __m128 k = _mm_set1_ps(static_cast<float>(split.bin));
       const int axis = split.axis;
-      auto goes_left = [&](__m128 c) { return (_mm_movemask_ps(_mm_cmplt_ps(map.coord(c), k)) >> axis) & 1; };
+      auto goes_left = [&](const PrimRef& r) { return (_mm_movemask_ps(_mm_cmplt_ps(map.coord(r.center), k)) >> axis) & 1; };
       Box4 cl, cr;
-      const Ref* pivot = partition(refs + task.begin, refs + task.end, goes_left, cl, cr);
+      const PrimRef* pivot = partition(refs + task.begin, refs + task.end, goes_left, cl, cr);
       mid = static_cast<std::uint32_t>(pivot - refs);
       out.left.box = split.left;
       out.right.box = split.right;
@@ -510,11 +481,11 @@ class Builder {
       mid = task.begin + count / 2;
       for (std::uint32_t i = task.begin; i < mid; ++i) {
         out.left.box.extend(refs[i].box);
-        out.left.centroids.extend(refs[i].center());
+        out.left.centroids.extend(refs[i].center);
       }
       for (std::uint32_t i = mid; i < task.end; ++i) {
         out.right.box.extend(refs[i].box);
-        out.right.centroids.extend(refs[i].center());
+        out.right.centroids.extend(refs[i].center);
       }
     }
     out.left.begin = task.begin;
@@ -688,7 +659,7 @@ class Builder {
   // (A unique_ptr rather than std::optional: g++ 12 at -O1 warns that an optional's members
   // "may be used uninitialized" in its destructor.)
   std::unique_ptr<HugeBuffer> refs_memory_;
-  Ref* refs_ = nullptr;  // n records in refs_memory_ or at the start of scratch_
+  PrimRef* refs_ = nullptr;  // n records in refs_memory_ or at the start of scratch_
 };
 
 #endif  // __AVX2__
@@ -700,8 +671,7 @@ Bvh build(std::span<const Aabb> bounds, std::span<const Vec3f> centers, const Bv
                                             std::to_string(centers.size()) + " centres");
   if (bounds.size() >= 0x7fffffffu) fail("build_bvh: too many primitives");
 #if defined(__AVX2__)
-  if (at_box_centers) return Builder<BoxRef>(bounds, {}, config, scratch).build(pool);
-  return Builder<PrimRef>(bounds, centers, config, {}).build(pool);
+  return Builder(bounds, at_box_centers ? std::span<const Vec3f>{} : centers, config, scratch).build(pool);
 #else
   (void)pool;
   (void)scratch;
@@ -737,7 +707,7 @@ Bvh build_bvh_at_box_centers(std::span<const Aabb> bounds, const BvhConfig& conf
 
 std::size_t bvh_build_scratch_bytes(std::size_t primitives, bool parallel) {
 #if defined(__AVX2__)
-  return Builder<BoxRef>::scratch_bytes(primitives, parallel);
+  return Builder::scratch_bytes(primitives, parallel);
 #else
   (void)primitives;
   (void)parallel;

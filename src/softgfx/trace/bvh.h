@@ -75,7 +75,7 @@ Bvh build_bvh(std::span<const Aabb> bounds, std::span<const Vec3f> centers, cons
 // array of centres to fill and read back).
 Bvh build_bvh_at_box_centers(std::span<const Aabb> bounds, const BvhConfig& config = {});
 Bvh build_bvh_at_box_centers(std::span<const Aabb> bounds, const BvhConfig& config, ThreadPool& pool);
-// The bytes of memory the builder works in for `primitives` primitives (its 32-byte records and,
+// The bytes of memory the builder works in for `primitives` primitives (its 48-byte records and,
 // when `parallel`, its subtrees' nodes).
 std::size_t bvh_build_scratch_bytes(std::size_t primitives, bool parallel);
 // The same tree, the builder working in the caller's `scratch` (16-byte aligned, at least

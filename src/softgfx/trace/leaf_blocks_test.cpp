@@ -45,13 +45,13 @@ TEST(LeafBlocks, BuilderInLentMemoryGivesTheEarlierBuildersTreeAndWritesThere) {
     std::memset(memory.memory().data(), 0x5a, memory.memory().size());
     testing::expect_same_bvh(build_bvh_at_box_centers(boxes, {}, &pool, memory.memory()), reference);
 #if defined(__AVX2__)
-    // The builder's records went there (32 bytes each, the box alone, so the pattern is gone
-    // from the start), and on several threads its subtrees' nodes after them.
-    ASSERT_GT(bytes, 32 * boxes.size() - 1);
+    // The builder's records went there (48 bytes each, so the pattern is gone from the start),
+    // and on several threads its subtrees' nodes after them.
+    ASSERT_GT(bytes, 48 * boxes.size() - 1);
     EXPECT_NE(memory.memory()[0], std::byte{0x5a});
     if (threads > 1) {
       std::size_t changed = 0;
-      for (std::size_t k = 32 * boxes.size() + 64; k < bytes; ++k) changed += memory.memory()[k] != std::byte{0x5a};
+      for (std::size_t k = 48 * boxes.size() + 64; k < bytes; ++k) changed += memory.memory()[k] != std::byte{0x5a};
       EXPECT_GT(changed, 32 * boxes.size() / 2);
     }
 #endif
