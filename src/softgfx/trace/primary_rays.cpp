@@ -123,66 +123,93 @@ Ray PrimaryRays::at(double x, double y) const {
   return incremental(x, y, r) ? r : reference(x, y);
 }
 
-void PrimaryRays::row(int j, int x0, int count, Ray* out) const {
-  int k = 0;
+void PrimaryRays::row(int j, int x0, int count, Ray* out) const { make_rows(j, 1, x0, count, out, false); }
+
+void PrimaryRays::packets(int j0, int rows, int x0, int count, Ray* out) const { make_rows(j0, rows, x0, count, out, true); }
+
+void PrimaryRays::make_rows(int j0, int rows, int x0, int count, Ray* out, bool packets) const {
+  // Ray k of row r goes to out[place(k, r)]: in a row of its own, k; in packets, its 4 × 2 block's
+  // place (r % 2)·cols + k % 4 (cols: the block's width, 4 but in a last narrower block) after
+  // the blocks before it, and the row pair's 2·count rays after the pairs before it.
+  auto place = [packets, count](int k, int r) {
+    if (!packets) return r * count + k;
+    const int first = k & ~3, cols = std::min(4, count - first);
+    return (r >> 1) * 2 * count + 2 * first + (r & 1) * cols + (k & 3);
+  };
 #if defined(__AVX2__)
   if (perspective_) {
     // Four pixels at a time, the same formulas as incremental() in each lane.
     const RasterRayBasis& b = basis_;
-    const double y = j + 0.5;
-    const __m256d rx = _mm256_set1_pd(b.direction.x + b.direction_dy.x * y);
-    const __m256d ry = _mm256_set1_pd(b.direction.y + b.direction_dy.y * y);
-    const __m256d rz = _mm256_set1_pd(b.direction.z + b.direction_dy.z * y);
     const __m256d sx = _mm256_set1_pd(b.direction_dx.x), sy = _mm256_set1_pd(b.direction_dx.y),
                   sz = _mm256_set1_pd(b.direction_dx.z);
     const __m256d zx = _mm256_set1_pd(z_axis_.x), zy = _mm256_set1_pd(z_axis_.y), zz = _mm256_set1_pd(z_axis_.z);
-    const __m256d e_row = _mm256_set1_pd(e0_ + std::fabs(y) * ey_), ex = _mm256_set1_pd(ex_);
+    const __m256d ex = _mm256_set1_pd(ex_);
     const __m256d one = _mm256_set1_pd(1.0), four = _mm256_set1_pd(4.0), tiny = _mm256_set1_pd(0x1p-44);
     const __m256d near = _mm256_set1_pd(near_), far = _mm256_set1_pd(far_), zero = _mm256_setzero_pd();
+    // The rays' constant first three floats (the eye) in both 128-bit halves' first lanes
     const Vec3f org = to_float(eye_);
+    const __m128 ox = _mm_set1_ps(org.x), oy = _mm_set1_ps(org.y), oz = _mm_set1_ps(org.z);
     auto same = [](__m256d v, __m256d e) {  // same_float, four lanes
       return _mm_castps_si128(_mm_cmpeq_ps(_mm256_cvtpd_ps(_mm256_sub_pd(v, e)), _mm256_cvtpd_ps(_mm256_add_pd(v, e))));
     };
-    // Blocks of up to 64 rays: first every ray from the basis (no calls in this loop, so its
-    // constants stay in registers and the square roots and divisions of successive steps overlap),
-    // then the reference's ray where the check failed.
-    while (k + 4 <= count) {
-      const int k0 = k;
-      std::uint64_t bad = 0;
-      for (; k + 4 <= count && k - k0 < 64; k += 4) {
-        const double x = x0 + k + 0.5;
-        const __m256d xs = _mm256_add_pd(_mm256_set1_pd(x), _mm256_setr_pd(0, 1, 2, 3));
-        const __m256d ux = _mm256_fmadd_pd(sx, xs, rx), uy = _mm256_fmadd_pd(sy, xs, ry), uz = _mm256_fmadd_pd(sz, xs, rz);
-        const __m256d uu = _mm256_fmadd_pd(uz, uz, _mm256_fmadd_pd(uy, uy, _mm256_mul_pd(ux, ux)));
-        const __m256d l = _mm256_sqrt_pd(uu);
-        const __m256d uz_v = _mm256_fmadd_pd(uz, zz, _mm256_fmadd_pd(uy, zy, _mm256_mul_pd(ux, zx)));
-        const __m256d r = _mm256_div_pd(one, _mm256_mul_pd(l, uz_v));  // as in incremental()
-        const __m256d inv = _mm256_mul_pd(uz_v, r), inv_dz = _mm256_mul_pd(uu, r);
-        const __m256d nx = _mm256_mul_pd(ux, inv), ny = _mm256_mul_pd(uy, inv), nz = _mm256_mul_pd(uz, inv);
-        const __m256d t0 = _mm256_mul_pd(near, inv_dz), t1 = _mm256_mul_pd(far, inv_dz);
-        const __m256d e = _mm256_fmadd_pd(xs, ex, e_row);
-        const __m256d rel = _mm256_mul_pd(_mm256_fmadd_pd(four, e, tiny), inv_dz);
-        __m128i ok = _mm_and_si128(same(nx, e), _mm_and_si128(same(ny, e), same(nz, e)));
-        ok = _mm_and_si128(ok, _mm_and_si128(same(t0, _mm256_mul_pd(t0, rel)), same(t1, _mm256_mul_pd(t1, rel))));
-        ok = _mm_and_si128(ok, _mm_castps_si128(_mm256_cvtpd_ps(_mm256_cmp_pd(uz_v, _mm256_mul_pd(_mm256_mul_pd(four, e), l), _CMP_GT_OQ))));
-        alignas(16) float fx[4], fy[4], fz[4], f0[4], f1[4];
-        _mm_store_ps(fx, _mm256_cvtpd_ps(nx));
-        _mm_store_ps(fy, _mm256_cvtpd_ps(ny));
-        _mm_store_ps(fz, _mm256_cvtpd_ps(nz));
-        _mm_store_ps(f0, _mm256_cvtpd_ps(_mm256_max_pd(zero, t0)));
-        _mm_store_ps(f1, _mm256_cvtpd_ps(t1));
-        const int mask = _mm_movemask_ps(_mm_castsi128_ps(ok));
-        for (int n = 0; n < 4; ++n) out[k + n] = Ray{org, {fx[n], fy[n], fz[n]}, f0[n], f1[n]};
-        bad |= std::uint64_t(~mask & 0xf) << (k - k0);
+    for (int r = 0; r < rows; ++r) {
+      const double y = j0 + r + 0.5;
+      const __m256d rx = _mm256_set1_pd(b.direction.x + b.direction_dy.x * y);
+      const __m256d ry = _mm256_set1_pd(b.direction.y + b.direction_dy.y * y);
+      const __m256d rz = _mm256_set1_pd(b.direction.z + b.direction_dy.z * y);
+      const __m256d e_row = _mm256_set1_pd(e0_ + std::fabs(y) * ey_);
+      int k = 0;
+      // Blocks of up to 64 rays: first every ray from the basis (no calls in this loop, so its
+      // constants stay in registers and the square roots and divisions of successive steps overlap),
+      // then the reference's ray where the check failed.
+      while (k + 4 <= count) {
+        const int k0 = k;
+        std::uint64_t bad = 0;
+        for (; k + 4 <= count && k - k0 < 64; k += 4) {
+          const double x = x0 + k + 0.5;
+          const __m256d xs = _mm256_add_pd(_mm256_set1_pd(x), _mm256_setr_pd(0, 1, 2, 3));
+          const __m256d ux = _mm256_fmadd_pd(sx, xs, rx), uy = _mm256_fmadd_pd(sy, xs, ry), uz = _mm256_fmadd_pd(sz, xs, rz);
+          const __m256d uu = _mm256_fmadd_pd(uz, uz, _mm256_fmadd_pd(uy, uy, _mm256_mul_pd(ux, ux)));
+          const __m256d l = _mm256_sqrt_pd(uu);
+          const __m256d uz_v = _mm256_fmadd_pd(uz, zz, _mm256_fmadd_pd(uy, zy, _mm256_mul_pd(ux, zx)));
+          const __m256d rcp = _mm256_div_pd(one, _mm256_mul_pd(l, uz_v));  // r of incremental()
+          const __m256d inv = _mm256_mul_pd(uz_v, rcp), inv_dz = _mm256_mul_pd(uu, rcp);
+          const __m256d nx = _mm256_mul_pd(ux, inv), ny = _mm256_mul_pd(uy, inv), nz = _mm256_mul_pd(uz, inv);
+          const __m256d t0 = _mm256_mul_pd(near, inv_dz), t1 = _mm256_mul_pd(far, inv_dz);
+          const __m256d e = _mm256_fmadd_pd(xs, ex, e_row);
+          const __m256d rel = _mm256_mul_pd(_mm256_fmadd_pd(four, e, tiny), inv_dz);
+          __m128i ok = _mm_and_si128(same(nx, e), _mm_and_si128(same(ny, e), same(nz, e)));
+          ok = _mm_and_si128(ok, _mm_and_si128(same(t0, _mm256_mul_pd(t0, rel)), same(t1, _mm256_mul_pd(t1, rel))));
+          ok = _mm_and_si128(ok, _mm_castps_si128(_mm256_cvtpd_ps(_mm256_cmp_pd(uz_v, _mm256_mul_pd(_mm256_mul_pd(four, e), l), _CMP_GT_OQ))));
+          // The four rays' eight floats (org, dir, tmin, tmax): columns [o.x | d.y], [o.y | d.z],
+          // [o.z | tmin], [d.x | tmax] transposed 4 × 4 in each 128-bit half, one ray per row
+          const __m256 c0 = _mm256_insertf128_ps(_mm256_castps128_ps256(ox), _mm256_cvtpd_ps(ny), 1);
+          const __m256 c1 = _mm256_insertf128_ps(_mm256_castps128_ps256(oy), _mm256_cvtpd_ps(nz), 1);
+          const __m256 c2 = _mm256_insertf128_ps(_mm256_castps128_ps256(oz), _mm256_cvtpd_ps(_mm256_max_pd(zero, t0)), 1);
+          const __m256 c3 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(nx)), _mm256_cvtpd_ps(t1), 1);
+          const __m256 u0 = _mm256_unpacklo_ps(c0, c1), u1 = _mm256_unpackhi_ps(c0, c1);
+          const __m256 u2 = _mm256_unpacklo_ps(c2, c3), u3 = _mm256_unpackhi_ps(c2, c3);
+          static_assert(sizeof(Ray) == 8 * sizeof(float));
+          float* o = &out[place(k, r)].org.x;
+          _mm256_storeu_ps(o, _mm256_shuffle_ps(u0, u2, _MM_SHUFFLE(1, 0, 1, 0)));
+          _mm256_storeu_ps(o + 8, _mm256_shuffle_ps(u0, u2, _MM_SHUFFLE(3, 2, 3, 2)));
+          _mm256_storeu_ps(o + 16, _mm256_shuffle_ps(u1, u3, _MM_SHUFFLE(1, 0, 1, 0)));
+          _mm256_storeu_ps(o + 24, _mm256_shuffle_ps(u1, u3, _MM_SHUFFLE(3, 2, 3, 2)));
+          const int mask = _mm_movemask_ps(_mm_castsi128_ps(ok));
+          bad |= std::uint64_t(~mask & 0xf) << (k - k0);
+        }
+        for (; bad != 0; bad &= bad - 1) {
+          const int n = k0 + std::countr_zero(bad);
+          out[place(n, r)] = reference(x0 + n + 0.5, y);
+        }
       }
-      for (; bad != 0; bad &= bad - 1) {
-        const int n = k0 + std::countr_zero(bad);
-        out[n] = reference(x0 + n + 0.5, y);
-      }
+      for (; k < count; ++k) out[place(k, r)] = at(x0 + k + 0.5, y);
     }
+    return;
   }
 #endif
-  for (; k < count; ++k) out[k] = at(x0 + k + 0.5, j + 0.5);
+  for (int r = 0; r < rows; ++r)
+    for (int k = 0; k < count; ++k) out[place(k, r)] = at(x0 + k + 0.5, j0 + r + 0.5);
 }
 
 PrimaryRays::TileCone PrimaryRays::tile_cone(int x0, int x1, int y0, int y1) const {

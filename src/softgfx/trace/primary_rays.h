@@ -31,6 +31,11 @@ class PrimaryRays {
   Ray at(double x, double y) const;
   // The rays of the pixel centres (x0 + k + 0.5, j + 0.5), k in [0, count), into out[0..count).
   void row(int j, int x0, int count, Ray* out) const;
+  // The same for the rows j0 .. j0 + rows − 1 in the renderer's packets of 4 × 2 pixels: each
+  // pair of rows (the last one maybe a single row) in 2·count rays, its blocks of four columns
+  // (the last maybe narrower, cols wide) one after the other, in a block the ray of column k and
+  // row r of the pair at r·cols + k.  out holds 2·count·⌈rows / 2⌉ rays.
+  void packets(int j0, int rows, int x0, int count, Ray* out) const;
 
   // The affine basis alone, without the comparison against the reference: returns whether every
   // float of *out is then certainly the reference's (tests; at() falls back when it is not).
@@ -55,6 +60,7 @@ class PrimaryRays {
 
  private:
   Ray clip(Vec3 origin, Vec3 direction) const;
+  void make_rows(int j0, int rows, int x0, int count, Ray* out, bool packets) const;
 
   Camera camera_ = Camera::perspective_fov({}, 45, 1, 0.1, 100);
   int width_ = 1, height_ = 1;

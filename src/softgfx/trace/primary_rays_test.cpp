@@ -79,6 +79,39 @@ TEST(PrimaryRays, RowsAndPointsAreTheReferenceRaysBitForBit) {
   }
 }
 
+TEST(PrimaryRays, PacketsHoldTheReferenceRaysInTheRenderersBlocks) {
+  // Tiles of every size up to 16 × 16 at random places: packets() against the reference ray of
+  // each pixel at the place the renderer reads it, the packet of a row pair and a block of four
+  // columns (narrower at the tile's right edge), lane r·cols + k.
+  std::mt19937 rng(12);
+  for (const NamedCamera& nc : cameras()) {
+    const PrimaryRays rays(nc.camera, nc.width, nc.height);
+    std::vector<Ray> out(256);
+    std::size_t differ = 0;
+    for (int t = 0; t < 200; ++t) {
+      const int n = 1 + int(rng() % 16), rows = 1 + int(rng() % 16);
+      const int x0 = int(rng() % unsigned(nc.width - n + 1)), y0 = int(rng() % unsigned(nc.height - rows + 1));
+      rays.packets(y0, rows, x0, n, out.data());
+      std::size_t at = 0;  // the renderer's walk: row pairs, blocks of four columns, lanes
+      for (int j = y0; j < y0 + rows; j += 2) {
+        const int rows_n = std::min(2, y0 + rows - j);
+        for (int b = 0; b < n; b += 4) {
+          const int cols = std::min(4, n - b);
+          for (int r = 0; r < rows_n; ++r)
+            for (int k = 0; k < cols; ++k) {
+              const Ray ref = rays.reference(x0 + b + k + 0.5, j + r + 0.5);
+              if (!same_bits(out[at + std::size_t(r * cols + k)], ref) && differ++ < 5)
+                ADD_FAILURE() << nc.name << " tile " << x0 << "," << y0 << " " << n << "x" << rows << ": pixel "
+                              << x0 + b + k << "," << j + r;
+            }
+          at += std::size_t(2 * cols);
+        }
+      }
+    }
+    EXPECT_EQ(differ, 0u) << nc.name;
+  }
+}
+
 TEST(PrimaryRays, IncrementalRaysAreRayThroughWithinFloatTolerance) {
   // The affine basis alone (no comparison with the reference) against Camera::ray_through in
   // double: the origin and the unit direction within a float's rounding (2^-24 relative, here
