@@ -167,6 +167,15 @@ struct SurfacePoint {
   bool front = true;
 };
 
+// The surfaces of up to eight triangle hits side by side (SoA, lane k = hits[k]): for each lane
+// that SceneAccel::triangle_surfaces8 fills, the position, geometric and shading normal that
+// surface() gives for that hit, bit for bit (the ray tracer's batched shading of primary hits).
+struct TriangleSurfaces8 {
+  alignas(32) float position[3][8];
+  alignas(32) float geometric_normal[3][8];
+  alignas(32) float shading_normal[3][8];
+};
+
 struct AccelStats {
   double build_ms = 0;
   std::size_t nodes = 0, leaves = 0, primitives = 0;
@@ -203,6 +212,15 @@ class SceneAccel {
   unsigned occluded8_scalar(const Ray* rays, int n) const;
 
   SurfacePoint surface(const Ray& ray, const Hit& hit) const;
+  // The hits of `mask` (bit k: hits[k]) whose primitive is a triangle without baked radiance, and
+  // their surfaces in `out` (positions only with_position): surface()'s position and normals for
+  // each, eight lanes at a time with AVX2 where the build has it.  The other lanes of `out` are
+  // left unspecified.
+  unsigned triangle_surfaces8(const Hit* hits, unsigned mask, bool with_position, TriangleSurfaces8& out) const;
+  // The scalar twin (the same floats, one lane at a time).
+  unsigned triangle_surfaces8_scalar(const Hit* hits, unsigned mask, bool with_position, TriangleSurfaces8& out) const;
+  // The scene object of a hit's primitive (PrimTag::object).
+  std::uint32_t object_of(const Hit& hit) const { return geo_.tags_[hit.slot].object; }
 
   // Leaves of triangles are tested four triangles at a time (trace/triangle4.h, the same hits);
   // off, one at a time as before (the reference that tests and benchmarks compare against).
@@ -228,6 +246,10 @@ class SceneAccel {
   template <int kMode>
   bool test_leaf4(std::uint32_t first, std::uint32_t count, std::uint32_t block, Ray& ray, const TriangleRay& pre,
                   Hit& hit, CullMode cull, NearTies* ties) const;
+  // Whether every primitive is a triangle and none has baked radiance (no lane test needed).
+  bool plain_triangles() const;
+  template <bool kSimd>
+  unsigned surfaces8(const Hit* hits, unsigned mask, bool with_position, TriangleSurfaces8& out) const;
   template <bool kScalarBoxes>
   unsigned intersect_packet(Ray* rays, Hit* hits, int n, CullMode cull) const;
   template <bool kScalarBoxes>
