@@ -4,12 +4,15 @@
 #include <atomic>
 #include <bit>
 #include <cmath>
+#include <memory>
+#include <type_traits>
 
 #include <softgfx/math/camera.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/shading/materials.h>
 #include <softgfx/shading/reflection.h>
 #include <softgfx/shading/texture.h>
+#include <softgfx/trace/batch_shading.h>
 #include <softgfx/trace/optics.h>
 #include <softgfx/trace/primary_rays.h>
 #include <softgfx/trace/sampling.h>
@@ -25,14 +28,43 @@ using trace::PrimTag;
 using trace::SurfacePoint;
 
 constexpr int kTile = 16;  // pixels per side of the unit of work handed to a thread
+constexpr std::uint32_t kNoBatch = ~0u;  // an object whose hits the batched shading does not take
 
 // Shadow rays stop this fraction short of the light, so a surface the light lies on (the
 // ceiling around a Cornell-box lamp, the lamp's own quad) does not shadow it.
 constexpr double kShadowShortening = 1e-4;
 
+// N values of T without their default initialisation (written before they are read).
+template <typename T, int N>
+union UninitialisedLanes {
+  UninitialisedLanes() {}
+  T v[N];
+};
+static_assert(std::is_trivially_destructible_v<trace::Ray> && std::is_trivially_destructible_v<trace::Hit> &&
+              std::is_trivially_destructible_v<Rgba>);
+
+// A T made on first use only (std::optional would clear its storage up front).
+template <typename T>
+class MadeOnFirstUse {
+ public:
+  MadeOnFirstUse() {}
+  T& get() {
+    if (!made_) {
+      std::construct_at(&slot_.v[0]);
+      made_ = true;
+    }
+    return slot_.v[0];
+  }
+
+ private:
+  static_assert(std::is_trivially_destructible_v<T>);
+  UninitialisedLanes<T, 1> slot_;
+  bool made_ = false;
+};
+
 // Ray counts of one worker (padded: workers update theirs without sharing a cache line).
 struct alignas(64) Counters {
-  std::uint64_t primary = 0, shadow = 0, secondary = 0;
+  std::uint64_t primary = 0, shadow = 0, secondary = 0, batched = 0;
 };
 
 }  // namespace
@@ -50,6 +82,15 @@ struct RayTracer::Impl {
   std::vector<TextureSampler> textures;             // per material (empty: untextured)
   std::vector<std::uint32_t> object_material;       // per scene object
   trace::SceneAccel accel;
+  // The batched shading of primary hits (trace/batch_shading.h), for frames of one ray per pixel
+  // through the packet traversal without shadow rays, lights it supports, and objects of a material
+  // it supports whose Whitted terms vanish: batched says whether frames use it, object_batch gives
+  // each scene object's material in it (kNoBatch: shade's per-hit path), uniform_batch the one
+  // material of every object where there is one.
+  trace::BatchShading batch;
+  bool batched = false;
+  std::vector<std::uint32_t> object_batch;
+  std::uint32_t uniform_batch = kNoBatch;
   ThreadPool pool;
   RayTraceStats stats;
 
@@ -77,6 +118,7 @@ struct RayTracer::Impl {
     surface = std::move(table.surfaces);
     textures = std::move(table.textures);
     object_material = std::move(table.object_material);
+    prepare_batch();
 
     trace::SceneGeometry geo = trace::scene_geometry(scene);
     stats.triangles = geo.triangle_count();
@@ -89,6 +131,29 @@ struct RayTracer::Impl {
     stats.bvh_depth = a.depth;
     stats.primitives = a.primitives;
     stats.threads = pool.size();
+  }
+
+  void prepare_batch() {
+    if (options.shadows || options.samples != 1 || options.reference_primary_rays || options.reference_traversal) return;
+    for (std::size_t li = 0; li < lights.size(); ++li)
+      if (light_samples[li] != 1 || !trace::BatchShading::supports(prepared_lights[li])) return;
+    for (const LightParams<double>& l : prepared_lights) batch.add_light(l);
+    std::vector<std::uint32_t> material_batch(materials.size(), kNoBatch);
+    for (std::size_t mi = 0; mi < materials.size(); ++mi) {
+      const Material& m = materials[mi];
+      // (whitted adds nothing: below max_depth only the mirror and the transmitted rays)
+      const bool local_only = options.max_depth == 0 || (!(m.reflect > 0) && !(m.transmit > 0));
+      if (local_only && textures[mi].empty() && trace::BatchShading::supports(surface[mi]))
+        material_batch[mi] = batch.add_material(surface[mi]);
+    }
+    object_batch.resize(object_material.size());
+    for (std::size_t o = 0; o < object_material.size(); ++o) {
+      object_batch[o] = material_batch[object_material[o]];
+      batched = batched || object_batch[o] != kNoBatch;
+    }
+    if (!object_batch.empty() && std::all_of(object_batch.begin(), object_batch.end(),
+                                             [&](std::uint32_t b) { return b == object_batch[0]; }))
+      uniform_batch = object_batch[0];
   }
 
   bool occluded(const trace::Ray& r, Counters& c) const {
@@ -416,35 +481,69 @@ struct RayTracer::Impl {
       }
       return;
     }
-    trace::Ray row_rays[2][kTile];
-    trace::Ray packet[8];  // (made once: their default values cost as much as a packet's rays)
-    Hit hits[8];
-    PacketShading shading;
+    // The tile's rays made at once, in packet order (PrimaryRays::packets: each pair of rows in
+    // blocks of 4 × 2, a last narrower block or single row as the packets take them)
     const int n = x1 - x0;
+    // (left uninitialised: their default values would cost more than a tile's loop)
+    UninitialisedLanes<trace::Ray, kTile * kTile> made_rays;
+    UninitialisedLanes<Hit, 8> packet_hits;
+    UninitialisedLanes<Rgba, 8> batch_pixels;
+    trace::Ray* const made = made_rays.v;
+    Hit* const hits = packet_hits.v;
+    Rgba* const batch_out = batch_pixels.v;
+    rays.packets(y0, y1 - y0, x0, n, made);
+    MadeOnFirstUse<PacketShading> lazy_shading;  // for the first hit that the batched shading does not take
+    trace::TriangleSurfaces8 surfaces;
+    std::uint32_t batch_material[8];
+    const std::uint32_t* lane_material = uniform_batch == kNoBatch ? batch_material : nullptr;
     for (int j = y0; j < y1; j += 2) {
       const int rows_n = std::min(2, y1 - j);
       Rgba* row[2] = {frame.color.row(j - row0), rows_n > 1 ? frame.color.row(j + 1 - row0) : nullptr};
       float* depth_row[2] = {nullptr, nullptr};
-      for (int r = 0; r < rows_n; ++r) {
-        rays.row(j + r, x0, n, row_rays[r]);
-        if (options.keep_depth) depth_row[r] = frame.depth.data() + std::size_t(j + r - row0) * std::size_t(width);
-      }
+      if (options.keep_depth)
+        for (int r = 0; r < rows_n; ++r) depth_row[r] = frame.depth.data() + std::size_t(j + r - row0) * std::size_t(width);
+      trace::Ray* const pair = made + 2 * n * ((j - y0) / 2);
       for (int b = 0; b < n; b += 4) {
-        const int cols = std::min(4, n - b);
-        for (int r = 0; r < rows_n; ++r)
-          for (int k = 0; k < cols; ++k) packet[r * cols + k] = row_rays[r][b + k];
-        const unsigned found = accel.intersect8(packet, hits, rows_n * cols, options.cull);
-        for (unsigned m = found; m != 0; m &= m - 1) {
-          const int q = std::countr_zero(m), r = q / cols, k = q - r * cols;
-          shading.seed[q] = centre_seed(static_cast<std::uint32_t>(j + r) * static_cast<std::uint32_t>(width) +
-                                        static_cast<std::uint32_t>(x0 + b + k));
+        const int cols = std::min(4, n - b), lanes = rows_n * cols;
+        trace::Ray* const packet = pair + 2 * b;
+        const unsigned found = accel.intersect8(packet, hits, lanes, options.cull);
+        // The hits the batched shading takes (triangles of its materials), the others one by one
+        unsigned lean = 0;
+        if (batched && found != 0) {
+          lean = accel.triangle_surfaces8(hits, found, batch.needs_positions(), surfaces);
+          if (lane_material)
+            for (unsigned m = lean; m != 0; m &= m - 1) {
+              const int q = std::countr_zero(m);
+              batch_material[q] = object_batch[accel.object_of(hits[q])];
+              if (batch_material[q] == kNoBatch) lean &= ~(1u << q);
+            }
+          if (lean != 0) {
+            c.batched += unsigned(std::popcount(lean));
+            if (lean == 0xffu && !options.keep_depth) {  // a whole 4 × 2 block: straight into the image
+              batch.shade8(packet, surfaces, lane_material, uniform_batch, lean, row[0] + x0 + b, row[1] + x0 + b);
+              continue;
+            }
+            batch.shade8(packet, surfaces, lane_material, uniform_batch, lean, batch_out, batch_out + 4);
+          }
         }
-        if (found != 0) shade_packet(packet, hits, found, shading, c);
+        const unsigned rest = found & ~lean;
+        if (rest != 0) {
+          PacketShading& shading = lazy_shading.get();
+          for (unsigned m = rest; m != 0; m &= m - 1) {
+            const int q = std::countr_zero(m), r = q / cols, k = q - r * cols;
+            shading.seed[q] = centre_seed(static_cast<std::uint32_t>(j + r) * static_cast<std::uint32_t>(width) +
+                                           static_cast<std::uint32_t>(x0 + b + k));
+          }
+          shade_packet(packet, hits, rest, shading, c);
+        }
         for (int r = 0; r < rows_n; ++r)
           for (int k = 0; k < cols; ++k) {
             const int q = r * cols + k, i = x0 + b + k;
-            if (found >> q & 1u) {
-              write_centre(i, packet[q], hits[q], shading.out[q], row[r], depth_row[r]);
+            if (lean >> q & 1u) {
+              row[r][i] = batch_out[q];
+              if (depth_row[r]) depth_row[r][i] = static_cast<float>(rays.view_depth(packet[q], hits[q].t));
+            } else if (found >> q & 1u) {
+              write_centre(i, packet[q], hits[q], lazy_shading.get().out[q], row[r], depth_row[r]);
             } else {
               row[r][i] = miss;
               if (depth_row[r]) depth_row[r][i] = trace::kInfinity;
@@ -518,8 +617,9 @@ struct RayTracer::Impl {
         options.progress(std::size_t(std::min(kTile, width - x0)) * std::size_t(std::min(kTile, rows_n - y0)));
       }
     });
-    stats.primary_rays = stats.shadow_rays = stats.secondary_rays = 0;
+    stats.primary_rays = stats.shadow_rays = stats.secondary_rays = stats.batched_hits = 0;
     for (const Counters& c : counters) {
+      stats.batched_hits += c.batched;
       stats.primary_rays += c.primary;
       stats.shadow_rays += c.shadow;
       stats.secondary_rays += c.secondary;

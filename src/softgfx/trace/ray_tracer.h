@@ -69,6 +69,7 @@ struct RayTraceStats {
   std::size_t triangles = 0;   // of which triangles
   // Rays of the last frame.
   std::uint64_t primary_rays = 0, shadow_rays = 0, secondary_rays = 0;
+  std::uint64_t batched_hits = 0;  // primary hits shaded eight at a time (trace/batch_shading.h)
   int threads = 0;
   int tiles = 0;
   std::uint64_t rays() const { return primary_rays + shadow_rays + secondary_rays; }
