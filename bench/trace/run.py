@@ -13,9 +13,13 @@ and in packets of 8) against rtcOccluded1.  A
 second table splits the frame: its rays made alone, the traversal, writing the image alone, and
 shading as what is left; and the frame with shadows (the renderer's shadow rays towards the scene's
 lights, in packets) against Embree's rtcIntersect1 frame plus rtcOccluded1 of one shadow ray per hit.
+Besides the bunny and the ogre (most of whose rays miss the model, so most tiles are skipped),
+two scenes that fill the view: the bunny seen from close by (SCENE@AZ,EL,ZOOM,PAN_X,PAN_Y: the
+camera turned as `softgfx render --view-turn` turns it) and the built-in Cornell box.
 
     cmake --preset bench && cmake --build --preset bench && cmake --preset release && cmake --build --preset release
-    bench/trace/run.py [--runs 5] [SCENE.json ...]      (default: the bunny and the ogre)
+    bench/trace/run.py [--runs 5] [SCENE.json[@VIEW_TURN] ...]
+        (default: the bunny, the ogre, the bunny close up and the Cornell box)
 """
 import argparse
 import json
@@ -26,7 +30,15 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 COMPARE = os.path.join(ROOT, "build-bench", "bench", "trace", "trace_vs_embree")
 SOFTGFX = os.path.join(ROOT, "build", "softgfx")
-DEFAULT_SCENES = ["../shared/scenes/stanford-bunny.json", "../shared/scenes/ogre.json"]
+DEFAULT_SCENES = ["../shared/scenes/stanford-bunny.json", "../shared/scenes/ogre.json",
+                  "../shared/scenes/stanford-bunny.json@" + "0,0,0.2,0,-0.5", "cornell"]
+
+
+def split_spec(spec):
+    """SCENE[@VIEW_TURN] -> (scene, view turn or None, the row's name)."""
+    scene, _, turn = spec.partition("@")
+    name = os.path.splitext(os.path.basename(scene))[0]
+    return scene, turn or None, name + (" (close up)" if turn else "")
 
 
 def run_json(cmd):
@@ -34,10 +46,10 @@ def run_json(cmd):
     return json.loads(out.strip().splitlines()[-1])
 
 
-def cli_render(scene, threads, runs):
+def cli_render(scene, turn, threads, runs):
     j = run_json([SOFTGFX, "render", scene, "--method", "raytrace", "--max-depth", "0", "--shadows", "off",
                   "--repeat", str(runs), "--threads", str(threads), "--quiet", "-o", "/tmp/softgfx_trace_bench.png",
-                  "--json"])
+                  "--json"] + (["--view-turn", turn] if turn else []))
     return j["time_ms"]["render"], j["bvh"]["build_ms"], j["width"] * j["height"]
 
 
@@ -51,10 +63,11 @@ def main():
             sys.exit(f"{exe} is missing: build the bench and release presets first")
 
     rows = []
-    for scene in args.scenes:
-        c = run_json([COMPARE, scene, "--runs", str(args.runs), "--json"])
-        cli = {t: cli_render(scene, t, args.runs) for t in (1, 2)}
-        rows.append((scene, c, cli))
+    for spec in args.scenes:
+        scene, turn, name = split_spec(spec)
+        c = run_json([COMPARE, scene, "--runs", str(args.runs), "--json"] + (["--view-turn", turn] if turn else []))
+        cli = {t: cli_render(scene, turn, t, args.runs) for t in (1, 2)}
+        rows.append((name, c, cli))
 
     print("| scene | triangles | BVH build softgfx / Embree (ms) | build ratio | nodes / depth "
           "| threads | softgfx single rays Mrays/s | softgfx 8-ray packets Mrays/s | Embree rtcIntersect1 Mrays/s "
@@ -63,9 +76,8 @@ def main():
           "| frame / traversal (packets), 1 thread | 4-wide / binary BVH time "
           "| shadow rays single / packets / Embree rtcOccluded1 (ms) | shadow packets / Embree time |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for scene, c, cli in rows:
+    for name, c, cli in rows:
         s, e = c["softgfx"], c["embree"]
-        name = os.path.splitext(os.path.basename(scene))[0]
         mrays = c["width"] * c["height"] / 1e3
         for t in (1, 2):
             ours, emb = s[f"mrays_{t}t"], e[f"mrays_{t}t"]
@@ -84,28 +96,27 @@ def main():
                   f"| {s[f'shadow_packets_ms_{t}t'] / e[f'occluded1_ms_{t}t']:.2f} |")
     print()
     print("| scene | frame, 1 thread (ms) | rays | traversal (packets) | shading (the rest) | write | frame / traversal "
-          "| traversal of the same rays one by one |")
-    print("|---|---|---|---|---|---|---|---|")
-    for scene, c, _ in rows:
+          "| traversal of the same rays one by one | hits shaded in batches |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name, c, _ in rows:
         s = c["softgfx"]
-        name = os.path.splitext(os.path.basename(scene))[0]
         print(f"| {name} | {s['render_frame_ms_1t']:.1f} | {s['render_rays_ms_1t']:.1f} "
               f"| {s['render_traversal_ms_1t']:.1f} | {s['render_shading_ms_1t']:.1f} | {s['render_write_ms_1t']:.1f} "
-              f"| {s['render_frame_ms_1t'] / s['render_traversal_ms_1t']:.2f} | {s['render_single_traversal_ms_1t']:.1f} |")
+              f"| {s['render_frame_ms_1t'] / s['render_traversal_ms_1t']:.2f} | {s['render_single_traversal_ms_1t']:.1f} "
+              f"| {s['render_batched_hits']} of {c['hits']} |")
     print()
     print("| scene | frame with shadows, 1 thread (ms) | its shadow rays | frame without (ms) "
           "| Embree rtcIntersect1 + rtcOccluded1, 1 thread (ms) | shadow rays (Embree) | frame with shadows / Embree time |")
     print("|---|---|---|---|---|---|---|")
-    for scene, c, _ in rows:
+    for name, c, _ in rows:
         s, e = c["softgfx"], c["embree"]
-        name = os.path.splitext(os.path.basename(scene))[0]
         emb = e["frame_ms_1t"] + e["occluded1_ms_1t"]
         print(f"| {name} | {s['render_shadows_frame_ms_1t']:.1f} | {s['render_shadows_frame_shadow_rays']} "
               f"| {s['render_frame_ms_1t']:.1f} | {e['frame_ms_1t']:.1f} + {e['occluded1_ms_1t']:.1f} "
               f"| {c['shadow_rays']} | {s['render_shadows_frame_ms_1t'] / emb:.2f} |")
     print()
-    for scene, c, _ in rows:
-        print(f"{os.path.basename(scene)}: {c['hits']} of {c['width'] * c['height']} rays hit, "
+    for name, c, _ in rows:
+        print(f"{name}: {c['hits']} of {c['width'] * c['height']} rays hit, "
               f"{c['hit_miss_disagreements']} hit/miss disagreements with Embree")
 
 

@@ -9,9 +9,11 @@
 // and the same frame with shadows (the renderer's shadow rays towards the scene's lights).
 // Also the binary BVH's traversal against the 4-wide one on the same rays, and shadow rays
 // (any hit) towards one light against Embree's rtcOccluded1.
-//   trace_vs_embree SCENE.json [--runs N] [--json]
+//   trace_vs_embree SCENE.json [--runs N] [--json] [--view-turn AZ,EL,ZOOM,PAN_X,PAN_Y]
 //   trace_vs_embree SCENE.json --count KIND     (one pass of one query kind, for callgrind)
 //   trace_vs_embree SCENE.json --count-frame [shadows]   (one RayTracer frame of that size, for callgrind)
+// SCENE may be a built-in scene's name; --view-turn (given before --count / --count-frame) turns
+// its camera as `softgfx render --view-turn` does (a view that the scene fills).
 #include <embree3/rtcore.h>
 
 #include <algorithm>
@@ -345,9 +347,9 @@ Results run_both(const bench::BenchScene& s, const std::vector<trace::Ray>& rays
 }
 
 // The renderer's frame against the traversal of its rays, a run of each in turn (medians), and
-// the frame's other parts measured alone in the same loop: the rays made tile row by tile row as
-// the renderer makes them (PrimaryRays::row into a 16-ray buffer), and writing every pixel of the
-// image and the depth buffer once.  Shading is what is left: frame − rays − traversal − write.
+// the frame's other parts measured alone in the same loop: the rays made tile by tile as the
+// renderer makes them (PrimaryRays::packets into a 256-ray buffer), and writing every pixel of
+// the image and the depth buffer once.  Shading is what is left: frame − rays − traversal − write.
 struct FrameSplit {
   // traversal: the renderer's packets (4 × 2 blocks of each 16 × 16 tile); single_ms: the same rays one by one
   double frame_ms = 0, traversal_ms = 0, rays_ms = 0, write_ms = 0, single_ms = 0;
@@ -356,6 +358,7 @@ struct FrameSplit {
   // scene's lights, in packets), and how many shadow rays it traced
   double shadows_frame_ms = 0;
   std::uint64_t shadows_frame_rays = 0;
+  std::uint64_t batched_hits = 0;  // of the frame without shadows: hits shaded eight at a time
   double shading_ms() const { return frame_ms - traversal_ms - rays_ms - write_ms; }
 };
 
@@ -418,14 +421,13 @@ FrameSplit frame_vs_traversal(const Scene& scene, int runs) {
         }
     t.push_back(ms_since(t0));
     t0 = Clock::now();
-    trace::Ray buf[kTileSide];
+    std::vector<trace::Ray> buf(kTileSide * kTileSide);
     for (int y0 = 0; y0 < h; y0 += kTileSide)
-      for (int x0 = 0; x0 < w; x0 += kTileSide)
-        for (int j = y0; j < std::min(h, y0 + kTileSide); ++j) {
-          const int n = std::min(kTileSide, w - x0);
-          primary.row(j, x0, n, buf);
-          for (int k = 0; k < n; ++k) checksum += buf[k].tmax;  // (> 0: every ray ends at the far plane)
-        }
+      for (int x0 = 0; x0 < w; x0 += kTileSide) {
+        const int n = std::min(kTileSide, w - x0), rows_n = std::min(kTileSide, h - y0);
+        primary.packets(y0, rows_n, x0, n, buf.data());
+        checksum += buf[0].tmax;  // (> 0: every ray ends at the far plane)
+      }
     g.push_back(ms_since(t0));
     t0 = Clock::now();
     const Rgba px{float(r), 0.5f, 0.25f, 1.0f};
@@ -447,14 +449,15 @@ FrameSplit frame_vs_traversal(const Scene& scene, int runs) {
   split.frame_2t_ms = median(f2);
   split.shadows_frame_ms = median(f3);
   split.shadows_frame_rays = tracer3.stats().shadow_rays;
+  split.batched_hits = tracer.stats().batched_hits;
   return split;
 }
 
 // One pass of one kind of query over the rays of a quarter-size image (for instruction counts:
 // `valgrind --tool=callgrind trace_vs_embree SCENE --count KIND`, less the count of KIND none,
 // which builds, makes the rays and traces the shadow rays' primary hits just the same).
-int count_mode(const std::string& path, const std::string& kind) {
-  bench::BenchScene s = bench::load_bench_scene(path);
+int count_mode(const Scene& source, const std::string& kind) {
+  bench::BenchScene s = bench::load_bench_scene(source);
   s.width /= 4;
   s.height /= 4;
   const std::vector<trace::Ray> rays = bench::primary_rays(s);
@@ -527,8 +530,7 @@ int count_mode(const std::string& path, const std::string& kind) {
 
 // One RayTracer frame of a quarter-size image (1 thread, max depth 0, shadows as asked), for
 // callgrind's inclusive counts of its parts (PrimaryRays::row, SceneAccel::intersect, shade).
-int count_frame(const std::string& path, bool shadows) {
-  const Scene scene = load_scene(path).scene;
+int count_frame(const Scene& scene, bool shadows) {
   RayTraceOptions o;
   o.width = scene.image.width / 4;
   o.height = scene.image.height / 4;
@@ -537,9 +539,10 @@ int count_frame(const std::string& path, bool shadows) {
   o.threads = 1;
   RayTracer tracer(scene, o);
   const RayTraceFrame frame = tracer.render();
-  std::printf("frame: %dx%d, %llu primary rays, %llu shadow rays\n", o.width, o.height,
+  std::printf("frame: %dx%d, %llu primary rays, %llu shadow rays, %llu hits shaded in batches\n", o.width, o.height,
               static_cast<unsigned long long>(tracer.stats().primary_rays),
-              static_cast<unsigned long long>(tracer.stats().shadow_rays));
+              static_cast<unsigned long long>(tracer.stats().shadow_rays),
+              static_cast<unsigned long long>(tracer.stats().batched_hits));
   return frame.color.width() == o.width ? 0 : 1;
 }
 
@@ -547,26 +550,35 @@ int count_frame(const std::string& path, bool shadows) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << "usage: trace_vs_embree SCENE.json [--runs N] [--json]\n";
+    std::cerr << "usage: trace_vs_embree SCENE.json [--runs N] [--json] [--view-turn AZ,EL,ZOOM,PAN_X,PAN_Y]\n";
     return 2;
   }
   std::string path = argv[1];
   int runs = 5;
   bool json = false;
-  for (int a = 2; a < argc; ++a) {
-    const std::string arg = argv[a];
-    if (arg == "--runs" && a + 1 < argc) runs = std::max(1, std::atoi(argv[++a]));
-    else if (arg == "--json") json = true;
-    else if (arg == "--count" && a + 1 < argc) return count_mode(path, argv[++a]);
-    else if (arg == "--count-frame") return count_frame(path, a + 1 < argc && std::string(argv[a + 1]) == "shadows");
+  std::string view_turn;
+  try {
+    for (int a = 2; a < argc; ++a) {
+      const std::string arg = argv[a];
+      if (arg == "--runs" && a + 1 < argc) runs = std::max(1, std::atoi(argv[++a]));
+      else if (arg == "--json") json = true;
+      else if (arg == "--view-turn" && a + 1 < argc) view_turn = argv[++a];
+      else if (arg == "--count" && a + 1 < argc) return count_mode(bench::load_bench_source(path, view_turn), argv[++a]);
+      else if (arg == "--count-frame")
+        return count_frame(bench::load_bench_source(path, view_turn), a + 1 < argc && std::string(argv[a + 1]) == "shadows");
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "trace_vs_embree: " << e.what() << "\n";
+    return 1;
   }
   try {
-    const bench::BenchScene s = bench::load_bench_scene(path);
+    const Scene scene = bench::load_bench_source(path, view_turn);
+    const bench::BenchScene s = bench::load_bench_scene(scene);
     const std::vector<trace::Ray> rays = bench::primary_rays(s);
     std::vector<float> t_ours, t_embree;
     trace::AccelStats stats;
     const Results res = run_both(s, rays, runs, t_ours, t_embree, stats);
-    const FrameSplit split = frame_vs_traversal(load_scene(path).scene, runs);
+    const FrameSplit split = frame_vs_traversal(scene, runs);
 
     // Agreement of the hit distances
     std::size_t hits = 0, disagree = 0;
@@ -583,6 +595,7 @@ int main(int argc, char** argv) {
     }
     const double mrays = double(rays.size()) / 1e3;  // rays per ms → Mrays/s
     nlohmann::json j{{"scene", path},
+                     {"view_turn", view_turn},
                      {"width", s.width},
                      {"height", s.height},
                      {"triangles", s.triangles()},
@@ -610,6 +623,7 @@ int main(int argc, char** argv) {
                        {"render_frame_ms_2t", split.frame_2t_ms},
                        {"render_shadows_frame_ms_1t", split.shadows_frame_ms},
                        {"render_shadows_frame_shadow_rays", split.shadows_frame_rays},
+                       {"render_batched_hits", split.batched_hits},
                        {"mrays_1t", mrays / res.single_ms[0][0]},
                        {"mrays_2t", mrays / res.single_ms[0][1]},
                        {"render_frame_ms_1t", split.frame_ms},
@@ -665,8 +679,10 @@ int main(int argc, char** argv) {
                   " time / (embree rtcIntersect1 frame + rtcOccluded1 of one shadow ray per hit) %.2f\n",
                   split.shadows_frame_ms, static_cast<unsigned long long>(split.shadows_frame_rays),
                   split.shadows_frame_ms / (res.single_ms[1][0] + res.shadow_ms[2][0]));
-      std::printf("  frame split: rays %.2f ms, traversal %.2f ms, shading %.2f ms (the rest), write %.2f ms\n",
-                  split.rays_ms, split.traversal_ms, split.shading_ms(), split.write_ms);
+      std::printf("  frame split: rays %.2f ms, traversal %.2f ms, shading %.2f ms (the rest), write %.2f ms;"
+                  " %llu hits shaded in batches\n",
+                  split.rays_ms, split.traversal_ms, split.shading_ms(), split.write_ms,
+                  static_cast<unsigned long long>(split.batched_hits));
       std::printf("  embree packets (1 thread): 8-wide %.2f ms, 16-wide %.2f ms\n", res.packet8_ms, res.packet16_ms);
       std::printf("  hit distances: %zu hits, %zu hit/miss disagreements, max relative difference %.3g\n", hits,
                   disagree, max_rel);
