@@ -1,3 +1,6 @@
+// BatchShading: the diffuse local model at eight primary hits, in two AVX2 halves of four double
+// lanes, every operation shade()'s in the same order (so each lane's pixel is its bits); the
+// scalar twin calls the library's light_sample and reflect_light lane by lane.
 #include <softgfx/trace/batch_shading.h>
 
 #include <bit>
