@@ -1,8 +1,11 @@
 // SVG loading speed: a generated drawing of 100 000 <line> elements with stroke attributes
-// (about 9.4 MB, seeded, the same bytes on every machine) parsed by softgfx::parse_svg, median
-// MB/s over --reps passes; --write FILE also writes the drawing for `softgfx render2d`.
-//   svg_load [--reps N] [--lines N] [--write FILE]
+// (about 10.8 MB, seeded, the same bytes on every machine) parsed by softgfx::parse_svg, median
+// MB/s over --reps passes; --write FILE also writes the drawing for `softgfx render2d`.  --load FILE
+// instead times one load_svg of FILE (as `softgfx render2d`'s time_ms.load: the file mapped or
+// read, then parsed), wall-clock and thread CPU, with the minor page faults it took (getrusage).
+//   svg_load [--reps N] [--lines N] [--write FILE] | svg_load --load FILE
 #include <algorithm>
+#include <chrono>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +14,8 @@
 #include <random>
 #include <string>
 #include <vector>
+
+#include <sys/resource.h>
 
 #include <softgfx/raster2d/svg.h>
 
@@ -40,6 +45,26 @@ double thread_cpu_ms() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
+long minor_faults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
+}
+
+// One load_svg in this (fresh) process: what `softgfx render2d` times as its load phase.
+int load_once(const std::string& path) {
+  const long f0 = minor_faults();
+  const double c0 = thread_cpu_ms();
+  const auto t0 = std::chrono::steady_clock::now();
+  const softgfx::SvgDocument doc = softgfx::load_svg(path);
+  const auto t1 = std::chrono::steady_clock::now();
+  const double cpu = thread_cpu_ms() - c0;
+  const long faults = minor_faults() - f0;
+  std::printf("%s: %zu items: load_svg %.1f ms wall, %.1f ms thread CPU, %ld minor page faults\n", path.c_str(),
+              doc.items.size(), std::chrono::duration<double, std::milli>(t1 - t0).count(), cpu, faults);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -50,8 +75,9 @@ int main(int argc, char** argv) {
     if (a == "--reps" && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
     else if (a == "--lines" && i + 1 < argc) count = std::max(1, std::atoi(argv[++i]));
     else if (a == "--write" && i + 1 < argc) write = argv[++i];
+    else if (a == "--load" && i + 1 < argc) return load_once(argv[++i]);
     else {
-      std::cerr << "usage: svg_load [--reps N] [--lines N] [--write FILE]\n";
+      std::cerr << "usage: svg_load [--reps N] [--lines N] [--write FILE] | svg_load --load FILE\n";
       return 2;
     }
   }
