@@ -82,14 +82,16 @@ class Parser : private SvgAttributeParser {
 };
 
 void Parser::shape(const SvgElement& n, std::string_view name, const SvgFrame& f, int line) {
-  SvgItem item;
+  // Built in place at the end of the display list (taken back if nothing is drawn): the item is
+  // written once, into its own memory.
+  SvgItem& item = doc_.items.emplace_back();
   item.ctm = f.ctm;
   item.style = f.style;
   item.line = line;
   item.element = name;
   Path2& p = item.path;
   if (name == "line") p.reserve(2);
-  const double vw = f.viewport.x, vh = f.viewport.y, diag = portable_hypot(vw, vh) / std::numbers::sqrt2;
+  const double vw = f.viewport.x, vh = f.viewport.y;
   if (name == "line") {
     item.fillable = false;
     p.move_to({length_attr(n, "x1", 0, line, vw), length_attr(n, "y1", 0, line, vh)});
@@ -142,7 +144,8 @@ void Parser::shape(const SvgElement& n, std::string_view name, const SvgFrame& f
     const double cx = length_attr(n, "cx", 0, line, vw), cy = length_attr(n, "cy", 0, line, vh);
     double rx, ry;
     if (name == "circle") {
-      rx = ry = length_attr(n, "r", 0, line, diag);
+      // A percentage radius is of the normalised diagonal √((w² + h²)/2) (SVG 1.1, 7.10).
+      rx = ry = length_attr(n, "r", 0, line, portable_hypot(vw, vh) / std::numbers::sqrt2);
     } else {
       const std::string_view *arx = n.attribute("rx"), *ary = n.attribute("ry");
       rx = arx && *arx != "auto" ? length(*arx, "attribute rx", line, vw) : -1;
@@ -168,7 +171,7 @@ void Parser::shape(const SvgElement& n, std::string_view name, const SvgFrame& f
     path_data(n.value_or_empty("d"), p, line);
   }
   ++doc_.elements;
-  if (f.visible && !p.empty()) doc_.items.push_back(std::move(item));
+  if (!f.visible || p.empty()) doc_.items.pop_back();
 }
 
 void Parser::check_size() const {
@@ -221,10 +224,16 @@ void Parser::root_viewport(const SvgElement& root) {
   doc_.height = h;
 
   // Room for the display list at once (an element has at least one '<'), so that it is not
-  // copied as it grows; bounded by the element limit.  In huge pages where the system has them
-  // (about 27 MB for 10^5 lines: thousands of first-touch page faults otherwise).
-  reserve_huge_pages(doc_.items, std::min<std::size_t>(static_cast<std::size_t>(std::count(text_.begin(), text_.end(), '<')),
-                                                   limits_.max_elements));
+  // copied as it grows; bounded by the element limit.  Its first kHugePageAdviceMax bytes in huge
+  // pages where the system has them: 10^5 lines take about 26 MB, 6 400 first-touch page faults
+  // of a few microseconds each in small pages, and a range over the cap would get no advice at all
+  // (huge_pages.h: the cap bounds the fresh huge pages one process takes).
+  std::size_t elements = 0;
+  for (const char* p = text_.data(), *const end = p + text_.size();
+       (p = static_cast<const char*>(std::memchr(p, '<', static_cast<std::size_t>(end - p)))) != nullptr; ++p)
+    ++elements;
+  doc_.items.reserve(std::min(elements, limits_.max_elements));
+  advise_huge_pages(doc_.items.data(), std::min(doc_.items.capacity() * sizeof(SvgItem), kHugePageAdviceMax));
   top_.viewport = {vbw > 0 && doc_.has_viewbox ? vbw : w, vbh > 0 && doc_.has_viewbox ? vbh : h};
 }
 
