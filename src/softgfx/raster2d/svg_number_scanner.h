@@ -72,30 +72,42 @@ class SvgNumberScanner {
     skip_ws();
     const std::size_t start = i_;
     std::size_t j = i_;
+    const bool neg = j < t_.size() && t_[j] == '-';
     if (j < t_.size() && (t_[j] == '+' || t_[j] == '-')) ++j;
+    // The digits gathered into m as they are scanned, for Clinger's fast path (below) in one pass.
+    std::uint64_t m = 0;
     const std::size_t digits_start = j;
-    while (j < t_.size() && t_[j] >= '0' && t_[j] <= '9') ++j;
-    bool any = j > digits_start;
+    for (; j < t_.size() && t_[j] >= '0' && t_[j] <= '9'; ++j) m = m * 10 + static_cast<std::uint64_t>(t_[j] - '0');
+    std::size_t digits = j - digits_start, frac = 0;
+    bool any = digits > 0;
     if (j < t_.size() && t_[j] == '.') {
       ++j;
       const std::size_t f = j;
-      while (j < t_.size() && t_[j] >= '0' && t_[j] <= '9') ++j;
-      any = any || j > f;
+      for (; j < t_.size() && t_[j] >= '0' && t_[j] <= '9'; ++j) m = m * 10 + static_cast<std::uint64_t>(t_[j] - '0');
+      frac = j - f;
+      digits += frac;
+      any = any || frac > 0;
     }
     if (!any) return false;
+    bool exponent = false;
     if (j < t_.size() && (t_[j] == 'e' || t_[j] == 'E')) {
       std::size_t k = j + 1;
       if (k < t_.size() && (t_[k] == '+' || t_[k] == '-')) ++k;
       const std::size_t e = k;
       while (k < t_.size() && t_[k] >= '0' && t_[k] <= '9') ++k;
-      if (k > e) j = k;  // "2em" is 2 followed by a unit, not an exponent
+      if (k > e) {  // "2em" is 2 followed by a unit, not an exponent
+        j = k;
+        exponent = true;
+      }
     }
-    std::string_view num = t_.substr(start, j - start);
-    if (!num.empty() && num.front() == '+') num.remove_prefix(1);
-    if (fast_decimal(num, v)) {  // within ±10^15 (kMaxSvgNumber)
+    if (!exponent && digits <= 15) {  // m has not wrapped; at most 10^15 − 1 in magnitude
+      const double r = static_cast<double>(m) / kPow10[frac];
+      v = neg ? -r : r;
       i_ = j;
       return true;
     }
+    std::string_view num = t_.substr(start, j - start);
+    if (!num.empty() && num.front() == '+') num.remove_prefix(1);
     double r = 0;
     auto [end, ec] = double_from_chars(num.data(), num.data() + num.size(), r);
     if (end != num.data() + num.size()) return false;
@@ -120,31 +132,8 @@ class SvgNumberScanner {
   }
   // Clinger's fast path: a decimal "[-]d…d[.d…d]" of at most 15 digits is m / 10^k with the
   // integer m < 2^53 and 10^k (k ≤ 15) exact doubles, so the one IEEE division is the correctly
-  // rounded value, the same double as from_chars' (−0 included).  False for anything else.
-  static bool fast_decimal(std::string_view num, double& v) {
-    static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-    std::size_t i = 0;
-    const bool neg = !num.empty() && num[0] == '-';
-    if (neg) ++i;
-    std::uint64_t m = 0;
-    int digits = 0, frac = -1;
-    for (; i < num.size(); ++i) {
-      const char c = num[i];
-      if (c >= '0' && c <= '9') {
-        if (++digits > 15) return false;
-        m = m * 10 + static_cast<std::uint64_t>(c - '0');
-        if (frac >= 0) ++frac;
-      } else if (c == '.' && frac < 0) {
-        frac = 0;
-      } else {
-        return false;  // an exponent
-      }
-    }
-    if (digits == 0) return false;
-    const double r = static_cast<double>(m) / kPow10[frac < 0 ? 0 : frac];
-    v = neg ? -r : r;
-    return true;
-  }
+  // rounded value, the same double as from_chars' (−0 included).
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
 
   // After number() failed: the number it refused for its magnitude, else empty.
   const std::string& out_of_range() const { return out_of_range_; }
