@@ -211,7 +211,9 @@ void SvgAttributeParser::apply_style(const Props& p, SvgFrame& f, int line) {
                       std::string(enum_name(kFillRuleNames, FillRule::EvenOdd)));
   }
   if (const auto* v = p.get(SvgProp::StrokeWidth); v && svg_trim(*v) != "inherit") {
-    const double diag = portable_hypot(f.viewport.x, f.viewport.y) / std::numbers::sqrt2;
+    // The normalised diagonal for a percentage, formed only for one (most widths are numbers).
+    const bool percent = v->find('%') != std::string_view::npos;
+    const double diag = percent ? portable_hypot(f.viewport.x, f.viewport.y) / std::numbers::sqrt2 : 0;
     const double w = length(*v, "stroke-width", line, diag);
     if (w < 0) error(line, "stroke-width: '" + S(*v) + "' is negative");
     f.style.stroke_style.width = w;

@@ -11,7 +11,7 @@
 namespace softgfx {
 namespace {
 
-enum : unsigned char { kNameStart = 1, kNameChar = 2, kSpace = 4, kValueSpecial = 8 };
+enum : unsigned char { kNameStart = 1, kNameChar = 2, kSpace = 4, kValueSpecial = 8, kDoubleQuote = 16, kSingleQuote = 32 };
 
 // Character classes: names are ASCII letters, '_' and ':' then also digits, '-' and '.' (a subset
 // of pugixml's ct_start_symbol / ct_symbol); whitespace is XML's four (pugixml's ct_space); in a
@@ -27,6 +27,8 @@ constexpr std::array<unsigned char, 256> kXmlClass = [] {
   c['\t'] = c['\n'] = kSpace | kValueSpecial;
   c['\r'] = kSpace | kValueSpecial;
   c['&'] = c['<'] = kValueSpecial;
+  c['"'] = kDoubleQuote;
+  c['\''] = kSingleQuote;
   return c;
 }();
 
@@ -144,7 +146,7 @@ SvgXmlReader::Event SvgXmlReader::start_tag() {
   std::size_t i = pos_ + 1;
   offset_ = i;
   while (i < n && has_class(t_[i], kNameChar)) ++i;
-  name_ = t_.substr(offset_, i - offset_);
+  name_ = std::string_view(t_.data() + offset_, i - offset_);
   attrs_.clear();
   converted_.clear();
   scratch_.clear();
@@ -168,19 +170,25 @@ SvgXmlReader::Event SvgXmlReader::start_tag() {
     if (!has_class(t_[i], kNameStart)) continue;  // '>', '/>' or unsupported, decided above
     const std::size_t a0 = i;
     while (i < n && has_class(t_[i], kNameChar)) ++i;
-    attrs_.push_back({t_.substr(a0, i - a0), {}});
+    attrs_.push_back({std::string_view(t_.data() + a0, i - a0), {}});
     while (i < n && has_class(t_[i], kSpace)) ++i;
     if (i >= n || t_[i] != '=') return Event::Unsupported;
     ++i;
     while (i < n && has_class(t_[i], kSpace)) ++i;
     if (i >= n || (t_[i] != '"' && t_[i] != '\'')) return Event::Unsupported;
-    // One pass to the closing quote, noting the characters that need a look (attribute_value).
-    const char quote = t_[i];
+    // One pass to the closing quote, stopping also at the characters that need a look
+    // (attribute_value): one class test per character.
+    const unsigned char quote = t_[i] == '"' ? kDoubleQuote : kSingleQuote;
     const std::size_t v0 = ++i;
     bool special = false;
-    for (; i < n && t_[i] != quote; ++i) special |= has_class(t_[i], kValueSpecial);
+    for (;;) {
+      while (i < n && !has_class(t_[i], quote | kValueSpecial)) ++i;
+      if (i >= n || has_class(t_[i], quote)) break;
+      special = true;
+      ++i;
+    }
     if (i >= n) return Event::Unsupported;
-    if (!special) attrs_.back().value = t_.substr(v0, i - v0);
+    if (!special) attrs_.back().value = std::string_view(t_.data() + v0, i - v0);
     else if (!attribute_value(v0, i)) return Event::Unsupported;
     ++i;
   }
