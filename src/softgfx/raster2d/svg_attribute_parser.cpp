@@ -73,6 +73,7 @@ double SvgAttributeParser::length(std::string_view text, What what, int line, do
   SvgNumberScanner s(text);
   double v = 0;
   if (!s.number(v)) bad_number(line, s, what.str(), "'" + std::string(text) + "' is not a length");
+  if (s.pos() == text.size()) return v;  // no unit: user units (the scanner bounded v)
   const std::string_view unit = svg_trim(text.substr(s.pos()));
   double k = 1;
   if (unit.empty() || svg_iequals(unit, "px")) k = 1;

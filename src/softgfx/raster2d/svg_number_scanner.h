@@ -77,13 +77,13 @@ class SvgNumberScanner {
     // The digits gathered into m as they are scanned, for Clinger's fast path (below) in one pass.
     std::uint64_t m = 0;
     const std::size_t digits_start = j;
-    for (; j < t_.size() && t_[j] >= '0' && t_[j] <= '9'; ++j) m = m * 10 + static_cast<std::uint64_t>(t_[j] - '0');
+    j = gather_digits(j, m);
     std::size_t digits = j - digits_start, frac = 0;
     bool any = digits > 0;
     if (j < t_.size() && t_[j] == '.') {
       ++j;
       const std::size_t f = j;
-      for (; j < t_.size() && t_[j] >= '0' && t_[j] <= '9'; ++j) m = m * 10 + static_cast<std::uint64_t>(t_[j] - '0');
+      j = gather_digits(j, m);
       frac = j - f;
       digits += frac;
       any = any || frac > 0;
@@ -134,6 +134,20 @@ class SvgNumberScanner {
   // integer m < 2^53 and 10^k (k ≤ 15) exact doubles, so the one IEEE division is the correctly
   // rounded value, the same double as from_chars' (−0 included).
   static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+
+  // The end of the digits from j, each appended to m (m·10 + d; it wraps past 19 digits).
+  std::size_t gather_digits(std::size_t j, std::uint64_t& m) const {
+    const std::size_t n = t_.size();
+    const char* const p = t_.data();
+    std::uint64_t acc = m;
+    for (; j < n; ++j) {
+      const auto d = static_cast<unsigned>(static_cast<unsigned char>(p[j])) - unsigned{'0'};
+      if (d > 9) break;
+      acc = acc * 10 + d;
+    }
+    m = acc;
+    return j;
+  }
 
   // After number() failed: the number it refused for its magnitude, else empty.
   const std::string& out_of_range() const { return out_of_range_; }
