@@ -225,7 +225,7 @@ void Parser::root_viewport(const SvgElement& root) {
 
   // Room for the display list at once (an element has at least one '<'), so that it is not
   // copied as it grows; bounded by the element limit.  Its first kHugePageAdviceMax bytes in huge
-  // pages where the system has them: 10^5 lines take about 26 MB, 6 400 first-touch page faults
+  // pages where the system has them: 10^5 lines take about 27 MB, 6 600 first-touch page faults
   // of a few microseconds each in small pages, and a range over the cap would get no advice at all
   // (huge_pages.h: the cap bounds the fresh huge pages one process takes).
   std::size_t elements = 0;
