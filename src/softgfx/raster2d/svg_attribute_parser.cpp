@@ -73,6 +73,7 @@ double SvgAttributeParser::length(std::string_view text, What what, int line, do
   SvgNumberScanner s(text);
   double v = 0;
   if (!s.number(v)) bad_number(line, s, what.str(), "'" + std::string(text) + "' is not a length");
+  if (s.pos() == text.size()) return v;  // no unit: user units (the scanner bounded v)
   const std::string_view unit = svg_trim(text.substr(s.pos()));
   double k = 1;
   if (unit.empty() || svg_iequals(unit, "px")) k = 1;
@@ -211,7 +212,9 @@ void SvgAttributeParser::apply_style(const Props& p, SvgFrame& f, int line) {
                       std::string(enum_name(kFillRuleNames, FillRule::EvenOdd)));
   }
   if (const auto* v = p.get(SvgProp::StrokeWidth); v && svg_trim(*v) != "inherit") {
-    const double diag = portable_hypot(f.viewport.x, f.viewport.y) / std::numbers::sqrt2;
+    // The normalised diagonal for a percentage, formed only for one (most widths are numbers).
+    const bool percent = v->find('%') != std::string_view::npos;
+    const double diag = percent ? portable_hypot(f.viewport.x, f.viewport.y) / std::numbers::sqrt2 : 0;
     const double w = length(*v, "stroke-width", line, diag);
     if (w < 0) error(line, "stroke-width: '" + S(*v) + "' is negative");
     f.style.stroke_style.width = w;
