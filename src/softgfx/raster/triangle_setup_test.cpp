@@ -60,6 +60,43 @@ TEST(TriangleSetup, SnapMatchesItsScalarTwin) {
   EXPECT_GT(rejected, 1000);
 }
 
+// The snap with its bounds (AVX2: the bounds from the snapped lanes) against the scalar snap and
+// the int64 bounds, on the snap test's coordinates near and far from viewports of several sizes.
+TEST(TriangleSetup, SnapAndBoundsMatchTheirScalarTwin) {
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<int> corner(-100, 1500), side(1, 2100);
+  int accepted = 0, empty = 0, nonempty = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    Vec2f p[3];
+    for (Vec2f& v : p) v = {snap_test_coordinate(rng), snap_test_coordinate(rng)};
+    if (trial % 3 == 0) {  // small ones too
+      p[1] = {p[0].x + 1.3f, p[0].y - 0.4f};
+      p[2] = {p[0].x - 0.2f, p[0].y + 0.9f};
+    }
+    const int x0 = corner(rng), y0 = corner(rng);
+    const ScreenRect viewport{x0, y0, x0 + side(rng), y0 + side(rng)};
+    std::int64_t X[3], Y[3], Xs[3], Ys[3];
+    ScreenRect bounds;
+    const bool ok = detail::snap_and_bound(p, viewport, X, Y, bounds);
+    ASSERT_EQ(ok, detail::snap_vertices_scalar(p, Xs, Ys)) << trial;
+    if (!ok) continue;
+    ++accepted;
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_EQ(X[k], Xs[k]) << trial;
+      ASSERT_EQ(Y[k], Ys[k]) << trial;
+    }
+    const ScreenRect twin = detail::snapped_bounds(Xs, Ys, viewport);
+    ASSERT_EQ(bounds.x0, twin.x0) << trial;
+    ASSERT_EQ(bounds.y0, twin.y0) << trial;
+    ASSERT_EQ(bounds.x1, twin.x1) << trial;
+    ASSERT_EQ(bounds.y1, twin.y1) << trial;
+    ++(twin.empty() ? empty : nonempty);
+  }
+  EXPECT_GT(accepted, 50000);
+  EXPECT_GT(empty, 10000);
+  EXPECT_GT(nonempty, 10000);
+}
+
 TEST(TriangleSetup, SnapRoundsHalvesToEven) {
   // 1/512 pixel is half a sub-pixel: 0.5 → 0, 1.5 → 2, −0.5 → 0, −1.5 → −2 sub-pixels.
   const Vec2f p[3] = {{0.5f / 256, 1.5f / 256}, {-0.5f / 256, -1.5f / 256}, {2.5f / 256, 65536.0f}};

@@ -3,7 +3,8 @@
 // once for its depth and all its attribute planes.  Invariants: every result is the one the
 // scalar definition gives, bit for bit (snapping is exact in floats as in doubles, the basis and
 // the planes are the same products and sums in the same order); the AVX2 snap has a scalar twin,
-// snap_vertices_scalar, that the tests compare it with.
+// snap_vertices_scalar, and the snap with its bounds (snap_and_bound) the pair snap_vertices_scalar
+// and snapped_bounds, that the tests compare them with.
 #pragma once
 
 #include <algorithm>
@@ -52,11 +53,60 @@ inline bool snap_vertices(const Vec2f p[3], std::int64_t X[3], std::int64_t Y[3]
 constexpr std::int64_t floor_subpixels(std::int64_t a) { return a >> kSubpixelBits; }
 constexpr std::int64_t ceil_subpixels(std::int64_t a) { return -((-a) >> kSubpixelBits); }
 
+// The pixels whose centres 256·i + 128 lie within the snapped bounding box, within `viewport`.
+inline ScreenRect snapped_bounds(const std::int64_t X[3], const std::int64_t Y[3], const ScreenRect& viewport) {
+  const std::int64_t half = kSubpixels / 2;
+  const std::int64_t min_x = std::min(X[0], std::min(X[1], X[2])), max_x = std::max(X[0], std::max(X[1], X[2]));
+  const std::int64_t min_y = std::min(Y[0], std::min(Y[1], Y[2])), max_y = std::max(Y[0], std::max(Y[1], Y[2]));
+  const ScreenRect box{static_cast<int>(ceil_subpixels(min_x - half)), static_cast<int>(ceil_subpixels(min_y - half)),
+                       static_cast<int>(floor_subpixels(max_x - half)) + 1, static_cast<int>(floor_subpixels(max_y - half)) + 1};
+  return box.intersect(viewport);
+}
+
+// snap_vertices and snapped_bounds together, its twin: under AVX2 the bounds come from the snapped
+// lanes (|X|, |Y| ≤ 2^24, so the int32 differences and shifts are those of the int64 ones).
+inline bool snap_and_bound(const Vec2f p[3], const ScreenRect& viewport, std::int64_t X[3], std::int64_t Y[3], ScreenRect& bounds) {
+#if SOFTGFX_SIMD_AVX2
+  const __m256 v = _mm256_setr_ps(p[0].x, p[0].y, p[1].x, p[1].y, p[2].x, p[2].y, 0.0f, 0.0f);
+  const __m256 s = _mm256_mul_ps(v, _mm256_set1_ps(static_cast<float>(kSubpixels)));
+  const __m256 abs = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), s);
+  const __m256 ok = _mm256_cmp_ps(abs, _mm256_set1_ps(static_cast<float>(kMaxRasterCoordinate * kSubpixels)), _CMP_LE_OQ);
+  if ((_mm256_movemask_ps(ok) & 0x3f) != 0x3f) return false;
+  const __m256i q = _mm256_cvtps_epi32(_mm256_round_ps(s, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+  const __m128i a = _mm256_castsi256_si128(q);                      // X0 Y0 X1 Y1
+  const __m128i b = _mm_shuffle_epi32(a, _MM_SHUFFLE(1, 0, 3, 2));  // X1 Y1 X0 Y0
+  const __m128i c = _mm256_extracti128_si256(q, 1);                 // X2 Y2 0 0
+  const __m128i lo = _mm_min_epi32(_mm_min_epi32(a, b), c);         // lanes 0, 1: the smallest X, Y
+  const __m128i hi = _mm_max_epi32(_mm_max_epi32(a, b), c);
+  const __m128i half = _mm_set1_epi32(kSubpixels / 2);
+  // ⌈(lo − 128) / 256⌉ = −((128 − lo) >> 8) and ⌊(hi − 128) / 256⌋ + 1, as (x0, y0) and (x1, y1).
+  const __m128i first = _mm_sub_epi32(_mm_setzero_si128(), _mm_srai_epi32(_mm_sub_epi32(half, lo), kSubpixelBits));
+  const __m128i last = _mm_add_epi32(_mm_srai_epi32(_mm_sub_epi32(hi, half), kSubpixelBits), _mm_set1_epi32(1));
+  const __m128i box = _mm_unpacklo_epi64(first, last);
+  const __m128i view = _mm_setr_epi32(viewport.x0, viewport.y0, viewport.x1, viewport.y1);
+  const __m128i clipped = _mm_blend_epi32(_mm_max_epi32(box, view), _mm_min_epi32(box, view), 0b1100);
+  alignas(16) std::int32_t r[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(r), clipped);
+  bounds = {r[0], r[1], r[2], r[3]};
+  alignas(32) std::int32_t n[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(n), q);
+  for (int k = 0; k < 3; ++k) X[k] = n[2 * k], Y[k] = n[2 * k + 1];
+  return true;
+#else
+  if (!snap_vertices_scalar(p, X, Y)) return false;
+  bounds = snapped_bounds(X, Y, viewport);
+  return true;
+#endif
+}
+
 // Snaps, orients and computes the edge functions, bounds and 1/area2 of a triangle (everything
 // setup_triangle does but the depth plane).  False: it covers no pixel centre of the viewport.
 inline bool setup_edges(const Vec2f p[3], const ScreenRect& viewport, RasterTriangle& tri) {
   std::int64_t X[3], Y[3];
-  if (!snap_vertices(p, X, Y)) return false;
+  // (The bounds first, which the vertex order does not change: a triangle of a dense mesh that
+  // lies between pixel centres is dropped before its area is computed.)
+  if (!snap_and_bound(p, viewport, X, Y, tri.bounds)) return false;
+  if (tri.bounds.empty()) return false;
   std::int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
   if (area2 == 0) return false;
   tri.swapped = area2 < 0;
@@ -65,15 +115,7 @@ inline bool setup_edges(const Vec2f p[3], const ScreenRect& viewport, RasterTria
     std::swap(Y[1], Y[2]);
     area2 = -area2;
   }
-
-  // Pixels whose centres 256·i + 128 lie within the snapped bounding box.
   const std::int64_t half = kSubpixels / 2;
-  const std::int64_t min_x = std::min(X[0], std::min(X[1], X[2])), max_x = std::max(X[0], std::max(X[1], X[2]));
-  const std::int64_t min_y = std::min(Y[0], std::min(Y[1], Y[2])), max_y = std::max(Y[0], std::max(Y[1], Y[2]));
-  const ScreenRect box{static_cast<int>(ceil_subpixels(min_x - half)), static_cast<int>(ceil_subpixels(min_y - half)),
-                       static_cast<int>(floor_subpixels(max_x - half)) + 1, static_cast<int>(floor_subpixels(max_y - half)) + 1};
-  tri.bounds = box.intersect(viewport);
-  if (tri.bounds.empty()) return false;
 
   // Edge k runs from vertex a to vertex b, opposite vertex k.
   const std::int64_t px = std::int64_t{tri.bounds.x0} * kSubpixels + half;
