@@ -3,7 +3,7 @@
 // Invariants: a tile's triangles are drawn in scene order; the program is chosen per triangle at
 // set-up, never per pixel; every mode shades a visible fragment with the same code.
 #include <softgfx/raster/detail/depth_lanes.h>
-#include <softgfx/raster/detail/rasterize.h>
+#include <softgfx/raster/detail/rasterize_narrow.h>
 #include <softgfx/render/detail/raster_impl.h>
 
 #include <bit>
@@ -78,6 +78,15 @@ inline void put(float& p, float v, float weight) {
     p = v;
 }
 
+// A record's walk over the tile: the 32-bit walk straight away where set-up found it enough.
+template <typename Fn>
+inline void walk_record(const TileRecord& rec, const ScreenRect& rect, Fn&& fn) {
+  if (rec.narrow)
+    detail::rasterize_narrow(rec.edges, rect, fn);
+  else
+    rasterize(rec.edges, rect, fn);
+}
+
 // The planes of a record evaluated at eight pixels (x .. x+7, y), divided by ζ under perspective:
 // out[j][lane].
 inline void eval_planes(const RasterEdges& t, const ScreenPlane* pl, int n, int x, int y, simd::F8 z, bool persp,
@@ -134,7 +143,7 @@ __attribute__((flatten)) void RasterRenderer::Impl::draw_triangles(const ScreenR
       switch (rec.program) {
         case Program::Constant: {
           const F8 cr = splat(pl[0].c), cg = splat(pl[0].dx), cb = splat(pl[0].dy);
-          rasterize(t, rect, [&](int x, int y, unsigned mask, F8 z) {
+          walk_record(rec, rect, [&](int x, int y, unsigned mask, F8 z) {
             LaneMask lanes;
             const unsigned pass = test_lanes(x, y, mask, z, lanes);
             if (!pass) return;
@@ -149,7 +158,7 @@ __attribute__((flatten)) void RasterRenderer::Impl::draw_triangles(const ScreenR
         case Program::Gouraud: {
           // Intensities interpolated along the span, perspective-correct: (i·ζ)/ζ.
           const ScreenPlane pr = pl[0], pg = pl[1], pb = pl[2];
-          rasterize(t, rect, [&](int x, int y, unsigned mask, F8 z) {
+          walk_record(rec, rect, [&](int x, int y, unsigned mask, F8 z) {
             LaneMask lanes;
             const unsigned pass = test_lanes(x, y, mask, z, lanes);
             if (!pass) return;
@@ -171,7 +180,7 @@ __attribute__((flatten)) void RasterRenderer::Impl::draw_triangles(const ScreenR
           const TextureSampler& tex = samplers[rec.material];
           const int n_planes = rec.plane_count - 1;
           const Vec3f face_normal{pl[n_planes].c, pl[n_planes].dx, pl[n_planes].dy};
-          rasterize(t, rect, [&](int x, int y, unsigned mask, F8 z) {
+          walk_record(rec, rect, [&](int x, int y, unsigned mask, F8 z) {
             LaneMask lanes;
             const unsigned pass = test_lanes(x, y, mask, z, lanes);
             if (!pass) return;
@@ -210,7 +219,7 @@ __attribute__((flatten)) void RasterRenderer::Impl::draw_triangles(const ScreenR
           // callgrind, 4% more instructions per Phong frame of the bunny.)
           with_reflection_model(rec.model, [&](auto model) __attribute__((noinline, flatten)) {
             constexpr ReflectionModel M = decltype(model)::value;
-            rasterize(t, rect, [&](int x, int y, unsigned mask, F8 z) {
+            walk_record(rec, rect, [&](int x, int y, unsigned mask, F8 z) {
               LaneMask lanes;
               const unsigned pass = test_lanes(x, y, mask, z, lanes);
               if (!pass) return;

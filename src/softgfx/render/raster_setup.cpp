@@ -2,6 +2,7 @@
 // program, its edge functions and its attribute planes, and binned into the tiles it touches.
 // Invariants: planes are set up against the whole viewport, so they do not depend on the bands
 // or row ranges; a part's bins are written by one thread in polygon order.
+#include <softgfx/raster/detail/rasterize_narrow.h>
 #include <softgfx/raster/detail/triangle_setup.h>
 #include <softgfx/render/detail/raster_impl.h>
 
@@ -184,6 +185,7 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
         for (int c = 0; c < 3; ++c) pl[c] = planes4[c + 1];
         rec.edges = tri;
         rec.plane_count = 3;
+        rec.narrow = detail::narrow_walk(tri);
         record_bins.add(p, tri.bounds, rec);
         plane_bins.add(p, tri.bounds, pl, 3);
         if (with_ids) id_bins.add(p, tri.bounds, id);
@@ -203,6 +205,7 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
       if (program != Program::Gouraud) pl[n++] = {extra.x, extra.y, extra.z};
       rec.edges = tri;
       rec.plane_count = static_cast<std::uint8_t>(n);
+      rec.narrow = detail::narrow_walk(tri);
       record_bins.add(p, tri.bounds, rec);
       plane_bins.add(p, tri.bounds, pl, static_cast<std::size_t>(n));
       if (with_ids) id_bins.add(p, tri.bounds, id);

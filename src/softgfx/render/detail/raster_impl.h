@@ -47,7 +47,11 @@ struct TileRecord {
   // (c, dx, dy) = (x, y, z).  (Before `model`, in the byte the padding left: 88 bytes a record,
   // not 96, in every bin it is copied to.)
   std::uint8_t plane_count = 0;
-  ReflectionModel model = ReflectionModel::Phong;
+  // (A byte of its own, so that `narrow` fits in the padding too.)
+  ReflectionModel model : 8 = ReflectionModel::Phong;
+  // The edges fit 32-bit lanes in every part of the bounds (detail::narrow_walk): the tiles walk
+  // them without rasterize()'s per-tile bound.
+  bool narrow = false;
 };
 static_assert(sizeof(TileRecord) <= sizeof(RasterEdges) + 8, "a tile record: the edges and 8 bytes");
 
