@@ -71,6 +71,15 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
   const std::size_t attribute_bytes = static_cast<std::size_t>(list.attribute_count) * sizeof(float);
   const std::size_t polygon_count = part.polygons.size();
   TileRecord rec;  // (every field is set for each polygon and triangle before it is binned)
+  // What the program choice reads of a polygon's mesh, looked up once for a run of polygons of one
+  // mesh (a part's polygons all come from one).
+  struct MeshFacts {
+    std::uint32_t material = 0;
+    bool plain = false, textured = false;
+    ReflectionModel model = ReflectionModel::Phong;
+  } facts;
+  std::uint32_t facts_mesh = std::numeric_limits<std::uint32_t>::max();
+  const bool hybrid = options.shading == ShadingMode::Hybrid;
   for (const ScreenPolygon& poly : part.polygons) {
     if (const std::size_t ahead = static_cast<std::size_t>(&poly - part.polygons.data()) + kPrefetchAhead; ahead < polygon_count) {
       const ScreenPolygon& next = part.polygons[ahead];
@@ -124,15 +133,21 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
         prepared = true;
         id = with_ids ? poly_base[p] + static_cast<std::uint32_t>(&poly - part.polygons.data()) : 0;
         const MeshData& md = meshes[poly.mesh];
-        const std::uint32_t material = md.material;
+        if (poly.mesh != facts_mesh) {
+          facts_mesh = poly.mesh;
+          facts = {md.material, plain(md.material), !samplers[md.material].empty(), shading->model(md.material)};
+        }
+        const std::uint32_t material = facts.material;
         const bool back = poly.flags & ScreenPolygon::kBackFacing;
-        const bool textured = !samplers[material].empty();
-        program = choose_program(options.shading, plain(material), md.curved[poly.triangle] != 0);
+        const bool textured = facts.textured;
+        // (The curved flag only where the hybrid mode reads it: a byte per triangle not fetched.)
+        program = choose_program(options.shading, facts.plain, hybrid && md.curved[poly.triangle] != 0);
         const bool flat = options.shading == ShadingMode::Flat;
         rec.material = static_cast<std::uint16_t>(material);
         rec.program = program;
-        rec.model = shading->model(material);
-        extra = back ? -md.face_normals[poly.triangle] : md.face_normals[poly.triangle];
+        rec.model = facts.model;
+        // The face normal (the extra plane, or flat shading's): Gouraud's program has no use for it.
+        if (program != Program::Gouraud) extra = back ? -md.face_normals[poly.triangle] : md.face_normals[poly.triangle];
         // Flat shading: the model once per face, at the centroid of its source triangle.
         if (flat) {
           const auto& t = md.triangles[poly.triangle];
