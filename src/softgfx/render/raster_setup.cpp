@@ -80,6 +80,7 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
   } facts;
   std::uint32_t facts_mesh = std::numeric_limits<std::uint32_t>::max();
   const bool hybrid = options.shading == ShadingMode::Hybrid;
+  const bool gouraud = options.shading == ShadingMode::Gouraud;
   for (const ScreenPolygon& poly : part.polygons) {
     if (const std::size_t ahead = static_cast<std::size_t>(&poly - part.polygons.data()) + kPrefetchAhead; ahead < polygon_count) {
       const ScreenPolygon& next = part.polygons[ahead];
@@ -129,6 +130,15 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
       if (std::max(tri.bounds.y0, row_begin) >= band.y0) ++rasterized;
       // (Counted as set up all the same, so that the statistics do not depend on this shortcut.)
       if (!detail::covers_a_centre(tri)) continue;
+      if (!prepared && gouraud && poly.mesh == facts_mesh && facts.plain) {
+        // Gouraud shading, another polygon of the mesh last prepared, untextured and unshadowed:
+        // the record's material, program and model are those the last one left in `rec`, and
+        // only the side is the polygon's own (what the general preparation below would find).
+        prepared = true;
+        id = with_ids ? poly_base[p] + static_cast<std::uint32_t>(&poly - part.polygons.data()) : 0;
+        program = Program::Gouraud;
+        side = poly.flags & ScreenPolygon::kBackFacing ? 1 : 0;
+      }
       if (!prepared) {
         prepared = true;
         id = with_ids ? poly_base[p] + static_cast<std::uint32_t>(&poly - part.polygons.data()) : 0;
