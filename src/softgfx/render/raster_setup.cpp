@@ -2,6 +2,7 @@
 // program, its edge functions and its attribute planes, and binned into the tiles it touches.
 // Invariants: planes are set up against the whole viewport, so they do not depend on the bands
 // or row ranges; a part's bins are written by one thread in polygon order.
+#include <softgfx/raster/detail/rasterize_narrow.h>
 #include <softgfx/raster/detail/triangle_setup.h>
 #include <softgfx/render/detail/raster_impl.h>
 
@@ -70,6 +71,16 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
   const std::size_t attribute_bytes = static_cast<std::size_t>(list.attribute_count) * sizeof(float);
   const std::size_t polygon_count = part.polygons.size();
   TileRecord rec;  // (every field is set for each polygon and triangle before it is binned)
+  // What the program choice reads of a polygon's mesh, looked up once for a run of polygons of one
+  // mesh (a part's polygons all come from one).
+  struct MeshFacts {
+    std::uint32_t material = 0;
+    bool plain = false, textured = false;
+    ReflectionModel model = ReflectionModel::Phong;
+  } facts;
+  std::uint32_t facts_mesh = std::numeric_limits<std::uint32_t>::max();
+  const bool hybrid = options.shading == ShadingMode::Hybrid;
+  const bool gouraud = options.shading == ShadingMode::Gouraud;
   for (const ScreenPolygon& poly : part.polygons) {
     if (const std::size_t ahead = static_cast<std::size_t>(&poly - part.polygons.data()) + kPrefetchAhead; ahead < polygon_count) {
       const ScreenPolygon& next = part.polygons[ahead];
@@ -119,19 +130,34 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
       if (std::max(tri.bounds.y0, row_begin) >= band.y0) ++rasterized;
       // (Counted as set up all the same, so that the statistics do not depend on this shortcut.)
       if (!detail::covers_a_centre(tri)) continue;
+      if (!prepared && gouraud && poly.mesh == facts_mesh && facts.plain) {
+        // Gouraud shading, another polygon of the mesh last prepared, untextured and unshadowed:
+        // the record's material, program and model are those the last one left in `rec`, and
+        // only the side is the polygon's own (what the general preparation below would find).
+        prepared = true;
+        id = with_ids ? poly_base[p] + static_cast<std::uint32_t>(&poly - part.polygons.data()) : 0;
+        program = Program::Gouraud;
+        side = poly.flags & ScreenPolygon::kBackFacing ? 1 : 0;
+      }
       if (!prepared) {
         prepared = true;
         id = with_ids ? poly_base[p] + static_cast<std::uint32_t>(&poly - part.polygons.data()) : 0;
         const MeshData& md = meshes[poly.mesh];
-        const std::uint32_t material = md.material;
+        if (poly.mesh != facts_mesh) {
+          facts_mesh = poly.mesh;
+          facts = {md.material, plain(md.material), !samplers[md.material].empty(), shading->model(md.material)};
+        }
+        const std::uint32_t material = facts.material;
         const bool back = poly.flags & ScreenPolygon::kBackFacing;
-        const bool textured = !samplers[material].empty();
-        program = choose_program(options.shading, plain(material), md.curved[poly.triangle] != 0);
+        const bool textured = facts.textured;
+        // (The curved flag only where the hybrid mode reads it: a byte per triangle not fetched.)
+        program = choose_program(options.shading, facts.plain, hybrid && md.curved[poly.triangle] != 0);
         const bool flat = options.shading == ShadingMode::Flat;
         rec.material = static_cast<std::uint16_t>(material);
         rec.program = program;
-        rec.model = shading->model(material);
-        extra = back ? -md.face_normals[poly.triangle] : md.face_normals[poly.triangle];
+        rec.model = facts.model;
+        // The face normal (the extra plane, or flat shading's): Gouraud's program has no use for it.
+        if (program != Program::Gouraud) extra = back ? -md.face_normals[poly.triangle] : md.face_normals[poly.triangle];
         // Flat shading: the model once per face, at the centroid of its source triangle.
         if (flat) {
           const auto& t = md.triangles[poly.triangle];
@@ -184,6 +210,7 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
         for (int c = 0; c < 3; ++c) pl[c] = planes4[c + 1];
         rec.edges = tri;
         rec.plane_count = 3;
+        rec.narrow = detail::narrow_walk(tri);
         record_bins.add(p, tri.bounds, rec);
         plane_bins.add(p, tri.bounds, pl, 3);
         if (with_ids) id_bins.add(p, tri.bounds, id);
@@ -203,6 +230,7 @@ void RasterRenderer::Impl::setup_part(std::size_t p, const ScreenRect& band) {
       if (program != Program::Gouraud) pl[n++] = {extra.x, extra.y, extra.z};
       rec.edges = tri;
       rec.plane_count = static_cast<std::uint8_t>(n);
+      rec.narrow = detail::narrow_walk(tri);
       record_bins.add(p, tri.bounds, rec);
       plane_bins.add(p, tri.bounds, pl, static_cast<std::size_t>(n));
       if (with_ids) id_bins.add(p, tri.bounds, id);
