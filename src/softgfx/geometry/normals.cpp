@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include <softgfx/math/detail/unit_vectors4.h>
 #include <softgfx/math/portable_atan2.h>
 #include <softgfx/math/portable_trig.h>
 #include <softgfx/util/prefault.h>
@@ -203,11 +204,36 @@ bool smooth_corner_normals(const Mesh& mesh, NormalWeighting weighting, CornerNo
   if (triangle_list) {
     // The loop below for faces 3f, 3f+1, 3f+2 (the same sums in the same order), without the
     // face spans and the per-face corner loop.
+    // Four faces at a time: their four unit normals and lengths from one vector square root and
+    // division per coordinate (detail/unit_vectors4.h: the scalar operations' bits), then added
+    // to the sums face by face, in face order as before.
     const std::uint32_t* pi = mesh.position_indices.data();
-    for (std::size_t c = 0; c + 2 < mesh.corner_count(); c += 3) {
-      const std::uint32_t a = pi[c], b = pi[c + 1], d = pi[c + 2];
-      const Vec3 pa = mesh.positions[a];
-      const Vec3 fv = cross(mesh.positions[b] - pa, mesh.positions[d] - pa);
+    const Vec3* pos = mesh.positions.data();
+    const std::size_t faces = mesh.corner_count() / 3;
+    detail::Vec3Lanes4 lanes;
+    std::size_t f = 0;
+    for (; f + 4 <= faces; f += 4) {
+      for (std::size_t k = 0; k < 4; ++k) {
+        const std::uint32_t* t = pi + 3 * (f + k);
+        const Vec3 pa = pos[t[0]];
+        const Vec3 fv = cross(pos[t[1]] - pa, pos[t[2]] - pa);
+        lanes.x[k] = fv.x, lanes.y[k] = fv.y, lanes.z[k] = fv.z;
+      }
+      detail::make_unit4<detail::NotUnit::Zero>(lanes);
+      for (std::size_t k = 0; k < 4; ++k) {
+        const std::uint32_t* t = pi + 3 * (f + k);
+        const Vec3 n{lanes.x[k], lanes.y[k], lanes.z[k]};
+        const double area = 0.5 * lanes.length[k];
+        add_product(sum[t[0]], n, area);
+        add_product(sum[t[1]], n, area);
+        add_product(sum[t[2]], n, area);
+        index[t[0]] = index[t[1]] = index[t[2]] = 0;
+      }
+    }
+    for (; f < faces; ++f) {
+      const std::uint32_t a = pi[3 * f], b = pi[3 * f + 1], d = pi[3 * f + 2];
+      const Vec3 pa = pos[a];
+      const Vec3 fv = cross(pos[b] - pa, pos[d] - pa);
       const double l2 = length_squared(fv), len = std::sqrt(l2);
       const Vec3 n = l2 > 0 ? fv / len : Vec3{};
       const double area = 0.5 * len;
@@ -236,12 +262,29 @@ bool smooth_corner_normals(const Mesh& mesh, NormalWeighting weighting, CornerNo
       index[face[k]] = 0;
     }
   }
+  // Every sum made unit in place, four at a time (an unused vertex's zero sum stays zero and is
+  // dropped below), then the used ones packed.
+  {
+    detail::Vec3Lanes4 lanes;
+    std::size_t v = 0;
+    for (; v + 4 <= nv; v += 4) {
+      for (std::size_t k = 0; k < 4; ++k) lanes.x[k] = sum[v + k].x, lanes.y[k] = sum[v + k].y, lanes.z[k] = sum[v + k].z;
+      detail::make_unit4<detail::NotUnit::Kept>(lanes);
+      for (std::size_t k = 0; k < 4; ++k) {
+        if (index[v + k] != kNoIndex && !(lanes.length[k] > 0)) return false;  // ⇔ !(length_squared > 0)
+        sum[v + k] = {lanes.x[k], lanes.y[k], lanes.z[k]};
+      }
+    }
+    for (; v < nv; ++v) {
+      if (index[v] != kNoIndex && !(length_squared(sum[v]) > 0)) return false;
+      sum[v] = normalize(sum[v]);
+    }
+  }
   std::size_t used = 0;
   for (std::size_t v = 0; v < nv; ++v) {
     if (index[v] == kNoIndex) continue;
-    if (!(length_squared(sum[v]) > 0)) return false;
     index[v] = static_cast<std::uint32_t>(used);
-    sum[used++] = normalize(sum[v]);
+    sum[used++] = sum[v];
   }
   sum.resize(used);
   out.normal_indices.clear();

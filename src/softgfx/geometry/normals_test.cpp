@@ -160,6 +160,55 @@ TEST(VertexNormals, AngleVersusAreaWeighting) {
   expect_vec(vertex_normals(m, NormalWeighting::Angle)[0], normalize(Vec3{1, 0, 2}), 1e-15, "angle");
 }
 
+TEST(VertexNormals, SmoothTriangleListFromTheDefinition) {
+  // A bumpy grid of triangles (a count that is no multiple of four, one of zero area, positions
+  // that no face uses, at the start, between and at the end): each used vertex's normal is
+  // normalize(Σ area_f · n_f) over its faces, n_f = normalize((b − a) × (c − a)), area_f =
+  // |(b − a) × (c − a)| / 2, computed here straight from that definition.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> h(-0.3, 0.3);
+  const int cells = 7;
+  Mesh m;
+  m.positions.push_back({9, 9, 9});  // unused
+  auto at = [&](int i, int j) { return static_cast<std::uint32_t>(1 + 2 * (i * (cells + 1) + j)); };
+  for (int i = 0; i <= cells; ++i)
+    for (int j = 0; j <= cells; ++j) {
+      m.positions.push_back({double(i), double(j), h(rng)});
+      m.positions.push_back({-1, -1, -1});  // unused
+    }
+  for (int i = 0; i < cells; ++i)
+    for (int j = 0; j < cells; ++j) {
+      m.add_face({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      if (i + j != 5) m.add_face({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  m.add_face({at(0, 0), at(0, 0), at(1, 1)});  // zero area: adds nothing
+  ASSERT_NE(m.face_count() % 4, 0u);
+  std::vector<Vec3> sum(m.positions.size());
+  std::vector<bool> used(m.positions.size(), false);
+  for (std::size_t f = 0; f < m.face_count(); ++f) {
+    const auto face = m.face(f);
+    const Vec3 c = cross(m.positions[face[1]] - m.positions[face[0]], m.positions[face[2]] - m.positions[face[0]]);
+    const double len = std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z);
+    for (const std::uint32_t v : face) {
+      used[v] = true;
+      if (len > 0) sum[v] += c / len * (0.5 * len);
+    }
+  }
+  const CornerNormals cn = corner_normals(m, {NormalWeighting::Area, 180});
+  ASSERT_FALSE(cn.position_normal.empty());  // the smooth path: one normal per position
+  std::size_t count = 0;
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    if (!used[v]) {
+      EXPECT_EQ(cn.position_normal[v], kNoIndex) << v;
+      continue;
+    }
+    ASSERT_EQ(cn.position_normal[v], count) << "numbered in vertex order";
+    const double len = std::sqrt(length_squared(sum[v]));
+    expect_vec(cn.normals[count++], sum[v] / len, 1e-14, "vertex " + std::to_string(v));
+  }
+  EXPECT_EQ(cn.normals.size(), count);
+}
+
 TEST(VertexNormals, TorusNormalsPointAwayFromCoreCircle) {
   // On a fine torus the smooth vertex normal approximates the surface normal, the direction
   // from the nearest point of the core circle (radius R in z = 0) to the vertex.
