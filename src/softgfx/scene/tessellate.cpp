@@ -19,6 +19,7 @@
 #include <softgfx/geometry/shape_u_directions.h>
 #include <softgfx/geometry/teapot.h>
 #include <softgfx/geometry/uv_tangent_terms.h>
+#include <softgfx/math/detail/unit_vectors4.h>
 #include <softgfx/scene/shape_meshes.h>
 #include <softgfx/util/error.h>
 #include <softgfx/util/overloaded.h>
@@ -84,6 +85,20 @@ class Builder {
                   it.m[1][0] * n.x + it.m[1][1] * n.y + it.m[1][2] * n.z,
                   it.m[2][0] * n.x + it.m[2][1] * n.y + it.m[2][2] * n.z};
     out_.normals[v] = to_float(length_squared(wn) > 0 ? normalize(wn) : Vec3{});
+  }
+  // vertex_at for four vertices, their normals made unit together (detail/unit_vectors4.h: the
+  // same bits as vertex_at's scalar normalize).
+  void vertices_at(const std::uint32_t (&v)[4], const Vec3 (&p)[4], const Vec3 (&n)[4]) {
+    const Mat4& it = normal_m_;
+    detail::Vec3Lanes4 wn;
+    for (int k = 0; k < 4; ++k) {
+      out_.positions[v[k]] = to_float(apply_affine(m_, p[k]));
+      wn.x[k] = it.m[0][0] * n[k].x + it.m[0][1] * n[k].y + it.m[0][2] * n[k].z;
+      wn.y[k] = it.m[1][0] * n[k].x + it.m[1][1] * n[k].y + it.m[1][2] * n[k].z;
+      wn.z[k] = it.m[2][0] * n[k].x + it.m[2][1] * n[k].y + it.m[2][2] * n[k].z;
+    }
+    detail::make_unit4<detail::NotUnit::Zero>(wn);
+    for (int k = 0; k < 4; ++k) out_.normals[v[k]] = to_float(Vec3{wn.x[k], wn.y[k], wn.z[k]});
   }
   void reserve(std::size_t vertices, bool uvs, bool colors) {
     out_.positions.reserve(vertices);
@@ -263,12 +278,21 @@ void emit_whole_triangle_list(const Mesh& m, const std::vector<Vec3>& normals,
   // not matter).
   b.grow(next - first);
   if (baked) out.colors.resize(next);
+  // (Four at a time: their normals made unit together; the rest one by one.)
+  std::uint32_t v4[4];
+  Vec3 p4[4], n4[4];
+  int pending = 0;
   for (std::size_t p = 0; p < vertex_of.size(); ++p) {
     const std::uint32_t v = vertex_of[p];
     if (v == kNoIndex) continue;
-    b.vertex_at(v, m.positions[p], normals[position_normal[p]]);
     if (baked) out.colors[v] = to_float(m.colors[p]);
+    v4[pending] = v, p4[pending] = m.positions[p], n4[pending] = normals[position_normal[p]];
+    if (++pending == 4) {
+      b.vertices_at(v4, p4, n4);
+      pending = 0;
+    }
   }
+  for (int k = 0; k < pending; ++k) b.vertex_at(v4[k], p4[k], n4[k]);
 }
 
 // The triangles of `tri` [begin, end) that the filter keeps (for_each_window_triangle), with the
