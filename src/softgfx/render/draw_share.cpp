@@ -67,7 +67,7 @@ std::vector<MeshData> prepare_mesh_share(const Scene& scene, const RasterOptions
   pool.parallel_for(n, [&](std::size_t i, int) { count[i] = tessellated_triangle_count(scene.objects[i], levels); });
   const SceneTriangleShare dealt = scene_triangle_share(count, share, shares);
   total = dealt.total;
-  const float cos_crease = crease_cosine(options);
+  const std::optional<float> cos_crease = crease_cosine(options);
   std::vector<MeshData> meshes(n);
   pool.parallel_for(n, [&](std::size_t i, int) {
     // The object's part of the share (empty for the objects outside it, which keep their material

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include <softgfx/math/angle.h>
+#include <softgfx/math/detail/unit_vectors4.h>
 #include <softgfx/math/portable_trig.h>
 #include <softgfx/raster/clip.h>
 #include <softgfx/shading/shading.h>
@@ -48,7 +50,7 @@ bool wants_uv_tangents(const Scene& scene, std::uint32_t material) {
   return is_anisotropic(mat.model) && mat.tangent == Vec3{};
 }
 
-MeshData mesh_data(TriangleMesh&& tess, float cos_crease, bool uv_tangents) {
+MeshData mesh_data(TriangleMesh&& tess, std::optional<float> cos_crease, bool uv_tangents) {
   MeshData md;
   md.material = tess.material;
   md.closed = tess.closed;
@@ -66,22 +68,35 @@ MeshData mesh_data(TriangleMesh&& tess, float cos_crease, bool uv_tangents) {
   // Written in place (sized once, no capacity test per triangle).
   const std::size_t nt = md.triangles.size();
   md.face_normals.resize(nt);
-  md.curved.resize(nt);
+  md.curved.resize(nt);  // zero (Gouraud) unless hybrid shading asks
   const std::array<std::uint32_t, 3>* const triangles = md.triangles.data();
   const Vec3f* const positions = md.positions.data();
   const Vec3f* const normals = md.normals.data();
   Vec3f* const face_normals = md.face_normals.data();
   std::uint8_t* const curved = md.curved.data();
-  for (std::size_t i = 0; i < nt; ++i) {
+  // The face normal in double (thin triangles lose it in float): normalize(outward_normal), four
+  // triangles at a time (detail/unit_vectors4.h: the scalar normalize's bits).
+  auto face_vector = [&](std::size_t i) {
     const auto& tri = triangles[i];
     if (std::max({tri[0], tri[1], tri[2]}) >= nv) fail("tessellation produced a vertex index out of range");
-    // The face normal in double: thin triangles lose it in float.
-    const Vec3 n =
-        normalize(outward_normal(to_double(positions[tri[0]]), to_double(positions[tri[1]]), to_double(positions[tri[2]])));
-    const Vec3f nf = to_float(n);
-    face_normals[i] = nf;
-    curved[i] = is_curved(nf, normals[tri[0]], normals[tri[1]], normals[tri[2]], cos_crease) ? 1 : 0;
+    return outward_normal(to_double(positions[tri[0]]), to_double(positions[tri[1]]), to_double(positions[tri[2]]));
+  };
+  detail::Vec3Lanes4 lanes;
+  std::size_t i = 0;
+  for (; i + 4 <= nt; i += 4) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      const Vec3 n = face_vector(i + k);
+      lanes.x[k] = n.x, lanes.y[k] = n.y, lanes.z[k] = n.z;
+    }
+    detail::make_unit4<detail::NotUnit::Kept>(lanes);
+    for (std::size_t k = 0; k < 4; ++k) face_normals[i + k] = to_float(Vec3{lanes.x[k], lanes.y[k], lanes.z[k]});
   }
+  for (; i < nt; ++i) face_normals[i] = to_float(normalize(face_vector(i)));
+  if (cos_crease)
+    for (std::size_t t = 0; t < nt; ++t) {
+      const auto& tri = triangles[t];
+      curved[t] = is_curved(face_normals[t], normals[tri[0]], normals[tri[1]], normals[tri[2]], *cos_crease) ? 1 : 0;
+    }
   return md;
 }
 
@@ -92,11 +107,14 @@ TessellationLevels tessellation_levels(const RasterOptions& options) {
   return levels;
 }
 
-float crease_cosine(const RasterOptions& options) { return static_cast<float>(portable_cos(radians(options.hybrid_crease_deg))); }
+std::optional<float> crease_cosine(const RasterOptions& options) {
+  if (options.shading != ShadingMode::Hybrid) return std::nullopt;
+  return static_cast<float>(portable_cos(radians(options.hybrid_crease_deg)));
+}
 
 std::vector<MeshData> prepare_meshes(const Scene& scene, const RasterOptions& options, ThreadPool& pool) {
   std::vector<TriangleMesh> tess = tessellate(scene, tessellation_levels(options));
-  const float cos_crease = crease_cosine(options);
+  const std::optional<float> cos_crease = crease_cosine(options);
   std::vector<MeshData> meshes(tess.size());
   pool.parallel_for(tess.size(), [&](std::size_t i, int) {
     const bool uv_tangents = wants_uv_tangents(scene, tess[i].material);

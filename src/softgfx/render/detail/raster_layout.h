@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <softgfx/math/vec.h>
@@ -74,14 +75,15 @@ struct MeshData {
 // The scene tessellated (at the options' levels) into float meshes with face normals and, for
 // hybrid shading, the curved flags (options.hybrid_crease_deg).
 std::vector<MeshData> prepare_meshes(const Scene& scene, const RasterOptions& options, ThreadPool& pool);
-// One tessellated mesh as MeshData (face normals in double, curved flags for cos_crease), with
-// its uv tangents when `uv_tangents` (wants_uv_tangents: an anisotropic material without a
-// "tangent" of its own takes the mesh's u direction).
-MeshData mesh_data(TriangleMesh&& tess, float cos_crease, bool uv_tangents);
+// One tessellated mesh as MeshData (face normals in double, curved flags for cos_crease, all zero
+// without one), with its uv tangents when `uv_tangents` (wants_uv_tangents: an anisotropic
+// material without a "tangent" of its own takes the mesh's u direction).
+MeshData mesh_data(TriangleMesh&& tess, std::optional<float> cos_crease, bool uv_tangents);
 bool wants_uv_tangents(const Scene& scene, std::uint32_t material);
-// The options' tessellation levels and the cosine of their hybrid crease angle.
+// The options' tessellation levels and the cosine of their hybrid crease angle (none unless the
+// shading is hybrid, the only one that reads the curved flags).
 TessellationLevels tessellation_levels(const RasterOptions& options);
-float crease_cosine(const RasterOptions& options);
+std::optional<float> crease_cosine(const RasterOptions& options);
 
 // The attributes of vertices first .. first + count − 1 of `md` into out (layout.count floats
 // each): the side-dependent ones for the front and, when `both_sides`, for the back (normal −n).
