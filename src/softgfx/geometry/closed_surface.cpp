@@ -24,7 +24,10 @@ bool faces_are_triangles(const Mesh& m) {
 // The welded index of every position: the index of the first position equal to it (operator==,
 // so 0 and −0 weld; a NaN welds with nothing).  An open-addressing table over the coordinates'
 // bits, sized to a power of two at least 1.5 times the positions (load at most 2/3,
-// weld_table_size): no allocation per entry.  Into remap[0, positions), with `slot` the table.
+// weld_table_size): no allocation per entry.  Each slot is a pair (first position, the high 32
+// bits of its hash): a probe that meets another position compares the tags, and reads that
+// position (a random access) only when they agree — equal positions have equal hashes.  Into
+// remap[0, positions), with `slot` the table (2 entries a slot).
 std::size_t weld_table_size(std::size_t positions) { return std::bit_ceil(std::max<std::size_t>(16, positions + positions / 2)); }
 void weld_equal_positions(const std::vector<Vec3>& positions, std::uint32_t* slot, std::uint32_t* remap) {
   auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x == 0 ? 0.0 : x); };  // −0 hashes as 0
@@ -35,13 +38,18 @@ void weld_equal_positions(const std::vector<Vec3>& positions, std::uint32_t* slo
     return h ^ (h >> 31);
   };
   const std::size_t capacity = weld_table_size(positions.size());
-  std::fill(slot, slot + capacity, kNoIndex);  // a first position, or kNoIndex when free
+  for (std::size_t s = 0; s < capacity; ++s) slot[2 * s] = kNoIndex;  // a first position, or kNoIndex when free
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const Vec3& p = positions[i];
-    std::size_t s = hash(p) & (capacity - 1);
-    while (slot[s] != kNoIndex && !(positions[slot[s]] == p)) s = (s + 1) & (capacity - 1);
-    if (slot[s] == kNoIndex) slot[s] = static_cast<std::uint32_t>(i);
-    remap[i] = slot[s];
+    const std::uint64_t h = hash(p);
+    const auto tag = static_cast<std::uint32_t>(h >> 32);
+    std::size_t s = h & (capacity - 1);
+    while (slot[2 * s] != kNoIndex && !(slot[2 * s + 1] == tag && positions[slot[2 * s]] == p)) s = (s + 1) & (capacity - 1);
+    if (slot[2 * s] == kNoIndex) {
+      slot[2 * s] = static_cast<std::uint32_t>(i);
+      slot[2 * s + 1] = tag;
+    }
+    remap[i] = slot[2 * s];
   }
 }
 
@@ -141,7 +149,7 @@ bool is_closed_surface(const Mesh& mesh) {
   // (Whole 2 MiB pages were tried: one fault, but a fresh huge page cost the process more kernel
   // time than the reused memory.)  Not zeroed: every part is filled before it is read.
   const std::size_t n = mesh.positions.size();
-  const std::size_t count = 2 * n + 1 + std::max(weld_table_size(n), mesh.corner_count());
+  const std::size_t count = 2 * n + 1 + std::max(2 * weld_table_size(n), mesh.corner_count());
   const ClosedTestScratch scratch(count);
   std::uint32_t* remap = scratch.data;
   std::uint32_t* run = remap + n;
