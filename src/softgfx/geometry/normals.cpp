@@ -210,7 +210,7 @@ bool smooth_corner_normals(const Mesh& mesh, NormalWeighting weighting, CornerNo
     const std::uint32_t* pi = mesh.position_indices.data();
     const Vec3* pos = mesh.positions.data();
     const std::size_t faces = mesh.corner_count() / 3;
-    detail::Vec3Lanes4 lanes;
+    detail::Vec3Lanes4 lanes{};
     std::size_t f = 0;
     for (; f + 4 <= faces; f += 4) {
       for (std::size_t k = 0; k < 4; ++k) {
@@ -265,7 +265,7 @@ bool smooth_corner_normals(const Mesh& mesh, NormalWeighting weighting, CornerNo
   // Every sum made unit in place, four at a time (an unused vertex's zero sum stays zero and is
   // dropped below), then the used ones packed.
   {
-    detail::Vec3Lanes4 lanes;
+    detail::Vec3Lanes4 lanes{};
     std::size_t v = 0;
     for (; v + 4 <= nv; v += 4) {
       for (std::size_t k = 0; k < 4; ++k) lanes.x[k] = sum[v + k].x, lanes.y[k] = sum[v + k].y, lanes.z[k] = sum[v + k].z;

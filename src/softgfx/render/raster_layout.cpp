@@ -81,7 +81,7 @@ MeshData mesh_data(TriangleMesh&& tess, std::optional<float> cos_crease, bool uv
     if (std::max({tri[0], tri[1], tri[2]}) >= nv) fail("tessellation produced a vertex index out of range");
     return outward_normal(to_double(positions[tri[0]]), to_double(positions[tri[1]]), to_double(positions[tri[2]]));
   };
-  detail::Vec3Lanes4 lanes;
+  detail::Vec3Lanes4 lanes{};
   std::size_t i = 0;
   for (; i + 4 <= nt; i += 4) {
     for (std::size_t k = 0; k < 4; ++k) {

@@ -279,8 +279,8 @@ void emit_whole_triangle_list(const Mesh& m, const std::vector<Vec3>& normals,
   b.grow(next - first);
   if (baked) out.colors.resize(next);
   // (Four at a time: their normals made unit together; the rest one by one.)
-  std::uint32_t v4[4];
-  Vec3 p4[4], n4[4];
+  std::uint32_t v4[4]{};
+  Vec3 p4[4]{}, n4[4]{};
   int pending = 0;
   for (std::size_t p = 0; p < vertex_of.size(); ++p) {
     const std::uint32_t v = vertex_of[p];
