@@ -117,7 +117,10 @@ def main():
     print()
     for name, c, _ in rows:
         print(f"{name}: {c['hits']} of {c['width'] * c['height']} rays hit, "
-              f"{c['hit_miss_disagreements']} hit/miss disagreements with Embree")
+              f"{c['hit_miss_disagreements']} hit/miss disagreements with Embree; "
+              f"{c['t_differences_over_1e-5']} hit distances differ by more than 1e-5 relative, softgfx's "
+              f"nearer the double-precision nearest hit in {c['softgfx_nearer_exact_hit']} of "
+              f"{c['exact_hits_checked']} checked")
 
 
 if __name__ == "__main__":

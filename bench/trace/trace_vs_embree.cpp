@@ -17,6 +17,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bit>
 #include <chrono>
@@ -24,6 +25,7 @@
 #include <cstring>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -99,6 +101,37 @@ double packet_frame(const trace::SceneAccel& accel, const bench::BenchScene& s, 
 }
 
 // --- softgfx ----------------------------------------------------------------------------------
+
+// The nearest hit of `r` among all of the scene's triangles in double precision (Möller–Trumbore
+// with edge hits counted), or infinity: the referee where softgfx's and Embree's distances differ
+// by more than the agreement bound (each is a float test, and at an edge either may slip through).
+double exact_nearest_hit(const bench::BenchScene& s, const trace::Ray& r) {
+  using D3 = std::array<double, 3>;
+  const auto d3 = [](Vec3f v) { return D3{v.x, v.y, v.z}; };
+  const auto minus = [](const D3& p, const D3& q) { return D3{p[0] - q[0], p[1] - q[1], p[2] - q[2]}; };
+  const auto cross = [](const D3& p, const D3& q) {
+    return D3{p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]};
+  };
+  const auto dot = [](const D3& p, const D3& q) { return p[0] * q[0] + p[1] * q[1] + p[2] * q[2]; };
+  const D3 o = d3(r.org), d = d3(r.dir);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < s.triangles(); ++i) {
+    const D3 a = d3(s.vertices[3 * i]);
+    const D3 e1 = minus(d3(s.vertices[3 * i + 1]), a), e2 = minus(d3(s.vertices[3 * i + 2]), a);
+    const D3 p = cross(d, e2);
+    const double det = dot(e1, p);
+    if (det == 0) continue;
+    const D3 tv = minus(o, a);
+    const double u = dot(tv, p) / det;
+    if (u < 0 || u > 1) continue;
+    const D3 q = cross(tv, e1);
+    const double v = dot(d, q) / det;
+    if (v < 0 || u + v > 1) continue;
+    const double t = dot(e2, q) / det;
+    if (t > r.tmin && t < best) best = t;
+  }
+  return best;
+}
 
 trace::SceneAccel build_softgfx(const bench::BenchScene& s, int runs, double& build_ms) {
   std::vector<double> builds;
@@ -583,6 +616,8 @@ int main(int argc, char** argv) {
     // Agreement of the hit distances
     std::size_t hits = 0, disagree = 0;
     double max_rel = 0;
+    constexpr std::size_t kExactChecks = 1000;  // at most this many brute-force passes
+    std::size_t over_bound = 0, ours_nearer_exact = 0;
     for (std::size_t k = 0; k < rays.size(); ++k) {
       const bool a = std::isfinite(t_ours[k]), b = std::isfinite(t_embree[k]);
       if (a != b) {
@@ -591,7 +626,14 @@ int main(int argc, char** argv) {
       }
       if (!a) continue;
       ++hits;
-      max_rel = std::max(max_rel, std::fabs(double(t_ours[k]) - t_embree[k]) / t_embree[k]);
+      const double rel = std::fabs(double(t_ours[k]) - t_embree[k]) / t_embree[k];
+      max_rel = std::max(max_rel, rel);
+      // Over the bound, the double-precision nearest hit says which of the two is nearer the truth
+      // (a brute-force pass over the triangles: only for the few such rays).
+      if (rel > 1e-5 && ++over_bound <= kExactChecks) {
+        const double exact = exact_nearest_hit(s, rays[k]);
+        if (std::fabs(t_ours[k] - exact) <= std::fabs(t_embree[k] - exact)) ++ours_nearer_exact;
+      }
     }
     const double mrays = double(rays.size()) / 1e3;  // rays per ms → Mrays/s
     nlohmann::json j{{"scene", path},
@@ -603,6 +645,9 @@ int main(int argc, char** argv) {
                      {"hits", hits},
                      {"hit_miss_disagreements", disagree},
                      {"max_relative_t_error", max_rel},
+                     {"t_differences_over_1e-5", over_bound},
+                     {"softgfx_nearer_exact_hit", ours_nearer_exact},
+                     {"exact_hits_checked", std::min(over_bound, kExactChecks)},
                      {"softgfx",
                       {{"build_ms", res.build_ms[0]},
                        {"nodes", stats.nodes},
@@ -684,8 +729,9 @@ int main(int argc, char** argv) {
                   split.rays_ms, split.traversal_ms, split.shading_ms(), split.write_ms,
                   static_cast<unsigned long long>(split.batched_hits));
       std::printf("  embree packets (1 thread): 8-wide %.2f ms, 16-wide %.2f ms\n", res.packet8_ms, res.packet16_ms);
-      std::printf("  hit distances: %zu hits, %zu hit/miss disagreements, max relative difference %.3g\n", hits,
-                  disagree, max_rel);
+      std::printf("  hit distances: %zu hits, %zu hit/miss disagreements, max relative difference %.3g;"
+                  " %zu differ by more than 1e-5, softgfx nearer the double-precision nearest hit in %zu of %zu checked\n",
+                  hits, disagree, max_rel, over_bound, ours_nearer_exact, std::min(over_bound, kExactChecks));
     }
   } catch (const std::exception& e) {
     std::cerr << "trace_vs_embree: " << e.what() << "\n";
