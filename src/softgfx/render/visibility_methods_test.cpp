@@ -14,6 +14,7 @@
 #include <softgfx/geometry/mesh.h>
 #include <softgfx/scene/builtin_scenes.h>
 #include <softgfx/scene/scene.h>
+#include <softgfx/scene/detail/scene_test_util.h>
 #include <softgfx/util/error.h>
 #include <softgfx/visibility/visibility.h>
 
@@ -52,21 +53,13 @@ std::uint32_t material(Scene& s, Color c, double transmit = 0) {
   return static_cast<std::uint32_t>(s.materials.size() - 1);
 }
 
-void add(Scene& s, Shape shape, std::uint32_t m) {
-  SceneObject o;
-  o.shape = std::move(shape);
-  o.material = m;
-  o.name = "objects[" + std::to_string(s.objects.size()) + "]";
-  s.objects.push_back(std::move(o));
-}
-
 // Two quads crossing each other along a line (interpenetration), and a box through a sphere.
 Scene interpenetrating() {
   Scene s = base_scene(160, 120, {0.3, 0.8, 4}, {0, 0, 0});
-  add(s, QuadShape{{-1.2, -0.8, -0.6}, {2.4, 0, 0}, {0, 1.6, 1.2}}, material(s, {0.9, 0.3, 0.2}));
-  add(s, QuadShape{{-1.0, -0.9, 0.5}, {2.0, 0, 0}, {0, 1.5, -1.3}}, material(s, {0.2, 0.8, 0.3}));
-  add(s, SphereShape{{0.9, 0.2, 0}, 0.45}, material(s, {0.3, 0.3, 0.9}));
-  add(s, BoxShape{{0.5, -0.1, -0.3}, {1.4, 0.3, 0.3}}, material(s, {0.8, 0.8, 0.2}));
+  add_test_object(s, QuadShape{{-1.2, -0.8, -0.6}, {2.4, 0, 0}, {0, 1.6, 1.2}}, material(s, {0.9, 0.3, 0.2}));
+  add_test_object(s, QuadShape{{-1.0, -0.9, 0.5}, {2.0, 0, 0}, {0, 1.5, -1.3}}, material(s, {0.2, 0.8, 0.3}));
+  add_test_object(s, SphereShape{{0.9, 0.2, 0}, 0.45}, material(s, {0.3, 0.3, 0.9}));
+  add_test_object(s, BoxShape{{0.5, -0.1, -0.3}, {1.4, 0.3, 0.3}}, material(s, {0.8, 0.8, 0.2}));
   return s;
 }
 
@@ -81,7 +74,7 @@ Scene cyclic() {
     const Vec3 dir{std::cos(a), std::sin(a), 0}, side{-std::sin(a), std::cos(a), 0};
     // From near (z = +0.3) at one end to far (z = −0.3) at the other, offset sideways.
     const Vec3 start = dir * -1.3 + side * 0.35 + Vec3{0, 0, 0.3};
-    add(s, QuadShape{start - side * 0.15, dir * 2.6 + Vec3{0, 0, -0.6}, side * 0.3}, material(s, colors[k]));
+    add_test_object(s, QuadShape{start - side * 0.15, dir * 2.6 + Vec3{0, 0, -0.6}, side * 0.3}, material(s, colors[k]));
   }
   return s;
 }
@@ -192,7 +185,7 @@ TEST(Visibility, AllMethodsAgreeOnRandomTriangleSoups) {
       for (std::uint32_t& i : v) i = mesh->add_vertex(c + Vec3{u(rng), u(rng), u(rng)} * 0.6);
       mesh->add_face({v[0], v[1], v[2]});
     }
-    add(s, MeshShape{"", mesh, 0.0}, material(s, {0.8, 0.6, 0.3}));
+    add_test_object(s, MeshShape{"", mesh, 0.0}, material(s, {0.8, 0.6, 0.3}));
     expect_same_as_zbuffer(s, "soup " + std::to_string(round), ShadingMode::Flat, 60);
   }
 }
@@ -229,7 +222,7 @@ TEST(Visibility, SameImageForAnyThreadCount) {
 
 TEST(Visibility, NothingInViewIsTheBackground) {
   Scene s = base_scene(40, 30, {0, 0, 4}, {0, 0, 0});
-  add(s, QuadShape{{-1, -1, 10}, {2, 0, 0}, {0, 2, 0}}, material(s, {1, 1, 1}));  // behind the eye
+  add_test_object(s, QuadShape{{-1, -1, 10}, {2, 0, 0}, {0, 2, 0}}, material(s, {1, 1, 1}));  // behind the eye
   Scene none = base_scene(40, 30, {0, 0, 4}, {0, 0, 0});
   for (const Scene* scene : {&s, &none})
     for (Visibility v : kOthers) {
@@ -272,8 +265,8 @@ TEST(ABuffer, TranslucentQuadOverAnOpaqueOneFollowsTheCompositingFormula) {
   };
   // The opaque red quad behind (z = −1) covers the left part; the green one, transmit 0.25 (opacity
   // 0.75), lies in front (z = 0) and covers the right part: they overlap in the middle.
-  add(s, QuadShape{{-1.5, -1, -1}, {2, 0, 0}, {0, 2, 0}}, flat({1, 0, 0}, 0));
-  add(s, QuadShape{{-0.3, -0.6, 0}, {2, 0, 0}, {0, 1.2, 0}}, flat({0, 1, 0}, 0.25));
+  add_test_object(s, QuadShape{{-1.5, -1, -1}, {2, 0, 0}, {0, 2, 0}}, flat({1, 0, 0}, 0));
+  add_test_object(s, QuadShape{{-0.3, -0.6, 0}, {2, 0, 0}, {0, 1.2, 0}}, flat({0, 1, 0}, 0.25));
   RasterOptions o;
   o.visibility = Visibility::ABuffer;
   o.shadows = false;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include <softgfx/math/transform3d.h>
+#include <softgfx/scene/detail/scene_test_util.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/trace/ray_tracer.h>
 
@@ -26,15 +27,6 @@ Material batch_test_material(const std::string& name, Color color, double ks = 0
   return m;
 }
 
-void add_batch_object(Scene& s, Shape shape, std::uint32_t material, Mat4 transform = Mat4::identity()) {
-  SceneObject o;
-  o.shape = std::move(shape);
-  o.material = material;
-  o.transform = transform;
-  o.name = "objects[" + std::to_string(s.objects.size()) + "]";
-  s.objects.push_back(std::move(o));
-}
-
 // Two teapots (one of each of two diffuse materials), a sphere and a floor quad, under a
 // directional and a point light, the camera close enough that the teapots fill much of the view.
 Scene batch_scene(bool one_material) {
@@ -48,10 +40,10 @@ Scene batch_scene(bool one_material) {
   s.ambient = {0.2, 0.2, 0.25};
   const std::uint32_t warm = s.add_material(batch_test_material("warm", {0.9, 0.5, -0.0}));
   const std::uint32_t cool = one_material ? warm : s.add_material(batch_test_material("cool", {0.3, 0.6, 0.9}));
-  add_batch_object(s, TeapotShape{}, warm, translate3d(-1.2, 0, 0) * scale3d(0.5, 0.5, 0.5));
-  add_batch_object(s, TeapotShape{}, cool, translate3d(1.0, 0, 0.5) * scale3d(0.6, 0.6, 0.6));
-  add_batch_object(s, SphereShape{{0, 0.5, -1.5}, 0.5}, cool);
-  add_batch_object(s, QuadShape{{-4, 0, -4}, {0, 0, 8}, {8, 0, 0}}, warm);
+  add_test_object(s, TeapotShape{}, warm, translate3d(-1.2, 0, 0) * scale3d(0.5, 0.5, 0.5));
+  add_test_object(s, TeapotShape{}, cool, translate3d(1.0, 0, 0.5) * scale3d(0.6, 0.6, 0.6));
+  add_test_object(s, SphereShape{{0, 0.5, -1.5}, 0.5}, cool);
+  add_test_object(s, QuadShape{{-4, 0, -4}, {0, 0, 8}, {8, 0, 0}}, warm);
   Light sun;
   sun.type = LightType::Directional;
   sun.direction = {-0.4, -1, -0.6};

@@ -8,6 +8,7 @@
 #include <softgfx/math/angle.h>
 #include <softgfx/math/camera.h>
 #include <softgfx/math/transform3d.h>
+#include <softgfx/scene/detail/scene_test_util.h>
 #include <softgfx/scene/scene.h>
 #include <softgfx/util/error.h>
 
@@ -40,15 +41,6 @@ Material emitter(Color c) {
   return m;
 }
 
-void add(Scene& s, Shape shape, std::uint32_t material, Mat4 transform = Mat4::identity()) {
-  SceneObject o;
-  o.shape = std::move(shape);
-  o.material = material;
-  o.transform = transform;
-  o.name = "objects[" + std::to_string(s.objects.size()) + "]";
-  s.objects.push_back(std::move(o));
-}
-
 Camera camera_of(const Scene& s) {
   return Camera::perspective_fov({s.camera.eye, s.camera.target, s.camera.up, s.camera.twist_deg}, s.camera.fov_y_deg,
                                  double(s.image.width) / s.image.height, s.camera.near, s.camera.far);
@@ -66,7 +58,7 @@ TEST(RayTracer, PrimaryRaysThroughPixelCentresAndViewDepth) {
   // exactly when the ray through its centre meets the square, and its depth is z_v = 5 (the
   // distance along the ray would be 5/cos of the ray's angle).
   Scene s = make_scene({0, 0, 0}, {0, 0, 1}, 64, 48);
-  add(s, QuadShape{{-1, -1, 5}, {2, 0, 0}, {0, 2, 0}}, add_material(s, emitter({1, 1, 1})));
+  add_test_object(s, QuadShape{{-1, -1, 5}, {2, 0, 0}, {0, 2, 0}}, add_material(s, emitter({1, 1, 1})));
   const RayTraceFrame f = render_raytrace(s, opts());
   const Camera cam = camera_of(s);
   int covered = 0;
@@ -91,8 +83,8 @@ TEST(RayTracer, PrimaryRaysThroughPixelCentresAndViewDepth) {
 TEST(RayTracer, HitsCountOnlyBetweenNearAndFar) {
   // A near quad at z = 2 in front of a far one at z = 6: with near = 3 the far one shows.
   Scene s = make_scene({0, 0, 0}, {0, 0, 1}, 9, 9);
-  add(s, QuadShape{{-5, -5, 2}, {10, 0, 0}, {0, 10, 0}}, add_material(s, emitter({1, 0, 0})));
-  add(s, QuadShape{{-50, -50, 6}, {100, 0, 0}, {0, 100, 0}}, add_material(s, emitter({0, 1, 0})));
+  add_test_object(s, QuadShape{{-5, -5, 2}, {10, 0, 0}, {0, 10, 0}}, add_material(s, emitter({1, 0, 0})));
+  add_test_object(s, QuadShape{{-50, -50, 6}, {100, 0, 0}, {0, 100, 0}}, add_material(s, emitter({0, 1, 0})));
   RayTraceFrame f = render_raytrace(s, opts());
   EXPECT_EQ(f.color.at(4, 4).r, 1.0f);
   EXPECT_NEAR(f.depth[40], 2.0f, 1e-6f);
@@ -114,8 +106,8 @@ TEST(RayTracer, PointUnderAnOpaqueQuadGetsOnlyAmbientLight) {
   Material white;
   white.color = {0.5, 0.5, 0.5};
   const std::uint32_t w = add_material(s, white);
-  add(s, QuadShape{{-5, 0, -5}, {0, 0, 10}, {10, 0, 0}}, w);        // normal +y
-  add(s, QuadShape{{-1, 1, -0.5}, {0, 0, 1}, {1, 0, 0}}, w);        // occluder, 1 × 1
+  add_test_object(s, QuadShape{{-5, 0, -5}, {0, 0, 10}, {10, 0, 0}}, w);        // normal +y
+  add_test_object(s, QuadShape{{-1, 1, -0.5}, {0, 0, 1}, {1, 0, 0}}, w);        // occluder, 1 × 1
   Light light;
   light.position = {-0.5, 3, 0};
   s.lights.push_back(light);
@@ -152,8 +144,8 @@ TEST(RayTracer, ShadowsOffLightsEverything) {
   Scene s = make_scene({0, 10, 0}, {0, 0, 0}, 9, 9, 20);
   s.camera.up = {0, 0, -1};
   const std::uint32_t w = add_material(s, Material{});
-  add(s, QuadShape{{-5, 0, -5}, {0, 0, 10}, {10, 0, 0}}, w);
-  add(s, QuadShape{{-0.2, 5, -0.2}, {0, 0, 0.4}, {0.4, 0, 0}}, w);  // between the light and the floor's centre
+  add_test_object(s, QuadShape{{-5, 0, -5}, {0, 0, 10}, {10, 0, 0}}, w);
+  add_test_object(s, QuadShape{{-0.2, 5, -0.2}, {0, 0, 0.4}, {0.4, 0, 0}}, w);  // between the light and the floor's centre
   Light light;
   light.position = {0, 6, 0};
   s.lights.push_back(light);
@@ -178,8 +170,8 @@ TEST(RayTracer, MirrorShowsAnObjectWhereTheReflectionPredicts) {
   Scene s = make_scene({0, 0, 0}, {0, 0, 1}, 101, 101, 30);
   Material mirror = emitter({0, 0, 0});
   mirror.reflect = 1;
-  add(s, QuadShape{{-10, -10, 5}, {0, 20, 0}, {20, 0, 0}}, add_material(s, mirror));  // normal −z
-  add(s, SphereShape{{0.6, 0.3, -3}, 0.25}, add_material(s, emitter({1, 0.5, 0})));
+  add_test_object(s, QuadShape{{-10, -10, 5}, {0, 20, 0}, {20, 0, 0}}, add_material(s, mirror));  // normal −z
+  add_test_object(s, SphereShape{{0.6, 0.3, -3}, 0.25}, add_material(s, emitter({1, 0.5, 0})));
   const RayTraceFrame f = render_raytrace(s, opts());
   const auto px = camera_of(s).world_to_raster({0.6, 0.3, 13}, 101, 101);
   ASSERT_TRUE(px.has_value());
@@ -207,12 +199,12 @@ TEST(RayTracer, GlassSlabShiftsButDoesNotTurnRays) {
     Scene s = make_scene({0, 0, -20}, {0, 0, 0}, 401, 3);
     s.camera.projection = SceneProjection::Orthographic;
     s.camera.height = 3 * 0.01;  // pixels of 0.01
-    add(s, SphereShape{{0, 0, 10}, 0.5}, add_material(s, emitter({1, 1, 1})));
+    add_test_object(s, SphereShape{{0, 0, 10}, 0.5}, add_material(s, emitter({1, 1, 1})));
     if (slab) {
       Material glass = emitter({0, 0, 0});
       glass.transmit = 1;
       glass.ior = n;
-      add(s, BoxShape{{-10, -10, -h / 2}, {10, 10, h / 2}}, add_material(s, glass), rotate_y(tilt));
+      add_test_object(s, BoxShape{{-10, -10, -h / 2}, {10, 10, h / 2}}, add_material(s, glass), rotate_y(tilt));
     }
     const RayTraceFrame f = render_raytrace(s, opts());
     double first = -1, last = -1;
@@ -245,8 +237,8 @@ TEST(RayTracer, TotalInternalReflectionBeyondTheCriticalAngle) {
   s.camera.up = {0, 0, 1};
   Material glass = emitter({0, 0, 0});
   glass.transmit = 1;
-  add(s, BoxShape{{-1e3, -1e3, -1e3}, {1e3, 0, 1e3}}, add_material(s, glass));
-  add(s, QuadShape{{-1e4, 1, -1e4}, {1e4 * 2, 0, 0}, {0, 0, 1e4 * 2}}, add_material(s, emitter({1, 1, 1})));
+  add_test_object(s, BoxShape{{-1e3, -1e3, -1e3}, {1e3, 0, 1e3}}, add_material(s, glass));
+  add_test_object(s, QuadShape{{-1e4, 1, -1e4}, {1e4 * 2, 0, 0}, {0, 0, 1e4 * 2}}, add_material(s, emitter({1, 1, 1})));
   RayTraceOptions o = opts();
   o.cull = CullMode::Off;  // the eye is inside a closed object
   o.max_depth = 1;
@@ -280,7 +272,7 @@ TEST(RayTracer, SmallAreaLightActsAsAPointLight) {
   // An area light of side 1e-4 at (0, 2, 0) facing down lights the floor as a point light there.
   Scene s = make_scene({0, 5, 0}, {0, 0, 0}, 5, 5, 30);
   s.camera.up = {0, 0, -1};
-  add(s, QuadShape{{-5, 0, -5}, {0, 0, 10}, {10, 0, 0}}, add_material(s, Material{}));
+  add_test_object(s, QuadShape{{-5, 0, -5}, {0, 0, 10}, {10, 0, 0}}, add_material(s, Material{}));
   Light area;
   area.type = LightType::Area;
   area.corner = {-5e-5, 2, -5e-5};
@@ -309,8 +301,8 @@ TEST(RayTracer, AreaLightCastsASoftShadow) {
   Scene s = make_scene({0, 6, 0}, {0, 0, 0}, 61, 61, 60);
   s.camera.up = {0, 0, -1};
   const std::uint32_t w = add_material(s, Material{});
-  add(s, QuadShape{{-5, 0, -5}, {0, 0, 10}, {10, 0, 0}}, w);
-  add(s, QuadShape{{-0.5, 1, -0.5}, {0, 0, 1}, {1, 0, 0}}, w);
+  add_test_object(s, QuadShape{{-5, 0, -5}, {0, 0, 10}, {10, 0, 0}}, w);
+  add_test_object(s, QuadShape{{-0.5, 1, -0.5}, {0, 0, 1}, {1, 0, 0}}, w);
   Light area;
   area.type = LightType::Area;
   area.corner = {-1, 3, -1};
@@ -341,9 +333,9 @@ TEST(RayTracer, SameImageForAnyThreadCount) {
   const std::uint32_t m = add_material(s, shiny);
   Material glass = emitter({0, 0, 0});
   glass.transmit = 0.9;
-  add(s, QuadShape{{-3, 0, -3}, {0, 0, 6}, {6, 0, 0}}, m);
-  add(s, SphereShape{{-0.8, 0.7, 0}, 0.7}, m);
-  add(s, SphereShape{{0.8, 0.7, 0.3}, 0.6}, add_material(s, glass));
+  add_test_object(s, QuadShape{{-3, 0, -3}, {0, 0, 6}, {6, 0, 0}}, m);
+  add_test_object(s, SphereShape{{-0.8, 0.7, 0}, 0.7}, m);
+  add_test_object(s, SphereShape{{0.8, 0.7, 0.3}, 0.6}, add_material(s, glass));
   Light area;
   area.type = LightType::Area;
   area.corner = {-1, 4, -1};
@@ -366,8 +358,8 @@ TEST(RayTracer, SameImageForAnyThreadCount) {
 
 TEST(RayTracer, StatsAndBadOptions) {
   Scene s = make_scene({0, 0, 5}, {0, 0, 0}, 16, 16);
-  add(s, SphereShape{{0, 0, 0}, 1}, add_material(s, Material{}));
-  add(s, BoxShape{}, 0, translate3d(3, 0, 0));
+  add_test_object(s, SphereShape{{0, 0, 0}, 1}, add_material(s, Material{}));
+  add_test_object(s, BoxShape{}, 0, translate3d(3, 0, 0));
   RayTraceStats st;
   render_raytrace(s, opts(), &st);
   EXPECT_EQ(st.primitives, 2u);

@@ -29,19 +29,30 @@ inline bool snap_vertices_scalar(const Vec2f p[3], std::int64_t X[3], std::int64
   return true;
 }
 
+#if SOFTGFX_SIMD_AVX2
+// The six snapped coordinates X0 Y0 X1 Y1 X2 Y2 (lanes 6, 7: 0) in one register, false where one
+// is out of range: snap_vertices_scalar's values (see snap_vertices below).
+inline bool snap_lanes(const Vec2f p[3], __m256i& q) {
+  const __m256 v = _mm256_setr_ps(p[0].x, p[0].y, p[1].x, p[1].y, p[2].x, p[2].y, 0.0f, 0.0f);
+  const __m256 s = _mm256_mul_ps(v, _mm256_set1_ps(static_cast<float>(kSubpixels)));
+  const __m256 abs = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), s);
+  const __m256 ok = _mm256_cmp_ps(abs, _mm256_set1_ps(static_cast<float>(kMaxRasterCoordinate * kSubpixels)), _CMP_LE_OQ);
+  if ((_mm256_movemask_ps(ok) & 0x3f) != 0x3f) return false;
+  q = _mm256_cvtps_epi32(_mm256_round_ps(s, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+  return true;
+}
+#endif
+
 // The same six snaps in one AVX register.  v·256 is exact in float too (a power of two; an
 // overflow gives ±inf, which fails the range test as the double does), |v·256| ≤ 2^24 is the same
 // test, and rounding the same exact value to the nearest integer gives the same integer, which
 // fits an int32.
 inline bool snap_vertices(const Vec2f p[3], std::int64_t X[3], std::int64_t Y[3]) {
 #if SOFTGFX_SIMD_AVX2
-  const __m256 v = _mm256_setr_ps(p[0].x, p[0].y, p[1].x, p[1].y, p[2].x, p[2].y, 0.0f, 0.0f);
-  const __m256 s = _mm256_mul_ps(v, _mm256_set1_ps(static_cast<float>(kSubpixels)));
-  const __m256 abs = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), s);
-  const __m256 ok = _mm256_cmp_ps(abs, _mm256_set1_ps(static_cast<float>(kMaxRasterCoordinate * kSubpixels)), _CMP_LE_OQ);
-  if ((_mm256_movemask_ps(ok) & 0x3f) != 0x3f) return false;
+  __m256i snapped;
+  if (!snap_lanes(p, snapped)) return false;
   alignas(32) std::int32_t q[8];
-  _mm256_store_si256(reinterpret_cast<__m256i*>(q), _mm256_cvtps_epi32(_mm256_round_ps(s, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC)));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(q), snapped);
   for (int k = 0; k < 3; ++k) X[k] = q[2 * k], Y[k] = q[2 * k + 1];
   return true;
 #else
@@ -67,12 +78,8 @@ inline ScreenRect snapped_bounds(const std::int64_t X[3], const std::int64_t Y[3
 // lanes (|X|, |Y| ≤ 2^24, so the int32 differences and shifts are those of the int64 ones).
 inline bool snap_and_bound(const Vec2f p[3], const ScreenRect& viewport, std::int64_t X[3], std::int64_t Y[3], ScreenRect& bounds) {
 #if SOFTGFX_SIMD_AVX2
-  const __m256 v = _mm256_setr_ps(p[0].x, p[0].y, p[1].x, p[1].y, p[2].x, p[2].y, 0.0f, 0.0f);
-  const __m256 s = _mm256_mul_ps(v, _mm256_set1_ps(static_cast<float>(kSubpixels)));
-  const __m256 abs = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), s);
-  const __m256 ok = _mm256_cmp_ps(abs, _mm256_set1_ps(static_cast<float>(kMaxRasterCoordinate * kSubpixels)), _CMP_LE_OQ);
-  if ((_mm256_movemask_ps(ok) & 0x3f) != 0x3f) return false;
-  const __m256i q = _mm256_cvtps_epi32(_mm256_round_ps(s, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+  __m256i q;
+  if (!snap_lanes(p, q)) return false;
   const __m128i a = _mm256_castsi256_si128(q);                      // X0 Y0 X1 Y1
   const __m128i b = _mm_shuffle_epi32(a, _MM_SHUFFLE(1, 0, 3, 2));  // X1 Y1 X0 Y0
   const __m128i c = _mm256_extracti128_si256(q, 1);                 // X2 Y2 0 0
